@@ -1,0 +1,78 @@
+# castor::core    force laws, gait, robot model, scenes, Newton-Euler, trajectories (no Bullet)
+# castor::bullet  the reference simulator: Bullet world, hydrodynamics plugin, joint drive
+# castor::app     the run pipeline behind the command line
+
+set(CASTOR_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+
+add_library(castor_core
+  src/core/euler.cpp
+  src/hydro/foot_coefficients.cpp
+  src/hydro/foot_force.cpp
+  src/hydro/body_cfd_fit.cpp
+  src/hydro/body_load.cpp
+  src/hydro/hull_damping.cpp
+  src/hydro/current.cpp
+  src/hydro/added_mass.cpp
+  src/gait/gait.cpp
+  src/robot/robot_model.cpp
+  src/robot/kinematics.cpp
+  src/robot/urdf_loader.cpp
+  src/mesh/triangle_mesh.cpp
+  src/scene/toml_section.cpp
+  src/scene/scene_loader.cpp
+  src/dynamics/newton_euler.cpp
+  src/io/csv_writer.cpp
+  src/io/posture.cpp
+  src/analysis/posture_stats.cpp
+)
+add_library(castor::core ALIAS castor_core)
+target_include_directories(castor_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_options(castor_core PRIVATE ${CASTOR_WARNINGS})
+target_link_libraries(castor_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE urdfdom::urdfdom_model tomlplusplus::tomlplusplus assimp::assimp)
+set_target_properties(castor_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
+
+add_library(castor_bullet
+  src/reference/bullet_robot.cpp
+  src/reference/tick_hooks.cpp
+  src/reference/hydro_plugin.cpp
+  src/reference/joint_drive.cpp
+  src/reference/reference_simulation.cpp
+)
+add_library(castor::bullet ALIAS castor_bullet)
+target_include_directories(castor_bullet PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_options(castor_bullet PRIVATE ${CASTOR_WARNINGS})
+# Bullet is public: a user's program includes Bullet to build its own world, and must see the
+# same BT_USE_DOUBLE_PRECISION as the library it links.
+target_link_libraries(castor_bullet PUBLIC castor_core PkgConfig::BULLET)
+set_target_properties(castor_bullet PROPERTIES EXPORT_NAME bullet POSITION_INDEPENDENT_CODE ON)
+
+add_library(castor_app
+  src/app/progress.cpp
+  src/app/run.cpp
+)
+add_library(castor::app ALIAS castor_app)
+target_include_directories(castor_app PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_options(castor_app PRIVATE ${CASTOR_WARNINGS})
+target_link_libraries(castor_app PUBLIC castor_bullet PRIVATE nlohmann_json::nlohmann_json)
+set_target_properties(castor_app PROPERTIES EXPORT_NAME app POSITION_INDEPENDENT_CODE ON)
+
+# Install and export: find_package(castor) then target_link_libraries(x castor::bullet).
+include(CMakePackageConfigHelpers)
+install(TARGETS castor_core castor_bullet castor_app EXPORT castorTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/castor DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT castorTargets NAMESPACE castor:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/castor)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/castorConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/castorConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/castor)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/castorConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/castorConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/castorConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/castor)

@@ -1,0 +1,32 @@
+#pragma once
+// Errors a user can act on. InputError is for anything the user wrote (scene, override, URDF,
+// mesh, table, run folder): the command line prints it and exits with status 2.
+
+#include <stdexcept>
+#include <string>
+
+namespace castor {
+
+class InputError : public std::runtime_error {
+ public:
+  /// file: the file at fault ("" if none); where: a key such as "gait.frequency" or "line 12";
+  /// what: what was found and what was expected.
+  InputError(std::string file, std::string where, const std::string& what)
+      : std::runtime_error(format(file, where, what)), file_(std::move(file)), where_(std::move(where)) {}
+
+  const std::string& file() const { return file_; }
+  const std::string& where() const { return where_; }
+
+ private:
+  static std::string format(const std::string& file, const std::string& where, const std::string& what) {
+    std::string s;
+    if (!file.empty()) s += file;
+    if (!where.empty()) s += (s.empty() ? "" : ": ") + where;
+    s += (s.empty() ? "" : ": ") + what;
+    return s;
+  }
+  std::string file_;
+  std::string where_;
+};
+
+}  // namespace castor

@@ -1,0 +1,47 @@
+#pragma once
+// Drag and lift coefficients of the webbed foot as functions of the angle of attack alpha, the
+// angle between the foot plane and the relative flow, alpha in [0, pi/2] (the plate is
+// two-sided, so larger angles fold back into this range). Textbook convention: F = 1/2 rho C A v^2
+// (physics.md 4.1; the paper's C* of (3-20) is half of this C).
+
+#include <string>
+#include <vector>
+
+namespace castor::hydro {
+
+struct FootCoefficients {
+  double drag = 0.0;  // C_D, dimensionless
+  double lift = 0.0;  // C_L, dimensionless
+};
+
+/// Flat plate in the Newtonian (normal-force) approximation: C_D = 2 sin^2(alpha),
+/// C_L = 2 sin(alpha) cos(alpha); the resultant is normal to the plate with C_N = 2 sin(alpha).
+/// At alpha = 90 deg: C_D = 2, C_L = 0.
+FootCoefficients flatPlateCoefficients(double alpha_rad);
+
+/// A table alpha -> (C_D, C_L), linearly interpolated; alpha strictly increasing, at least two
+/// rows, covering [0, pi/2] (checked by makeCoefficientTable).
+struct CoefficientTable {
+  std::vector<double> alpha_rad;
+  std::vector<double> drag;
+  std::vector<double> lift;
+};
+
+FootCoefficients tableCoefficients(const CoefficientTable& table, double alpha_rad);
+
+/// Reads a CSV with header `alpha_deg,cd,cl` (comment lines start with '#'). Throws InputError
+/// naming the file and line for a malformed, unsorted, too short or non-covering table.
+CoefficientTable readCoefficientTable(const std::string& path);
+
+enum class CoefficientModel { flat_plate, constant, table };
+
+/// One foot's choice of coefficient model (selectable per foot in the scene).
+struct CoefficientLaw {
+  CoefficientModel model = CoefficientModel::flat_plate;
+  FootCoefficients constant;   // used when model == constant
+  CoefficientTable table;      // used when model == table
+};
+
+FootCoefficients evaluate(const CoefficientLaw& law, double alpha_rad);
+
+}  // namespace castor::hydro

@@ -1,0 +1,100 @@
+#pragma once
+// The hydrodynamics plugin: before every internal Bullet step it reads each link's world
+// velocity from the btMultiBody, calls the pure force laws (castor/hydro/) and applies the
+// resulting wrenches. Gravity is Bullet's own; the plugin adds everything the water does.
+//
+// Use in your own program:
+//   castor::reference::BulletRobot robot(model, /*fixed_base=*/false, T_W_root);
+//   world.addMultiBody(robot.multiBody());
+//   castor::reference::TickHooks hooks(world);
+//   castor::reference::HydroPlugin hydro(robot, config);
+//   hooks.add([&](double t, double dt) { hydro.apply(t, dt); });
+//   world.stepSimulation(dt, 0, dt);   // hydro.apply runs before each internal step
+
+#include <functional>
+#include <vector>
+
+#include "castor/core/types.hpp"
+#include "castor/hydro/added_mass.hpp"
+#include "castor/hydro/body_load.hpp"
+#include "castor/hydro/current.hpp"
+#include "castor/hydro/foot_force.hpp"
+#include "castor/reference/bullet_robot.hpp"
+
+namespace castor::reference {
+
+struct HydroConfig {
+  double density_kgm3 = 1000.0;
+  Vec3 gravity_W = Vec3(0, 0, -9.81);  // must equal the world's gravity (buoyancy opposes it)
+  hydro::Current current;
+
+  struct Foot {
+    int link = -1;                         // model link index
+    hydro::FootGeometry geometry_L;        // URDF link frame, origin at the link frame
+    hydro::CoefficientLaw law;
+    std::function<double(double t_s)> area_m2;  // web area schedule
+  };
+  std::vector<Foot> feet;
+
+  bool body_enabled = false;               // CFD fit and hull damping on the root link
+  hydro::CfdFit cfd;
+  hydro::HullDamping damping;
+  Vec3 centre_of_pressure_L = Vec3::Zero();   // root link frame
+  Vec3 tow_force_B = Vec3::Zero();             // at the centre of mass, body axes
+
+  /// Added mass of the body. folded_* must match what BulletRobot was built with.
+  hydro::AddedMassSplit added_mass;
+  Vec3 added_mass_trans_kg = Vec3::Zero();     // full translational added mass, for the current's acceleration
+
+  struct Buoyancy {
+    int link = -1;
+    double volume_m3 = 0.0;
+    Vec3 centre_L = Vec3::Zero();  // centre of buoyancy, link frame
+  };
+  std::vector<Buoyancy> buoyancy;
+};
+
+/// What the plugin computed in its last call, for recording.
+struct FootReport {
+  Vec3 drag_N = Vec3::Zero();   // world frame
+  Vec3 lift_N = Vec3::Zero();
+  double alpha_rad = 0.0;
+  double area_m2 = 0.0;
+};
+
+class HydroPlugin {
+ public:
+  HydroPlugin(BulletRobot& robot, HydroConfig config);
+
+  /// Gathers state, computes every hydrodynamic wrench and applies it; t_s is the step's start.
+  void apply(double t_s, double dt_s);
+  /// Same computation without applying (benchmarks and tests).
+  void compute(double t_s, double dt_s);
+
+  /// Last computed wrench per link, force at the link's centre of mass and moment about it,
+  /// world frame (what the joint drive's feed-forward needs).
+  const std::vector<Wrench>& linkWrenches_W() const { return wrench_W_; }
+  const std::vector<FootReport>& feet() const { return foot_report_; }
+  const std::vector<LinkState>& linkStates() const { return states_; }
+  Vec3 bodyCfdForce_B() const { return cfd_force_B_; }
+  /// True once the CFD fit has been used beyond its fitted speed.
+  bool cfdExtrapolated() const { return cfd_extrapolated_; }
+
+ private:
+  BulletRobot& robot_;
+  HydroConfig cfg_;
+  hydro::BodyHydroParams body_params_;   // centre of pressure relative to the centre of mass
+  std::vector<hydro::FootGeometry> foot_geometry_P_;  // feet in their principal frames
+  std::vector<Vec3> buoyancy_r_P_;       // centre of buoyancy relative to the centre of mass, principal axes
+  Mat3 R_P0_B_;                          // body axes in the base principal frame
+  double body_volume_m3_ = 0.0;          // displaced volume of the root link
+  std::vector<LinkState> states_;
+  std::vector<Wrench> wrench_W_;
+  std::vector<FootReport> foot_report_;
+  Vec3 cfd_force_B_ = Vec3::Zero();
+  bool cfd_extrapolated_ = false;
+  Vec3 previous_v_com_W_ = Vec3::Zero();
+  bool has_previous_ = false;
+};
+
+}  // namespace castor::reference

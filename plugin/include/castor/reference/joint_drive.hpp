@@ -1,0 +1,53 @@
+#pragma once
+// Drives the joints along the gait with explicit torques (physics.md 4.5: Bullet's joint-motor
+// constraints cost about five times the step). Computed-torque control:
+//   qdd_cmd = qdd_d + w^2 (q_d - q) + 2 zeta w (qd_d - qd)
+//   tau     = RNEA(q, qd, qdd_cmd; base motion, external wrenches, gravity)
+// using the same Newton-Euler recursion as the theory (dynamics/newton_euler.hpp), with the
+// base's acceleration from the previous step and the hydrodynamic wrenches the plugin has just
+// computed. The feed-forward carries almost all of the torque, so modest gains track to well
+// under 0.01 rad. Without feed-forward it is a PD with gains scaled by each joint's inertia.
+
+#include <vector>
+
+#include "castor/dynamics/newton_euler.hpp"
+#include "castor/gait/gait.hpp"
+#include "castor/reference/bullet_robot.hpp"
+
+namespace castor::reference {
+
+class HydroPlugin;
+
+struct DriveConfig {
+  double omega_radps = 2.0 * 3.141592653589793 * 40.0;  // closed-loop natural frequency
+  double damping_ratio = 1.0;
+  bool feedforward = true;
+  Vec3 gravity_W = Vec3(0, 0, -9.81);
+};
+
+class JointDrive {
+ public:
+  /// hydro may be null (no fluid); its link wrenches enter the feed-forward.
+  JointDrive(BulletRobot& robot, const gait::Gait& gait, DriveConfig config, const HydroPlugin* hydro);
+
+  void apply(double t_s, double dt_s);
+
+  const Eigen::VectorXd& torques() const { return tau_; }
+  /// |q - q_d| at the start of the last step, per joint, rad.
+  const Eigen::VectorXd& trackingError() const { return error_; }
+  double maxTrackingError() const { return max_error_; }
+
+ private:
+  BulletRobot& robot_;
+  const gait::Gait& gait_;
+  DriveConfig cfg_;
+  const HydroPlugin* hydro_;
+  dynamics::NewtonEuler rnea_;
+  Eigen::VectorXd q_, qd_, qdd_cmd_, pd_, tau_, error_, inertia_;
+  std::vector<Wrench> ext_;
+  Vec3 prev_v_ = Vec3::Zero(), prev_w_ = Vec3::Zero();
+  bool has_prev_ = false;
+  double max_error_ = 0.0;
+};
+
+}  // namespace castor::reference

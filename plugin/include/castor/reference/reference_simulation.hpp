@@ -1,0 +1,60 @@
+#pragma once
+// The reference simulator (physics.md 2): the robot as a btMultiBody in a btMultiBodyDynamicsWorld,
+// the hydrodynamics plugin and the joint drive on the world's pre-tick hook, built from a scene.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "castor/gait/gait.hpp"
+#include "castor/io/posture.hpp"
+#include "castor/reference/hydro_plugin.hpp"
+#include "castor/scene/scene.hpp"
+
+class btMultiBodyDynamicsWorld;
+
+namespace castor::reference {
+
+class JointDrive;
+class TickHooks;
+
+/// The plugin configuration a scene asks for (feet, body, buoyancy, added mass as switched on).
+HydroConfig hydroConfigFromScene(const scene::Scene& scene, const gait::Gait& gait);
+
+class ReferenceSimulation {
+ public:
+  explicit ReferenceSimulation(const scene::Scene& scene);
+  ~ReferenceSimulation();
+
+  /// One internal step of scene.dt.
+  void step();
+  double time() const { return t_s_; }
+
+  io::PostureSample posture(const io::PostureSample* previous) const;
+  Eigen::VectorXd jointPositions() const;
+  const Eigen::VectorXd& jointTorques() const;
+  double maxTrackingError() const;
+  const std::vector<FootReport>& feet() const { return hydro_->feet(); }
+  const HydroPlugin& hydro() const { return *hydro_; }
+  const gait::Gait& gait() const { return gait_; }
+  BulletRobot& robot() { return *robot_; }
+  btMultiBodyDynamicsWorld& world() { return *world_; }
+
+  /// Empty while the state is finite and within the scene's limits; otherwise names the
+  /// quantity, its value and the limit.
+  std::string divergence() const;
+
+ private:
+  struct BulletParts;
+  const scene::Scene& scene_;
+  gait::Gait gait_;
+  std::unique_ptr<BulletParts> parts_;
+  btMultiBodyDynamicsWorld* world_ = nullptr;
+  std::unique_ptr<BulletRobot> robot_;
+  std::unique_ptr<TickHooks> hooks_;
+  std::unique_ptr<HydroPlugin> hydro_;
+  std::unique_ptr<JointDrive> drive_;
+  double t_s_ = 0.0;
+};
+
+}  // namespace castor::reference

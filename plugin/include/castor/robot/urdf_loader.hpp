@@ -1,0 +1,18 @@
+#pragma once
+// Loads and validates a URDF with urdfdom. Supported: revolute and continuous joints in a tree.
+// Fixed joints are merged into their parent link (mass, inertia and visuals lumped). Every link
+// needs an <inertial> with positive mass and a positive-definite inertia that satisfies the
+// triangle inequalities. Any problem is an InputError naming the file and the link or joint.
+
+#include <string>
+
+#include "castor/robot/robot_model.hpp"
+
+namespace castor::robot {
+
+RobotModel loadUrdf(const std::string& path);
+
+/// Same, from a string; `source_name` is used in messages and mesh paths resolve against `base_dir`.
+RobotModel parseUrdf(const std::string& xml, const std::string& source_name, const std::string& base_dir);
+
+}  // namespace castor::robot

@@ -1,0 +1,105 @@
+#pragma once
+// A scene: everything one run needs, read from a TOML file (scenes/*.toml) plus --set overrides
+// and validated before anything is simulated (scene_loader.hpp). Units: SI, angles in radians
+// here (the file gives degrees where the key name ends in _deg).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "castor/core/euler.hpp"
+#include "castor/core/types.hpp"
+#include "castor/gait/gait.hpp"
+#include "castor/hydro/body_cfd_fit.hpp"
+#include "castor/hydro/current.hpp"
+#include "castor/hydro/foot_force.hpp"
+#include "castor/hydro/hull_damping.hpp"
+#include "castor/robot/robot_model.hpp"
+
+namespace castor::scene {
+
+/// [feet.<urdf link>]: a webbed foot.
+struct FootSpec {
+  int link = -1;                       // robot model link index
+  int leg = 0;                         // 0 left, 1 right: whose web schedule it follows
+  double area_extended_m2 = 0.0;
+  double area_contracted_m2 = 0.0;
+  hydro::FootGeometry geometry;        // in the URDF link frame (origin at the link frame)
+  hydro::CoefficientLaw coefficients;
+};
+
+/// [body]: the hull, the robot model's root link.
+struct BodySpec {
+  Vec3 tow_force_B = Vec3::Zero();     // N, body frame, at the centre of mass
+  hydro::CfdFit cfd;
+  Vec3 centre_of_pressure_L = Vec3::Zero();  // body link frame, where the CFD force acts
+  hydro::HullDamping damping;
+  Vec6 added_mass = Vec6::Zero();      // [kg kg kg kg m^2 kg m^2 kg m^2]
+};
+
+/// [links.<urdf link>]: displaced volume and centre of buoyancy.
+struct LinkBuoyancy {
+  int link = -1;
+  double volume_m3 = 0.0;
+  Vec3 centre_L = Vec3::Zero();        // centre of buoyancy, link frame
+  std::string source;                  // "scene" or the mesh file it came from
+};
+
+struct DriveSpec {
+  double bandwidth_hz = 40.0;  // closed-loop natural frequency of each joint's PD
+  double damping_ratio = 1.0;
+  bool feedforward = true;     // inverse-dynamics feed-forward torque
+};
+
+struct LimitsSpec {
+  double max_speed_mps = 20.0;          // any link faster than this: the run has diverged
+  double max_angular_speed_radps = 200.0;
+  double max_tracking_error_rad = 0.5;
+};
+
+struct Scene {
+  std::string path;        // the scene file
+  std::string as_run_json; // the scene table after overrides, as JSON text
+
+  // [simulation]
+  double duration_s = 0.0;
+  double dt_s = 0.0;
+  Vec3 gravity_W = Vec3(0, 0, -9.81);
+  // [analysis]
+  double settle_time_s = 10.0;
+  // [output]
+  double sample_rate_hz = 100.0;
+
+  // [robot]
+  robot::RobotModel robot;
+  bool fixed_base = false;
+  Vec3 initial_position_W = Vec3::Zero();
+  EulerZYX initial_attitude;
+
+  // [fluid]
+  double density_kgm3 = 1000.0;
+  hydro::Current current;
+
+  // [hydro]
+  bool feet_forces = true;
+  bool body_forces = true;   // CFD fit and hull damping
+  bool buoyancy = true;
+  bool added_mass = true;
+
+  // [gait]
+  gait::GaitParams gait;
+  std::vector<gait::JointMotion> joint_motions;  // robot joint order
+
+  BodySpec body;
+  std::vector<FootSpec> feet;
+  std::vector<LinkBuoyancy> link_buoyancy;  // one per robot link, in link order
+  DriveSpec drive;
+  LimitsSpec limits;
+
+  gait::Gait makeGait() const { return gait::Gait(gait, joint_motions); }
+  std::size_t numSteps() const;
+  /// Steps between output samples.
+  std::size_t sampleEvery() const;
+};
+
+}  // namespace castor::scene

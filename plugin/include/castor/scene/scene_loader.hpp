@@ -1,0 +1,29 @@
+#pragma once
+// Reads and validates a scene (TOML). Every key is checked: unknown keys (with the nearest known
+// key suggested), wrong types, NaN or infinite numbers, out-of-range values, a time step larger
+// than the duration or too large for the joint drive. Errors are castor::InputError naming the
+// file (or the --set override) and the dotted key with its line.
+
+#include <string>
+#include <vector>
+
+#include "castor/scene/scene.hpp"
+
+namespace castor::scene {
+
+/// One "--set key=value" override: the value is parsed as a TOML value (1.5, true, [1, 2, 3],
+/// "text"); a bare word that is not TOML is taken as a string.
+struct Override {
+  std::string key;
+  std::string value;
+};
+
+Override parseOverride(const std::string& text);  // "a.b=value"; InputError if malformed
+
+Scene loadScene(const std::string& path, const std::vector<Override>& overrides = {});
+
+/// Same, from TOML text; relative paths in the scene resolve against `base_dir`.
+Scene parseScene(const std::string& toml_text, const std::string& source_name, const std::string& base_dir,
+                 const std::vector<Override>& overrides = {});
+
+}  // namespace castor::scene

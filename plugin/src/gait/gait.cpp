@@ -1,0 +1,112 @@
+#include "castor/gait/gait.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace castor::gait {
+
+namespace {
+
+constexpr double kTwoPi = 2.0 * M_PI;
+constexpr double kMaxBeta = 0.95;
+
+// beta such that phi + beta (1 - cos phi) = pi at phi = 2 pi d (closed form).
+double warpBeta(double d) {
+  const double phi = kTwoPi * d;
+  return (M_PI - phi) / (1.0 - std::cos(phi));
+}
+
+// C2 ramp 0 -> 1 on x in [0, 1] (quintic smoothstep) and its first two derivatives in x.
+void ramp(double x, double& r, double& dr, double& ddr) {
+  if (x >= 1.0) { r = 1.0; dr = 0.0; ddr = 0.0; return; }
+  if (x <= 0.0) { r = 0.0; dr = 0.0; ddr = 0.0; return; }
+  const double x2 = x * x, x3 = x2 * x;
+  r = x3 * (10.0 - 15.0 * x + 6.0 * x2);
+  dr = 30.0 * x2 * (1.0 - 2.0 * x + x2);
+  ddr = 60.0 * x * (1.0 - 3.0 * x + 2.0 * x2);
+}
+
+// C1 step from 0 to 1 as x goes from -1/2 to 1/2.
+double smoothStep(double x) {
+  if (x <= -0.5) return 0.0;
+  if (x >= 0.5) return 1.0;
+  const double y = x + 0.5;
+  return y * y * (3.0 - 2.0 * y);
+}
+
+double wrapToCycle(double phi) {
+  double p = std::fmod(phi, kTwoPi);
+  return p < 0.0 ? p + kTwoPi : p;
+}
+
+}  // namespace
+
+double minPowerStrokeFraction() {
+  // Solve phi + kMaxBeta (1 - cos phi) = pi by bisection; the result is a constant of the warp.
+  double lo = 0.0, hi = M_PI;
+  for (int i = 0; i < 80; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (mid + kMaxBeta * (1.0 - std::cos(mid)) < M_PI ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi) / kTwoPi;
+}
+
+double maxPowerStrokeFraction() { return 1.0 - minPowerStrokeFraction(); }
+
+Gait::Gait(const GaitParams& params, std::vector<JointMotion> joints)
+    : params_(params), joints_(std::move(joints)), beta_(warpBeta(params.power_stroke_fraction)) {}
+
+double Gait::legPhase(int leg) const {
+  if (leg <= 0) return 0.0;
+  switch (params_.type) {
+    case GaitType::alternate: return M_PI;
+    case GaitType::synchronous: return 0.0;
+    case GaitType::phase_offset: return -params_.leg_phase_offset_rad;  // leg 1 lags leg 0
+    case GaitType::none: return 0.0;
+  }
+  return 0.0;
+}
+
+JointTarget Gait::joint(std::size_t j, double t_s) const {
+  const JointMotion& m = joints_[j];
+  JointTarget out{m.offset_rad, 0.0, 0.0};
+  if (m.leg < 0 || params_.type == GaitType::none || m.amplitude_rad == 0.0) return out;
+
+  const double w_phi = kTwoPi * params_.frequency_hz;  // dphi/dt, rad/s
+  const double phi = w_phi * t_s + legPhase(m.leg) - m.phase_lag_rad;
+  const double sphi = std::sin(phi), cphi = std::cos(phi);
+  const double psi = phi + beta_ * (1.0 - cphi);
+  const double dpsi = 1.0 + beta_ * sphi;   // dpsi/dphi
+  const double ddpsi = beta_ * cphi;        // d2psi/dphi2
+  const double spsi = std::sin(psi), cpsi = std::cos(psi);
+  const double w = -cpsi;
+  const double dw = spsi * dpsi * w_phi;
+  const double ddw = (cpsi * dpsi * dpsi + spsi * ddpsi) * w_phi * w_phi;
+
+  double r = 1.0, dr = 0.0, ddr = 0.0;
+  if (params_.ramp_cycles > 0.0) {
+    const double T = params_.ramp_cycles / params_.frequency_hz;
+    ramp(t_s / T, r, dr, ddr);
+    dr /= T;
+    ddr /= T * T;
+  }
+  const double A = m.amplitude_rad;
+  out.q_rad = m.offset_rad + A * r * w;
+  out.qd_radps = A * (dr * w + r * dw);
+  out.qdd_radps2 = A * (ddr * w + 2.0 * dr * dw + r * ddw);
+  return out;
+}
+
+double Gait::webExtension(int leg, double t_s) const {
+  if (params_.type == GaitType::none) return 1.0;
+  const double phi = wrapToCycle(kTwoPi * params_.frequency_hz * t_s + legPhase(leg) - params_.web_phase_lag_rad);
+  const double width = kTwoPi * params_.web_switch_fraction;
+  const double end_power = kTwoPi * params_.power_stroke_fraction;
+  // Extend centred on phi = 0 (start of the power stroke, also phi = 2 pi), contract centred on
+  // the end of the power stroke. Distances are measured within one cycle.
+  const double rise = smoothStep(phi / width) + smoothStep((phi - kTwoPi) / width);
+  const double fall = smoothStep((phi - end_power) / width);
+  return std::clamp(rise - fall, 0.0, 1.0);
+}
+
+}  // namespace castor::gait

@@ -1,0 +1,88 @@
+#include "castor/mesh/triangle_mesh.hpp"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
+#include <filesystem>
+#include <map>
+
+#include "castor/core/errors.hpp"
+
+namespace castor::mesh {
+
+VolumeProperties volumeProperties(const TriangleMesh& mesh) {
+  VolumeProperties p;
+  Vec3 weighted = Vec3::Zero();
+  for (const auto& t : mesh.triangles) {
+    const Vec3& a = mesh.vertices[t[0]];
+    const Vec3& b = mesh.vertices[t[1]];
+    const Vec3& c = mesh.vertices[t[2]];
+    const double v = a.dot(b.cross(c)) / 6.0;  // signed volume of the tetrahedron (0, a, b, c)
+    p.volume_m3 += v;
+    weighted += v * (a + b + c) / 4.0;
+  }
+  if (p.volume_m3 != 0.0) p.centroid = weighted / p.volume_m3;
+  return p;
+}
+
+std::string closednessProblem(const TriangleMesh& mesh) {
+  if (mesh.triangles.empty()) return "the mesh has no triangles";
+  std::map<std::pair<int, int>, int> directed;  // edge (a -> b) -> count
+  for (const auto& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      if (a == b) return "the mesh has a degenerate triangle";
+      if (++directed[{a, b}] > 1) return "an edge is used twice in the same direction (inconsistent orientation or non-manifold)";
+    }
+  }
+  std::size_t open = 0;
+  for (const auto& [e, n] : directed)
+    if (!directed.count({e.second, e.first})) ++open;
+  if (open > 0) return "the mesh is not closed: " + std::to_string(open) + " edges have no opposite edge";
+  return "";
+}
+
+TriangleMesh loadMesh(const std::string& path, const Vec3& scale) {
+  if (!std::filesystem::is_regular_file(path)) throw InputError(path, "", "mesh file does not exist");
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  if (!scene || !scene->mRootNode) throw InputError(path, "", std::string("cannot read the mesh: ") + importer.GetErrorString());
+  TriangleMesh out;
+  // Vertices are welded by exact position: assimp keeps copies that differ only in normals or
+  // texture coordinates, which would make a closed surface look open.
+  std::map<std::array<double, 3>, int> welded;
+  auto vertexIndex = [&](const aiVector3D& p) {
+    const std::array<double, 3> key{p.x * scale.x(), p.y * scale.y(), p.z * scale.z()};
+    auto [it, inserted] = welded.emplace(key, static_cast<int>(out.vertices.size()));
+    if (inserted) out.vertices.emplace_back(key[0], key[1], key[2]);
+    return it->second;
+  };
+  // All meshes of the file, in the file's own coordinates (node transforms are identity for the
+  // OBJ/STL files castor uses).
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* am = scene->mMeshes[m];
+    std::vector<int> index(am->mNumVertices);
+    for (unsigned v = 0; v < am->mNumVertices; ++v) index[v] = vertexIndex(am->mVertices[v]);
+    for (unsigned f = 0; f < am->mNumFaces; ++f) {
+      const aiFace& face = am->mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines carry no volume
+      out.triangles.push_back({index[face.mIndices[0]], index[face.mIndices[1]], index[face.mIndices[2]]});
+    }
+  }
+  if (out.triangles.empty()) throw InputError(path, "", "the mesh is empty (no triangles)");
+  return out;
+}
+
+VolumeProperties closedMeshVolume(const std::string& path, const Vec3& scale) {
+  const TriangleMesh m = loadMesh(path, scale);
+  const std::string problem = closednessProblem(m);
+  if (!problem.empty()) throw InputError(path, "", problem + "; a buoyancy mesh must be closed");
+  const VolumeProperties p = volumeProperties(m);
+  if (!(p.volume_m3 > 0.0))
+    throw InputError(path, "", "the mesh encloses a volume of " + std::to_string(p.volume_m3) +
+                                   " m^3; expected > 0 (are its triangles oriented inward?)");
+  return p;
+}
+
+}  // namespace castor::mesh

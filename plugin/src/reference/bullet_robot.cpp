@@ -1,0 +1,141 @@
+#include "castor/reference/bullet_robot.hpp"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+
+#include <Eigen/Eigenvalues>
+
+#include "bullet_convert.hpp"
+
+namespace castor::reference {
+
+using robot::Pose;
+
+namespace {
+
+// Principal frame of an inertia: rotation whose columns are the principal axes (right-handed)
+// and the diagonal inertia in it.
+void principal(const Mat3& I_L, Mat3& R_LP, Vec3& I_P) {
+  Eigen::SelfAdjointEigenSolver<Mat3> eig(I_L);
+  R_LP = eig.eigenvectors();
+  I_P = eig.eigenvalues();
+  // Keep axes near the link's own axes when the inertia is already diagonal, so Bullet's frame
+  // matches the link frame in the common case (pure bookkeeping; physics is unaffected).
+  if ((I_L - Mat3(I_L.diagonal().asDiagonal())).norm() <= 1e-15 * I_L.norm()) {
+    R_LP.setIdentity();
+    I_P = I_L.diagonal();
+  }
+  if (R_LP.determinant() < 0.0) R_LP.col(2) *= -1.0;
+}
+
+}  // namespace
+
+BulletRobot::BulletRobot(const robot::RobotModel& model, bool fixed_base, const Pose& T_W_root,
+                         double extra_body_mass_kg, const Mat3& extra_body_inertia_L)
+    : model_(model) {
+  model_.links[0].inertial.mass_kg += extra_body_mass_kg;
+  model_.links[0].inertial.inertia_com_L += extra_body_inertia_L;
+
+  const std::size_t n = model_.links.size();
+  T_LP_.resize(n);
+  std::vector<Vec3> I_P(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Mat3 R;
+    principal(model_.links[i].inertial.inertia_com_L, R, I_P[i]);
+    T_LP_[i] = Pose::Identity();
+    T_LP_[i].linear() = R;
+    T_LP_[i].translation() = model_.links[i].inertial.com_L;
+  }
+
+  const int num_links = static_cast<int>(model_.joints.size());
+  mb_ = std::make_unique<btMultiBody>(num_links, model_.links[0].inertial.mass_kg, bt::toBt(I_P[0]), fixed_base,
+                                      /*canSleep=*/false);
+  for (int j = 0; j < num_links; ++j) {
+    const robot::Joint& joint = model_.joints[static_cast<std::size_t>(j)];
+    const auto p = static_cast<std::size_t>(joint.parent_link), c = static_cast<std::size_t>(joint.child_link);
+    const Pose T_Pp_J = T_LP_[p].inverse() * joint.origin_P;  // joint frame in the parent's principal frame
+    const Pose& T_J_Pc = T_LP_[c];                             // child principal frame in the joint frame
+    const Mat3 R_Pp_Pc = T_Pp_J.linear() * T_J_Pc.linear();
+    mb_->setupRevolute(j, model_.links[c].inertial.mass_kg, bt::toBt(I_P[c]), bulletIndex(joint.parent_link),
+                       bt::toBtQuat(R_Pp_Pc.transpose()), bt::toBt(T_J_Pc.linear().transpose() * joint.axis_J),
+                       bt::toBt(T_Pp_J.translation()), bt::toBt(T_J_Pc.linear().transpose() * T_J_Pc.translation()),
+                       /*disableParentCollision=*/true);
+  }
+  mb_->finalizeMultiDof();
+  mb_->setHasSelfCollision(false);
+  mb_->setUseGyroTerm(true);
+  // Bullet's defaults damp every multibody (0.04) and clamp joint speeds at 100 rad/s; the fluid
+  // does all the damping here, and divergence is caught by the run's own limits.
+  mb_->setLinearDamping(0.0);
+  mb_->setAngularDamping(0.0);
+  mb_->setMaxCoordinateVelocity(1e4);
+  const Pose T_W_P0 = T_W_root * T_LP_[0];
+  mb_->setBasePos(bt::toBt(Vec3(T_W_P0.translation())));
+  mb_->setWorldToBaseRot(bt::toBtQuat(T_W_P0.linear().transpose()));
+  mb_->setBaseVel(btVector3(0, 0, 0));
+  mb_->setBaseOmega(btVector3(0, 0, 0));
+}
+
+BulletRobot::~BulletRobot() = default;
+
+void BulletRobot::linkStates(std::vector<LinkState>& out) const {
+  const std::size_t n = model_.links.size();
+  out.resize(n);
+  LinkState& base = out[0];
+  base.T_W_P.linear() = bt::toEigen(mb_->getWorldToBaseRot()).toRotationMatrix().transpose();
+  base.T_W_P.translation() = bt::toEigen(mb_->getBasePos());
+  base.v_W = bt::toEigen(mb_->getBaseVel());
+  base.omega_W = bt::toEigen(mb_->getBaseOmega());
+  for (int j = 0; j < mb_->getNumLinks(); ++j) {
+    const btMultibodyLink& link = mb_->getLink(j);
+    const LinkState& p = out[static_cast<std::size_t>(link.m_parent + 1)];
+    LinkState& c = out[static_cast<std::size_t>(j + 1)];
+    // m_cachedRotParentToThis maps parent coordinates to this link's coordinates.
+    const Mat3 R_c_p = bt::toEigen(link.m_cachedRotParentToThis).toRotationMatrix();
+    c.T_W_P.linear() = p.T_W_P.linear() * R_c_p.transpose();
+    const Mat3& R = c.T_W_P.linear();
+    c.T_W_P.translation() = p.T_W_P.translation() + R * bt::toEigen(link.m_cachedRVector);
+    const Vec3 axis_W = R * bt::toEigen(link.getAxisTop(0));
+    const double qd = mb_->getJointVel(j);
+    const Vec3 r_pc = c.T_W_P.translation() - p.T_W_P.translation();
+    const Vec3 r_oc = R * bt::toEigen(link.m_dVector);  // pivot -> this centre of mass
+    c.omega_W = p.omega_W + axis_W * qd;
+    c.v_W = p.v_W + p.omega_W.cross(r_pc) + (axis_W * qd).cross(r_oc);
+  }
+}
+
+Pose BulletRobot::rootPose_W() const {
+  Pose T_W_P0 = Pose::Identity();
+  T_W_P0.linear() = bt::toEigen(mb_->getWorldToBaseRot()).toRotationMatrix().transpose();
+  T_W_P0.translation() = bt::toEigen(mb_->getBasePos());
+  return T_W_P0 * T_LP_[0].inverse();
+}
+
+Vec3 BulletRobot::rootOriginVelocity_W() const {
+  const Pose T_W_L = rootPose_W();
+  const Vec3 com_W = bt::toEigen(mb_->getBasePos());
+  return bt::toEigen(mb_->getBaseVel()) + bt::toEigen(mb_->getBaseOmega()).cross(T_W_L.translation() - com_W);
+}
+
+Vec3 BulletRobot::rootOmega_W() const { return bt::toEigen(mb_->getBaseOmega()); }
+
+double BulletRobot::jointPosition(int j) const { return mb_->getJointPos(j); }
+double BulletRobot::jointVelocity(int j) const { return mb_->getJointVel(j); }
+
+void BulletRobot::setJointState(int j, double q, double qd) {
+  mb_->setJointPos(j, q);
+  mb_->setJointVel(j, qd);
+}
+
+void BulletRobot::addJointTorque(int j, double tau) { mb_->addJointTorque(j, tau); }
+
+void BulletRobot::addLinkWrench(int link, const Wrench& w) {
+  if (link == 0) {
+    mb_->addBaseForce(bt::toBt(w.force_N));
+    mb_->addBaseTorque(bt::toBt(w.moment_Nm));
+  } else {
+    mb_->addLinkForce(bulletIndex(link), bt::toBt(w.force_N));
+    mb_->addLinkTorque(bulletIndex(link), bt::toBt(w.moment_Nm));
+  }
+}
+
+}  // namespace castor::reference

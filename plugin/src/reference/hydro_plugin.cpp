@@ -1,0 +1,102 @@
+#include "castor/reference/hydro_plugin.hpp"
+
+#include "castor/hydro/buoyancy.hpp"
+
+namespace castor::reference {
+
+HydroPlugin::HydroPlugin(BulletRobot& robot, HydroConfig config) : robot_(robot), cfg_(std::move(config)) {
+  const std::size_t n = robot_.model().links.size();
+  wrench_W_.resize(n);
+  foot_report_.resize(cfg_.feet.size());
+  // Express the link-frame geometry relative to each link's centre of mass on its principal
+  // axes once, so the per-step work is rotations and force laws only.
+  for (const HydroConfig::Foot& f : cfg_.feet) {
+    const robot::Pose T_PL = robot_.T_LP(f.link).inverse();
+    hydro::FootGeometry g = f.geometry_L;
+    g.centre_L = T_PL * f.geometry_L.centre_L;
+    g.axis_L = T_PL.linear() * f.geometry_L.axis_L;
+    g.normal_L = T_PL.linear() * f.geometry_L.normal_L;
+    foot_geometry_P_.push_back(g);
+  }
+  for (const HydroConfig::Buoyancy& b : cfg_.buoyancy) {
+    buoyancy_r_P_.push_back(robot_.T_LP(b.link).inverse() * b.centre_L);
+    if (b.link == 0) body_volume_m3_ += b.volume_m3;
+  }
+  R_P0_B_ = robot_.T_LP(0).linear().transpose();
+  body_params_.cfd = cfg_.cfd;
+  body_params_.damping = cfg_.damping;
+  // Centre of pressure relative to the centre of mass, body axes.
+  body_params_.r_cop_B = cfg_.centre_of_pressure_L - robot_.model().links[0].inertial.com_L;
+}
+
+void HydroPlugin::compute(double t_s, double dt_s) {
+  robot_.linkStates(states_);
+  for (Wrench& w : wrench_W_) w = Wrench{};
+  const Vec3 v_c_W = cfg_.current.velocity_W(t_s);
+
+  // Webbed feet (3-20), textbook quasi-steady form.
+  for (std::size_t k = 0; k < cfg_.feet.size(); ++k) {
+    const HydroConfig::Foot& f = cfg_.feet[k];
+    const LinkState& s = states_[static_cast<std::size_t>(f.link)];
+    RigidState rs;
+    rs.p_W = s.T_W_P.translation();
+    rs.R_WL = s.T_W_P.linear();
+    rs.v_W = s.v_W;
+    rs.omega_W = s.omega_W;
+    const double area = f.area_m2(t_s);
+    const hydro::FootLoad load = hydro::footLoad(foot_geometry_P_[k], rs, v_c_W, area, cfg_.density_kgm3, f.law);
+    wrench_W_[static_cast<std::size_t>(f.link)] += load.wrench_W;
+    foot_report_[k] = {load.drag_N, load.lift_N, load.alpha_centre_rad, area};
+  }
+
+  // Body: CFD fit, hull damping, tow force, added mass.
+  {
+    const LinkState& s = states_[0];
+    const Mat3 R_WB = s.T_W_P.linear() * R_P0_B_;
+    Wrench body_B;
+    if (cfg_.body_enabled) {
+      Vec6 nu_rel;
+      nu_rel << R_WB.transpose() * (s.v_W - v_c_W), R_WB.transpose() * s.omega_W;
+      const hydro::BodyHydroLoad load = hydro::bodyHydroLoad(body_params_, nu_rel);
+      body_B += load.wrench_B;
+      cfd_force_B_ = load.cfd_force_B;
+      cfd_extrapolated_ = cfd_extrapolated_ || load.extrapolated;
+    }
+    body_B.force_N += cfg_.tow_force_B;
+    // Added mass: the folded part is in Bullet's inertia; its weight is cancelled here, the
+    // anisotropic remainder uses the last step's acceleration, and an accelerating current
+    // pushes with (rho V + M_A) a_c.
+    if (cfg_.added_mass.folded_mass_kg > 0.0 || !cfg_.added_mass.residual_mass_kg.isZero(0.0) || !cfg_.current.isSteady()) {
+      const Vec3 a_W = has_previous_ && dt_s > 0.0 ? Vec3((s.v_W - previous_v_com_W_) / dt_s) : Vec3::Zero();
+      body_B.force_N += hydro::residualAddedMassForce_B(cfg_.added_mass, R_WB.transpose() * a_W);
+      body_B.force_N += hydro::fluidAccelerationForce_B(cfg_.density_kgm3, body_volume_m3_, cfg_.added_mass_trans_kg,
+                                                        R_WB.transpose() * cfg_.current.acceleration_W(t_s));
+      wrench_W_[0].force_N += -cfg_.added_mass.folded_mass_kg * cfg_.gravity_W;
+    }
+    previous_v_com_W_ = s.v_W;
+    has_previous_ = true;
+    wrench_W_[0].force_N += R_WB * body_B.force_N;
+    wrench_W_[0].moment_Nm += R_WB * body_B.moment_Nm;
+  }
+
+  // Buoyancy at each link's centre of buoyancy.
+  for (std::size_t k = 0; k < cfg_.buoyancy.size(); ++k) {
+    const HydroConfig::Buoyancy& b = cfg_.buoyancy[k];
+    const LinkState& s = states_[static_cast<std::size_t>(b.link)];
+    const Vec3 F = hydro::buoyancyForce_W(cfg_.density_kgm3, b.volume_m3, cfg_.gravity_W);
+    Wrench& w = wrench_W_[static_cast<std::size_t>(b.link)];
+    w.force_N += F;
+    w.moment_Nm += (s.T_W_P.linear() * buoyancy_r_P_[k]).cross(F);
+  }
+}
+
+void HydroPlugin::apply(double t_s, double dt_s) {
+  compute(t_s, dt_s);
+  for (std::size_t i = 0; i < wrench_W_.size(); ++i) {
+    const Wrench& w = wrench_W_[i];
+    if (w.force_N.isZero(0.0) && w.moment_Nm.isZero(0.0)) continue;
+    robot_.addLinkWrench(static_cast<int>(i), w);
+  }
+}
+
+}  // namespace castor::reference

@@ -1,0 +1,67 @@
+#include "castor/reference/joint_drive.hpp"
+
+#include <cmath>
+
+#include "castor/reference/hydro_plugin.hpp"
+
+namespace castor::reference {
+
+JointDrive::JointDrive(BulletRobot& robot, const gait::Gait& gait, DriveConfig config, const HydroPlugin* hydro)
+    : robot_(robot), gait_(gait), cfg_(config), hydro_(hydro), rnea_(robot.model()) {
+  const auto n = static_cast<Eigen::Index>(robot.model().numJoints());
+  q_.setZero(n);
+  qd_.setZero(n);
+  qdd_cmd_.setZero(n);
+  pd_.setZero(n);
+  tau_.setZero(n);
+  error_.setZero(n);
+  inertia_.setZero(n);
+  ext_.assign(robot.model().links.size(), Wrench{});
+  // Diagonal of the fixed-base joint-space inertia at the gait's offsets: M_jj = tau_j for a unit
+  // acceleration of joint j alone (only used without feed-forward).
+  Eigen::VectorXd q0(n), zero = Eigen::VectorXd::Zero(n);
+  for (Eigen::Index j = 0; j < n; ++j) q0[j] = gait.motion(static_cast<std::size_t>(j)).offset_rad;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    Eigen::VectorXd e = zero;
+    e[j] = 1.0;
+    rnea_.inverseDynamics(dynamics::BaseMotion{}, q0, zero, e, ext_, Vec3::Zero());
+    inertia_[j] = rnea_.torques()[j];
+  }
+}
+
+void JointDrive::apply(double t_s, double dt_s) {
+  const auto n = q_.size();
+  const double w = cfg_.omega_radps, z = cfg_.damping_ratio;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const int ji = static_cast<int>(j);
+    q_[j] = robot_.jointPosition(ji);
+    qd_[j] = robot_.jointVelocity(ji);
+    const gait::JointTarget d = gait_.joint(static_cast<std::size_t>(j), t_s);
+    const double e = d.q_rad - q_[j], ed = d.qd_radps - qd_[j];
+    error_[j] = std::abs(e);
+    max_error_ = std::max(max_error_, error_[j]);
+    pd_[j] = w * w * e + 2.0 * z * w * ed;
+    qdd_cmd_[j] = d.qdd_radps2 + pd_[j];
+  }
+  if (cfg_.feedforward) {
+    dynamics::BaseMotion base;
+    base.T_W_root = robot_.rootPose_W();
+    base.v_W = robot_.rootOriginVelocity_W();
+    base.omega_W = robot_.rootOmega_W();
+    if (has_prev_ && dt_s > 0.0) {
+      base.a_W = (base.v_W - prev_v_) / dt_s;
+      base.alpha_W = (base.omega_W - prev_w_) / dt_s;
+    }
+    prev_v_ = base.v_W;
+    prev_w_ = base.omega_W;
+    has_prev_ = true;
+    if (hydro_) ext_ = hydro_->linkWrenches_W();
+    rnea_.inverseDynamics(base, q_, qd_, qdd_cmd_, ext_, cfg_.gravity_W);
+    for (Eigen::Index j = 0; j < n; ++j) tau_[j] = rnea_.joints()[static_cast<std::size_t>(j)].torque_Nm;
+  } else {
+    tau_ = inertia_.cwiseProduct(pd_);
+  }
+  for (Eigen::Index j = 0; j < n; ++j) robot_.addJointTorque(static_cast<int>(j), tau_[j]);
+}
+
+}  // namespace castor::reference

@@ -1,0 +1,256 @@
+#include "toml_section.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "castor/core/errors.hpp"
+
+namespace castor::scene::detail {
+
+std::string Source::overrideText(const std::string& key) const {
+  for (const auto& [k, v] : overrides)
+    if (k == key || key.rfind(k + ".", 0) == 0 || k.rfind(key + ".", 0) == 0) return "--set " + k + "=" + v;
+  return "";
+}
+
+bool Range::contains(double v) const {
+  if (min_inclusive ? v < min : v <= min) return false;
+  if (max_inclusive ? v > max : v >= max) return false;
+  return true;
+}
+
+std::string Range::describe() const {
+  std::ostringstream s;
+  const bool lo = std::isfinite(min), hi = std::isfinite(max);
+  if (lo && hi) s << "a number in " << (min_inclusive ? "[" : "(") << min << ", " << max << (max_inclusive ? "]" : ")");
+  else if (lo) s << "a number " << (min_inclusive ? ">= " : "> ") << min;
+  else if (hi) s << "a number " << (max_inclusive ? "<= " : "< ") << max;
+  else s << "a finite number";
+  return s.str();
+}
+
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+Section::Section(const toml::table* table, std::string prefix, const Source* source, const toml::node* node)
+    : table_(table), prefix_(std::move(prefix)), source_(source), node_(node) {}
+
+bool Section::has(const std::string& k) const { return table_ && table_->get(k) != nullptr; }
+
+const toml::node* Section::get(const std::string& k) {
+  read_.insert(k);
+  return table_ ? table_->get(k) : nullptr;
+}
+
+std::string Section::fileFor(const std::string& k) const {
+  const std::string o = source_->overrideText(key(k));
+  return o.empty() ? source_->file : o;
+}
+
+std::string Section::where(const std::string& k, const toml::node* n) const {
+  std::string w = key(k);
+  if (n && n->source().begin.line > 0 && source_->overrideText(key(k)).empty())
+    w += " (line " + std::to_string(n->source().begin.line) + ")";
+  return w;
+}
+
+void Section::fail(const std::string& k, const std::string& what) const {
+  const toml::node* n = table_ ? table_->get(k) : nullptr;
+  throw InputError(fileFor(k), where(k, n), what);
+}
+
+void Section::failTable(const std::string& what) const {
+  std::string w = prefix_.empty() ? "top level" : "[" + prefix_ + "]";
+  if (node_ && node_->source().begin.line > 0) w += " (line " + std::to_string(node_->source().begin.line) + ")";
+  throw InputError(source_->file, w, what);
+}
+
+std::string Section::typeName(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a number";
+    case toml::node_type::boolean: return "a boolean";
+    default: return "a date or time";
+  }
+}
+
+std::string Section::show(const toml::node& n) {
+  std::ostringstream s;
+  if (n.is_string()) s << '"' << *n.value<std::string>() << '"';
+  else if (n.is_table()) s << "a table";
+  else n.visit([&](auto&& v) { s << v; });
+  return s.str();
+}
+
+double Section::toNumber(const std::string& k, const toml::node& n, Range r) const {
+  if (!n.is_number()) fail(k, "found " + typeName(n) + " " + show(n) + ", expected " + r.describe());
+  const double v = *n.value<double>();
+  if (!std::isfinite(v)) fail(k, "found " + show(n) + ", expected " + r.describe());
+  if (!r.contains(v)) fail(k, "found " + show(n) + ", expected " + r.describe());
+  return v;
+}
+
+double Section::number(const std::string& k, Range r) {
+  const toml::node* n = get(k);
+  if (!n) fail(k, "missing; expected " + r.describe());
+  return toNumber(k, *n, r);
+}
+
+double Section::number(const std::string& k, double fallback, Range r) {
+  const toml::node* n = get(k);
+  return n ? toNumber(k, *n, r) : fallback;
+}
+
+int Section::integer(const std::string& k, long lo, long hi) {
+  const toml::node* n = get(k);
+  const std::string expected = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  if (!n) fail(k, "missing; expected " + expected);
+  if (!n->is_integer()) fail(k, "found " + typeName(*n) + " " + show(*n) + ", expected " + expected);
+  const long v = static_cast<long>(*n->value<int64_t>());
+  if (v < lo || v > hi) fail(k, "found " + std::to_string(v) + ", expected " + expected);
+  return static_cast<int>(v);
+}
+
+int Section::integer(const std::string& k, int fallback, long lo, long hi) {
+  return has(k) ? integer(k, lo, hi) : (read_.insert(k), fallback);
+}
+
+bool Section::boolean(const std::string& k) {
+  const toml::node* n = get(k);
+  if (!n) fail(k, "missing; expected true or false");
+  if (!n->is_boolean()) fail(k, "found " + typeName(*n) + " " + show(*n) + ", expected true or false");
+  return *n->value<bool>();
+}
+
+bool Section::boolean(const std::string& k, bool fallback) { return has(k) ? boolean(k) : (read_.insert(k), fallback); }
+
+std::string Section::string(const std::string& k, const std::vector<std::string>& allowed) {
+  const toml::node* n = get(k);
+  std::string expected = "a string";
+  if (!allowed.empty()) {
+    expected = "one of";
+    for (std::size_t i = 0; i < allowed.size(); ++i) expected += (i ? ", \"" : " \"") + allowed[i] + "\"";
+  }
+  if (!n) fail(k, "missing; expected " + expected);
+  if (!n->is_string()) fail(k, "found " + typeName(*n) + " " + show(*n) + ", expected " + expected);
+  const std::string v = *n->value<std::string>();
+  if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+    std::string best;
+    std::size_t best_d = 1000;
+    for (const auto& a : allowed)
+      if (editDistance(a, v) < best_d) best_d = editDistance(a, v), best = a;
+    fail(k, "found \"" + v + "\", expected " + expected + (best_d <= 3 ? " (did you mean \"" + best + "\"?)" : ""));
+  }
+  return v;
+}
+
+std::string Section::string(const std::string& k, const std::string& fallback, const std::vector<std::string>& allowed) {
+  return has(k) ? string(k, allowed) : (read_.insert(k), fallback);
+}
+
+std::array<double, 3> Section::array3(const std::string& k, Range r) {
+  const toml::node* n = get(k);
+  const std::string expected = "an array of 3 numbers, each " + r.describe();
+  if (!n) fail(k, "missing; expected " + expected);
+  const toml::array* a = n->as_array();
+  if (!a || a->size() != 3) fail(k, "found " + typeName(*n) + (a ? " of " + std::to_string(a->size()) + " items" : "") + ", expected " + expected);
+  std::array<double, 3> out{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const toml::node& e = *a->get(i);
+    if (!e.is_number() || !std::isfinite(*e.value<double>()) || !r.contains(*e.value<double>()))
+      fail(k, "item " + std::to_string(i + 1) + " is " + show(e) + ", expected " + expected);
+    out[i] = *e.value<double>();
+  }
+  return out;
+}
+
+Vec3 Section::vec3(const std::string& k, Range r) {
+  const auto a = array3(k, r);
+  return Vec3(a[0], a[1], a[2]);
+}
+
+Vec3 Section::vec3(const std::string& k, const Vec3& fallback, Range r) { return has(k) ? vec3(k, r) : (read_.insert(k), fallback); }
+
+Vec6 Section::vec6(const std::string& k, Range r) {
+  const toml::node* n = get(k);
+  const std::string expected = "an array of 6 numbers, each " + r.describe();
+  if (!n) fail(k, "missing; expected " + expected);
+  const toml::array* a = n->as_array();
+  if (!a || a->size() != 6) fail(k, "found " + typeName(*n) + (a ? " of " + std::to_string(a->size()) + " items" : "") + ", expected " + expected);
+  Vec6 out;
+  for (std::size_t i = 0; i < 6; ++i) {
+    const toml::node& e = *a->get(i);
+    if (!e.is_number() || !std::isfinite(*e.value<double>()) || !r.contains(*e.value<double>()))
+      fail(k, "item " + std::to_string(i + 1) + " is " + show(e) + ", expected " + expected);
+    out[static_cast<Eigen::Index>(i)] = *e.value<double>();
+  }
+  return out;
+}
+
+Vec6 Section::vec6(const std::string& k, const Vec6& fallback, Range r) { return has(k) ? vec6(k, r) : (read_.insert(k), fallback); }
+
+bool Section::isString(const std::string& k) const { return has(k) && table_->get(k)->is_string(); }
+bool Section::isTable(const std::string& k) const { return has(k) && table_->get(k)->is_table(); }
+
+Section Section::table(const std::string& k) {
+  const toml::node* n = get(k);
+  if (!n) fail(k, "missing; expected a table [" + key(k) + "]");
+  if (!n->is_table()) fail(k, "found " + typeName(*n) + ", expected a table");
+  return Section(n->as_table(), key(k), source_, n);
+}
+
+std::optional<Section> Section::optionalTable(const std::string& k) {
+  if (!has(k)) {
+    read_.insert(k);
+    return std::nullopt;
+  }
+  return table(k);
+}
+
+std::vector<std::string> Section::keys() const {
+  std::vector<std::pair<std::size_t, std::string>> ordered;
+  if (table_)
+    for (const auto& [k, v] : *table_) ordered.emplace_back(v.source().begin.line, std::string(k.str()));
+  std::stable_sort(ordered.begin(), ordered.end());
+  std::vector<std::string> out;
+  for (auto& [line, k] : ordered) out.push_back(k);
+  for (const auto& k : out) read_.insert(k);
+  return out;
+}
+
+void Section::finish() const {
+  if (!table_) return;
+  for (const auto& [k, v] : *table_) {
+    const std::string name(k.str());
+    if (read_.count(name)) continue;
+    std::string best;
+    std::size_t best_d = 1000;
+    for (const auto& r : read_)
+      if (editDistance(r, name) < best_d) best_d = editDistance(r, name), best = r;
+    std::string msg = "unknown key";
+    if (!best.empty() && best_d <= std::max<std::size_t>(2, name.size() / 3)) msg += " (did you mean '" + key(best) + "'?)";
+    else if (!read_.empty()) {
+      msg += "; known keys here:";
+      for (const auto& r : read_) msg += " " + r;
+    }
+    const std::string o = source_->overrideText(key(name));
+    std::string w = key(name);
+    if (o.empty() && v.source().begin.line > 0) w += " (line " + std::to_string(v.source().begin.line) + ")";
+    throw InputError(o.empty() ? source_->file : o, w, msg);
+  }
+}
+
+}  // namespace castor::scene::detail

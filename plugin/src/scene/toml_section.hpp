@@ -1,0 +1,94 @@
+#pragma once
+// Private to the scene loader: typed, range-checked reads from one TOML table that remember which
+// keys were read, so that finish() can reject every key nobody asked for.
+
+#include <toml++/toml.h>
+
+#include <array>
+#include <limits>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "castor/core/types.hpp"
+
+namespace castor::scene::detail {
+
+/// Where values come from: the scene file, and the keys that --set replaced.
+struct Source {
+  std::string file;
+  std::set<std::string> overridden;  // dotted keys
+  std::string overrideText(const std::string& key) const;  // "--set key=value" or ""
+  std::vector<std::pair<std::string, std::string>> overrides;
+};
+
+struct Range {
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_inclusive = true;
+  bool max_inclusive = true;
+  static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), false, true}; }
+  static Range nonNegative() { return {0.0, std::numeric_limits<double>::infinity(), true, true}; }
+  static Range any() { return {}; }
+  static Range closed(double a, double b) { return {a, b, true, true}; }
+  static Range open(double a, double b) { return {a, b, false, false}; }
+  bool contains(double v) const;
+  std::string describe() const;
+};
+
+/// Levenshtein distance, for "did you mean" suggestions.
+std::size_t editDistance(const std::string& a, const std::string& b);
+
+class Section {
+ public:
+  Section(const toml::table* table, std::string prefix, const Source* source, const toml::node* node = nullptr);
+
+  const std::string& prefix() const { return prefix_; }
+  std::string key(const std::string& k) const { return prefix_.empty() ? k : prefix_ + "." + k; }
+  bool has(const std::string& k) const;
+
+  double number(const std::string& k, Range r = Range::any());
+  double number(const std::string& k, double fallback, Range r);
+  int integer(const std::string& k, long lo, long hi);
+  int integer(const std::string& k, int fallback, long lo, long hi);
+  bool boolean(const std::string& k);
+  bool boolean(const std::string& k, bool fallback);
+  std::string string(const std::string& k, const std::vector<std::string>& allowed = {});
+  std::string string(const std::string& k, const std::string& fallback, const std::vector<std::string>& allowed);
+  Vec3 vec3(const std::string& k, Range r = Range::any());
+  Vec3 vec3(const std::string& k, const Vec3& fallback, Range r);
+  std::array<double, 3> array3(const std::string& k, Range r = Range::any());
+  Vec6 vec6(const std::string& k, Range r = Range::any());
+  Vec6 vec6(const std::string& k, const Vec6& fallback, Range r);
+  /// True if the value at k is a string (for keys that take either a word or a number/table).
+  bool isString(const std::string& k) const;
+  bool isTable(const std::string& k) const;
+
+  Section table(const std::string& k);
+  std::optional<Section> optionalTable(const std::string& k);
+  /// Names of the keys of this table, in file order (for tables keyed by link or joint name).
+  std::vector<std::string> keys() const;
+
+  /// Rejects every key that was not read, suggesting the nearest one that was.
+  void finish() const;
+
+  [[noreturn]] void fail(const std::string& k, const std::string& what) const;
+  [[noreturn]] void failTable(const std::string& what) const;
+
+ private:
+  const toml::node* get(const std::string& k);
+  std::string where(const std::string& k, const toml::node* n) const;
+  std::string fileFor(const std::string& k) const;
+  static std::string typeName(const toml::node& n);
+  static std::string show(const toml::node& n);
+  double toNumber(const std::string& k, const toml::node& n, Range r) const;
+
+  const toml::table* table_;
+  std::string prefix_;
+  const Source* source_;
+  const toml::node* node_;
+  mutable std::set<std::string> read_;
+};
+
+}  // namespace castor::scene::detail

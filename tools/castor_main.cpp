@@ -1,0 +1,76 @@
+// castor: the command line. Thin on purpose: it parses, calls the library, and reports.
+//   castor run SCENE [--out DIR] [--set KEY=VALUE]...
+// Exit status: 0 done, 2 bad input, 3 the run diverged, 130 interrupted (data kept in all cases).
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include "castor/app/run.hpp"
+#include "castor/core/errors.hpp"
+#include "castor/scene/scene_loader.hpp"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void onSignal(int) { g_stop.store(true); }
+
+constexpr int kExitInput = 2;
+constexpr int kExitDiverged = 3;
+constexpr int kExitInterrupted = 130;
+
+int runCommand(const std::string& scene_path, const std::string& out_dir, const std::vector<std::string>& sets) {
+  std::vector<castor::scene::Override> overrides;
+  for (const auto& s : sets) overrides.push_back(castor::scene::parseOverride(s));
+  const castor::scene::Scene sc = castor::scene::loadScene(scene_path, overrides);
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  castor::app::RunOptions opt;
+  opt.out_dir = out_dir;
+  opt.stop = &g_stop;
+  const castor::app::RunResult r = castor::app::runScene(sc, opt);
+  std::cout << "wrote " << out_dir << "/reference.csv and " << r.summary_path << "\n";
+  switch (r.status) {
+    case castor::app::RunStatus::completed: return 0;
+    case castor::app::RunStatus::diverged:
+      std::cerr << "castor: " << scene_path << ": " << r.message << "; the data up to there is kept in " << out_dir << "\n";
+      return kExitDiverged;
+    case castor::app::RunStatus::interrupted:
+      std::cerr << "castor: " << r.message << "; the data up to there is kept in " << out_dir << "\n";
+      return kExitInterrupted;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"castor: swimming posture dynamics of a beaver-like robot (Bullet reference vs. theory)"};
+  app.require_subcommand(1);
+
+  std::string scene_path, out_dir = "out";
+  std::vector<std::string> sets;
+  CLI::App* run = app.add_subcommand("run", "run a scene and write reference.csv and summary.json");
+  run->add_option("scene", scene_path, "scene file (TOML)")->required();
+  run->add_option("--out", out_dir, "output folder")->capture_default_str();
+  run->add_option("--set", sets, "override a scene key, e.g. --set gait.frequency=1.2 (repeatable)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitInput;
+  }
+  try {
+    if (*run) return runCommand(scene_path, out_dir, sets);
+  } catch (const castor::InputError& e) {
+    std::cerr << "castor: " << e.what() << "\n";
+    return kExitInput;
+  } catch (const std::exception& e) {
+    std::cerr << "castor: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

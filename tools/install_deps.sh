@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages castor needs to build, test, render and benchmark.
+# Idempotent and quiet; exits non-zero with a message naming what failed.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config git
+  libbullet-dev libbullet-extras-dev      # reference simulator (Featherstone btMultiBody)
+  libeigen3-dev                           # linear algebra (theory, force laws)
+  liburdfdom-dev                          # robot description
+  libtomlplusplus-dev                     # scene files
+  libcli11-dev                            # command line
+  nlohmann-json3-dev                      # summary.json
+  libassimp-dev                           # meshes
+  libosmesa6-dev libgl-dev                # off-screen rendering
+  libfreetype-dev fonts-dejavu-core       # heads-up overlay text
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg   # H.264 video
+  libgtest-dev libgmock-dev googletest    # tests
+  libbenchmark-dev                        # benchmarks
+  libmujoco-dev                           # benchmark comparison
+  python3-matplotlib python3-numpy        # figures (tools/plot_run.py, run with /usr/bin/python3)
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+
+echo "castor: installing ${#missing[@]} Debian packages: ${missing[*]}" >&2
+log=$(mktemp)
+if ! $SUDO apt-get update -qq >"$log" 2>&1; then
+  echo "castor: 'apt-get update' failed:" >&2; tail -n 20 "$log" >&2; exit 1
+fi
+if ! DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >"$log" 2>&1; then
+  echo "castor: 'apt-get install' failed:" >&2; tail -n 20 "$log" >&2; exit 1
+fi
+rm -f "$log"
