@@ -90,6 +90,7 @@ Vec3 unitVector(Section& s, const std::string& k) {
   return v.normalized();
 }
 
+
 }  // namespace
 
 std::size_t Scene::numSteps() const { return static_cast<std::size_t>(std::llround(duration_s / dt_s)); }
@@ -109,15 +110,64 @@ Override parseOverride(const std::string& text) {
   return o;
 }
 
-Scene parseScene(const std::string& toml_text, const std::string& source_name, const std::string& base_dir,
-                 const std::vector<Override>& overrides) {
-  toml::table root;
+namespace {
+
+toml::table parseToml(const std::string& text, const std::string& source_name) {
   try {
-    root = toml::parse(toml_text, source_name);
+    return toml::parse(text, source_name);
   } catch (const toml::parse_error& e) {
     throw InputError(source_name, "line " + std::to_string(e.source().begin.line),
                      "TOML syntax error: " + std::string(e.description()));
   }
+}
+
+std::string readText(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in || fs::is_directory(path)) throw InputError(path, "", "cannot open the " + what);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Moves every key of `child` over `base`, merging tables key by key. Moving keeps each node's
+// source (file and line) for error messages.
+void mergeInto(toml::table& base, toml::table& child) {
+  for (auto&& [k, v] : child) {
+    toml::node* b = base.get(k);
+    if (b && b->is_table() && v.is_table()) {
+      mergeInto(*b->as_table(), *v.as_table());
+      continue;
+    }
+    v.visit([&, key = k](auto&& n) { base.insert_or_assign(key, std::move(n)); });
+  }
+}
+
+// A scene may start from another: `extends = "beaver.toml"` (relative to the scene's folder);
+// its own keys replace or extend the base's.
+toml::table resolveExtends(toml::table root, const std::string& source_name, const std::string& base_dir, int depth) {
+  toml::node* ext = root.get("extends");
+  if (!ext) return root;
+  if (!ext->is_string())
+    throw InputError(source_name, "extends (line " + std::to_string(ext->source().begin.line) + ")",
+                     "expected the path of a base scene as a string");
+  if (depth > 8) throw InputError(source_name, "extends", "scenes extend each other more than 8 deep (a cycle?)");
+  const std::string base_path = resolve(base_dir, *ext->value<std::string>());
+  if (!fs::is_regular_file(base_path))
+    throw InputError(source_name, "extends (line " + std::to_string(ext->source().begin.line) + ")",
+                     "the base scene '" + base_path + "' does not exist");
+  const std::string dir = fs::path(base_path).parent_path().string();
+  toml::table base = resolveExtends(parseToml(readText(base_path, "base scene"), base_path), base_path,
+                                    dir.empty() ? "." : dir, depth + 1);
+  root.erase("extends");
+  mergeInto(base, root);
+  return base;
+}
+
+}  // namespace
+
+Scene parseScene(const std::string& toml_text, const std::string& source_name, const std::string& base_dir,
+                 const std::vector<Override>& overrides) {
+  toml::table root = resolveExtends(parseToml(toml_text, source_name), source_name, base_dir, 0);
   detail::Source src;
   src.file = source_name;
   for (const Override& o : overrides) {
@@ -374,12 +424,9 @@ Scene parseScene(const std::string& toml_text, const std::string& source_name, c
 }
 
 Scene loadScene(const std::string& path, const std::vector<Override>& overrides) {
-  std::ifstream in(path);
-  if (!in || fs::is_directory(path)) throw InputError(path, "", "cannot open the scene file");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::string text = readText(path, "scene file");
   const std::string dir = fs::path(path).parent_path().string();
-  return parseScene(ss.str(), path, dir.empty() ? "." : dir, overrides);
+  return parseScene(text, path, dir.empty() ? "." : dir, overrides);
 }
 
 }  // namespace castor::scene

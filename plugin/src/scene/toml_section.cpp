@@ -54,7 +54,11 @@ const toml::node* Section::get(const std::string& k) {
 
 std::string Section::fileFor(const std::string& k) const {
   const std::string o = source_->overrideText(key(k));
-  return o.empty() ? source_->file : o;
+  if (!o.empty()) return o;
+  // With `extends`, a key may come from the base scene: name the file it is written in.
+  const toml::node* n = table_ ? table_->get(k) : nullptr;
+  if (n && n->source().path && !n->source().path->empty()) return *n->source().path;
+  return source_->file;
 }
 
 std::string Section::where(const std::string& k, const toml::node* n) const {
@@ -72,7 +76,8 @@ void Section::fail(const std::string& k, const std::string& what) const {
 void Section::failTable(const std::string& what) const {
   std::string w = prefix_.empty() ? "top level" : "[" + prefix_ + "]";
   if (node_ && node_->source().begin.line > 0) w += " (line " + std::to_string(node_->source().begin.line) + ")";
-  throw InputError(source_->file, w, what);
+  const bool has_path = node_ && node_->source().path && !node_->source().path->empty();
+  throw InputError(has_path ? *node_->source().path : source_->file, w, what);
 }
 
 std::string Section::typeName(const toml::node& n) {
@@ -249,7 +254,7 @@ void Section::finish() const {
     const std::string o = source_->overrideText(key(name));
     std::string w = key(name);
     if (o.empty() && v.source().begin.line > 0) w += " (line " + std::to_string(v.source().begin.line) + ")";
-    throw InputError(o.empty() ? source_->file : o, w, msg);
+    throw InputError(fileFor(name), w, msg);
   }
 }
 

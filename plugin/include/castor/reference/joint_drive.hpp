@@ -4,8 +4,8 @@
 //   qdd_cmd = qdd_d + w^2 (q_d - q) + 2 zeta w (qd_d - qd)
 //   tau     = RNEA(q, qd, qdd_cmd; base motion, external wrenches, gravity)
 // using the same Newton-Euler recursion as the theory (dynamics/newton_euler.hpp), with the
-// base's acceleration from the previous step and the hydrodynamic wrenches the plugin has just
-// computed. The feed-forward carries almost all of the torque, so modest gains track to well
+// base's actual pose and velocity (not its acceleration, see joint_drive.cpp) and the
+// hydrodynamic wrenches the plugin has just computed. The feed-forward carries almost all of the torque, so modest gains track to well
 // under 0.01 rad. Without feed-forward it is a PD with gains scaled by each joint's inertia.
 
 #include <vector>
@@ -45,8 +45,6 @@ class JointDrive {
   dynamics::NewtonEuler rnea_;
   Eigen::VectorXd q_, qd_, qdd_cmd_, pd_, tau_, error_, inertia_;
   std::vector<Wrench> ext_;
-  Vec3 prev_v_ = Vec3::Zero(), prev_w_ = Vec3::Zero();
-  bool has_prev_ = false;
   double max_error_ = 0.0;
 };
 
