@@ -1,1 +1,22 @@
+# GoogleTest suites under CTest. Each test file mirrors one source file (named in its first line).
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# castor_add_test(name SOURCES ... LIBS ...): one executable per area, tests discovered by CTest.
+function(castor_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE
+    CASTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    CASTOR_BINARY="$<TARGET_FILE:castor>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
+endfunction()
+
+# One folder per area; each has its own CMakeLists.txt calling castor_add_test.
+foreach(area core reference cli theory render reliability)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()

@@ -419,6 +419,21 @@ Scene parseScene(const std::string& toml_text, const std::string& source_name, c
     lm->finish();
   }
 
+  // [theory]
+  if (auto th = top.optionalTable("theory")) {
+    using TS = TheorySpec;
+    const std::string mm = th->string("mass_matrix", "urdf", {"urdf", "paper_full", "paper_diagonal"});
+    sc.theory.mass_matrix = mm == "urdf" ? TS::MassMatrix::urdf : mm == "paper_full" ? TS::MassMatrix::paper_full
+                                                                                     : TS::MassMatrix::paper_diagonal;
+    const std::string kin = th->string("kinematics", "euler_rates", {"euler_rates", "small_angle"});
+    sc.theory.kinematics = kin == "euler_rates" ? TS::Kinematics::euler_rates : TS::Kinematics::small_angle;
+    sc.theory.body_motion_feedback = th->boolean("body_motion_feedback", true);
+    sc.theory.hydrostatics = th->boolean("hydrostatics", true);
+    sc.theory.point_masses = th->boolean("point_masses", false);
+    sc.theory.foot_force_at_centre = th->boolean("foot_force_at_centre", false);
+    th->finish();
+  }
+
   top.finish();
   return sc;
 }

@@ -51,6 +51,19 @@ struct DriveSpec {
   bool feedforward = true;     // inverse-dynamics feed-forward torque
 };
 
+/// [theory]: options of the analytic posture model (issue 3, physics.md 5). Defaults are the
+/// theory at full fidelity; the paper's simplifications are switched on one at a time.
+struct TheorySpec {
+  enum class MassMatrix { urdf, paper_full, paper_diagonal };   // M_RB: from the URDF, (3-31), (3-32)
+  enum class Kinematics { euler_rates, small_angle };           // eta' = J(eta) nu, or (3-41)
+  MassMatrix mass_matrix = MassMatrix::urdf;
+  Kinematics kinematics = Kinematics::euler_rates;
+  bool body_motion_feedback = true;   // leg kinematics see the body's motion (the paper's 3-1...3-3 do not)
+  bool hydrostatics = true;           // weight and buoyancy (the paper assumes a neutral body)
+  bool point_masses = false;          // limb inertias dropped, as the paper's (2-1...2-3)
+  bool foot_force_at_centre = false;  // one blade element whatever the scene's feet say (the paper)
+};
+
 struct LimitsSpec {
   double max_speed_mps = 20.0;          // any link faster than this: the run has diverged
   double max_angular_speed_radps = 200.0;
@@ -95,6 +108,7 @@ struct Scene {
   std::vector<LinkBuoyancy> link_buoyancy;  // one per robot link, in link order
   DriveSpec drive;
   LimitsSpec limits;
+  TheorySpec theory;
 
   gait::Gait makeGait() const { return gait::Gait(gait, joint_motions); }
   std::size_t numSteps() const;
