@@ -1,6 +1,7 @@
 # castor::core    force laws, gait, robot model, scenes, Newton-Euler, trajectories (no Bullet)
 # castor::bullet  the reference simulator: Bullet world, hydrodynamics plugin, joint drive
 # castor::app     the run pipeline behind the command line
+# castor::render  off-screen renderer (OSMesa), video and stills of runs (CASTOR_BUILD_RENDER)
 
 set(CASTOR_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 
@@ -22,6 +23,7 @@ add_library(castor_core
   src/scene/scene_loader.cpp
   src/dynamics/newton_euler.cpp
   src/io/csv_writer.cpp
+  src/io/csv_reader.cpp
   src/io/posture.cpp
   src/analysis/posture_stats.cpp
 )
@@ -64,9 +66,43 @@ target_compile_options(castor_app PRIVATE ${CASTOR_WARNINGS})
 target_link_libraries(castor_app PUBLIC castor_bullet PRIVATE nlohmann_json::nlohmann_json)
 set_target_properties(castor_app PROPERTIES EXPORT_NAME app POSITION_INDEPENDENT_CODE ON)
 
+set(CASTOR_EXPORTED_TARGETS castor_core castor_bullet castor_app)
+
+# --- castor::render --------------------------------------------------------------------------
+# Knows run data, the robot model and meshes; not the simulators. castor::app gains
+# renderRun() (app/render_run.hpp) and the definition CASTOR_HAS_RENDER=1 when it is built.
+if(CASTOR_BUILD_RENDER)
+  find_package(Freetype REQUIRED)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+  add_library(castor_render
+    src/render/camera.cpp
+    src/render/mesh_geometry.cpp
+    src/render/glyph_atlas.cpp
+    src/render/renderer.cpp
+    src/render/video_writer.cpp
+    src/render/png_writer.cpp
+    src/render/run_data.cpp
+  )
+  add_library(castor::render ALIAS castor_render)
+  target_include_directories(castor_render PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_options(castor_render PRIVATE ${CASTOR_WARNINGS})
+  target_link_libraries(castor_render
+    PUBLIC castor_core
+    PRIVATE PkgConfig::OSMESA Freetype::Freetype PkgConfig::LIBAV nlohmann_json::nlohmann_json)
+  set_target_properties(castor_render PROPERTIES EXPORT_NAME render POSITION_INDEPENDENT_CODE ON)
+
+  target_sources(castor_app PRIVATE src/app/render_run.cpp)
+  target_link_libraries(castor_app PUBLIC castor_render)
+  target_compile_definitions(castor_app PUBLIC CASTOR_HAS_RENDER=1)
+  list(APPEND CASTOR_EXPORTED_TARGETS castor_render)
+endif()
+
 # Install and export: find_package(castor) then target_link_libraries(x castor::bullet).
 include(CMakePackageConfigHelpers)
-install(TARGETS castor_core castor_bullet castor_app EXPORT castorTargets
+install(TARGETS ${CASTOR_EXPORTED_TARGETS} EXPORT castorTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/castor DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,5 +1,6 @@
 // castor: the command line. Thin on purpose: it parses, calls the library, and reports.
 //   castor run SCENE [--out DIR] [--set KEY=VALUE]...
+//   castor render RUN_DIR [--width W --height H --fps F --camera MODE --out FILE] [--still T]...
 // Exit status: 0 done, 2 bad input, 3 the run diverged, 130 interrupted (data kept in all cases).
 
 #include <CLI/CLI.hpp>
@@ -11,6 +12,9 @@
 #include "castor/app/run.hpp"
 #include "castor/core/errors.hpp"
 #include "castor/scene/scene_loader.hpp"
+#if CASTOR_HAS_RENDER
+#include "castor/app/render_run.hpp"
+#endif
 
 namespace {
 
@@ -44,6 +48,55 @@ int runCommand(const std::string& scene_path, const std::string& out_dir, const 
   return 0;
 }
 
+// ---- castor render ------------------------------------------------------------------------
+#if CASTOR_HAS_RENDER
+struct RenderArgs {
+  std::string run_dir;
+  std::string camera = "follow";
+  std::vector<double> stills;
+  bool no_video = false, no_hud = false, no_forces = false;
+  castor::app::RenderRunOptions options;
+
+  void addTo(CLI::App& app) {
+    CLI::App* r = app.add_subcommand("render", "render a run folder to an MP4 video (H.264) and PNG stills");
+    r->add_option("run_dir", run_dir, "run folder written by castor run")->required();
+    r->add_option("--out", options.out_path, "video file (default RUN_DIR/video.mp4); stills go next to it");
+    r->add_option("--width", options.width, "pixels")->capture_default_str();
+    r->add_option("--height", options.height, "pixels")->capture_default_str();
+    r->add_option("--fps", options.fps, "frames per second")->capture_default_str();
+    r->add_option("--camera", camera, "follow, side, top or fixed")->capture_default_str();
+    r->add_option("--distance", options.camera_distance_m, "camera to body for follow, side, top, m")->capture_default_str();
+    r->add_option("--still", stills, "also write a PNG at this time, s (repeatable)");
+    r->add_option("--msaa", options.msaa_samples, "multisample anti-aliasing samples (0 off, 4)")->capture_default_str();
+    r->add_option("--crf", options.crf, "x264 quality, 0 (lossless) to 51")->capture_default_str();
+    r->add_flag("--no-video", no_video, "write the stills only");
+    r->add_flag("--no-hud", no_hud, "no heads-up overlay");
+    r->add_flag("--no-forces", no_forces, "no foot-force arrows");
+  }
+
+  int run() {
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    options.camera = castor::render::parseCameraMode(camera, "--camera");
+    options.still_times_s = stills;
+    options.video = !no_video;
+    options.hud = !no_hud;
+    options.foot_forces = !no_forces;
+    options.stop = &g_stop;
+    const castor::app::RenderRunResult r = castor::app::renderRun(run_dir, options);
+    for (const auto& s : r.still_paths) std::cout << "wrote " << s << "\n";
+    if (r.interrupted) {
+      std::cerr << "castor: interrupted; no video written\n";
+      return kExitInterrupted;
+    }
+    if (!r.video_path.empty())
+      std::cout << "wrote " << r.video_path << " (" << r.frames << " frames, " << r.wall_s << " s)\n";
+    return 0;
+  }
+};
+#endif
+// ---- end castor render --------------------------------------------------------------------
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -57,6 +110,11 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "output folder")->capture_default_str();
   run->add_option("--set", sets, "override a scene key, e.g. --set gait.frequency=1.2 (repeatable)");
 
+#if CASTOR_HAS_RENDER
+  RenderArgs render_args;
+  render_args.addTo(app);
+#endif
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -65,6 +123,9 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run) return runCommand(scene_path, out_dir, sets);
+#if CASTOR_HAS_RENDER
+    if (*app.get_subcommand("render")) return render_args.run();
+#endif
   } catch (const castor::InputError& e) {
     std::cerr << "castor: " << e.what() << "\n";
     return kExitInput;

@@ -1,0 +1,54 @@
+#pragma once
+// `castor render` as a library call: renders a finished run folder (run_data.hpp) to an MP4
+// (H.264, yuv420p) and PNG stills, one frame at a time (nothing but the current frame is kept).
+// `castor run --video` calls it on the folder it has just written.
+//
+//   castor::app::RenderRunOptions o;
+//   o.camera = castor::render::CameraMode::side;
+//   o.still_times_s = {12.5};
+//   castor::app::renderRun("out/alternate", o);   // out/alternate/video.mp4, video_t12.50s.png
+//
+// Built when CASTOR_BUILD_RENDER is on; then CASTOR_HAS_RENDER is defined to 1 for users of castor::app.
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "castor/render/camera.hpp"
+
+namespace castor::app {
+
+struct RenderRunOptions {
+  std::string out_path;               // the video; "" = <run_dir>/video.mp4. Stills go next to it.
+  int width = 1280;
+  int height = 720;
+  int fps = 30;
+  render::CameraMode camera = render::CameraMode::follow;
+  double camera_distance_m = 1.3;     // tracking cameras
+  std::vector<double> still_times_s;  // a PNG per time, <out stem>_t<T>s.png
+  bool video = true;                  // false: stills only
+  bool hud = true;
+  bool foot_forces = true;            // arrows, when reference.csv has the force columns
+  int msaa_samples = 0;
+  int crf = 20;
+  bool progress = true;               // on a terminal only
+  const std::atomic<bool>* stop = nullptr;  // set asynchronously to stop; the partial video is removed
+};
+
+struct RenderRunResult {
+  std::string video_path;               // "" if no video or interrupted
+  std::vector<std::string> still_paths;
+  std::size_t frames = 0;               // video frames written
+  double wall_s = 0.0;
+  bool interrupted = false;
+};
+
+/// Throws castor::InputError (the command line exits 2) for a missing or empty run folder, an
+/// output path that cannot be written, a still time outside the run, or a bad size or frame rate.
+RenderRunResult renderRun(const std::string& run_dir, const RenderRunOptions& options);
+
+/// Number of video frames for a run of `duration_s` at `fps`: round(duration x fps), at least 1.
+/// Frame k shows t_begin + k / fps.
+std::size_t videoFrameCount(double duration_s, int fps);
+
+}  // namespace castor::app

@@ -1,0 +1,108 @@
+#include "castor/app/render_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+#include "castor/app/progress.hpp"
+#include "castor/core/errors.hpp"
+#include "castor/render/png_writer.hpp"
+#include "castor/render/renderer.hpp"
+#include "castor/render/run_data.hpp"
+#include "castor/render/video_writer.hpp"
+
+namespace castor::app {
+
+namespace fs = std::filesystem;
+
+std::size_t videoFrameCount(double duration_s, int fps) {
+  const double n = std::round(duration_s * fps);
+  return n < 1.0 ? 1 : static_cast<std::size_t>(n);
+}
+
+namespace {
+
+std::string stillPath(const fs::path& video, double t_s) {
+  char name[64];
+  std::snprintf(name, sizeof name, "_t%.2fs.png", t_s);
+  return (video.parent_path() / (video.stem().string() + name)).string();
+}
+
+}  // namespace
+
+RenderRunResult renderRun(const std::string& run_dir, const RenderRunOptions& opt) {
+  const render::RunData run = render::RunData::load(run_dir);
+  const fs::path out = opt.out_path.empty() ? fs::path(run_dir) / "video.mp4" : fs::path(opt.out_path);
+  const fs::path out_dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+  if (!fs::is_directory(out_dir)) throw InputError(out.string(), "--out", "the folder '" + out_dir.string() + "' does not exist");
+  if (opt.fps < 1 || opt.fps > 240) throw InputError("", "--fps", "frame rate must be 1 to 240, not " + std::to_string(opt.fps));
+  for (double t : opt.still_times_s)
+    if (!(t >= run.beginTime() - 1e-9 && t <= run.endTime() + 1e-9)) {
+      std::ostringstream m;
+      m << "t = " << t << " s is outside the run (" << run.beginTime() << " to " << run.endTime() << " s)";
+      throw InputError(run_dir, "--still", m.str());
+    }
+
+  render::RenderOptions ro;
+  ro.width = opt.width;
+  ro.height = opt.height;
+  ro.hud = opt.hud;
+  ro.arrows = opt.foot_forces;
+  ro.msaa_samples = opt.msaa_samples;
+  ro.floor_z_m = run.floorHeight();
+  ro.title = fs::path(run_dir).lexically_normal().filename().string();
+  if (ro.title.empty()) ro.title = fs::path(run_dir).lexically_normal().parent_path().filename().string();
+  ro.camera.mode = opt.camera;
+  ro.camera.distance_m = opt.camera_distance_m;
+  if (opt.camera == render::CameraMode::fixed) ro.camera = run.fixedRig(ro.camera.vertical_fov_rad);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  RenderRunResult result;
+  // The writer opens the output before any frame is drawn: an unwritable path fails at once.
+  std::unique_ptr<render::VideoWriter> video;
+  if (opt.video) {
+    render::VideoOptions vo;
+    vo.crf = opt.crf;
+    video = std::make_unique<render::VideoWriter>(out.string(), opt.width, opt.height, opt.fps, vo);
+  }
+  render::Renderer renderer(run.robot(), run.webs(), ro);
+
+  for (double t : opt.still_times_s) {
+    const std::string path = stillPath(out, t);
+    render::writePng(renderer.render(run.frameAt(t)), path);
+    result.still_paths.push_back(path);
+  }
+
+  if (video) {
+    const std::size_t n = videoFrameCount(run.endTime() - run.beginTime(), opt.fps);
+    Progress progress("castor render", opt.progress);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (opt.stop && opt.stop->load(std::memory_order_relaxed)) {
+        result.interrupted = true;
+        break;
+      }
+      const double t = run.beginTime() + static_cast<double>(k) / opt.fps;
+      video->write(renderer.render(run.frameAt(t)));
+      if ((k & 15) == 0) {
+        std::ostringstream d;
+        d.precision(1);
+        d << std::fixed << "t = " << t << " / " << run.endTime() << " s";
+        progress.update(static_cast<double>(k) / static_cast<double>(n), d.str());
+      }
+    }
+    progress.finish();
+    if (!result.interrupted) {
+      video->close();
+      result.video_path = video->path();
+      result.frames = video->framesWritten();
+    }
+    video.reset();  // interrupted: removes the partial file
+  }
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace castor::app

@@ -1,0 +1,25 @@
+#pragma once
+// Triangle soups for the GPU: positions and normals per triangle corner. Normals are smoothed
+// across edges flatter than a crease angle, so the hull looks round and the foot's edges stay sharp.
+
+#include <vector>
+
+#include "castor/mesh/triangle_mesh.hpp"
+
+namespace castor::render::detail {
+
+struct GpuVertex {
+  float position[3];
+  float normal[3];
+};
+
+/// Appends the mesh's triangles, three corners each, to `out`.
+void appendTriangles(const mesh::TriangleMesh& m, double crease_angle_rad, std::vector<GpuVertex>& out);
+
+// Closed primitives, counter-clockwise seen from outside.
+mesh::TriangleMesh boxMesh(const Vec3& size);                            // centred
+mesh::TriangleMesh sphereMesh(double radius, int n_lat, int n_lon);      // centred
+mesh::TriangleMesh cylinderMesh(double radius, double z0, double z1, int n);  // along z
+mesh::TriangleMesh coneMesh(double radius, double height, int n);        // base at z = 0, tip at z = height
+
+}  // namespace castor::render::detail

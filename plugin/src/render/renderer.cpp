@@ -1,0 +1,618 @@
+#include "castor/render/renderer.hpp"
+
+#include <malloc.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <stdexcept>
+
+#include "castor/core/errors.hpp"
+#include "castor/mesh/triangle_mesh.hpp"
+#include "castor/robot/kinematics.hpp"
+#include "gl_api.hpp"
+#include "glyph_atlas.hpp"
+#include "mesh_geometry.hpp"
+#include "shaders.hpp"
+
+namespace castor::render {
+
+using detail::GpuVertex;
+using detail::HudVertex;
+
+namespace {
+
+constexpr double kCreaseAngle_rad = 40.0 * M_PI / 180.0;
+constexpr double kArrowShaftRadius_m = 0.004;
+constexpr double kArrowHeadRadius_m = 0.011;
+constexpr double kArrowHeadLength_m = 0.028;
+constexpr double kArrowMinLength_m = 0.002;
+constexpr int kParticles = 500;
+constexpr float kParticleCell_m = 3.0f;
+constexpr float kFloorHalfSize_m = 80.0f;
+constexpr int kFloorCells = 48;
+const Vec3 kSun_W = Vec3(0.25, 0.15, 1.0).normalized();
+
+using Mat4f = Eigen::Matrix4f;
+using Mat3f = Eigen::Matrix3f;
+
+struct Program {
+  GLuint id = 0;
+  GLint view_proj = -1, eye = -1, sun = -1, time = -1;
+};
+
+// One visual of one link, a range of the shared vertex buffer in the visual's own frame.
+struct DrawItem {
+  int link = 0;
+  int web = -1;  // index into the webs, or -1
+  GLint first = 0;
+  GLsizei count = 0;
+  robot::Pose origin_L = robot::Pose::Identity();
+  float rgba[4] = {0.7f, 0.7f, 0.7f, 1.0f};
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+  detail::GlApi gl;
+  RenderOptions opt;
+  robot::RobotModel model;
+  std::vector<WebFoot> webs;
+  OSMesaContext ctx = nullptr;
+  std::vector<std::uint8_t> colour_buffer;  // OSMesa renders (and reads back) into this, top row first
+  std::string description;
+
+  Program mesh, floor, background, particles, hud;
+  GLint mesh_model = -1, mesh_normal = -1, mesh_colour = -1, mesh_rim = -1;
+  GLint floor_centre = -1;
+  GLint bg_inv_view_proj = -1;
+  GLint particle_centre = -1, particle_cell = -1, particle_scale = -1;
+  GLint hud_viewport = -1, hud_atlas = -1;
+
+  GLuint mesh_vao = 0, mesh_vbo = 0, floor_vao = 0, floor_vbo = 0, floor_ibo = 0, empty_vao = 0;
+  GLuint particle_vao = 0, particle_vbo = 0, hud_vao = 0, hud_vbo = 0, atlas_texture = 0;
+  GLsizei floor_indices = 0;
+  GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0;
+  std::size_t hud_capacity = 0;
+
+  std::vector<DrawItem> items;
+  std::size_t robot_triangles = 0;
+  GLint arrow_shaft_first = 0, arrow_head_first = 0;
+  GLsizei arrow_shaft_count = 0, arrow_head_count = 0;
+
+  std::unique_ptr<detail::GlyphAtlas> font;
+  std::vector<HudVertex> hud_vertices;  // reused every frame
+  std::vector<robot::Pose> poses;
+
+  ~Impl();
+  void makeCurrent();
+  GLuint compile(GLenum type, const char* prelude, const char* body);
+  Program link(const char* vertex_prelude, const char* vertex, const char* fragment_prelude, const char* fragment);
+  void createPrograms();
+  void uploadGeometry();
+  void createHud();
+  void createMsaa();
+
+  void setFrameUniforms(const Program& p, const Mat4f& view_proj, const Vec3& eye, double t_s);
+  /// rgba: one colour for every link (the ghost), or nullptr for the URDF's colours.
+  void drawRobot(const RobotPose& pose, const float* rgba);
+  void drawArrow(const ForceArrow& a);
+  void buildHud(const Frame& f);
+};
+
+// --- set-up ------------------------------------------------------------------------------------
+
+Renderer::Impl::~Impl() {
+  if (!ctx) return;
+  makeCurrent();
+  for (GLuint vao : {mesh_vao, floor_vao, empty_vao, particle_vao, hud_vao})
+    if (vao) gl.DeleteVertexArrays(1, &vao);
+  for (GLuint b : {mesh_vbo, floor_vbo, floor_ibo, particle_vbo, hud_vbo})
+    if (b) gl.DeleteBuffers(1, &b);
+  if (atlas_texture) gl.DeleteTextures(1, &atlas_texture);
+  if (msaa_fbo) gl.DeleteFramebuffers(1, &msaa_fbo);
+  for (GLuint rb : {msaa_colour, msaa_depth})
+    if (rb) gl.DeleteRenderbuffers(1, &rb);
+  for (const Program* p : {&mesh, &floor, &background, &particles, &hud})
+    if (p->id) gl.DeleteProgram(p->id);
+  OSMesaDestroyContext(ctx);
+}
+
+void Renderer::Impl::makeCurrent() {
+  if (OSMesaGetCurrentContext() == ctx) return;
+  if (!OSMesaMakeCurrent(ctx, colour_buffer.data(), GL_UNSIGNED_BYTE, opt.width, opt.height))
+    throw std::runtime_error("OSMesaMakeCurrent failed");
+  OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 of colour_buffer is the top of the picture
+}
+
+GLuint Renderer::Impl::compile(GLenum type, const char* prelude, const char* body) {
+  const GLuint s = gl.CreateShader(type);
+  const char* parts[3] = {detail::kVersion, prelude, body};
+  gl.ShaderSource(s, 3, parts, nullptr);
+  gl.CompileShader(s);
+  GLint ok = 0;
+  gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    gl.GetShaderInfoLog(s, sizeof log, nullptr, log);
+    throw std::runtime_error(std::string("renderer: shader does not compile: ") + log);
+  }
+  return s;
+}
+
+Program Renderer::Impl::link(const char* vertex_prelude, const char* vertex, const char* fragment_prelude, const char* fragment) {
+  Program p;
+  p.id = gl.CreateProgram();
+  const GLuint vs = compile(GL_VERTEX_SHADER, vertex_prelude, vertex);
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment_prelude, fragment);
+  gl.AttachShader(p.id, vs);
+  gl.AttachShader(p.id, fs);
+  gl.LinkProgram(p.id);
+  gl.DeleteShader(vs);
+  gl.DeleteShader(fs);
+  GLint ok = 0;
+  gl.GetProgramiv(p.id, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    gl.GetProgramInfoLog(p.id, sizeof log, nullptr, log);
+    throw std::runtime_error(std::string("renderer: program does not link: ") + log);
+  }
+  p.view_proj = gl.GetUniformLocation(p.id, "u_view_proj");
+  p.eye = gl.GetUniformLocation(p.id, "u_eye");
+  p.sun = gl.GetUniformLocation(p.id, "u_sun");
+  p.time = gl.GetUniformLocation(p.id, "u_time");
+  return p;
+}
+
+void Renderer::Impl::createPrograms() {
+  using detail::kLight;
+  using detail::kWater;
+  mesh = link(kWater, detail::kMeshVertex, kLight, detail::kMeshFragment);
+  floor = link(kWater, detail::kFloorVertex, kLight, detail::kFloorFragment);
+  background = link(kWater, detail::kBackgroundVertex, kWater, detail::kBackgroundFragment);
+  particles = link(kWater, detail::kParticleVertex, "", detail::kParticleFragment);
+  hud = link("", detail::kHudVertex, "", detail::kHudFragment);
+  mesh_model = gl.GetUniformLocation(mesh.id, "u_model");
+  mesh_normal = gl.GetUniformLocation(mesh.id, "u_normal_matrix");
+  mesh_colour = gl.GetUniformLocation(mesh.id, "u_colour");
+  mesh_rim = gl.GetUniformLocation(mesh.id, "u_rim");
+  floor_centre = gl.GetUniformLocation(floor.id, "u_centre");
+  bg_inv_view_proj = gl.GetUniformLocation(background.id, "u_inv_view_proj");
+  particle_centre = gl.GetUniformLocation(particles.id, "u_centre");
+  particle_cell = gl.GetUniformLocation(particles.id, "u_cell");
+  particle_scale = gl.GetUniformLocation(particles.id, "u_point_scale");
+  hud_viewport = gl.GetUniformLocation(hud.id, "u_viewport");
+  hud_atlas = gl.GetUniformLocation(hud.id, "u_atlas");
+}
+
+void Renderer::Impl::uploadGeometry() {
+  std::vector<GpuVertex> vertices;
+  for (std::size_t li = 0; li < model.links.size(); ++li) {
+    for (const robot::Visual& v : model.links[li].visuals) {
+      DrawItem item;
+      item.link = static_cast<int>(li);
+      item.origin_L = v.origin_L;
+      for (int k = 0; k < 4; ++k) item.rgba[k] = static_cast<float>(v.rgba[static_cast<std::size_t>(k)]);
+      for (std::size_t w = 0; w < webs.size(); ++w)
+        if (webs[w].link == static_cast<int>(li)) item.web = static_cast<int>(w);
+      item.first = static_cast<GLint>(vertices.size());
+      switch (v.shape) {
+        case robot::Visual::Shape::mesh:
+          detail::appendTriangles(mesh::loadMesh(v.mesh_path, v.mesh_scale), kCreaseAngle_rad, vertices);
+          break;
+        case robot::Visual::Shape::box: detail::appendTriangles(detail::boxMesh(v.size_m), kCreaseAngle_rad, vertices); break;
+        case robot::Visual::Shape::sphere:
+          detail::appendTriangles(detail::sphereMesh(v.radius_m, 16, 32), kCreaseAngle_rad, vertices);
+          break;
+        case robot::Visual::Shape::cylinder:
+          detail::appendTriangles(detail::cylinderMesh(v.radius_m, -0.5 * v.length_m, 0.5 * v.length_m, 32), kCreaseAngle_rad,
+                                  vertices);
+          break;
+      }
+      item.count = static_cast<GLsizei>(vertices.size()) - item.first;
+      robot_triangles += static_cast<std::size_t>(item.count / 3);
+      items.push_back(item);
+    }
+  }
+  arrow_shaft_first = static_cast<GLint>(vertices.size());
+  detail::appendTriangles(detail::cylinderMesh(1.0, 0.0, 1.0, 12), kCreaseAngle_rad, vertices);
+  arrow_shaft_count = static_cast<GLsizei>(vertices.size()) - arrow_shaft_first;
+  arrow_head_first = static_cast<GLint>(vertices.size());
+  detail::appendTriangles(detail::coneMesh(1.0, 1.0, 12), kCreaseAngle_rad, vertices);
+  arrow_head_count = static_cast<GLsizei>(vertices.size()) - arrow_head_first;
+
+  gl.GenVertexArrays(1, &mesh_vao);
+  gl.BindVertexArray(mesh_vao);
+  gl.GenBuffers(1, &mesh_vbo);
+  gl.BindBuffer(GL_ARRAY_BUFFER, mesh_vbo);
+  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(GpuVertex)), vertices.data(), GL_STATIC_DRAW);
+  gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(GpuVertex), reinterpret_cast<void*>(offsetof(GpuVertex, position)));
+  gl.EnableVertexAttribArray(0);
+  gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(GpuVertex), reinterpret_cast<void*>(offsetof(GpuVertex, normal)));
+  gl.EnableVertexAttribArray(1);
+
+  // Floor: (n+1)^2 vertices at offsets R u |u| for u in [-1, 1], so cells are small under the
+  // camera (where per-vertex fog must be accurate) and large far away (where fog hides all).
+  constexpr int n = kFloorCells;
+  std::vector<float> offsets;
+  offsets.reserve(2 * (n + 1) * (n + 1));
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const float u = -1.0f + 2.0f * i / n, v = -1.0f + 2.0f * j / n;
+      offsets.push_back(kFloorHalfSize_m * u * std::abs(u));
+      offsets.push_back(kFloorHalfSize_m * v * std::abs(v));
+    }
+  std::vector<GLuint> indices;
+  indices.reserve(6 * n * n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const GLuint a = static_cast<GLuint>(j * (n + 1) + i), b = a + 1, c = a + (n + 1), d = c + 1;
+      indices.insert(indices.end(), {a, b, d, a, d, c});
+    }
+  floor_indices = static_cast<GLsizei>(indices.size());
+  gl.GenVertexArrays(1, &floor_vao);
+  gl.BindVertexArray(floor_vao);
+  gl.GenBuffers(1, &floor_vbo);
+  gl.BindBuffer(GL_ARRAY_BUFFER, floor_vbo);
+  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(offsets.size() * sizeof(float)), offsets.data(), GL_STATIC_DRAW);
+  gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+  gl.EnableVertexAttribArray(0);
+  gl.GenBuffers(1, &floor_ibo);
+  gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, floor_ibo);
+  gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(GLuint)), indices.data(), GL_STATIC_DRAW);
+
+
+  // Fixed seed: the same particles in every run and every frame.
+  std::mt19937 rng(20240601u);
+  std::uniform_real_distribution<float> u01(0.0f, 1.0f);
+  std::vector<float> seeds(3 * kParticles);
+  for (float& s : seeds) s = u01(rng);
+  gl.GenVertexArrays(1, &particle_vao);
+  gl.BindVertexArray(particle_vao);
+  gl.GenBuffers(1, &particle_vbo);
+  gl.BindBuffer(GL_ARRAY_BUFFER, particle_vbo);
+  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(seeds.size() * sizeof(float)), seeds.data(), GL_STATIC_DRAW);
+  gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+  gl.EnableVertexAttribArray(0);
+
+  gl.GenVertexArrays(1, &empty_vao);
+}
+
+void Renderer::Impl::createHud() {
+  const int px = std::max(11, static_cast<int>(std::lround(opt.height / 34.0)));
+  font = std::make_unique<detail::GlyphAtlas>(opt.font_path, px);
+  gl.GenTextures(1, &atlas_texture);
+  gl.BindTexture(GL_TEXTURE_2D, atlas_texture);
+  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, font->atlasWidth(), font->atlasHeight(), 0, GL_RED, GL_UNSIGNED_BYTE, font->coverage().data());
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+
+  hud_capacity = 6 * 600;  // characters and panels; grown if a long title needs more
+  hud_vertices.reserve(hud_capacity);
+  gl.GenVertexArrays(1, &hud_vao);
+  gl.BindVertexArray(hud_vao);
+  gl.GenBuffers(1, &hud_vbo);
+  gl.BindBuffer(GL_ARRAY_BUFFER, hud_vbo);
+  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(hud_capacity * sizeof(HudVertex)), nullptr, GL_DYNAMIC_DRAW);
+  gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(HudVertex), reinterpret_cast<void*>(offsetof(HudVertex, x)));
+  gl.EnableVertexAttribArray(0);
+  gl.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(HudVertex), reinterpret_cast<void*>(offsetof(HudVertex, u)));
+  gl.EnableVertexAttribArray(1);
+  gl.VertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(HudVertex), reinterpret_cast<void*>(offsetof(HudVertex, rgba)));
+  gl.EnableVertexAttribArray(2);
+}
+
+void Renderer::Impl::createMsaa() {
+  GLint max_samples = 0;
+  gl.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  if (opt.msaa_samples > max_samples)
+    throw InputError("", "msaa", "this OpenGL supports at most " + std::to_string(max_samples) + " samples");
+  gl.GenFramebuffers(1, &msaa_fbo);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
+  gl.GenRenderbuffers(1, &msaa_colour);
+  gl.BindRenderbuffer(GL_RENDERBUFFER, msaa_colour);
+  gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, opt.msaa_samples, GL_RGBA8, opt.width, opt.height);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_colour);
+  gl.GenRenderbuffers(1, &msaa_depth);
+  gl.BindRenderbuffer(GL_RENDERBUFFER, msaa_depth);
+  gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, opt.msaa_samples, GL_DEPTH_COMPONENT24, opt.width, opt.height);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth);
+  if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("renderer: the multisample framebuffer is incomplete");
+  gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+Renderer::Renderer(const robot::RobotModel& model, std::vector<WebFoot> webs, const RenderOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.opt = options;
+  m.model = model;
+  m.webs = std::move(webs);
+  if (options.width < 16 || options.height < 16 || options.width > 8192 || options.height > 8192)
+    throw InputError("", "size", "width and height must be 16 to 8192 pixels, not " + std::to_string(options.width) + " x " +
+                                     std::to_string(options.height));
+  if (options.msaa_samples < 0 || options.msaa_samples == 1)
+    throw InputError("", "msaa", "samples must be 0 (off) or 2 or more, not " + std::to_string(options.msaa_samples));
+  for (const WebFoot& w : m.webs)
+    if (w.link < 0 || w.link >= static_cast<int>(model.links.size()) || !(w.area_extended_m2 > 0.0))
+      throw std::invalid_argument("renderer: a web foot needs a valid link and a positive extended area");
+
+  // llvmpipe allocates and frees its per-frame bins on the heap; glibc's default trim threshold
+  // hands that memory back to the kernel every frame and page-faults it in again, which more
+  // than halves the frame rate. Keep freed heap memory around instead (process-wide, harmless).
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  mallopt(M_MMAP_THRESHOLD, 16 << 20);
+
+  m.colour_buffer.assign(static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height) * 4, 0);
+  const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 0,
+                         OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+  m.ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+  if (!m.ctx) throw std::runtime_error("renderer: OSMesa cannot create an OpenGL 3.3 core context");
+  m.makeCurrent();
+  m.gl.load();
+  m.description = std::string(reinterpret_cast<const char*>(m.gl.GetString(GL_VERSION))) + ", " +
+                  reinterpret_cast<const char*>(m.gl.GetString(GL_RENDERER));
+  m.createPrograms();
+  m.uploadGeometry();
+  m.createHud();
+  if (options.msaa_samples > 0) m.createMsaa();
+  m.poses.reserve(model.links.size());
+}
+
+Renderer::~Renderer() = default;
+
+const RenderOptions& Renderer::options() const { return impl_->opt; }
+std::string Renderer::glDescription() const { return impl_->description; }
+std::size_t Renderer::robotTriangles() const { return impl_->robot_triangles; }
+
+// --- per frame ---------------------------------------------------------------------------------
+
+namespace {
+
+Mat4f toFloat(const Eigen::Matrix4d& m) { return m.cast<float>(); }
+
+}  // namespace
+
+void Renderer::Impl::setFrameUniforms(const Program& p, const Mat4f& view_proj, const Vec3& eye, double t_s) {
+  gl.UseProgram(p.id);
+  if (p.view_proj >= 0) gl.UniformMatrix4fv(p.view_proj, 1, GL_FALSE, view_proj.data());
+  if (p.eye >= 0) gl.Uniform3f(p.eye, float(eye.x()), float(eye.y()), float(eye.z()));
+  if (p.sun >= 0) gl.Uniform3f(p.sun, float(kSun_W.x()), float(kSun_W.y()), float(kSun_W.z()));
+  if (p.time >= 0) gl.Uniform1f(p.time, float(t_s));
+
+}
+
+void Renderer::Impl::drawRobot(const RobotPose& pose, const float* rgba) {
+  if (pose.q_rad.size() != static_cast<Eigen::Index>(model.numJoints()))
+    throw std::invalid_argument("renderer: the pose has " + std::to_string(pose.q_rad.size()) + " joint angles, the robot " +
+                                std::to_string(model.numJoints()) + " joints");
+  poses = robot::linkPoses(model, pose.T_W_root, pose.q_rad);
+  for (const DrawItem& item : items) {
+    Eigen::Affine3d M = poses[static_cast<std::size_t>(item.link)];
+    if (item.web >= 0 && static_cast<std::size_t>(item.web) < pose.web_area_m2.size()) {
+      // Narrow the web along its width axis about its centre line (frame.hpp, WebFoot).
+      const WebFoot& w = webs[static_cast<std::size_t>(item.web)];
+      const double s = std::clamp(pose.web_area_m2[static_cast<std::size_t>(item.web)] / w.area_extended_m2, 0.05, 1.0);
+      const Vec3 a = w.width_axis_L.normalized();
+      Eigen::Affine3d S = Eigen::Affine3d::Identity();
+      S.linear() = Mat3::Identity() + (s - 1.0) * a * a.transpose();
+      S.translation() = w.centre_L - S.linear() * w.centre_L;
+      M = M * S;
+    }
+    M = M * item.origin_L;
+    const Mat3f normal = M.linear().inverse().transpose().cast<float>();
+    const Mat4f model_f = M.matrix().cast<float>();
+    const float* c = rgba ? rgba : item.rgba;
+    gl.Uniform4f(mesh_colour, c[0], c[1], c[2], c[3]);
+    gl.UniformMatrix4fv(mesh_model, 1, GL_FALSE, model_f.data());
+    gl.UniformMatrix3fv(mesh_normal, 1, GL_FALSE, normal.data());
+    gl.DrawArrays(GL_TRIANGLES, item.first, item.count);
+  }
+}
+
+void Renderer::Impl::drawArrow(const ForceArrow& a) {
+  const double length = a.force_W_N.norm() * opt.force_scale_m_per_N;
+  if (!(length >= kArrowMinLength_m) || !std::isfinite(length)) return;
+  const Vec3 dir = a.force_W_N.normalized();
+  const Mat3 R = Quat::FromTwoVectors(Vec3::UnitZ(), dir).toRotationMatrix();
+  const double head = std::min(kArrowHeadLength_m, length);
+  const double shaft = length - head;
+  const float* rgb = a.kind == ForceArrow::Kind::drag ? Palette::drag_rgb : Palette::lift_rgb;
+  gl.Uniform4f(mesh_colour, rgb[0], rgb[1], rgb[2], 1.0f);
+  auto draw = [&](const Vec3& base, double radius, double len, GLint first, GLsizei count) {
+    Eigen::Affine3d M = Eigen::Affine3d::Identity();
+    M.linear() = R * Eigen::Vector3d(radius, radius, len).asDiagonal();
+    M.translation() = base;
+    const Mat3f normal = M.linear().inverse().transpose().cast<float>();
+    const Mat4f model_f = M.matrix().cast<float>();
+    gl.UniformMatrix4fv(mesh_model, 1, GL_FALSE, model_f.data());
+    gl.UniformMatrix3fv(mesh_normal, 1, GL_FALSE, normal.data());
+    gl.DrawArrays(GL_TRIANGLES, first, count);
+  };
+  if (shaft > 1e-4) draw(a.origin_W, kArrowShaftRadius_m, shaft, arrow_shaft_first, arrow_shaft_count);
+  draw(a.origin_W + shaft * dir, kArrowHeadRadius_m * head / kArrowHeadLength_m, head, arrow_head_first, arrow_head_count);
+}
+
+namespace {
+
+constexpr double kDeg = 180.0 / M_PI;
+
+void formatAngles(char* out, std::size_t n, const char* label, const EulerZYX& e) {
+  std::snprintf(out, n, "%-10s%+8.1f°%+8.1f°%+8.1f°", label, e.roll_rad * kDeg, e.pitch_rad * kDeg, e.yaw_rad * kDeg);
+}
+
+}  // namespace
+
+void Renderer::Impl::buildHud(const Frame& f) {
+  hud_vertices.clear();
+  const detail::GlyphAtlas& a = *font;
+  const float lh = static_cast<float>(a.lineHeight());
+  const float pad = std::round(0.5f * lh);
+  const std::uint8_t panel[4] = {4, 16, 26, 150};
+  const std::uint8_t white[4] = {235, 242, 245, 255};
+  const std::uint8_t grey[4] = {160, 185, 195, 255};
+  const std::uint8_t ref_colour[4] = {235, 196, 150, 255};
+  const std::uint8_t ghost_colour[4] = {170, 235, 255, 255};
+
+  char line[4][160];
+  std::snprintf(line[0], sizeof line[0], "t %7.2f s   %s", f.t_s, f.hud.gait.c_str());
+  std::snprintf(line[1], sizeof line[1], "%-10s%9s%9s%9s", "", "roll", "pitch", "yaw");
+  formatAngles(line[2], sizeof line[2], "reference", f.hud.reference);
+  if (f.hud.theory)
+    formatAngles(line[3], sizeof line[3], "theory", *f.hud.theory);
+  else
+    std::snprintf(line[3], sizeof line[3], "%-10s%9s", "theory", "none");
+
+  const bool has_title = !opt.title.empty();
+  const int lines = 4 + (has_title ? 1 : 0);
+  float width = 0.0f;
+  for (auto& l : line) width = std::max(width, a.textWidth(l));
+  if (has_title) width = std::max(width, a.textWidth(opt.title.c_str()));
+  detail::appendRect(pad * 0.5f, pad * 0.5f, pad * 1.5f + width, pad * 1.5f + lines * lh, panel, hud_vertices);
+  float y = pad + static_cast<float>(a.ascender());
+  if (has_title) {
+    a.appendText(pad, y, opt.title.c_str(), grey, hud_vertices);
+    y += lh;
+  }
+  a.appendText(pad, y, line[0], white, hud_vertices);
+  a.appendText(pad, y + lh, line[1], grey, hud_vertices);
+  a.appendText(pad, y + 2 * lh, line[2], ref_colour, hud_vertices);
+  a.appendText(pad, y + 3 * lh, line[3], ghost_colour, hud_vertices);
+
+  // Legend, bottom left.
+  const float by = static_cast<float>(opt.height) - pad;
+  float x = pad;
+  x = a.appendText(x, by, "solid: reference   ", ref_colour, hud_vertices);
+  x = a.appendText(x, by, "ghost: theory", ghost_colour, hud_vertices);
+  if (opt.arrows && !f.arrows.empty()) {
+    const std::uint8_t drag[4] = {std::uint8_t(255 * Palette::drag_rgb[0]), std::uint8_t(255 * Palette::drag_rgb[1]),
+                                  std::uint8_t(255 * Palette::drag_rgb[2]), 255};
+    const std::uint8_t lift[4] = {std::uint8_t(255 * Palette::lift_rgb[0]), std::uint8_t(255 * Palette::lift_rgb[1]),
+                                  std::uint8_t(255 * Palette::lift_rgb[2]), 255};
+    char scale[64];
+    std::snprintf(scale, sizeof scale, "   (%.0f mm/N)", 1000.0 * opt.force_scale_m_per_N);
+    x = a.appendText(x, by, "   drag", drag, hud_vertices);
+    x = a.appendText(x, by, " lift", lift, hud_vertices);
+    a.appendText(x, by, scale, grey, hud_vertices);
+  }
+}
+
+ImageView Renderer::render(const Frame& f) {
+  Impl& m = *impl_;
+  m.makeCurrent();
+  detail::GlApi& gl = m.gl;
+  const RenderOptions& o = m.opt;
+
+  const Vec3 body_W = f.reference.T_W_root.translation();
+  const Camera cam = placeCamera(o.camera, body_W, f.camera_heading_rad);
+  const Eigen::Matrix4d VP = projectionMatrix(cam, static_cast<double>(o.width) / o.height) * viewMatrix(cam);
+  const Mat4f vp = toFloat(VP);
+
+  gl.BindFramebuffer(GL_FRAMEBUFFER, m.msaa_fbo);
+  gl.Viewport(0, 0, o.width, o.height);
+  gl.ClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  gl.ClearDepth(1.0);
+  gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(GL_LESS);
+  gl.DepthMask(GL_TRUE);
+  gl.Disable(GL_BLEND);
+  gl.Enable(GL_CULL_FACE);
+  gl.CullFace(GL_BACK);
+
+  // Opaque first, nearest first: the robot hides most of what is behind it from the shaders.
+  m.setFrameUniforms(m.mesh, vp, cam.eye_W, f.t_s);
+  gl.BindVertexArray(m.mesh_vao);
+  gl.Uniform1f(m.mesh_rim, 0.0f);
+  m.drawRobot(f.reference, nullptr);
+  if (o.arrows)
+    for (const ForceArrow& a : f.arrows) m.drawArrow(a);
+
+  gl.Disable(GL_CULL_FACE);
+  if (o.floor) {
+    m.setFrameUniforms(m.floor, vp, cam.eye_W, f.t_s);
+    gl.Uniform3f(m.floor_centre, float(cam.target_W.x()), float(cam.target_W.y()), float(o.floor_z_m));
+    gl.BindVertexArray(m.floor_vao);
+    gl.DrawElements(GL_TRIANGLES, m.floor_indices, GL_UNSIGNED_INT, nullptr);
+  }
+  gl.DepthFunc(GL_LEQUAL);
+  m.setFrameUniforms(m.background, vp, cam.eye_W, f.t_s);
+  const Mat4f inv_vp = toFloat(VP.inverse());
+  gl.UniformMatrix4fv(m.bg_inv_view_proj, 1, GL_FALSE, inv_vp.data());
+  gl.BindVertexArray(m.empty_vao);
+  gl.DrawArrays(GL_TRIANGLES, 0, 3);
+  gl.DepthFunc(GL_LESS);
+
+  // Translucent: keep the picture's alpha at 1 (the video and PNGs are opaque).
+  gl.Enable(GL_BLEND);
+  gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  if (o.particles) {
+    gl.DepthMask(GL_FALSE);
+    gl.Enable(GL_PROGRAM_POINT_SIZE);
+    m.setFrameUniforms(m.particles, vp, cam.eye_W, f.t_s);
+    gl.Uniform3f(m.particle_centre, float(cam.target_W.x()), float(cam.target_W.y()), float(cam.target_W.z()));
+    gl.Uniform1f(m.particle_cell, kParticleCell_m);
+    gl.Uniform1f(m.particle_scale, 0.006f * static_cast<float>(o.height));
+    gl.BindVertexArray(m.particle_vao);
+    gl.DrawArrays(GL_POINTS, 0, kParticles);
+    gl.DepthMask(GL_TRUE);
+  }
+  if (f.theory) {
+    // The ghost: its nearest surface only, and only where it is in front of the solid robot.
+    // A depth-only pass first, then colour where the depth matches; both pushed back a little so
+    // a ghost that coincides with the robot loses the depth test and is not drawn at all.
+    m.setFrameUniforms(m.mesh, vp, cam.eye_W, f.t_s);
+    gl.BindVertexArray(m.mesh_vao);
+    gl.Enable(GL_CULL_FACE);
+    gl.Enable(GL_POLYGON_OFFSET_FILL);
+    gl.PolygonOffset(1.0f, 2.0f);
+    gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    m.drawRobot(*f.theory, Palette::ghost_rgba);
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    gl.DepthFunc(GL_EQUAL);
+    gl.DepthMask(GL_FALSE);
+    gl.Uniform1f(m.mesh_rim, 0.6f);
+    m.drawRobot(*f.theory, Palette::ghost_rgba);
+    gl.Uniform1f(m.mesh_rim, 0.0f);
+    gl.DepthMask(GL_TRUE);
+    gl.DepthFunc(GL_LESS);
+    gl.Disable(GL_POLYGON_OFFSET_FILL);
+    gl.Disable(GL_CULL_FACE);
+  }
+
+  if (m.msaa_fbo) {
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, m.msaa_fbo);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    gl.BlitFramebuffer(0, 0, o.width, o.height, 0, 0, o.width, o.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
+
+  if (o.hud) {
+    m.buildHud(f);
+    gl.Disable(GL_DEPTH_TEST);
+    gl.UseProgram(m.hud.id);
+    gl.Uniform2f(m.hud_viewport, float(o.width), float(o.height));
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(GL_TEXTURE_2D, m.atlas_texture);
+    gl.Uniform1i(m.hud_atlas, 0);
+    gl.BindVertexArray(m.hud_vao);
+    gl.BindBuffer(GL_ARRAY_BUFFER, m.hud_vbo);
+    if (m.hud_vertices.size() > m.hud_capacity) {
+      m.hud_capacity = m.hud_vertices.size();
+      gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.hud_capacity * sizeof(HudVertex)), nullptr, GL_DYNAMIC_DRAW);
+    }
+    gl.BufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(m.hud_vertices.size() * sizeof(HudVertex)), m.hud_vertices.data());
+    gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(m.hud_vertices.size()));
+  }
+  gl.Disable(GL_BLEND);
+
+  // OSMesa copies the finished picture into colour_buffer here.
+  gl.Finish();
+  return ImageView{o.width, o.height, m.colour_buffer.data()};
+}
+
+}  // namespace castor::render
