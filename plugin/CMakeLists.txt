@@ -75,6 +75,7 @@ if(CASTOR_BUILD_RENDER)
   find_package(Freetype REQUIRED)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
   pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+  find_package(meshoptimizer REQUIRED)
   add_library(castor_render
     src/render/camera.cpp
     src/render/mesh_geometry.cpp
@@ -91,7 +92,7 @@ if(CASTOR_BUILD_RENDER)
   target_compile_options(castor_render PRIVATE ${CASTOR_WARNINGS})
   target_link_libraries(castor_render
     PUBLIC castor_core
-    PRIVATE PkgConfig::OSMESA Freetype::Freetype PkgConfig::LIBAV nlohmann_json::nlohmann_json)
+    PRIVATE PkgConfig::OSMESA Freetype::Freetype PkgConfig::LIBAV meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json)
   set_target_properties(castor_render PROPERTIES EXPORT_NAME render POSITION_INDEPENDENT_CODE ON)
 
   target_sources(castor_app PRIVATE src/app/render_run.cpp)

@@ -14,6 +14,7 @@ packages=(
   libassimp-dev                           # meshes
   libosmesa6-dev libgl-dev                # off-screen rendering
   libfreetype-dev fonts-dejavu-core       # heads-up overlay text
+  libmeshoptimizer-dev                    # lighter display copies of the meshes
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg   # H.264 video
   libgtest-dev libgmock-dev googletest    # tests
   libbenchmark-dev                        # benchmarks

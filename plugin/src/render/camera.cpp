@@ -48,7 +48,7 @@ Camera placeCamera(const CameraRig& rig, const Vec3& body_W, double heading_rad)
       c.up_W = forward_W;  // looking straight down, "up" in the picture is the heading
       break;
     case CameraMode::fixed:
-      c.target_W = rig.fixed_target_W;
+      c.target_W = rig.track_body ? body_W : rig.fixed_target_W;
       c.eye_W = rig.fixed_eye_W;
       if ((c.target_W - c.eye_W).normalized().cross(Vec3::UnitZ()).norm() < 1e-6) c.up_W = forward_W;
       break;

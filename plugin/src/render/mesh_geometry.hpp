@@ -13,8 +13,15 @@ struct GpuVertex {
   float normal[3];
 };
 
-/// Appends the mesh's triangles, three corners each, to `out`.
-void appendTriangles(const mesh::TriangleMesh& m, double crease_angle_rad, std::vector<GpuVertex>& out);
+/// Appends the mesh to an indexed vertex buffer: corners that share a position and a normal
+/// share a vertex (so the vertex shader runs once for them).
+void appendTriangles(const mesh::TriangleMesh& m, double crease_angle_rad, std::vector<GpuVertex>& vertices,
+                     std::vector<unsigned>& indices);
+
+/// A lighter copy of a closed mesh for drawing: triangles merged wherever the surface moves by
+/// less than `tolerance_m` (meshoptimizer's quadric simplifier, topology kept). The physics never
+/// sees this copy. tolerance_m <= 0: the mesh unchanged.
+mesh::TriangleMesh simplifiedForDisplay(const mesh::TriangleMesh& m, double tolerance_m);
 
 // Closed primitives, counter-clockwise seen from outside.
 mesh::TriangleMesh boxMesh(const Vec3& size);                            // centred

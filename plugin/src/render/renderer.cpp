@@ -32,6 +32,7 @@ constexpr int kParticles = 500;
 constexpr float kParticleCell_m = 3.0f;
 constexpr float kFloorHalfSize_m = 80.0f;
 constexpr int kFloorCells = 48;
+constexpr int kBackgroundColumns = 16, kBackgroundRows = 12;
 const Vec3 kSun_W = Vec3(0.25, 0.15, 1.0).normalized();
 
 using Mat4f = Eigen::Matrix4f;
@@ -46,8 +47,9 @@ struct Program {
 struct DrawItem {
   int link = 0;
   int web = -1;  // index into the webs, or -1
-  GLint first = 0;
+  GLint first = 0;      // in the index buffer
   GLsizei count = 0;
+  Vec3 centre_V = Vec3::Zero();  // mean vertex, visual frame: for sorting the ghost's parts
   robot::Pose origin_L = robot::Pose::Identity();
   float rgba[4] = {0.7f, 0.7f, 0.7f, 1.0f};
 };
@@ -70,9 +72,9 @@ struct Renderer::Impl {
   GLint particle_centre = -1, particle_cell = -1, particle_scale = -1;
   GLint hud_viewport = -1, hud_atlas = -1;
 
-  GLuint mesh_vao = 0, mesh_vbo = 0, floor_vao = 0, floor_vbo = 0, floor_ibo = 0, empty_vao = 0;
+  GLuint mesh_vao = 0, mesh_vbo = 0, mesh_ibo = 0, floor_vao = 0, floor_vbo = 0, floor_ibo = 0, background_vao = 0, background_vbo = 0;
   GLuint particle_vao = 0, particle_vbo = 0, hud_vao = 0, hud_vbo = 0, atlas_texture = 0;
-  GLsizei floor_indices = 0;
+  GLsizei floor_indices = 0, background_vertices = 0;
   GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0;
   std::size_t hud_capacity = 0;
 
@@ -84,6 +86,9 @@ struct Renderer::Impl {
   std::unique_ptr<detail::GlyphAtlas> font;
   std::vector<HudVertex> hud_vertices;  // reused every frame
   std::vector<robot::Pose> poses;
+  std::vector<Eigen::Affine3d> item_model;  // per draw item, reused every frame
+  std::vector<std::size_t> order;
+  std::vector<double> distance;
 
   ~Impl();
   void makeCurrent();
@@ -95,8 +100,9 @@ struct Renderer::Impl {
   void createMsaa();
 
   void setFrameUniforms(const Program& p, const Mat4f& view_proj, const Vec3& eye, double t_s);
-  /// rgba: one colour for every link (the ghost), or nullptr for the URDF's colours.
-  void drawRobot(const RobotPose& pose, const float* rgba);
+  /// rgba: one colour for every link (the ghost), or nullptr for the URDF's colours. eye_W:
+  /// draw the parts nearest first (the ghost), or nullptr for model order.
+  void drawRobot(const RobotPose& pose, const float* rgba, const Vec3* eye_W);
   void drawArrow(const ForceArrow& a);
   void buildHud(const Frame& f);
 };
@@ -106,9 +112,9 @@ struct Renderer::Impl {
 Renderer::Impl::~Impl() {
   if (!ctx) return;
   makeCurrent();
-  for (GLuint vao : {mesh_vao, floor_vao, empty_vao, particle_vao, hud_vao})
+  for (GLuint vao : {mesh_vao, floor_vao, background_vao, particle_vao, hud_vao})
     if (vao) gl.DeleteVertexArrays(1, &vao);
-  for (GLuint b : {mesh_vbo, floor_vbo, floor_ibo, particle_vbo, hud_vbo})
+  for (GLuint b : {mesh_vbo, mesh_ibo, floor_vbo, floor_ibo, background_vbo, particle_vbo, hud_vbo})
     if (b) gl.DeleteBuffers(1, &b);
   if (atlas_texture) gl.DeleteTextures(1, &atlas_texture);
   if (msaa_fbo) gl.DeleteFramebuffers(1, &msaa_fbo);
@@ -170,7 +176,7 @@ void Renderer::Impl::createPrograms() {
   using detail::kWater;
   mesh = link(kWater, detail::kMeshVertex, kLight, detail::kMeshFragment);
   floor = link(kWater, detail::kFloorVertex, kLight, detail::kFloorFragment);
-  background = link(kWater, detail::kBackgroundVertex, kWater, detail::kBackgroundFragment);
+  background = link(kWater, detail::kBackgroundVertex, "", detail::kBackgroundFragment);
   particles = link(kWater, detail::kParticleVertex, "", detail::kParticleFragment);
   hud = link("", detail::kHudVertex, "", detail::kHudFragment);
   mesh_model = gl.GetUniformLocation(mesh.id, "u_model");
@@ -188,6 +194,8 @@ void Renderer::Impl::createPrograms() {
 
 void Renderer::Impl::uploadGeometry() {
   std::vector<GpuVertex> vertices;
+  std::vector<unsigned> indices;
+  const double tol = opt.mesh_tolerance_m;
   for (std::size_t li = 0; li < model.links.size(); ++li) {
     for (const robot::Visual& v : model.links[li].visuals) {
       DrawItem item;
@@ -196,31 +204,29 @@ void Renderer::Impl::uploadGeometry() {
       for (int k = 0; k < 4; ++k) item.rgba[k] = static_cast<float>(v.rgba[static_cast<std::size_t>(k)]);
       for (std::size_t w = 0; w < webs.size(); ++w)
         if (webs[w].link == static_cast<int>(li)) item.web = static_cast<int>(w);
-      item.first = static_cast<GLint>(vertices.size());
+      item.first = static_cast<GLint>(indices.size());
+      mesh::TriangleMesh shape;
       switch (v.shape) {
-        case robot::Visual::Shape::mesh:
-          detail::appendTriangles(mesh::loadMesh(v.mesh_path, v.mesh_scale), kCreaseAngle_rad, vertices);
-          break;
-        case robot::Visual::Shape::box: detail::appendTriangles(detail::boxMesh(v.size_m), kCreaseAngle_rad, vertices); break;
-        case robot::Visual::Shape::sphere:
-          detail::appendTriangles(detail::sphereMesh(v.radius_m, 16, 32), kCreaseAngle_rad, vertices);
-          break;
-        case robot::Visual::Shape::cylinder:
-          detail::appendTriangles(detail::cylinderMesh(v.radius_m, -0.5 * v.length_m, 0.5 * v.length_m, 32), kCreaseAngle_rad,
-                                  vertices);
-          break;
+        case robot::Visual::Shape::mesh: shape = mesh::loadMesh(v.mesh_path, v.mesh_scale); break;
+        case robot::Visual::Shape::box: shape = detail::boxMesh(v.size_m); break;
+        case robot::Visual::Shape::sphere: shape = detail::sphereMesh(v.radius_m, 16, 32); break;
+        case robot::Visual::Shape::cylinder: shape = detail::cylinderMesh(v.radius_m, -0.5 * v.length_m, 0.5 * v.length_m, 32); break;
       }
-      item.count = static_cast<GLsizei>(vertices.size()) - item.first;
+      detail::appendTriangles(detail::simplifiedForDisplay(shape, tol), kCreaseAngle_rad, vertices, indices);
+      item.count = static_cast<GLsizei>(indices.size()) - item.first;
+      Vec3 centre = Vec3::Zero();
+      for (const Vec3& p : shape.vertices) centre += p;
+      item.centre_V = centre / static_cast<double>(std::max<std::size_t>(shape.vertices.size(), 1));
       robot_triangles += static_cast<std::size_t>(item.count / 3);
       items.push_back(item);
     }
   }
-  arrow_shaft_first = static_cast<GLint>(vertices.size());
-  detail::appendTriangles(detail::cylinderMesh(1.0, 0.0, 1.0, 12), kCreaseAngle_rad, vertices);
-  arrow_shaft_count = static_cast<GLsizei>(vertices.size()) - arrow_shaft_first;
-  arrow_head_first = static_cast<GLint>(vertices.size());
-  detail::appendTriangles(detail::coneMesh(1.0, 1.0, 12), kCreaseAngle_rad, vertices);
-  arrow_head_count = static_cast<GLsizei>(vertices.size()) - arrow_head_first;
+  arrow_shaft_first = static_cast<GLint>(indices.size());
+  detail::appendTriangles(detail::cylinderMesh(1.0, 0.0, 1.0, 12), kCreaseAngle_rad, vertices, indices);
+  arrow_shaft_count = static_cast<GLsizei>(indices.size()) - arrow_shaft_first;
+  arrow_head_first = static_cast<GLint>(indices.size());
+  detail::appendTriangles(detail::coneMesh(1.0, 1.0, 12), kCreaseAngle_rad, vertices, indices);
+  arrow_head_count = static_cast<GLsizei>(indices.size()) - arrow_head_first;
 
   gl.GenVertexArrays(1, &mesh_vao);
   gl.BindVertexArray(mesh_vao);
@@ -231,6 +237,9 @@ void Renderer::Impl::uploadGeometry() {
   gl.EnableVertexAttribArray(0);
   gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(GpuVertex), reinterpret_cast<void*>(offsetof(GpuVertex, normal)));
   gl.EnableVertexAttribArray(1);
+  gl.GenBuffers(1, &mesh_ibo);
+  gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_ibo);
+  gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(unsigned)), indices.data(), GL_STATIC_DRAW);
 
   // Floor: (n+1)^2 vertices at offsets R u |u| for u in [-1, 1], so cells are small under the
   // camera (where per-vertex fog must be accurate) and large far away (where fog hides all).
@@ -243,14 +252,14 @@ void Renderer::Impl::uploadGeometry() {
       offsets.push_back(kFloorHalfSize_m * u * std::abs(u));
       offsets.push_back(kFloorHalfSize_m * v * std::abs(v));
     }
-  std::vector<GLuint> indices;
-  indices.reserve(6 * n * n);
+  std::vector<GLuint> floor_idx;
+  floor_idx.reserve(6 * n * n);
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
       const GLuint a = static_cast<GLuint>(j * (n + 1) + i), b = a + 1, c = a + (n + 1), d = c + 1;
-      indices.insert(indices.end(), {a, b, d, a, d, c});
+      floor_idx.insert(floor_idx.end(), {a, b, d, a, d, c});
     }
-  floor_indices = static_cast<GLsizei>(indices.size());
+  floor_indices = static_cast<GLsizei>(floor_idx.size());
   gl.GenVertexArrays(1, &floor_vao);
   gl.BindVertexArray(floor_vao);
   gl.GenBuffers(1, &floor_vbo);
@@ -260,7 +269,7 @@ void Renderer::Impl::uploadGeometry() {
   gl.EnableVertexAttribArray(0);
   gl.GenBuffers(1, &floor_ibo);
   gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, floor_ibo);
-  gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(GLuint)), indices.data(), GL_STATIC_DRAW);
+  gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(floor_idx.size() * sizeof(GLuint)), floor_idx.data(), GL_STATIC_DRAW);
 
 
   // Fixed seed: the same particles in every run and every frame.
@@ -276,7 +285,22 @@ void Renderer::Impl::uploadGeometry() {
   gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
   gl.EnableVertexAttribArray(0);
 
-  gl.GenVertexArrays(1, &empty_vao);
+  // Background: a coarse grid of screen points at the far plane.
+  std::vector<float> ndc;
+  for (int j = 0; j < kBackgroundRows; ++j)
+    for (int i = 0; i < kBackgroundColumns; ++i)
+      for (const auto& [di, dj] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 0}, {1, 1}, {0, 1}}) {
+        ndc.push_back(-1.0f + 2.0f * static_cast<float>(i + di) / kBackgroundColumns);
+        ndc.push_back(-1.0f + 2.0f * static_cast<float>(j + dj) / kBackgroundRows);
+      }
+  background_vertices = static_cast<GLsizei>(ndc.size() / 2);
+  gl.GenVertexArrays(1, &background_vao);
+  gl.BindVertexArray(background_vao);
+  gl.GenBuffers(1, &background_vbo);
+  gl.BindBuffer(GL_ARRAY_BUFFER, background_vbo);
+  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(ndc.size() * sizeof(float)), ndc.data(), GL_STATIC_DRAW);
+  gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+  gl.EnableVertexAttribArray(0);
 }
 
 void Renderer::Impl::createHud() {
@@ -361,6 +385,9 @@ Renderer::Renderer(const robot::RobotModel& model, std::vector<WebFoot> webs, co
   m.createHud();
   if (options.msaa_samples > 0) m.createMsaa();
   m.poses.reserve(model.links.size());
+  m.item_model.resize(m.items.size());
+  m.order.resize(m.items.size());
+  m.distance.resize(m.items.size());
 }
 
 Renderer::~Renderer() = default;
@@ -386,12 +413,13 @@ void Renderer::Impl::setFrameUniforms(const Program& p, const Mat4f& view_proj, 
 
 }
 
-void Renderer::Impl::drawRobot(const RobotPose& pose, const float* rgba) {
+void Renderer::Impl::drawRobot(const RobotPose& pose, const float* rgba, const Vec3* eye_W) {
   if (pose.q_rad.size() != static_cast<Eigen::Index>(model.numJoints()))
     throw std::invalid_argument("renderer: the pose has " + std::to_string(pose.q_rad.size()) + " joint angles, the robot " +
                                 std::to_string(model.numJoints()) + " joints");
   poses = robot::linkPoses(model, pose.T_W_root, pose.q_rad);
-  for (const DrawItem& item : items) {
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const DrawItem& item = items[i];
     Eigen::Affine3d M = poses[static_cast<std::size_t>(item.link)];
     if (item.web >= 0 && static_cast<std::size_t>(item.web) < pose.web_area_m2.size()) {
       // Narrow the web along its width axis about its centre line (frame.hpp, WebFoot).
@@ -404,13 +432,24 @@ void Renderer::Impl::drawRobot(const RobotPose& pose, const float* rgba) {
       M = M * S;
     }
     M = M * item.origin_L;
+    item_model[i] = M;
+    order[i] = i;
+    distance[i] = eye_W ? (M * item.centre_V - *eye_W).squaredNorm() : 0.0;
+  }
+  // Nearest part first when asked: with depth writes on, a farther part of a translucent robot
+  // then fails the depth test behind a nearer one instead of being blended twice.
+  if (eye_W) std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return distance[a] < distance[b]; });
+  for (std::size_t i : order) {
+    const DrawItem& item = items[i];
+    const Eigen::Affine3d& M = item_model[i];
     const Mat3f normal = M.linear().inverse().transpose().cast<float>();
     const Mat4f model_f = M.matrix().cast<float>();
     const float* c = rgba ? rgba : item.rgba;
     gl.Uniform4f(mesh_colour, c[0], c[1], c[2], c[3]);
     gl.UniformMatrix4fv(mesh_model, 1, GL_FALSE, model_f.data());
     gl.UniformMatrix3fv(mesh_normal, 1, GL_FALSE, normal.data());
-    gl.DrawArrays(GL_TRIANGLES, item.first, item.count);
+    gl.DrawElements(GL_TRIANGLES, item.count, GL_UNSIGNED_INT,
+                    reinterpret_cast<void*>(sizeof(unsigned) * static_cast<std::size_t>(item.first)));
   }
 }
 
@@ -431,7 +470,7 @@ void Renderer::Impl::drawArrow(const ForceArrow& a) {
     const Mat4f model_f = M.matrix().cast<float>();
     gl.UniformMatrix4fv(mesh_model, 1, GL_FALSE, model_f.data());
     gl.UniformMatrix3fv(mesh_normal, 1, GL_FALSE, normal.data());
-    gl.DrawArrays(GL_TRIANGLES, first, count);
+    gl.DrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, reinterpret_cast<void*>(sizeof(unsigned) * static_cast<std::size_t>(first)));
   };
   if (shaft > 1e-4) draw(a.origin_W, kArrowShaftRadius_m, shaft, arrow_shaft_first, arrow_shaft_count);
   draw(a.origin_W + shaft * dir, kArrowHeadRadius_m * head / kArrowHeadLength_m, head, arrow_head_first, arrow_head_count);
@@ -528,7 +567,7 @@ ImageView Renderer::render(const Frame& f) {
   m.setFrameUniforms(m.mesh, vp, cam.eye_W, f.t_s);
   gl.BindVertexArray(m.mesh_vao);
   gl.Uniform1f(m.mesh_rim, 0.0f);
-  m.drawRobot(f.reference, nullptr);
+  m.drawRobot(f.reference, nullptr, nullptr);
   if (o.arrows)
     for (const ForceArrow& a : f.arrows) m.drawArrow(a);
 
@@ -543,8 +582,8 @@ ImageView Renderer::render(const Frame& f) {
   m.setFrameUniforms(m.background, vp, cam.eye_W, f.t_s);
   const Mat4f inv_vp = toFloat(VP.inverse());
   gl.UniformMatrix4fv(m.bg_inv_view_proj, 1, GL_FALSE, inv_vp.data());
-  gl.BindVertexArray(m.empty_vao);
-  gl.DrawArrays(GL_TRIANGLES, 0, 3);
+  gl.BindVertexArray(m.background_vao);
+  gl.DrawArrays(GL_TRIANGLES, 0, m.background_vertices);
   gl.DepthFunc(GL_LESS);
 
   // Translucent: keep the picture's alpha at 1 (the video and PNGs are opaque).
@@ -562,24 +601,17 @@ ImageView Renderer::render(const Frame& f) {
     gl.DepthMask(GL_TRUE);
   }
   if (f.theory) {
-    // The ghost: its nearest surface only, and only where it is in front of the solid robot.
-    // A depth-only pass first, then colour where the depth matches; both pushed back a little so
-    // a ghost that coincides with the robot loses the depth test and is not drawn at all.
+    // The ghost: front faces only, nearest part first, depth writes on, so each pixel shows its
+    // nearest ghost surface once. Pushed back a little (polygon offset) so a ghost that coincides
+    // with the solid robot loses the depth test and is not drawn at all.
     m.setFrameUniforms(m.mesh, vp, cam.eye_W, f.t_s);
     gl.BindVertexArray(m.mesh_vao);
     gl.Enable(GL_CULL_FACE);
     gl.Enable(GL_POLYGON_OFFSET_FILL);
     gl.PolygonOffset(1.0f, 2.0f);
-    gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    m.drawRobot(*f.theory, Palette::ghost_rgba);
-    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    gl.DepthFunc(GL_EQUAL);
-    gl.DepthMask(GL_FALSE);
     gl.Uniform1f(m.mesh_rim, 0.6f);
-    m.drawRobot(*f.theory, Palette::ghost_rgba);
+    m.drawRobot(*f.theory, Palette::ghost_rgba, &cam.eye_W);
     gl.Uniform1f(m.mesh_rim, 0.0f);
-    gl.DepthMask(GL_TRUE);
-    gl.DepthFunc(GL_LESS);
     gl.Disable(GL_POLYGON_OFFSET_FILL);
     gl.Disable(GL_CULL_FACE);
   }

@@ -256,12 +256,14 @@ CameraRig RunData::fixedRig(double vertical_fov_rad) const {
   const Vec3 travel(reference_.at(last, c[1]) - reference_.at(0, c[1]), reference_.at(last, c[2]) - reference_.at(0, c[2]), 0.0);
   const double heading = travel.norm() > kHeadingYawWeight_m ? std::atan2(travel.y(), travel.x()) : reference_.at(0, c[6]);
   const Vec3 left(-std::sin(heading), std::cos(heading), 0.0);
-  const double extent = std::max((hi - lo).norm(), 0.5);  // the robot itself is about 0.5 m across
+  // Beside the middle of the path, near enough that the robot stays out of the fog, far enough
+  // that it is seen whole at the start and the end.
+  const double extent = (hi - lo).norm();
   CameraRig rig;
   rig.mode = CameraMode::fixed;
   rig.vertical_fov_rad = vertical_fov_rad;
-  rig.fixed_target_W = 0.5 * (lo + hi);
-  rig.fixed_eye_W = rig.fixed_target_W + (0.6 * extent / std::tan(0.5 * vertical_fov_rad) + 0.5) * left + 0.1 * extent * Vec3::UnitZ();
+  rig.track_body = true;
+  rig.fixed_eye_W = 0.5 * (lo + hi) + (1.5 + 0.25 * extent) * left + 0.3 * Vec3::UnitZ();
   return rig;
 }
 

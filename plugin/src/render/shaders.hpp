@@ -100,58 +100,66 @@ void main() {
 }
 )";
 
-// The floor: a grid of vertices centred under the camera target, denser near the centre;
-// grid lines anti-aliased with fwidth.
+// The floor: a grid of vertices centred under the camera target, denser near the centre. Fog
+// and the (constant-normal) lighting per vertex; per pixel only the grid lines, anti-aliased
+// with fwidth, and the caustics.
 inline constexpr const char* kFloorVertex = R"(
 layout(location = 0) in vec2 a_offset;   // m from the centre
 uniform mat4 u_view_proj;
 uniform vec3 u_centre;                   // x, y centre and z of the floor
-out vec3 v_p_W;
-out vec3 v_water;
-out vec3 v_transmittance;
+out vec2 v_xy;
+out vec3 v_water_part;                   // water colour x (1 - transmittance)
+out vec3 v_lit_part;                     // lit sand x transmittance
 void main() {
-  v_p_W = vec3(u_centre.xy + a_offset, u_centre.z);
-  fogAt(v_p_W, v_water, v_transmittance);
-  gl_Position = u_view_proj * vec4(v_p_W, 1.0);
+  vec3 p_W = vec3(u_centre.xy + a_offset, u_centre.z);
+  vec3 water, transmittance;
+  fogAt(p_W, water, transmittance);
+  const vec3 sand = vec3(0.52, 0.47, 0.36);
+  vec3 light = mix(vec3(0.12, 0.18, 0.20), vec3(0.40, 0.52, 0.56), 1.0) + 1.1 * max(u_sun.z, 0.0) * vec3(1.0, 0.97, 0.90);
+  v_xy = p_W.xy;
+  v_water_part = water * (1.0 - transmittance);
+  v_lit_part = sand * light * transmittance;
+  gl_Position = u_view_proj * vec4(p_W, 1.0);
 }
 )";
 
 inline constexpr const char* kFloorFragment = R"(
-in vec3 v_p_W;
-in vec3 v_water;
-in vec3 v_transmittance;
+in vec2 v_xy;
+in vec3 v_water_part;
+in vec3 v_lit_part;
 out vec4 o_colour;
-float gridLine(vec2 q, float width_px) {
-  vec2 d = abs(fract(q - 0.5) - 0.5) / max(fwidth(q), vec2(1e-6));
+// Coverage of grid lines `width_px` wide every `spacing` m, given the footprint of a pixel.
+float gridLine(vec2 q, vec2 q_per_px, float width_px) {
+  vec2 d = abs(fract(q - 0.5) - 0.5) / q_per_px;
   return clamp(0.5 * width_px + 0.5 - min(d.x, d.y), 0.0, 1.0);
 }
 void main() {
-  vec3 sand = vec3(0.52, 0.47, 0.36);
-  sand *= 1.0 - 0.28 * gridLine(v_p_W.xy * 4.0, 1.0);                    // 0.25 m
-  sand = mix(sand, vec3(0.20, 0.18, 0.14), 0.65 * gridLine(v_p_W.xy, 1.8)); // 1 m
-  o_colour = vec4(mix(v_water, lit(sand, vec3(0.0, 0.0, 1.0), v_p_W, false), v_transmittance), 1.0);
+  vec2 m_per_px = max(fwidth(v_xy), vec2(1e-6));
+  float minor = gridLine(v_xy * 4.0, m_per_px * 4.0, 1.0);   // 0.25 m
+  float major = gridLine(v_xy, m_per_px, 1.8);               // 1 m
+  float shade = (1.0 - 0.28 * minor) * (1.0 - 0.60 * major) * caustics(vec3(v_xy, 0.0));
+  o_colour = vec4(v_water_part + v_lit_part * shade, 1.0);
 }
 )";
 
-// The open water behind everything: one triangle at the far plane, drawn where nothing else is.
+// The open water behind everything: a coarse grid over the screen at the far plane, drawn where
+// nothing else is; the water colour per vertex (it varies smoothly with the view direction).
 inline constexpr const char* kBackgroundVertex = R"(
+layout(location = 0) in vec2 a_ndc;
 uniform mat4 u_inv_view_proj;
-out vec3 v_dir;
+out vec3 v_colour;
 void main() {
-  vec2 p = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);
-  // The far-plane point is X / W with (X, W) = M (p, 1, 1); X - W eye is linear in p, so the
-  // view direction interpolates exactly across the triangle and the fragment only normalises it.
-  vec4 far = u_inv_view_proj * vec4(p, 1.0, 1.0);
-  v_dir = far.xyz - far.w * u_eye;
-  gl_Position = vec4(p, 1.0, 1.0);
+  vec4 far = u_inv_view_proj * vec4(a_ndc, 1.0, 1.0);
+  v_colour = waterColour(normalize(far.xyz / far.w - u_eye));
+  gl_Position = vec4(a_ndc, 1.0, 1.0);
 }
 )";
 
 inline constexpr const char* kBackgroundFragment = R"(
-in vec3 v_dir;
+in vec3 v_colour;
 out vec4 o_colour;
 void main() {
-  o_colour = vec4(waterColour(normalize(v_dir)), 1.0);
+  o_colour = vec4(v_colour, 1.0);
 }
 )";
 

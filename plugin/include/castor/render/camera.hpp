@@ -7,7 +7,9 @@
 //           so roll, pitch and yaw stay visible); rotates with the travel heading
 //   side    level with the body, on its left (+y of the heading), looking across it
 //   top     above the body looking down, the heading pointing up in the picture
-//   fixed   a fixed eye and target (RenderOptions), nothing tracked
+//   fixed   a camera on a tripod: the eye stays where it is (CameraRig::fixed_eye_W) and turns
+//           to follow the body (or looks at fixed_target_W if track_body is false), so the
+//           robot's travel through the water shows against a still background
 
 #include <string>
 
@@ -25,7 +27,8 @@ struct CameraRig {
   CameraMode mode = CameraMode::follow;
   double distance_m = 1.3;                 // eye to body, tracking modes
   double vertical_fov_rad = 0.70;          // about 40 degrees
-  Vec3 fixed_eye_W = Vec3(0.0, -3.0, 0.5);  // fixed mode
+  Vec3 fixed_eye_W = Vec3(0.0, 3.0, 0.5);   // fixed mode
+  bool track_body = true;                   // fixed mode: turn to the body, or look at fixed_target_W
   Vec3 fixed_target_W = Vec3::Zero();
 };
 

@@ -45,7 +45,7 @@ class RunData {
 
   /// A floor a little below the lowest point the body reached, m.
   double floorHeight() const;
-  /// A fixed camera that sees the whole path from the side of the mean heading.
+  /// A tripod camera beside the middle of the path (left of the mean heading), turning to follow the body.
   CameraRig fixedRig(double vertical_fov_rad) const;
 
  private:

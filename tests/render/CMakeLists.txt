@@ -1,0 +1,14 @@
+# Renderer, video and stills, run loading, `castor render` (built with CASTOR_BUILD_RENDER).
+if(NOT TARGET castor_render)
+  return()
+endif()
+pkg_check_modules(TEST_LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil)
+castor_add_test(castor_render_tests
+  SOURCES
+    test_camera.cpp
+    test_csv_reader.cpp
+    test_renderer.cpp
+    test_video_writer.cpp
+    test_run_data.cpp
+    test_render_run.cpp
+  LIBS castor::app castor::render PkgConfig::TEST_LIBAV)

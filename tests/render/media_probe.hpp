@@ -1,0 +1,67 @@
+#pragma once
+// Test helper: what a video or picture file holds, read back with libavformat/libavcodec (an
+// independent reader: the writers' own state is not consulted).
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/pixdesc.h>
+}
+
+#include <string>
+
+namespace castor::test {
+
+struct MediaInfo {
+  bool opened = false;
+  std::string codec;        // "h264", "png"
+  std::string pixel_format; // "yuv420p", "rgb24"
+  int width = 0, height = 0;
+  int decoded_frames = 0;   // frames the decoder actually produced
+  double frame_rate = 0.0;  // average, frames per second
+};
+
+inline MediaInfo probeMedia(const std::string& path) {
+  MediaInfo info;
+  AVFormatContext* fmt = nullptr;
+  if (avformat_open_input(&fmt, path.c_str(), nullptr, nullptr) < 0) return info;
+  if (avformat_find_stream_info(fmt, nullptr) < 0) {
+    avformat_close_input(&fmt);
+    return info;
+  }
+  const int s = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+  if (s < 0) {
+    avformat_close_input(&fmt);
+    return info;
+  }
+  const AVStream* st = fmt->streams[s];
+  const AVCodec* dec = avcodec_find_decoder(st->codecpar->codec_id);
+  AVCodecContext* ctx = avcodec_alloc_context3(dec);
+  avcodec_parameters_to_context(ctx, st->codecpar);
+  avcodec_open2(ctx, dec, nullptr);
+  info.opened = true;
+  info.codec = avcodec_get_name(st->codecpar->codec_id);
+  const char* pf = av_get_pix_fmt_name(static_cast<AVPixelFormat>(st->codecpar->format));
+  info.pixel_format = pf ? pf : "";
+  info.width = st->codecpar->width;
+  info.height = st->codecpar->height;
+  info.frame_rate = st->avg_frame_rate.den ? av_q2d(st->avg_frame_rate) : 0.0;
+  AVPacket* pkt = av_packet_alloc();
+  AVFrame* frame = av_frame_alloc();
+  auto receive = [&]() {
+    while (avcodec_receive_frame(ctx, frame) == 0) ++info.decoded_frames;
+  };
+  while (av_read_frame(fmt, pkt) >= 0) {
+    if (pkt->stream_index == s && avcodec_send_packet(ctx, pkt) == 0) receive();
+    av_packet_unref(pkt);
+  }
+  avcodec_send_packet(ctx, nullptr);
+  receive();
+  av_frame_free(&frame);
+  av_packet_free(&pkt);
+  avcodec_free_context(&ctx);
+  avformat_close_input(&fmt);
+  return info;
+}
+
+}  // namespace castor::test
