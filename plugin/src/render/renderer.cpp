@@ -31,7 +31,7 @@ constexpr double kArrowMinLength_m = 0.002;
 constexpr int kParticles = 500;
 constexpr float kParticleCell_m = 3.0f;
 constexpr float kFloorHalfSize_m = 80.0f;
-constexpr int kFloorCells = 48;
+constexpr int kFloorCells = 32;
 constexpr int kBackgroundColumns = 16, kBackgroundRows = 12;
 const Vec3 kSun_W = Vec3(0.25, 0.15, 1.0).normalized();
 
@@ -74,7 +74,9 @@ struct Renderer::Impl {
 
   GLuint mesh_vao = 0, mesh_vbo = 0, mesh_ibo = 0, floor_vao = 0, floor_vbo = 0, floor_ibo = 0, background_vao = 0, background_vbo = 0;
   GLuint particle_vao = 0, particle_vbo = 0, hud_vao = 0, hud_vbo = 0, atlas_texture = 0;
-  GLsizei floor_indices = 0, background_vertices = 0;
+  GLsizei floor_indices = 0;
+  std::vector<float> background_ndc;  // reused every frame
+  std::vector<char> covered;          // per background grid corner: its ray meets the floor
   GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0;
   std::size_t hud_capacity = 0;
 
@@ -104,6 +106,8 @@ struct Renderer::Impl {
   /// draw the parts nearest first (the ghost), or nullptr for model order.
   void drawRobot(const RobotPose& pose, const float* rgba, const Vec3* eye_W);
   void drawArrow(const ForceArrow& a);
+  /// Fills background_ndc with the background quads not entirely behind the floor.
+  void backgroundQuads(const Eigen::Matrix4d& inv_view_proj, const Vec3& eye_W, bool floor);
   void buildHud(const Frame& f);
 };
 
@@ -195,7 +199,8 @@ void Renderer::Impl::createPrograms() {
 void Renderer::Impl::uploadGeometry() {
   std::vector<GpuVertex> vertices;
   std::vector<unsigned> indices;
-  const double tol = opt.mesh_tolerance_m;
+  const double pixel_m = 2.0 * opt.camera.distance_m * std::tan(0.5 * opt.camera.vertical_fov_rad) / opt.height;
+  const double tol = opt.mesh_tolerance_m < 0.0 ? 0.5 * pixel_m : opt.mesh_tolerance_m;
   for (std::size_t li = 0; li < model.links.size(); ++li) {
     for (const robot::Visual& v : model.links[li].visuals) {
       DrawItem item;
@@ -285,20 +290,15 @@ void Renderer::Impl::uploadGeometry() {
   gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
   gl.EnableVertexAttribArray(0);
 
-  // Background: a coarse grid of screen points at the far plane.
-  std::vector<float> ndc;
-  for (int j = 0; j < kBackgroundRows; ++j)
-    for (int i = 0; i < kBackgroundColumns; ++i)
-      for (const auto& [di, dj] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 0}, {1, 1}, {0, 1}}) {
-        ndc.push_back(-1.0f + 2.0f * static_cast<float>(i + di) / kBackgroundColumns);
-        ndc.push_back(-1.0f + 2.0f * static_cast<float>(j + dj) / kBackgroundRows);
-      }
-  background_vertices = static_cast<GLsizei>(ndc.size() / 2);
+  // Background: a coarse grid of screen quads at the far plane, uploaded per frame without the
+  // quads the floor covers (background_quads()).
+  background_ndc.reserve(2 * 6 * kBackgroundRows * kBackgroundColumns);
+  covered.resize((kBackgroundRows + 1) * (kBackgroundColumns + 1));
   gl.GenVertexArrays(1, &background_vao);
   gl.BindVertexArray(background_vao);
   gl.GenBuffers(1, &background_vbo);
   gl.BindBuffer(GL_ARRAY_BUFFER, background_vbo);
-  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(ndc.size() * sizeof(float)), ndc.data(), GL_STATIC_DRAW);
+  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(background_ndc.capacity() * sizeof(float)), nullptr, GL_DYNAMIC_DRAW);
   gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
   gl.EnableVertexAttribArray(0);
 }
@@ -453,6 +453,35 @@ void Renderer::Impl::drawRobot(const RobotPose& pose, const float* rgba, const V
   }
 }
 
+void Renderer::Impl::backgroundQuads(const Eigen::Matrix4d& inv_vp, const Vec3& eye_W, bool with_floor) {
+  // The floor square's picture is convex, so a quad whose four corner rays all meet the floor is
+  // covered by it entirely: the background there would fail the depth test pixel by pixel.
+  const int nx = kBackgroundColumns, ny = kBackgroundRows;
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) {
+      bool hit = false;
+      if (with_floor && eye_W.z() > opt.floor_z_m) {
+        const Eigen::Vector4d far = inv_vp * Eigen::Vector4d(-1.0 + 2.0 * i / nx, -1.0 + 2.0 * j / ny, 1.0, 1.0);
+        const Vec3 dir = far.head<3>() / far.w() - eye_W;
+        if (dir.z() < 0.0) {
+          const Vec3 p = eye_W + dir * ((opt.floor_z_m - eye_W.z()) / dir.z());
+          hit = std::abs(p.x() - eye_W.x()) < kFloorHalfSize_m && std::abs(p.y() - eye_W.y()) < kFloorHalfSize_m;
+        }
+      }
+      covered[static_cast<std::size_t>(j * (nx + 1) + i)] = hit;
+    }
+  background_ndc.clear();
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      auto c = [&](int di, int dj) { return covered[static_cast<std::size_t>((j + dj) * (nx + 1) + i + di)] != 0; };
+      if (c(0, 0) && c(1, 0) && c(0, 1) && c(1, 1)) continue;
+      for (const auto& [di, dj] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 0}, {1, 1}, {0, 1}}) {
+        background_ndc.push_back(-1.0f + 2.0f * static_cast<float>(i + di) / nx);
+        background_ndc.push_back(-1.0f + 2.0f * static_cast<float>(j + dj) / ny);
+      }
+    }
+}
+
 void Renderer::Impl::drawArrow(const ForceArrow& a) {
   const double length = a.force_W_N.norm() * opt.force_scale_m_per_N;
   if (!(length >= kArrowMinLength_m) || !std::isfinite(length)) return;
@@ -555,7 +584,8 @@ ImageView Renderer::render(const Frame& f) {
   gl.Viewport(0, 0, o.width, o.height);
   gl.ClearColor(0.0f, 0.0f, 0.0f, 1.0f);
   gl.ClearDepth(1.0);
-  gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  // Depth only: the background and the floor between them write every pixel.
+  gl.Clear(GL_DEPTH_BUFFER_BIT);
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthFunc(GL_LESS);
   gl.DepthMask(GL_TRUE);
@@ -574,16 +604,20 @@ ImageView Renderer::render(const Frame& f) {
   gl.Disable(GL_CULL_FACE);
   if (o.floor) {
     m.setFrameUniforms(m.floor, vp, cam.eye_W, f.t_s);
-    gl.Uniform3f(m.floor_centre, float(cam.target_W.x()), float(cam.target_W.y()), float(o.floor_z_m));
+    gl.Uniform3f(m.floor_centre, float(cam.eye_W.x()), float(cam.eye_W.y()), float(o.floor_z_m));
     gl.BindVertexArray(m.floor_vao);
     gl.DrawElements(GL_TRIANGLES, m.floor_indices, GL_UNSIGNED_INT, nullptr);
   }
   gl.DepthFunc(GL_LEQUAL);
   m.setFrameUniforms(m.background, vp, cam.eye_W, f.t_s);
-  const Mat4f inv_vp = toFloat(VP.inverse());
+  const Eigen::Matrix4d inv_VP = VP.inverse();
+  const Mat4f inv_vp = toFloat(inv_VP);
   gl.UniformMatrix4fv(m.bg_inv_view_proj, 1, GL_FALSE, inv_vp.data());
+  m.backgroundQuads(inv_VP, cam.eye_W, o.floor);
   gl.BindVertexArray(m.background_vao);
-  gl.DrawArrays(GL_TRIANGLES, 0, m.background_vertices);
+  gl.BindBuffer(GL_ARRAY_BUFFER, m.background_vbo);
+  gl.BufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(m.background_ndc.size() * sizeof(float)), m.background_ndc.data());
+  gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(m.background_ndc.size() / 2));
   gl.DepthFunc(GL_LESS);
 
   // Translucent: keep the picture's alpha at 1 (the video and PNGs are opaque).

@@ -100,7 +100,7 @@ void main() {
 }
 )";
 
-// The floor: a grid of vertices centred under the camera target, denser near the centre. Fog
+// The floor: a grid of vertices centred under the eye, denser near the centre. Fog
 // and the (constant-normal) lighting per vertex; per pixel only the grid lines, anti-aliased
 // with fwidth, and the caustics.
 inline constexpr const char* kFloorVertex = R"(

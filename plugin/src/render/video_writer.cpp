@@ -101,7 +101,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
     r = avformat_write_header(m.format, nullptr);
     if (r < 0) throw std::runtime_error("cannot write the MP4 header: " + avErrorText(r));
     m.header_written = true;
-    m.sws = sws_getContext(width, height, AV_PIX_FMT_RGBA, width, height, AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr,
+    m.sws = sws_getContext(width, height, AV_PIX_FMT_RGBA, width, height, AV_PIX_FMT_YUV420P, SWS_FAST_BILINEAR, nullptr, nullptr,
                            nullptr);
     m.frame = av_frame_alloc();
     m.frame->format = AV_PIX_FMT_YUV420P;

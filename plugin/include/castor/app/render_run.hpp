@@ -20,8 +20,8 @@ namespace castor::app {
 
 struct RenderRunOptions {
   std::string out_path;               // the video; "" = <run_dir>/video.mp4. Stills go next to it.
-  int width = 1280;
-  int height = 720;
+  int width = 960;                    // 960x540 renders a 40 s run at 30 fps in about 10 s of CPU here
+  int height = 540;
   int fps = 30;
   render::CameraMode camera = render::CameraMode::follow;
   double camera_distance_m = 1.3;     // tracking cameras

@@ -36,9 +36,9 @@ struct RenderOptions {
   double floor_z_m = -1.0;                 // world height of the floor plane
   double force_scale_m_per_N = 0.05;       // arrow length per newton
   /// Meshes are drawn simplified wherever that moves their surface by less than this (the
-  /// physics uses the meshes as they are). 0: draw every triangle. 0.5 mm is under half a pixel
-  /// at 1280x720 with the robot filling a third of the picture, and draws a third of the triangles.
-  double mesh_tolerance_m = 0.0005;
+  /// physics uses the meshes as they are). 0: every triangle. Negative (default): half a pixel
+  /// at the camera's distance, 1 mm at 640x480, which draws 40 % of the beaver's triangles.
+  double mesh_tolerance_m = -1.0;
   /// Multisample anti-aliasing, 0 (off) or 2..8 (llvmpipe: 4). Costs about 3x the frame time here.
   int msaa_samples = 0;
   std::string font_path = "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf";
