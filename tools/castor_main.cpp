@@ -66,7 +66,7 @@ struct RenderArgs {
     r->add_option("--fps", options.fps, "frames per second")->capture_default_str();
     r->add_option("--camera", camera, "follow, side, top or fixed")->capture_default_str();
     r->add_option("--distance", options.camera_distance_m, "camera to body for follow, side, top, m")->capture_default_str();
-    r->add_option("--still", stills, "also write a PNG at this time, s (repeatable)");
+    r->add_option("--still", stills, "also write a PNG at this time, s (repeatable)")->allow_extra_args(false);
     r->add_option("--msaa", options.msaa_samples, "multisample anti-aliasing samples (0 off, 4)")->capture_default_str();
     r->add_option("--crf", options.crf, "x264 quality, 0 (lossless) to 51")->capture_default_str();
     r->add_flag("--no-video", no_video, "write the stills only");

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <random>
 #include <stdexcept>
 
@@ -201,6 +202,8 @@ void Renderer::Impl::uploadGeometry() {
   std::vector<unsigned> indices;
   const double pixel_m = 2.0 * opt.camera.distance_m * std::tan(0.5 * opt.camera.vertical_fov_rad) / opt.height;
   const double tol = opt.mesh_tolerance_m < 0.0 ? 0.5 * pixel_m : opt.mesh_tolerance_m;
+  // Left and right limbs share their files: read each once (assimp's OBJ reader is slow).
+  std::map<std::pair<std::string, std::array<double, 3>>, mesh::TriangleMesh> loaded;
   for (std::size_t li = 0; li < model.links.size(); ++li) {
     for (const robot::Visual& v : model.links[li].visuals) {
       DrawItem item;
@@ -212,7 +215,13 @@ void Renderer::Impl::uploadGeometry() {
       item.first = static_cast<GLint>(indices.size());
       mesh::TriangleMesh shape;
       switch (v.shape) {
-        case robot::Visual::Shape::mesh: shape = mesh::loadMesh(v.mesh_path, v.mesh_scale); break;
+        case robot::Visual::Shape::mesh: {
+          const auto key = std::make_pair(v.mesh_path, std::array<double, 3>{v.mesh_scale.x(), v.mesh_scale.y(), v.mesh_scale.z()});
+          auto it = loaded.find(key);
+          if (it == loaded.end()) it = loaded.emplace(key, mesh::loadMesh(v.mesh_path, v.mesh_scale)).first;
+          shape = it->second;
+          break;
+        }
         case robot::Visual::Shape::box: shape = detail::boxMesh(v.size_m); break;
         case robot::Visual::Shape::sphere: shape = detail::sphereMesh(v.radius_m, 16, 32); break;
         case robot::Visual::Shape::cylinder: shape = detail::cylinderMesh(v.radius_m, -0.5 * v.length_m, 0.5 * v.length_m, 32); break;
