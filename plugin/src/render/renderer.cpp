@@ -32,7 +32,7 @@ constexpr double kArrowMinLength_m = 0.002;
 constexpr int kParticles = 500;
 constexpr float kParticleCell_m = 3.0f;
 constexpr float kFloorHalfSize_m = 80.0f;
-constexpr int kFloorCells = 32;
+constexpr int kFloorCells = 16;
 constexpr int kBackgroundColumns = 16, kBackgroundRows = 12;
 const Vec3 kSun_W = Vec3(0.25, 0.15, 1.0).normalized();
 
@@ -255,7 +255,7 @@ void Renderer::Impl::uploadGeometry() {
   gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_ibo);
   gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(unsigned)), indices.data(), GL_STATIC_DRAW);
 
-  // Floor: (n+1)^2 vertices at offsets R u |u| for u in [-1, 1], so cells are small under the
+  // Floor: (n+1)^2 vertices at offsets R u^3 for u in [-1, 1], so cells are small under the
   // camera (where per-vertex fog must be accurate) and large far away (where fog hides all).
   constexpr int n = kFloorCells;
   std::vector<float> offsets;
@@ -263,8 +263,8 @@ void Renderer::Impl::uploadGeometry() {
   for (int j = 0; j <= n; ++j)
     for (int i = 0; i <= n; ++i) {
       const float u = -1.0f + 2.0f * i / n, v = -1.0f + 2.0f * j / n;
-      offsets.push_back(kFloorHalfSize_m * u * std::abs(u));
-      offsets.push_back(kFloorHalfSize_m * v * std::abs(v));
+      offsets.push_back(kFloorHalfSize_m * u * u * u);
+      offsets.push_back(kFloorHalfSize_m * v * v * v);
     }
   std::vector<GLuint> floor_idx;
   floor_idx.reserve(6 * n * n);
