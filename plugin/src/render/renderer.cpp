@@ -17,6 +17,12 @@
 #include "mesh_geometry.hpp"
 #include "shaders.hpp"
 
+#if defined(__SANITIZE_ADDRESS__)
+// Mesa's OSMesa keeps every buffer a context was made current on in a process-wide list that
+// OSMesaDestroyContext does not free (about 200 bytes per Renderer): a leak in Mesa, not here.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+#endif
+
 namespace castor::render {
 
 using detail::GpuVertex;
@@ -127,6 +133,7 @@ Renderer::Impl::~Impl() {
     if (rb) gl.DeleteRenderbuffers(1, &rb);
   for (const Program* p : {&mesh, &floor, &background, &particles, &hud})
     if (p->id) gl.DeleteProgram(p->id);
+  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
   OSMesaDestroyContext(ctx);
 }
 
@@ -591,7 +598,6 @@ ImageView Renderer::render(const Frame& f) {
 
   gl.BindFramebuffer(GL_FRAMEBUFFER, m.msaa_fbo);
   gl.Viewport(0, 0, o.width, o.height);
-  gl.ClearColor(0.0f, 0.0f, 0.0f, 1.0f);
   gl.ClearDepth(1.0);
   // Depth only: the background and the floor between them write every pixel.
   gl.Clear(GL_DEPTH_BUFFER_BIT);
