@@ -1,1 +1,25 @@
+# castor_bench: the Google Benchmark suite (issue 5). Results and how to read them: README.md.
+find_package(benchmark REQUIRED)
+# MuJoCo (Debian's libmujoco-dev 2.2.2). Found by header and library rather than its CMake package:
+# that package's imported target names /usr/include/libqhull_r/, which libmujoco-dev does not
+# depend on, and CMake refuses a target whose include folder is missing.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+find_library(MUJOCO_LIBRARY mujoco)
 
+add_executable(castor_bench
+  robot_variants.cpp
+  bullet_world.cpp
+  reference_benchmarks.cpp
+)
+target_link_libraries(castor_bench PRIVATE castor::bullet benchmark::benchmark benchmark::benchmark_main)
+target_compile_options(castor_bench PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+target_compile_definitions(castor_bench PRIVATE CASTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
+  message(STATUS "castor_bench: MuJoCo found (${MUJOCO_LIBRARY}), BM_MuJoCoStep is built")
+  #target_sources(castor_bench PRIVATE mujoco_swimmer.cpp mujoco_benchmarks.cpp)
+  target_include_directories(castor_bench SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
+  target_link_libraries(castor_bench PRIVATE ${MUJOCO_LIBRARY})
+else()
+  message(STATUS "castor_bench: MuJoCo not found, BM_MuJoCoStep is left out")
+endif()

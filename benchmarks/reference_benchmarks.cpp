@@ -1,0 +1,82 @@
+// The Bullet side of castor_bench: bare Bullet, the full reference step, the plugin alone, and
+// how the reference step's cost grows with links per leg, robots per world and blade elements.
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "bench_util.hpp"
+#include "bullet_world.hpp"
+#include "castor/reference/reference_simulation.hpp"
+#include "robot_variants.hpp"
+
+namespace castor::bench {
+namespace {
+
+// Steps a ReferenceSimulation of `sc` under the benchmark loop and reports steps per second and
+// the joint tracking error; a diverging run is an error, not a number.
+void runReference(benchmark::State& state, const scene::Scene& sc) {
+  reference::ReferenceSimulation sim(sc);
+  for (int i = 0; i < kWarmupSteps; ++i) sim.step();
+  for (auto _ : state) sim.step();
+  const std::string div = sim.divergence();
+  if (!div.empty()) state.SkipWithError(("diverged: " + div).c_str());
+  reportRate(state);
+  state.counters["tracking_rad"] = sim.maxTrackingError();
+  state.counters["joints"] = static_cast<double>(sc.robot.numJoints());
+}
+
+void BM_BareBulletStep(benchmark::State& state) {
+  const scene::Scene sc = paperScene();
+  SwimmerWorld world(sc, 1, /*fluid=*/false);
+  for (int i = 0; i < kWarmupSteps; ++i) world.step();
+  for (auto _ : state) world.step();
+  reportRate(state);
+  state.counters["tracking_rad"] = world.maxTrackingError();
+}
+BENCHMARK(BM_BareBulletStep);
+
+void BM_ReferenceStep(benchmark::State& state) { runReference(state, paperScene()); }
+BENCHMARK(BM_ReferenceStep);
+
+// The plugin's whole per-step work (gather link states, force laws, add the wrenches to the
+// multibody), at a state reached by swimming. The wrenches pile up in Bullet's accumulators
+// because no step clears them; that does not change the work.
+void BM_PluginForces(benchmark::State& state) {
+  const scene::Scene sc = paperScene();
+  SwimmerWorld world(sc, 1, /*fluid=*/true);
+  for (int i = 0; i < kWarmupSteps; ++i) world.step();
+  reference::HydroPlugin& hydro = *world.swimmer(0).hydro();
+  const double t = kWarmupSteps * sc.dt_s;
+  for (auto _ : state) hydro.apply(t, sc.dt_s);
+  reportRate(state, "calls_per_s");
+}
+BENCHMARK(BM_PluginForces);
+
+void BM_ReferenceStep_LinksPerLeg(benchmark::State& state) {
+  const scene::Scene sc = withLinksPerHindLeg(paperScene(), static_cast<int>(state.range(0)));
+  runReference(state, sc);
+}
+BENCHMARK(BM_ReferenceStep_LinksPerLeg)->Arg(3)->Arg(5)->Arg(10)->Arg(15)->Arg(20)->Arg(30)->Arg(40);
+
+void BM_ReferenceStep_Robots(benchmark::State& state) {
+  const scene::Scene sc = paperScene();
+  const int robots = static_cast<int>(state.range(0));
+  SwimmerWorld world(sc, robots, /*fluid=*/true);
+  for (int i = 0; i < kWarmupSteps; ++i) world.step();
+  for (auto _ : state) world.step();
+  reportRate(state);
+  state.counters["robot_steps_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * robots, benchmark::Counter::kIsRate);
+  state.counters["tracking_rad"] = world.maxTrackingError();
+}
+BENCHMARK(BM_ReferenceStep_Robots)->RangeMultiplier(2)->Range(1, 16);
+
+void BM_FootBladeElements(benchmark::State& state) {
+  const std::string n = std::to_string(state.range(0));
+  runReference(state, paperScene({"feet.left_foot.blade_elements=" + n, "feet.right_foot.blade_elements=" + n}));
+}
+BENCHMARK(BM_FootBladeElements)->RangeMultiplier(2)->Range(1, 32);
+
+}  // namespace
+}  // namespace castor::bench
