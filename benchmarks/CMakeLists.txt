@@ -17,7 +17,7 @@ target_compile_definitions(castor_bench PRIVATE CASTOR_SOURCE_DIR="${PROJECT_SOU
 
 if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
   message(STATUS "castor_bench: MuJoCo found (${MUJOCO_LIBRARY}), BM_MuJoCoStep is built")
-  #target_sources(castor_bench PRIVATE mujoco_swimmer.cpp mujoco_benchmarks.cpp)
+  target_sources(castor_bench PRIVATE mujoco_swimmer.cpp mujoco_benchmarks.cpp)
   target_include_directories(castor_bench SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
   target_link_libraries(castor_bench PRIVATE ${MUJOCO_LIBRARY})
 else()
