@@ -23,3 +23,13 @@ if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
 else()
   message(STATUS "castor_bench: MuJoCo not found, BM_MuJoCoStep is left out")
 endif()
+
+# The benchmarks compare like with like only if the lean step equals Bullet's own: checked here.
+if(CASTOR_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(castor_bench_tests multibody_stepper_test.cpp robot_variants.cpp bullet_world.cpp)
+  target_link_libraries(castor_bench_tests PRIVATE castor::bullet GTest::gtest GTest::gtest_main)
+  target_compile_definitions(castor_bench_tests PRIVATE CASTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(castor_bench_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS castor_bench_tests)
+endif()

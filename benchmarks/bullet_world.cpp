@@ -61,14 +61,17 @@ SwimmerWorld::SwimmerWorld(const scene::Scene& sc, int robots, bool fluid) : sce
   hooks_ = std::make_unique<reference::TickHooks>(world_);
   for (int i = 0; i < robots; ++i)
     swimmers_.push_back(std::make_unique<Swimmer>(sc, world_, *hooks_, fluid, Vec3(0.0, 1.0 * i, 0.0)));
+  stepper_ = std::make_unique<reference::MultiBodyStepper>(world_, *hooks_);
 }
 
 SwimmerWorld::~SwimmerWorld() {
+  stepper_.reset();
   swimmers_.clear();
   hooks_.reset();
 }
 
-void SwimmerWorld::step() { world_.stepSimulation(scene_.dt_s, 0, scene_.dt_s); }
+void SwimmerWorld::step() { stepper_->step(scene_.dt_s); }
+void SwimmerWorld::stepSimulation() { world_.stepSimulation(scene_.dt_s, 0, scene_.dt_s); }
 
 double SwimmerWorld::maxTrackingError() const {
   double e = 0.0;

@@ -17,6 +17,7 @@
 #include "castor/reference/bullet_robot.hpp"
 #include "castor/reference/hydro_plugin.hpp"
 #include "castor/reference/joint_drive.hpp"
+#include "castor/reference/multibody_stepper.hpp"
 #include "castor/reference/tick_hooks.hpp"
 #include "castor/scene/scene.hpp"
 
@@ -55,8 +56,11 @@ class SwimmerWorld {
   SwimmerWorld(const scene::Scene& scene, int robots, bool fluid);
   ~SwimmerWorld();
 
-  /// One internal step of scene.dt, as ReferenceSimulation::step takes it.
+  /// One internal step of scene.dt, as ReferenceSimulation::step takes it (MultiBodyStepper).
   void step();
+  /// The same step through btMultiBodyDynamicsWorld::stepSimulation(dt, 0, dt).
+  void stepSimulation();
+  btMultiBodyDynamicsWorld& world() { return world_; }
   double maxTrackingError() const;
   Swimmer& swimmer(int i) { return *swimmers_[static_cast<std::size_t>(i)]; }
 
@@ -68,6 +72,7 @@ class SwimmerWorld {
   btMultiBodyConstraintSolver solver_;
   btMultiBodyDynamicsWorld world_{&dispatcher_, &broadphase_, &solver_, &config_};
   std::unique_ptr<reference::TickHooks> hooks_;
+  std::unique_ptr<reference::MultiBodyStepper> stepper_;
   std::vector<std::unique_ptr<Swimmer>> swimmers_;
 };
 

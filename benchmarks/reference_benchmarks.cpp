@@ -39,6 +39,18 @@ BENCHMARK(BM_BareBulletStep);
 void BM_ReferenceStep(benchmark::State& state) { runReference(state, paperScene()); }
 BENCHMARK(BM_ReferenceStep);
 
+// The same world stepped through btMultiBodyDynamicsWorld::stepSimulation instead of the lean
+// MultiBodyStepper: what the lean step saves (the trajectories are bit-identical).
+void BM_ReferenceStep_StepSimulation(benchmark::State& state) {
+  const scene::Scene sc = paperScene();
+  SwimmerWorld world(sc, 1, /*fluid=*/true);
+  for (int i = 0; i < kWarmupSteps; ++i) world.stepSimulation();
+  for (auto _ : state) world.stepSimulation();
+  reportRate(state);
+  state.counters["tracking_rad"] = world.maxTrackingError();
+}
+BENCHMARK(BM_ReferenceStep_StepSimulation);
+
 // The plugin's whole per-step work (gather link states, force laws, add the wrenches to the
 // multibody), at a state reached by swimming. The wrenches pile up in Bullet's accumulators
 // because no step clears them; that does not change the work.

@@ -38,6 +38,7 @@ set_target_properties(castor_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDE
 add_library(castor_bullet
   src/reference/bullet_robot.cpp
   src/reference/tick_hooks.cpp
+  src/reference/multibody_stepper.cpp
   src/reference/hydro_plugin.cpp
   src/reference/joint_drive.cpp
   src/reference/reference_simulation.cpp

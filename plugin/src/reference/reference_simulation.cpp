@@ -13,6 +13,7 @@
 #include "bullet_convert.hpp"
 #include "castor/hydro/added_mass.hpp"
 #include "castor/reference/joint_drive.hpp"
+#include "castor/reference/multibody_stepper.hpp"
 #include "castor/reference/tick_hooks.hpp"
 
 namespace castor::reference {
@@ -85,15 +86,17 @@ ReferenceSimulation::ReferenceSimulation(const scene::Scene& sc)
   // Order matters: the drive's feed-forward uses the wrenches the plugin has just computed.
   hooks_->add([this](double t, double dt) { hydro_->apply(t, dt); });
   hooks_->add([this](double t, double dt) { drive_->apply(t, dt); });
+  stepper_ = std::make_unique<MultiBodyStepper>(*world_, *hooks_);
 }
 
 ReferenceSimulation::~ReferenceSimulation() {
+  stepper_.reset();
   hooks_.reset();
   if (robot_) world_->removeMultiBody(robot_->multiBody());
 }
 
 void ReferenceSimulation::step() {
-  world_->stepSimulation(scene_.dt_s, 0, scene_.dt_s);
+  stepper_->step(scene_.dt_s);
   t_s_ = hooks_->time();
 }
 

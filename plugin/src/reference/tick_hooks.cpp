@@ -51,10 +51,13 @@ TickHooks::~TickHooks() {
 
 void TickHooks::callback(btDynamicsWorld* world, double dt) {
   TickHooks* self = lookup(world);
-  if (!self) return;
-  for (const Hook& h : self->hooks_) h(self->time_s_, dt);
-  if (self->previous_cb_) self->previous_cb_(world, dt);
-  self->time_s_ += dt;
+  if (self) self->run(dt);
+}
+
+void TickHooks::run(double dt_s) {
+  for (const Hook& h : hooks_) h(time_s_, dt_s);
+  if (previous_cb_) previous_cb_(&world_, dt_s);
+  time_s_ += dt_s;
 }
 
 }  // namespace castor::reference

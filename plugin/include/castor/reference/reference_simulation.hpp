@@ -16,6 +16,7 @@ class btMultiBodyDynamicsWorld;
 namespace castor::reference {
 
 class JointDrive;
+class MultiBodyStepper;
 class TickHooks;
 
 /// The plugin configuration a scene asks for (feet, body, buoyancy, added mass as switched on).
@@ -26,7 +27,8 @@ class ReferenceSimulation {
   explicit ReferenceSimulation(const scene::Scene& scene);
   ~ReferenceSimulation();
 
-  /// One internal step of scene.dt.
+  /// One internal step of scene.dt (MultiBodyStepper: stepSimulation without the collision and
+  /// constraint machinery this world does not use).
   void step();
   double time() const { return t_s_; }
 
@@ -54,6 +56,7 @@ class ReferenceSimulation {
   std::unique_ptr<TickHooks> hooks_;
   std::unique_ptr<HydroPlugin> hydro_;
   std::unique_ptr<JointDrive> drive_;
+  std::unique_ptr<MultiBodyStepper> stepper_;
   double t_s_ = 0.0;
 };
 

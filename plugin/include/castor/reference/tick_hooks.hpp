@@ -22,6 +22,9 @@ class TickHooks {
   TickHooks& operator=(const TickHooks&) = delete;
 
   void add(Hook hook) { hooks_.push_back(std::move(hook)); }
+  /// Runs every hook in order, then a previous pre-tick callback, for one internal step of dt_s
+  /// and advances the time: what the world's callback does (MultiBodyStepper calls it directly).
+  void run(double dt_s);
   /// Simulated time at the start of the next internal step, s.
   double time() const { return time_s_; }
 
