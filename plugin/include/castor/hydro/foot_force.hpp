@@ -4,7 +4,7 @@
 //   lift  F_L = 1/2 rho C_L(alpha) A |v_rel|^2, perpendicular to v_rel, in the plane of v_rel and
 //         the foot normal, on the side away from the normal's downstream face
 // with v_rel = v_foot - v_current and alpha the angle between the foot plane and v_rel.
-// For the flat plate the sum is the normal force -rho A (n.v)|n.v| n.
+// For the flat plate the sum is normal to the plate: -rho A |v_rel| (n.v_rel) n (C_N = 2 sin alpha).
 
 #include "castor/core/types.hpp"
 #include "castor/hydro/foot_coefficients.hpp"

@@ -1,0 +1,15 @@
+castor_add_test(castor_core_tests
+  SOURCES
+    test_foot_force.cpp
+    test_foot_coefficients.cpp
+    test_body_cfd_fit.cpp
+    test_hull_damping.cpp
+    test_added_mass.cpp
+    test_current.cpp
+    test_euler.cpp
+    test_gait.cpp
+    test_kinematics.cpp
+    test_urdf_loader.cpp
+    test_triangle_mesh.cpp
+    test_scene_loader.cpp
+  LIBS castor::core)

@@ -1,0 +1,111 @@
+// Tests plugin/src/gait/gait.cpp: analytic joint trajectories and the web schedule.
+#include "castor/gait/gait.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace castor::gait;
+
+namespace {
+
+GaitParams params(GaitType type, double d = 0.43) {
+  GaitParams p;
+  p.type = type;
+  p.frequency_hz = 1.17;
+  p.power_stroke_fraction = d;
+  p.ramp_cycles = 1.3;
+  p.leg_phase_offset_rad = 0.9;
+  return p;
+}
+
+std::vector<JointMotion> joints() {
+  return {{0.1, 0.52, 0.0, 0}, {0.3, 0.41, 0.7, 0}, {0.1, 0.52, 0.0, 1}, {-0.2, 0.0, 0.0, -1}};
+}
+
+}  // namespace
+
+TEST(Gait, RatesAndAccelerationsAreDerivativesOfAngles) {
+  const Gait g(params(GaitType::alternate), joints());
+  const double h = 1e-6;
+  for (std::size_t j = 0; j < 3; ++j)
+    for (double t : {0.3, 1.0, 2.71, 5.5}) {
+      const JointTarget a = g.joint(j, t - h), b = g.joint(j, t), c = g.joint(j, t + h);
+      EXPECT_NEAR((c.q_rad - a.q_rad) / (2 * h), b.qd_radps, 1e-6 * std::max(1.0, std::abs(b.qd_radps)));
+      EXPECT_NEAR((c.qd_radps - a.qd_radps) / (2 * h), b.qdd_radps2, 1e-5 * std::max(1.0, std::abs(b.qdd_radps2)));
+    }
+}
+
+TEST(Gait, StartsAtRestAtTheOffsetsAndReachesFullAmplitude) {
+  const Gait g(params(GaitType::alternate), joints());
+  for (std::size_t j = 0; j < 4; ++j) {
+    const JointTarget t0 = g.joint(j, 0.0);
+    EXPECT_DOUBLE_EQ(t0.q_rad, joints()[j].offset_rad);
+    EXPECT_EQ(t0.qd_radps, 0.0);
+  }
+  double lo = 1e9, hi = -1e9;
+  for (double t = 3.0; t < 5.0; t += 1e-3) {
+    lo = std::min(lo, g.joint(0, t).q_rad);
+    hi = std::max(hi, g.joint(0, t).q_rad);
+  }
+  EXPECT_NEAR(hi - lo, 2 * 0.52, 1e-5);
+}
+
+TEST(Gait, PowerStrokeTakesTheGivenFractionOfTheCycle) {
+  for (double d : {0.35, 0.43, 0.5, 0.62}) {
+    const Gait g(params(GaitType::synchronous, d), joints());
+    // Leg 0's hip has lag 0: it rises (power stroke) from its minimum to its maximum.
+    const double T = 1.0 / 1.17;
+    double t_min = 0, t_max = 0, q_min = 1e9, q_max = -1e9;
+    for (double t = 5 * T; t < 6 * T; t += T / 20000) {
+      const double q = g.joint(0, t).q_rad;
+      if (q < q_min) q_min = q, t_min = t;
+      if (q > q_max) q_max = q, t_max = t;
+    }
+    double rise = std::fmod(t_max - t_min + T, T) / T;
+    EXPECT_NEAR(rise, d, 1e-3) << "d = " << d;
+  }
+}
+
+TEST(Gait, AlternateLegsAreHalfACycleApartAndSynchronousInPhase) {
+  const double T = 1.0 / 1.17;
+  const Gait alt(params(GaitType::alternate), joints());
+  const Gait syn(params(GaitType::synchronous), joints());
+  for (double t : {3.1, 4.4}) {
+    EXPECT_NEAR(alt.joint(2, t).q_rad, alt.joint(0, t + T / 2).q_rad, 1e-12);
+    EXPECT_NEAR(syn.joint(2, t).q_rad, syn.joint(0, t).q_rad, 1e-12);
+  }
+  const Gait off(params(GaitType::phase_offset), joints());
+  EXPECT_NEAR(off.joint(2, 4.0).q_rad, off.joint(0, 4.0 - 0.9 / (2 * M_PI * 1.17)).q_rad, 1e-12);
+}
+
+TEST(Gait, HeldJointsAndGaitNoneStayAtOffsets) {
+  const Gait g(params(GaitType::alternate), joints());
+  EXPECT_DOUBLE_EQ(g.joint(3, 2.2).q_rad, -0.2);
+  const Gait none(params(GaitType::none), joints());
+  EXPECT_DOUBLE_EQ(none.joint(0, 2.2).q_rad, 0.1);
+  EXPECT_EQ(none.joint(0, 2.2).qd_radps, 0.0);
+}
+
+TEST(Gait, WebExtendsInThePowerStrokeAndSwitchesSmoothly) {
+  const Gait g(params(GaitType::synchronous, 0.45), joints());
+  const double T = 1.0 / 1.17;
+  EXPECT_NEAR(g.webExtension(0, 10 * T + 0.2 * T), 1.0, 1e-12);
+  EXPECT_NEAR(g.webExtension(0, 10 * T + 0.7 * T), 0.0, 1e-12);
+  EXPECT_NEAR(g.webExtension(0, 10 * T + 0.45 * T), 0.5, 1e-12);
+  // No jumps: the largest change between samples 1e-4 cycles apart is tiny.
+  double max_step = 0.0, prev = g.webExtension(0, 0.0);
+  for (double t = 0.0; t < 3 * T; t += 1e-4 * T) {
+    const double s = g.webExtension(0, t);
+    max_step = std::max(max_step, std::abs(s - prev));
+    prev = s;
+  }
+  EXPECT_LT(max_step, 0.01);
+  EXPECT_DOUBLE_EQ(webArea(0.0016, 0.0048, 0.5), 0.0032);
+}
+
+TEST(Gait, PowerStrokeFractionRangeIsWhereTheWarpIsMonotone) {
+  EXPECT_GT(minPowerStrokeFraction(), 0.25);
+  EXPECT_LT(minPowerStrokeFraction(), 0.35);
+  EXPECT_NEAR(minPowerStrokeFraction() + maxPowerStrokeFraction(), 1.0, 1e-12);
+}

@@ -1,0 +1,110 @@
+// Tests plugin/src/scene/scene_loader.cpp: the shipped scenes, overrides and validation.
+#include "castor/scene/scene_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "castor/core/errors.hpp"
+
+using namespace castor;
+using namespace castor::scene;
+
+namespace {
+
+const std::string kScenes = std::string(CASTOR_SOURCE_DIR) + "/scenes/";
+
+std::string errorOf(const std::vector<Override>& o, const std::string& file = "alternate.toml") {
+  try {
+    loadScene(kScenes + file, o);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(SceneLoader, ShippedScenesLoad) {
+  const Scene alt = loadScene(kScenes + "alternate.toml");
+  const Scene syn = loadScene(kScenes + "synchronous.toml");
+  EXPECT_EQ(alt.gait.type, gait::GaitType::alternate);
+  EXPECT_EQ(syn.gait.type, gait::GaitType::synchronous);
+  EXPECT_DOUBLE_EQ(alt.duration_s, 40.0);
+  EXPECT_EQ(alt.feet.size(), 2u);
+  EXPECT_EQ(alt.link_buoyancy.size(), alt.robot.links.size());
+  // Neutral buoyancy: the meshes displace the robot's mass of water (physics.md 4.3).
+  double volume = 0.0;
+  for (const auto& b : alt.link_buoyancy) volume += b.volume_m3;
+  EXPECT_NEAR(volume * alt.density_kgm3, alt.robot.totalMass_kg(), 1e-3);
+  // The centre of buoyancy of the hull is above the body's centre of mass.
+  EXPECT_GT(alt.link_buoyancy[0].centre_L.z(), 0.0);
+}
+
+TEST(SceneLoader, OverridesReplaceValuesOfAnyType) {
+  const Scene s = loadScene(kScenes + "alternate.toml", {parseOverride("gait.frequency=1.3"), parseOverride("hydro.feet=false"),
+                                                          parseOverride("fluid.current=[0.1, 0, 0]"),
+                                                          parseOverride("gait.type=synchronous")});
+  EXPECT_DOUBLE_EQ(s.gait.frequency_hz, 1.3);
+  EXPECT_FALSE(s.feet_forces);
+  EXPECT_DOUBLE_EQ(s.current.mean_W.x(), 0.1);
+  EXPECT_EQ(s.gait.type, gait::GaitType::synchronous);
+  EXPECT_NE(s.as_run_json.find("1.3"), std::string::npos);
+}
+
+TEST(SceneLoader, ErrorsNameTheFileTheKeyAndWhatWasExpected) {
+  std::string e = errorOf({parseOverride("gait.frequency=-1")});
+  EXPECT_NE(e.find("--set gait.frequency=-1"), std::string::npos) << e;
+  EXPECT_NE(e.find("> 0"), std::string::npos) << e;
+  e = errorOf({parseOverride("gait.frequncy=1")});
+  EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'gait.frequency'"), std::string::npos) << e;
+  e = errorOf({parseOverride("simulation.dt=\"fast\"")});
+  EXPECT_NE(e.find("found a string"), std::string::npos) << e;
+  e = errorOf({parseOverride("simulation.dt=nan")});
+  EXPECT_NE(e.find("simulation.dt"), std::string::npos) << e;
+  e = errorOf({parseOverride("simulation.dt=50")});
+  EXPECT_NE(e.find("larger than simulation.duration"), std::string::npos) << e;
+  e = errorOf({parseOverride("simulation.dt=0.01")});
+  EXPECT_NE(e.find("too large for the joint drive"), std::string::npos) << e;
+  e = errorOf({parseOverride("fluid.density=0")});
+  EXPECT_NE(e.find("fluid.density"), std::string::npos) << e;
+  e = errorOf({parseOverride("feet.left_foot.area_extended=-0.1")});
+  EXPECT_NE(e.find("feet.left_foot.area_extended"), std::string::npos) << e;
+  e = errorOf({parseOverride("gait.type=trot")});
+  EXPECT_NE(e.find("\"alternate\""), std::string::npos) << e;
+  e = errorOf({parseOverride("robot.urdf=\"nowhere.urdf\"")});
+  EXPECT_NE(e.find("does not exist"), std::string::npos) << e;
+}
+
+TEST(SceneLoader, KeysFromTheBaseSceneAreReportedInTheBaseFile) {
+  // A bad value written in beaver.toml is reported there, with its line.
+  const std::string text = "extends = \"beaver.toml\"\n[gait]\ntype = \"alternate\"\nfrequency = 0\n";
+  try {
+    parseScene(text, "inline.toml", kScenes);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("inline.toml: gait.frequency (line 4)"), std::string::npos) << e.what();
+  }
+  try {
+    parseScene("extends = \"beaver.toml\"\n", "inline.toml", kScenes, {parseOverride("simulation.sample_rate=3")});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown key"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SceneLoader, TomlSyntaxErrorsGiveTheLine) {
+  try {
+    parseScene("[simulation]\nduration = \n", "broken.toml", ".");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("broken.toml: line 2"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SceneLoader, MalformedOverridesAreRejected) {
+  EXPECT_THROW(parseOverride("novalue"), InputError);
+  EXPECT_THROW(parseOverride("a..b=1"), InputError);
+  EXPECT_THROW(parseOverride("=1"), InputError);
+}

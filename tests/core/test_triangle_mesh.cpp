@@ -1,0 +1,104 @@
+// Tests plugin/src/mesh/triangle_mesh.cpp: volume and centroid by the divergence theorem.
+#include "castor/mesh/triangle_mesh.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "castor/core/errors.hpp"
+
+using namespace castor;
+using namespace castor::mesh;
+
+namespace {
+
+TriangleMesh box(const Vec3& lo, const Vec3& hi) {
+  TriangleMesh m;
+  for (int i = 0; i < 8; ++i) m.vertices.emplace_back(i & 4 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 1 ? hi.z() : lo.z());
+  m.triangles = {{0, 1, 3}, {0, 3, 2}, {4, 6, 7}, {4, 7, 5}, {0, 4, 5}, {0, 5, 1},
+                 {2, 3, 7}, {2, 7, 6}, {0, 2, 6}, {0, 6, 4}, {1, 5, 7}, {1, 7, 3}};
+  return m;
+}
+
+TriangleMesh sphere(double r, const Vec3& c, int n_lat, int n_lon) {
+  TriangleMesh m;
+  m.vertices.push_back(c + Vec3(0, 0, r));
+  for (int i = 1; i < n_lat; ++i)
+    for (int j = 0; j < n_lon; ++j) {
+      const double th = M_PI * i / n_lat, ph = 2 * M_PI * j / n_lon;
+      m.vertices.push_back(c + r * Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)));
+    }
+  m.vertices.push_back(c + Vec3(0, 0, -r));
+  auto ring = [&](int i, int j) { return 1 + (i - 1) * n_lon + (j % n_lon); };
+  for (int j = 0; j < n_lon; ++j) m.triangles.push_back({0, ring(1, j), ring(1, j + 1)});
+  for (int i = 1; i < n_lat - 1; ++i)
+    for (int j = 0; j < n_lon; ++j) {
+      m.triangles.push_back({ring(i, j), ring(i + 1, j), ring(i + 1, j + 1)});
+      m.triangles.push_back({ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)});
+    }
+  const int last = static_cast<int>(m.vertices.size()) - 1;
+  for (int j = 0; j < n_lon; ++j) m.triangles.push_back({last, ring(n_lat - 1, j + 1), ring(n_lat - 1, j)});
+  return m;
+}
+
+void writeObj(const std::string& path, const TriangleMesh& m) {
+  std::ofstream f(path);
+  for (const Vec3& v : m.vertices) f << "v " << v.x() << " " << v.y() << " " << v.z() << "\n";
+  for (const auto& t : m.triangles) f << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+}
+
+}  // namespace
+
+TEST(MeshVolume, BoxMatchesItsFormula) {
+  const TriangleMesh m = box(Vec3(-0.13, 0.02, -0.4), Vec3(0.21, 0.37, 0.05));
+  EXPECT_EQ(closednessProblem(m), "");
+  const VolumeProperties p = volumeProperties(m);
+  EXPECT_NEAR(p.volume_m3, 0.34 * 0.35 * 0.45, 1e-14);
+  EXPECT_TRUE(p.centroid.isApprox(Vec3(0.04, 0.195, -0.175), 1e-12));
+}
+
+TEST(MeshVolume, SphereConvergesToItsFormula) {
+  const double r = 0.17;
+  const Vec3 c(0.3, -0.1, 0.05);
+  const VolumeProperties coarse = volumeProperties(sphere(r, c, 16, 32));
+  const VolumeProperties fine = volumeProperties(sphere(r, c, 64, 128));
+  const double exact = 4.0 / 3.0 * M_PI * r * r * r;
+  EXPECT_LT(std::abs(fine.volume_m3 - exact), std::abs(coarse.volume_m3 - exact));
+  EXPECT_NEAR(fine.volume_m3, exact, 2e-3 * exact);
+  EXPECT_TRUE(fine.centroid.isApprox(c, 1e-9));
+}
+
+TEST(MeshVolume, OpenOrMisorientedMeshesAreRejected) {
+  TriangleMesh m = box(Vec3::Zero(), Vec3::Ones());
+  m.triangles.pop_back();
+  EXPECT_NE(closednessProblem(m).find("not closed"), std::string::npos);
+  TriangleMesh flipped = box(Vec3::Zero(), Vec3::Ones());
+  std::swap(flipped.triangles[0][1], flipped.triangles[0][2]);
+  EXPECT_NE(closednessProblem(flipped), "");
+}
+
+TEST(MeshVolume, LoadsFilesAndNamesThemInErrors) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string closed = (dir / "castor_box.obj").string(), open = (dir / "castor_open.obj").string();
+  writeObj(closed, box(Vec3(0, 0, 0), Vec3(0.1, 0.2, 0.3)));
+  TriangleMesh m = box(Vec3::Zero(), Vec3::Ones());
+  m.triangles.resize(10);
+  writeObj(open, m);
+  EXPECT_NEAR(closedMeshVolume(closed).volume_m3, 0.006, 1e-9);
+  EXPECT_NEAR(closedMeshVolume(closed, Vec3(2, 1, 1)).volume_m3, 0.012, 1e-9);
+  try {
+    closedMeshVolume(open);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(open), std::string::npos);
+  }
+  EXPECT_THROW(closedMeshVolume((dir / "castor_missing.obj").string()), InputError);
+}
+
+TEST(MeshVolume, ShippedHullIsClosed) {
+  const VolumeProperties p = closedMeshVolume(std::string(CASTOR_SOURCE_DIR) + "/meshes/body.obj");
+  EXPECT_GT(p.volume_m3, 0.003);
+  EXPECT_LT(p.volume_m3, 0.0042);
+}

@@ -1,0 +1,70 @@
+// Tests plugin/src/robot/urdf_loader.cpp: URDF parsing and validation.
+#include "castor/robot/urdf_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include "castor/core/errors.hpp"
+
+using namespace castor;
+using namespace castor::robot;
+
+namespace {
+
+std::string urdfLink(const std::string& name, const std::string& inertia = "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"",
+                 double mass = 1.0) {
+  return "<link name=\"" + name + "\"><inertial><mass value=\"" + std::to_string(mass) + "\"/><inertia " + inertia +
+         "/></inertial></link>";
+}
+std::string urdfJoint(const std::string& name, const std::string& type, const std::string& parent, const std::string& child) {
+  return "<joint name=\"" + name + "\" type=\"" + type + "\"><parent link=\"" + parent + "\"/><child link=\"" + child +
+         "\"/><origin xyz=\"0 0 -0.1\"/><axis xyz=\"0 1 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>";
+}
+std::string urdfRobot(const std::string& body) { return "<robot name=\"r\">" + body + "</robot>"; }
+
+std::string errorOf(const std::string& xml) {
+  try {
+    parseUrdf(xml, "test.urdf", ".");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(UrdfLoader, LoadsTheShippedRobot) {
+  const RobotModel m = loadUrdf(std::string(CASTOR_SOURCE_DIR) + "/meshes/beaver.urdf");
+  EXPECT_EQ(m.links[0].name, "body");
+  EXPECT_EQ(m.joints.size(), 10u);
+  EXPECT_NEAR(m.totalMass_kg(), 4.2, 1e-9);  // paper sec. 2.1
+  for (std::size_t j = 0; j < m.joints.size(); ++j) {
+    EXPECT_EQ(m.joints[j].child_link, static_cast<int>(j) + 1);
+    EXPECT_LT(m.joints[j].parent_link, m.joints[j].child_link);
+    EXPECT_TRUE(m.joints[j].axis_J.isApprox(Vec3::UnitY()));  // lateral axes (physics.md 1)
+  }
+  EXPECT_GE(m.jointIndex("left_ankle"), 0);
+  EXPECT_FALSE(m.links[0].visuals.empty());
+}
+
+TEST(UrdfLoader, FixedJointsAreMergedIntoTheParent) {
+  const std::string xml = urdfRobot(urdfLink("a") + urdfJoint("f", "fixed", "a", "b") + urdfLink("b", "ixx=\"0.02\" ixy=\"0\" ixz=\"0\" iyy=\"0.02\" iyz=\"0\" izz=\"0.02\"", 3.0));
+  const RobotModel m = parseUrdf(xml, "t.urdf", ".");
+  ASSERT_EQ(m.links.size(), 1u);
+  EXPECT_NEAR(m.links[0].inertial.mass_kg, 4.0, 1e-12);
+  EXPECT_TRUE(m.links[0].inertial.com_L.isApprox(Vec3(0, 0, -0.075), 1e-12));
+  // Parallel axis: 0.01 + 1 (0.075)^2 + 0.02 + 3 (0.025)^2 about x.
+  EXPECT_NEAR(m.links[0].inertial.inertia_com_L(0, 0), 0.01 + 0.075 * 0.075 + 0.02 + 3 * 0.025 * 0.025, 1e-12);
+}
+
+TEST(UrdfLoader, RejectsBadRobotsWithAMessage) {
+  EXPECT_NE(errorOf("<robot name=\"r\"><link name=\"a\"></robot>").find("not a valid URDF"), std::string::npos);
+  EXPECT_NE(errorOf(urdfRobot(urdfLink("a") + urdfJoint("j", "revolute", "a", "missing"))).find("test.urdf"), std::string::npos);
+  EXPECT_NE(errorOf(urdfRobot(urdfLink("a", "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"", 0.0))).find("mass"),
+            std::string::npos);
+  EXPECT_NE(errorOf(urdfRobot(urdfLink("a", "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"-0.01\" iyz=\"0\" izz=\"0.01\""))).find("positive definite"),
+            std::string::npos);
+  EXPECT_NE(errorOf(urdfRobot(urdfLink("a", "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.05\""))).find("triangle"),
+            std::string::npos);
+  EXPECT_NE(errorOf(urdfRobot(urdfLink("a") + urdfJoint("p", "prismatic", "a", "b") + urdfLink("b"))).find("prismatic"), std::string::npos);
+  EXPECT_NE(errorOf(urdfRobot("<link name=\"a\"/>")).find("no <inertial>"), std::string::npos);
+}
