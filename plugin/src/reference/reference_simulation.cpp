@@ -72,6 +72,9 @@ ReferenceSimulation::ReferenceSimulation(const scene::Scene& sc)
     const gait::JointTarget d = gait_.joint(j, 0.0);
     robot_->setJointState(static_cast<int>(j), d.q_rad, d.qd_radps);
   }
+  // The scene's initial velocity is the body frame origin's; Bullet's base velocity is its
+  // centre of mass's, the same while the body is not rotating.
+  robot_->multiBody()->setBaseVel(bt::toBt(sc.initial_velocity_W));
   world_->addMultiBody(robot_->multiBody());
 
   hooks_ = std::make_unique<TickHooks>(*world_);
@@ -84,7 +87,7 @@ ReferenceSimulation::ReferenceSimulation(const scene::Scene& sc)
   drive_ = std::make_unique<JointDrive>(*robot_, gait_, dc, hydro_.get());
   // Order matters: the drive's feed-forward uses the wrenches the plugin has just computed.
   hooks_->add([this](double t, double dt) { hydro_->apply(t, dt); });
-  hooks_->add([this](double t, double dt) { drive_->apply(t, dt); });
+  if (sc.drive.enabled) hooks_->add([this](double t, double dt) { drive_->apply(t, dt); });
 }
 
 ReferenceSimulation::~ReferenceSimulation() {

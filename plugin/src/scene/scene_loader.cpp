@@ -231,6 +231,7 @@ Scene parseScene(const std::string& toml_text, const std::string& source_name, c
     sc.initial_attitude = {rpy.x() * kDeg, rpy.y() * kDeg, rpy.z() * kDeg};
     if (std::abs(rpy.y()) >= 89.0) rob.fail("initial_rpy_deg", "pitch must be within (-89, 89) degrees (Z-Y-X Euler singularity)");
   }
+  sc.initial_velocity_W = rob.vec3("initial_velocity", Vec3::Zero(), Range::any());
   rob.finish();
   const robot::RobotModel& model = sc.robot;
 
@@ -397,6 +398,7 @@ Scene parseScene(const std::string& toml_text, const std::string& source_name, c
 
   // [drive]
   if (auto dr = top.optionalTable("drive")) {
+    sc.drive.enabled = dr->boolean("enabled", sc.drive.enabled);
     sc.drive.bandwidth_hz = dr->number("bandwidth_hz", sc.drive.bandwidth_hz, Range::positive());
     sc.drive.damping_ratio = dr->number("damping_ratio", sc.drive.damping_ratio, Range::closed(0.1, 5.0));
     sc.drive.feedforward = dr->boolean("feedforward", sc.drive.feedforward);

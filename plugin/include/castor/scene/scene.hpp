@@ -46,6 +46,7 @@ struct LinkBuoyancy {
 };
 
 struct DriveSpec {
+  bool enabled = true;         // false: joints are free (passive), e.g. for conservation checks
   double bandwidth_hz = 40.0;  // closed-loop natural frequency of each joint's PD
   double damping_ratio = 1.0;
   bool feedforward = true;     // inverse-dynamics feed-forward torque
@@ -88,6 +89,7 @@ struct Scene {
   bool fixed_base = false;
   Vec3 initial_position_W = Vec3::Zero();
   EulerZYX initial_attitude;
+  Vec3 initial_velocity_W = Vec3::Zero();  // of the body frame origin, m/s
 
   // [fluid]
   double density_kgm3 = 1000.0;

@@ -1,0 +1,133 @@
+// Tests plugin/src/reference/hydro_plugin.cpp, bullet_robot.cpp and tick_hooks.cpp: the plugin
+// in a user's own Bullet world, its hook running every internal step, and the link velocities it
+// reads agreeing with an independent Newton-Euler outward pass.
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <gtest/gtest.h>
+
+#include "castor/dynamics/newton_euler.hpp"
+#include "castor/reference/hydro_plugin.hpp"
+#include "castor/reference/tick_hooks.hpp"
+#include "world_fixture.hpp"
+
+using namespace castor;
+using namespace castor::reference;
+
+namespace {
+
+struct UserWorld {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+};
+
+int g_user_callback_calls = 0;
+void userCallback(btDynamicsWorld*, btScalar) { ++g_user_callback_calls; }
+
+}  // namespace
+
+TEST(HydroPlugin, RunsBeforeEveryInternalStepAndKeepsTheUsersCallback) {
+  const scene::Scene sc = test::sceneWith({});
+  UserWorld w;
+  int user_data = 42;
+  w.world.setInternalTickCallback(&userCallback, &user_data, /*isPreTick=*/true);
+  BulletRobot robot(sc.robot, false, robot::Pose::Identity());
+  w.world.addMultiBody(robot.multiBody());
+  {
+    TickHooks hooks(w.world);
+    HydroPlugin hydro(robot, HydroConfig{});
+    int calls = 0;
+    hooks.add([&](double t, double dt) {
+      hydro.apply(t, dt);
+      ++calls;
+    });
+    g_user_callback_calls = 0;
+    w.world.stepSimulation(4 * 0.001, 4, 0.001);  // four internal substeps
+    EXPECT_EQ(calls, 4);
+    EXPECT_EQ(g_user_callback_calls, 4);
+    EXPECT_NEAR(hooks.time(), 0.004, 1e-15);
+    EXPECT_EQ(w.world.getWorldUserInfo(), &user_data);
+  }
+  w.world.removeMultiBody(robot.multiBody());
+}
+
+TEST(BulletRobot, LinkVelocitiesAgreeWithNewtonEulerKinematics) {
+  const scene::Scene sc = test::sceneWith({});
+  robot::Pose T = robot::Pose::Identity();
+  T.linear() = rotationFromEuler({0.2, -0.3, 0.7});
+  T.translation() = Vec3(0.3, -0.2, 0.1);
+  BulletRobot robot(sc.robot, false, T);
+  const auto n = static_cast<Eigen::Index>(sc.robot.numJoints());
+  Eigen::VectorXd q(n), qd(n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    q[j] = 0.1 * static_cast<double>(j) - 0.3;
+    qd[j] = 0.7 - 0.13 * static_cast<double>(j);
+    robot.setJointState(static_cast<int>(j), q[j], qd[j]);
+  }
+  robot.multiBody()->setBaseVel(btVector3(0.11, -0.05, 0.02));
+  robot.multiBody()->setBaseOmega(btVector3(0.3, 0.2, -0.4));
+  std::vector<LinkState> states;
+  robot.linkStates(states);
+
+  dynamics::BaseMotion base;
+  base.T_W_root = robot.rootPose_W();
+  base.v_W = robot.rootOriginVelocity_W();
+  base.omega_W = robot.rootOmega_W();
+  dynamics::NewtonEuler ne(sc.robot);
+  ne.kinematics(base, q, qd, Eigen::VectorXd::Zero(n));
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const dynamics::LinkKinematics& k = ne.links()[i];
+    EXPECT_TRUE(states[i].T_W_P.translation().isApprox(k.p_com_W, 1e-12)) << sc.robot.links[i].name;
+    EXPECT_TRUE(states[i].v_W.isApprox(k.v_com_W, 1e-12)) << sc.robot.links[i].name;
+    EXPECT_TRUE(states[i].omega_W.isApprox(k.omega_W, 1e-12)) << sc.robot.links[i].name;
+    const Mat3 R_WL = states[i].T_W_P.linear() * robot.T_LP(static_cast<int>(i)).linear().transpose();
+    EXPECT_TRUE(R_WL.isApprox(k.T_W.linear(), 1e-12)) << sc.robot.links[i].name;
+  }
+}
+
+TEST(HydroPlugin, FootWrenchIsTheForceLawAtTheFootsVelocity) {
+  const scene::Scene sc = test::sceneWith({});
+  BulletRobot robot(sc.robot, true, robot::Pose::Identity());
+  const int ankle = sc.robot.jointIndex("left_ankle");
+  robot.setJointState(ankle, 0.3, 2.1);
+  HydroConfig cfg;
+  cfg.density_kgm3 = 1003.0;
+  cfg.current.mean_W = Vec3(0.05, 0.02, 0.0);
+  HydroConfig::Foot foot;
+  foot.link = sc.robot.linkIndex("left_foot");
+  foot.geometry_L = sc.feet[0].geometry;
+  foot.geometry_L.centre_L = Vec3(0.004, 0.002, -0.05);  // off the centre of mass, so moments differ
+  foot.geometry_L.blade_elements = 3;
+  foot.area_m2 = [](double) { return 0.0041; };
+  cfg.feet.push_back(foot);
+  HydroPlugin plugin(robot, cfg);
+  plugin.compute(0.0, 0.001);
+
+  // Independent: the foot rotates about the ankle at 2.1 rad/s; evaluate the force law there.
+  dynamics::NewtonEuler ne(sc.robot);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(10), qd = Eigen::VectorXd::Zero(10);
+  q[ankle] = 0.3;
+  qd[ankle] = 2.1;
+  ne.kinematics(dynamics::BaseMotion{}, q, qd, Eigen::VectorXd::Zero(10));
+  const dynamics::LinkKinematics& k = ne.links()[static_cast<std::size_t>(foot.link)];
+  RigidState s;
+  s.p_W = k.T_W.translation();
+  s.R_WL = k.T_W.linear();
+  s.omega_W = k.omega_W;
+  s.v_W = k.v_com_W + k.omega_W.cross(k.T_W.translation() - k.p_com_W);  // velocity of the link origin
+  const hydro::FootLoad expected = hydro::footLoad(foot.geometry_L, s, cfg.current.mean_W, 0.0041, 1003.0, foot.law);
+  const Wrench& got = plugin.linkWrenches_W()[static_cast<std::size_t>(foot.link)];
+  ASSERT_GT(expected.wrench_W.force_N.norm(), 0.01);
+  EXPECT_TRUE(got.force_N.isApprox(expected.wrench_W.force_N, 1e-12));
+  // Moments: the plugin's is about the centre of mass, the law's about the link origin.
+  const Vec3 r_origin_com = k.p_com_W - k.T_W.translation();
+  const Vec3 expected_moment = expected.wrench_W.moment_Nm - r_origin_com.cross(expected.wrench_W.force_N);
+  ASSERT_GT(expected_moment.norm(), 1e-4);
+  EXPECT_TRUE(got.moment_Nm.isApprox(expected_moment, 1e-12));
+}

@@ -1,0 +1,95 @@
+// Tests plugin/src/app/run.cpp: outputs of a run, determinism, divergence, and the paper's
+// qualitative findings on the shipped scenes (issue 2, "What the defaults must show").
+#include "castor/app/run.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "world_fixture.hpp"
+
+using namespace castor;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string readAll(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+nlohmann::json runAndSummarise(const scene::Scene& sc, const std::string& dir) {
+  app::RunOptions opt;
+  opt.out_dir = (fs::temp_directory_path() / dir).string();
+  opt.progress = false;
+  fs::remove_all(opt.out_dir);
+  app::runScene(sc, opt);
+  return nlohmann::json::parse(readAll(fs::path(opt.out_dir) / "summary.json"));
+}
+
+}  // namespace
+
+TEST(Run, WritesTheDocumentedColumnsAndSummary) {
+  const scene::Scene sc = test::sceneWith({"simulation.duration=3", "analysis.settle_time=1"});
+  const nlohmann::json s = runAndSummarise(sc, "castor_run_columns");
+  const std::string csv = readAll(fs::temp_directory_path() / "castor_run_columns" / "reference.csv");
+  EXPECT_EQ(csv.rfind("t,x,y,z,roll,pitch,yaw,u,v,w,p,q,r,q_", 0), 0u);
+  EXPECT_NE(csv.find(",q_left_hip_rad,"), std::string::npos);
+  EXPECT_NE(csv.find("tau_left_ankle_Nm"), std::string::npos);
+  EXPECT_NE(csv.find("left_foot_drag_x_W_N"), std::string::npos);
+  const auto lines = std::count(csv.begin(), csv.end(), '\n');
+  EXPECT_EQ(lines, 1 + 301);  // header + t = 0 ... 3 s at 100 Hz
+  EXPECT_EQ(s["status"], "completed");
+  for (const char* k : {"roll", "pitch", "yaw"}) EXPECT_TRUE(s["reference"]["amplitude_deg"].contains(k));
+  EXPECT_TRUE(s["reference"].contains("mean_speed_mps"));
+  EXPECT_TRUE(s["reference"].contains("max_tracking_error_rad"));
+  EXPECT_GT(s["reference"]["steps_per_second"].get<double>(), 0.0);
+  EXPECT_EQ(s["scene"]["simulation"]["duration"], 3);
+  EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "castor_run_columns" / "reference.csv.partial"));
+}
+
+TEST(Run, SameSceneTwiceGivesByteIdenticalData) {
+  const scene::Scene sc = test::sceneWith({"simulation.duration=4", "analysis.settle_time=1"});
+  runAndSummarise(sc, "castor_run_det_a");
+  runAndSummarise(sc, "castor_run_det_b");
+  const std::string a = readAll(fs::temp_directory_path() / "castor_run_det_a" / "reference.csv");
+  const std::string b = readAll(fs::temp_directory_path() / "castor_run_det_b" / "reference.csv");
+  ASSERT_GT(a.size(), 1000u);
+  EXPECT_TRUE(a == b);
+}
+
+TEST(Run, ADivergingRunStopsAndKeepsItsData) {
+  const scene::Scene sc = test::sceneWith({"simulation.duration=5", "analysis.settle_time=1", "body.tow_force=[200, 0, 0]",
+                                           "limits.max_speed=1.5"});
+  const nlohmann::json s = runAndSummarise(sc, "castor_run_div");
+  EXPECT_EQ(s["status"], "diverged");
+  EXPECT_NE(s["message"].get<std::string>().find("speed"), std::string::npos) << s["message"];
+  const double t_stop = s["simulated_time_s"];
+  EXPECT_GT(t_stop, 0.0);
+  EXPECT_LT(t_stop, 5.0);
+  const std::string csv = readAll(fs::temp_directory_path() / "castor_run_div" / "reference.csv");
+  EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 2);
+}
+
+TEST(Run, ShippedScenesShowThePapersFindings) {
+  // Alternate swims forward swinging most in yaw; synchronous swims forward swinging most in
+  // pitch; posture bounded to a few degrees; speed a few tenths of a metre per second.
+  const nlohmann::json alt = runAndSummarise(test::sceneWith({}, "alternate.toml"), "castor_run_alt")["reference"];
+  const nlohmann::json syn = runAndSummarise(test::sceneWith({}, "synchronous.toml"), "castor_run_syn")["reference"];
+  const auto amp = [](const nlohmann::json& r, const char* k) { return r["amplitude_deg"][k].get<double>(); };
+  EXPECT_GT(amp(alt, "yaw"), amp(alt, "roll"));
+  EXPECT_GT(amp(alt, "yaw"), amp(alt, "pitch"));
+  EXPECT_GT(amp(syn, "pitch"), amp(syn, "roll"));
+  EXPECT_GT(amp(syn, "pitch"), amp(syn, "yaw"));
+  for (const nlohmann::json* r : {&alt, &syn}) {
+    for (const char* k : {"roll", "pitch", "yaw"}) EXPECT_LT(amp(*r, k), 15.0) << k;
+    EXPECT_GT((*r)["mean_speed_mps"].get<double>(), 0.1);
+    EXPECT_LT((*r)["mean_speed_mps"].get<double>(), 0.8);
+    EXPECT_LT((*r)["max_tracking_error_rad"].get<double>(), 0.01);
+  }
+}
