@@ -18,7 +18,9 @@ Sources of the numbers (see physics.md 1 and 6):
   inertia about the body's centre of mass, diag(0.21, 0.28, 0.32) kg m^2 (eq. 3-32). These are
   about ten times what a uniform shell of this size would have; we keep the paper's values so the
   theory's M_RB options agree with the URDF.
-- centre of buoyancy of the body 10 mm above its centre of mass (physics.md 4.3), and shifted
+- centre of buoyancy of the body 30 mm above its centre of mass (physics.md 4.3: batteries and
+  motors low in the hull, foam high; with the limbs' net weight the whole robot's metacentric
+  height is about 6 cm, which keeps the mean pitch within a degree while paddling), and shifted
   along x so the whole robot floats level with its joints at the gait offsets of
   scenes/beaver.toml (read from that file: regenerate after changing them).
 """
@@ -33,7 +35,7 @@ RHO_WATER = 1000.0  # kg/m^3, neutral buoyancy is computed for fresh water
 
 TOTAL_MASS = 4.2
 BODY_LENGTH, BODY_WIDTH = 0.280, 0.200
-BODY_CB_ABOVE_CM = 0.010
+BODY_CB_ABOVE_CM = 0.030
 PAPER_INERTIA = (0.21, 0.28, 0.32)  # (3-32), rotational part
 
 HIND_THIGH, HIND_CALF = 0.132, 0.138
