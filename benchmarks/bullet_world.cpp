@@ -41,6 +41,7 @@ Swimmer::Swimmer(const scene::Scene& sc, btMultiBodyDynamicsWorld& world, refere
     const gait::JointTarget d = gait_.joint(j, 0.0);
     robot_->setJointState(static_cast<int>(j), d.q_rad, d.qd_radps);
   }
+  robot_->multiBody()->setBaseVel(btVector3(sc.initial_velocity_W.x(), sc.initial_velocity_W.y(), sc.initial_velocity_W.z()));
   world.addMultiBody(robot_->multiBody());
   if (fluid) hydro_ = std::make_unique<reference::HydroPlugin>(*robot_, std::move(cfg));
   reference::DriveConfig dc;
@@ -51,7 +52,7 @@ Swimmer::Swimmer(const scene::Scene& sc, btMultiBodyDynamicsWorld& world, refere
   drive_ = std::make_unique<reference::JointDrive>(*robot_, gait_, dc, hydro_.get());
   // The plugin first: the drive's feed-forward uses the wrenches it has just computed.
   if (hydro_) hooks.add([h = hydro_.get()](double t, double dt) { h->apply(t, dt); });
-  hooks.add([d = drive_.get()](double t, double dt) { d->apply(t, dt); });
+  if (sc.drive.enabled) hooks.add([d = drive_.get()](double t, double dt) { d->apply(t, dt); });
 }
 
 Swimmer::~Swimmer() { world_.removeMultiBody(robot_->multiBody()); }
