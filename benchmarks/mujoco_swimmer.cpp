@@ -90,6 +90,8 @@ MuJoCoSwimmer::MuJoCoSwimmer(const scene::Scene& sc)
     : scene_(sc), gait_(sc.makeGait()), model_(sc.robot), rnea_(model_) {
   if (g_active) throw std::logic_error("MuJoCoSwimmer: MuJoCo's callbacks are global; one swimmer at a time");
   if (sc.fixed_base) throw std::invalid_argument("MuJoCoSwimmer: floating-base scenes only");
+  if (!sc.drive.enabled || !sc.drive.feedforward)
+    throw std::invalid_argument("MuJoCoSwimmer: the paper scenes' drive (enabled, with feed-forward) only");
   const reference::HydroConfig cfg = reference::hydroConfigFromScene(sc, gait_);
   added_mass_ = cfg.added_mass;
   added_mass_trans_kg_ = cfg.added_mass_trans_kg;
@@ -138,6 +140,7 @@ MuJoCoSwimmer::MuJoCoSwimmer(const scene::Scene& sc)
   const Vec3 p = sc.initial_position_W;
   const double root_qpos[7] = {p.x(), p.y(), p.z(), q_WB.w(), q_WB.x(), q_WB.y(), q_WB.z()};
   std::copy(root_qpos, root_qpos + 7, d_->qpos);
+  for (int k = 0; k < 3; ++k) d_->qvel[k] = sc.initial_velocity_W[k];  // the free joint's: body frame origin, world axes
   for (std::size_t j = 0; j < nj; ++j) {
     const gait::JointTarget t = gait_.joint(j, 0.0);
     d_->qpos[qpos_adr_[j]] = t.q_rad;
@@ -255,7 +258,6 @@ void MuJoCoSwimmer::driveTorques() {
     max_error_ = std::max(max_error_, std::abs(e));
     qdd_cmd_[j] = target.qdd_radps2 + w * w * e + 2.0 * z * w * ed;
   }
-  if (!scene_.drive.feedforward) throw std::logic_error("MuJoCoSwimmer: only the feed-forward drive of the paper scenes");
   const LinkFrame& root = links_[0];
   dynamics::BaseMotion base;
   base.T_W_root.linear() = root.R_WL;
