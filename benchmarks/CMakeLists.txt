@@ -33,3 +33,10 @@ if(CASTOR_BUILD_TESTS)
   target_compile_definitions(castor_bench_tests PRIVATE CASTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(castor_bench_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS castor_bench_tests)
 endif()
+
+# CI runs the whole suite once, briefly, so it cannot rot (it does not judge the speed). A
+# benchmark that reports an error (a diverged simulation) fails the test.
+if(CASTOR_BUILD_TESTS)
+  add_test(NAME castor_bench_smoke COMMAND castor_bench --benchmark_min_time=0.01)
+  set_tests_properties(castor_bench_smoke PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR OCCURRED" TIMEOUT 120 LABELS castor_bench)
+endif()

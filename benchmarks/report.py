@@ -1,0 +1,265 @@
+#!/usr/bin/python3
+"""Runs castor_bench (or reads its JSON), and writes the results table and scaling plots.
+
+    benchmarks/report.py --bench build/default/benchmarks/castor_bench \
+                         --castor build/default/tools/castor [--repetitions 5] [--min-time 0.5]
+    benchmarks/report.py --json results.json [--castor ...]
+
+Reads `castor_bench --benchmark_format=json` output, takes the median over repetitions of every
+benchmark (CPU time per step and the steps-per-second counters), and
+  - replaces the part of benchmarks/README.md between the results markers with a table of the
+    medians, the ratios to BM_MuJoCoStep and BM_BareBulletStep of the same run, the plugin's share
+    of a reference step, straight-line fits of the scaling benchmarks, and the machine;
+  - writes benchmarks/plots/{links_per_leg,robots,blade_elements}.png (time per step against N,
+    with the least-squares line through the points);
+  - with --castor, runs `castor run` on the paper scenes and reports reference.real_time_factor
+    from summary.json (the whole-run figure).
+Needs numpy and matplotlib: Debian's /usr/bin/python3 has them.
+"""
+
+import argparse
+import datetime
+import json
+import os
+import platform
+import re
+import statistics
+import subprocess
+import sys
+import tempfile
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+BEGIN, END = "<!-- results:begin -->", "<!-- results:end -->"
+TO_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
+
+
+def run_bench(bench, repetitions, min_time, out_path):
+    cmd = [bench, "--benchmark_format=json", f"--benchmark_repetitions={repetitions}",
+           f"--benchmark_min_time={min_time}", f"--benchmark_out={out_path}", "--benchmark_out_format=json"]
+    print("running:", " ".join(cmd), file=sys.stderr)
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+
+
+def medians(doc):
+    """name -> {cpu_ns, real_ns, counters..., n}: medians over the iteration runs of each benchmark."""
+    runs = {}
+    for b in doc["benchmarks"]:
+        if b.get("run_type") != "iteration":
+            continue
+        if b.get("error_occurred"):
+            raise SystemExit(f"{b['name']}: {b.get('error_message')}")
+        runs.setdefault(b["run_name"], []).append(b)
+    out = {}
+    skip = {"name", "family_index", "per_family_instance_index", "run_name", "run_type", "repetitions",
+            "repetition_index", "threads", "iterations", "time_unit", "label", "real_time", "cpu_time"}
+    for name, rs in runs.items():
+        scale = TO_NS[rs[0]["time_unit"]]
+        m = {"cpu_ns": statistics.median(r["cpu_time"] * scale for r in rs),
+             "real_ns": statistics.median(r["real_time"] * scale for r in rs), "n": len(rs),
+             "label": rs[0].get("label", "")}
+        for key in rs[0]:
+            if key not in skip and isinstance(rs[0][key], (int, float)):
+                m[key] = statistics.median(r[key] for r in rs)
+        out[name] = m
+    return out
+
+
+def family(res, prefix):
+    """[(N, median cpu ns)] of the benchmarks prefix/N, sorted by N."""
+    pts = []
+    for name, m in res.items():
+        mt = re.fullmatch(re.escape(prefix) + r"/(\d+)", name)
+        if mt:
+            pts.append((int(mt.group(1)), m["cpu_ns"]))
+    return sorted(pts)
+
+
+def linear_fit(pts):
+    """Least squares t = a + b N; returns a, b and the largest relative deviation of a point."""
+    n = np.array([p[0] for p in pts], float)
+    t = np.array([p[1] for p in pts], float)
+    b, a = np.polyfit(n, t, 1)
+    dev = np.max(np.abs(t - (a + b * n)) / t)
+    return a, b, dev
+
+
+def plot(pts, title, xlabel, path):
+    a, b, dev = linear_fit(pts)
+    n = np.array([p[0] for p in pts], float)
+    t = np.array([p[1] for p in pts], float) / 1e3
+    fig, ax = plt.subplots(figsize=(5.5, 3.8), dpi=120)
+    ax.plot(n, t, "o", label="median CPU time per step")
+    xs = np.linspace(0, n.max() * 1.05, 50)
+    ax.plot(xs, (a + b * xs) / 1e3, "-", label=f"fit {a / 1e3:.2f} + {b / 1e3:.3f} N us (max dev {100 * dev:.0f} %)")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("us per step")
+    ax.set_title(title)
+    ax.set_xlim(left=0)
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+    return a, b, dev
+
+
+def machine():
+    model = "unknown"
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    model = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    return {"nproc": os.cpu_count(), "cpu": model, "kernel": platform.release(),
+            "load": os.getloadavg() if hasattr(os, "getloadavg") else None}
+
+
+def whole_run(castor, scene, tmp):
+    out = os.path.join(tmp, os.path.basename(scene).replace(".toml", ""))
+    subprocess.run([castor, "run", scene, "--out", out], check=True, stdout=subprocess.DEVNULL,
+                   stderr=subprocess.DEVNULL)
+    with open(os.path.join(out, "summary.json")) as f:
+        ref = json.load(f)["reference"]
+    return ref
+
+
+def fmt_rate(x):
+    return f"{x / 1e6:.2f} M/s" if x >= 1e6 else f"{x / 1e3:.1f} k/s"
+
+
+def table(res, doc, runs, plots):
+    ctx = doc["context"]
+    mach = machine()
+    rows = []
+    mj = res.get("BM_MuJoCoStep")
+    bare = res.get("BM_BareBulletStep")
+    ref = res.get("BM_ReferenceStep")
+    lines = []
+    lines.append(f"Measured {ctx['date'][:16].replace('T', ' ')} UTC on `{ctx['host_name']}`: {mach['nproc']} CPUs "
+                 f"({mach['cpu']}, {ctx['mhz_per_cpu']} MHz as Google Benchmark reads it), Linux {mach['kernel']}, "
+                 f"load average at the start {', '.join(f'{x:.1f}' for x in ctx['load_avg'])}. "
+                 f"Medians of {max(m['n'] for m in res.values())} repetitions; rates are per second of CPU time "
+                 f"(the machine is shared, so wall time is less stable). Library build of Google Benchmark: "
+                 f"{ctx.get('library_build_type', '?')} (Debian's; castor itself is RelWithDebInfo).")
+    lines.append("")
+    lines.append("| benchmark | CPU time per step | rate | vs MuJoCo | vs bare Bullet | tracking (rad) |")
+    lines.append("|---|---:|---:|---:|---:|---:|")
+    order = ["BM_BareBulletStep", "BM_ReferenceStep", "BM_ReferenceStep_StepSimulation", "BM_PluginForces",
+             "BM_MuJoCoStep", "BM_TheoryStep", "BM_RenderFrame/640/480", "BM_RenderFrame/1280/720"]
+    names = [n for n in order if n in res] + sorted(n for n in res if n not in order)
+    for name in names:
+        m = res[name]
+        rate_key = next((k for k in ("steps_per_s", "frames_per_s", "calls_per_s") if k in m), None)
+        rate = fmt_rate(m[rate_key]) + " " + rate_key.split("_")[0] if rate_key else ""
+        vs_mj = f"{mj['cpu_ns'] / m['cpu_ns']:.2f}x" if mj and rate_key == "steps_per_s" else ""
+        vs_bare = f"{bare['cpu_ns'] / m['cpu_ns']:.2f}x" if bare and rate_key == "steps_per_s" else ""
+        track = f"{m['tracking_rad']:.1e}" if "tracking_rad" in m else ""
+        t = m["cpu_ns"]
+        t_s = f"{t / 1e3:.2f} us" if t >= 1e3 else f"{t:.0f} ns"
+        lines.append(f"| `{name}` | {t_s} | {rate} | {vs_mj} | {vs_bare} | {track} |")
+    lines.append("")
+    lines.append("\"vs MuJoCo\" and \"vs bare Bullet\" are speed ratios (their CPU time per step divided by this "
+                 "one's): above 1 is faster. Tracking is the largest joint error |q_d - q| over every step since "
+                 "t = 0, start-up included.")
+    lines.append("")
+    lines.append("Targets of issue 5, from the same run:")
+    lines.append("")
+    if ref and mj:
+        ok = ref["cpu_ns"] <= mj["cpu_ns"] and ref["tracking_rad"] <= 0.01
+        lines.append(f"- reference step at least as fast as MuJoCo with tracking within 0.01 rad: "
+                     f"{mj['cpu_ns'] / ref['cpu_ns']:.2f}x MuJoCo's rate, tracking {ref['tracking_rad']:.1e} rad "
+                     f"(MuJoCo {mj['tracking_rad']:.1e} rad): **{'met' if ok else 'not met'}**")
+    if ref and "BM_PluginForces" in res:
+        share = res["BM_PluginForces"]["cpu_ns"] / ref["cpu_ns"]
+        lines.append(f"- plugin at most 5 % of a reference step: {100 * share:.1f} %: **{'met' if share <= 0.05 else 'not met'}**")
+    if "BM_TheoryStep" in res:
+        r = res["BM_TheoryStep"].get("steps_per_s", 0)
+        lines.append(f"- theory step at least 1,000,000 steps/s: {fmt_rate(r)}: **{'met' if r >= 1e6 else 'not met'}**")
+    else:
+        lines.append("- theory step at least 1,000,000 steps/s: not measured (`BM_TheoryStep` is not in this build)")
+    if "BM_RenderFrame/640/480" in res:
+        r = res["BM_RenderFrame/640/480"].get("frames_per_s", 0)
+        lines.append(f"- rendering at least 300 frames/s at 640x480: {r:.0f} frames/s: **{'met' if r >= 300 else 'not met'}**")
+    else:
+        lines.append("- rendering at least 300 frames/s at 640x480: not measured (`BM_RenderFrame` is not in this build)")
+    for key, (title, a, b, dev) in plots.items():
+        lines.append(f"- linear in {title}: t = {a / 1e3:.2f} us + {b / 1e3:.3f} us x N, largest deviation of a point "
+                     f"from the line {100 * dev:.0f} % ([plot](plots/{key}.png))")
+    if runs:
+        lines.append("")
+        lines.append("Whole runs (`castor run`, writing reference.csv and summary.json; no video yet, the renderer "
+                     "is not in this build):")
+        lines.append("")
+        lines.append("| scene | simulated | wall time | real-time factor | steps/s |")
+        lines.append("|---|---:|---:|---:|---:|")
+        for scene, r in runs.items():
+            lines.append(f"| `{scene}` | {r['real_time_factor'] * r['wall_time_s']:.0f} s | "
+                         f"{r['wall_time_s']:.2f} s | {r['real_time_factor']:.0f} | {fmt_rate(r['steps_per_second'])} |")
+    lines.append("")
+    for key in plots:
+        lines.append(f"![{key}](plots/{key}.png)")
+    return "\n".join(lines)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--json", help="existing castor_bench JSON output")
+    ap.add_argument("--bench", help="castor_bench executable to run")
+    ap.add_argument("--castor", help="castor executable, for the whole-run real-time factors")
+    ap.add_argument("--repetitions", type=int, default=5)
+    ap.add_argument("--min-time", type=float, default=0.5)
+    ap.add_argument("--readme", default=os.path.join(HERE, "README.md"))
+    ap.add_argument("--save-json", help="keep the JSON of this run here")
+    args = ap.parse_args()
+    if not args.json and not args.bench:
+        ap.error("give --json or --bench")
+
+    with tempfile.TemporaryDirectory() as tmp:
+        path = args.json
+        if not path:
+            path = args.save_json or os.path.join(tmp, "results.json")
+            run_bench(args.bench, args.repetitions, args.min_time, path)
+        with open(path) as f:
+            doc = json.load(f)
+        runs = {}
+        if args.castor:
+            for scene in ("scenes/alternate.toml", "scenes/synchronous.toml"):
+                runs[scene] = whole_run(args.castor, os.path.join(ROOT, scene), tmp)
+
+    res = medians(doc)
+    os.makedirs(os.path.join(HERE, "plots"), exist_ok=True)
+    plots = {}
+    for key, prefix, title, xlabel in (
+            ("links_per_leg", "BM_ReferenceStep_LinksPerLeg", "links per hind leg", "links per hind leg N"),
+            ("robots", "BM_ReferenceStep_Robots", "robots per world", "robots in one world N"),
+            ("blade_elements", "BM_FootBladeElements", "blade elements per foot", "blade elements per foot N")):
+        pts = family(res, prefix)
+        if len(pts) >= 2:
+            a, b, dev = plot(pts, f"{prefix}/N", xlabel, os.path.join(HERE, "plots", key + ".png"))
+            plots[key] = (title, a, b, dev)
+
+    text = table(res, doc, runs, plots)
+    with open(args.readme) as f:
+        readme = f.read()
+    if BEGIN not in readme or END not in readme:
+        raise SystemExit(f"{args.readme} has no {BEGIN} ... {END} section")
+    head, rest = readme.split(BEGIN, 1)
+    _, tail = rest.split(END, 1)
+    with open(args.readme, "w") as f:
+        f.write(head + BEGIN + "\n" + text + "\n" + END + tail)
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
