@@ -19,6 +19,7 @@ void BM_MuJoCoStep(benchmark::State& state) {
   if (!sim.rootPosition_W().allFinite()) state.SkipWithError("diverged: the root position is not finite");
   reportRate(state);
   state.counters["tracking_rad"] = sim.maxTrackingError();
+  state.counters["swim_tracking_rad"] = swimmingTrackingError(sim, sc.makeGait(), kWarmupSteps);
   state.SetLabel(std::string("MuJoCo ") + mj_versionString());
 }
 BENCHMARK(BM_MuJoCoStep);

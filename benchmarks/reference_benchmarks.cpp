@@ -13,6 +13,14 @@
 namespace castor::bench {
 namespace {
 
+// ReferenceSimulation seen through the interface swimmingTrackingError needs.
+struct ReferenceJoints {
+  reference::ReferenceSimulation& sim;
+  void step() { sim.step(); }
+  double time() const { return sim.time(); }
+  double jointPosition(int j) const { return sim.robot().jointPosition(j); }
+};
+
 // Steps a ReferenceSimulation of `sc` under the benchmark loop and reports steps per second and
 // the joint tracking error; a diverging run is an error, not a number.
 void runReference(benchmark::State& state, const scene::Scene& sc) {
@@ -24,6 +32,8 @@ void runReference(benchmark::State& state, const scene::Scene& sc) {
   reportRate(state);
   state.counters["tracking_rad"] = sim.maxTrackingError();
   state.counters["joints"] = static_cast<double>(sc.robot.numJoints());
+  ReferenceJoints joints{sim};
+  state.counters["swim_tracking_rad"] = swimmingTrackingError(joints, sim.gait(), kWarmupSteps);
 }
 
 void BM_BareBulletStep(benchmark::State& state) {

@@ -46,6 +46,7 @@ BulletRobot::BulletRobot(const robot::RobotModel& model, bool fixed_base, const 
     T_LP_[i].translation() = model_.links[i].inertial.com_L;
   }
 
+  T_P0L0_ = T_LP_[0].inverse();  // constant; rootPose_W needs it before every step
   const int num_links = static_cast<int>(model_.joints.size());
   mb_ = std::make_unique<btMultiBody>(num_links, model_.links[0].inertial.mass_kg, bt::toBt(I_P[0]), fixed_base,
                                       /*canSleep=*/false);
@@ -107,7 +108,7 @@ Pose BulletRobot::rootPose_W() const {
   Pose T_W_P0 = Pose::Identity();
   T_W_P0.linear() = bt::toEigen(mb_->getWorldToBaseRot()).toRotationMatrix().transpose();
   T_W_P0.translation() = bt::toEigen(mb_->getBasePos());
-  return T_W_P0 * T_LP_[0].inverse();
+  return T_W_P0 * T_P0L0_;
 }
 
 Vec3 BulletRobot::rootOriginVelocity_W() const {

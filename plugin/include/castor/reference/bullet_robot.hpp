@@ -57,6 +57,7 @@ class BulletRobot {
   robot::RobotModel model_;
   std::unique_ptr<btMultiBody> mb_;
   std::vector<robot::Pose> T_LP_;
+  robot::Pose T_P0L0_ = robot::Pose::Identity();  // root link frame in the root's principal frame
 };
 
 }  // namespace castor::reference
