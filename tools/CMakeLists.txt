@@ -2,3 +2,8 @@ add_executable(castor castor_main.cpp)
 target_link_libraries(castor PRIVATE castor::app CLI11::CLI11)
 target_compile_options(castor PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS castor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The example of adding the plugin to your own world, built here against the build tree so it
+# cannot rot (tests/cli also builds it against an installed castor through find_package).
+add_executable(own_world examples/own_world/own_world.cpp)
+target_link_libraries(own_world PRIVATE castor::bullet)

@@ -1,0 +1,9 @@
+castor_add_test(castor_cli_tests SOURCES test_cli.cpp LIBS castor::core)
+add_dependencies(castor_cli_tests castor)
+
+# The library is installable and exports a CMake package: install this build to a scratch
+# prefix, then build and run the own_world example against it with find_package(castor).
+add_test(NAME InstallAndFindPackage
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+set_tests_properties(InstallAndFindPackage PROPERTIES LABELS install TIMEOUT 600)

@@ -1,0 +1,88 @@
+// Tests tools/castor_main.cpp: the command line's outputs and exit statuses (0 done, 2 bad
+// input, 3 diverged). The full bad-input corpus is in tests/reliability.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result castor(const std::string& args) {
+  const std::string cmd = std::string(CASTOR_BINARY) + " " + args + " 2>&1";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 512> buf{};
+  while (fgets(buf.data(), buf.size(), p)) r.output += buf.data();
+  const int raw = pclose(p);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+
+const std::string kScene = std::string(CASTOR_SOURCE_DIR) + "/scenes/alternate.toml";
+
+std::string tmp(const std::string& name) { return (fs::temp_directory_path() / name).string(); }
+
+}  // namespace
+
+TEST(Cli, RunWritesDataAndSummary) {
+  const std::string out = tmp("castor_cli_run");
+  fs::remove_all(out);
+  const Result r = castor("run " + kScene + " --out " + out + " --set simulation.duration=2 --set analysis.settle_time=1");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out + "/reference.csv"));
+  EXPECT_TRUE(fs::exists(out + "/summary.json"));
+}
+
+TEST(Cli, BadInputExitsWithStatusTwoAndOneMessage) {
+  struct Case {
+    std::string args, expect;
+  };
+  const std::string out = " --out " + tmp("castor_cli_bad");
+  const std::vector<Case> cases = {
+      {"run " + tmp("no_such_scene.toml") + out, "cannot open the scene file"},
+      {"run " + kScene + out + " --set robot.urdf=\"missing.urdf\"", "does not exist"},
+      {"run " + kScene + out + " --set gait.frequncy=1", "did you mean 'gait.frequency'"},
+      {"run " + kScene + out + " --set simulation.dt=true", "simulation.dt"},
+      {"run " + kScene + out + " --set simulation.dt=0", "simulation.dt"},
+      {"run " + kScene + out + " --set simulation.dt=-0.001", "simulation.dt"},
+      {"run " + kScene + out + " --set simulation.dt=100", "larger than simulation.duration"},
+      {"run " + kScene + out + " --set fluid.density=0", "fluid.density"},
+      {"run " + kScene + out + " --set feet.left_foot.area_extended=0", "feet.left_foot.area_extended"},
+      {"run " + kScene + out + " --set novalue", "KEY=VALUE"},
+  };
+  for (const Case& c : cases) {
+    const Result r = castor(c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << c.args << "\n" << r.output;
+  }
+}
+
+TEST(Cli, TomlSyntaxErrorNamesTheFileAndLine) {
+  const std::string bad = tmp("castor_cli_syntax.toml");
+  std::ofstream(bad) << "[simulation]\nduration = 4\ndt = = 0.001\n";
+  const Result r = castor("run " + bad + " --out " + tmp("castor_cli_syntax"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find(bad + ": line 3"), std::string::npos) << r.output;
+}
+
+TEST(Cli, ADivergingRunExitsWithStatusThreeAndKeepsItsData) {
+  const std::string out = tmp("castor_cli_div");
+  fs::remove_all(out);
+  const Result r = castor("run " + kScene + " --out " + out +
+                          " --set simulation.duration=5 --set analysis.settle_time=1 --set body.tow_force=[300,0,0] --set limits.max_speed=1");
+  EXPECT_EQ(r.status, 3) << r.output;
+  EXPECT_NE(r.output.find("diverged at t = "), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(out + "/reference.csv"));
+}
