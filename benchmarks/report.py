@@ -41,7 +41,10 @@ TO_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
 
 
 def run_bench(bench, repetitions, min_time, out_path):
+    # Repetitions are interleaved at random, so a stretch of load from other users of a shared
+    # machine spreads over all benchmarks instead of falling on a few.
     cmd = [bench, "--benchmark_format=json", f"--benchmark_repetitions={repetitions}",
+           "--benchmark_enable_random_interleaving=true",
            f"--benchmark_min_time={min_time}", f"--benchmark_out={out_path}", "--benchmark_out_format=json"]
     print("running:", " ".join(cmd), file=sys.stderr)
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
@@ -62,6 +65,7 @@ def medians(doc):
     for name, rs in runs.items():
         scale = TO_NS[rs[0]["time_unit"]]
         m = {"cpu_ns": statistics.median(r["cpu_time"] * scale for r in rs),
+             "min_ns": min(r["cpu_time"] * scale for r in rs),
              "real_ns": statistics.median(r["real_time"] * scale for r in rs), "n": len(rs),
              "label": rs[0].get("label", "")}
         for key in rs[0]:
@@ -134,11 +138,48 @@ def whole_run(castor, scene, tmp):
     return ref
 
 
+# Instructions per call, counted by callgrind: independent of the load of a shared machine.
+# (benchmark, function timed per iteration, the benchmark function that calls it)
+CALLGRIND = [
+    ("BM_BareBulletStep", "castor::bench::SwimmerWorld::step()", "BM_BareBulletStep"),
+    ("BM_ReferenceStep", "castor::reference::ReferenceSimulation::step()", "runReference"),
+    ("BM_ReferenceStep_StepSimulation", "castor::bench::SwimmerWorld::stepSimulation()", "BM_ReferenceStep_StepSimulation"),
+    ("BM_PluginForces", "castor::reference::HydroPlugin::apply(double, double)", "BM_PluginForces"),
+    ("BM_MuJoCoStep", "castor::bench::MuJoCoSwimmer::step()", "BM_MuJoCoStep"),
+]
+
+
+def instructions(bench, tmp):
+    """benchmark -> instructions per call of its timed function, from callgrind's caller tree."""
+    out = {}
+    for name, func, caller in CALLGRIND:
+        cg = os.path.join(tmp, name + ".callgrind")
+        r = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}", bench,
+                            f"--benchmark_filter=^{name}$", "--benchmark_min_time=0.01"],
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        if r.returncode != 0 or not os.path.exists(cg):
+            continue
+        tree = subprocess.run(["callgrind_annotate", "--inclusive=yes", "--tree=caller", cg],
+                              capture_output=True, text=True).stdout.splitlines()
+        for i, line in enumerate(tree):
+            if "*  " in line and func in line.split("*  ", 1)[1]:
+                for prev in reversed(tree[max(0, i - 20):i]):
+                    mt = re.match(r"\s*([\d,]+) .*< .*" + re.escape(caller) + r".*\(([\d,]+)x\)", prev)
+                    if mt:
+                        ir, calls = (int(g.replace(",", "")) for g in mt.groups())
+                        out[name] = ir / calls
+                        break
+                if name in out:
+                    break
+        print(f"callgrind {name}: {out.get(name, float('nan')):.0f} instructions per call", file=sys.stderr)
+    return out
+
+
 def fmt_rate(x):
     return f"{x / 1e6:.2f} M/s" if x >= 1e6 else f"{x / 1e3:.1f} k/s"
 
 
-def table(res, doc, runs, plots):
+def table(res, doc, runs, plots, ir):
     ctx = doc["context"]
     mach = machine()
     rows = []
@@ -153,25 +194,32 @@ def table(res, doc, runs, plots):
                  f"(the machine is shared, so wall time is less stable). Library build of Google Benchmark: "
                  f"{ctx.get('library_build_type', '?')} (Debian's; castor itself is RelWithDebInfo).")
     lines.append("")
-    lines.append("| benchmark | CPU time per step | rate | vs MuJoCo | vs bare Bullet | tracking (rad) |")
-    lines.append("|---|---:|---:|---:|---:|---:|")
+    lines.append("| benchmark | CPU time per step (median) | fastest repetition | rate (median) | vs MuJoCo | vs bare Bullet | tracking from t = 0 (rad) | tracking swimming (rad) |")
+    lines.append("|---|---:|---:|---:|---:|---:|---:|---:|")
     order = ["BM_BareBulletStep", "BM_ReferenceStep", "BM_ReferenceStep_StepSimulation", "BM_PluginForces",
              "BM_MuJoCoStep", "BM_TheoryStep", "BM_RenderFrame/640/480", "BM_RenderFrame/1280/720"]
-    names = [n for n in order if n in res] + sorted(n for n in res if n not in order)
+    def key(name):
+        base, _, arg = name.partition("/")
+        return (base, int(arg) if arg.isdigit() else 0)
+    names = [n for n in order if n in res] + sorted((n for n in res if n not in order), key=key)
     for name in names:
         m = res[name]
         rate_key = next((k for k in ("steps_per_s", "frames_per_s", "calls_per_s") if k in m), None)
         rate = fmt_rate(m[rate_key]) + " " + rate_key.split("_")[0] if rate_key else ""
         vs_mj = f"{mj['cpu_ns'] / m['cpu_ns']:.2f}x" if mj and rate_key == "steps_per_s" else ""
         vs_bare = f"{bare['cpu_ns'] / m['cpu_ns']:.2f}x" if bare and rate_key == "steps_per_s" else ""
-        track = f"{m['tracking_rad']:.1e}" if "tracking_rad" in m else ""
+        track = f"{m['tracking_rad']:.2e}" if "tracking_rad" in m else ""
+        swim = f"{m['swim_tracking_rad']:.3e}" if "swim_tracking_rad" in m else ""
         t = m["cpu_ns"]
         t_s = f"{t / 1e3:.2f} us" if t >= 1e3 else f"{t:.0f} ns"
-        lines.append(f"| `{name}` | {t_s} | {rate} | {vs_mj} | {vs_bare} | {track} |")
+        t_min = m["min_ns"]
+        t_min_s = f"{t_min / 1e3:.2f} us" if t_min >= 1e3 else f"{t_min:.0f} ns"
+        lines.append(f"| `{name}` | {t_s} | {t_min_s} | {rate} | {vs_mj} | {vs_bare} | {track} | {swim} |")
     lines.append("")
     lines.append("\"vs MuJoCo\" and \"vs bare Bullet\" are speed ratios (their CPU time per step divided by this "
                  "one's): above 1 is faster. Tracking is the largest joint error |q_d - q| over every step since "
-                 "t = 0, start-up included.")
+                 "t = 0, start-up included (where it peaks, identically in both engines), and over one gait "
+                 "cycle after the timed steps (swimming).")
     lines.append("")
     lines.append("Targets of issue 5, from the same run:")
     lines.append("")
@@ -196,6 +244,18 @@ def table(res, doc, runs, plots):
     for key, (title, a, b, dev) in plots.items():
         lines.append(f"- linear in {title}: t = {a / 1e3:.2f} us + {b / 1e3:.3f} us x N, largest deviation of a point "
                      f"from the line {100 * dev:.0f} % ([plot](plots/{key}.png))")
+    if ir:
+        lines.append("")
+        lines.append("Instructions per call, counted by callgrind (`--callgrind`; independent of the machine's load, "
+                     "so the steadiest comparison on a shared machine):")
+        lines.append("")
+        lines.append("| benchmark | instructions per call | vs MuJoCo | share of a reference step |")
+        lines.append("|---|---:|---:|---:|")
+        for name, _, _ in CALLGRIND:
+            if name in ir:
+                vs = f"{ir['BM_MuJoCoStep'] / ir[name]:.2f}x" if "BM_MuJoCoStep" in ir and name != "BM_PluginForces" else ""
+                share = f"{100 * ir[name] / ir['BM_ReferenceStep']:.1f} %" if "BM_ReferenceStep" in ir else ""
+                lines.append(f"| `{name}` | {ir[name]:,.0f} | {vs} | {share} |")
     if runs:
         lines.append("")
         lines.append("Whole runs (`castor run`, writing reference.csv and summary.json; no video yet, the renderer "
@@ -217,10 +277,12 @@ def main():
     ap.add_argument("--json", help="existing castor_bench JSON output")
     ap.add_argument("--bench", help="castor_bench executable to run")
     ap.add_argument("--castor", help="castor executable, for the whole-run real-time factors")
-    ap.add_argument("--repetitions", type=int, default=5)
-    ap.add_argument("--min-time", type=float, default=0.5)
+    ap.add_argument("--repetitions", type=int, default=7)
+    ap.add_argument("--min-time", type=float, default=0.3)
     ap.add_argument("--readme", default=os.path.join(HERE, "README.md"))
     ap.add_argument("--save-json", help="keep the JSON of this run here")
+    ap.add_argument("--callgrind", action="store_true",
+                    help="also count instructions per step under valgrind's callgrind (needs --bench)")
     args = ap.parse_args()
     if not args.json and not args.bench:
         ap.error("give --json or --bench")
@@ -232,6 +294,7 @@ def main():
             run_bench(args.bench, args.repetitions, args.min_time, path)
         with open(path) as f:
             doc = json.load(f)
+        ir = instructions(args.bench, tmp) if args.callgrind and args.bench else {}
         runs = {}
         if args.castor:
             for scene in ("scenes/alternate.toml", "scenes/synchronous.toml"):
@@ -249,7 +312,7 @@ def main():
             a, b, dev = plot(pts, f"{prefix}/N", xlabel, os.path.join(HERE, "plots", key + ".png"))
             plots[key] = (title, a, b, dev)
 
-    text = table(res, doc, runs, plots)
+    text = table(res, doc, runs, plots, ir)
     with open(args.readme) as f:
         readme = f.read()
     if BEGIN not in readme or END not in readme:
