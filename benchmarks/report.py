@@ -94,25 +94,32 @@ def linear_fit(pts):
     return a, b, dev
 
 
-def plot(pts, title, xlabel, path):
-    a, b, dev = linear_fit(pts)
-    n = np.array([p[0] for p in pts], float)
-    t = np.array([p[1] for p in pts], float) / 1e3
-    fig, ax = plt.subplots(figsize=(5.5, 3.8), dpi=120)
-    ax.plot(n, t, "o", label="median CPU time per step")
-    xs = np.linspace(0, n.max() * 1.05, 50)
-    ax.plot(xs, (a + b * xs) / 1e3, "-", label=f"fit {a / 1e3:.2f} + {b / 1e3:.3f} N us (max dev {100 * dev:.0f} %)")
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel("us per step")
-    ax.set_title(title)
-    ax.set_xlim(left=0)
-    ax.set_ylim(bottom=0)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+def plot(pts, title, xlabel, path, ir_pts=None):
+    """Time per step against N (and instructions per step, when counted), with least-squares lines."""
+    panels = [(pts, 1e3, "us per step (median CPU time)")]
+    if ir_pts and len(ir_pts) >= 2:
+        panels.append((ir_pts, 1e3, "thousand instructions per step (callgrind)"))
+    fig, axes = plt.subplots(1, len(panels), figsize=(5.2 * len(panels), 3.8), dpi=110, squeeze=False)
+    fits = []
+    for ax, (p, scale, ylabel) in zip(axes[0], panels):
+        a, b, dev = linear_fit(p)
+        fits.append((a, b, dev))
+        n = np.array([q[0] for q in p], float)
+        t = np.array([q[1] for q in p], float) / scale
+        ax.plot(n, t, "o", label="measured")
+        xs = np.linspace(0, n.max() * 1.05, 50)
+        ax.plot(xs, (a + b * xs) / scale, "-", label=f"{a / scale:.2f} + {b / scale:.3f} N (max dev {100 * dev:.0f} %)")
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(ylabel)
+        ax.set_xlim(left=0)
+        ax.set_ylim(bottom=0)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle(title)
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
-    return a, b, dev
+    return fits
 
 
 def machine():
@@ -149,10 +156,20 @@ CALLGRIND = [
 ]
 
 
-def instructions(bench, tmp):
+SCALING = [  # (family, function timed per iteration, caller)
+    ("BM_ReferenceStep_LinksPerLeg", "castor::reference::ReferenceSimulation::step()", "runReference"),
+    ("BM_ReferenceStep_Robots", "castor::bench::SwimmerWorld::step()", "BM_ReferenceStep_Robots"),
+    ("BM_FootBladeElements", "castor::reference::ReferenceSimulation::step()", "runReference"),
+]
+
+
+def instructions(bench, tmp, names):
     """benchmark -> instructions per call of its timed function, from callgrind's caller tree."""
     out = {}
-    for name, func, caller in CALLGRIND:
+    jobs = list(CALLGRIND)
+    for fam, func, caller in SCALING:
+        jobs += [(n, func, caller) for n in sorted(names, key=lambda x: (len(x), x)) if n.startswith(fam + "/")]
+    for name, func, caller in jobs:
         cg = os.path.join(tmp, name + ".callgrind")
         r = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}", bench,
                             f"--benchmark_filter=^{name}$", "--benchmark_min_time=0.01"],
@@ -241,9 +258,14 @@ def table(res, doc, runs, plots, ir):
         lines.append(f"- rendering at least 300 frames/s at 640x480: {r:.0f} frames/s: **{'met' if r >= 300 else 'not met'}**")
     else:
         lines.append("- rendering at least 300 frames/s at 640x480: not measured (`BM_RenderFrame` is not in this build)")
-    for key, (title, a, b, dev) in plots.items():
-        lines.append(f"- linear in {title}: t = {a / 1e3:.2f} us + {b / 1e3:.3f} us x N, largest deviation of a point "
-                     f"from the line {100 * dev:.0f} % ([plot](plots/{key}.png))")
+    for key, (title, fits) in plots.items():
+        a, b, dev = fits[0]
+        text = (f"- linear in {title}: t = {a / 1e3:.2f} us + {b / 1e3:.3f} us x N, largest deviation of a point "
+                f"from the line {100 * dev:.0f} %")
+        if len(fits) > 1:
+            a, b, dev = fits[1]
+            text += (f"; instructions {a:,.0f} + {b:,.0f} x N, largest deviation {100 * dev:.1f} %")
+        lines.append(text + f" ([plot](plots/{key}.png))")
     if ir:
         lines.append("")
         lines.append("Instructions per call, counted by callgrind (`--callgrind`; independent of the machine's load, "
@@ -251,8 +273,8 @@ def table(res, doc, runs, plots, ir):
         lines.append("")
         lines.append("| benchmark | instructions per call | vs MuJoCo | share of a reference step |")
         lines.append("|---|---:|---:|---:|")
-        for name, _, _ in CALLGRIND:
-            if name in ir:
+        for name in ir:
+            if "/" not in name:
                 vs = f"{ir['BM_MuJoCoStep'] / ir[name]:.2f}x" if "BM_MuJoCoStep" in ir and name != "BM_PluginForces" else ""
                 share = f"{100 * ir[name] / ir['BM_ReferenceStep']:.1f} %" if "BM_ReferenceStep" in ir else ""
                 lines.append(f"| `{name}` | {ir[name]:,.0f} | {vs} | {share} |")
@@ -294,7 +316,7 @@ def main():
             run_bench(args.bench, args.repetitions, args.min_time, path)
         with open(path) as f:
             doc = json.load(f)
-        ir = instructions(args.bench, tmp) if args.callgrind and args.bench else {}
+        ir = instructions(args.bench, tmp, medians(doc).keys()) if args.callgrind and args.bench else {}
         runs = {}
         if args.castor:
             for scene in ("scenes/alternate.toml", "scenes/synchronous.toml"):
@@ -308,9 +330,10 @@ def main():
             ("robots", "BM_ReferenceStep_Robots", "robots per world", "robots in one world N"),
             ("blade_elements", "BM_FootBladeElements", "blade elements per foot", "blade elements per foot N")):
         pts = family(res, prefix)
+        ir_pts = sorted((int(n.split("/")[1]), v) for n, v in ir.items() if n.startswith(prefix + "/"))
         if len(pts) >= 2:
-            a, b, dev = plot(pts, f"{prefix}/N", xlabel, os.path.join(HERE, "plots", key + ".png"))
-            plots[key] = (title, a, b, dev)
+            fits = plot(pts, f"{prefix}/N", xlabel, os.path.join(HERE, "plots", key + ".png"), ir_pts)
+            plots[key] = (title, fits)
 
     text = table(res, doc, runs, plots, ir)
     with open(args.readme) as f:
