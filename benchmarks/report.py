@@ -170,11 +170,12 @@ def instructions(bench, tmp, names):
     for fam, func, caller in SCALING:
         jobs += [(n, func, caller) for n in sorted(names, key=lambda x: (len(x), x)) if n.startswith(fam + "/")]
     for name, func, caller in jobs:
-        cg = os.path.join(tmp, name + ".callgrind")
+        cg = os.path.join(tmp, name.replace("/", "_") + ".callgrind")
         r = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}", bench,
                             f"--benchmark_filter=^{name}$", "--benchmark_min_time=0.01"],
                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         if r.returncode != 0 or not os.path.exists(cg):
+            print(f"callgrind {name}: valgrind failed (exit {r.returncode})", file=sys.stderr)
             continue
         tree = subprocess.run(["callgrind_annotate", "--inclusive=yes", "--tree=caller", cg],
                               capture_output=True, text=True).stdout.splitlines()

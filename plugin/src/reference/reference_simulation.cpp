@@ -119,15 +119,18 @@ const Eigen::VectorXd& ReferenceSimulation::jointTorques() const { return drive_
 double ReferenceSimulation::maxTrackingError() const { return drive_->maxTrackingError(); }
 
 std::string ReferenceSimulation::divergence() const {
-  std::ostringstream msg;
+  // Called after every step of a run: the message stream is only built once a limit is exceeded
+  // (constructing an ostringstream costs about as much as the plugin's whole step).
   const btMultiBody* mb = robot_->multiBody();
   const Vec3 p = bt::toEigen(mb->getBasePos()), v = bt::toEigen(mb->getBaseVel()), w = bt::toEigen(mb->getBaseOmega());
   if (!p.allFinite() || !v.allFinite() || !w.allFinite()) return "the body's position or velocity is not finite (NaN or infinity)";
   if (v.norm() > scene_.limits.max_speed_mps) {
+    std::ostringstream msg;
     msg << "the body's speed is " << v.norm() << " m/s, above limits.max_speed = " << scene_.limits.max_speed_mps << " m/s";
     return msg.str();
   }
   if (w.norm() > scene_.limits.max_angular_speed_radps) {
+    std::ostringstream msg;
     msg << "the body's angular speed is " << w.norm() << " rad/s, above limits.max_angular_speed = "
         << scene_.limits.max_angular_speed_radps << " rad/s";
     return msg.str();
@@ -140,6 +143,7 @@ std::string ReferenceSimulation::divergence() const {
   const Eigen::VectorXd& e = drive_->trackingError();
   for (Eigen::Index j = 0; j < e.size(); ++j)
     if (e[j] > scene_.limits.max_tracking_error_rad) {
+      std::ostringstream msg;
       msg << "joint '" << scene_.robot.joints[static_cast<std::size_t>(j)].name << "' tracking error is " << e[j]
           << " rad, above limits.max_tracking_error = " << scene_.limits.max_tracking_error_rad << " rad";
       return msg.str();
