@@ -108,7 +108,7 @@ def plot(pts, title, xlabel, path, ir_pts=None):
         t = np.array([q[1] for q in p], float) / scale
         ax.plot(n, t, "o", label="measured")
         xs = np.linspace(0, n.max() * 1.05, 50)
-        ax.plot(xs, (a + b * xs) / scale, "-", label=f"{a / scale:.2f} + {b / scale:.3f} N (max dev {100 * dev:.0f} %)")
+        ax.plot(xs, (a + b * xs) / scale, "-", label=f"{a / scale:.2f} + {b / scale:.3f} N (max dev {100 * dev:.1f} %)")
         ax.set_xlabel(xlabel)
         ax.set_ylabel(ylabel)
         ax.set_xlim(left=0)
@@ -265,7 +265,7 @@ def table(res, doc, runs, plots, ir):
                 f"from the line {100 * dev:.0f} %")
         if len(fits) > 1:
             a, b, dev = fits[1]
-            text += (f"; instructions {a:,.0f} + {b:,.0f} x N, largest deviation {100 * dev:.1f} %")
+            text += (f"; instructions {a:,.0f} + {b:,.0f} x N, largest deviation {100 * dev:.2f} %")
         lines.append(text + f" ([plot](plots/{key}.png))")
     if ir:
         lines.append("")
@@ -303,9 +303,15 @@ def main():
     ap.add_argument("--repetitions", type=int, default=7)
     ap.add_argument("--min-time", type=float, default=0.3)
     ap.add_argument("--readme", default=os.path.join(HERE, "README.md"))
-    ap.add_argument("--save-json", help="keep the JSON of this run here")
+    ap.add_argument("--save-json", default=os.path.join(HERE, "results.json"),
+                    help="keep the JSON of this run here (default benchmarks/results.json, the table's source)")
     ap.add_argument("--callgrind", action="store_true",
-                    help="also count instructions per step under valgrind's callgrind (needs --bench)")
+                    help="also count instructions per step under valgrind's callgrind (needs --bench; "
+                         "about a minute per benchmark); the counts are kept in --instructions")
+    ap.add_argument("--instructions", default=os.path.join(HERE, "instructions.json"),
+                    help="instruction counts file (written with --callgrind, read with --reuse-instructions)")
+    ap.add_argument("--reuse-instructions", action="store_true",
+                    help="tabulate the counts of an earlier --callgrind run (they change only with the code)")
     args = ap.parse_args()
     if not args.json and not args.bench:
         ap.error("give --json or --bench")
@@ -317,7 +323,14 @@ def main():
             run_bench(args.bench, args.repetitions, args.min_time, path)
         with open(path) as f:
             doc = json.load(f)
-        ir = instructions(args.bench, tmp, medians(doc).keys()) if args.callgrind and args.bench else {}
+        ir = {}
+        if args.callgrind and args.bench:
+            ir = instructions(args.bench, tmp, medians(doc).keys())
+            with open(args.instructions, "w") as f:
+                json.dump(ir, f, indent=1, sort_keys=True)
+        elif args.reuse_instructions:
+            with open(args.instructions) as f:
+                ir = json.load(f)
         runs = {}
         if args.castor:
             for scene in ("scenes/alternate.toml", "scenes/synchronous.toml"):
