@@ -90,14 +90,15 @@ scene::Scene withLinksPerHindLeg(const scene::Scene& base, int links_per_leg) {
       robot::Joint joint = old.joints[s == 0 ? hip : knee];
       gait::JointMotion motion = base.joint_motions[s == 0 ? hip : knee];
       if (s > 0) {
-        joint.name += "_" + std::to_string(s);
+        if (n > 3) joint.name += "_" + std::to_string(s);
         joint.origin_P = robot::Pose::Identity();
         joint.origin_P.translation() = l * d;
         motion.offset_rad /= (n - 2);
         motion.amplitude_rad /= (n - 2);
       }
       joint.parent_link = parent;
-      seg.name = thigh.name + "_segment_" + std::to_string(s);
+      // Three links keep the paper leg's names; more are numbered segments of the thigh.
+      seg.name = n == 3 ? (s == 0 ? thigh.name : calf.name) : thigh.name + "_segment_" + std::to_string(s);
       parent = add(seg, joint, motion, seg_b);
     }
     robot::Joint aj = old.joints[ankle];

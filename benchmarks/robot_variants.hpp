@@ -12,7 +12,7 @@ namespace castor::bench {
 /// same radius of gyration as the thigh, centre of mass and of buoyancy at the same fraction of
 /// the length as in the thigh. The first joint moves as the hip, the last as the ankle, and the
 /// N - 2 between share the knee's offset and amplitude equally, so the total bend is the knee's.
-/// links_per_leg = 3 gives back the paper leg's joints and gait (link lengths averaged).
+/// links_per_leg = 3 gives back the paper leg's joints, names and gait (link lengths averaged).
 /// Throws std::invalid_argument for links_per_leg < 3 or a foot whose chain is not three joints
 /// along one straight line.
 scene::Scene withLinksPerHindLeg(const scene::Scene& base, int links_per_leg);
