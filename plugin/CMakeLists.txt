@@ -24,6 +24,12 @@ add_library(castor_core
   src/io/csv_writer.cpp
   src/io/posture.cpp
   src/analysis/posture_stats.cpp
+  src/analysis/comparison.cpp
+  src/theory/posture_kinematics.cpp
+  src/theory/paper_mass_matrix.cpp
+  src/theory/external_loads.cpp
+  src/theory/posture_dynamics.cpp
+  src/theory/theory_simulation.cpp
 )
 add_library(castor::core ALIAS castor_core)
 target_include_directories(castor_core PUBLIC

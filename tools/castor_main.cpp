@@ -1,5 +1,5 @@
 // castor: the command line. Thin on purpose: it parses, calls the library, and reports.
-//   castor run SCENE [--out DIR] [--set KEY=VALUE]...
+//   castor run SCENE [--out DIR] [--set KEY=VALUE]... [--no-theory]
 // Exit status: 0 done, 2 bad input, 3 the run diverged, 130 interrupted (data kept in all cases).
 
 #include <CLI/CLI.hpp>
@@ -21,7 +21,8 @@ constexpr int kExitInput = 2;
 constexpr int kExitDiverged = 3;
 constexpr int kExitInterrupted = 130;
 
-int runCommand(const std::string& scene_path, const std::string& out_dir, const std::vector<std::string>& sets) {
+int runCommand(const std::string& scene_path, const std::string& out_dir, const std::vector<std::string>& sets,
+               bool with_theory) {
   std::vector<castor::scene::Override> overrides;
   for (const auto& s : sets) overrides.push_back(castor::scene::parseOverride(s));
   const castor::scene::Scene sc = castor::scene::loadScene(scene_path, overrides);
@@ -30,8 +31,15 @@ int runCommand(const std::string& scene_path, const std::string& out_dir, const 
   castor::app::RunOptions opt;
   opt.out_dir = out_dir;
   opt.stop = &g_stop;
+  opt.theory = with_theory;
   const castor::app::RunResult r = castor::app::runScene(sc, opt);
-  std::cout << "wrote " << out_dir << "/reference.csv and " << r.summary_path << "\n";
+  if (with_theory) {
+    std::cout << r.comparison_table;
+    if (!r.theory_message.empty()) std::cerr << "castor: " << scene_path << ": " << r.theory_message << "\n";
+    std::cout << "wrote " << out_dir << "/reference.csv, " << out_dir << "/theory.csv and " << r.summary_path << "\n";
+  } else {
+    std::cout << "wrote " << out_dir << "/reference.csv and " << r.summary_path << "\n";
+  }
   switch (r.status) {
     case castor::app::RunStatus::completed: return 0;
     case castor::app::RunStatus::diverged:
@@ -52,10 +60,12 @@ int main(int argc, char** argv) {
 
   std::string scene_path, out_dir = "out";
   std::vector<std::string> sets;
-  CLI::App* run = app.add_subcommand("run", "run a scene and write reference.csv and summary.json");
+  bool no_theory = false;
+  CLI::App* run = app.add_subcommand("run", "run a scene (reference and theory) and write reference.csv, theory.csv and summary.json");
   run->add_option("scene", scene_path, "scene file (TOML)")->required();
   run->add_option("--out", out_dir, "output folder")->capture_default_str();
   run->add_option("--set", sets, "override a scene key, e.g. --set gait.frequency=1.2 (repeatable)");
+  run->add_flag("--no-theory", no_theory, "run the reference only: no theory.csv, no comparison");
 
   try {
     app.parse(argc, argv);
@@ -64,7 +74,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : kExitInput;
   }
   try {
-    if (*run) return runCommand(scene_path, out_dir, sets);
+    if (*run) return runCommand(scene_path, out_dir, sets, !no_theory);
   } catch (const castor::InputError& e) {
     std::cerr << "castor: " << e.what() << "\n";
     return kExitInput;

@@ -3,13 +3,16 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "castor/analysis/comparison.hpp"
 #include "castor/analysis/posture_stats.hpp"
 #include "castor/app/progress.hpp"
 #include "castor/io/csv_writer.hpp"
 #include "castor/reference/reference_simulation.hpp"
+#include "castor/theory/theory_simulation.hpp"
 
 namespace castor::app {
 
@@ -33,6 +36,122 @@ json amplitudes(const analysis::PostureStats& s) {
   return {{"roll", s.rollAmplitude() * kRad2Deg}, {"pitch", s.pitchAmplitude() * kRad2Deg}, {"yaw", s.yawAmplitude() * kRad2Deg}};
 }
 
+// ---- theory and comparison (issue 3) -------------------------------------------------------
+
+json theoryOptions(const scene::TheorySpec& t) {
+  using TS = scene::TheorySpec;
+  return {{"mass_matrix", t.mass_matrix == TS::MassMatrix::urdf         ? "urdf"
+                          : t.mass_matrix == TS::MassMatrix::paper_full ? "paper_full"
+                                                                        : "paper_diagonal"},
+          {"kinematics", t.kinematics == TS::Kinematics::euler_rates ? "euler_rates" : "small_angle"},
+          {"body_motion_feedback", t.body_motion_feedback},
+          {"hydrostatics", t.hydrostatics},
+          {"point_masses", t.point_masses},
+          {"foot_force_at_centre", t.foot_force_at_centre},
+          {"integrator", "rk4"}};
+}
+
+json angleJson(const analysis::AngleErrors& e, bool rms) {
+  auto v = [&](std::size_t i) { return (rms ? e[i].rms() : e[i].maxAbs()) * kRad2Deg; };
+  return {{"roll", v(0)}, {"pitch", v(1)}, {"yaw", v(2)}};
+}
+
+json torqueJson(const analysis::ComparisonResult& r, const std::vector<analysis::ErrorAccumulator>& e) {
+  json max_abs = json::object(), rms = json::object();
+  for (std::size_t j = 0; j < r.joint_names.size(); ++j) {
+    max_abs[r.joint_names[j]] = e[j].maxAbs();
+    rms[r.joint_names[j]] = e[j].rms();
+  }
+  return {{"max_abs", max_abs}, {"rms", rms}};
+}
+
+json comparisonJson(const analysis::ComparisonResult& r, gait::GaitType type) {
+  json c = {
+      {"settle_s", r.settle_s},
+      {"max_abs_error_deg", angleJson(r.after_settle, false)},
+      {"rms_error_deg", angleJson(r.after_settle, true)},
+      {"whole_run", {{"max_abs_error_deg", angleJson(r.whole_run, false)}, {"rms_error_deg", angleJson(r.whole_run, true)}}},
+      {"joint_torque_error_Nm", torqueJson(r, r.torque_after_settle)},
+      {"joint_torque_error_whole_run_Nm", torqueJson(r, r.torque_whole_run)},
+      {"samples_after_settle", r.after_settle[0].count()},
+      {"note", "errors are reference - theory at the same sample times; joint torques pair the reference drive's torque "
+               "over each step with the theory's inverse dynamics at that step's start"},
+  };
+  std::array<double, 3> paper{};
+  if (analysis::paperMaxErrorDeg(type, paper))
+    c["paper_max_error_deg"] = {{"roll", paper[0]}, {"pitch", paper[1]}, {"yaw", paper[2]}};
+  return c;
+}
+
+/// The theory stepping beside the reference: its own CSV, statistics and the online comparison.
+struct TheoryTrack {
+  TheoryTrack(const scene::Scene& sc, const std::string& out_dir)
+      : sim(sc), stats(sc.settle_time_s), comparison(sc.settle_time_s, jointNames(sc)) {
+    std::vector<std::string> columns(io::kPostureColumns.begin(), io::kPostureColumns.end());
+    const std::vector<std::string> extra = theoryExtraColumns(sc);
+    columns.insert(columns.end(), extra.begin(), extra.end());
+    csv = std::make_unique<io::CsvWriter>((fs::path(out_dir) / "theory.csv").string(), columns);
+    row.resize(columns.size());
+    last = sim.posture(nullptr);
+  }
+
+  static std::vector<std::string> jointNames(const scene::Scene& sc) {
+    std::vector<std::string> n;
+    for (const auto& j : sc.robot.joints) n.push_back(j.name);
+    return n;
+  }
+
+  void step() {
+    if (!running) return;
+    const auto t0 = std::chrono::steady_clock::now();
+    sim.step();
+    message = sim.divergence();
+    if (!message.empty()) {
+      std::ostringstream m;
+      m << "the theory diverged at t = " << sim.time() << " s: " << message << "; the reference run went on";
+      message = m.str();
+      running = false;
+    }
+    wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+  /// One output row, compared with the reference's sample at the same time. `first`: the t = 0
+  /// row, where the reference has not applied a torque yet.
+  void record(const io::PostureSample& ref, const Eigen::VectorXd& ref_tau, bool first) {
+    if (!running && recorded_final) return;
+    recorded_final = !running;
+    const auto t0 = std::chrono::steady_clock::now();
+    const io::PostureSample s = sim.posture(&last);
+    last = s;
+    stats.add(s);
+    comparison.add(ref, s);
+    if (!first) comparison.addTorques(s.t_s, ref_tau, sim.legsAtStepStart().torque_Nm);
+    s.toArray(row.data());
+    std::size_t c = io::kPostureColumns.size();
+    const theory::LegOutputs& legs = sim.legsNow();
+    for (Eigen::Index j = 0; j < legs.torque_Nm.size(); ++j) row[c++] = legs.torque_Nm[j];
+    auto put = [&](const Wrench& w) {
+      for (int k = 0; k < 3; ++k) row[c++] = w.force_N[k];
+      for (int k = 0; k < 3; ++k) row[c++] = w.moment_Nm[k];
+    };
+    for (const Wrench& w : legs.hip_on_body_B) put(w);
+    put(legs.hips_on_body_B);
+    csv->row(row);
+    wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+  theory::TheorySimulation sim;
+  analysis::PostureStats stats;
+  analysis::PostureComparison comparison;
+  std::unique_ptr<io::CsvWriter> csv;
+  std::vector<double> row;
+  io::PostureSample last;
+  bool running = true;
+  bool recorded_final = false;  // the row at which the theory stopped has been written
+  std::string message;
+  double wall_s = 0.0;
+};
+
 }  // namespace
 
 std::vector<std::string> referenceExtraColumns(const scene::Scene& sc) {
@@ -50,6 +169,19 @@ std::vector<std::string> referenceExtraColumns(const scene::Scene& sc) {
   return cols;
 }
 
+std::vector<std::string> theoryExtraColumns(const scene::Scene& sc) {
+  std::vector<std::string> cols;
+  for (const auto& j : sc.robot.joints) cols.push_back("tau_" + j.name + "_Nm");
+  auto wrench = [&](const std::string& who) {
+    for (const char* a : {"Fx", "Fy", "Fz"}) cols.push_back("hip_wrench_on_body_" + who + "_" + a + "_B_N");
+    for (const char* a : {"Mx", "My", "Mz"}) cols.push_back("hip_wrench_on_body_" + who + "_" + a + "_B_Nm");
+  };
+  for (const auto& j : sc.robot.joints)
+    if (j.parent_link == 0) wrench(j.name);
+  wrench("total");
+  return cols;
+}
+
 RunResult runScene(const scene::Scene& sc, const RunOptions& opt) {
   std::error_code ec;
   fs::create_directories(opt.out_dir, ec);
@@ -62,8 +194,11 @@ RunResult runScene(const scene::Scene& sc, const RunOptions& opt) {
   std::vector<double> row(columns.size());
 
   reference::ReferenceSimulation sim(sc);
+  std::unique_ptr<TheoryTrack> theory;
+  if (opt.theory) theory = std::make_unique<TheoryTrack>(sc, opt.out_dir);
   analysis::PostureStats stats(sc.settle_time_s);
   io::PostureSample last = sim.posture(nullptr);
+  bool first = true;
   auto record = [&]() {
     const io::PostureSample s = sim.posture(&last);
     last = s;
@@ -82,6 +217,8 @@ RunResult runScene(const scene::Scene& sc, const RunOptions& opt) {
         row[c++] = f.area_m2;
       }
     csv.row(row);
+    if (theory) theory->record(s, tau, first);
+    first = false;
   };
 
   RunResult result;
@@ -99,6 +236,7 @@ RunResult runScene(const scene::Scene& sc, const RunOptions& opt) {
       break;
     }
     sim.step();
+    if (theory) theory->step();
     const std::string div = sim.divergence();
     if (!div.empty()) {
       record();
@@ -109,7 +247,7 @@ RunResult runScene(const scene::Scene& sc, const RunOptions& opt) {
       ++done;
       break;
     }
-    if ((done + 1) % every == 0) record();
+    if ((done + 1) % every == 0 || (theory && !theory->running && !theory->recorded_final)) record();
     if ((done & 1023) == 0) {
       std::ostringstream d;
       d.precision(1);
@@ -117,7 +255,8 @@ RunResult runScene(const scene::Scene& sc, const RunOptions& opt) {
       progress.update(static_cast<double>(done) / static_cast<double>(steps), d.str());
     }
   }
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double loop_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double wall_s = loop_s - (theory ? theory->wall_s : 0.0);  // the reference's share
   progress.finish();
   csv.close();
   result.simulated_s = sim.time();
@@ -141,8 +280,30 @@ RunResult runScene(const scene::Scene& sc, const RunOptions& opt) {
       {"simulated_time_s", sim.time()},
       {"settle_time_s", sc.settle_time_s},
       {"reference", ref},
-      {"scene", json::parse(sc.as_run_json)},
   };
+  if (theory) {
+    theory->csv->close();
+    const theory::TheorySimulation& th = theory->sim;
+    summary["theory"] = {
+        {"status", theory->running ? "completed" : "diverged"},
+        {"message", theory->message},
+        {"simulated_time_s", th.time()},
+        {"options", theoryOptions(th.spec())},
+        {"amplitude_deg", amplitudes(theory->stats)},
+        {"mean_speed_mps", theory->stats.meanForwardSpeed()},
+        {"mean_horizontal_speed_mps", theory->stats.meanHorizontalSpeed()},
+        {"wall_time_s", theory->wall_s},
+        {"cfd_fit_extrapolated", th.cfdExtrapolated()},
+        {"samples_after_settle", theory->stats.count()},
+    };
+    const analysis::ComparisonResult& cr = theory->comparison.result();
+    summary["comparison"] = comparisonJson(cr, sc.gait.type);
+    result.comparison_table = analysis::comparisonTable(
+        cr, {stats.rollAmplitude(), stats.pitchAmplitude(), stats.yawAmplitude()},
+        {theory->stats.rollAmplitude(), theory->stats.pitchAmplitude(), theory->stats.yawAmplitude()}, sc.gait.type);
+    result.theory_message = theory->message;
+  }
+  summary["scene"] = json::parse(sc.as_run_json);
   result.summary_path = (fs::path(opt.out_dir) / "summary.json").string();
   io::writeFileAtomically(result.summary_path, summary.dump(2) + "\n");
   return result;

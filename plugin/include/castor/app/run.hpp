@@ -1,6 +1,10 @@
 #pragma once
 // `castor run` as a library call: runs a scene's reference simulation, streams reference.csv,
 // and writes summary.json (data first, then the summary; both through write-then-rename).
+// Unless options.theory is off, the theory (theory/theory_simulation.hpp) steps in lockstep with
+// the reference at the same dt, streams theory.csv, and the two are compared online
+// (analysis/comparison.hpp): summary.json gains "theory" and "comparison", and the result carries
+// the comparison table for the command line to print.
 
 #include <atomic>
 #include <string>
@@ -13,6 +17,7 @@ struct RunOptions {
   std::string out_dir = "out";
   bool progress = true;                       // on a terminal only
   const std::atomic<bool>* stop = nullptr;    // set asynchronously (SIGINT/SIGTERM) to stop cleanly
+  bool theory = true;                         // run the theory alongside and compare (--no-theory: off)
 };
 
 enum class RunStatus { completed, diverged, interrupted };
@@ -22,6 +27,8 @@ struct RunResult {
   std::string message;      // why it stopped early
   double simulated_s = 0.0;
   std::string summary_path;
+  std::string comparison_table;  // empty without the theory
+  std::string theory_message;    // why the theory stopped early, if it did
 };
 
 /// Throws std::runtime_error if the output folder cannot be written.
@@ -29,5 +36,9 @@ RunResult runScene(const scene::Scene& scene, const RunOptions& options);
 
 /// Column names of reference.csv after the 13 posture columns.
 std::vector<std::string> referenceExtraColumns(const scene::Scene& scene);
+
+/// Column names of theory.csv after the 13 posture columns: joint torques, then each hip's
+/// wrench on the body and their sum (body axes, moment about the body's centre of mass).
+std::vector<std::string> theoryExtraColumns(const scene::Scene& scene);
 
 }  // namespace castor::app

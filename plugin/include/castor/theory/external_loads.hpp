@@ -1,0 +1,71 @@
+#pragma once
+// Every load the water and gravity put on the robot, for the theory: the same pure force laws
+// the reference's plugin calls (castor/hydro/), composed the same way (physics.md 2), from the
+// link motion the theory computes instead of the motion Bullet integrates.
+//   limbs  webbed-foot lift and drag (3-20) with the web area of the gait, net weight (weight
+//          and buoyancy at the centre of buoyancy, physics.md 5 on 3-4)
+//   body   CFD fit (3-29, 3-30, 3-36) at the centre of pressure and hull damping, tow force,
+//          weight and buoyancy, and the force of an accelerating current (Froude-Krylov plus
+//          added mass). The body's added-mass inertia is not here: the posture dynamics treat it
+//          implicitly, as inertia (posture_dynamics.hpp).
+// Every wrench is world frame, force at the link's centre of mass and moment about it.
+
+#include <vector>
+
+#include "castor/core/types.hpp"
+#include "castor/dynamics/newton_euler.hpp"
+#include "castor/gait/gait.hpp"
+#include "castor/hydro/body_load.hpp"
+#include "castor/scene/scene.hpp"
+
+namespace castor::theory {
+
+class ExternalLoads {
+ public:
+  /// model: the theory's copy of the robot (same links as scene.robot). Hydrostatics off means
+  /// neither weight nor buoyancy anywhere (the paper's neutrally buoyant body).
+  ExternalLoads(const scene::Scene& scene, const scene::TheorySpec& spec, const gait::Gait& gait,
+                const robot::RobotModel& model);
+
+  /// Gravity the Newton-Euler recursion applies to every limb's mass (zero without hydrostatics).
+  const Vec3& gravity_W() const { return gravity_W_; }
+
+  /// Loads on every link except the root, from the outward pass's link kinematics; ext_W is
+  /// resized to the number of links and ext_W[0] is left zero.
+  void limbLoads(double t_s, const std::vector<dynamics::LinkKinematics>& links, std::vector<Wrench>& ext_W) const;
+
+  struct BodyLoad {
+    Wrench wrench_W;               // at the body's centre of mass
+    bool cfd_extrapolated = false; // the CFD fit was used past its fitted speed
+  };
+  /// Loads on the body (root link) moving with its centre of mass at p_com_W, velocity v_com_W.
+  BodyLoad bodyLoad(double t_s, const Mat3& R_WB, const Vec3& p_com_W, const Vec3& v_com_W, const Vec3& omega_W) const;
+
+ private:
+  struct Foot {
+    int link = -1;
+    int leg = 0;
+    double area_contracted_m2 = 0.0, area_extended_m2 = 0.0;
+    hydro::FootGeometry geometry_L;  // URDF link frame
+    hydro::CoefficientLaw law;
+  };
+  struct Buoyancy {
+    int link = -1;
+    Vec3 force_W = Vec3::Zero();     // rho V (-g)
+    Vec3 centre_L = Vec3::Zero();    // link frame
+  };
+  const gait::Gait& gait_;
+  const robot::RobotModel& model_;
+  double density_kgm3_;
+  hydro::Current current_;
+  Vec3 gravity_W_;
+  std::vector<Foot> feet_;
+  std::vector<Buoyancy> buoyancy_;
+  bool body_forces_;
+  hydro::BodyHydroParams body_params_;  // centre of pressure relative to the body's centre of mass
+  Vec3 tow_force_B_;
+  double body_volume_m3_ = 0.0;         // root link's displaced volume (Froude-Krylov force)
+  Vec3 added_mass_trans_kg_ = Vec3::Zero();
+};
+
+}  // namespace castor::theory

@@ -1,0 +1,62 @@
+#pragma once
+// The theory simulator (physics.md 2, issue 3): the posture model of posture_dynamics.hpp
+// integrated on its own, without Bullet, at the scene's time step, so it can run in lockstep
+// with the reference and be compared sample by sample.
+//
+// Integrator: classical fourth-order Runge-Kutta. The state is only the body's (eta, nu): the
+// legs are prescribed analytically by the gait and evaluated exactly at every stage time, the
+// right-hand side is smooth (the web area switches C1-smoothly, the force laws are C1 in the
+// velocity) and not stiff at the scene's step (the fastest body mode, the hull damping over the
+// smallest inertia plus added mass, has a time constant of order 0.1 s against dt = 1 ms). RK4
+// then has a global error O(dt^4), orders of magnitude under the differences the comparison is
+// meant to show (the test suite checks the fourth-order convergence), for four evaluations a
+// step. The added-mass inertia is implicit in the evaluation, so no lag or filter is needed.
+
+#include <string>
+
+#include "castor/io/posture.hpp"
+#include "castor/scene/scene.hpp"
+#include "castor/theory/posture_dynamics.hpp"
+
+namespace castor::theory {
+
+class TheorySimulation {
+ public:
+  /// With the scene's [theory] options.
+  explicit TheorySimulation(const scene::Scene& scene);
+  /// With other options (the ablation). The scene must outlive the simulation.
+  TheorySimulation(const scene::Scene& scene, const scene::TheorySpec& spec);
+
+  /// One RK4 step of scene.dt.
+  void step();
+  double time() const { return t_s_; }
+  const BodyState& state() const { return x_; }
+  const scene::TheorySpec& spec() const { return dynamics_.spec(); }
+  const robot::RobotModel& model() const { return dynamics_.model(); }
+
+  io::PostureSample posture(const io::PostureSample* previous) const;
+
+  /// Joint torques and hip wrenches now (time(), state()); evaluated on demand.
+  const LegOutputs& legsNow();
+  /// The same at the start of the last step, the instant the reference's drive computes the
+  /// torque it applies over a step: the reference's recorded torque at t pairs with this one.
+  const LegOutputs& legsAtStepStart() const { return legs_start_; }
+
+  /// True once the CFD fit has been used beyond its fitted speed.
+  bool cfdExtrapolated() const { return cfd_extrapolated_; }
+
+  /// Empty while the state is finite and within the scene's limits; otherwise says what is not.
+  std::string divergence() const;
+
+ private:
+  const scene::Scene& scene_;
+  gait::Gait gait_;
+  PostureDynamics dynamics_;
+  BodyState x_;
+  double t_s_ = 0.0;
+  LegOutputs legs_now_, legs_start_;
+  bool legs_now_valid_ = false;
+  bool cfd_extrapolated_ = false;
+};
+
+}  // namespace castor::theory

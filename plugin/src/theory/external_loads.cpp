@@ -1,0 +1,91 @@
+#include "castor/theory/external_loads.hpp"
+
+#include "castor/hydro/added_mass.hpp"
+#include "castor/hydro/buoyancy.hpp"
+#include "castor/hydro/foot_force.hpp"
+
+namespace castor::theory {
+
+ExternalLoads::ExternalLoads(const scene::Scene& sc, const scene::TheorySpec& spec, const gait::Gait& gait,
+                             const robot::RobotModel& model)
+    : gait_(gait),
+      model_(model),
+      density_kgm3_(sc.density_kgm3),
+      current_(sc.current),
+      gravity_W_(spec.hydrostatics ? sc.gravity_W : Vec3::Zero()),
+      body_forces_(sc.body_forces),
+      tow_force_B_(sc.body.tow_force_B) {
+  if (sc.feet_forces)
+    for (const scene::FootSpec& f : sc.feet) {
+      Foot foot{f.link, f.leg, f.area_contracted_m2, f.area_extended_m2, f.geometry, f.coefficients};
+      if (spec.foot_force_at_centre) foot.geometry_L.blade_elements = 1;  // the paper's single point (3-20)
+      feet_.push_back(foot);
+    }
+  if (sc.buoyancy)
+    for (const scene::LinkBuoyancy& b : sc.link_buoyancy) {
+      if (b.volume_m3 <= 0.0) continue;
+      // The fluid-acceleration force acts whenever buoyancy is modelled, as in the reference.
+      if (b.link == 0) body_volume_m3_ += b.volume_m3;
+      if (spec.hydrostatics)
+        buoyancy_.push_back({b.link, hydro::buoyancyForce_W(sc.density_kgm3, b.volume_m3, sc.gravity_W), b.centre_L});
+    }
+  body_params_.cfd = sc.body.cfd;
+  body_params_.damping = sc.body.damping;
+  body_params_.r_cop_B = sc.body.centre_of_pressure_L - model.links[0].inertial.com_L;
+  if (sc.added_mass) added_mass_trans_kg_ = sc.body.added_mass.head<3>();
+}
+
+void ExternalLoads::limbLoads(double t_s, const std::vector<dynamics::LinkKinematics>& links,
+                              std::vector<Wrench>& ext_W) const {
+  ext_W.assign(links.size(), Wrench{});
+  const Vec3 v_c_W = current_.velocity_W(t_s);
+  for (const Foot& f : feet_) {
+    const dynamics::LinkKinematics& k = links[static_cast<std::size_t>(f.link)];
+    RigidState s;  // the link frame: footLoad returns its moment about the link origin
+    s.p_W = k.T_W.translation();
+    s.R_WL = k.T_W.linear();
+    s.omega_W = k.omega_W;
+    s.v_W = k.v_com_W + k.omega_W.cross(s.p_W - k.p_com_W);
+    const double area = gait::webArea(f.area_contracted_m2, f.area_extended_m2, gait_.webExtension(f.leg, t_s));
+    const hydro::FootLoad load = hydro::footLoad(f.geometry_L, s, v_c_W, area, density_kgm3_, f.law);
+    Wrench& w = ext_W[static_cast<std::size_t>(f.link)];
+    w.force_N += load.wrench_W.force_N;
+    w.moment_Nm += load.wrench_W.moment_Nm + (s.p_W - k.p_com_W).cross(load.wrench_W.force_N);
+  }
+  for (const Buoyancy& b : buoyancy_) {
+    if (b.link == 0) continue;
+    const dynamics::LinkKinematics& k = links[static_cast<std::size_t>(b.link)];
+    Wrench& w = ext_W[static_cast<std::size_t>(b.link)];
+    w.force_N += b.force_W;
+    w.moment_Nm += (k.T_W * b.centre_L - k.p_com_W).cross(b.force_W);
+  }
+  // Limb weights are the recursion's gravity term (gravity_W()).
+}
+
+ExternalLoads::BodyLoad ExternalLoads::bodyLoad(double t_s, const Mat3& R_WB, const Vec3& p_com_W, const Vec3& v_com_W,
+                                                const Vec3& omega_W) const {
+  BodyLoad out;
+  Wrench body_B;
+  if (body_forces_) {
+    Vec6 nu_rel_B;
+    nu_rel_B << R_WB.transpose() * (v_com_W - current_.velocity_W(t_s)), R_WB.transpose() * omega_W;
+    const hydro::BodyHydroLoad load = hydro::bodyHydroLoad(body_params_, nu_rel_B);
+    body_B += load.wrench_B;
+    out.cfd_extrapolated = load.extrapolated;
+  }
+  body_B.force_N += tow_force_B_;
+  if (!current_.isSteady())
+    body_B.force_N += hydro::fluidAccelerationForce_B(density_kgm3_, body_volume_m3_, added_mass_trans_kg_,
+                                                      R_WB.transpose() * current_.acceleration_W(t_s));
+  out.wrench_W.force_N = R_WB * body_B.force_N + model_.links[0].inertial.mass_kg * gravity_W_;
+  out.wrench_W.moment_Nm = R_WB * body_B.moment_Nm;
+  const Vec3 p_root_W = p_com_W - R_WB * model_.links[0].inertial.com_L;
+  for (const Buoyancy& b : buoyancy_) {
+    if (b.link != 0) continue;
+    out.wrench_W.force_N += b.force_W;
+    out.wrench_W.moment_Nm += (p_root_W + R_WB * b.centre_L - p_com_W).cross(b.force_W);
+  }
+  return out;
+}
+
+}  // namespace castor::theory
