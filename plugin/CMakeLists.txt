@@ -61,6 +61,7 @@ set_target_properties(castor_bullet PROPERTIES EXPORT_NAME bullet POSITION_INDEP
 add_library(castor_app
   src/app/progress.cpp
   src/app/run.cpp
+  src/app/ablation.cpp
 )
 add_library(castor::app ALIAS castor_app)
 target_include_directories(castor_app PUBLIC

@@ -1,5 +1,6 @@
 // castor: the command line. Thin on purpose: it parses, calls the library, and reports.
 //   castor run SCENE [--out DIR] [--set KEY=VALUE]... [--no-theory]
+//   castor ablation SCENE... [--out FILE.md] [--set KEY=VALUE]...
 // Exit status: 0 done, 2 bad input, 3 the run diverged, 130 interrupted (data kept in all cases).
 
 #include <CLI/CLI.hpp>
@@ -8,8 +9,10 @@
 #include <cstdio>
 #include <iostream>
 
+#include "castor/app/ablation.hpp"
 #include "castor/app/run.hpp"
 #include "castor/core/errors.hpp"
+#include "castor/io/csv_writer.hpp"
 #include "castor/scene/scene_loader.hpp"
 
 namespace {
@@ -52,6 +55,32 @@ int runCommand(const std::string& scene_path, const std::string& out_dir, const 
   return 0;
 }
 
+// ---- castor ablation (issue 3: theory) -------------------------------------------------------
+int ablationCommand(const std::vector<std::string>& scene_paths, const std::string& out_file,
+                    const std::vector<std::string>& sets) {
+  std::vector<castor::scene::Override> overrides;
+  for (const auto& s : sets) overrides.push_back(castor::scene::parseOverride(s));
+  std::vector<castor::scene::Scene> scenes;
+  for (const auto& p : scene_paths) scenes.push_back(castor::scene::loadScene(p, overrides));
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  const auto variants = castor::app::standardAblationVariants();
+  std::vector<castor::app::AblationResult> results;
+  for (const auto& sc : scenes) {
+    std::cerr << "castor ablation: " << sc.path << ": reference and " << variants.size() << " theory variants\n";
+    results.push_back(castor::app::runAblation(sc, variants, &g_stop));
+    if (g_stop.load()) break;
+  }
+  const std::string md = castor::app::ablationMarkdown(results);
+  std::cout << md;
+  if (!out_file.empty()) {
+    castor::io::writeFileAtomically(out_file, md);
+    std::cout << "wrote " << out_file << "\n";
+  }
+  return g_stop.load() ? kExitInterrupted : 0;
+}
+// ---- end castor ablation ---------------------------------------------------------------------
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -67,6 +96,16 @@ int main(int argc, char** argv) {
   run->add_option("--set", sets, "override a scene key, e.g. --set gait.frequency=1.2 (repeatable)");
   run->add_flag("--no-theory", no_theory, "run the reference only: no theory.csv, no comparison");
 
+  // ---- castor ablation (issue 3: theory) ----
+  std::vector<std::string> ablation_scenes, ablation_sets;
+  std::string ablation_out;
+  CLI::App* ablation = app.add_subcommand(
+      "ablation", "switch the theory's simplifications on one at a time against one reference run per scene; prints a markdown table");
+  ablation->add_option("scenes", ablation_scenes, "scene files (TOML), e.g. scenes/alternate.toml scenes/synchronous.toml")->required();
+  ablation->add_option("--out", ablation_out, "also write the markdown table to this file");
+  ablation->add_option("--set", ablation_sets, "override a scene key in every scene (repeatable)");
+  // ---- end castor ablation ----
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -75,6 +114,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run) return runCommand(scene_path, out_dir, sets, !no_theory);
+    if (*ablation) return ablationCommand(ablation_scenes, ablation_out, ablation_sets);  // issue 3
   } catch (const castor::InputError& e) {
     std::cerr << "castor: " << e.what() << "\n";
     return kExitInput;

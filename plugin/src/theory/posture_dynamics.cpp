@@ -61,19 +61,30 @@ PostureDynamics::PostureDynamics(const scene::Scene& sc, const scene::TheorySpec
 }
 
 void PostureDynamics::jointTargets(double t_s) {
+  // Everything here depends on time only; RK4 evaluates stages 2 and 3 at the same time, and
+  // stage 4 at the next step's stage 1 time.
+  if (t_s == targets_t_s_) return;
+  targets_t_s_ = t_s;
   for (Eigen::Index j = 0; j < q_.size(); ++j) {
     const gait::JointTarget d = gait_.joint(static_cast<std::size_t>(j), t_s);
     q_[j] = d.q_rad;
     qd_[j] = d.qd_radps;
     qdd_[j] = d.qdd_radps2;
   }
+  if (spec_.mass_matrix == scene::TheorySpec::MassMatrix::urdf)
+    crb_root_ = robot::compositeRigidBodyMatrix(model_, q_, Vec3::Zero());
 }
 
 Mat6 PostureDynamics::massMatrix_W(const Mat3& R_WB, const Eigen::VectorXd& q) const {
+  return massMatrix_W(R_WB, spec_.mass_matrix == scene::TheorySpec::MassMatrix::urdf
+                                ? robot::compositeRigidBodyMatrix(model_, q, Vec3::Zero())
+                                : Mat6::Zero());
+}
+
+Mat6 PostureDynamics::massMatrix_W(const Mat3& R_WB, const Mat6& crb_root) const {
   const Vec3 c_W = R_WB * model_.links[0].inertial.com_L;
   const Mat6 added_O = transportToOrigin(toWorldAxes(M_added_B_, R_WB), c_W);
-  if (spec_.mass_matrix == scene::TheorySpec::MassMatrix::urdf)
-    return toWorldAxes(robot::compositeRigidBodyMatrix(model_, q, Vec3::Zero()), R_WB) + added_O;
+  if (spec_.mass_matrix == scene::TheorySpec::MassMatrix::urdf) return toWorldAxes(crb_root, R_WB) + added_O;
   // The paper's M_RB is the whole robot's, about the (body's) centre of mass.
   return transportToOrigin(toWorldAxes(M_paper_B_, R_WB), c_W) + added_O;
 }
@@ -120,7 +131,7 @@ Rates PostureDynamics::evaluate(double t_s, const BodyState& x, LegOutputs* legs
     M_com -= omega_W.cross(I_W * omega_W);
     Vec6 W;  // about the body frame origin
     W << F, M_com + c_W.cross(F);
-    rates.accel_W = massMatrix_W(R, q_).partialPivLu().solve(W);
+    rates.accel_W = massMatrix_W(R, crb_root_).partialPivLu().solve(W);
     rates.nu_dot_B.head<3>() = R.transpose() * rates.accel_W.head<3>() - x.omega_B.cross(x.v_B);
     rates.nu_dot_B.tail<3>() = R.transpose() * rates.accel_W.tail<3>();
     Vec6 nu;

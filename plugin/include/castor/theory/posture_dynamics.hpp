@@ -36,6 +36,7 @@
 //   foot_force_at_centre  one blade element per foot (3-20)
 // A fixed-base scene keeps the body still (nu' = 0) and still reports torques and hip wrenches.
 
+#include <limits>
 #include <vector>
 
 #include "castor/dynamics/newton_euler.hpp"
@@ -82,6 +83,7 @@ class PostureDynamics {
 
  private:
   void jointTargets(double t_s);
+  Mat6 massMatrix_W(const Mat3& R_WB, const Mat6& crb_root) const;
   void fillLegOutputs(const Mat3& R_WB, LegOutputs& legs) const;
 
   scene::TheorySpec spec_;
@@ -92,7 +94,9 @@ class PostureDynamics {
   bool fixed_base_;
   Mat6 M_paper_B_ = Mat6::Zero();   // (3-31) or (3-32), used for the paper's mass matrices
   Mat6 M_added_B_ = Mat6::Zero();   // diagonal added mass at the centre of mass, body axes
-  Eigen::VectorXd q_, qd_, qdd_;
+  Eigen::VectorXd q_, qd_, qdd_;       // gait targets at targets_t_s_
+  Mat6 crb_root_ = Mat6::Zero();       // whole-robot composite inertia at q_, root axes and origin
+  double targets_t_s_ = std::numeric_limits<double>::quiet_NaN();
   std::vector<Wrench> ext_W_;
 };
 

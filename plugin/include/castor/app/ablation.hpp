@@ -1,0 +1,54 @@
+#pragma once
+// `castor ablation` as a library call (issue 3): what each of the paper's simplifications costs.
+// For each scene the reference runs once and every theory variant steps beside it in lockstep,
+// compared online (constant memory), so an ablation over N variants costs one reference run and
+// N theory runs. Variants switch the theory's simplifications on one at a time from the theory at
+// full fidelity, then all together (the paper-faithful theory).
+
+#include <array>
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "castor/analysis/comparison.hpp"
+#include "castor/scene/scene.hpp"
+
+namespace castor::app {
+
+struct AblationVariant {
+  std::string name;         // short label for the table
+  std::string description;  // what is switched, with the paper's equation
+  scene::TheorySpec spec;
+};
+
+/// Full fidelity; point masses; diagonal M_RB (3-32); full M_RB (3-31); no body-motion feedback
+/// (3-1...3-3); small-angle integration (3-41); foot force at the centre only (3-20); no
+/// hydrostatics; the paper-faithful combination of all of them, and the same with hydrostatics
+/// kept (without a restoring moment the paper-faithful posture is not bounded).
+std::vector<AblationVariant> standardAblationVariants();
+
+struct AblationRow {
+  AblationVariant variant;
+  analysis::ComparisonResult comparison;
+  std::array<double, 3> theory_amplitude_rad{};  // roll, pitch, yaw peak-to-peak after the settle time
+  std::string message;                           // non-empty if this theory diverged
+};
+
+struct AblationResult {
+  std::string scene_path;
+  gait::GaitType gait = gait::GaitType::alternate;
+  double settle_s = 0.0;
+  std::array<double, 3> reference_amplitude_rad{};
+  std::string reference_message;  // non-empty if the reference diverged (the rows stop there too)
+  std::vector<AblationRow> rows;
+};
+
+/// Runs the scene's reference once with every variant's theory beside it.
+AblationResult runAblation(const scene::Scene& scene, const std::vector<AblationVariant>& variants,
+                           const std::atomic<bool>* stop = nullptr);
+
+/// Markdown: one table of maximum and one of RMS posture errors after the settle time, a
+/// column per angle and scene, a row per variant, and the variants' descriptions.
+std::string ablationMarkdown(const std::vector<AblationResult>& results);
+
+}  // namespace castor::app

@@ -1,0 +1,225 @@
+#include "castor/app/ablation.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+#include "castor/analysis/posture_stats.hpp"
+#include "castor/reference/reference_simulation.hpp"
+#include "castor/theory/theory_simulation.hpp"
+
+namespace castor::app {
+
+namespace {
+
+constexpr double kRad2Deg = 180.0 / M_PI;
+
+const char* gaitName(gait::GaitType t) {
+  switch (t) {
+    case gait::GaitType::alternate: return "alternate";
+    case gait::GaitType::synchronous: return "synchronous";
+    case gait::GaitType::phase_offset: return "phase offset";
+    case gait::GaitType::none: return "no gait";
+  }
+  return "?";
+}
+
+struct Track {
+  Track(const scene::Scene& sc, const AblationVariant& v)
+      : sim(sc, v.spec), stats(sc.settle_time_s), comparison(sc.settle_time_s) {
+    row.variant = v;
+    last = sim.posture(nullptr);
+  }
+  theory::TheorySimulation sim;
+  analysis::PostureStats stats;
+  analysis::PostureComparison comparison;
+  io::PostureSample last;
+  AblationRow row;
+  bool running = true;
+};
+
+}  // namespace
+
+std::vector<AblationVariant> standardAblationVariants() {
+  using TS = scene::TheorySpec;
+  const TS full;  // the defaults are the theory at full fidelity
+  std::vector<AblationVariant> v;
+  auto add = [&](std::string name, std::string description, auto change) {
+    TS s = full;
+    change(s);
+    v.push_back({std::move(name), std::move(description), s});
+  };
+  add("full fidelity", "M_RB from the URDF at the current joint angles, legs on the moving body, eta' = J(eta) nu, hydrostatics",
+      [](TS&) {});
+  add("point masses", "limb inertias about their centres of mass dropped (2-1...2-3)", [](TS& s) { s.point_masses = true; });
+  add("diagonal M_RB", "the paper's constant diagonal M_RB (3-32) instead of the robot's composite inertia",
+      [](TS& s) { s.mass_matrix = TS::MassMatrix::paper_diagonal; });
+  add("full paper M_RB", "the paper's constant full M_RB (3-31), as printed", [](TS& s) { s.mass_matrix = TS::MassMatrix::paper_full; });
+  add("no body-motion feedback", "legs see a still base moving forward at v_c0 (3-1...3-3)",
+      [](TS& s) { s.body_motion_feedback = false; });
+  add("small-angle integration", "body-frame velocities integrated straight into posture (3-41)",
+      [](TS& s) { s.kinematics = TS::Kinematics::small_angle; });
+  add("foot force at centre", "one blade element per foot, force at the web's centre (3-20)",
+      [](TS& s) { s.foot_force_at_centre = true; });
+  add("no hydrostatics", "no weight and no buoyancy on any link (the paper's neutral body)", [](TS& s) { s.hydrostatics = false; });
+  auto paper = [](TS& s) {
+    s.point_masses = true;
+    s.mass_matrix = TS::MassMatrix::paper_diagonal;
+    s.body_motion_feedback = false;
+    s.kinematics = TS::Kinematics::small_angle;
+    s.foot_force_at_centre = true;
+  };
+  add("paper-faithful, hydrostatics kept",
+      "point masses, diagonal M_RB, no body-motion feedback, small-angle integration and foot force at centre together",
+      paper);
+  add("paper-faithful", "the same and no hydrostatics: the paper's model as written", [&](TS& s) {
+    paper(s);
+    s.hydrostatics = false;
+  });
+  return v;
+}
+
+AblationResult runAblation(const scene::Scene& sc, const std::vector<AblationVariant>& variants,
+                           const std::atomic<bool>* stop) {
+  AblationResult res;
+  res.scene_path = sc.path;
+  res.gait = sc.gait.type;
+  res.settle_s = sc.settle_time_s;
+  reference::ReferenceSimulation ref(sc);
+  std::vector<std::unique_ptr<Track>> tracks;
+  for (const AblationVariant& v : variants) tracks.push_back(std::make_unique<Track>(sc, v));
+  analysis::PostureStats ref_stats(sc.settle_time_s);
+  io::PostureSample ref_last = ref.posture(nullptr);
+  auto record = [&]() {
+    const io::PostureSample r = ref.posture(&ref_last);
+    ref_last = r;
+    ref_stats.add(r);
+    for (auto& tr : tracks) {
+      if (!tr->running) continue;
+      const io::PostureSample s = tr->sim.posture(&tr->last);
+      tr->last = s;
+      tr->stats.add(s);
+      tr->comparison.add(r, s);
+    }
+  };
+  record();
+  const std::size_t steps = sc.numSteps(), every = sc.sampleEvery();
+  for (std::size_t k = 0; k < steps; ++k) {
+    if (stop && stop->load(std::memory_order_relaxed)) {
+      res.reference_message = "interrupted at t = " + std::to_string(ref.time()) + " s";
+      break;
+    }
+    ref.step();
+    for (auto& tr : tracks) {
+      if (!tr->running) continue;
+      tr->sim.step();
+      const std::string d = tr->sim.divergence();
+      if (!d.empty()) {
+        tr->row.message = "diverged at t = " + std::to_string(tr->sim.time()) + " s: " + d;
+        tr->running = false;
+      }
+    }
+    const std::string d = ref.divergence();
+    if (!d.empty()) {
+      res.reference_message = "the reference diverged at t = " + std::to_string(ref.time()) + " s: " + d;
+      break;
+    }
+    if ((k + 1) % every == 0) record();
+  }
+  res.reference_amplitude_rad = {ref_stats.rollAmplitude(), ref_stats.pitchAmplitude(), ref_stats.yawAmplitude()};
+  for (auto& tr : tracks) {
+    tr->row.comparison = tr->comparison.result();
+    tr->row.theory_amplitude_rad = {tr->stats.rollAmplitude(), tr->stats.pitchAmplitude(), tr->stats.yawAmplitude()};
+    res.rows.push_back(tr->row);
+  }
+  return res;
+}
+
+std::string ablationMarkdown(const std::vector<AblationResult>& results) {
+  std::ostringstream md;
+  char cell[64];
+  auto header = [&]() {
+    md << "| theory variant |";
+    for (const AblationResult& r : results)
+      for (const char* a : {"roll", "pitch", "yaw"}) md << " " << gaitName(r.gait) << " " << a << " |";
+    md << "\n|---|";
+    for (std::size_t i = 0; i < 3 * results.size(); ++i) md << "---:|";
+    md << "\n";
+  };
+  auto table = [&](bool rms) {
+    header();
+    if (results.empty()) return;
+    for (std::size_t v = 0; v < results.front().rows.size(); ++v) {
+      md << "| " << results.front().rows[v].variant.name << " |";
+      for (const AblationResult& r : results) {
+        const AblationRow& row = r.rows[v];
+        for (std::size_t a = 0; a < 3; ++a) {
+          const analysis::ErrorAccumulator& e = row.comparison.after_settle[a];
+          std::snprintf(cell, sizeof cell, " %.2f%s |", (rms ? e.rms() : e.maxAbs()) * kRad2Deg,
+                        row.message.empty() ? "" : " (diverged)");
+          md << cell;
+        }
+      }
+      md << "\n";
+    }
+    if (!rms) {
+      md << "| *paper, ADAMS vs MATLAB* |";
+      for (const AblationResult& r : results) {
+        std::array<double, 3> p{};
+        const bool has = analysis::paperMaxErrorDeg(r.gait, p);
+        for (std::size_t a = 0; a < 3; ++a) {
+          if (has) std::snprintf(cell, sizeof cell, " *%.2f* |", p[a]);
+          else std::snprintf(cell, sizeof cell, " |");
+          md << cell;
+        }
+      }
+      md << "\n";
+    }
+  };
+  std::ostringstream settle;
+  settle << (results.empty() ? 0.0 : results.front().settle_s);
+  md << "Maximum |reference - theory| posture error after t = " << settle.str() << " s, degrees:\n\n";
+  table(false);
+  md << "\nRMS posture error after t = " << settle.str() << " s, degrees:\n\n";
+  table(true);
+  md << "\nPeak-to-peak amplitude after t = " << settle.str() << " s, degrees (reference, then each variant):\n\n";
+  md << "| |";
+  for (const AblationResult& r : results)
+    for (const char* a : {"roll", "pitch", "yaw"}) md << " " << gaitName(r.gait) << " " << a << " |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < 3 * results.size(); ++i) md << "---:|";
+  md << "\n| reference |";
+  for (const AblationResult& r : results)
+    for (double a : r.reference_amplitude_rad) {
+      std::snprintf(cell, sizeof cell, " %.2f |", a * kRad2Deg);
+      md << cell;
+    }
+  md << "\n";
+  if (!results.empty())
+    for (std::size_t v = 0; v < results.front().rows.size(); ++v) {
+      md << "| " << results.front().rows[v].variant.name << " |";
+      for (const AblationResult& r : results)
+        for (double a : r.rows[v].theory_amplitude_rad) {
+          std::snprintf(cell, sizeof cell, " %.2f |", a * kRad2Deg);
+          md << cell;
+        }
+      md << "\n";
+    }
+  md << "\nVariants:\n\n";
+  if (!results.empty())
+    for (const AblationRow& row : results.front().rows) md << "- **" << row.variant.name << "**: " << row.variant.description << "\n";
+  md << "\nScenes:";
+  for (const AblationResult& r : results) {
+    md << " `" << std::filesystem::path(r.scene_path).filename().string() << "` (" << gaitName(r.gait) << ")";
+    if (!r.reference_message.empty()) md << " [" << r.reference_message << "]";
+  }
+  md << ".\n";
+  for (const AblationResult& r : results)
+    for (const AblationRow& row : r.rows)
+      if (!row.message.empty()) md << "\n- " << gaitName(r.gait) << ", " << row.variant.name << ": " << row.message;
+  return md.str();
+}
+
+}  // namespace castor::app
