@@ -76,12 +76,12 @@ void PostureDynamics::jointTargets(double t_s) {
 }
 
 Mat6 PostureDynamics::massMatrix_W(const Mat3& R_WB, const Eigen::VectorXd& q) const {
-  return massMatrix_W(R_WB, spec_.mass_matrix == scene::TheorySpec::MassMatrix::urdf
+  return massMatrixFromComposite_W(R_WB, spec_.mass_matrix == scene::TheorySpec::MassMatrix::urdf
                                 ? robot::compositeRigidBodyMatrix(model_, q, Vec3::Zero())
                                 : Mat6::Zero());
 }
 
-Mat6 PostureDynamics::massMatrix_W(const Mat3& R_WB, const Mat6& crb_root) const {
+Mat6 PostureDynamics::massMatrixFromComposite_W(const Mat3& R_WB, const Mat6& crb_root) const {
   const Vec3 c_W = R_WB * model_.links[0].inertial.com_L;
   const Mat6 added_O = transportToOrigin(toWorldAxes(M_added_B_, R_WB), c_W);
   if (spec_.mass_matrix == scene::TheorySpec::MassMatrix::urdf) return toWorldAxes(crb_root, R_WB) + added_O;
@@ -131,7 +131,7 @@ Rates PostureDynamics::evaluate(double t_s, const BodyState& x, LegOutputs* legs
     M_com -= omega_W.cross(I_W * omega_W);
     Vec6 W;  // about the body frame origin
     W << F, M_com + c_W.cross(F);
-    rates.accel_W = massMatrix_W(R, crb_root_).partialPivLu().solve(W);
+    rates.accel_W = massMatrixFromComposite_W(R, crb_root_).partialPivLu().solve(W);
     rates.nu_dot_B.head<3>() = R.transpose() * rates.accel_W.head<3>() - x.omega_B.cross(x.v_B);
     rates.nu_dot_B.tail<3>() = R.transpose() * rates.accel_W.tail<3>();
     Vec6 nu;

@@ -83,7 +83,7 @@ class PostureDynamics {
 
  private:
   void jointTargets(double t_s);
-  Mat6 massMatrix_W(const Mat3& R_WB, const Mat6& crb_root) const;
+  Mat6 massMatrixFromComposite_W(const Mat3& R_WB, const Mat6& crb_root) const;
   void fillLegOutputs(const Mat3& R_WB, LegOutputs& legs) const;
 
   scene::TheorySpec spec_;

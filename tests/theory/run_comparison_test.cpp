@@ -1,0 +1,111 @@
+// Tests the theory's part of plugin/src/app/run.cpp and the ablation (plugin/src/app/ablation.cpp)
+// through the command line: `castor run` writes theory.csv with the reference's posture columns
+// first and the comparison in summary.json, prints the table beside the paper's figures, and
+// `--no-theory` leaves all of that out.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace castor {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Output {
+  int status = -1;
+  std::string text;
+};
+
+Output shell(const std::string& cmd) {
+  Output out;
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.text.append(buf, n);
+  const int st = pclose(p);
+  out.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return out;
+}
+
+fs::path freshDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("castor_theory_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+std::string firstLine(const fs::path& p) {
+  std::ifstream in(p);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+const std::string kShort = " --set simulation.duration=3.0 --set analysis.settle_time=1.0";
+
+TEST(RunComparison, WritesTheoryCsvSummaryAndTable) {
+  const fs::path out = freshDir("run");
+  const Output r = shell(std::string(CASTOR_BINARY) + " run " + CASTOR_SOURCE_DIR + "/scenes/alternate.toml --out " +
+                         out.string() + kShort);
+  ASSERT_EQ(r.status, 0) << r.text;
+  EXPECT_NE(r.text.find("paper max"), std::string::npos) << r.text;
+  EXPECT_NE(r.text.find("4.46"), std::string::npos) << r.text;  // the paper's alternate yaw
+
+  const std::string header = firstLine(out / "theory.csv");
+  EXPECT_EQ(header.rfind("t,x,y,z,roll,pitch,yaw,u,v,w,p,q,r,", 0), 0u) << header;
+  for (const char* col : {"tau_left_hip_Nm", "tau_right_ankle_Nm", "hip_wrench_on_body_left_hip_Fx_B_N",
+                          "hip_wrench_on_body_total_Mz_B_Nm"})
+    EXPECT_NE(header.find(col), std::string::npos) << col;
+  EXPECT_EQ(firstLine(out / "reference.csv").rfind("t,x,y,z,roll,pitch,yaw,u,v,w,p,q,r,", 0), 0u);
+
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  for (const char* a : {"roll", "pitch", "yaw"}) {
+    EXPECT_TRUE(s["theory"]["amplitude_deg"][a].is_number()) << a;
+    EXPECT_GE(s["comparison"]["max_abs_error_deg"][a].get<double>(), s["comparison"]["rms_error_deg"][a].get<double>()) << a;
+    EXPECT_GE(s["comparison"]["whole_run"]["max_abs_error_deg"][a].get<double>(),
+              s["comparison"]["max_abs_error_deg"][a].get<double>()) << a;
+  }
+  EXPECT_EQ(s["comparison"]["settle_s"].get<double>(), 1.0);
+  EXPECT_TRUE(s["comparison"]["joint_torque_error_Nm"]["max_abs"]["left_hip"].is_number());
+  EXPECT_EQ(s["theory"]["status"], "completed");
+  // Full fidelity over a short run: the two simulators agree far inside the paper's errors.
+  EXPECT_LT(s["comparison"]["whole_run"]["max_abs_error_deg"]["yaw"].get<double>(), 0.5);
+  fs::remove_all(out);
+}
+
+TEST(RunComparison, NoTheorySkipsIt) {
+  const fs::path out = freshDir("notheory");
+  const Output r = shell(std::string(CASTOR_BINARY) + " run " + CASTOR_SOURCE_DIR + "/scenes/alternate.toml --no-theory --out " +
+                         out.string() + kShort);
+  ASSERT_EQ(r.status, 0) << r.text;
+  EXPECT_FALSE(fs::exists(out / "theory.csv"));
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_FALSE(s.contains("theory"));
+  EXPECT_FALSE(s.contains("comparison"));
+  EXPECT_TRUE(s["reference"]["amplitude_deg"]["yaw"].is_number());
+  fs::remove_all(out);
+}
+
+TEST(RunComparison, AblationPrintsARowPerVariant) {
+  const fs::path out = freshDir("ablation");
+  fs::create_directories(out);
+  const Output r = shell(std::string(CASTOR_BINARY) + " ablation " + CASTOR_SOURCE_DIR + "/scenes/synchronous.toml --out " +
+                         (out / "ablation.md").string() + " --set simulation.duration=2.0 --set analysis.settle_time=1.0");
+  ASSERT_EQ(r.status, 0) << r.text;
+  std::ifstream in(out / "ablation.md");
+  std::stringstream md;
+  md << in.rdbuf();
+  for (const char* row : {"| full fidelity |", "| point masses |", "| diagonal M_RB |", "| no body-motion feedback |",
+                          "| small-angle integration |", "| foot force at centre |", "| paper-faithful |",
+                          "| *paper, ADAMS vs MATLAB* |"})
+    EXPECT_NE(md.str().find(row), std::string::npos) << row;
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace castor

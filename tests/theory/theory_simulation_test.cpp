@@ -1,0 +1,109 @@
+// Tests plugin/src/theory/theory_simulation.cpp on its own: no input keeps the body at rest, a
+// constant tow force settles at the CFD fit's terminal speed, the result does not depend on the
+// robot's heading, the RK4 integration converges at fourth order, and runs are deterministic.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "castor/theory/theory_simulation.hpp"
+#include "test_scenes.hpp"
+
+namespace castor {
+namespace {
+
+theory::BodyState run(const scene::Scene& sc, double until_s) {
+  theory::TheorySimulation th(sc);
+  while (th.time() < until_s - 0.5 * sc.dt_s) th.step();
+  return th.state();
+}
+
+double stateDistance(const theory::BodyState& a, const theory::BodyState& b) { return (a.pack() - b.pack()).norm(); }
+
+TEST(TheorySimulation, NoInputKeepsTheBodyAtRest) {
+  // Joints held at their offsets, still water, no tow, no gravity: nothing may move the body,
+  // with every force law and the added mass still switched on.
+  const scene::Scene sc = test::paperScene("alternate.toml", {{"gait.type", "none"}, {"simulation.gravity", "[0.0, 0.0, 0.0]"},
+                                                              {"simulation.duration", "3.0"}, {"analysis.settle_time", "1.0"}});
+  const theory::BodyState x = run(sc, 3.0);
+  EXPECT_EQ(x.pack(), theory::BodyState{}.pack());
+}
+
+TEST(TheorySimulation, TrimmedRobotWithHeldJointsStaysNearlyLevel) {
+  // With gravity and buoyancy the shipped robot is trimmed neutral and level at the gait's
+  // offsets (tools/generate_robot.py): the residual of that trim is all that may move it.
+  const scene::Scene sc = test::paperScene("alternate.toml", {{"gait.type", "none"}, {"simulation.duration", "3.0"},
+                                                              {"analysis.settle_time", "1.0"}});
+  const theory::BodyState x = run(sc, 3.0);
+  EXPECT_LT(x.p_W.norm(), 1e-3) << "position " << x.p_W.transpose();
+  EXPECT_LT(x.rpy_rad.norm(), 1e-3) << "attitude " << x.rpy_rad.transpose();
+}
+
+TEST(TheorySimulation, ConstantTowForceReachesTheCfdFitsTerminalSpeed) {
+  // Feet off and joints held: the tow force meets only the body's CFD fit, X = 11.2 u^2 + 0.2 u,
+  // and the fit's lift F_z = 12.6 u^2 - 0.5 u meets the heave damping, F_z = d_l w + d_q w |w|.
+  // Both act at the body's centre of mass, above the whole robot's (the legs hang), so the
+  // start-up pitches the robot, and pitching trades u against w for tens of seconds. Neither
+  // terminal speed depends on the rotational damping or on gravity: without gravity and with
+  // strong rotational damping the pitching dies within a second.
+  const double X = 1.7;
+  const scene::Scene sc = test::paperScene("alternate.toml", {{"gait.type", "none"},
+                                                              {"hydro.feet", "false"},
+                                                              {"simulation.gravity", "[0.0, 0.0, 0.0]"},
+                                                              {"body.damping_linear", "[0.0, 1.0, 1.0, 5.0, 5.0, 5.0]"},
+                                                              {"body.tow_force", "[" + std::to_string(X) + ", 0.0, 0.0]"},
+                                                              {"simulation.duration", "15.0"}});
+  auto positiveRoot = [](double c0, double c1, double c2) { return (-c1 + std::sqrt(c1 * c1 - 4.0 * c2 * c0)) / (2.0 * c2); };
+  const hydro::CfdFit& fit = sc.body.cfd;
+  const double u = positiveRoot(fit.x[0] - X, fit.x[1], fit.x[2]);
+  const double F_z = fit.z[0] + fit.z[1] * u + fit.z[2] * u * u;
+  const double w = positiveRoot(-F_z, sc.body.damping.linear[2], sc.body.damping.quadratic[2]);
+  const theory::BodyState x = run(sc, 15.0);
+  EXPECT_NEAR(x.v_B.x(), u, 1e-7 * u);
+  EXPECT_NEAR(x.v_B.z(), w, 1e-7 * w);
+  EXPECT_NEAR(x.v_B.y(), 0.0, 1e-12);
+  EXPECT_LT(x.omega_B.norm(), 1e-9);
+}
+
+TEST(TheorySimulation, PostureDoesNotDependOnTheRobotsHeadingOrPosition) {
+  auto at = [](const std::string& yaw_deg, const std::string& position) {
+    return test::paperScene("alternate.toml", {{"robot.initial_rpy_deg", "[0.0, 0.0, " + yaw_deg + "]"},
+                                               {"robot.initial_position", position},
+                                               {"simulation.duration", "3.0"},
+                                               {"analysis.settle_time", "1.0"}});
+  };
+  const scene::Scene a = at("0.0", "[0.0, 0.0, 0.0]"), b = at("73.0", "[2.5, -1.0, 0.7]");
+  const theory::BodyState xa = run(a, 3.0), xb = run(b, 3.0);
+  const double yaw0 = 73.0 * M_PI / 180.0;
+  EXPECT_GT(xa.rpy_rad.norm(), 0.01);  // the posture does swing
+  EXPECT_NEAR(xb.rpy_rad.x(), xa.rpy_rad.x(), 1e-9);
+  EXPECT_NEAR(xb.rpy_rad.y(), xa.rpy_rad.y(), 1e-9);
+  EXPECT_NEAR(xb.rpy_rad.z() - yaw0, xa.rpy_rad.z(), 1e-9);
+  EXPECT_LT((xb.v_B - xa.v_B).norm(), 1e-9);
+  EXPECT_LT((xb.omega_B - xa.omega_B).norm(), 1e-9);
+  // The path is the same path turned by the heading.
+  const Vec3 d_a = xa.p_W, d_b = Eigen::AngleAxisd(-yaw0, Vec3::UnitZ()) * (xb.p_W - Vec3(2.5, -1.0, 0.7));
+  EXPECT_LT((d_b - d_a).norm(), 1e-9);
+}
+
+TEST(TheorySimulation, RungeKuttaConvergesAtFourthOrder) {
+  // The drive's bandwidth only matters to the reference; lower it so the loader accepts big steps.
+  auto at = [](double dt) {
+    return test::paperScene("synchronous.toml", {{"simulation.dt", std::to_string(dt)}, {"simulation.duration", "1.6"},
+                                                 {"analysis.settle_time", "0.5"}, {"drive.bandwidth_hz", "5.0"},
+                                                 {"output.sample_rate", "10.0"}});
+  };
+  const theory::BodyState fine = run(at(0.00025), 1.6);
+  const double e1 = stateDistance(run(at(0.008), 1.6), fine), e2 = stateDistance(run(at(0.004), 1.6), fine);
+  const double order = std::log2(e1 / e2);
+  EXPECT_GT(order, 3.5) << "errors " << e1 << ", " << e2;
+  EXPECT_LT(order, 4.5) << "errors " << e1 << ", " << e2;
+}
+
+TEST(TheorySimulation, RunsAreDeterministic) {
+  const scene::Scene sc = test::paperScene("alternate.toml", {{"simulation.duration", "1.0"}, {"analysis.settle_time", "0.5"}});
+  EXPECT_EQ(run(sc, 1.0).pack(), run(sc, 1.0).pack());
+}
+
+}  // namespace
+}  // namespace castor
