@@ -30,7 +30,9 @@
 //   kinematics            euler_rates (eta' = J(eta) nu) | small_angle (3-41), posture_kinematics.hpp
 //   body_motion_feedback  false: the legs see the base of (3-1)...(3-3), no rotation, no
 //                         acceleration, moving forward at the body's surge speed v_c0; the
-//                         foot forces and the hip wrench follow from that motion
+//                         foot forces, joint torques and hip wrench follow from that motion (the
+//                         legs' inertia still meets the body's acceleration through the mass
+//                         matrix, so this switch isolates the velocity feedback)
 //   hydrostatics          false: no weight and no buoyancy on any link (the paper's neutral body)
 //   point_masses          limb inertias about their centres of mass set to zero (2-1...2-3)
 //   foot_force_at_centre  one blade element per foot (3-20)

@@ -3,14 +3,16 @@
 // integrated on its own, without Bullet, at the scene's time step, so it can run in lockstep
 // with the reference and be compared sample by sample.
 //
-// Integrator: classical fourth-order Runge-Kutta. The state is only the body's (eta, nu): the
-// legs are prescribed analytically by the gait and evaluated exactly at every stage time, the
-// right-hand side is smooth (the web area switches C1-smoothly, the force laws are C1 in the
-// velocity) and not stiff at the scene's step (the fastest body mode, the hull damping over the
-// smallest inertia plus added mass, has a time constant of order 0.1 s against dt = 1 ms). RK4
-// then has a global error O(dt^4), orders of magnitude under the differences the comparison is
-// meant to show (the test suite checks the fourth-order convergence), for four evaluations a
-// step. The added-mass inertia is implicit in the evaluation, so no lag or filter is needed.
+// Integrator: classical fourth-order Runge-Kutta at the scene's dt. The state is only the body's
+// (eta, nu): the legs are prescribed analytically by the gait and evaluated exactly at every stage
+// time, and the right-hand side is smooth (the web area switches C1-smoothly, the force laws are
+// C1 in the velocity). It is not stiff at dt = 1 ms: the fastest body mode is the rotation damped
+// by the feet's drag, rho C_D A |v| r^2 ~ 1 N m s against ~0.3 kg m^2, a time constant ~0.3 s,
+// and RK4 is stable for steps up to about 2.8 tau (~0.8 s here). The global error is O(dt^4), so
+// the theory's own discretisation is orders of magnitude under the differences the comparison is
+// meant to show (theory_simulation_test checks fourth-order convergence at dt = 8 and 4 ms;
+// halving the reference's dt moves it towards the theory, the theory does not move). Four
+// evaluations a step. The added-mass inertia is implicit in the evaluation: no lag, no filter.
 
 #include <string>
 
