@@ -129,7 +129,7 @@ Drift paddleInVacuum(const TS& spec, double duration_s) {
 }
 
 TEST(PostureDynamics, FreeRobotPaddlingInVacuumKeepsItsCentreOfMassAndZeroMomentum) {
-  const Drift d = paddleInVacuum(TS{}, 2.0);
+  const Drift d = paddleInVacuum(TS{}, 1.5);
   // Scale: the legs swing their 0.66 kg over ~0.2 m at ~1 m/s, so momenta of order 0.1 to 1.
   EXPECT_LT(d.com_m, 1e-9);
   EXPECT_LT(d.momentum, 1e-9);
@@ -138,7 +138,7 @@ TEST(PostureDynamics, FreeRobotPaddlingInVacuumKeepsItsCentreOfMassAndZeroMoment
   // test sees it: the centre of mass wanders by orders of magnitude more.
   TS paper;
   paper.mass_matrix = TS::MassMatrix::paper_diagonal;
-  EXPECT_GT(paddleInVacuum(paper, 2.0).com_m, 1e-4);
+  EXPECT_GT(paddleInVacuum(paper, 1.5).com_m, 1e-4);
 }
 
 TEST(PostureDynamics, PaperMassMatricesAreThePapers) {

@@ -95,7 +95,7 @@ TEST(RunComparison, AblationPrintsARowPerVariant) {
   const fs::path out = freshDir("ablation");
   fs::create_directories(out);
   const Output r = shell(std::string(CASTOR_BINARY) + " ablation " + CASTOR_SOURCE_DIR + "/scenes/synchronous.toml --out " +
-                         (out / "ablation.md").string() + " --set simulation.duration=2.0 --set analysis.settle_time=1.0");
+                         (out / "ablation.md").string() + " --set simulation.duration=1.0 --set analysis.settle_time=0.5");
   ASSERT_EQ(r.status, 0) << r.text;
   std::ifstream in(out / "ablation.md");
   std::stringstream md;

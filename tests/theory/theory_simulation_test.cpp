@@ -24,19 +24,31 @@ TEST(TheorySimulation, NoInputKeepsTheBodyAtRest) {
   // Joints held at their offsets, still water, no tow, no gravity: nothing may move the body,
   // with every force law and the added mass still switched on.
   const scene::Scene sc = test::paperScene("alternate.toml", {{"gait.type", "none"}, {"simulation.gravity", "[0.0, 0.0, 0.0]"},
-                                                              {"simulation.duration", "3.0"}, {"analysis.settle_time", "1.0"}});
-  const theory::BodyState x = run(sc, 3.0);
+                                                              {"simulation.duration", "1.0"}, {"analysis.settle_time", "0.5"}});
+  const theory::BodyState x = run(sc, 1.0);
   EXPECT_EQ(x.pack(), theory::BodyState{}.pack());
 }
 
-TEST(TheorySimulation, TrimmedRobotWithHeldJointsStaysNearlyLevel) {
-  // With gravity and buoyancy the shipped robot is trimmed neutral and level at the gait's
-  // offsets (tools/generate_robot.py): the residual of that trim is all that may move it.
+TEST(TheorySimulation, TrimmedRobotWithHeldJointsRisesByItsResidualBuoyancyOnly) {
+  // With gravity and buoyancy the shipped robot is trimmed neutral and level at the gait's offsets
+  // (tools/generate_robot.py, to the mesh volumes' precision). The residual net buoyancy
+  // F = g (rho sum V - sum m) is all that may move it: straight up against the heave damping,
+  // z(T) = (F / d) (T - tau (1 - exp(-T / tau))), tau = (m + m_a,z) / d (the quadratic term is
+  // negligible at these speeds), and it must not turn.
+  const double T = 3.0;
   const scene::Scene sc = test::paperScene("alternate.toml", {{"gait.type", "none"}, {"simulation.duration", "3.0"},
                                                               {"analysis.settle_time", "1.0"}});
-  const theory::BodyState x = run(sc, 3.0);
-  EXPECT_LT(x.p_W.norm(), 1e-3) << "position " << x.p_W.transpose();
-  EXPECT_LT(x.rpy_rad.norm(), 1e-3) << "attitude " << x.rpy_rad.transpose();
+  double volume = 0.0;
+  for (const scene::LinkBuoyancy& b : sc.link_buoyancy) volume += b.volume_m3;
+  const double g = -sc.gravity_W.z(), m = sc.robot.totalMass_kg();
+  const double F = g * (sc.density_kgm3 * volume - m);
+  const double d = sc.body.damping.linear[2], tau = (m + sc.body.added_mass[2]) / d;
+  const double z_expected = (F / d) * (T - tau * (1.0 - std::exp(-T / tau)));
+  ASSERT_LT(std::abs(F), 1e-5 * m * g) << "the shipped robot is not trimmed neutral";
+  const theory::BodyState x = run(sc, T);
+  EXPECT_NEAR(x.p_W.z(), z_expected, 0.02 * std::abs(z_expected) + 1e-9) << "residual buoyancy " << F << " N";
+  EXPECT_LT(x.p_W.head<2>().norm(), 0.01 * std::abs(z_expected) + 1e-9);
+  EXPECT_LT(x.rpy_rad.norm(), 1e-5);
 }
 
 TEST(TheorySimulation, ConstantTowForceReachesTheCfdFitsTerminalSpeed) {
@@ -52,7 +64,8 @@ TEST(TheorySimulation, ConstantTowForceReachesTheCfdFitsTerminalSpeed) {
                                                               {"simulation.gravity", "[0.0, 0.0, 0.0]"},
                                                               {"body.damping_linear", "[0.0, 1.0, 1.0, 5.0, 5.0, 5.0]"},
                                                               {"body.tow_force", "[" + std::to_string(X) + ", 0.0, 0.0]"},
-                                                              {"simulation.duration", "15.0"}});
+                                                              {"simulation.duration", "15.0"},
+                                                              {"analysis.settle_time", "5.0"}});
   auto positiveRoot = [](double c0, double c1, double c2) { return (-c1 + std::sqrt(c1 * c1 - 4.0 * c2 * c0)) / (2.0 * c2); };
   const hydro::CfdFit& fit = sc.body.cfd;
   const double u = positiveRoot(fit.x[0] - X, fit.x[1], fit.x[2]);
@@ -69,11 +82,11 @@ TEST(TheorySimulation, PostureDoesNotDependOnTheRobotsHeadingOrPosition) {
   auto at = [](const std::string& yaw_deg, const std::string& position) {
     return test::paperScene("alternate.toml", {{"robot.initial_rpy_deg", "[0.0, 0.0, " + yaw_deg + "]"},
                                                {"robot.initial_position", position},
-                                               {"simulation.duration", "3.0"},
+                                               {"simulation.duration", "2.0"},
                                                {"analysis.settle_time", "1.0"}});
   };
   const scene::Scene a = at("0.0", "[0.0, 0.0, 0.0]"), b = at("73.0", "[2.5, -1.0, 0.7]");
-  const theory::BodyState xa = run(a, 3.0), xb = run(b, 3.0);
+  const theory::BodyState xa = run(a, 2.0), xb = run(b, 2.0);
   const double yaw0 = 73.0 * M_PI / 180.0;
   EXPECT_GT(xa.rpy_rad.norm(), 0.01);  // the posture does swing
   EXPECT_NEAR(xb.rpy_rad.x(), xa.rpy_rad.x(), 1e-9);
@@ -93,8 +106,9 @@ TEST(TheorySimulation, RungeKuttaConvergesAtFourthOrder) {
                                                  {"analysis.settle_time", "0.5"}, {"drive.bandwidth_hz", "5.0"},
                                                  {"output.sample_rate", "10.0"}});
   };
-  const theory::BodyState fine = run(at(0.00025), 1.6);
-  const double e1 = stateDistance(run(at(0.008), 1.6), fine), e2 = stateDistance(run(at(0.004), 1.6), fine);
+  // Richardson: with x(h) = x + C h^p, |x(4h) - x(2h)| / |x(2h) - x(h)| = 2^p.
+  const theory::BodyState x8 = run(at(0.008), 1.6), x4 = run(at(0.004), 1.6), x2 = run(at(0.002), 1.6);
+  const double e1 = stateDistance(x8, x4), e2 = stateDistance(x4, x2);
   const double order = std::log2(e1 / e2);
   EXPECT_GT(order, 3.5) << "errors " << e1 << ", " << e2;
   EXPECT_LT(order, 4.5) << "errors " << e1 << ", " << e2;

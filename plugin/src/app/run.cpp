@@ -247,7 +247,13 @@ RunResult runScene(const scene::Scene& sc, const RunOptions& opt) {
       ++done;
       break;
     }
-    if ((done + 1) % every == 0 || (theory && !theory->running && !theory->recorded_final)) record();
+    if ((done + 1) % every == 0) {
+      record();
+    } else if (theory && !theory->running && !theory->recorded_final) {
+      // The theory stopped between samples: its last row, compared with the reference at that
+      // instant, without adding an off-grid row to reference.csv.
+      theory->record(sim.posture(&last), sim.jointTorques(), false);
+    }
     if ((done & 1023) == 0) {
       std::ostringstream d;
       d.precision(1);
