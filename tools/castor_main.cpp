@@ -36,7 +36,10 @@ int runCommand(const std::string& scene_path, const std::string& out_dir, const 
   opt.stop = &g_stop;
   opt.theory = with_theory;
   const castor::app::RunResult r = castor::app::runScene(sc, opt);
-  if (with_theory) {
+  if (with_theory && r.comparison_table.empty()) {
+    std::cerr << "castor: " << scene_path << ": " << r.theory_message << "\n";
+    std::cout << "wrote " << out_dir << "/reference.csv and " << r.summary_path << "\n";
+  } else if (with_theory) {
     std::cout << r.comparison_table;
     if (!r.theory_message.empty()) std::cerr << "castor: " << scene_path << ": " << r.theory_message << "\n";
     std::cout << "wrote " << out_dir << "/reference.csv, " << out_dir << "/theory.csv and " << r.summary_path << "\n";

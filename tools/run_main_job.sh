@@ -12,4 +12,5 @@ cmake --build --preset default -j "$(nproc)" --target castor
 for scene in alternate synchronous; do
   echo "== scenes/${scene}.toml -> ${out}/${scene}"
   build/default/tools/castor run "scenes/${scene}.toml" --out "${out}/${scene}"
+  /usr/bin/python3 tools/plot_run.py "${out}/${scene}"
 done

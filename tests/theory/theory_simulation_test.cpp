@@ -1,6 +1,7 @@
 // Tests plugin/src/theory/theory_simulation.cpp on its own: no input keeps the body at rest, a
 // constant tow force settles at the CFD fit's terminal speed, the result does not depend on the
-// robot's heading, the RK4 integration converges at fourth order, and runs are deterministic.
+// robot's heading, the RK4 integration converges at fourth order on a smooth problem and is
+// converged at the scene's step on the shipped one, and runs are deterministic.
 
 #include <gtest/gtest.h>
 
@@ -99,19 +100,35 @@ TEST(TheorySimulation, PostureDoesNotDependOnTheRobotsHeadingOrPosition) {
   EXPECT_LT((d_b - d_a).norm(), 1e-9);
 }
 
-TEST(TheorySimulation, RungeKuttaConvergesAtFourthOrder) {
-  // The drive's bandwidth only matters to the reference; lower it so the loader accepts big steps.
-  auto at = [](double dt) {
-    return test::paperScene("synchronous.toml", {{"simulation.dt", std::to_string(dt)}, {"simulation.duration", "1.6"},
-                                                 {"analysis.settle_time", "0.5"}, {"drive.bandwidth_hz", "5.0"},
-                                                 {"output.sample_rate", "10.0"}});
-  };
-  // Richardson: with x(h) = x + C h^p, |x(4h) - x(2h)| / |x(2h) - x(h)| = 2^p.
-  const theory::BodyState x8 = run(at(0.008), 1.6), x4 = run(at(0.004), 1.6), x2 = run(at(0.002), 1.6);
-  const double e1 = stateDistance(x8, x4), e2 = stateDistance(x4, x2);
-  const double order = std::log2(e1 / e2);
-  EXPECT_GT(order, 3.5) << "errors " << e1 << ", " << e2;
-  EXPECT_LT(order, 4.5) << "errors " << e1 << ", " << e2;
+// The drive's bandwidth only matters to the reference; lower it so the loader accepts big steps.
+scene::Scene synchronousAt(double dt, std::vector<scene::Override> more = {}) {
+  return test::paperScene("synchronous.toml",
+                          test::concat({{"simulation.dt", std::to_string(dt)}, {"simulation.duration", "1.2"},
+                                        {"analysis.settle_time", "0.5"}, {"drive.bandwidth_hz", "5.0"},
+                                        {"output.sample_rate", "10.0"}},
+                                       more));
+}
+
+TEST(TheorySimulation, RungeKuttaConvergesAtFourthOrderOnASmoothProblem) {
+  // The CFD lift fit's -0.5 |u| term has a kink at u = 0, which the surge speed crosses during the
+  // start-up; a kink caps any fixed-step method's order where it is crossed, so drop that term
+  // here. 1.2 s spans the gait's start-up ramp and web switches (resolved from dt = 2 ms: the
+  // switch lasts 50 ms). Errors against dt = 0.125 ms over a factor 4 in dt.
+  const std::vector<scene::Override> smooth = {{"body.cfd_fit_z", "[0.0, 0.0, 12.6]"}};
+  const theory::BodyState fine = run(synchronousAt(0.000125, smooth), 1.2);
+  const double e_coarse = stateDistance(run(synchronousAt(0.002, smooth), 1.2), fine);
+  const double e_fine = stateDistance(run(synchronousAt(0.0005, smooth), 1.2), fine);
+  const double order = std::log(e_coarse / e_fine) / std::log(4.0);
+  EXPECT_GT(order, 3.5) << "errors " << e_coarse << ", " << e_fine;
+  EXPECT_LT(order, 5.0) << "errors " << e_coarse << ", " << e_fine;
+}
+
+TEST(TheorySimulation, ShippedSceneIsConvergedAtItsTimeStep) {
+  // With every force law as shipped (kinks included), the state at the scene's dt = 1 ms is within
+  // 1e-8 (m, rad, m/s, rad/s) of a four times finer step's after the start-up: the theory's own
+  // discretisation is negligible next to the reference-theory differences (1e-4 rad and up).
+  const theory::BodyState fine = run(synchronousAt(0.00025), 1.2);
+  EXPECT_LT(stateDistance(run(synchronousAt(0.001), 1.2), fine), 1e-8);
 }
 
 TEST(TheorySimulation, RunsAreDeterministic) {

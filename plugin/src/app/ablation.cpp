@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "castor/analysis/posture_stats.hpp"
+#include "castor/core/errors.hpp"
 #include "castor/reference/reference_simulation.hpp"
 #include "castor/theory/theory_simulation.hpp"
 
@@ -83,6 +84,7 @@ std::vector<AblationVariant> standardAblationVariants() {
 
 AblationResult runAblation(const scene::Scene& sc, const std::vector<AblationVariant>& variants,
                            const std::atomic<bool>* stop) {
+  if (const std::string why = theory::theoryUnsupported(sc); !why.empty()) throw InputError(sc.path, "drive.enabled", why);
   AblationResult res;
   res.scene_path = sc.path;
   res.gait = sc.gait.type;

@@ -195,7 +195,8 @@ RunResult runScene(const scene::Scene& sc, const RunOptions& opt) {
 
   reference::ReferenceSimulation sim(sc);
   std::unique_ptr<TheoryTrack> theory;
-  if (opt.theory) theory = std::make_unique<TheoryTrack>(sc, opt.out_dir);
+  const std::string theory_unsupported = opt.theory ? theory::theoryUnsupported(sc) : "";
+  if (opt.theory && theory_unsupported.empty()) theory = std::make_unique<TheoryTrack>(sc, opt.out_dir);
   analysis::PostureStats stats(sc.settle_time_s);
   io::PostureSample last = sim.posture(nullptr);
   bool first = true;
@@ -308,6 +309,10 @@ RunResult runScene(const scene::Scene& sc, const RunOptions& opt) {
         cr, {stats.rollAmplitude(), stats.pitchAmplitude(), stats.yawAmplitude()},
         {theory->stats.rollAmplitude(), theory->stats.pitchAmplitude(), theory->stats.yawAmplitude()}, sc.gait.type);
     result.theory_message = theory->message;
+  }
+  if (!theory_unsupported.empty()) {
+    summary["theory"] = {{"status", "skipped"}, {"message", theory_unsupported}};
+    result.theory_message = "theory skipped: " + theory_unsupported;
   }
   summary["scene"] = json::parse(sc.as_run_json);
   result.summary_path = (fs::path(opt.out_dir) / "summary.json").string();

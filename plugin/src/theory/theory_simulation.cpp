@@ -6,12 +6,20 @@
 
 namespace castor::theory {
 
+std::string theoryUnsupported(const scene::Scene& sc) {
+  if (!sc.drive.enabled)
+    return "drive.enabled = false leaves the reference's joints passive, while the theory prescribes the gait's joint "
+           "motion; no theory run";
+  return "";
+}
+
 TheorySimulation::TheorySimulation(const scene::Scene& sc) : TheorySimulation(sc, sc.theory) {}
 
 TheorySimulation::TheorySimulation(const scene::Scene& sc, const scene::TheorySpec& spec)
     : scene_(sc), gait_(sc.makeGait()), dynamics_(sc, spec, gait_) {
   x_.p_W = sc.initial_position_W;
   x_.rpy_rad = Vec3(sc.initial_attitude.roll_rad, sc.initial_attitude.pitch_rad, sc.initial_attitude.yaw_rad);
+  if (!sc.fixed_base) x_.v_B = rotationFromEuler(sc.initial_attitude).transpose() * sc.initial_velocity_W;
   dynamics_.evaluate(0.0, x_, &legs_start_);
 }
 

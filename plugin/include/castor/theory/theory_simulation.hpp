@@ -5,14 +5,17 @@
 //
 // Integrator: classical fourth-order Runge-Kutta at the scene's dt. The state is only the body's
 // (eta, nu): the legs are prescribed analytically by the gait and evaluated exactly at every stage
-// time, and the right-hand side is smooth (the web area switches C1-smoothly, the force laws are
-// C1 in the velocity). It is not stiff at dt = 1 ms: the fastest body mode is the rotation damped
-// by the feet's drag, rho C_D A |v| r^2 ~ 1 N m s against ~0.3 kg m^2, a time constant ~0.3 s,
-// and RK4 is stable for steps up to about 2.8 tau (~0.8 s here). The global error is O(dt^4), so
-// the theory's own discretisation is orders of magnitude under the differences the comparison is
-// meant to show (theory_simulation_test checks fourth-order convergence at dt = 8 and 4 ms;
-// halving the reference's dt moves it towards the theory, the theory does not move). Four
-// evaluations a step. The added-mass inertia is implicit in the evaluation: no lag, no filter.
+// time. The right-hand side is smooth but for a few kinks: the web area switches C1-smoothly, the
+// foot and damping laws are C1 in the velocity, and the CFD lift fit's -0.5 |u| is C0 where the
+// surge speed crosses 0 (during the start-up). It is not stiff at dt = 1 ms: the fastest body mode
+// is the rotation damped by the feet's drag, rho C_D A |v| r^2 ~ 1 N m s against ~0.3 kg m^2, a
+// time constant ~0.3 s, and RK4 is stable for steps up to about 2.8 tau (~0.8 s here). The global
+// error is O(dt^4) away from the kinks, so the theory's own discretisation is orders of magnitude
+// under the differences the comparison is meant to show. theory_simulation_test checks the fourth
+// order (without the |u| kink, which caps any fixed-step method's order where it is crossed) and
+// that the shipped scene at dt = 1 ms is within 1e-8 of a step four times finer; halving the
+// reference's dt moves it towards the theory, the theory does not move. Four evaluations a step;
+// the added-mass inertia is implicit in the evaluation, so no lag and no filter.
 
 #include <string>
 
@@ -21,6 +24,10 @@
 #include "castor/theory/posture_dynamics.hpp"
 
 namespace castor::theory {
+
+/// Why the theory cannot follow this scene ("" if it can): it prescribes the joints' motion from
+/// the gait, so a scene whose joints are passive (drive.enabled = false) is not one it models.
+std::string theoryUnsupported(const scene::Scene& scene);
 
 class TheorySimulation {
  public:
