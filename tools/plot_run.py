@@ -152,8 +152,7 @@ def plot_error(run_dir, ref, th, summary):
                 note.append(f"paper's max error after the transient: {paper:g} deg (off scale)")
         ax.set_ylim(-span, span)
         if note:
-            ax.text(0.99, 0.95, "\n".join(note), transform=ax.transAxes, ha="right", va="top", fontsize=9,
-                    bbox=dict(facecolor="white", alpha=0.85, edgecolor="none"))
+            ax.set_title("; ".join(note), fontsize=9, loc="right")
         ax.set_ylabel(f"{label} error (deg)")
         ax.grid(True, alpha=0.3)
     axes[-1].set_xlabel("Time (s)")
