@@ -20,6 +20,7 @@ add_library(castor_core
   src/mesh/triangle_mesh.cpp
   src/scene/toml_section.cpp
   src/scene/scene_loader.cpp
+  src/scene/stability.cpp
   src/dynamics/newton_euler.cpp
   src/io/csv_writer.cpp
   src/io/posture.cpp

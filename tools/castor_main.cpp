@@ -14,8 +14,16 @@
 
 namespace {
 
+// The first SIGINT or SIGTERM asks the run to stop after the current step and write what it has;
+// a second one ends the process at once (the default action), for a run that does not stop.
 std::atomic<bool> g_stop{false};
-extern "C" void onSignal(int) { g_stop.store(true); }
+static_assert(std::atomic<bool>::is_always_lock_free, "the flag is set from a signal handler");
+extern "C" void onSignal(int sig) {
+  if (g_stop.exchange(true)) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+  }
+}
 
 constexpr int kExitInput = 2;
 constexpr int kExitDiverged = 3;

@@ -19,6 +19,7 @@ packages=(
   libbenchmark-dev                        # benchmarks
   libmujoco-dev                           # benchmark comparison
   python3-matplotlib python3-numpy        # figures (tools/plot_run.py, run with /usr/bin/python3)
+  clang libclang-rt-14-dev                # libFuzzer targets (tools/run_fuzz.sh, the fuzz preset)
 )
 
 missing=()

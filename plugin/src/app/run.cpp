@@ -8,6 +8,7 @@
 
 #include "castor/analysis/posture_stats.hpp"
 #include "castor/app/progress.hpp"
+#include "castor/core/errors.hpp"
 #include "castor/io/csv_writer.hpp"
 #include "castor/reference/reference_simulation.hpp"
 
@@ -53,7 +54,12 @@ std::vector<std::string> referenceExtraColumns(const scene::Scene& sc) {
 RunResult runScene(const scene::Scene& sc, const RunOptions& opt) {
   std::error_code ec;
   fs::create_directories(opt.out_dir, ec);
-  if (ec || !fs::is_directory(opt.out_dir)) throw std::runtime_error("cannot create the output folder '" + opt.out_dir + "'");
+  if (ec || !fs::is_directory(opt.out_dir))
+    throw InputError(opt.out_dir, "--out", "cannot create the output folder (" + (ec ? ec.message() : std::string("not a folder")) +
+                                               "); expected a folder castor can write to");
+  // A previous run's results must not be mistaken for this run's if it stops before writing its
+  // own: clear them first (files are written under .partial names and renamed when complete).
+  for (const char* name : {"reference.csv", "summary.json"}) fs::remove(fs::path(opt.out_dir) / name, ec);
 
   std::vector<std::string> columns(io::kPostureColumns.begin(), io::kPostureColumns.end());
   const std::vector<std::string> extra = referenceExtraColumns(sc);
@@ -92,6 +98,7 @@ RunResult runScene(const scene::Scene& sc, const RunOptions& opt) {
   record();  // t = 0 (joint torques are zero until the first step has run)
   for (; done < steps; ++done) {
     if (opt.stop && opt.stop->load(std::memory_order_relaxed)) {
+      if (done % every != 0) record();  // keep the last state computed
       result.status = RunStatus::interrupted;
       std::ostringstream m;
       m << "interrupted at t = " << sim.time() << " s";

@@ -2,12 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "castor/core/errors.hpp"
 
 namespace castor::hydro {
+
+namespace {
+std::string num(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+}  // namespace
 
 FootCoefficients flatPlateCoefficients(double alpha_rad) {
   const double s = std::sin(alpha_rad), c = std::cos(alpha_rad);
@@ -35,6 +44,10 @@ FootCoefficients evaluate(const CoefficientLaw& law, double alpha_rad) {
 }
 
 CoefficientTable readCoefficientTable(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "the coefficient table does not exist (expected a CSV file alpha_deg,cd,cl)");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(path, "", "is not a regular file, expected a coefficient table (a CSV file alpha_deg,cd,cl)");
   std::ifstream in(path);
   if (!in) throw InputError(path, "", "cannot open the coefficient table (expected a CSV file alpha_deg,cd,cl)");
   CoefficientTable t;
@@ -72,8 +85,10 @@ CoefficientTable readCoefficientTable(const std::string& path) {
       throw InputError(path, "line " + std::to_string(line_no), "expected 3 columns alpha_deg,cd,cl, found more");
     const double alpha = v[0] * M_PI / 180.0;
     if (!t.alpha_rad.empty() && alpha <= t.alpha_rad.back())
-      throw InputError(path, "line " + std::to_string(line_no), "alpha_deg must increase strictly from row to row");
-    if (v[1] < 0.0) throw InputError(path, "line " + std::to_string(line_no), "cd must be >= 0");
+      throw InputError(path, "line " + std::to_string(line_no),
+                       "alpha_deg is " + num(v[0]) + " after " + num(t.alpha_rad.back() * 180.0 / M_PI) +
+                           " on the row before; expected alpha_deg to increase strictly from row to row");
+    if (v[1] < 0.0) throw InputError(path, "line " + std::to_string(line_no), "cd is " + num(v[1]) + ", expected >= 0");
     t.alpha_rad.push_back(alpha);
     t.drag.push_back(v[1]);
     t.lift.push_back(v[2]);
@@ -82,7 +97,9 @@ CoefficientTable readCoefficientTable(const std::string& path) {
   if (t.alpha_rad.size() < 2) throw InputError(path, "", "a table needs at least two rows, found " + std::to_string(t.alpha_rad.size()));
   constexpr double tol = 1e-9;
   if (t.alpha_rad.front() > tol || t.alpha_rad.back() < M_PI / 2 - tol)
-    throw InputError(path, "", "the table must cover alpha_deg from 0 to 90 (the angle of attack of a two-sided plate)");
+    throw InputError(path, "", "the table covers alpha_deg from " + num(t.alpha_rad.front() * 180.0 / M_PI) + " to " +
+                                   num(t.alpha_rad.back() * 180.0 / M_PI) +
+                                   "; expected 0 to 90 (the angle of attack of a two-sided plate)");
   return t;
 }
 

@@ -6,6 +6,7 @@
 #include <assimp/Importer.hpp>
 #include <filesystem>
 #include <map>
+#include <sstream>
 
 #include "castor/core/errors.hpp"
 
@@ -79,9 +80,11 @@ VolumeProperties closedMeshVolume(const std::string& path, const Vec3& scale) {
   const std::string problem = closednessProblem(m);
   if (!problem.empty()) throw InputError(path, "", problem + "; a buoyancy mesh must be closed");
   const VolumeProperties p = volumeProperties(m);
-  if (!(p.volume_m3 > 0.0))
-    throw InputError(path, "", "the mesh encloses a volume of " + std::to_string(p.volume_m3) +
-                                   " m^3; expected > 0 (are its triangles oriented inward?)");
+  if (!(p.volume_m3 > 0.0)) {
+    std::ostringstream v;
+    v << p.volume_m3;
+    throw InputError(path, "", "the mesh encloses a volume of " + v.str() + " m^3; expected > 0 (are its triangles oriented inward?)");
+  }
   return p;
 }
 

@@ -5,6 +5,8 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
+#include <cstring>
+#include <map>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -27,12 +29,67 @@ class CapturingHandler : public console_bridge::OutputHandler {
       if (!text_.empty()) text_ += "; ";
       text_ += text;
     }
+    errors_ = errors_ || level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR;
   }
   const std::string& text() const { return text_; }
+  /// urdfdom reports some errors (a mass that is not a number) and still returns a model with
+  /// the value left at zero: such a model must not be used.
+  bool errors() const { return errors_; }
 
  private:
   std::string text_;
+  bool errors_ = false;
 };
+
+// Deepest element nesting of an XML text. TinyXML, under urdfdom, parses nested elements
+// recursively and overflows the stack (measured: crashes at 40,000 levels with an 8 MB stack,
+// fine at 20,000); a URDF needs 5 (robot, link, visual, geometry, mesh). Quoted attribute values,
+// comments, CDATA and declarations are skipped so that they cannot hide an opening tag.
+std::size_t xmlNestingDepth(const std::string& xml) {
+  std::size_t depth = 0, deepest = 0;
+  const std::size_t n = xml.size();
+  auto skipPast = [&](std::size_t from, const char* end) {
+    const std::size_t at = xml.find(end, from);
+    return at == std::string::npos ? n : at + std::strlen(end);
+  };
+  for (std::size_t i = 0; i < n;) {
+    if (xml[i] != '<') {
+      ++i;
+      continue;
+    }
+    if (xml.compare(i, 4, "<!--") == 0) {
+      i = skipPast(i + 4, "-->");
+    } else if (xml.compare(i, 9, "<![CDATA[") == 0) {
+      i = skipPast(i + 9, "]]>");
+    } else if (i + 1 < n && (xml[i + 1] == '?' || xml[i + 1] == '!')) {
+      i = skipPast(i + 2, ">");
+    } else {
+      const bool closing = i + 1 < n && xml[i + 1] == '/';
+      char quote = 0, last = 0;
+      std::size_t j = i + 1;
+      for (; j < n; ++j) {
+        const char c = xml[j];
+        if (quote) {
+          if (c == quote) quote = 0;
+        } else if (c == '"' || c == '\'') {
+          quote = c;
+        } else if (c == '>') {
+          break;
+        } else if (c != ' ' && c != '\t' && c != '\n' && c != '\r') {
+          last = c;
+        }
+      }
+      if (closing) {
+        if (depth > 0) --depth;
+      } else if (last != '/') {
+        deepest = std::max(deepest, ++depth);
+      }
+      i = j + 1;
+    }
+  }
+  return deepest;
+}
+constexpr std::size_t kMaxXmlDepth = 1000;
 
 class ScopedHandler {
  public:
@@ -51,6 +108,12 @@ Pose toPose(const urdf::Pose& p) {
 
 bool finite(const Pose& T) { return T.matrix().allFinite(); }
 
+std::string num(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
 struct Loader {
   std::string file;
   std::string base_dir;
@@ -58,12 +121,14 @@ struct Loader {
 
   [[noreturn]] void fail(const std::string& where, const std::string& what) const { throw InputError(file, where, what); }
 
+  static bool finiteVec(const urdf::Vector3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
   Inertial readInertial(const urdf::Link& l) const {
     const std::string where = "link '" + l.name + "'";
     if (!l.inertial) fail(where, "has no <inertial>; every link needs a mass and an inertia");
     const urdf::Inertial& in = *l.inertial;
     if (!std::isfinite(in.mass) || in.mass <= 0.0)
-      fail(where, "mass is " + std::to_string(in.mass) + ", expected a finite value > 0 kg");
+      fail(where, "mass is " + num(in.mass) + ", expected a finite value > 0 kg");
     const Pose T = toPose(in.origin);
     if (!finite(T)) fail(where, "inertial origin is not finite");
     Mat3 I;
@@ -73,10 +138,11 @@ struct Loader {
     const Vec3 ev = eig.eigenvalues();  // ascending
     const double scale = std::max(1e-12, ev.cwiseAbs().maxCoeff());
     if (ev.minCoeff() <= 1e-12 * scale || ev.minCoeff() <= 0.0)
-      fail(where, "inertia is not positive definite (principal moments " + std::to_string(ev[0]) + ", " +
-                      std::to_string(ev[1]) + ", " + std::to_string(ev[2]) + " kg m^2)");
+      fail(where, "inertia is not positive definite (principal moments " + num(ev[0]) + ", " + num(ev[1]) + ", " +
+                      num(ev[2]) + " kg m^2)");
     if (ev[0] + ev[1] < ev[2] * (1.0 - 1e-9))
-      fail(where, "inertia violates the triangle inequality (I1 + I2 >= I3): no rigid body has it");
+      fail(where, "inertia violates the triangle inequality (principal moments " + num(ev[0]) + " + " + num(ev[1]) + " < " +
+                      num(ev[2]) + " kg m^2): no rigid body has it; expected I1 + I2 >= I3");
     Inertial out;
     out.mass_kg = in.mass;
     out.com_L = T.translation();
@@ -101,13 +167,18 @@ struct Loader {
     for (const auto& v : l.visual_array) {
       if (!v || !v->geometry) continue;
       Visual vis;
+      const std::string where = "link '" + l.name + "'";
       vis.origin_L = T_target_link * toPose(v->origin);
+      if (!finite(vis.origin_L)) fail(where, "visual origin is not finite");
       if (v->material) vis.rgba = {v->material->color.r, v->material->color.g, v->material->color.b, v->material->color.a};
+      for (double c : vis.rgba)
+        if (!(c >= 0.0 && c <= 1.0)) fail(where, "visual colour has a component outside [0, 1]");
       switch (v->geometry->type) {
         case urdf::Geometry::BOX: {
           const auto& b = static_cast<const urdf::Box&>(*v->geometry);
           vis.shape = Visual::Shape::box;
           vis.size_m = Vec3(b.dim.x, b.dim.y, b.dim.z);
+          if (!finiteVec(b.dim) || vis.size_m.minCoeff() < 0.0) fail(where, "visual box size must be finite and >= 0");
           break;
         }
         case urdf::Geometry::CYLINDER: {
@@ -115,11 +186,14 @@ struct Loader {
           vis.shape = Visual::Shape::cylinder;
           vis.radius_m = c.radius;
           vis.length_m = c.length;
+          if (!(vis.radius_m >= 0.0 && vis.length_m >= 0.0 && std::isfinite(vis.radius_m) && std::isfinite(vis.length_m)))
+            fail(where, "visual cylinder radius and length must be finite and >= 0");
           break;
         }
         case urdf::Geometry::SPHERE: {
           vis.shape = Visual::Shape::sphere;
           vis.radius_m = static_cast<const urdf::Sphere&>(*v->geometry).radius;
+          if (!(vis.radius_m >= 0.0 && std::isfinite(vis.radius_m))) fail(where, "visual sphere radius must be finite and >= 0");
           break;
         }
         case urdf::Geometry::MESH: {
@@ -127,6 +201,10 @@ struct Loader {
           vis.shape = Visual::Shape::mesh;
           vis.mesh_path = resolveMesh(l.name, m.filename);
           vis.mesh_scale = Vec3(m.scale.x, m.scale.y, m.scale.z);
+          // A mirroring or flattening scale would turn a mesh's volume (buoyancy) negative or zero.
+          if (!finiteVec(m.scale) || !(vis.mesh_scale.minCoeff() > 0.0))
+            fail(where, "mesh scale must be finite and > 0 in every axis (found " + num(m.scale.x) + " " + num(m.scale.y) +
+                            " " + num(m.scale.z) + ")");
           break;
         }
       }
@@ -149,43 +227,68 @@ struct Loader {
     acc.mass_kg = m;
   }
 
-  // Adds the subtree below urdf link `l` whose frame sits at T_target_l in model link `target`.
-  void addChildren(const urdf::Link& l, int target, const Pose& T_target_l) {
-    for (const auto& uj : l.child_joints) {
-      const std::string where = "joint '" + uj->name + "'";
-      const urdf::LinkConstSharedPtr child = uj->child_link_name.empty() ? nullptr : nullptrSafe(uj->child_link_name);
-      if (!child) fail(where, "child link '" + uj->child_link_name + "' does not exist");
-      const Pose origin = T_target_l * toPose(uj->parent_to_joint_origin_transform);
+  // Adds the tree below the root depth first, in file order (so link i + 1's parent joint is
+  // joint i), with an explicit stack: a URDF's depth is the user's, the call stack's is not.
+  // Each link must be reached exactly once: a link with two parents or a joint back to an
+  // ancestor is a closed chain, which urdfdom accepts but a btMultiBody tree cannot be.
+  void addTree(const urdf::Link& root) {
+    struct Pending {
+      urdf::JointSharedPtr joint;
+      int target;           // model link the joint's parent urdf link is merged into
+      Pose T_target_parent; // pose of that urdf link's frame in the target link
+    };
+    std::vector<Pending> stack;
+    auto pushChildren = [&stack](const urdf::Link& l, int target, const Pose& T) {
+      for (auto it = l.child_joints.rbegin(); it != l.child_joints.rend(); ++it) stack.push_back({*it, target, T});
+    };
+    std::map<std::string, std::string> parent_joint{{root.name, ""}};
+    pushChildren(root, 0, Pose::Identity());
+    while (!stack.empty()) {
+      const Pending p = stack.back();
+      stack.pop_back();
+      const urdf::Joint& uj = *p.joint;
+      const std::string where = "joint '" + uj.name + "'";
+      const urdf::LinkConstSharedPtr child = uj.child_link_name.empty() ? nullptr : urdf_model->getLink(uj.child_link_name);
+      if (!child) fail(where, "child link '" + uj.child_link_name + "' does not exist");
+      const auto [seen, first] = parent_joint.emplace(child->name, uj.name);
+      if (!first)
+        fail(where, "its child link '" + child->name + "' is already " +
+                        (seen->second.empty() ? std::string("the root") : "the child of joint '" + seen->second + "'") +
+                        ": the links must form a tree (closed chains are not supported)");
+      const Pose origin = p.T_target_parent * toPose(uj.parent_to_joint_origin_transform);
       if (!finite(origin)) fail(where, "origin is not finite");
-      switch (uj->type) {
+      switch (uj.type) {
         case urdf::Joint::FIXED: {
           // Merge the child into the target link.
-          lump(model.links[target].inertial, readInertial(*child), origin);
+          lump(model.links[p.target].inertial, readInertial(*child), origin);
           auto vis = readVisuals(*child, origin);
-          model.links[target].visuals.insert(model.links[target].visuals.end(), vis.begin(), vis.end());
-          addChildren(*child, target, origin);
+          model.links[p.target].visuals.insert(model.links[p.target].visuals.end(), vis.begin(), vis.end());
+          pushChildren(*child, p.target, origin);
           break;
         }
         case urdf::Joint::REVOLUTE:
         case urdf::Joint::CONTINUOUS: {
           Joint j;
-          j.name = uj->name;
-          j.continuous = uj->type == urdf::Joint::CONTINUOUS;
-          j.parent_link = target;
+          j.name = uj.name;
+          j.continuous = uj.type == urdf::Joint::CONTINUOUS;
+          j.parent_link = p.target;
           j.origin_P = origin;
-          const Vec3 axis(uj->axis.x, uj->axis.y, uj->axis.z);
+          const Vec3 axis(uj.axis.x, uj.axis.y, uj.axis.z);
           if (!axis.allFinite() || axis.norm() < 1e-9) fail(where, "axis is zero or not finite");
           j.axis_J = axis.normalized();
           if (!j.continuous) {
-            if (!uj->limits) fail(where, "a revolute joint needs <limit lower upper>");
-            j.lower_rad = uj->limits->lower;
-            j.upper_rad = uj->limits->upper;
-            if (!(j.lower_rad < j.upper_rad)) fail(where, "limit lower must be < upper");
+            if (!uj.limits) fail(where, "a revolute joint needs <limit lower upper>");
+            j.lower_rad = uj.limits->lower;
+            j.upper_rad = uj.limits->upper;
+            if (!std::isfinite(j.lower_rad) || !std::isfinite(j.upper_rad)) fail(where, "limit lower and upper must be finite");
+            if (!(j.lower_rad < j.upper_rad))
+              fail(where, "limit lower = " + num(j.lower_rad) + " is not below upper = " + num(j.upper_rad) + "; expected lower < upper");
           }
-          if (uj->limits) {
-            j.effort_Nm = uj->limits->effort;
-            j.velocity_radps = uj->limits->velocity;
-            if (j.effort_Nm < 0.0 || j.velocity_radps < 0.0) fail(where, "limit effort and velocity must be >= 0");
+          if (uj.limits) {
+            j.effort_Nm = uj.limits->effort;
+            j.velocity_radps = uj.limits->velocity;
+            if (!(j.effort_Nm >= 0.0 && j.velocity_radps >= 0.0 && std::isfinite(j.effort_Nm) && std::isfinite(j.velocity_radps)))
+              fail(where, "limit effort and velocity must be finite and >= 0");
           }
           const int joint_index = static_cast<int>(model.joints.size());
           j.child_link = joint_index + 1;
@@ -196,7 +299,7 @@ struct Loader {
           link.inertial = readInertial(*child);
           link.visuals = readVisuals(*child, Pose::Identity());
           model.links.push_back(link);
-          addChildren(*child, j.child_link, Pose::Identity());
+          pushChildren(*child, j.child_link, Pose::Identity());
           break;
         }
         case urdf::Joint::PRISMATIC: fail(where, "type 'prismatic' is not supported (expected revolute, continuous or fixed)");
@@ -205,10 +308,31 @@ struct Loader {
         default: fail(where, "has an unknown type (expected revolute, continuous or fixed)");
       }
     }
+    for (const auto& [name, link] : urdf_model->links_)
+      if (!parent_joint.count(name))
+        fail("link '" + name + "'", "is not connected to the root link '" + root.name + "' (its joints form a closed loop)");
   }
 
   urdf::ModelInterfaceSharedPtr urdf_model;
-  urdf::LinkConstSharedPtr nullptrSafe(const std::string& name) const { return urdf_model->getLink(name); }
+};
+
+// urdfdom links hold their children by shared_ptr, so a joint loop is a reference cycle that
+// would never be freed: cut every link's child lists before the model goes.
+class CycleBreaker {
+ public:
+  explicit CycleBreaker(const urdf::ModelInterfaceSharedPtr& m) : model_(m) {}
+  ~CycleBreaker() {
+    if (!model_) return;
+    for (auto& [name, link] : model_->links_) {
+      link->child_links.clear();
+      link->child_joints.clear();
+    }
+  }
+  CycleBreaker(const CycleBreaker&) = delete;
+  CycleBreaker& operator=(const CycleBreaker&) = delete;
+
+ private:
+  const urdf::ModelInterfaceSharedPtr& model_;
 };
 
 }  // namespace
@@ -217,12 +341,20 @@ RobotModel parseUrdf(const std::string& xml, const std::string& source_name, con
   Loader L;
   L.file = source_name;
   L.base_dir = base_dir;
+  if (xmlNestingDepth(xml) > kMaxXmlDepth)
+    throw InputError(source_name, "", "XML elements nested more than " + std::to_string(kMaxXmlDepth) +
+                                          " deep; a URDF needs 5 levels (robot, link, visual, geometry, mesh)");
   CapturingHandler handler;
+  CycleBreaker breaker(L.urdf_model);
   {
     ScopedHandler scope(&handler);
-    L.urdf_model = urdf::parseURDF(xml);
+    try {
+      L.urdf_model = urdf::parseURDF(xml);
+    } catch (const std::exception& e) {
+      throw InputError(source_name, "", std::string("not a valid URDF: ") + e.what());
+    }
   }
-  if (!L.urdf_model)
+  if (!L.urdf_model || handler.errors())
     throw InputError(source_name, "", "not a valid URDF" + (handler.text().empty() ? std::string() : ": " + handler.text()));
   const urdf::LinkConstSharedPtr root = L.urdf_model->getRoot();
   if (!root) throw InputError(source_name, "", "the URDF has no root link");
@@ -233,11 +365,14 @@ RobotModel parseUrdf(const std::string& xml, const std::string& source_name, con
   base.inertial = L.readInertial(*root);
   base.visuals = L.readVisuals(*root, Pose::Identity());
   L.model.links.push_back(base);
-  L.addChildren(*root, 0, Pose::Identity());
+  L.addTree(*root);
   return L.model;
 }
 
 RobotModel loadUrdf(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "the URDF file does not exist");
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "", "is not a regular file, expected a URDF file");
   std::ifstream in(path);
   if (!in) throw InputError(path, "", "cannot open the URDF file");
   std::stringstream ss;

@@ -1,13 +1,17 @@
 #include "castor/scene/scene_loader.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <fstream>
 #include <sstream>
 
 #include "castor/core/errors.hpp"
+#include "castor/hydro/added_mass.hpp"
 #include "castor/mesh/triangle_mesh.hpp"
 #include "castor/robot/urdf_loader.hpp"
+#include "castor/scene/stability.hpp"
 #include "toml_section.hpp"
 
 namespace castor::scene {
@@ -19,15 +23,34 @@ using detail::Section;
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-// Explicit PD with semi-implicit Euler is stable for (w h)^2 + 4 zeta (w h) < 4 (w h < 0.83 at
-// zeta = 1); the gains are set from each joint's composite inertia, which overestimates the
-// effective inertia of a joint on a floating base, so keep a factor-two margin.
-constexpr double kMaxDriveOmegaDt = 0.4;
+// The drive's stability ratio (stability.hpp) is computed at sampled postures, without the
+// velocity terms and the fluid's loads: keep a factor-two margin on the loop gain. Measured on
+// the beaver (alternate gait, dt = 1 ms): the computed limit w dt = 0.62 (feed-forward) and 0.072
+// (PD alone) against observed divergence between 0.57 and 0.63, and between 0.069 and 0.075.
+constexpr double kMaxDriveRatio = 0.5;
+// Step counts are exact integers in a double (t = n dt) up to 2^53.
+constexpr double kMaxSteps = 9007199254740992.0;
 
 std::string resolve(const std::string& base_dir, const std::string& p) {
   fs::path path(p);
   if (path.is_relative()) path = fs::path(base_dir) / path;
   return path.lexically_normal().string();
+}
+
+// A path read from a scene resolves against the folder of the file it is written in (a base
+// scene's paths against the base's folder); an override's against the scene's folder.
+std::string resolveKey(Section& s, const std::string& k, const std::string& value, const std::string& top_file,
+                       const std::string& base_dir) {
+  const std::string file = s.definedIn(k);
+  if (file.empty() || file == top_file) return resolve(base_dir, value);
+  const std::string dir = fs::path(file).parent_path().string();
+  return resolve(dir.empty() ? "." : dir, value);
+}
+
+std::string num(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
 }
 
 int legIndex(Section& s, const std::string& k) {
@@ -61,7 +84,7 @@ void applyOverride(toml::table& root, const Override& o, const std::string& file
   t->insert_or_assign(parts.back(), *parsed.get("v"));
 }
 
-hydro::CoefficientLaw readCoefficients(Section& foot, const std::string& base_dir) {
+hydro::CoefficientLaw readCoefficients(Section& foot, const std::string& top_file, const std::string& base_dir) {
   hydro::CoefficientLaw law;
   if (!foot.has("coefficients") || foot.isString("coefficients")) {
     foot.string("coefficients", {"flat_plate"});
@@ -78,14 +101,30 @@ hydro::CoefficientLaw readCoefficients(Section& foot, const std::string& base_di
     law.constant.lift = c.number("cl", Range::any());
   } else {
     law.model = hydro::CoefficientModel::table;
-    law.table = hydro::readCoefficientTable(resolve(base_dir, c.string("file")));
+    const std::string file = c.string("file");
+    try {
+      law.table = hydro::readCoefficientTable(resolveKey(c, "file", file, top_file, base_dir));
+    } catch (const InputError& e) {
+      // Say which scene key asked for the table.
+      const std::string by = c.definedIn("file").empty() ? "--set " + c.key("file") + "=" + file : c.key("file") + " in " + c.definedIn("file");
+      throw InputError(e.file(), e.where(), e.detail() + " (the coefficient table named by " + by + ")");
+    }
   }
   c.finish();
   return law;
 }
 
+std::string nearestLink(const robot::RobotModel& model, const std::string& name) {
+  std::string best;
+  std::size_t bd = 1000;
+  for (const auto& l : model.links)
+    if (detail::editDistance(l.name, name) < bd) bd = detail::editDistance(l.name, name), best = l.name;
+  return bd <= 3 ? " (did you mean '" + best + "'?)" : "";
+}
+
 Vec3 unitVector(Section& s, const std::string& k) {
   const Vec3 v = s.vec3(k);
+  if (!std::isfinite(v.norm())) s.fail(k, "is too long to normalise, expected a direction of moderate length");
   if (v.norm() < 1e-9) s.fail(k, "is a zero vector, expected a direction");
   return v.normalized();
 }
@@ -122,8 +161,12 @@ toml::table parseToml(const std::string& text, const std::string& source_name) {
 }
 
 std::string readText(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(path, "", "the " + what + " does not exist");
+  // Not a directory, FIFO or device (reading /dev/zero would never end).
+  if (!fs::is_regular_file(path, ec)) throw InputError(path, "", "the " + what + " is not a regular file");
   std::ifstream in(path);
-  if (!in || fs::is_directory(path)) throw InputError(path, "", "cannot open the " + what);
+  if (!in) throw InputError(path, "", "cannot open the " + what);
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
@@ -144,20 +187,30 @@ void mergeInto(toml::table& base, toml::table& child) {
 
 // A scene may start from another: `extends = "beaver.toml"` (relative to the scene's folder);
 // its own keys replace or extend the base's.
-toml::table resolveExtends(toml::table root, const std::string& source_name, const std::string& base_dir, int depth) {
+std::string identity(const std::string& path) {
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(path, ec);
+  return ec ? fs::path(path).lexically_normal().string() : p.string();
+}
+
+toml::table resolveExtends(toml::table root, const std::string& source_name, const std::string& base_dir,
+                           std::vector<std::string> chain) {
   toml::node* ext = root.get("extends");
   if (!ext) return root;
-  if (!ext->is_string())
-    throw InputError(source_name, "extends (line " + std::to_string(ext->source().begin.line) + ")",
-                     "expected the path of a base scene as a string");
-  if (depth > 8) throw InputError(source_name, "extends", "scenes extend each other more than 8 deep (a cycle?)");
+  const std::string where = "extends (line " + std::to_string(ext->source().begin.line) + ")";
+  if (!ext->is_string()) throw InputError(source_name, where, "expected the path of a base scene as a string");
   const std::string base_path = resolve(base_dir, *ext->value<std::string>());
-  if (!fs::is_regular_file(base_path))
-    throw InputError(source_name, "extends (line " + std::to_string(ext->source().begin.line) + ")",
-                     "the base scene '" + base_path + "' does not exist");
+  std::error_code ec;
+  if (!fs::exists(base_path, ec)) throw InputError(source_name, where, "the base scene '" + base_path + "' does not exist");
+  if (!fs::is_regular_file(base_path, ec))
+    throw InputError(source_name, where, "the base scene '" + base_path + "' is not a regular file");
+  chain.push_back(identity(source_name));
+  if (std::find(chain.begin(), chain.end(), identity(base_path)) != chain.end())
+    throw InputError(source_name, where, "the base scene '" + base_path + "' extends this one, directly or through others: a cycle");
+  if (chain.size() > 16) throw InputError(source_name, where, "scenes extend each other more than 16 deep");
   const std::string dir = fs::path(base_path).parent_path().string();
   toml::table base = resolveExtends(parseToml(readText(base_path, "base scene"), base_path), base_path,
-                                    dir.empty() ? "." : dir, depth + 1);
+                                    dir.empty() ? "." : dir, chain);
   root.erase("extends");
   mergeInto(base, root);
   return base;
@@ -165,9 +218,82 @@ toml::table resolveExtends(toml::table root, const std::string& source_name, con
 
 }  // namespace
 
+namespace {
+
+// Rejects a time step that an explicitly applied part of the step cannot keep stable
+// (stability.hpp): the joint drive, then each axis of the hull's damping and lagged added mass.
+void checkStepStability(const Scene& sc, Section& top) {
+  const double h = sc.dt_s;
+  Section sim = top.table("simulation");
+  {
+    const double w = 2.0 * M_PI * sc.drive.bandwidth_hz, z = sc.drive.damping_ratio;
+    const double lambda = driveGainRatio(sc);
+    const double ratio = pdStepRatio(lambda, w * h, z);
+    if (ratio > kMaxDriveRatio) {
+      // Largest w h with lambda (w h)(w h + 4 z) / 4 <= kMaxDriveRatio.
+      const double wh_max = -2.0 * z + std::sqrt(4.0 * z * z + 4.0 * kMaxDriveRatio / lambda);
+      sim.fail("dt", "is " + num(h) + " s, too large for the joint drive (drive.bandwidth_hz = " + num(sc.drive.bandwidth_hz) +
+                         ", damping_ratio = " + num(z) + ", feedforward = " + (sc.drive.feedforward ? "true" : "false") +
+                         "): its PD, stepped explicitly, acts " + num(lambda) +
+                         " times stiffer on this robot than its gains assume and is stable for lambda (w dt)(w dt + 4 zeta) < 4; "
+                         "expected at most half that, dt <= " + num(wh_max / w) + " s, or drive.bandwidth_hz <= " +
+                         num(wh_max / (2.0 * M_PI * h)) + (sc.drive.feedforward ? "" : ", or drive.feedforward = true"));
+    }
+  }
+
+  // The body as the least inertia the hull's loads can act on: its own link, with the folded
+  // added mass (the legs, free or driven, only add to it).
+  const robot::Inertial& body = sc.robot.links[0].inertial;
+  const hydro::AddedMassSplit split = sc.added_mass ? hydro::splitAddedMass(sc.body.added_mass) : hydro::AddedMassSplit{};
+  const double m = body.mass_kg + split.folded_mass_kg;
+  const Mat3 I_inv = (body.inertia_com_L + Mat3(split.folded_inertia_kgm2.asDiagonal())).inverse();
+  // Speeds through the water up to the divergence limits (the run may legitimately reach them).
+  const double current = sc.current.mean_W.norm() + sc.current.amplitude_W.norm();
+  const double V = sc.limits.max_speed_mps + current, W = sc.limits.max_angular_speed_radps;
+  static const char* kAxis[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  Section bo = top.table("body");
+  for (int i = 0; i < 6; ++i) {
+    const bool rot = i >= 3;
+    const double speed = rot ? W : V;
+    const double mass = rot ? 1.0 / I_inv(i - 3, i - 3) : m;
+    const double lin = sc.body_forces ? sc.body.damping.linear[i] : 0.0;
+    const double quad = sc.body_forces ? 2.0 * sc.body.damping.quadratic[i] * speed : 0.0;
+    // The CFD fit's surge force -(c0 + c1 |u| + c2 u^2) sign(u) has slope c1 + 2 c2 |u|.
+    const double cfd = (sc.body_forces && i == 0)
+                           ? std::max({0.0, sc.body.cfd.x[1], sc.body.cfd.x[1] + 2.0 * sc.body.cfd.x[2] * speed})
+                           : 0.0;
+    const double lag = rot ? 0.0 : split.residual_mass_kg[i];
+    const double c = lin + quad + cfd;
+    if (dampingStepRatio(c, h, lag, mass) < 1.0) continue;
+    const std::string unit = rot ? " kg m^2" : " kg", speed_name = rot ? "limits.max_angular_speed" : "limits.max_speed";
+    const std::string who = std::string(kAxis[i]) + " (item " + std::to_string(i + 1) + ")";
+    if (lag >= mass)
+      bo.fail("added_mass", who + ": the part above the folded isotropic added mass, " + num(lag) +
+                                " kg, is applied from the last step's acceleration and exceeds the body's own " + num(mass) +
+                                " kg (with the folded part): each step amplifies the last; expected less than " + num(mass) + " kg");
+    const std::string key = cfd > std::max(lin, quad) ? "cfd_fit_x" : quad > lin ? "damping_quadratic" : "damping_linear";
+    std::string what = who + ": the hull's damping, applied explicitly each step, is " + num(c) + (rot ? " N m s" : " N s/m") +
+                       (quad > 0.0 || cfd > 0.0 ? " at " + speed_name + " = " + num(rot ? W : sc.limits.max_speed_mps) + (rot ? " rad/s" : " m/s")
+                                               : std::string()) +
+                       " on the body's " + num(mass) + unit +
+                       (lag > 0.0 ? " with " + num(lag) + " kg of lagged added mass" : std::string()) +
+                       "; explicit damping is stable for c dt + 2 M_lag < 2 m; expected simulation.dt < " +
+                       num((2.0 * mass - 2.0 * lag) / c) + " s";
+    if (quad > 0.0 && key != "damping_linear") {
+      const double v_max = ((2.0 * mass - 2.0 * lag) / h - lin - (i == 0 ? std::max(0.0, sc.body.cfd.x[1]) : 0.0)) /
+                           (2.0 * (sc.body.damping.quadratic[i] + (i == 0 ? std::max(0.0, sc.body.cfd.x[2]) : 0.0)));
+      if (v_max > current && !rot) what += " or " + speed_name + " < " + num(v_max - current) + " m/s";
+      if (v_max > 0.0 && rot) what += " or " + speed_name + " < " + num(v_max) + " rad/s";
+    }
+    bo.fail(key, what);
+  }
+}
+
+}  // namespace
+
 Scene parseScene(const std::string& toml_text, const std::string& source_name, const std::string& base_dir,
                  const std::vector<Override>& overrides) {
-  toml::table root = resolveExtends(parseToml(toml_text, source_name), source_name, base_dir, 0);
+  toml::table root = resolveExtends(parseToml(toml_text, source_name), source_name, base_dir, {});
   detail::Source src;
   src.file = source_name;
   for (const Override& o : overrides) {
@@ -190,7 +316,10 @@ Scene parseScene(const std::string& toml_text, const std::string& source_name, c
   sc.duration_s = sim.number("duration", Range::positive());
   sc.dt_s = sim.number("dt", Range::positive());
   if (sc.dt_s > sc.duration_s)
-    sim.fail("dt", "is " + std::to_string(sc.dt_s) + " s, larger than simulation.duration = " + std::to_string(sc.duration_s) + " s");
+    sim.fail("dt", "is " + num(sc.dt_s) + " s, larger than simulation.duration = " + num(sc.duration_s) + " s");
+  if (sc.duration_s / sc.dt_s > kMaxSteps)
+    sim.fail("duration", "is " + num(sc.duration_s) + " s, " + num(sc.duration_s / sc.dt_s) +
+                             " time steps of simulation.dt; expected at most 2^53 steps (counted exactly)");
   sc.gravity_W = sim.vec3("gravity", Vec3(0, 0, -9.81), Range::any());
   sim.finish();
 
@@ -198,30 +327,40 @@ Scene parseScene(const std::string& toml_text, const std::string& source_name, c
   if (auto an = top.optionalTable("analysis")) {
     sc.settle_time_s = an->number("settle_time", 10.0, Range::nonNegative());
     if (sc.settle_time_s >= sc.duration_s)
-      an->fail("settle_time", "is " + std::to_string(sc.settle_time_s) + " s, expected less than simulation.duration = " +
-                                  std::to_string(sc.duration_s) + " s (amplitudes are measured after it)");
+      an->fail("settle_time", "is " + num(sc.settle_time_s) + " s, expected less than simulation.duration = " +
+                                  num(sc.duration_s) + " s (amplitudes are measured after it)");
     an->finish();
   } else if (sc.settle_time_s >= sc.duration_s) {
     top.fail("analysis", "missing: the default settle time of 10 s is not shorter than simulation.duration = " +
-                             std::to_string(sc.duration_s) + " s; set analysis.settle_time");
+                             num(sc.duration_s) + " s; set analysis.settle_time");
   }
 
   // [output]
-  if (auto out = top.optionalTable("output")) {
-    sc.sample_rate_hz = out->number("sample_rate", 100.0, Range::positive());
-    out->finish();
+  {
+    std::optional<Section> out = top.optionalTable("output");
+    if (out) sc.sample_rate_hz = out->number("sample_rate", 100.0, Range::positive());
+    auto failRate = [&](const std::string& what) {
+      if (out && out->has("sample_rate")) out->fail("sample_rate", what);
+      top.fail("output", "the default output.sample_rate " + what);
+    };
+    if (sc.sample_rate_hz * sc.duration_s < 1.0)
+      failRate("is " + num(sc.sample_rate_hz) + " Hz, which gives no sample after t = 0 in simulation.duration = " +
+               num(sc.duration_s) + " s; expected at least 1 / duration = " + num(1.0 / sc.duration_s) + " Hz");
+    if (sc.sample_rate_hz * sc.dt_s > 1.0 + 1e-9)
+      failRate("is " + num(sc.sample_rate_hz) + " Hz, faster than the time step allows; expected at most 1 / simulation.dt = " +
+               num(1.0 / sc.dt_s) + " Hz");
+    if (out) out->finish();
   }
-  if (sc.sample_rate_hz * sc.dt_s > 1.0 + 1e-9)
-    top.fail("output", "output.sample_rate = " + std::to_string(sc.sample_rate_hz) + " Hz is faster than the time step allows (1/dt = " +
-                           std::to_string(1.0 / sc.dt_s) + " Hz)");
 
   // [robot]
   Section rob = top.table("robot");
-  const std::string urdf_path = resolve(base_dir, rob.string("urdf"));
+  const std::string urdf_path = resolveKey(rob, "urdf", rob.string("urdf"), source_name, base_dir);
   try {
     sc.robot = robot::loadUrdf(urdf_path);
   } catch (const InputError& e) {
-    if (!fs::exists(urdf_path)) rob.fail("urdf", "the URDF file '" + urdf_path + "' does not exist");
+    std::error_code ec;
+    if (!fs::exists(urdf_path, ec)) rob.fail("urdf", "the URDF file '" + urdf_path + "' does not exist");
+    if (!fs::is_regular_file(urdf_path, ec)) rob.fail("urdf", "'" + urdf_path + "' is not a regular file, expected a URDF file");
     throw;
   }
   sc.fixed_base = rob.boolean("fixed_base");
@@ -275,8 +414,14 @@ Scene parseScene(const std::string& toml_text, const std::string& source_name, c
     sc.gait.web_switch_fraction = ga.number("web_switch_fraction", 0.05, Range::open(0.0, 0.5));
     const double d = sc.gait.power_stroke_fraction;
     if (sc.gait.web_switch_fraction > std::min(d, 1.0 - d))
-      ga.fail("web_switch_fraction", "must not exceed the shorter stroke (power_stroke_fraction " + std::to_string(d) + ")");
+      ga.fail("web_switch_fraction", "must not exceed the shorter stroke (power_stroke_fraction " + num(d) + ")");
     sc.gait.web_phase_lag_rad = ga.number("web_phase_lag_deg", 0.0, Range::closed(-360.0, 360.0)) * kDeg;
+    // The web area switches smoothly (physics.md 4.1); a switch shorter than a step is a jump.
+    if (sc.gait.type != GaitType::none && sc.gait.web_switch_fraction / sc.gait.frequency_hz < sc.dt_s)
+      ga.fail("frequency", "is " + num(sc.gait.frequency_hz) + " Hz: the web switch (web_switch_fraction = " +
+                               num(sc.gait.web_switch_fraction) + " of a cycle) lasts " +
+                               num(sc.gait.web_switch_fraction / sc.gait.frequency_hz) + " s, less than simulation.dt = " +
+                               num(sc.dt_s) + " s; expected frequency <= " + num(sc.gait.web_switch_fraction / sc.dt_s) + " Hz");
 
     Section joints = ga.table("joints");
     sc.joint_motions.assign(model.numJoints(), gait::JointMotion{});
@@ -303,8 +448,9 @@ Scene parseScene(const std::string& toml_text, const std::string& source_name, c
       }
       const robot::Joint& rj = model.joints[static_cast<std::size_t>(j)];
       if (!rj.continuous && (m.offset_rad - m.amplitude_rad < rj.lower_rad - 1e-9 || m.offset_rad + m.amplitude_rad > rj.upper_rad + 1e-9))
-        js.fail("offset_deg", "offset +- amplitude leaves the joint's URDF limits [" + std::to_string(rj.lower_rad / kDeg) + ", " +
-                                  std::to_string(rj.upper_rad / kDeg) + "] deg");
+        js.fail(m.amplitude_rad > 0.0 ? "amplitude_deg" : "offset_deg",
+                "offset_deg +- amplitude_deg = " + num(m.offset_rad / kDeg) + " +- " + num(m.amplitude_rad / kDeg) +
+                    " deg leaves the joint's URDF limits [" + num(rj.lower_rad / kDeg) + ", " + num(rj.upper_rad / kDeg) + "] deg");
       js.finish();
       seen[static_cast<std::size_t>(j)] = true;
     }
@@ -333,7 +479,7 @@ Scene parseScene(const std::string& toml_text, const std::string& source_name, c
     Section f = fe.table(name);
     FootSpec spec;
     spec.link = model.linkIndex(name);
-    if (spec.link < 0) fe.fail(name, "is not a link of " + model.source_path);
+    if (spec.link < 0) fe.fail(name, "is not a link of " + model.source_path + nearestLink(model, name));
     if (spec.link == 0) fe.fail(name, "is the root link (the body); a foot must be a limb link");
     spec.leg = legIndex(f, "leg");
     spec.area_extended_m2 = f.number("area_extended", Range::positive());
@@ -347,7 +493,7 @@ Scene parseScene(const std::string& toml_text, const std::string& source_name, c
       f.fail("normal", "is not perpendicular to 'axis' (the normal of a plate is normal to its length)");
     spec.geometry.length_m = f.number("length", Range::positive());
     spec.geometry.blade_elements = f.integer("blade_elements", 1, 256);
-    spec.coefficients = readCoefficients(f, base_dir);
+    spec.coefficients = readCoefficients(f, source_name, base_dir);
     f.finish();
     for (const FootSpec& other : sc.feet)
       if (other.leg == spec.leg) f.fail("leg", "another foot already follows this leg's web schedule");
@@ -361,7 +507,7 @@ Scene parseScene(const std::string& toml_text, const std::string& source_name, c
     std::vector<bool> seen(model.links.size(), false);
     for (const std::string& name : li->keys()) {
       const int l = model.linkIndex(name);
-      if (l < 0) li->fail(name, "is not a link of " + model.source_path);
+      if (l < 0) li->fail(name, "is not a link of " + model.source_path + nearestLink(model, name));
       Section ls = li->table(name);
       LinkBuoyancy& b = sc.link_buoyancy[static_cast<std::size_t>(l)];
       b.link = l;
@@ -372,7 +518,15 @@ Scene parseScene(const std::string& toml_text, const std::string& source_name, c
         for (const auto& v : link.visuals)
           if (v.shape == robot::Visual::Shape::mesh) { mesh_visual = &v; break; }
         if (!mesh_visual) ls.fail("volume", "is \"mesh\" but link '" + name + "' has no mesh visual in " + model.source_path);
-        const mesh::VolumeProperties vp = mesh::closedMeshVolume(mesh_visual->mesh_path, mesh_visual->mesh_scale);
+        mesh::VolumeProperties vp;
+        try {
+          vp = mesh::closedMeshVolume(mesh_visual->mesh_path, mesh_visual->mesh_scale);
+        } catch (const InputError& e) {
+          // Say which scene key asked for the mesh, and through which URDF.
+          const std::string at = ls.definedIn("volume").empty() ? sc.path : ls.definedIn("volume");
+          throw InputError(e.file(), e.where(), e.detail() + " (the buoyancy mesh of link '" + name + "' in " + model.source_path +
+                                                    ", for links." + name + ".volume = \"mesh\" in " + at + ")");
+        }
         b.volume_m3 = vp.volume_m3 * std::abs(mesh_visual->origin_L.linear().determinant());
         b.centre_L = mesh_visual->origin_L * vp.centroid;
         b.source = mesh_visual->mesh_path;
@@ -402,15 +556,6 @@ Scene parseScene(const std::string& toml_text, const std::string& source_name, c
     sc.drive.feedforward = dr->boolean("feedforward", sc.drive.feedforward);
     dr->finish();
   }
-  {
-    const double wdt = 2.0 * M_PI * sc.drive.bandwidth_hz * sc.dt_s;
-    if (wdt > kMaxDriveOmegaDt)
-      sim.fail("dt", "is " + std::to_string(sc.dt_s) + " s, too large for the joint drive at drive.bandwidth_hz = " +
-                         std::to_string(sc.drive.bandwidth_hz) + ": it is stable for 2 pi bandwidth dt <= " +
-                         std::to_string(kMaxDriveOmegaDt) + ", i.e. dt <= " +
-                         std::to_string(kMaxDriveOmegaDt / (2.0 * M_PI * sc.drive.bandwidth_hz)) + " s");
-  }
-
   // [limits]
   if (auto lm = top.optionalTable("limits")) {
     sc.limits.max_speed_mps = lm->number("max_speed", sc.limits.max_speed_mps, Range::positive());
@@ -435,6 +580,7 @@ Scene parseScene(const std::string& toml_text, const std::string& source_name, c
   }
 
   top.finish();
+  checkStepStability(sc, top);
   return sc;
 }
 

@@ -58,7 +58,35 @@ std::string Section::fileFor(const std::string& k) const {
   // With `extends`, a key may come from the base scene: name the file it is written in.
   const toml::node* n = table_ ? table_->get(k) : nullptr;
   if (n && n->source().path && !n->source().path->empty()) return *n->source().path;
+  // A missing key: the file its table is written in.
+  if (!n && node_ && node_->source().path && !node_->source().path->empty()) return *node_->source().path;
   return source_->file;
+}
+
+std::string Section::definedIn(const std::string& k) const {
+  const toml::node* n = table_ ? table_->get(k) : nullptr;
+  if (n && n->source().path && !n->source().path->empty()) return *n->source().path;
+  return "";
+}
+
+void Section::failMissing(const std::string& k, const std::string& expected) const {
+  // A misspelt key is both unknown and leaves the right one missing: name the unknown one here,
+  // as finish() would have.
+  std::string hint;
+  std::size_t best_d = std::max<std::size_t>(2, k.size() / 3) + 1;
+  if (table_ && k.size() >= 4)  // short keys (dt, cd, cl) are too close to each other to guess
+    for (const auto& [name, v] : *table_) {
+      const std::string other(name.str());
+      if (read_.count(other)) continue;
+      const std::size_t d = editDistance(other, k);
+      if (d < best_d) {
+        best_d = d;
+        hint = " (found the unknown key '" + key(other) + "'" +
+               (v.source().begin.line > 0 ? " on line " + std::to_string(v.source().begin.line) : std::string()) +
+               ": misspelt?)";
+      }
+    }
+  fail(k, "missing; expected " + expected + hint);
 }
 
 std::string Section::where(const std::string& k, const toml::node* n) const {
@@ -110,7 +138,7 @@ double Section::toNumber(const std::string& k, const toml::node& n, Range r) con
 
 double Section::number(const std::string& k, Range r) {
   const toml::node* n = get(k);
-  if (!n) fail(k, "missing; expected " + r.describe());
+  if (!n) failMissing(k, r.describe());
   return toNumber(k, *n, r);
 }
 
@@ -122,7 +150,7 @@ double Section::number(const std::string& k, double fallback, Range r) {
 int Section::integer(const std::string& k, long lo, long hi) {
   const toml::node* n = get(k);
   const std::string expected = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-  if (!n) fail(k, "missing; expected " + expected);
+  if (!n) failMissing(k, expected);
   if (!n->is_integer()) fail(k, "found " + typeName(*n) + " " + show(*n) + ", expected " + expected);
   const long v = static_cast<long>(*n->value<int64_t>());
   if (v < lo || v > hi) fail(k, "found " + std::to_string(v) + ", expected " + expected);
@@ -135,7 +163,7 @@ int Section::integer(const std::string& k, int fallback, long lo, long hi) {
 
 bool Section::boolean(const std::string& k) {
   const toml::node* n = get(k);
-  if (!n) fail(k, "missing; expected true or false");
+  if (!n) failMissing(k, "true or false");
   if (!n->is_boolean()) fail(k, "found " + typeName(*n) + " " + show(*n) + ", expected true or false");
   return *n->value<bool>();
 }
@@ -149,7 +177,7 @@ std::string Section::string(const std::string& k, const std::vector<std::string>
     expected = "one of";
     for (std::size_t i = 0; i < allowed.size(); ++i) expected += (i ? ", \"" : " \"") + allowed[i] + "\"";
   }
-  if (!n) fail(k, "missing; expected " + expected);
+  if (!n) failMissing(k, expected);
   if (!n->is_string()) fail(k, "found " + typeName(*n) + " " + show(*n) + ", expected " + expected);
   const std::string v = *n->value<std::string>();
   if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
@@ -169,7 +197,7 @@ std::string Section::string(const std::string& k, const std::string& fallback, c
 std::array<double, 3> Section::array3(const std::string& k, Range r) {
   const toml::node* n = get(k);
   const std::string expected = "an array of 3 numbers, each " + r.describe();
-  if (!n) fail(k, "missing; expected " + expected);
+  if (!n) failMissing(k, expected);
   const toml::array* a = n->as_array();
   if (!a || a->size() != 3) fail(k, "found " + typeName(*n) + (a ? " of " + std::to_string(a->size()) + " items" : "") + ", expected " + expected);
   std::array<double, 3> out{};
@@ -192,7 +220,7 @@ Vec3 Section::vec3(const std::string& k, const Vec3& fallback, Range r) { return
 Vec6 Section::vec6(const std::string& k, Range r) {
   const toml::node* n = get(k);
   const std::string expected = "an array of 6 numbers, each " + r.describe();
-  if (!n) fail(k, "missing; expected " + expected);
+  if (!n) failMissing(k, expected);
   const toml::array* a = n->as_array();
   if (!a || a->size() != 6) fail(k, "found " + typeName(*n) + (a ? " of " + std::to_string(a->size()) + " items" : "") + ", expected " + expected);
   Vec6 out;
@@ -212,8 +240,8 @@ bool Section::isTable(const std::string& k) const { return has(k) && table_->get
 
 Section Section::table(const std::string& k) {
   const toml::node* n = get(k);
-  if (!n) fail(k, "missing; expected a table [" + key(k) + "]");
-  if (!n->is_table()) fail(k, "found " + typeName(*n) + ", expected a table");
+  if (!n) failMissing(k, "a table [" + key(k) + "]");
+  if (!n->is_table()) fail(k, "found " + typeName(*n) + " " + show(*n) + ", expected a table [" + key(k) + "]");
   return Section(n->as_table(), key(k), source_, n);
 }
 

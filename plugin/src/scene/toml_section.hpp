@@ -73,7 +73,12 @@ class Section {
   /// Rejects every key that was not read, suggesting the nearest one that was.
   void finish() const;
 
+  /// The file the value at k was read from (its scene or a base scene); "" for an override.
+  std::string definedIn(const std::string& k) const;
+
   [[noreturn]] void fail(const std::string& k, const std::string& what) const;
+  /// "missing; expected ...", naming an unknown key of this table that looks like a misspelling of k.
+  [[noreturn]] void failMissing(const std::string& k, const std::string& expected) const;
   [[noreturn]] void failTable(const std::string& what) const;
 
  private:

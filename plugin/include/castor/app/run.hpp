@@ -24,7 +24,7 @@ struct RunResult {
   std::string summary_path;
 };
 
-/// Throws std::runtime_error if the output folder cannot be written.
+/// Throws InputError if the output folder cannot be created (std::runtime_error if writing fails).
 RunResult runScene(const scene::Scene& scene, const RunOptions& options);
 
 /// Column names of reference.csv after the 13 posture columns.

@@ -12,10 +12,12 @@ class InputError : public std::runtime_error {
   /// file: the file at fault ("" if none); where: a key such as "gait.frequency" or "line 12";
   /// what: what was found and what was expected.
   InputError(std::string file, std::string where, const std::string& what)
-      : std::runtime_error(format(file, where, what)), file_(std::move(file)), where_(std::move(where)) {}
+      : std::runtime_error(format(file, where, what)), file_(std::move(file)), where_(std::move(where)), detail_(what) {}
 
   const std::string& file() const { return file_; }
   const std::string& where() const { return where_; }
+  /// The "what" part alone (for a caller that adds context and rethrows).
+  const std::string& detail() const { return detail_; }
 
  private:
   static std::string format(const std::string& file, const std::string& where, const std::string& what) {
@@ -27,6 +29,7 @@ class InputError : public std::runtime_error {
   }
   std::string file_;
   std::string where_;
+  std::string detail_;
 };
 
 }  // namespace castor

@@ -1,0 +1,33 @@
+#pragma once
+// Time-step stability of the parts of a reference step that castor applies explicitly, from the
+// state at the start of the step (semi-implicit Euler, as Bullet's btMultiBody steps): the joint
+// drive's PD, the hull damping and CFD drag, and the anisotropic part of the added mass, which
+// uses the last step's acceleration. The scene loader rejects a scene that fails any of them
+// before anything is simulated; these functions are the criteria, each a closed form.
+//
+// Each *Ratio is below 1 exactly when the linearised step is stable (Jury's criterion for the
+// step's 2x2 recurrence), so 1 / ratio is the margin.
+
+#include "castor/scene/scene.hpp"
+
+namespace castor::scene {
+
+/// x'' = -lambda (w^2 x + 2 zeta w x') stepped by semi-implicit Euler with step h (w h = omega_h):
+/// stable iff lambda (w h)^2 + 4 lambda zeta (w h) < 4. Returns lambda (w h)(w h + 4 zeta) / 4.
+double pdStepRatio(double lambda, double omega_h, double zeta);
+
+/// v' = -(c v + M_lag a_prev) / m stepped by semi-implicit Euler with step h, a_prev the last
+/// step's acceleration (explicit damping c and a lagged added mass M_lag on a mass m): stable iff
+/// M_lag < m and c h + 2 M_lag < 2 m. Returns max(M_lag / m, (c h + 2 M_lag) / (2 m)).
+double dampingStepRatio(double c, double h, double lagged_mass, double mass);
+
+/// How much stiffer the joint drive's PD acts than its gains assume: the largest lambda of
+/// G x = lambda H x over the gait's postures (64 per cycle), where H is the joint-space inertia
+/// the drive moves (on a floating base, with the base free to react: H = M_qq - M_qb M_bb^-1 M_bq)
+/// and G the inertia its gains are scaled by (with feed-forward, the full M_qq the computed-torque
+/// law multiplies by; without it, the diagonal of M_qq at the gait's offsets). 1 for a fixed base
+/// with feed-forward; 0 for a robot without joints. Uses the robot with the folded added mass,
+/// as the reference simulator does.
+double driveGainRatio(const Scene& scene);
+
+}  // namespace castor::scene

@@ -1,0 +1,10 @@
+# libFuzzer targets (clang only): configure with the `fuzz` preset, run with tools/run_fuzz.sh.
+# The whole build is instrumented for coverage and ASan + UBSan (top-level CASTOR_FUZZ); only
+# these executables link the libFuzzer driver. System libraries (toml++, urdfdom, TinyXML,
+# assimp) are not instrumented: their code runs under the fuzzer, without coverage feedback.
+foreach(target fuzz_scene fuzz_urdf)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE castor::core)
+  target_compile_definitions(${target} PRIVATE CASTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()

@@ -1,0 +1,44 @@
+#pragma once
+// Runs the real `castor` binary as a child process for the reliability tests: with a working
+// directory, capturing stdout and stderr, with a time limit; or started in the background so a
+// test can signal it. POSIX only (fork/exec), like the signals under test.
+
+#include <string>
+#include <sys/types.h>
+#include <vector>
+
+namespace castor::test {
+
+struct ChildResult {
+  int exit_status = -1;  // exit code, or -1 if killed by a signal
+  int signal = 0;        // the signal that ended it, 0 if it exited
+  bool timed_out = false;
+  std::string out;       // stdout
+  std::string err;       // stderr
+};
+
+/// Runs argv[0] (a path) with argv in `cwd`, waits at most timeout_s, kills it after that.
+ChildResult runChild(const std::vector<std::string>& argv, const std::string& cwd, double timeout_s);
+
+/// A child started in the background, its stdout and stderr sent to files.
+class BackgroundChild {
+ public:
+  BackgroundChild(const std::vector<std::string>& argv, const std::string& cwd, const std::string& out_file,
+                  const std::string& err_file);
+  ~BackgroundChild();  // kills the child if it is still running
+  BackgroundChild(const BackgroundChild&) = delete;
+  BackgroundChild& operator=(const BackgroundChild&) = delete;
+
+  pid_t pid() const { return pid_; }
+  void signal(int sig) const;
+  /// Waits at most timeout_s; on timeout kills the child and sets timed_out.
+  ChildResult wait(double timeout_s);
+
+ private:
+  pid_t pid_ = -1;
+  bool reaped_ = false;
+};
+
+std::string readFile(const std::string& path);
+
+}  // namespace castor::test

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (the `fuzz` preset: clang, ASan + UBSan, coverage) and runs each for
+# a bounded time, seeded with the shipped scenes and URDF and the bad-input corpus.
+#   tools/run_fuzz.sh [SECONDS_PER_TARGET]     (default 60)
+# The growing corpus is kept in build/fuzz/run/corpus_<target> between runs. A crash, leak,
+# sanitizer report or hang (10 s per input) stops that target and leaves the input in
+# build/fuzz/run/artifacts/; then reproduce it with
+#   build/fuzz/tests/fuzz/fuzz_<target> build/fuzz/run/artifacts/<file>
+# and keep it as a regression case in tests/corpus (see tests/corpus/README.md).
+# Exits non-zero if any target found something.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+secs=${1:-60}
+
+tools/install_deps.sh
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz -j 2
+
+run=build/fuzz/run
+rm -rf "$run/seeds" && mkdir -p "$run/seeds/scene" "$run/seeds/urdf" "$run/artifacts"
+
+# Seeds. The targets resolve paths against tests/corpus/scenes and tests/corpus/urdf (so a kept
+# crasher behaves the same when `castor run` reads it from there): rewrite the shipped files'
+# relative paths for those folders.
+for f in scenes/*.toml; do
+  sed -e 's|^extends = "\([^"/]*\)"|extends = "../../../scenes/\1"|' \
+      -e 's|^urdf = "\.\./meshes/|urdf = "../../../meshes/|' "$f" > "$run/seeds/scene/shipped_$(basename "$f")"
+done
+cp tests/corpus/scenes/*.toml "$run/seeds/scene/"
+printf '#set gait.frequency=1.2\n#set body.tow_force=[1.0, 0.0, 0.0]\n#set robot.fixed_base=true\nextends = "../../../scenes/beaver.toml"\n' \
+  > "$run/seeds/scene/with_overrides.toml"
+sed -e 's|filename="\([^"/]*\)"|filename="../../../meshes/\1"|' meshes/beaver.urdf > "$run/seeds/urdf/shipped_beaver.urdf"
+cp tests/corpus/urdf/*.urdf "$run/seeds/urdf/"
+
+status=0
+for target in scene urdf; do
+  corpus="$run/corpus_$target"
+  mkdir -p "$corpus"
+  echo "== fuzz_$target for $secs s (corpus $corpus)" >&2
+  if ! build/fuzz/tests/fuzz/fuzz_$target "$corpus" "$run/seeds/$target" \
+      -dict="tests/fuzz/$target.dict" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 \
+      -max_len=16384 -print_final_stats=1 -artifact_prefix="$run/artifacts/$target-" \
+      2> "$run/fuzz_$target.log"; then
+    status=1
+    echo "fuzz_$target FOUND A PROBLEM; log: $run/fuzz_$target.log" >&2
+    grep -E "^(==[0-9]+==ERROR|SUMMARY|artifact_prefix|Test unit written)" "$run/fuzz_$target.log" >&2 || true
+  fi
+  grep -E "^stat::(number_of_executed_units|peak_rss_mb|new_units_added)|^#[0-9]+ *DONE" "$run/fuzz_$target.log" >&2 || true
+done
+exit $status
