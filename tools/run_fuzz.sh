@@ -26,12 +26,18 @@ for f in scenes/*.toml; do
   sed -e 's|^extends = "\([^"/]*\)"|extends = "../../../scenes/\1"|' \
       -e 's|^urdf = "\.\./meshes/|urdf = "../../../meshes/|' "$f" > "$run/seeds/scene/shipped_$(basename "$f")"
 done
+# The beaver with numeric link volumes too: each buoyancy mesh costs a slow assimp load (most of
+# the time per input under the sanitizers), and most of the parser is reached without them.
+sed -e 's|^volume = "mesh"|volume = 0.0004\ncentre_of_buoyancy = [0.0, 0.0, -0.01]|' "$run/seeds/scene/shipped_beaver.toml" \
+  > "$run/seeds/scene/shipped_beaver_numeric_volumes.toml"
 cp tests/corpus/scenes/*.toml "$run/seeds/scene/"
 printf '#set gait.frequency=1.2\n#set body.tow_force=[1.0, 0.0, 0.0]\n#set robot.fixed_base=true\nextends = "../../../scenes/beaver.toml"\n' \
   > "$run/seeds/scene/with_overrides.toml"
 sed -e 's|filename="\([^"/]*\)"|filename="../../../meshes/\1"|' meshes/beaver.urdf > "$run/seeds/urdf/shipped_beaver.urdf"
 cp tests/corpus/urdf/*.urdf "$run/seeds/urdf/"
 
+# A known leak inside urdfdom, documented there; anything else is ours.
+export LSAN_OPTIONS="suppressions=$PWD/tests/reliability/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 status=0
 for target in scene urdf; do
   corpus="$run/corpus_$target"

@@ -53,6 +53,14 @@ std::string num(double v) {
   return o.str();
 }
 
+// Derived quantities (limits, ratios), to three significant digits.
+std::string num3(double v) {
+  std::ostringstream o;
+  o.precision(3);
+  o << v;
+  return o.str();
+}
+
 int legIndex(Section& s, const std::string& k) {
   return s.string(k, {"left", "right"}) == "left" ? 0 : 1;
 }
@@ -234,10 +242,10 @@ void checkStepStability(const Scene& sc, Section& top) {
       const double wh_max = -2.0 * z + std::sqrt(4.0 * z * z + 4.0 * kMaxDriveRatio / lambda);
       sim.fail("dt", "is " + num(h) + " s, too large for the joint drive (drive.bandwidth_hz = " + num(sc.drive.bandwidth_hz) +
                          ", damping_ratio = " + num(z) + ", feedforward = " + (sc.drive.feedforward ? "true" : "false") +
-                         "): its PD, stepped explicitly, acts " + num(lambda) +
+                         "): its PD, stepped explicitly, acts " + num3(lambda) +
                          " times stiffer on this robot than its gains assume and is stable for lambda (w dt)(w dt + 4 zeta) < 4; "
-                         "expected at most half that, dt <= " + num(wh_max / w) + " s, or drive.bandwidth_hz <= " +
-                         num(wh_max / (2.0 * M_PI * h)) + (sc.drive.feedforward ? "" : ", or drive.feedforward = true"));
+                         "expected at most half that, dt <= " + num3(wh_max / w) + " s, or drive.bandwidth_hz <= " +
+                         num3(wh_max / (2.0 * M_PI * h)) + (sc.drive.feedforward ? "" : ", or drive.feedforward = true"));
     }
   }
 
@@ -268,22 +276,23 @@ void checkStepStability(const Scene& sc, Section& top) {
     const std::string unit = rot ? " kg m^2" : " kg", speed_name = rot ? "limits.max_angular_speed" : "limits.max_speed";
     const std::string who = std::string(kAxis[i]) + " (item " + std::to_string(i + 1) + ")";
     if (lag >= mass)
-      bo.fail("added_mass", who + ": the part above the folded isotropic added mass, " + num(lag) +
-                                " kg, is applied from the last step's acceleration and exceeds the body's own " + num(mass) +
-                                " kg (with the folded part): each step amplifies the last; expected less than " + num(mass) + " kg");
+      bo.fail("added_mass", who + ": the part above the folded isotropic added mass, " + num3(lag) +
+                                " kg, is applied from the last step's acceleration and exceeds the body's own " + num3(mass) +
+                                " kg (with the folded part): each step amplifies the last; expected less than " + num3(mass) + " kg");
     const std::string key = cfd > std::max(lin, quad) ? "cfd_fit_x" : quad > lin ? "damping_quadratic" : "damping_linear";
-    std::string what = who + ": the hull's damping, applied explicitly each step, is " + num(c) + (rot ? " N m s" : " N s/m") +
-                       (quad > 0.0 || cfd > 0.0 ? " at " + speed_name + " = " + num(rot ? W : sc.limits.max_speed_mps) + (rot ? " rad/s" : " m/s")
-                                               : std::string()) +
-                       " on the body's " + num(mass) + unit +
-                       (lag > 0.0 ? " with " + num(lag) + " kg of lagged added mass" : std::string()) +
+    std::string what = who + ": the hull's damping, applied explicitly each step" +
+                       (quad > 0.0 || cfd > 0.0 ? ", linearised at " + speed_name + " = " + num(rot ? W : sc.limits.max_speed_mps) +
+                                                      (rot ? " rad/s" : " m/s")
+                                                : std::string()) +
+                       ", is " + num3(c) + (rot ? " N m s" : " N s/m") + " on the body's " + num3(mass) + unit +
+                       (lag > 0.0 ? " with " + num3(lag) + " kg of lagged added mass" : std::string()) +
                        "; explicit damping is stable for c dt + 2 M_lag < 2 m; expected simulation.dt < " +
-                       num((2.0 * mass - 2.0 * lag) / c) + " s";
+                       num3((2.0 * mass - 2.0 * lag) / c) + " s";
     if (quad > 0.0 && key != "damping_linear") {
       const double v_max = ((2.0 * mass - 2.0 * lag) / h - lin - (i == 0 ? std::max(0.0, sc.body.cfd.x[1]) : 0.0)) /
                            (2.0 * (sc.body.damping.quadratic[i] + (i == 0 ? std::max(0.0, sc.body.cfd.x[2]) : 0.0)));
-      if (v_max > current && !rot) what += " or " + speed_name + " < " + num(v_max - current) + " m/s";
-      if (v_max > 0.0 && rot) what += " or " + speed_name + " < " + num(v_max) + " rad/s";
+      if (v_max > current && !rot) what += " or " + speed_name + " < " + num3(v_max - current) + " m/s";
+      if (v_max > 0.0 && rot) what += " or " + speed_name + " < " + num3(v_max) + " rad/s";
     }
     bo.fail(key, what);
   }

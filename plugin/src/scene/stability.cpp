@@ -65,7 +65,7 @@ double driveGainRatio(const Scene& sc) {
   const Eigen::MatrixXd D = jointInertia(q0).diagonal().asDiagonal();  // the PD gains' scale
 
   // Postures over one full-amplitude cycle (after the ramp); a held gait has only its offsets.
-  const int samples = sc.gait.type == gait::GaitType::none ? 1 : 64;
+  const int samples = sc.gait.type == gait::GaitType::none ? 1 : 16;
   const double period_s = 1.0 / sc.gait.frequency_hz, t0_s = (sc.gait.ramp_cycles + 1.0) * period_s;
   double lambda = 0.0;
   for (int s = 0; s < samples; ++s) {

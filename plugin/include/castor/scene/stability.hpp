@@ -22,7 +22,7 @@ double pdStepRatio(double lambda, double omega_h, double zeta);
 double dampingStepRatio(double c, double h, double lagged_mass, double mass);
 
 /// How much stiffer the joint drive's PD acts than its gains assume: the largest lambda of
-/// G x = lambda H x over the gait's postures (64 per cycle), where H is the joint-space inertia
+/// G x = lambda H x over the gait's postures (16 per cycle), where H is the joint-space inertia
 /// the drive moves (on a floating base, with the base free to react: H = M_qq - M_qb M_bb^-1 M_bq)
 /// and G the inertia its gains are scaled by (with feed-forward, the full M_qq the computed-torque
 /// law multiplies by; without it, the diagonal of M_qq at the gait's offsets). 1 for a fixed base
