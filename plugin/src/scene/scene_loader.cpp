@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <optional>
 #include <fstream>
@@ -53,6 +54,70 @@ std::string num(double v) {
   return o.str();
 }
 
+// toml++ 3.3 recurses once per part of a dotted key or table header ([a.b.c]) and overflows the
+// stack at about 40,000 parts; inside an inline table its time and memory grow with the square of
+// the parts (measured: 4,000 parts 2.3 s and 135 MB; 50,000 parts passed 6 GB before it was
+// stopped). castor's keys have at most 4 parts, so a text with a longer chain of dotted parts is
+// refused before toml++ sees it. Returns the line of the first chain longer than kMaxKeyParts, 0
+// if none. Strings (one- and multi-line) and comments are skipped; a number such as 1.5 is a
+// chain of 2, which is harmless.
+constexpr std::size_t kMaxKeyParts = 64;
+
+std::size_t lineOfOverlongDottedKey(const std::string& text) {
+  std::size_t line = 1, chain = 0;
+  bool after_dot = false, after_part = false;
+  const std::size_t n = text.size();
+  auto bare = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; };
+  for (std::size_t i = 0; i < n;) {
+    const char c = text[i];
+    if (c == '\n') ++line;
+    if (bare(c) || c == '"' || c == '\'') {
+      // One key part: a bare word or a quoted string.
+      if (c == '"' || c == '\'') {
+        const bool multi = text.compare(i, 3, std::string(3, c)) == 0;
+        const std::string close = multi ? std::string(3, c) : std::string(1, c);
+        std::size_t j = i + close.size();
+        while (j < n && text.compare(j, close.size(), close) != 0) {
+          if (text[j] == '\\' && c == '"') ++j;
+          else if (text[j] == '\n') {
+            ++line;
+            if (!multi) break;
+          }
+          ++j;
+        }
+        i = std::min(n, j + close.size());
+      } else {
+        while (i < n && bare(text[i])) ++i;
+      }
+      chain = after_dot ? chain + 1 : 1;
+      if (chain > kMaxKeyParts) return line;
+      after_dot = false;
+      after_part = true;
+      continue;
+    }
+    if (c == '.' && after_part) {
+      after_dot = true;
+      after_part = false;
+    } else if (c == '#') {
+      while (i < n && text[i] != '\n') ++i;
+      chain = 0;
+      after_dot = after_part = false;
+      continue;
+    } else if (c != ' ' && c != '\t') {
+      chain = 0;
+      after_dot = after_part = false;
+    }
+    ++i;
+  }
+  return 0;
+}
+
+void refuseOverlongDottedKeys(const std::string& text, const std::string& source_name) {
+  if (const std::size_t line = lineOfOverlongDottedKey(text))
+    throw InputError(source_name, "line " + std::to_string(line),
+                     "a dotted key of more than " + std::to_string(kMaxKeyParts) + " parts; castor's keys have at most 4");
+}
+
 // Derived quantities (limits, ratios), to three significant digits.
 std::string num3(double v) {
   std::ostringstream o;
@@ -83,6 +148,9 @@ void applyOverride(toml::table& root, const Override& o, const std::string& file
     t = n->as_table();
   }
   toml::table parsed;
+  if (lineOfOverlongDottedKey(o.value))
+    throw InputError("--set " + o.key + "=" + (o.value.size() > 80 ? o.value.substr(0, 80) + "..." : o.value), o.key,
+                     "the value has a dotted key of more than " + std::to_string(kMaxKeyParts) + " parts; castor's keys have at most 4");
   try {
     parsed = toml::parse("v = " + o.value);
   } catch (const toml::parse_error&) {
@@ -154,12 +222,16 @@ Override parseOverride(const std::string& text) {
   if (o.key.front() == '.' || o.key.back() == '.' || o.key.find("..") != std::string::npos)
     throw InputError("--set " + text, o.key, "is not a dotted key like simulation.dt");
   if (o.value.empty()) throw InputError("--set " + text, o.key, "has no value");
+  if (std::count(o.key.begin(), o.key.end(), '.') >= static_cast<long>(kMaxKeyParts))
+    throw InputError("--set " + text.substr(0, 80) + "...", "", "a key of more than " + std::to_string(kMaxKeyParts) +
+                                                                 " parts; castor's keys have at most 4");
   return o;
 }
 
 namespace {
 
 toml::table parseToml(const std::string& text, const std::string& source_name) {
+  refuseOverlongDottedKeys(text, source_name);
   try {
     return toml::parse(text, source_name);
   } catch (const toml::parse_error& e) {
