@@ -37,7 +37,7 @@ sed -e 's|filename="\([^"/]*\)"|filename="../../../meshes/\1"|' meshes/beaver.ur
 cp tests/corpus/urdf/*.urdf "$run/seeds/urdf/"
 
 # A known leak inside urdfdom, documented there; anything else is ours.
-export LSAN_OPTIONS="suppressions=$PWD/tests/reliability/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+export LSAN_OPTIONS="suppressions=$PWD/tests/reliability/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 status=0
 for target in scene urdf; do
   corpus="$run/corpus_$target"

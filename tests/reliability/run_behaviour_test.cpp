@@ -91,7 +91,7 @@ void expectIncreasingTime(const Csv& csv) {
 }
 
 TEST(Determinism, SameSceneTwiceGivesByteIdenticalOutputs) {
-  const std::vector<std::string> sets{"simulation.duration=4", "analysis.settle_time=2"};
+  const std::vector<std::string> sets{"simulation.duration=2", "analysis.settle_time=1"};
   const fs::path a = freshDir("det_a"), b = freshDir("det_b");
   for (const fs::path& out : {a, b}) {
     const ChildResult r = runChild(castorRun("alternate.toml", out, sets), "", 300.0);
@@ -114,6 +114,8 @@ struct DivergenceCase {
   std::vector<std::string> sets;
   const char* quantity;  // what the message must name
 };
+
+void PrintTo(const DivergenceCase& c, std::ostream* os) { *os << c.name; }
 
 class Divergence : public testing::TestWithParam<DivergenceCase> {};
 

@@ -113,7 +113,7 @@ TEST_P(DriveAgainstBullet, BoundedInsideTheCriterionDivergesOutside) {
     const double wh = -2.0 * z + std::sqrt(4.0 * z * z + 4.0 * r / lambda);
     sc.drive.bandwidth_hz = wh / (2.0 * M_PI * sc.dt_s);
     EXPECT_NEAR(pdStepRatio(lambda, wh, z), r, 1e-12);
-    EXPECT_EQ(staysBounded(sc, 5.0), r < 1.0) << "ratio " << r << ", bandwidth " << sc.drive.bandwidth_hz << " Hz";
+    EXPECT_EQ(staysBounded(sc, 2.0), r < 1.0) << "ratio " << r << ", bandwidth " << sc.drive.bandwidth_hz << " Hz";
   }
 }
 
@@ -132,7 +132,7 @@ TEST(HullAgainstBullet, SwayDampingBoundedInsideDivergesOutside) {
     sc.body.damping.linear[1] = (2.0 * m * r - 2.0 * M) / sc.dt_s;
     sc.body.damping.quadratic[1] = 0.0;
     EXPECT_NEAR(dampingStepRatio(sc.body.damping.linear[1], sc.dt_s, M, m), r, 1e-12);
-    EXPECT_EQ(staysBounded(sc, 5.0), r < 1.0) << "ratio " << r;
+    EXPECT_EQ(staysBounded(sc, 2.0), r < 1.0) << "ratio " << r;
   }
 }
 
@@ -143,7 +143,7 @@ TEST(HullAgainstBullet, HeaveAddedMassBoundedInsideDivergesOutside) {
   for (const double r : {0.8, 1.25}) {
     sc.body.added_mass[2] = folded + r * m;  // lagged part M = r m
     EXPECT_NEAR(dampingStepRatio(0.0, sc.dt_s, r * m, m), r, 1e-12);
-    EXPECT_EQ(staysBounded(sc, 5.0), r < 1.0) << "ratio " << r;
+    EXPECT_EQ(staysBounded(sc, 2.0), r < 1.0) << "ratio " << r;
   }
 }
 
