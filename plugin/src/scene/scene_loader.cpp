@@ -1,11 +1,11 @@
 #include "castor/scene/scene_loader.hpp"
 
-#include <cmath>
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
-#include <optional>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "castor/core/errors.hpp"
