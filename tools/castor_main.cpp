@@ -33,7 +33,9 @@ int runCommand(const std::string& scene_path, const std::string& out_dir, const 
   std::vector<castor::scene::Override> overrides;
   for (const auto& s : sets) overrides.push_back(castor::scene::parseOverride(s));
   const castor::scene::Scene sc = castor::scene::loadScene(scene_path, overrides);
-  std::signal(SIGINT, onSignal);
+  // A SIGINT that was ignored when castor started (a background job of a script, nohup) stays
+  // ignored, as the shell meant; SIGTERM always stops the run cleanly.
+  if (std::signal(SIGINT, onSignal) == SIG_IGN) std::signal(SIGINT, SIG_IGN);
   std::signal(SIGTERM, onSignal);
   castor::app::RunOptions opt;
   opt.out_dir = out_dir;

@@ -85,10 +85,11 @@ ChildResult runChild(const std::vector<std::string>& argv, const std::string& cw
 }
 
 BackgroundChild::BackgroundChild(const std::vector<std::string>& argv, const std::string& cwd, const std::string& out_file,
-                                 const std::string& err_file) {
+                                 const std::string& err_file, bool ignore_sigint) {
   pid_ = fork();
   if (pid_ < 0) throw std::runtime_error("fork failed");
   if (pid_ == 0) {
+    if (ignore_sigint) ::signal(SIGINT, SIG_IGN);
     const int o = open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int e = open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (o < 0 || e < 0) _exit(126);
@@ -107,11 +108,18 @@ BackgroundChild::~BackgroundChild() {
 
 void BackgroundChild::signal(int sig) const { kill(pid_, sig); }
 
+bool BackgroundChild::running() {
+  if (reaped_) return false;
+  if (waitpid(pid_, &status_, WNOHANG) != pid_) return true;
+  reaped_ = true;
+  return false;
+}
+
 ChildResult BackgroundChild::wait(double timeout_s) {
   ChildResult r;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  int status = 0;
-  for (;;) {
+  int status = status_;
+  while (!reaped_) {
     const pid_t w = waitpid(pid_, &status, WNOHANG);
     if (w == pid_) break;
     if (std::chrono::steady_clock::now() > deadline) {

@@ -23,8 +23,10 @@ ChildResult runChild(const std::vector<std::string>& argv, const std::string& cw
 /// A child started in the background, its stdout and stderr sent to files.
 class BackgroundChild {
  public:
+  /// ignore_sigint: start it with SIGINT ignored, as a shell starts a script's background job.
   BackgroundChild(const std::vector<std::string>& argv, const std::string& cwd, const std::string& out_file,
-                  const std::string& err_file);
+                  const std::string& err_file, bool ignore_sigint = false);
+  bool running();  // not exited yet
   ~BackgroundChild();  // kills the child if it is still running
   BackgroundChild(const BackgroundChild&) = delete;
   BackgroundChild& operator=(const BackgroundChild&) = delete;
@@ -37,6 +39,7 @@ class BackgroundChild {
  private:
   pid_t pid_ = -1;
   bool reaped_ = false;
+  int status_ = 0;  // once reaped
 };
 
 std::string readFile(const std::string& path);

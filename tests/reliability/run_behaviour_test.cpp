@@ -173,10 +173,10 @@ INSTANTIATE_TEST_SUITE_P(
     [](const testing::TestParamInfo<DivergenceCase>& i) { return std::string(i.param.name); });
 
 // Starts a long run and waits until it has written rows (under the .partial name only).
-std::unique_ptr<BackgroundChild> startLongRun(const fs::path& out) {
+std::unique_ptr<BackgroundChild> startLongRun(const fs::path& out, bool ignore_sigint = false) {
   fs::create_directories(out.parent_path());
-  auto child = std::make_unique<BackgroundChild>(
-      castorRun("alternate.toml", out, {"simulation.duration=3600"}), "", (out.string() + ".stdout"), (out.string() + ".stderr"));
+  auto child = std::make_unique<BackgroundChild>(castorRun("alternate.toml", out, {"simulation.duration=3600"}), "",
+                                                 (out.string() + ".stdout"), (out.string() + ".stderr"), ignore_sigint);
   const fs::path partial = out / "reference.csv.partial";
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   std::error_code ec;
@@ -220,6 +220,21 @@ TEST_P(Interrupt, StopsCleanlyWithCompleteDataAndSaysWhen) {
 
 INSTANTIATE_TEST_SUITE_P(Signals, Interrupt, testing::Values(SIGINT, SIGTERM),
                          [](const testing::TestParamInfo<int>& i) { return std::string(i.param == SIGINT ? "SIGINT" : "SIGTERM"); });
+
+// A SIGINT ignored when castor started (a script's background job, nohup) stays ignored, as the
+// shell meant; SIGTERM still stops the run cleanly.
+TEST(InterruptIgnored, InheritedIgnoredSigintIsRespectedSigtermStillStops) {
+  const fs::path out = freshDir("sigint_ignored");
+  auto child = startLongRun(out, true);
+  ASSERT_TRUE(fs::exists(out / "reference.csv.partial"));
+  child->signal(SIGINT);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  EXPECT_TRUE(child->running()) << "stopped by a SIGINT it was started ignoring";
+  child->signal(SIGTERM);
+  const ChildResult r = child->wait(60.0);
+  EXPECT_EQ(r.exit_status, kExitInterrupted) << readFile(out.string() + ".stderr");
+  EXPECT_EQ(readJson(out / "summary.json").at("status"), "interrupted");
+}
 
 // A run that is killed outright (no chance to clean up) leaves nothing under the final names,
 // not even a previous run's results, which would then pass for this run's.
