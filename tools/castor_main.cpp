@@ -17,8 +17,16 @@
 
 namespace {
 
+// The first SIGINT or SIGTERM asks the run to stop after the current step and write what it has;
+// a second one ends the process at once (the default action), for a run that does not stop.
 std::atomic<bool> g_stop{false};
-extern "C" void onSignal(int) { g_stop.store(true); }
+static_assert(std::atomic<bool>::is_always_lock_free, "the flag is set from a signal handler");
+extern "C" void onSignal(int sig) {
+  if (g_stop.exchange(true)) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+  }
+}
 
 constexpr int kExitInput = 2;
 constexpr int kExitDiverged = 3;
@@ -29,7 +37,9 @@ int runCommand(const std::string& scene_path, const std::string& out_dir, const 
   std::vector<castor::scene::Override> overrides;
   for (const auto& s : sets) overrides.push_back(castor::scene::parseOverride(s));
   const castor::scene::Scene sc = castor::scene::loadScene(scene_path, overrides);
-  std::signal(SIGINT, onSignal);
+  // A SIGINT that was ignored when castor started (a background job of a script, nohup) stays
+  // ignored, as the shell meant; SIGTERM always stops the run cleanly.
+  if (std::signal(SIGINT, onSignal) == SIG_IGN) std::signal(SIGINT, SIG_IGN);
   std::signal(SIGTERM, onSignal);
   castor::app::RunOptions opt;
   opt.out_dir = out_dir;
