@@ -50,7 +50,7 @@ TEST(Cli, BadInputExitsWithStatusTwoAndOneMessage) {
   };
   const std::string out = " --out " + tmp("castor_cli_bad");
   const std::vector<Case> cases = {
-      {"run " + tmp("no_such_scene.toml") + out, "cannot open the scene file"},
+      {"run " + tmp("no_such_scene.toml") + out, "the scene file does not exist"},
       {"run " + kScene + out + " --set robot.urdf=\"missing.urdf\"", "does not exist"},
       {"run " + kScene + out + " --set gait.frequncy=1", "did you mean 'gait.frequency'"},
       {"run " + kScene + out + " --set simulation.dt=true", "simulation.dt"},

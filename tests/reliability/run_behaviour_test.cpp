@@ -100,10 +100,13 @@ TEST(Determinism, SameSceneTwiceGivesByteIdenticalOutputs) {
   const std::string csv_a = readFile((a / "reference.csv").string());
   ASSERT_GT(csv_a.size(), 10000u);
   EXPECT_TRUE(csv_a == readFile((b / "reference.csv").string())) << "reference.csv differs between two runs of one scene";
+  EXPECT_TRUE(readFile((a / "theory.csv").string()) == readFile((b / "theory.csv").string()))
+      << "theory.csv differs between two runs of one scene";
   // The summary too, but for what the wall clock measures.
   json sa = readJson(a / "summary.json"), sb = readJson(b / "summary.json");
   for (json* s : {&sa, &sb})
-    for (const char* k : {"wall_time_s", "steps_per_second", "real_time_factor"}) s->at("reference").erase(k);
+    for (const char* part : {"reference", "theory"})
+      for (const char* k : {"wall_time_s", "steps_per_second", "real_time_factor"}) s->at(part).erase(k);
   EXPECT_EQ(sa, sb);
 }
 
