@@ -21,11 +21,18 @@ add_library(castor_core
   src/mesh/triangle_mesh.cpp
   src/scene/toml_section.cpp
   src/scene/scene_loader.cpp
+  src/scene/stability.cpp
   src/dynamics/newton_euler.cpp
   src/io/csv_writer.cpp
   src/io/csv_reader.cpp
   src/io/posture.cpp
   src/analysis/posture_stats.cpp
+  src/analysis/comparison.cpp
+  src/theory/posture_kinematics.cpp
+  src/theory/paper_mass_matrix.cpp
+  src/theory/external_loads.cpp
+  src/theory/posture_dynamics.cpp
+  src/theory/theory_simulation.cpp
 )
 add_library(castor::core ALIAS castor_core)
 target_include_directories(castor_core PUBLIC
@@ -40,6 +47,7 @@ set_target_properties(castor_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDE
 add_library(castor_bullet
   src/reference/bullet_robot.cpp
   src/reference/tick_hooks.cpp
+  src/reference/multibody_stepper.cpp
   src/reference/hydro_plugin.cpp
   src/reference/joint_drive.cpp
   src/reference/reference_simulation.cpp
@@ -57,6 +65,7 @@ set_target_properties(castor_bullet PROPERTIES EXPORT_NAME bullet POSITION_INDEP
 add_library(castor_app
   src/app/progress.cpp
   src/app/run.cpp
+  src/app/ablation.cpp
 )
 add_library(castor::app ALIAS castor_app)
 target_include_directories(castor_app PUBLIC

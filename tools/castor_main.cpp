@@ -1,5 +1,6 @@
 // castor: the command line. Thin on purpose: it parses, calls the library, and reports.
-//   castor run SCENE [--out DIR] [--set KEY=VALUE]...
+//   castor run SCENE [--out DIR] [--set KEY=VALUE]... [--no-theory]
+//   castor ablation SCENE... [--out FILE.md] [--set KEY=VALUE]...
 //   castor render RUN_DIR [--width W --height H --fps F --camera MODE --out FILE] [--still T]...
 // Exit status: 0 done, 2 bad input, 3 the run diverged, 130 interrupted (data kept in all cases).
 
@@ -9,8 +10,10 @@
 #include <cstdio>
 #include <iostream>
 
+#include "castor/app/ablation.hpp"
 #include "castor/app/run.hpp"
 #include "castor/core/errors.hpp"
+#include "castor/io/csv_writer.hpp"
 #include "castor/scene/scene_loader.hpp"
 #if CASTOR_HAS_RENDER
 #include "castor/app/render_run.hpp"
@@ -18,24 +21,45 @@
 
 namespace {
 
+// The first SIGINT or SIGTERM asks the run to stop after the current step and write what it has;
+// a second one ends the process at once (the default action), for a run that does not stop.
 std::atomic<bool> g_stop{false};
-extern "C" void onSignal(int) { g_stop.store(true); }
+static_assert(std::atomic<bool>::is_always_lock_free, "the flag is set from a signal handler");
+extern "C" void onSignal(int sig) {
+  if (g_stop.exchange(true)) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+  }
+}
 
 constexpr int kExitInput = 2;
 constexpr int kExitDiverged = 3;
 constexpr int kExitInterrupted = 130;
 
-int runCommand(const std::string& scene_path, const std::string& out_dir, const std::vector<std::string>& sets) {
+int runCommand(const std::string& scene_path, const std::string& out_dir, const std::vector<std::string>& sets,
+               bool with_theory) {
   std::vector<castor::scene::Override> overrides;
   for (const auto& s : sets) overrides.push_back(castor::scene::parseOverride(s));
   const castor::scene::Scene sc = castor::scene::loadScene(scene_path, overrides);
-  std::signal(SIGINT, onSignal);
+  // A SIGINT that was ignored when castor started (a background job of a script, nohup) stays
+  // ignored, as the shell meant; SIGTERM always stops the run cleanly.
+  if (std::signal(SIGINT, onSignal) == SIG_IGN) std::signal(SIGINT, SIG_IGN);
   std::signal(SIGTERM, onSignal);
   castor::app::RunOptions opt;
   opt.out_dir = out_dir;
   opt.stop = &g_stop;
+  opt.theory = with_theory;
   const castor::app::RunResult r = castor::app::runScene(sc, opt);
-  std::cout << "wrote " << out_dir << "/reference.csv and " << r.summary_path << "\n";
+  if (with_theory && r.comparison_table.empty()) {
+    std::cerr << "castor: " << scene_path << ": " << r.theory_message << "\n";
+    std::cout << "wrote " << out_dir << "/reference.csv and " << r.summary_path << "\n";
+  } else if (with_theory) {
+    std::cout << r.comparison_table;
+    if (!r.theory_message.empty()) std::cerr << "castor: " << scene_path << ": " << r.theory_message << "\n";
+    std::cout << "wrote " << out_dir << "/reference.csv, " << out_dir << "/theory.csv and " << r.summary_path << "\n";
+  } else {
+    std::cout << "wrote " << out_dir << "/reference.csv and " << r.summary_path << "\n";
+  }
   switch (r.status) {
     case castor::app::RunStatus::completed: return 0;
     case castor::app::RunStatus::diverged:
@@ -47,6 +71,32 @@ int runCommand(const std::string& scene_path, const std::string& out_dir, const 
   }
   return 0;
 }
+
+// ---- castor ablation (issue 3: theory) -------------------------------------------------------
+int ablationCommand(const std::vector<std::string>& scene_paths, const std::string& out_file,
+                    const std::vector<std::string>& sets) {
+  std::vector<castor::scene::Override> overrides;
+  for (const auto& s : sets) overrides.push_back(castor::scene::parseOverride(s));
+  std::vector<castor::scene::Scene> scenes;
+  for (const auto& p : scene_paths) scenes.push_back(castor::scene::loadScene(p, overrides));
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  const auto variants = castor::app::standardAblationVariants();
+  std::vector<castor::app::AblationResult> results;
+  for (const auto& sc : scenes) {
+    std::cerr << "castor ablation: " << sc.path << ": reference and " << variants.size() << " theory variants\n";
+    results.push_back(castor::app::runAblation(sc, variants, &g_stop));
+    if (g_stop.load()) break;
+  }
+  const std::string md = castor::app::ablationMarkdown(results);
+  std::cout << md;
+  if (!out_file.empty()) {
+    castor::io::writeFileAtomically(out_file, md);
+    std::cout << "wrote " << out_file << "\n";
+  }
+  return g_stop.load() ? kExitInterrupted : 0;
+}
+// ---- end castor ablation ---------------------------------------------------------------------
 
 // ---- castor render ------------------------------------------------------------------------
 #if CASTOR_HAS_RENDER
@@ -75,7 +125,7 @@ struct RenderArgs {
   }
 
   int run() {
-    std::signal(SIGINT, onSignal);
+    if (std::signal(SIGINT, onSignal) == SIG_IGN) std::signal(SIGINT, SIG_IGN);
     std::signal(SIGTERM, onSignal);
     options.camera = castor::render::parseCameraMode(camera, "--camera");
     options.still_times_s = stills;
@@ -105,13 +155,24 @@ int main(int argc, char** argv) {
 
   std::string scene_path, out_dir = "out";
   std::vector<std::string> sets;
-  CLI::App* run = app.add_subcommand("run", "run a scene and write reference.csv and summary.json");
+  bool no_theory = false;
+  CLI::App* run = app.add_subcommand("run", "run a scene (reference and theory) and write reference.csv, theory.csv and summary.json");
   run->add_option("scene", scene_path, "scene file (TOML)")->required();
   run->add_option("--out", out_dir, "output folder")->capture_default_str();
   run->add_option("--set", sets, "override a scene key, e.g. --set gait.frequency=1.2 (repeatable)");
+  run->add_flag("--no-theory", no_theory, "run the reference only: no theory.csv, no comparison");
 
+  // ---- castor ablation (issue 3: theory) ----
+  std::vector<std::string> ablation_scenes, ablation_sets;
+  std::string ablation_out;
+  CLI::App* ablation = app.add_subcommand(
+      "ablation", "switch the theory's simplifications on one at a time against one reference run per scene; prints a markdown table");
+  ablation->add_option("scenes", ablation_scenes, "scene files (TOML), e.g. scenes/alternate.toml scenes/synchronous.toml")->required();
+  ablation->add_option("--out", ablation_out, "also write the markdown table to this file");
+  ablation->add_option("--set", ablation_sets, "override a scene key in every scene (repeatable)");
+  // ---- end castor ablation ----
 #if CASTOR_HAS_RENDER
-  RenderArgs render_args;
+  RenderArgs render_args;  // castor render (issue 4)
   render_args.addTo(app);
 #endif
 
@@ -122,9 +183,10 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : kExitInput;
   }
   try {
-    if (*run) return runCommand(scene_path, out_dir, sets);
+    if (*run) return runCommand(scene_path, out_dir, sets, !no_theory);
+    if (*ablation) return ablationCommand(ablation_scenes, ablation_out, ablation_sets);  // issue 3
 #if CASTOR_HAS_RENDER
-    if (*app.get_subcommand("render")) return render_args.run();
+    if (*app.get_subcommand("render")) return render_args.run();  // issue 4
 #endif
   } catch (const castor::InputError& e) {
     std::cerr << "castor: " << e.what() << "\n";

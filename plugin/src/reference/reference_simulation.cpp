@@ -13,6 +13,7 @@
 #include "bullet_convert.hpp"
 #include "castor/hydro/added_mass.hpp"
 #include "castor/reference/joint_drive.hpp"
+#include "castor/reference/multibody_stepper.hpp"
 #include "castor/reference/tick_hooks.hpp"
 
 namespace castor::reference {
@@ -72,6 +73,9 @@ ReferenceSimulation::ReferenceSimulation(const scene::Scene& sc)
     const gait::JointTarget d = gait_.joint(j, 0.0);
     robot_->setJointState(static_cast<int>(j), d.q_rad, d.qd_radps);
   }
+  // The scene's initial velocity is the body frame origin's; Bullet's base velocity is its
+  // centre of mass's, the same while the body is not rotating.
+  robot_->multiBody()->setBaseVel(bt::toBt(sc.initial_velocity_W));
   world_->addMultiBody(robot_->multiBody());
 
   hooks_ = std::make_unique<TickHooks>(*world_);
@@ -84,16 +88,18 @@ ReferenceSimulation::ReferenceSimulation(const scene::Scene& sc)
   drive_ = std::make_unique<JointDrive>(*robot_, gait_, dc, hydro_.get());
   // Order matters: the drive's feed-forward uses the wrenches the plugin has just computed.
   hooks_->add([this](double t, double dt) { hydro_->apply(t, dt); });
-  hooks_->add([this](double t, double dt) { drive_->apply(t, dt); });
+  if (sc.drive.enabled) hooks_->add([this](double t, double dt) { drive_->apply(t, dt); });
+  stepper_ = std::make_unique<MultiBodyStepper>(*world_, *hooks_);
 }
 
 ReferenceSimulation::~ReferenceSimulation() {
+  stepper_.reset();
   hooks_.reset();
   if (robot_) world_->removeMultiBody(robot_->multiBody());
 }
 
 void ReferenceSimulation::step() {
-  world_->stepSimulation(scene_.dt_s, 0, scene_.dt_s);
+  stepper_->step(scene_.dt_s);
   t_s_ = hooks_->time();
 }
 
@@ -113,15 +119,18 @@ const Eigen::VectorXd& ReferenceSimulation::jointTorques() const { return drive_
 double ReferenceSimulation::maxTrackingError() const { return drive_->maxTrackingError(); }
 
 std::string ReferenceSimulation::divergence() const {
-  std::ostringstream msg;
+  // Called after every step of a run: the message stream is only built once a limit is exceeded
+  // (constructing an ostringstream costs about as much as the plugin's whole step).
   const btMultiBody* mb = robot_->multiBody();
   const Vec3 p = bt::toEigen(mb->getBasePos()), v = bt::toEigen(mb->getBaseVel()), w = bt::toEigen(mb->getBaseOmega());
   if (!p.allFinite() || !v.allFinite() || !w.allFinite()) return "the body's position or velocity is not finite (NaN or infinity)";
   if (v.norm() > scene_.limits.max_speed_mps) {
+    std::ostringstream msg;
     msg << "the body's speed is " << v.norm() << " m/s, above limits.max_speed = " << scene_.limits.max_speed_mps << " m/s";
     return msg.str();
   }
   if (w.norm() > scene_.limits.max_angular_speed_radps) {
+    std::ostringstream msg;
     msg << "the body's angular speed is " << w.norm() << " rad/s, above limits.max_angular_speed = "
         << scene_.limits.max_angular_speed_radps << " rad/s";
     return msg.str();
@@ -134,6 +143,7 @@ std::string ReferenceSimulation::divergence() const {
   const Eigen::VectorXd& e = drive_->trackingError();
   for (Eigen::Index j = 0; j < e.size(); ++j)
     if (e[j] > scene_.limits.max_tracking_error_rad) {
+      std::ostringstream msg;
       msg << "joint '" << scene_.robot.joints[static_cast<std::size_t>(j)].name << "' tracking error is " << e[j]
           << " rad, above limits.max_tracking_error = " << scene_.limits.max_tracking_error_rad << " rad";
       return msg.str();

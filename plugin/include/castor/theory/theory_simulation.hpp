@@ -1,0 +1,71 @@
+#pragma once
+// The theory simulator (physics.md 2, issue 3): the posture model of posture_dynamics.hpp
+// integrated on its own, without Bullet, at the scene's time step, so it can run in lockstep
+// with the reference and be compared sample by sample.
+//
+// Integrator: classical fourth-order Runge-Kutta at the scene's dt. The state is only the body's
+// (eta, nu): the legs are prescribed analytically by the gait and evaluated exactly at every stage
+// time. The right-hand side is smooth but for a few kinks: the web area switches C1-smoothly, the
+// foot and damping laws are C1 in the velocity, and the CFD lift fit's -0.5 |u| is C0 where the
+// surge speed crosses 0 (during the start-up). It is not stiff at dt = 1 ms: the fastest body mode
+// is the rotation damped by the feet's drag, rho C_D A |v| r^2 ~ 1 N m s against ~0.3 kg m^2, a
+// time constant ~0.3 s, and RK4 is stable for steps up to about 2.8 tau (~0.8 s here). The global
+// error is O(dt^4) away from the kinks, so the theory's own discretisation is orders of magnitude
+// under the differences the comparison is meant to show. theory_simulation_test checks the fourth
+// order (without the |u| kink, which caps any fixed-step method's order where it is crossed) and
+// that the shipped scene at dt = 1 ms is within 1e-8 of a step four times finer; halving the
+// reference's dt moves it towards the theory, the theory does not move. Four evaluations a step;
+// the added-mass inertia is implicit in the evaluation, so no lag and no filter.
+
+#include <string>
+
+#include "castor/io/posture.hpp"
+#include "castor/scene/scene.hpp"
+#include "castor/theory/posture_dynamics.hpp"
+
+namespace castor::theory {
+
+/// Why the theory cannot follow this scene ("" if it can): it prescribes the joints' motion from
+/// the gait, so a scene whose joints are passive (drive.enabled = false) is not one it models.
+std::string theoryUnsupported(const scene::Scene& scene);
+
+class TheorySimulation {
+ public:
+  /// With the scene's [theory] options.
+  explicit TheorySimulation(const scene::Scene& scene);
+  /// With other options (the ablation). The scene must outlive the simulation.
+  TheorySimulation(const scene::Scene& scene, const scene::TheorySpec& spec);
+
+  /// One RK4 step of scene.dt.
+  void step();
+  double time() const { return t_s_; }
+  const BodyState& state() const { return x_; }
+  const scene::TheorySpec& spec() const { return dynamics_.spec(); }
+  const robot::RobotModel& model() const { return dynamics_.model(); }
+
+  io::PostureSample posture(const io::PostureSample* previous) const;
+
+  /// Joint torques and hip wrenches now (time(), state()); evaluated on demand.
+  const LegOutputs& legsNow();
+  /// The same at the start of the last step, the instant the reference's drive computes the
+  /// torque it applies over a step: the reference's recorded torque at t pairs with this one.
+  const LegOutputs& legsAtStepStart() const { return legs_start_; }
+
+  /// True once the CFD fit has been used beyond its fitted speed.
+  bool cfdExtrapolated() const { return cfd_extrapolated_; }
+
+  /// Empty while the state is finite and within the scene's limits; otherwise says what is not.
+  std::string divergence() const;
+
+ private:
+  const scene::Scene& scene_;
+  gait::Gait gait_;
+  PostureDynamics dynamics_;
+  BodyState x_;
+  double t_s_ = 0.0;
+  LegOutputs legs_now_, legs_start_;
+  bool legs_now_valid_ = false;
+  bool cfd_extrapolated_ = false;
+};
+
+}  // namespace castor::theory
