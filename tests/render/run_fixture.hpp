@@ -50,12 +50,12 @@ struct TempDir {
 };
 
 /// `castor run scenes/alternate.toml` for `duration_s` into `dir/run` (absolute scene path, so
-/// the run folder resolves its robot from any working folder).
-inline std::string makeRun(const TempDir& dir, double duration_s) {
+/// the run folder resolves its robot from any working folder); the reference only unless `theory`.
+inline std::string makeRun(const TempDir& dir, double duration_s, bool theory = false) {
   const std::string run = (dir.path / "run").string();
   const CommandResult r = runCommand("run " + std::string(CASTOR_SOURCE_DIR) + "/scenes/alternate.toml --set simulation.duration=" +
                                      std::to_string(duration_s) + " --set analysis.settle_time=" + std::to_string(0.5 * duration_s) +
-                                     " --out " + run);
+                                     (theory ? "" : " --no-theory") + " --out " + run);
   if (r.status != 0) throw std::runtime_error("castor run failed: " + r.output);
   return run;
 }

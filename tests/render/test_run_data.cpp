@@ -53,6 +53,10 @@ TEST(RunData, FramesInterpolateTheRecordedSamples) {
   // One drag and one lift arrow per foot, at the web's centre.
   EXPECT_EQ(f.arrows.size(), 4u);
   EXPECT_FALSE(f.theory.has_value());
+  // castor run's own theory.csv gives a ghost.
+  const RunData with_theory = RunData::load(test::makeRun(dir, 1.0, true));
+  EXPECT_TRUE(with_theory.hasTheory());
+  EXPECT_TRUE(with_theory.frameAt(0.5).theory.has_value());
   // Outside the run: the nearest end.
   EXPECT_EQ(d.frameAt(-5.0).t_s, d.beginTime());
   EXPECT_EQ(d.frameAt(1e6).t_s, d.endTime());
