@@ -24,6 +24,11 @@ else()
   message(STATUS "castor_bench: MuJoCo not found, BM_MuJoCoStep is left out")
 endif()
 
+if(TARGET castor_render)
+  target_sources(castor_bench PRIVATE render_benchmarks.cpp)
+  target_link_libraries(castor_bench PRIVATE castor::render castor::app)
+endif()
+
 # The benchmarks compare like with like only if the lean step equals Bullet's own: checked here.
 if(CASTOR_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -1,5 +1,5 @@
 // castor: the command line. Thin on purpose: it parses, calls the library, and reports.
-//   castor run SCENE [--out DIR] [--set KEY=VALUE]... [--no-theory]
+//   castor run SCENE [--out DIR] [--set KEY=VALUE]... [--no-theory] [--video [--camera MODE]]
 //   castor ablation SCENE... [--out FILE.md] [--set KEY=VALUE]...
 //   castor render RUN_DIR [--width W --height H --fps F --camera MODE --out FILE] [--still T]...
 // Exit status: 0 done, 2 bad input, 3 the run diverged, 130 interrupted (data kept in all cases).
@@ -36,8 +36,42 @@ constexpr int kExitInput = 2;
 constexpr int kExitDiverged = 3;
 constexpr int kExitInterrupted = 130;
 
+struct VideoRequest {
+  bool enabled = false;
+  std::string camera;  // "" = the scene's [render] camera
+};
+
+// Renders the finished run folder as [render] in the scene says (castor run --video).
+int renderAfterRun(const castor::scene::Scene& sc, const std::string& out_dir, const VideoRequest& video) {
+#if CASTOR_HAS_RENDER
+  castor::app::RenderRunOptions o;
+  o.camera = castor::render::parseCameraMode(video.camera.empty() ? sc.render.camera : video.camera, "--camera");
+  o.width = sc.render.width;
+  o.height = sc.render.height;
+  o.fps = sc.render.fps;
+  o.still_times_s = sc.render.still_times_s;
+  o.stop = &g_stop;
+  const castor::app::RenderRunResult r = castor::app::renderRun(out_dir, o);
+  for (const auto& s : r.still_paths) std::cout << "wrote " << s << "\n";
+  if (r.interrupted) {
+    std::cerr << "castor: interrupted while rendering; no video written\n";
+    return kExitInterrupted;
+  }
+  std::cout << "wrote " << r.video_path << " (" << r.frames << " frames, " << r.wall_s << " s)\n";
+  return 0;
+#else
+  (void)sc, (void)out_dir, (void)video;
+  std::cerr << "castor: this build has no renderer (CASTOR_BUILD_RENDER=OFF); --video is not available\n";
+  return kExitInput;
+#endif
+}
+
 int runCommand(const std::string& scene_path, const std::string& out_dir, const std::vector<std::string>& sets,
-               bool with_theory) {
+               bool with_theory, const VideoRequest& video) {
+  if (!video.camera.empty() && !video.enabled) throw castor::InputError("", "--camera", "is only used with --video");
+#if CASTOR_HAS_RENDER
+  if (!video.camera.empty()) castor::render::parseCameraMode(video.camera, "--camera");  // checked before the run
+#endif
   std::vector<castor::scene::Override> overrides;
   for (const auto& s : sets) overrides.push_back(castor::scene::parseOverride(s));
   const castor::scene::Scene sc = castor::scene::loadScene(scene_path, overrides);
@@ -61,8 +95,10 @@ int runCommand(const std::string& scene_path, const std::string& out_dir, const 
     std::cout << "wrote " << out_dir << "/reference.csv and " << r.summary_path << "\n";
   }
   switch (r.status) {
-    case castor::app::RunStatus::completed: return 0;
+    case castor::app::RunStatus::completed: return video.enabled ? renderAfterRun(sc, out_dir, video) : 0;
     case castor::app::RunStatus::diverged:
+      // The data up to the divergence is worth seeing too.
+      if (video.enabled) renderAfterRun(sc, out_dir, video);
       std::cerr << "castor: " << scene_path << ": " << r.message << "; the data up to there is kept in " << out_dir << "\n";
       return kExitDiverged;
     case castor::app::RunStatus::interrupted:
@@ -161,6 +197,9 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "output folder")->capture_default_str();
   run->add_option("--set", sets, "override a scene key, e.g. --set gait.frequency=1.2 (repeatable)");
   run->add_flag("--no-theory", no_theory, "run the reference only: no theory.csv, no comparison");
+  VideoRequest video;
+  run->add_flag("--video", video.enabled, "render the run to RUN_DIR/video.mp4 when it is done ([render] in the scene)");
+  run->add_option("--camera", video.camera, "with --video: follow, side, top or fixed (default: the scene's [render] camera)");
 
   // ---- castor ablation (issue 3: theory) ----
   std::vector<std::string> ablation_scenes, ablation_sets;
@@ -183,7 +222,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : kExitInput;
   }
   try {
-    if (*run) return runCommand(scene_path, out_dir, sets, !no_theory);
+    if (*run) return runCommand(scene_path, out_dir, sets, !no_theory, video);
     if (*ablation) return ablationCommand(ablation_scenes, ablation_out, ablation_sets);  // issue 3
 #if CASTOR_HAS_RENDER
     if (*app.get_subcommand("render")) return render_args.run();  // issue 4

@@ -11,6 +11,6 @@ cmake --preset default >/dev/null
 cmake --build --preset default -j "$(nproc)" --target castor
 for scene in alternate synchronous; do
   echo "== scenes/${scene}.toml -> ${out}/${scene}"
-  build/default/tools/castor run "scenes/${scene}.toml" --out "${out}/${scene}"
+  build/default/tools/castor run "scenes/${scene}.toml" --out "${out}/${scene}" --video
   /usr/bin/python3 tools/plot_run.py "${out}/${scene}"
 done

@@ -7,3 +7,6 @@ add_test(NAME InstallAndFindPackage
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
 set_tests_properties(InstallAndFindPackage PROPERTIES LABELS install TIMEOUT 600)
+if(TARGET castor_render)
+  target_compile_definitions(castor_cli_tests PRIVATE CASTOR_TEST_RENDER=1)
+endif()

@@ -86,3 +86,25 @@ TEST(Cli, ADivergingRunExitsWithStatusThreeAndKeepsItsData) {
   EXPECT_NE(r.output.find("diverged at t = "), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(out + "/reference.csv"));
 }
+
+#if CASTOR_TEST_RENDER
+TEST(Cli, VideoDoesNotChangeTheDataAndIsWritten) {
+  // Determinism with and without video (issue 6): rendering reads the finished files only.
+  const std::string plain = tmp("castor_cli_novideo"), with = tmp("castor_cli_video");
+  const std::string sets = " --set simulation.duration=2 --set analysis.settle_time=1 --set render.width=160 --set render.height=120"
+                           " --set render.fps=10 --set render.stills=[1.5]";
+  fs::remove_all(plain);
+  fs::remove_all(with);
+  ASSERT_EQ(castor("run " + kScene + " --out " + plain + sets).status, 0);
+  const Result r = castor("run " + kScene + " --out " + with + sets + " --video --camera side");
+  ASSERT_EQ(r.status, 0) << r.output;
+  auto read = [](const std::string& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  for (const char* f : {"/reference.csv", "/theory.csv"}) EXPECT_TRUE(read(plain + f) == read(with + f)) << f;
+  EXPECT_GT(fs::file_size(with + "/video.mp4"), 1000u);
+  EXPECT_TRUE(fs::exists(with + "/video_t1.50s.png"));
+  EXPECT_EQ(castor("run " + kScene + " --out " + with + " --camera side").status, 2);
+}
+#endif

@@ -290,7 +290,7 @@ RunResult runScene(const scene::Scene& sc, const RunOptions& opt) {
   json summary = {
       {"status", statusName(result.status)},
       {"message", result.message},
-      {"scene_file", sc.path},
+      {"scene_file", fs::absolute(sc.path).lexically_normal().string()},
       {"simulated_time_s", sim.time()},
       {"settle_time_s", sc.settle_time_s},
       {"reference", ref},

@@ -647,6 +647,17 @@ Scene parseScene(const std::string& toml_text, const std::string& source_name, c
     lm->finish();
   }
 
+  // [render]
+  if (auto rd = top.optionalTable("render")) {
+    sc.render.camera = rd->string("camera", "follow", {"follow", "side", "top", "fixed"});
+    sc.render.width = rd->integer("width", 960, 16, 7680);
+    sc.render.height = rd->integer("height", 540, 16, 4320);
+    if (sc.render.width % 2 || sc.render.height % 2) rd->fail("width", "width and height must be even (H.264 with yuv420p)");
+    sc.render.fps = rd->integer("fps", 30, 1, 240);
+    sc.render.still_times_s = rd->numberList("stills", Range::closed(0.0, sc.duration_s), /*optional=*/true);
+    rd->finish();
+  }
+
   // [theory]
   if (auto th = top.optionalTable("theory")) {
     using TS = TheorySpec;

@@ -210,6 +210,25 @@ std::array<double, 3> Section::array3(const std::string& k, Range r) {
   return out;
 }
 
+std::vector<double> Section::numberList(const std::string& k, Range r, bool optional) {
+  const toml::node* n = get(k);
+  const std::string expected = "an array of numbers, each " + r.describe();
+  if (!n) {
+    if (optional) return {};
+    fail(k, "missing; expected " + expected);
+  }
+  const toml::array* a = n->as_array();
+  if (!a) fail(k, "found " + typeName(*n) + ", expected " + expected);
+  std::vector<double> out;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::node& e = *a->get(i);
+    if (!e.is_number() || !std::isfinite(*e.value<double>()) || !r.contains(*e.value<double>()))
+      fail(k, "item " + std::to_string(i + 1) + " is " + show(e) + ", expected " + expected);
+    out.push_back(*e.value<double>());
+  }
+  return out;
+}
+
 Vec3 Section::vec3(const std::string& k, Range r) {
   const auto a = array3(k, r);
   return Vec3(a[0], a[1], a[2]);

@@ -59,6 +59,8 @@ class Section {
   Vec3 vec3(const std::string& k, Range r = Range::any());
   Vec3 vec3(const std::string& k, const Vec3& fallback, Range r);
   std::array<double, 3> array3(const std::string& k, Range r = Range::any());
+  /// An array of numbers of any length; with optional, a missing key gives an empty list.
+  std::vector<double> numberList(const std::string& k, Range r, bool optional = false);
   Vec6 vec6(const std::string& k, Range r = Range::any());
   Vec6 vec6(const std::string& k, const Vec6& fallback, Range r);
   /// True if the value at k is a string (for keys that take either a word or a number/table).

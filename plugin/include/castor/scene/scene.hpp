@@ -65,6 +65,14 @@ struct TheorySpec {
   bool foot_force_at_centre = false;  // one blade element whatever the scene's feet say (the paper)
 };
 
+/// [render]: how `castor run --video` renders the run (the command line can override the camera).
+struct RenderSpec {
+  std::string camera = "follow";        // follow, side, top or fixed
+  int width = 960, height = 540;        // pixels, even
+  int fps = 30;
+  std::vector<double> still_times_s;    // PNG stills at these times
+};
+
 struct LimitsSpec {
   double max_speed_mps = 20.0;          // any link faster than this: the run has diverged
   double max_angular_speed_radps = 200.0;
@@ -111,6 +119,7 @@ struct Scene {
   DriveSpec drive;
   LimitsSpec limits;
   TheorySpec theory;
+  RenderSpec render;
 
   gait::Gait makeGait() const { return gait::Gait(gait, joint_motions); }
   std::size_t numSteps() const;
