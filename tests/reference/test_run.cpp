@@ -93,3 +93,20 @@ TEST(Run, ShippedScenesShowThePapersFindings) {
     EXPECT_LT((*r)["max_tracking_error_rad"].get<double>(), 0.01);
   }
 }
+
+TEST(Run, ClearsWhatAnEarlierRunLeftInTheFolder) {
+  // A stale theory.csv would pass for this run's theory (and become the video's ghost).
+  const fs::path dir = fs::temp_directory_path() / "castor_run_stale";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const char* f : {"theory.csv", "video.mp4", "video_t3.00s.png", "posture.png"}) std::ofstream(dir / f) << "old";
+  std::ofstream(dir / "notes.txt") << "mine";
+  app::RunOptions opt;
+  opt.out_dir = dir.string();
+  opt.progress = false;
+  opt.theory = false;
+  app::runScene(test::sceneWith({"simulation.duration=2", "analysis.settle_time=1"}), opt);
+  for (const char* f : {"theory.csv", "video.mp4", "video_t3.00s.png", "posture.png"}) EXPECT_FALSE(fs::exists(dir / f)) << f;
+  EXPECT_TRUE(fs::exists(dir / "notes.txt"));
+  EXPECT_TRUE(fs::exists(dir / "reference.csv"));
+}

@@ -191,7 +191,14 @@ RunResult runScene(const scene::Scene& sc, const RunOptions& opt) {
                                                "); expected a folder castor can write to");
   // A previous run's results must not be mistaken for this run's if it stops before writing its
   // own: clear them first (files are written under .partial names and renamed when complete).
-  for (const char* name : {"reference.csv", "summary.json"}) fs::remove(fs::path(opt.out_dir) / name, ec);
+  // That includes what is made from them later (a stale theory.csv would become the video's ghost).
+  for (const char* name : {"reference.csv", "summary.json", "theory.csv", "video.mp4", "posture.png", "posture_error.png",
+                           "joint_torques.png"})
+    fs::remove(fs::path(opt.out_dir) / name, ec);
+  for (const auto& entry : fs::directory_iterator(opt.out_dir, ec)) {
+    const std::string f = entry.path().filename().string();
+    if (f.rfind("video_t", 0) == 0 && entry.path().extension() == ".png") fs::remove(entry.path(), ec);
+  }
 
   std::vector<std::string> columns(io::kPostureColumns.begin(), io::kPostureColumns.end());
   const std::vector<std::string> extra = referenceExtraColumns(sc);
