@@ -30,6 +30,9 @@ add_library(castor_core
   src/theory/paper_mass_matrix.cpp
   src/theory/external_loads.cpp
   src/theory/posture_dynamics.cpp
+  src/theory/leg_motion.cpp
+  src/theory/leg_terms_table.cpp
+  src/theory/body_frame_dynamics.cpp
   src/theory/theory_simulation.cpp
 )
 add_library(castor::core ALIAS castor_core)

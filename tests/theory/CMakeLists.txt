@@ -5,6 +5,7 @@ castor_add_test(theory_tests
     posture_kinematics_test.cpp
     posture_dynamics_test.cpp
     theory_simulation_test.cpp
+    body_frame_dynamics_test.cpp
     theory_vs_reference_test.cpp
     comparison_test.cpp
     run_comparison_test.cpp

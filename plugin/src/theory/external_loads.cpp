@@ -27,7 +27,8 @@ ExternalLoads::ExternalLoads(const scene::Scene& sc, const scene::TheorySpec& sp
       // The fluid-acceleration force acts whenever buoyancy is modelled, as in the reference.
       if (b.link == 0) body_volume_m3_ += b.volume_m3;
       if (spec.hydrostatics)
-        buoyancy_.push_back({b.link, hydro::buoyancyForce_W(sc.density_kgm3, b.volume_m3, sc.gravity_W), b.centre_L});
+        buoyancy_.push_back({b.link, sc.density_kgm3 * b.volume_m3,
+                             hydro::buoyancyForce_W(sc.density_kgm3, b.volume_m3, sc.gravity_W), b.centre_L});
     }
   body_params_.cfd = sc.body.cfd;
   body_params_.damping = sc.body.damping;

@@ -6,33 +6,14 @@
 #include "castor/robot/kinematics.hpp"
 #include "castor/theory/paper_mass_matrix.hpp"
 #include "castor/theory/posture_kinematics.hpp"
+#include "spatial.hpp"
 
 namespace castor::theory {
 
 namespace {
 
-Mat3 skew(const Vec3& v) {
-  Mat3 S;
-  S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return S;
-}
-
-/// A 6x6 inertia given in body axes, expressed in world axes (forces and accelerations rotate alike).
-Mat6 toWorldAxes(const Mat6& M_B, const Mat3& R_WB) {
-  Mat6 T = Mat6::Zero();
-  T.topLeftCorner<3, 3>() = R_WB;
-  T.bottomRightCorner<3, 3>() = R_WB;
-  return T * M_B * T.transpose();
-}
-
-/// An inertia acting at point C (offset c_W from the origin O) as seen from O: with
-/// [a_C; alpha] = X [a_O; alpha], X = [1 -S(c); 0 1], the wrench about O is X^T times the wrench
-/// at C, so K_O = X^T K_C X (velocity terms are in the bias, not here).
-Mat6 transportToOrigin(const Mat6& K_C, const Vec3& c_W) {
-  Mat6 X = Mat6::Identity();
-  X.topRightCorner<3, 3>() = -skew(c_W);
-  return X.transpose() * K_C * X;
-}
+using spatial::toWorldAxes;
+using spatial::transportToOrigin;
 
 robot::RobotModel theoryModel(const robot::RobotModel& m, const scene::TheorySpec& spec) {
   robot::RobotModel out = m;

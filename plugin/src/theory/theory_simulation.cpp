@@ -15,38 +15,63 @@ std::string theoryUnsupported(const scene::Scene& sc) {
 
 TheorySimulation::TheorySimulation(const scene::Scene& sc) : TheorySimulation(sc, sc.theory) {}
 
-TheorySimulation::TheorySimulation(const scene::Scene& sc, const scene::TheorySpec& spec)
-    : scene_(sc), gait_(sc.makeGait()), dynamics_(sc, spec, gait_) {
+TheorySimulation::TheorySimulation(const scene::Scene& sc, const scene::TheorySpec& spec, Evaluation evaluation)
+    : scene_(sc),
+      gait_(sc.makeGait()),
+      dynamics_(sc, spec, gait_),
+      evaluation_(evaluation),
+      leg_motion_(dynamics_),
+      table_(leg_motion_, sc.gait, sc.dt_s, evaluation == Evaluation::tabulated),
+      body_frame_(dynamics_) {
   x_.p_W = sc.initial_position_W;
   x_.rpy_rad = Vec3(sc.initial_attitude.roll_rad, sc.initial_attitude.pitch_rad, sc.initial_attitude.yaw_rad);
   if (!sc.fixed_base) x_.v_B = rotationFromEuler(sc.initial_attitude).transpose() * sc.initial_velocity_W;
-  dynamics_.evaluate(0.0, x_, &legs_start_);
+  x_start_ = x_;
 }
 
 void TheorySimulation::step() {
   const double h = scene_.dt_s, t = t_s_;
-  auto f = [this](double ts, const StateVector& xv, LegOutputs* legs) {
-    const Rates r = dynamics_.evaluate(ts, BodyState::unpack(xv), legs);
+  const std::int64_t j = 2 * steps_;  // half-step index of t (leg_terms_table.hpp)
+  auto f = [&](std::int64_t half_step, double ts, const StateVector& xv) {
+    Rates r;
+    if (evaluation_ == Evaluation::newton_euler) {
+      r = dynamics_.evaluate(ts, BodyState::unpack(xv), nullptr);
+    } else {
+      const LegTermsTable::View terms = table_.at(half_step, ts);
+      r = body_frame_.evaluate(*terms.legs, terms.elements, ts, BodyState::unpack(xv));
+    }
     cfd_extrapolated_ = cfd_extrapolated_ || r.cfd_extrapolated;
     StateVector d;
     d << r.eta_dot, r.nu_dot_B;
     return d;
   };
   const StateVector x0 = x_.pack();
-  const StateVector k1 = f(t, x0, &legs_start_);
-  const StateVector k2 = f(t + 0.5 * h, x0 + 0.5 * h * k1, nullptr);
-  const StateVector k3 = f(t + 0.5 * h, x0 + 0.5 * h * k2, nullptr);
-  const StateVector k4 = f(t + h, x0 + h * k3, nullptr);
+  const StateVector k1 = f(j, t, x0);
+  const StateVector k2 = f(j + 1, t + 0.5 * h, x0 + 0.5 * h * k1);
+  const StateVector k3 = f(j + 1, t + 0.5 * h, x0 + 0.5 * h * k2);
+  const StateVector k4 = f(j + 2, t + h, x0 + h * k3);
+  x_start_ = x_;
+  t_start_s_ = t;
   x_ = BodyState::unpack(x0 + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4));
   // Time accumulated step by step, as the reference's tick hooks count it, so that samples of
   // the two simulators carry bit-identical times.
   t_s_ += h;
+  ++steps_;
   legs_now_valid_ = false;
+  legs_start_valid_ = false;
 }
 
 io::PostureSample TheorySimulation::posture(const io::PostureSample* previous) const {
   const Mat3 R = rotationFromEuler({x_.rpy_rad.x(), x_.rpy_rad.y(), x_.rpy_rad.z()});
   return io::makePostureSample(t_s_, x_.p_W, R, R * x_.v_B, R * x_.omega_B, previous);
+}
+
+const LegOutputs& TheorySimulation::legsAtStepStart() {
+  if (!legs_start_valid_) {
+    dynamics_.evaluate(t_start_s_, x_start_, &legs_start_);
+    legs_start_valid_ = true;
+  }
+  return legs_start_;
 }
 
 const LegOutputs& TheorySimulation::legsNow() {

@@ -41,7 +41,9 @@ class ExternalLoads {
   /// Loads on the body (root link) moving with its centre of mass at p_com_W, velocity v_com_W.
   BodyLoad bodyLoad(double t_s, const Mat3& R_WB, const Vec3& p_com_W, const Vec3& v_com_W, const Vec3& omega_W) const;
 
- private:
+ public:
+  // The composition above, as data, for the body-frame evaluation (body_frame_dynamics.hpp)
+  // that applies the same laws without the Newton-Euler recursion.
   struct Foot {
     int link = -1;
     int leg = 0;
@@ -51,9 +53,22 @@ class ExternalLoads {
   };
   struct Buoyancy {
     int link = -1;
+    double displaced_mass_kg = 0.0;  // rho V
     Vec3 force_W = Vec3::Zero();     // rho V (-g)
     Vec3 centre_L = Vec3::Zero();    // link frame
   };
+  const std::vector<Foot>& feet() const { return feet_; }
+  /// Every link's buoyancy (empty without hydrostatics), the body's included.
+  const std::vector<Buoyancy>& buoyancy() const { return buoyancy_; }
+  double density_kgm3() const { return density_kgm3_; }
+  const hydro::Current& current() const { return current_; }
+  bool bodyForces() const { return body_forces_; }
+  const hydro::BodyHydroParams& bodyParams() const { return body_params_; }
+  const Vec3& towForce_B() const { return tow_force_B_; }
+  double bodyVolume_m3() const { return body_volume_m3_; }
+  const Vec3& addedMassTranslational_kg() const { return added_mass_trans_kg_; }
+
+ private:
   const gait::Gait& gait_;
   const robot::RobotModel& model_;
   double density_kgm3_;

@@ -74,6 +74,13 @@ class PostureDynamics {
 
   const scene::TheorySpec& spec() const { return spec_; }
   const robot::RobotModel& model() const { return model_; }
+  const gait::Gait& gait() const { return gait_; }
+  const ExternalLoads& loads() const { return loads_; }
+  bool fixedBase() const { return fixed_base_; }
+  /// The paper's M_RB, (3-31) or (3-32), body axes about the centre of mass (zero for "urdf").
+  const Mat6& paperMassMatrix_B() const { return M_paper_B_; }
+  /// The body's added mass, diagonal, body axes at its centre of mass (zero without added mass).
+  const Mat6& addedMass_B() const { return M_added_B_; }
 
   /// Rates at time t_s and state x; if `legs` is given, also the leg outputs at the solved body
   /// acceleration (one more Newton-Euler pass).

@@ -16,11 +16,24 @@
 // that the shipped scene at dt = 1 ms is within 1e-8 of a step four times finer; halving the
 // reference's dt moves it towards the theory, the theory does not move. Four evaluations a step;
 // the added-mass inertia is implicit in the evaluation, so no lag and no filter.
+//
+// How the right-hand side is evaluated (Evaluation; the rates agree to round-off):
+//   tabulated    body_frame_dynamics.hpp from the legs' time-only terms, each instant computed
+//                once and, after the start-up ramp, one gait period stored and read back
+//                (leg_terms_table.hpp). The default.
+//   body_frame   the same without storing a period: every instant's terms are computed once.
+//   newton_euler PostureDynamics::evaluate, the straightforward recursion: the reference
+//                implementation the others are tested against.
+// Joint torques and hip wrenches (legsNow, legsAtStepStart) always come from the straightforward
+// recursion, on demand.
 
 #include <string>
 
 #include "castor/io/posture.hpp"
 #include "castor/scene/scene.hpp"
+#include "castor/theory/body_frame_dynamics.hpp"
+#include "castor/theory/leg_motion.hpp"
+#include "castor/theory/leg_terms_table.hpp"
 #include "castor/theory/posture_dynamics.hpp"
 
 namespace castor::theory {
@@ -31,10 +44,13 @@ std::string theoryUnsupported(const scene::Scene& scene);
 
 class TheorySimulation {
  public:
+  enum class Evaluation { tabulated, body_frame, newton_euler };
+
   /// With the scene's [theory] options.
   explicit TheorySimulation(const scene::Scene& scene);
   /// With other options (the ablation). The scene must outlive the simulation.
-  TheorySimulation(const scene::Scene& scene, const scene::TheorySpec& spec);
+  TheorySimulation(const scene::Scene& scene, const scene::TheorySpec& spec,
+                   Evaluation evaluation = Evaluation::tabulated);
 
   /// One RK4 step of scene.dt.
   void step();
@@ -49,7 +65,10 @@ class TheorySimulation {
   const LegOutputs& legsNow();
   /// The same at the start of the last step, the instant the reference's drive computes the
   /// torque it applies over a step: the reference's recorded torque at t pairs with this one.
-  const LegOutputs& legsAtStepStart() const { return legs_start_; }
+  const LegOutputs& legsAtStepStart();
+  Evaluation evaluation() const { return evaluation_; }
+  /// The legs' terms of the body-frame evaluations (tests and benchmarks).
+  const LegTermsTable& legTerms() const { return table_; }
 
   /// True once the CFD fit has been used beyond its fitted speed.
   bool cfdExtrapolated() const { return cfd_extrapolated_; }
@@ -61,10 +80,17 @@ class TheorySimulation {
   const scene::Scene& scene_;
   gait::Gait gait_;
   PostureDynamics dynamics_;
+  Evaluation evaluation_;
+  LegMotion leg_motion_;
+  LegTermsTable table_;
+  BodyFrameDynamics body_frame_;
   BodyState x_;
   double t_s_ = 0.0;
+  std::int64_t steps_ = 0;
+  BodyState x_start_;        // state and time at the start of the last step
+  double t_start_s_ = 0.0;
   LegOutputs legs_now_, legs_start_;
-  bool legs_now_valid_ = false;
+  bool legs_now_valid_ = false, legs_start_valid_ = false;
   bool cfd_extrapolated_ = false;
 };
 

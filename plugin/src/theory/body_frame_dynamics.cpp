@@ -1,0 +1,123 @@
+#include "castor/theory/body_frame_dynamics.hpp"
+
+#include <cmath>
+
+#include "castor/hydro/added_mass.hpp"
+#include "castor/hydro/foot_force.hpp"
+
+namespace castor::theory {
+
+BodyFrameDynamics::BodyFrameDynamics(const PostureDynamics& dyn) : dyn_(dyn) {
+  const robot::RobotModel& m = dyn.model();
+  const ExternalLoads& loads = dyn.loads();
+  fixed_base_ = dyn.fixedBase();
+  feedback_ = dyn.spec().body_motion_feedback;
+  small_angle_ = dyn.spec().kinematics == scene::TheorySpec::Kinematics::small_angle;
+  gravity_W_ = loads.gravity_W();
+  hydrostatics_ = !gravity_W_.isZero(0.0);
+  const hydro::Current& current = loads.current();
+  steady_current_ = current.isSteady();
+  still_water_ = steady_current_ && current.mean_W.isZero(0.0);
+  for (std::size_t i = 0; i < m.links.size(); ++i) {
+    net_weight_mass_kg_ += m.links[i].inertial.mass_kg;
+    if (i > 0) legs_mass_kg_ += m.links[i].inertial.mass_kg;
+  }
+  for (const ExternalLoads::Buoyancy& b : loads.buoyancy()) net_weight_mass_kg_ -= b.displaced_mass_kg;
+  const robot::Inertial& body = m.links[0].inertial;
+  c_B_ = body.com_L;
+  const Mat6& M_A = dyn.addedMass_B();
+  K_t_kg_ = Vec3::Constant(body.mass_kg) + M_A.diagonal().head<3>();
+  I_rot_B_ = body.inertia_com_L + M_A.bottomRightCorner<3, 3>();
+  for (const ExternalLoads::Foot& f : loads.feet()) num_elements_ += static_cast<std::size_t>(std::max(1, f.geometry_L.blade_elements));
+}
+
+Rates BodyFrameDynamics::evaluate(const LegTerms& legs, const FootElementTerms* elements, double t_s,
+                                  const BodyState& x) const {
+  Rates rates;
+  if (fixed_base_) return rates;  // the body is held: nu' = 0, eta' = 0
+  const ExternalLoads& loads = dyn_.loads();
+
+  // R_WB = Rz(yaw) Ry(pitch) Rx(roll) (castor/core/euler.hpp), one sine and cosine per angle.
+  const double sr = std::sin(x.rpy_rad.x()), cr = std::cos(x.rpy_rad.x());
+  const double sp = std::sin(x.rpy_rad.y()), cp = std::cos(x.rpy_rad.y());
+  const double sy = std::sin(x.rpy_rad.z()), cy = std::cos(x.rpy_rad.z());
+  Mat3 R_WB;
+  R_WB << cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,  //
+      sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,      //
+      -sp, cp * sr, cp * cr;
+  const Vec3& v = x.v_B;
+  const Vec3& w = x.omega_B;
+  const Vec3 v_com_B = v + w.cross(c_B_);
+
+  // External wrench about O: weight and buoyancy of every link.
+  Vec3 F = Vec3::Zero(), M = Vec3::Zero();
+  if (hydrostatics_) {
+    const Vec3 g_B = R_WB.transpose() * gravity_W_;
+    F = net_weight_mass_kg_ * g_B;
+    M = legs.weight_arm_B.cross(g_B);
+  }
+  const Vec3 v_c_B = still_water_ ? Vec3::Zero() : Vec3(R_WB.transpose() * loads.current().velocity_W(t_s));
+
+  // Feet, element by element (hydro::footLoad's layout).
+  const double rho = loads.density_kgm3();
+  for (std::size_t e = 0; e < num_elements_; ++e) {
+    const FootElementTerms& el = elements[e];
+    const Vec3 v_pt_B = feedback_ ? Vec3(v + w.cross(el.p_B) + el.u_B) : Vec3(el.u_B + Vec3(v_com_B.x(), 0.0, 0.0));
+    const hydro::PlateForce pf = hydro::plateForce(v_pt_B - v_c_B, el.n_B, el.area_m2, rho,
+                                                   loads.feet()[static_cast<std::size_t>(el.foot)].law);
+    const Vec3 f = pf.drag_N + pf.lift_N;
+    F += f;
+    M += el.p_B.cross(f);
+  }
+
+  // Body: CFD fit and hull damping, tow force, the current's acceleration; at the centre of mass.
+  Vec3 F_body = Vec3::Zero(), M_body = Vec3::Zero();
+  if (loads.bodyForces()) {
+    Vec6 nu_rel_B;
+    nu_rel_B << v_com_B - v_c_B, w;
+    const hydro::BodyHydroLoad load = hydro::bodyHydroLoad(loads.bodyParams(), nu_rel_B);
+    F_body = load.wrench_B.force_N;
+    M_body = load.wrench_B.moment_Nm;
+    rates.cfd_extrapolated = load.extrapolated;
+  }
+  F_body += loads.towForce_B();
+  if (!steady_current_)
+    F_body += hydro::fluidAccelerationForce_B(rho, loads.bodyVolume_m3(), loads.addedMassTranslational_kg(),
+                                              R_WB.transpose() * loads.current().acceleration_W(t_s));
+  // Velocity-product terms of the body and its added mass, rigid at the centre of mass.
+  const Vec3 f_bias = K_t_kg_.cwiseProduct(w.cross(w.cross(c_B_)));
+  F_body -= f_bias;
+  M_body -= w.cross(I_rot_B_ * w);
+  F += F_body;
+  M += M_body + c_B_.cross(F_body);
+
+  // Legs' inertial wrench at A_B = 0.
+  if (feedback_) {
+    const Vec3 wxv = w.cross(v);
+    const Vec3 p = legs_mass_kg_ * v + w.cross(legs.mc_B) + legs.h_rel_B.head<3>();
+    const Vec3 L = legs.mc_B.cross(v) + legs.J_B * w + legs.h_rel_B.tail<3>();
+    F -= w.cross(legs.mc_dot_B) + legs.h_rel_dot_B.head<3>() + w.cross(p) - legs_mass_kg_ * wxv;
+    M -= legs.mc_dot_B.cross(v) + legs.J_dot_B * w + legs.h_rel_dot_B.tail<3>() + w.cross(L) + v.cross(p) -
+         legs.mc_B.cross(wxv);
+  } else {
+    F -= legs.h_rel_dot_B.head<3>();
+    M -= legs.h_rel_dot_B.tail<3>();
+  }
+
+  Vec6 W_B;
+  W_B << F, M;
+  const Vec6 A_B = legs.A_from_W_B * W_B;
+  rates.accel_W << R_WB * A_B.head<3>(), R_WB * A_B.tail<3>();
+  rates.nu_dot_B << A_B.head<3>() - w.cross(v), A_B.tail<3>();
+  if (small_angle_) {
+    rates.eta_dot << v, w;  // (3-41)
+  } else {
+    // Fossen 2011 eq. 2.28 (castor::eulerRatesFromBodyRates) with the sines and cosines above.
+    const double tp = sp / cp;
+    rates.eta_dot << R_WB * v, w.x() + (sr * w.y() + cr * w.z()) * tp, cr * w.y() - sr * w.z(),
+        (sr * w.y() + cr * w.z()) / cp;
+  }
+  return rates;
+}
+
+}  // namespace castor::theory

@@ -1,0 +1,44 @@
+#include "castor/theory/leg_terms_table.hpp"
+
+#include <cmath>
+
+namespace castor::theory {
+
+LegTermsTable::LegTermsTable(LegMotion& motion, const gait::GaitParams& gait, double dt_s, bool tabulate)
+    : motion_(motion), elements_per_instant_(motion.numElements()) {
+  slot_half_step_.fill(-1);
+  slot_elements_.resize(kSlots * elements_per_instant_);
+  if (!tabulate || !(gait.frequency_hz > 0.0) || !(dt_s > 0.0)) return;
+  const double per_period = 2.0 / (gait.frequency_hz * dt_s);
+  const double n = std::round(per_period);
+  if (n < 1.0 || n > static_cast<double>(kMaxPeriodHalfSteps) || std::abs(per_period - n) > 1e-9 * n) return;
+  period_ = static_cast<std::int64_t>(n);
+  // The ramp ends at ramp_cycles / f; one half step more keeps the accumulated time's round-off
+  // from putting a stored instant inside it.
+  const double ramp_half_steps = gait.ramp_cycles > 0.0 ? 2.0 * gait.ramp_cycles / (gait.frequency_hz * dt_s) : 0.0;
+  first_ = gait.ramp_cycles > 0.0 ? static_cast<std::int64_t>(std::ceil(ramp_half_steps)) + 1 : 0;
+  table_.resize(static_cast<std::size_t>(period_));
+  table_elements_.resize(static_cast<std::size_t>(period_) * elements_per_instant_);
+}
+
+LegTermsTable::View LegTermsTable::at(std::int64_t j, double t_s) {
+  if (period_ > 0 && j >= first_) {
+    const std::int64_t since = j - first_;
+    const auto k = static_cast<std::size_t>(since % period_);
+    if (since < period_ && static_cast<std::int64_t>(k) == filled_) {
+      motion_.compute(t_s, table_[k], table_elements_.data() + k * elements_per_instant_);
+      ++filled_;
+    }
+    if (static_cast<std::int64_t>(k) < filled_ && (since < period_ || complete()))
+      return {&table_[k], table_elements_.data() + k * elements_per_instant_};
+  }
+  const auto s = static_cast<std::size_t>(((j % kSlots) + kSlots) % kSlots);
+  FootElementTerms* elements = slot_elements_.data() + s * elements_per_instant_;
+  if (slot_half_step_[s] != j) {
+    motion_.compute(t_s, slot_[s], elements);
+    slot_half_step_[s] = j;
+  }
+  return {&slot_[s], elements};
+}
+
+}  // namespace castor::theory
