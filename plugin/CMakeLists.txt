@@ -3,6 +3,14 @@
 # castor::app     the run pipeline behind the command line
 
 set(CASTOR_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+# The library is built -O3 where the build type would give it CMake's -O2 (RelWithDebInfo, the
+# default preset): measured faster for every simulator step (benchmarks/README.md) with
+# byte-identical outputs, since without -ffast-math GCC keeps IEEE semantics at -O3 and only
+# inlines and vectorises more. Presets that choose their own level (fuzz's -O1, Debug) keep it.
+set(CASTOR_OPTIMIZE "")
+if(CMAKE_CXX_FLAGS_RELWITHDEBINFO MATCHES "-O2")
+  set(CASTOR_OPTIMIZE $<$<CONFIG:RelWithDebInfo>:-O3>)
+endif()
 
 add_library(castor_core
   src/core/euler.cpp
@@ -39,7 +47,7 @@ add_library(castor::core ALIAS castor_core)
 target_include_directories(castor_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_options(castor_core PRIVATE ${CASTOR_WARNINGS})
+target_compile_options(castor_core PRIVATE ${CASTOR_WARNINGS} ${CASTOR_OPTIMIZE})
 target_link_libraries(castor_core
   PUBLIC Eigen3::Eigen
   PRIVATE urdfdom::urdfdom_model tomlplusplus::tomlplusplus assimp::assimp)
@@ -57,7 +65,7 @@ add_library(castor::bullet ALIAS castor_bullet)
 target_include_directories(castor_bullet PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_options(castor_bullet PRIVATE ${CASTOR_WARNINGS})
+target_compile_options(castor_bullet PRIVATE ${CASTOR_WARNINGS} ${CASTOR_OPTIMIZE})
 # Bullet is public: a user's program includes Bullet to build its own world, and must see the
 # same BT_USE_DOUBLE_PRECISION as the library it links.
 target_link_libraries(castor_bullet PUBLIC castor_core PkgConfig::BULLET)
@@ -72,7 +80,7 @@ add_library(castor::app ALIAS castor_app)
 target_include_directories(castor_app PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_options(castor_app PRIVATE ${CASTOR_WARNINGS})
+target_compile_options(castor_app PRIVATE ${CASTOR_WARNINGS} ${CASTOR_OPTIMIZE})
 target_link_libraries(castor_app PUBLIC castor_bullet PRIVATE nlohmann_json::nlohmann_json)
 set_target_properties(castor_app PROPERTIES EXPORT_NAME app POSITION_INDEPENDENT_CODE ON)
 
