@@ -4,6 +4,8 @@
 // so the rate is per second of wall time (UseRealTime), the time a video waits for.
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <string>
 
@@ -16,7 +18,7 @@ namespace {
 
 const castor::render::RunData& runData() {
   static const castor::render::RunData data = [] {
-    const std::string dir = (std::filesystem::temp_directory_path() / "castor_bench_render_run").string();
+    const std::string dir = (std::filesystem::temp_directory_path() / ("castor_bench_render_run_" + std::to_string(::getpid()))).string();
     const castor::scene::Scene sc =
         castor::scene::loadScene(std::string(CASTOR_SOURCE_DIR) + "/scenes/alternate.toml",
                                  {castor::scene::parseOverride("simulation.duration=4"),

@@ -54,6 +54,11 @@ target_link_libraries(castor_core
   PUBLIC Eigen3::Eigen
   PRIVATE urdfdom::urdfdom_model tomlplusplus::tomlplusplus assimp::assimp)
 set_target_properties(castor_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
+if(CASTOR_SANITIZE)
+  # A sanitized static library needs the sanitizer runtimes where it is linked: the exported
+  # targets say so, so that a program built against an installed sanitize build links.
+  target_link_options(castor_core INTERFACE -fsanitize=address,undefined)
+endif()
 
 add_library(castor_bullet
   src/reference/bullet_robot.cpp

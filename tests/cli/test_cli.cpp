@@ -2,6 +2,7 @@
 // input, 3 diverged). The full bad-input corpus is in tests/reliability.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -31,7 +32,10 @@ Result castor(const std::string& args) {
 
 const std::string kScene = std::string(CASTOR_SOURCE_DIR) + "/scenes/alternate.toml";
 
-std::string tmp(const std::string& name) { return (fs::temp_directory_path() / name).string(); }
+// Per process, so that two test runs on one machine (two build trees) never share a folder.
+std::string tmp(const std::string& name) {
+  return (fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()))).string();
+}
 
 }  // namespace
 

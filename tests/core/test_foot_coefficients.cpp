@@ -6,6 +6,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
+
+#include <unistd.h>
 
 #include "castor/core/errors.hpp"
 
@@ -13,7 +16,7 @@ using namespace castor::hydro;
 
 namespace {
 std::string writeTemp(const std::string& name, const std::string& text) {
-  const auto p = std::filesystem::temp_directory_path() / ("castor_test_" + name);
+  const auto p = std::filesystem::temp_directory_path() / ("castor_test_" + std::to_string(::getpid()) + "_" + name);
   std::ofstream(p) << text;
   return p.string();
 }

@@ -6,6 +6,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
+
+#include <unistd.h>
 
 #include "castor/core/errors.hpp"
 
@@ -81,7 +84,9 @@ TEST(MeshVolume, OpenOrMisorientedMeshesAreRejected) {
 
 TEST(MeshVolume, LoadsFilesAndNamesThemInErrors) {
   const auto dir = std::filesystem::temp_directory_path();
-  const std::string closed = (dir / "castor_box.obj").string(), open = (dir / "castor_open.obj").string();
+  const std::string pid = std::to_string(::getpid());  // two test runs on one machine never share a file
+  const std::string closed = (dir / ("castor_box_" + pid + ".obj")).string(),
+                    open = (dir / ("castor_open_" + pid + ".obj")).string();
   writeObj(closed, box(Vec3(0, 0, 0), Vec3(0.1, 0.2, 0.3)));
   TriangleMesh m = box(Vec3::Zero(), Vec3::Ones());
   m.triangles.resize(10);

@@ -8,6 +8,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+
+#include <unistd.h>
 
 #include "world_fixture.hpp"
 
@@ -15,6 +18,11 @@ using namespace castor;
 namespace fs = std::filesystem;
 
 namespace {
+
+// Per process, so that two test runs on one machine (two build trees) never share a folder.
+fs::path tmpDir(const std::string& name) {
+  return fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+}
 
 std::string readAll(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -25,7 +33,7 @@ std::string readAll(const fs::path& p) {
 
 nlohmann::json runAndSummarise(const scene::Scene& sc, const std::string& dir) {
   app::RunOptions opt;
-  opt.out_dir = (fs::temp_directory_path() / dir).string();
+  opt.out_dir = tmpDir(dir).string();
   opt.progress = false;
   fs::remove_all(opt.out_dir);
   app::runScene(sc, opt);
@@ -37,7 +45,7 @@ nlohmann::json runAndSummarise(const scene::Scene& sc, const std::string& dir) {
 TEST(Run, WritesTheDocumentedColumnsAndSummary) {
   const scene::Scene sc = test::sceneWith({"simulation.duration=3", "analysis.settle_time=1"});
   const nlohmann::json s = runAndSummarise(sc, "castor_run_columns");
-  const std::string csv = readAll(fs::temp_directory_path() / "castor_run_columns" / "reference.csv");
+  const std::string csv = readAll(tmpDir("castor_run_columns") / "reference.csv");
   EXPECT_EQ(csv.rfind("t,x,y,z,roll,pitch,yaw,u,v,w,p,q,r,q_", 0), 0u);
   EXPECT_NE(csv.find(",q_left_hip_rad,"), std::string::npos);
   EXPECT_NE(csv.find("tau_left_ankle_Nm"), std::string::npos);
@@ -50,15 +58,15 @@ TEST(Run, WritesTheDocumentedColumnsAndSummary) {
   EXPECT_TRUE(s["reference"].contains("max_tracking_error_rad"));
   EXPECT_GT(s["reference"]["steps_per_second"].get<double>(), 0.0);
   EXPECT_EQ(s["scene"]["simulation"]["duration"], 3);
-  EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "castor_run_columns" / "reference.csv.partial"));
+  EXPECT_FALSE(fs::exists(tmpDir("castor_run_columns") / "reference.csv.partial"));
 }
 
 TEST(Run, SameSceneTwiceGivesByteIdenticalData) {
   const scene::Scene sc = test::sceneWith({"simulation.duration=4", "analysis.settle_time=1"});
   runAndSummarise(sc, "castor_run_det_a");
   runAndSummarise(sc, "castor_run_det_b");
-  const std::string a = readAll(fs::temp_directory_path() / "castor_run_det_a" / "reference.csv");
-  const std::string b = readAll(fs::temp_directory_path() / "castor_run_det_b" / "reference.csv");
+  const std::string a = readAll(tmpDir("castor_run_det_a") / "reference.csv");
+  const std::string b = readAll(tmpDir("castor_run_det_b") / "reference.csv");
   ASSERT_GT(a.size(), 1000u);
   EXPECT_TRUE(a == b);
 }
@@ -72,7 +80,7 @@ TEST(Run, ADivergingRunStopsAndKeepsItsData) {
   const double t_stop = s["simulated_time_s"];
   EXPECT_GT(t_stop, 0.0);
   EXPECT_LT(t_stop, 5.0);
-  const std::string csv = readAll(fs::temp_directory_path() / "castor_run_div" / "reference.csv");
+  const std::string csv = readAll(tmpDir("castor_run_div") / "reference.csv");
   EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 2);
 }
 
@@ -96,7 +104,7 @@ TEST(Run, ShippedScenesShowThePapersFindings) {
 
 TEST(Run, ClearsWhatAnEarlierRunLeftInTheFolder) {
   // A stale theory.csv would pass for this run's theory (and become the video's ghost).
-  const fs::path dir = fs::temp_directory_path() / "castor_run_stale";
+  const fs::path dir = tmpDir("castor_run_stale");
   fs::remove_all(dir);
   fs::create_directories(dir);
   for (const char* f : {"theory.csv", "video.mp4", "video_t3.00s.png", "posture.png"}) std::ofstream(dir / f) << "old";
