@@ -26,6 +26,7 @@ add_library(castor_core
   src/robot/robot_model.cpp
   src/robot/kinematics.cpp
   src/robot/urdf_loader.cpp
+  src/mesh/primitives.cpp
   src/mesh/triangle_mesh.cpp
   src/scene/toml_section.cpp
   src/scene/scene_loader.cpp

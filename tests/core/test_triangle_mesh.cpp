@@ -1,4 +1,5 @@
-// Tests plugin/src/mesh/triangle_mesh.cpp: volume and centroid by the divergence theorem.
+// Tests plugin/src/mesh/triangle_mesh.cpp: volume and centroid by the divergence theorem, on the
+// closed solids of primitives.hpp.
 #include "castor/mesh/triangle_mesh.hpp"
 
 #include <gtest/gtest.h>
@@ -11,40 +12,21 @@
 #include <unistd.h>
 
 #include "castor/core/errors.hpp"
+#include "castor/mesh/primitives.hpp"
 
 using namespace castor;
 using namespace castor::mesh;
 
 namespace {
 
-TriangleMesh box(const Vec3& lo, const Vec3& hi) {
-  TriangleMesh m;
-  for (int i = 0; i < 8; ++i) m.vertices.emplace_back(i & 4 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 1 ? hi.z() : lo.z());
-  m.triangles = {{0, 1, 3}, {0, 3, 2}, {4, 6, 7}, {4, 7, 5}, {0, 4, 5}, {0, 5, 1},
-                 {2, 3, 7}, {2, 7, 6}, {0, 2, 6}, {0, 6, 4}, {1, 5, 7}, {1, 7, 3}};
+TriangleMesh translated(TriangleMesh m, const Vec3& by) {
+  for (Vec3& v : m.vertices) v += by;
   return m;
 }
 
-TriangleMesh sphere(double r, const Vec3& c, int n_lat, int n_lon) {
-  TriangleMesh m;
-  m.vertices.push_back(c + Vec3(0, 0, r));
-  for (int i = 1; i < n_lat; ++i)
-    for (int j = 0; j < n_lon; ++j) {
-      const double th = M_PI * i / n_lat, ph = 2 * M_PI * j / n_lon;
-      m.vertices.push_back(c + r * Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)));
-    }
-  m.vertices.push_back(c + Vec3(0, 0, -r));
-  auto ring = [&](int i, int j) { return 1 + (i - 1) * n_lon + (j % n_lon); };
-  for (int j = 0; j < n_lon; ++j) m.triangles.push_back({0, ring(1, j), ring(1, j + 1)});
-  for (int i = 1; i < n_lat - 1; ++i)
-    for (int j = 0; j < n_lon; ++j) {
-      m.triangles.push_back({ring(i, j), ring(i + 1, j), ring(i + 1, j + 1)});
-      m.triangles.push_back({ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)});
-    }
-  const int last = static_cast<int>(m.vertices.size()) - 1;
-  for (int j = 0; j < n_lon; ++j) m.triangles.push_back({last, ring(n_lat - 1, j + 1), ring(n_lat - 1, j)});
-  return m;
-}
+TriangleMesh box(const Vec3& lo, const Vec3& hi) { return translated(boxMesh(hi - lo), 0.5 * (lo + hi)); }
+
+TriangleMesh sphere(double r, const Vec3& c, int n_lat, int n_lon) { return translated(sphereMesh(r, n_lat, n_lon), c); }
 
 void writeObj(const std::string& path, const TriangleMesh& m) {
   std::ofstream f(path);

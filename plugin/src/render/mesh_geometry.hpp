@@ -23,10 +23,4 @@ void appendTriangles(const mesh::TriangleMesh& m, double crease_angle_rad, std::
 /// sees this copy. tolerance_m <= 0: the mesh unchanged.
 mesh::TriangleMesh simplifiedForDisplay(const mesh::TriangleMesh& m, double tolerance_m);
 
-// Closed primitives, counter-clockwise seen from outside.
-mesh::TriangleMesh boxMesh(const Vec3& size);                            // centred
-mesh::TriangleMesh sphereMesh(double radius, int n_lat, int n_lon);      // centred
-mesh::TriangleMesh cylinderMesh(double radius, double z0, double z1, int n);  // along z
-mesh::TriangleMesh coneMesh(double radius, double height, int n);        // base at z = 0, tip at z = height
-
 }  // namespace castor::render::detail

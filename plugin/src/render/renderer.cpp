@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "castor/core/errors.hpp"
+#include "castor/mesh/primitives.hpp"
 #include "castor/mesh/triangle_mesh.hpp"
 #include "castor/robot/kinematics.hpp"
 #include "gl_api.hpp"
@@ -229,9 +230,9 @@ void Renderer::Impl::uploadGeometry() {
           shape = it->second;
           break;
         }
-        case robot::Visual::Shape::box: shape = detail::boxMesh(v.size_m); break;
-        case robot::Visual::Shape::sphere: shape = detail::sphereMesh(v.radius_m, 16, 32); break;
-        case robot::Visual::Shape::cylinder: shape = detail::cylinderMesh(v.radius_m, -0.5 * v.length_m, 0.5 * v.length_m, 32); break;
+        case robot::Visual::Shape::box: shape = mesh::boxMesh(v.size_m); break;
+        case robot::Visual::Shape::sphere: shape = mesh::sphereMesh(v.radius_m, 16, 32); break;
+        case robot::Visual::Shape::cylinder: shape = mesh::cylinderMesh(v.radius_m, -0.5 * v.length_m, 0.5 * v.length_m, 32); break;
       }
       detail::appendTriangles(detail::simplifiedForDisplay(shape, tol), kCreaseAngle_rad, vertices, indices);
       item.count = static_cast<GLsizei>(indices.size()) - item.first;
@@ -243,10 +244,10 @@ void Renderer::Impl::uploadGeometry() {
     }
   }
   arrow_shaft_first = static_cast<GLint>(indices.size());
-  detail::appendTriangles(detail::cylinderMesh(1.0, 0.0, 1.0, 12), kCreaseAngle_rad, vertices, indices);
+  detail::appendTriangles(mesh::cylinderMesh(1.0, 0.0, 1.0, 12), kCreaseAngle_rad, vertices, indices);
   arrow_shaft_count = static_cast<GLsizei>(indices.size()) - arrow_shaft_first;
   arrow_head_first = static_cast<GLint>(indices.size());
-  detail::appendTriangles(detail::coneMesh(1.0, 1.0, 12), kCreaseAngle_rad, vertices, indices);
+  detail::appendTriangles(mesh::coneMesh(1.0, 1.0, 12), kCreaseAngle_rad, vertices, indices);
   arrow_head_count = static_cast<GLsizei>(indices.size()) - arrow_head_first;
 
   gl.GenVertexArrays(1, &mesh_vao);
