@@ -56,8 +56,11 @@ target_link_libraries(castor_core
   PRIVATE urdfdom::urdfdom_model tomlplusplus::tomlplusplus assimp::assimp)
 set_target_properties(castor_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
 if(CASTOR_SANITIZE)
-  # A sanitized static library needs the sanitizer runtimes where it is linked: the exported
-  # targets say so, so that a program built against an installed sanitize build links.
+  # A program built against an installed sanitize build must be sanitized too: the static
+  # libraries need the sanitizer runtimes at link time, and Eigen's allocator differs with
+  # __SANITIZE_ADDRESS__ (it stops trusting malloc's alignment), so an Eigen object made in the
+  # library and freed in an unsanitized program is a bad free. The exported targets say so.
+  target_compile_options(castor_core INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(castor_core INTERFACE -fsanitize=address,undefined)
 endif()
 
