@@ -47,14 +47,14 @@ TEST(PlateForce, VanishesAtZeroSpeedAndScalesWithSquareOfSpeed) {
   const PlateForce f3 = plateForce(2.7 * v, kNormal, kArea, kRho, law);
   EXPECT_TRUE(f3.drag_N.isApprox(2.7 * 2.7 * f1.drag_N, 1e-12));
   EXPECT_TRUE(f3.lift_N.isApprox(2.7 * 2.7 * f1.lift_N, 1e-12));
-  EXPECT_NEAR(f3.alpha_rad, f1.alpha_rad, 1e-14);
+  EXPECT_NEAR(f3.alpha_rad(), f1.alpha_rad(), 1e-14);
 }
 
 TEST(PlateForce, FlatPlateBroadsideHasOnlyDragWithCoefficientTwo) {
   const CoefficientLaw law;
   const double speed = 0.43;
   const PlateForce f = plateForce(-speed * kNormal, kNormal, kArea, kRho, law);
-  EXPECT_NEAR(f.alpha_rad, M_PI / 2, 1e-7);
+  EXPECT_NEAR(f.alpha_rad(), M_PI / 2, 1e-7);
   EXPECT_NEAR(f.drag_N.norm(), 0.5 * kRho * 2.0 * kArea * speed * speed, tol(1.0));
   EXPECT_LT(f.lift_N.norm(), 1e-6);
 }
@@ -74,7 +74,7 @@ TEST(PlateForce, EdgeOnPlateFeelsNoForce) {
   const CoefficientLaw law;
   const Vec3 in_plane = kNormal.cross(Vec3::UnitZ()).normalized() * 0.6;
   const PlateForce f = plateForce(in_plane, kNormal, kArea, kRho, law);
-  EXPECT_NEAR(f.alpha_rad, 0.0, 1e-12);
+  EXPECT_NEAR(f.alpha_rad(), 0.0, 1e-12);
   EXPECT_LT((f.drag_N + f.lift_N).norm(), 1e-12);
 }
 

@@ -91,6 +91,40 @@ TEST(BulletRobot, LinkVelocitiesAgreeWithNewtonEulerKinematics) {
   }
 }
 
+TEST(BulletRobot, PartialLinkStatesAreTheFullOnesForTheMarkedLinks) {
+  const scene::Scene sc = test::sceneWith({});
+  robot::Pose T = robot::Pose::Identity();
+  T.linear() = rotationFromEuler({-0.4, 0.25, 1.1});
+  T.translation() = Vec3(-0.1, 0.4, 0.2);
+  BulletRobot robot(sc.robot, false, T);
+  for (int j = 0; j < static_cast<int>(sc.robot.numJoints()); ++j) robot.setJointState(j, 0.2 - 0.07 * j, 0.09 * j - 0.5);
+  robot.multiBody()->setBaseVel(btVector3(-0.2, 0.07, 0.03));
+  robot.multiBody()->setBaseOmega(btVector3(-0.1, 0.5, 0.25));
+  std::vector<LinkState> full, part;
+  robot.linkStates(full);
+  // The last link (a leaf) with its ancestors: a chain from the root.
+  const int leaf = static_cast<int>(sc.robot.links.size()) - 1;
+  const std::vector<char> moving = robot.withAncestors({leaf});
+  int marked = 0;
+  for (int l = leaf; l >= 0; l = l == 0 ? -1 : sc.robot.joints[static_cast<std::size_t>(l - 1)].parent_link) {
+    EXPECT_TRUE(moving[static_cast<std::size_t>(l)]) << sc.robot.links[static_cast<std::size_t>(l)].name;
+    ++marked;
+  }
+  int count = 0;
+  for (char m : moving) count += m ? 1 : 0;
+  EXPECT_EQ(count, marked);  // nothing but the chain
+  ASSERT_LT(count, static_cast<int>(moving.size()));
+  robot.linkStates(part, moving);
+  for (std::size_t i = 0; i < full.size(); ++i) {
+    // Same operations in the same order: equal to the last bit.
+    EXPECT_TRUE(part[i].T_W_P.linear() == full[i].T_W_P.linear()) << sc.robot.links[i].name;
+    if (!moving[i]) continue;
+    EXPECT_TRUE(part[i].T_W_P.translation() == full[i].T_W_P.translation()) << sc.robot.links[i].name;
+    EXPECT_TRUE(part[i].v_W == full[i].v_W) << sc.robot.links[i].name;
+    EXPECT_TRUE(part[i].omega_W == full[i].omega_W) << sc.robot.links[i].name;
+  }
+}
+
 TEST(HydroPlugin, FootWrenchIsTheForceLawAtTheFootsVelocity) {
   const scene::Scene sc = test::sceneWith({});
   BulletRobot robot(sc.robot, true, robot::Pose::Identity());

@@ -227,7 +227,7 @@ RunResult runScene(const scene::Scene& sc, const RunOptions& opt) {
       for (const auto& f : sim.feet()) {
         for (int k = 0; k < 3; ++k) row[c++] = f.drag_N[k];
         for (int k = 0; k < 3; ++k) row[c++] = f.lift_N[k];
-        row[c++] = f.alpha_rad;
+        row[c++] = f.alpha_rad();
         row[c++] = f.area_m2;
       }
     csv.row(row);

@@ -74,11 +74,14 @@ BulletRobot::BulletRobot(const robot::RobotModel& model, bool fixed_base, const 
   mb_->setWorldToBaseRot(bt::toBtQuat(T_W_P0.linear().transpose()));
   mb_->setBaseVel(btVector3(0, 0, 0));
   mb_->setBaseOmega(btVector3(0, 0, 0));
+  all_moving_.assign(n, 1);
 }
 
 BulletRobot::~BulletRobot() = default;
 
-void BulletRobot::linkStates(std::vector<LinkState>& out) const {
+void BulletRobot::linkStates(std::vector<LinkState>& out) const { linkStates(out, all_moving_); }
+
+void BulletRobot::linkStates(std::vector<LinkState>& out, const std::vector<char>& moving) const {
   const std::size_t n = model_.links.size();
   out.resize(n);
   LinkState& base = out[0];
@@ -86,22 +89,34 @@ void BulletRobot::linkStates(std::vector<LinkState>& out) const {
   base.T_W_P.translation() = bt::toEigen(mb_->getBasePos());
   base.v_W = bt::toEigen(mb_->getBaseVel());
   base.omega_W = bt::toEigen(mb_->getBaseOmega());
+  // Joint speeds follow the base's six entries in Bullet's velocity vector (as getJointVel reads them).
+  const btScalar* qd_all = mb_->getVelocityVector() + 6;
   for (int j = 0; j < mb_->getNumLinks(); ++j) {
     const btMultibodyLink& link = mb_->getLink(j);
     const LinkState& p = out[static_cast<std::size_t>(link.m_parent + 1)];
     LinkState& c = out[static_cast<std::size_t>(j + 1)];
     // m_cachedRotParentToThis maps parent coordinates to this link's coordinates.
     const Mat3 R_c_p = bt::toEigen(link.m_cachedRotParentToThis).toRotationMatrix();
-    c.T_W_P.linear() = p.T_W_P.linear() * R_c_p.transpose();
+    c.T_W_P.linear().noalias() = p.T_W_P.linear() * R_c_p.transpose();
+    if (!moving[static_cast<std::size_t>(j + 1)]) continue;
     const Mat3& R = c.T_W_P.linear();
     c.T_W_P.translation() = p.T_W_P.translation() + R * bt::toEigen(link.m_cachedRVector);
     const Vec3 axis_W = R * bt::toEigen(link.getAxisTop(0));
-    const double qd = mb_->getJointVel(j);
+    const double qd = qd_all[link.m_dofOffset];
     const Vec3 r_pc = c.T_W_P.translation() - p.T_W_P.translation();
     const Vec3 r_oc = R * bt::toEigen(link.m_dVector);  // pivot -> this centre of mass
     c.omega_W = p.omega_W + axis_W * qd;
     c.v_W = p.v_W + p.omega_W.cross(r_pc) + (axis_W * qd).cross(r_oc);
   }
+}
+
+std::vector<char> BulletRobot::withAncestors(const std::vector<int>& links) const {
+  std::vector<char> moving(model_.links.size(), 0);
+  moving[0] = 1;
+  for (int l : links)
+    for (; l > 0 && !moving[static_cast<std::size_t>(l)]; l = mb_->getLink(bulletIndex(l)).m_parent + 1)
+      moving[static_cast<std::size_t>(l)] = 1;
+  return moving;
 }
 
 Pose BulletRobot::rootPose_W() const {
@@ -139,4 +154,21 @@ void BulletRobot::addLinkWrench(int link, const Wrench& w) {
   }
 }
 
+void BulletRobot::addLinkWrenches(const std::vector<Wrench>& w_W) {
+  // Bullet's addLinkForce and addLinkTorque add to these world-frame members; done here in line.
+  for (std::size_t i = 0; i < w_W.size(); ++i) {
+    const Wrench& w = w_W[i];
+    const bool has_force = !w.force_N.isZero(0.0), has_moment = !w.moment_Nm.isZero(0.0);
+    if (i == 0) {
+      if (has_force) mb_->addBaseForce(bt::toBt(w.force_N));
+      if (has_moment) mb_->addBaseTorque(bt::toBt(w.moment_Nm));
+    } else {
+      btMultibodyLink& link = mb_->getLink(bulletIndex(static_cast<int>(i)));
+      if (has_force) link.m_appliedForce += bt::toBt(w.force_N);
+      if (has_moment) link.m_appliedTorque += bt::toBt(w.moment_Nm);
+    }
+  }
+}
+
 }  // namespace castor::reference
+

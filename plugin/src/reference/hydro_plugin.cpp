@@ -20,9 +20,15 @@ HydroPlugin::HydroPlugin(BulletRobot& robot, HydroConfig config) : robot_(robot)
   }
   for (const HydroConfig::Buoyancy& b : cfg_.buoyancy) {
     buoyancy_r_P_.push_back(robot_.T_LP(b.link).inverse() * b.centre_L);
+    buoyancy_F_W_.push_back(hydro::buoyancyForce_W(cfg_.density_kgm3, b.volume_m3, cfg_.gravity_W));
     if (b.link == 0) body_volume_m3_ += b.volume_m3;
   }
+  // Buoyancy needs every link's orientation only; velocities are used for the feet and the body.
+  std::vector<int> feet_links;
+  for (const HydroConfig::Foot& f : cfg_.feet) feet_links.push_back(f.link);
+  moving_ = robot_.withAncestors(feet_links);
   R_P0_B_ = robot_.T_LP(0).linear().transpose();
+  body_axes_principal_ = R_P0_B_ == Mat3::Identity();
   body_params_.cfd = cfg_.cfd;
   body_params_.damping = cfg_.damping;
   // Centre of pressure relative to the centre of mass, body axes.
@@ -30,7 +36,7 @@ HydroPlugin::HydroPlugin(BulletRobot& robot, HydroConfig config) : robot_(robot)
 }
 
 void HydroPlugin::compute(double t_s, double dt_s) {
-  robot_.linkStates(states_);
+  robot_.linkStates(states_, moving_);
   for (Wrench& w : wrench_W_) w = Wrench{};
   const Vec3 v_c_W = cfg_.current.velocity_W(t_s);
 
@@ -46,13 +52,14 @@ void HydroPlugin::compute(double t_s, double dt_s) {
     const double area = f.area_m2(t_s);
     const hydro::FootLoad load = hydro::footLoad(foot_geometry_P_[k], rs, v_c_W, area, cfg_.density_kgm3, f.law);
     wrench_W_[static_cast<std::size_t>(f.link)] += load.wrench_W;
-    foot_report_[k] = {load.drag_N, load.lift_N, load.alpha_centre_rad, area};
+    foot_report_[k] = {load.drag_N, load.lift_N, load.sin_alpha_centre, area};
   }
 
   // Body: CFD fit, hull damping, tow force, added mass.
   {
     const LinkState& s = states_[0];
-    const Mat3 R_WB = s.T_W_P.linear() * R_P0_B_;
+    // Multiplying by an identity changes nothing, so it is skipped when the axes coincide.
+    const Mat3 R_WB = body_axes_principal_ ? Mat3(s.T_W_P.linear()) : Mat3(s.T_W_P.linear() * R_P0_B_);
     Wrench body_B;
     if (cfg_.body_enabled) {
       Vec6 nu_rel;
@@ -83,7 +90,7 @@ void HydroPlugin::compute(double t_s, double dt_s) {
   for (std::size_t k = 0; k < cfg_.buoyancy.size(); ++k) {
     const HydroConfig::Buoyancy& b = cfg_.buoyancy[k];
     const LinkState& s = states_[static_cast<std::size_t>(b.link)];
-    const Vec3 F = hydro::buoyancyForce_W(cfg_.density_kgm3, b.volume_m3, cfg_.gravity_W);
+    const Vec3& F = buoyancy_F_W_[k];
     Wrench& w = wrench_W_[static_cast<std::size_t>(b.link)];
     w.force_N += F;
     w.moment_Nm += (s.T_W_P.linear() * buoyancy_r_P_[k]).cross(F);
@@ -92,11 +99,7 @@ void HydroPlugin::compute(double t_s, double dt_s) {
 
 void HydroPlugin::apply(double t_s, double dt_s) {
   compute(t_s, dt_s);
-  for (std::size_t i = 0; i < wrench_W_.size(); ++i) {
-    const Wrench& w = wrench_W_[i];
-    if (w.force_N.isZero(0.0) && w.moment_Nm.isZero(0.0)) continue;
-    robot_.addLinkWrench(static_cast<int>(i), w);
-  }
+  robot_.addLinkWrenches(wrench_W_);
 }
 
 }  // namespace castor::reference

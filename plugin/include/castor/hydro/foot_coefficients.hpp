@@ -18,6 +18,10 @@ struct FootCoefficients {
 /// C_L = 2 sin(alpha) cos(alpha); the resultant is normal to the plate with C_N = 2 sin(alpha).
 /// At alpha = 90 deg: C_D = 2, C_L = 0.
 FootCoefficients flatPlateCoefficients(double alpha_rad);
+/// The same law from s = sin(alpha) in [0, 1], with cos(alpha) = sqrt(1 - s^2) (alpha is in
+/// [0, pi/2]): C_D = 2 s^2, C_L = 2 s sqrt(1 - s^2). plateForce has the sine at hand, so no
+/// inverse sine and no sine and cosine are needed.
+FootCoefficients flatPlateCoefficientsFromSine(double sin_alpha);
 
 /// A table alpha -> (C_D, C_L), linearly interpolated; alpha strictly increasing, at least two
 /// rows, covering [0, pi/2] (checked by makeCoefficientTable).
@@ -43,5 +47,8 @@ struct CoefficientLaw {
 };
 
 FootCoefficients evaluate(const CoefficientLaw& law, double alpha_rad);
+/// evaluate() given sin(alpha) in [0, 1]: the flat plate straight from the sine, the constant law
+/// without the angle, the table at alpha = asin(sin_alpha).
+FootCoefficients evaluateAtSine(const CoefficientLaw& law, double sin_alpha);
 
 }  // namespace castor::hydro

@@ -6,6 +6,8 @@
 // with v_rel = v_foot - v_current and alpha the angle between the foot plane and v_rel.
 // For the flat plate the sum is normal to the plate: -rho A |v_rel| (n.v_rel) n (C_N = 2 sin alpha).
 
+#include <cmath>
+
 #include "castor/core/types.hpp"
 #include "castor/hydro/foot_coefficients.hpp"
 
@@ -14,7 +16,9 @@ namespace castor::hydro {
 struct PlateForce {
   Vec3 drag_N = Vec3::Zero();  // world frame
   Vec3 lift_N = Vec3::Zero();  // world frame
-  double alpha_rad = 0.0;      // angle of attack, [0, pi/2]
+  double sin_alpha = 0.0;      // sine of the angle of attack, [0, 1]
+  /// Angle of attack, [0, pi/2]; computed on request, the force itself needs only its sine.
+  double alpha_rad() const { return std::asin(sin_alpha); }
 };
 
 /// Force on one flat element of area `area_m2` with unit normal `n_W`, moving at `v_rel_W`
@@ -38,7 +42,8 @@ struct FootLoad {
   Wrench wrench_W;               // force and moment about the state's reference point, world frame
   Vec3 drag_N = Vec3::Zero();    // summed over elements, world frame
   Vec3 lift_N = Vec3::Zero();
-  double alpha_centre_rad = 0.0; // angle of attack at the foot centre
+  double sin_alpha_centre = 0.0; // sine of the angle of attack at the foot centre, [0, 1]
+  double alpha_centre_rad() const { return std::asin(sin_alpha_centre); }
 };
 
 /// Sums plateForce over the blade elements, each with its own point velocity and area A/N.

@@ -40,6 +40,13 @@ class BulletRobot {
   /// Poses and velocities of every link's centre of mass, one outward pass over Bullet's cached
   /// joint transforms (valid between steps, for the current joint positions). `out` is resized.
   void linkStates(std::vector<LinkState>& out) const;
+  /// The same pass doing only what a caller needs: every link's orientation, but the position
+  /// and velocities only of the links with `moving[link]` set (one entry per model link; a
+  /// marked link's parent must be marked too, see withAncestors). The other links' position and
+  /// velocities in `out` are left as they were. Marked links get the values linkStates gives.
+  void linkStates(std::vector<LinkState>& out, const std::vector<char>& moving) const;
+  /// `links` marked together with all their ancestors up to the root: a valid `moving` mask.
+  std::vector<char> withAncestors(const std::vector<int>& links) const;
 
   /// Root link frame (URDF frame) pose and the velocity of its origin, world frame.
   robot::Pose rootPose_W() const;
@@ -52,12 +59,16 @@ class BulletRobot {
   void addJointTorque(int j, double tau);
   /// Force at a link's centre of mass and moment, world frame.
   void addLinkWrench(int link, const Wrench& w_W);
+  /// addLinkWrench for every link, w_W[link]; exact zeros are not added (adding them would
+  /// change nothing).
+  void addLinkWrenches(const std::vector<Wrench>& w_W);
 
  private:
   robot::RobotModel model_;
   std::unique_ptr<btMultiBody> mb_;
   std::vector<robot::Pose> T_LP_;
   robot::Pose T_P0L0_ = robot::Pose::Identity();  // root link frame in the root's principal frame
+  std::vector<char> all_moving_;                   // every link marked, for linkStates(out)
 };
 
 }  // namespace castor::reference

@@ -11,6 +11,7 @@
 //   hooks.add([&](double t, double dt) { hydro.apply(t, dt); });
 //   world.stepSimulation(dt, 0, dt);   // hydro.apply runs before each internal step
 
+#include <cmath>
 #include <functional>
 #include <vector>
 
@@ -58,8 +59,10 @@ struct HydroConfig {
 struct FootReport {
   Vec3 drag_N = Vec3::Zero();   // world frame
   Vec3 lift_N = Vec3::Zero();
-  double alpha_rad = 0.0;
+  double sin_alpha = 0.0;       // sine of the angle of attack at the foot centre
   double area_m2 = 0.0;
+  /// Angle of attack at the foot centre, [0, pi/2]; taken from the sine only when recorded.
+  double alpha_rad() const { return std::asin(sin_alpha); }
 };
 
 class HydroPlugin {
@@ -75,7 +78,6 @@ class HydroPlugin {
   /// world frame (what the joint drive's feed-forward needs).
   const std::vector<Wrench>& linkWrenches_W() const { return wrench_W_; }
   const std::vector<FootReport>& feet() const { return foot_report_; }
-  const std::vector<LinkState>& linkStates() const { return states_; }
   Vec3 bodyCfdForce_B() const { return cfd_force_B_; }
   /// True once the CFD fit has been used beyond its fitted speed.
   bool cfdExtrapolated() const { return cfd_extrapolated_; }
@@ -86,6 +88,9 @@ class HydroPlugin {
   hydro::BodyHydroParams body_params_;   // centre of pressure relative to the centre of mass
   std::vector<hydro::FootGeometry> foot_geometry_P_;  // feet in their principal frames
   std::vector<Vec3> buoyancy_r_P_;       // centre of buoyancy relative to the centre of mass, principal axes
+  std::vector<Vec3> buoyancy_F_W_;       // buoyancy force per entry (constant)
+  std::vector<char> moving_;             // links whose velocity the forces use, and their ancestors
+  bool body_axes_principal_ = false;     // R_P0_B_ is the identity
   Mat3 R_P0_B_;                          // body axes in the base principal frame
   double body_volume_m3_ = 0.0;          // displaced volume of the root link
   std::vector<LinkState> states_;
