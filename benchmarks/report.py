@@ -27,6 +27,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import time
 
 import matplotlib
 
@@ -136,61 +137,19 @@ def machine():
             "load": os.getloadavg() if hasattr(os, "getloadavg") else None}
 
 
-def whole_run(castor, scene, tmp):
-    out = os.path.join(tmp, os.path.basename(scene).replace(".toml", ""))
-    subprocess.run([castor, "run", scene, "--out", out], check=True, stdout=subprocess.DEVNULL,
-                   stderr=subprocess.DEVNULL)
+def whole_run(castor, scene, tmp, video=False):
+    """summary.json's reference figures, and the wall time of the whole command (scene loading,
+    reference, theory, files and, with video, rendering and encoding)."""
+    out = os.path.join(tmp, os.path.basename(scene).replace(".toml", "") + ("_video" if video else ""))
+    start = time.perf_counter()
+    subprocess.run([castor, "run", scene, "--out", out] + (["--video"] if video else []), check=True,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    command_s = time.perf_counter() - start
     with open(os.path.join(out, "summary.json")) as f:
         ref = json.load(f)["reference"]
+    ref["command_s"] = command_s
+    ref["video"] = video
     return ref
-
-
-# Instructions per call, counted by callgrind: independent of the load of a shared machine.
-# (benchmark, function timed per iteration, the benchmark function that calls it)
-CALLGRIND = [
-    ("BM_BareBulletStep", "castor::bench::SwimmerWorld::step()", "BM_BareBulletStep"),
-    ("BM_ReferenceStep", "castor::reference::ReferenceSimulation::step()", "runReference"),
-    ("BM_ReferenceStep_StepSimulation", "castor::bench::SwimmerWorld::stepSimulation()", "BM_ReferenceStep_StepSimulation"),
-    ("BM_PluginForces", "castor::reference::HydroPlugin::apply(double, double)", "BM_PluginForces"),
-    ("BM_MuJoCoStep", "castor::bench::MuJoCoSwimmer::step()", "BM_MuJoCoStep"),
-]
-
-
-SCALING = [  # (family, function timed per iteration, caller)
-    ("BM_ReferenceStep_LinksPerLeg", "castor::reference::ReferenceSimulation::step()", "runReference"),
-    ("BM_ReferenceStep_Robots", "castor::bench::SwimmerWorld::step()", "BM_ReferenceStep_Robots"),
-    ("BM_FootBladeElements", "castor::reference::ReferenceSimulation::step()", "runReference"),
-]
-
-
-def instructions(bench, tmp, names):
-    """benchmark -> instructions per call of its timed function, from callgrind's caller tree."""
-    out = {}
-    jobs = list(CALLGRIND)
-    for fam, func, caller in SCALING:
-        jobs += [(n, func, caller) for n in sorted(names, key=lambda x: (len(x), x)) if n.startswith(fam + "/")]
-    for name, func, caller in jobs:
-        cg = os.path.join(tmp, name.replace("/", "_") + ".callgrind")
-        r = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}", bench,
-                            f"--benchmark_filter=^{name}$", "--benchmark_min_time=0.01"],
-                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        if r.returncode != 0 or not os.path.exists(cg):
-            print(f"callgrind {name}: valgrind failed (exit {r.returncode})", file=sys.stderr)
-            continue
-        tree = subprocess.run(["callgrind_annotate", "--inclusive=yes", "--tree=caller", cg],
-                              capture_output=True, text=True).stdout.splitlines()
-        for i, line in enumerate(tree):
-            if "*  " in line and func in line.split("*  ", 1)[1]:
-                for prev in reversed(tree[max(0, i - 20):i]):
-                    mt = re.match(r"\s*([\d,]+) .*< .*" + re.escape(caller) + r".*\(([\d,]+)x\)", prev)
-                    if mt:
-                        ir, calls = (int(g.replace(",", "")) for g in mt.groups())
-                        out[name] = ir / calls
-                        break
-                if name in out:
-                    break
-        print(f"callgrind {name}: {out.get(name, float('nan')):.0f} instructions per call", file=sys.stderr)
-    return out
 
 
 def fmt_rate(x):
@@ -281,14 +240,18 @@ def table(res, doc, runs, plots, ir):
                 lines.append(f"| `{name}` | {ir[name]:,.0f} | {vs} | {share} |")
     if runs:
         lines.append("")
-        lines.append("Whole runs (`castor run`, writing reference.csv and summary.json; no video yet, the renderer "
-                     "is not in this build):")
+        lines.append("Whole runs (`castor run`: the reference, the theory, reference.csv, theory.csv and "
+                     "summary.json; with `--video` also rendering and encoding video.mp4). The reference's "
+                     "real-time factor is summary.json's (its stepping loop only); the whole command's is the "
+                     "simulated time over the command's wall time:")
         lines.append("")
-        lines.append("| scene | simulated | wall time | real-time factor | steps/s |")
-        lines.append("|---|---:|---:|---:|---:|")
-        for scene, r in runs.items():
-            lines.append(f"| `{scene}` | {r['real_time_factor'] * r['wall_time_s']:.0f} s | "
-                         f"{r['wall_time_s']:.2f} s | {r['real_time_factor']:.0f} | {fmt_rate(r['steps_per_second'])} |")
+        lines.append("| scene | video | simulated | reference wall time | reference real-time factor | "
+                     "whole command wall time | whole command real-time factor |")
+        lines.append("|---|---|---:|---:|---:|---:|---:|")
+        for (scene, video), r in runs.items():
+            sim_s = r["real_time_factor"] * r["wall_time_s"]
+            lines.append(f"| `{scene}` | {'yes' if video else 'no'} | {sim_s:.0f} s | {r['wall_time_s']:.2f} s | "
+                         f"{r['real_time_factor']:.0f} | {r['command_s']:.2f} s | {sim_s / r['command_s']:.1f} |")
     lines.append("")
     for key in plots:
         lines.append(f"![{key}](plots/{key}.png)")
@@ -334,7 +297,8 @@ def main():
         runs = {}
         if args.castor:
             for scene in ("scenes/alternate.toml", "scenes/synchronous.toml"):
-                runs[scene] = whole_run(args.castor, os.path.join(ROOT, scene), tmp)
+                for video in (False, True):
+                    runs[(scene, video)] = whole_run(args.castor, os.path.join(ROOT, scene), tmp, video)
 
     res = medians(doc)
     os.makedirs(os.path.join(HERE, "plots"), exist_ok=True)
