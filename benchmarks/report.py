@@ -152,6 +152,54 @@ def whole_run(castor, scene, tmp, video=False):
     return ref
 
 
+# Instructions per call, counted by callgrind: independent of the load of a shared machine.
+# (benchmark, function timed per iteration, the benchmark function that calls it)
+CALLGRIND = [
+    ("BM_BareBulletStep", "castor::bench::SwimmerWorld::step()", "BM_BareBulletStep"),
+    ("BM_ReferenceStep", "castor::reference::ReferenceSimulation::step()", "runReference"),
+    ("BM_ReferenceStep_StepSimulation", "castor::bench::SwimmerWorld::stepSimulation()", "BM_ReferenceStep_StepSimulation"),
+    ("BM_PluginForces", "castor::reference::HydroPlugin::apply(double, double)", "BM_PluginForces"),
+    ("BM_MuJoCoStep", "castor::bench::MuJoCoSwimmer::step()", "BM_MuJoCoStep"),
+]
+
+
+SCALING = [  # (family, function timed per iteration, caller)
+    ("BM_ReferenceStep_LinksPerLeg", "castor::reference::ReferenceSimulation::step()", "runReference"),
+    ("BM_ReferenceStep_Robots", "castor::bench::SwimmerWorld::step()", "BM_ReferenceStep_Robots"),
+    ("BM_FootBladeElements", "castor::reference::ReferenceSimulation::step()", "runReference"),
+]
+
+
+def instructions(bench, tmp, names):
+    """benchmark -> instructions per call of its timed function, from callgrind's caller tree."""
+    out = {}
+    jobs = list(CALLGRIND)
+    for fam, func, caller in SCALING:
+        jobs += [(n, func, caller) for n in sorted(names, key=lambda x: (len(x), x)) if n.startswith(fam + "/")]
+    for name, func, caller in jobs:
+        cg = os.path.join(tmp, name.replace("/", "_") + ".callgrind")
+        r = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}", bench,
+                            f"--benchmark_filter=^{name}$", "--benchmark_min_time=0.01"],
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        if r.returncode != 0 or not os.path.exists(cg):
+            print(f"callgrind {name}: valgrind failed (exit {r.returncode})", file=sys.stderr)
+            continue
+        tree = subprocess.run(["callgrind_annotate", "--inclusive=yes", "--tree=caller", cg],
+                              capture_output=True, text=True).stdout.splitlines()
+        for i, line in enumerate(tree):
+            if "*  " in line and func in line.split("*  ", 1)[1]:
+                for prev in reversed(tree[max(0, i - 20):i]):
+                    mt = re.match(r"\s*([\d,]+) .*< .*" + re.escape(caller) + r".*\(([\d,]+)x\)", prev)
+                    if mt:
+                        ir, calls = (int(g.replace(",", "")) for g in mt.groups())
+                        out[name] = ir / calls
+                        break
+                if name in out:
+                    break
+        print(f"callgrind {name}: {out.get(name, float('nan')):.0f} instructions per call", file=sys.stderr)
+    return out
+
+
 def fmt_rate(x):
     return f"{x / 1e6:.2f} M/s" if x >= 1e6 else f"{x / 1e3:.1f} k/s"
 
