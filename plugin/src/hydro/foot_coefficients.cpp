@@ -23,13 +23,6 @@ FootCoefficients flatPlateCoefficients(double alpha_rad) {
   return {2.0 * s * s, 2.0 * s * c};
 }
 
-FootCoefficients flatPlateCoefficientsFromSine(double sin_alpha) {
-  const double s = sin_alpha;
-  // (1 - s)(1 + s) rather than 1 - s^2: no cancellation near alpha = 90 deg.
-  const double c = std::sqrt(std::max(0.0, (1.0 - s) * (1.0 + s)));
-  return {2.0 * s * s, 2.0 * s * c};
-}
-
 FootCoefficients tableCoefficients(const CoefficientTable& table, double alpha_rad) {
   const auto& a = table.alpha_rad;
   if (alpha_rad <= a.front()) return {table.drag.front(), table.lift.front()};
@@ -46,15 +39,6 @@ FootCoefficients evaluate(const CoefficientLaw& law, double alpha_rad) {
     case CoefficientModel::flat_plate: return flatPlateCoefficients(alpha_rad);
     case CoefficientModel::constant: return law.constant;
     case CoefficientModel::table: return tableCoefficients(law.table, alpha_rad);
-  }
-  return {};
-}
-
-FootCoefficients evaluateAtSine(const CoefficientLaw& law, double sin_alpha) {
-  switch (law.model) {
-    case CoefficientModel::flat_plate: return flatPlateCoefficientsFromSine(sin_alpha);
-    case CoefficientModel::constant: return law.constant;
-    case CoefficientModel::table: return tableCoefficients(law.table, std::asin(sin_alpha));
   }
   return {};
 }

@@ -4,6 +4,8 @@
 // two-sided, so larger angles fold back into this range). Textbook convention: F = 1/2 rho C A v^2
 // (physics.md 4.1; the paper's C* of (3-20) is half of this C).
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -21,7 +23,12 @@ FootCoefficients flatPlateCoefficients(double alpha_rad);
 /// The same law from s = sin(alpha) in [0, 1], with cos(alpha) = sqrt(1 - s^2) (alpha is in
 /// [0, pi/2]): C_D = 2 s^2, C_L = 2 s sqrt(1 - s^2). plateForce has the sine at hand, so no
 /// inverse sine and no sine and cosine are needed.
-FootCoefficients flatPlateCoefficientsFromSine(double sin_alpha);
+inline FootCoefficients flatPlateCoefficientsFromSine(double sin_alpha) {
+  const double s = sin_alpha;
+  // (1 - s)(1 + s) rather than 1 - s^2: no cancellation near alpha = 90 deg.
+  const double c = std::sqrt(std::max(0.0, (1.0 - s) * (1.0 + s)));
+  return {2.0 * s * s, 2.0 * s * c};
+}
 
 /// A table alpha -> (C_D, C_L), linearly interpolated; alpha strictly increasing, at least two
 /// rows, covering [0, pi/2] (checked by makeCoefficientTable).
@@ -49,6 +56,13 @@ struct CoefficientLaw {
 FootCoefficients evaluate(const CoefficientLaw& law, double alpha_rad);
 /// evaluate() given sin(alpha) in [0, 1]: the flat plate straight from the sine, the constant law
 /// without the angle, the table at alpha = asin(sin_alpha).
-FootCoefficients evaluateAtSine(const CoefficientLaw& law, double sin_alpha);
+inline FootCoefficients evaluateAtSine(const CoefficientLaw& law, double sin_alpha) {
+  switch (law.model) {
+    case CoefficientModel::flat_plate: return flatPlateCoefficientsFromSine(sin_alpha);
+    case CoefficientModel::constant: return law.constant;
+    case CoefficientModel::table: return tableCoefficients(law.table, std::asin(sin_alpha));
+  }
+  return {};
+}
 
 }  // namespace castor::hydro
