@@ -61,18 +61,22 @@ def medians(doc):
             raise SystemExit(f"{b['name']}: {b.get('error_message')}")
         runs.setdefault(b["run_name"], []).append(b)
     out = {}
+    # A benchmark timed in wall time (UseRealTime, BM_RenderFrame) carries "/real_time" in its name;
+    # it is tabulated under its plain name, with its wall time as the time per iteration.
     skip = {"name", "family_index", "per_family_instance_index", "run_name", "run_type", "repetitions",
             "repetition_index", "threads", "iterations", "time_unit", "label", "real_time", "cpu_time"}
     for name, rs in runs.items():
         scale = TO_NS[rs[0]["time_unit"]]
-        m = {"cpu_ns": statistics.median(r["cpu_time"] * scale for r in rs),
-             "min_ns": min(r["cpu_time"] * scale for r in rs),
+        wall = name.endswith("/real_time")
+        t_key = "real_time" if wall else "cpu_time"
+        m = {"cpu_ns": statistics.median(r[t_key] * scale for r in rs),
+             "min_ns": min(r[t_key] * scale for r in rs), "wall": wall,
              "real_ns": statistics.median(r["real_time"] * scale for r in rs), "n": len(rs),
              "label": rs[0].get("label", "")}
         for key in rs[0]:
             if key not in skip and isinstance(rs[0][key], (int, float)):
                 m[key] = statistics.median(r[key] for r in rs)
-        out[name] = m
+        out[name[:-len("/real_time")] if wall else name] = m
     return out
 
 
@@ -201,7 +205,7 @@ def instructions(bench, tmp, names):
 
 
 def fmt_rate(x):
-    return f"{x / 1e6:.2f} M/s" if x >= 1e6 else f"{x / 1e3:.1f} k/s"
+    return f"{x / 1e6:.2f} M/s" if x >= 1e6 else f"{x / 1e3:.1f} k/s" if x >= 1e3 else f"{x:.0f} /s"
 
 
 def table(res, doc, runs, plots, ir):
@@ -216,7 +220,8 @@ def table(res, doc, runs, plots, ir):
                  f"({mach['cpu']}, {ctx['mhz_per_cpu']} MHz as Google Benchmark reads it), Linux {mach['kernel']}, "
                  f"load average at the start {', '.join(f'{x:.1f}' for x in ctx['load_avg'])}. "
                  f"Medians of {max(m['n'] for m in res.values())} repetitions; rates are per second of CPU time "
-                 f"(the machine is shared, so wall time is less stable). Library build of Google Benchmark: "
+                 f"(the machine is shared, so wall time is less stable), except the renderer's, marked (wall): "
+                 f"llvmpipe draws on threads of its own, so a frame is timed by the clock. Library build of Google Benchmark: "
                  f"{ctx.get('library_build_type', '?')} (Debian's; castor itself is RelWithDebInfo).")
     lines.append("")
     lines.append("| benchmark | CPU time per step (median) | fastest repetition | rate (median) | vs MuJoCo | vs bare Bullet | tracking from t = 0 (rad) | tracking swimming (rad) |")
@@ -231,14 +236,16 @@ def table(res, doc, runs, plots, ir):
         m = res[name]
         rate_key = next((k for k in ("steps_per_s", "frames_per_s", "calls_per_s") if k in m), None)
         rate = fmt_rate(m[rate_key]) + " " + rate_key.split("_")[0] if rate_key else ""
-        vs_mj = f"{mj['cpu_ns'] / m['cpu_ns']:.2f}x" if mj and rate_key == "steps_per_s" else ""
-        vs_bare = f"{bare['cpu_ns'] / m['cpu_ns']:.2f}x" if bare and rate_key == "steps_per_s" else ""
+        engine = rate_key == "steps_per_s" and not name.startswith("BM_TheoryStep")  # the theory is another model
+        vs_mj = f"{mj['cpu_ns'] / m['cpu_ns']:.2f}x" if mj and engine else ""
+        vs_bare = f"{bare['cpu_ns'] / m['cpu_ns']:.2f}x" if bare and engine else ""
         track = f"{m['tracking_rad']:.2e}" if "tracking_rad" in m else ""
         swim = f"{m['swim_tracking_rad']:.3e}" if "swim_tracking_rad" in m else ""
         t = m["cpu_ns"]
-        t_s = f"{t / 1e3:.2f} us" if t >= 1e3 else f"{t:.0f} ns"
-        t_min = m["min_ns"]
-        t_min_s = f"{t_min / 1e3:.2f} us" if t_min >= 1e3 else f"{t_min:.0f} ns"
+        def fmt_t(x):
+            return f"{x / 1e6:.2f} ms" if x >= 1e6 else f"{x / 1e3:.2f} us" if x >= 1e3 else f"{x:.0f} ns"
+        wall = " (wall)" if m.get("wall") else ""
+        t_s, t_min_s = fmt_t(t) + wall, fmt_t(m["min_ns"]) + wall
         lines.append(f"| `{name}` | {t_s} | {t_min_s} | {rate} | {vs_mj} | {vs_bare} | {track} | {swim} |")
     lines.append("")
     lines.append("\"vs MuJoCo\" and \"vs bare Bullet\" are speed ratios (their CPU time per step divided by this "
@@ -255,7 +262,10 @@ def table(res, doc, runs, plots, ir):
                      f"(MuJoCo {mj['tracking_rad']:.1e} rad): **{'met' if ok else 'not met'}**")
     if ref and "BM_PluginForces" in res:
         share = res["BM_PluginForces"]["cpu_ns"] / ref["cpu_ns"]
-        lines.append(f"- plugin at most 5 % of a reference step: {100 * share:.1f} %: **{'met' if share <= 0.05 else 'not met'}**")
+        text = f"- plugin at most 5 % of a reference step: {100 * share:.1f} % of the CPU time"
+        if ir and "BM_PluginForces" in ir and "BM_ReferenceStep" in ir:
+            text += f" ({100 * ir['BM_PluginForces'] / ir['BM_ReferenceStep']:.1f} % of the instructions)"
+        lines.append(text + f": **{'met' if share <= 0.05 else 'not met'}**")
     if "BM_TheoryStep" in res:
         r = res["BM_TheoryStep"].get("steps_per_s", 0)
         lines.append(f"- theory step at least 1,000,000 steps/s: {fmt_rate(r)}: **{'met' if r >= 1e6 else 'not met'}**")
