@@ -27,6 +27,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import time
 
 import matplotlib
 
@@ -60,18 +61,22 @@ def medians(doc):
             raise SystemExit(f"{b['name']}: {b.get('error_message')}")
         runs.setdefault(b["run_name"], []).append(b)
     out = {}
+    # A benchmark timed in wall time (UseRealTime, BM_RenderFrame) carries "/real_time" in its name;
+    # it is tabulated under its plain name, with its wall time as the time per iteration.
     skip = {"name", "family_index", "per_family_instance_index", "run_name", "run_type", "repetitions",
             "repetition_index", "threads", "iterations", "time_unit", "label", "real_time", "cpu_time"}
     for name, rs in runs.items():
         scale = TO_NS[rs[0]["time_unit"]]
-        m = {"cpu_ns": statistics.median(r["cpu_time"] * scale for r in rs),
-             "min_ns": min(r["cpu_time"] * scale for r in rs),
+        wall = name.endswith("/real_time")
+        t_key = "real_time" if wall else "cpu_time"
+        m = {"cpu_ns": statistics.median(r[t_key] * scale for r in rs),
+             "min_ns": min(r[t_key] * scale for r in rs), "wall": wall,
              "real_ns": statistics.median(r["real_time"] * scale for r in rs), "n": len(rs),
              "label": rs[0].get("label", "")}
         for key in rs[0]:
             if key not in skip and isinstance(rs[0][key], (int, float)):
                 m[key] = statistics.median(r[key] for r in rs)
-        out[name] = m
+        out[name[:-len("/real_time")] if wall else name] = m
     return out
 
 
@@ -136,12 +141,18 @@ def machine():
             "load": os.getloadavg() if hasattr(os, "getloadavg") else None}
 
 
-def whole_run(castor, scene, tmp):
-    out = os.path.join(tmp, os.path.basename(scene).replace(".toml", ""))
-    subprocess.run([castor, "run", scene, "--out", out], check=True, stdout=subprocess.DEVNULL,
-                   stderr=subprocess.DEVNULL)
+def whole_run(castor, scene, tmp, video=False):
+    """summary.json's reference figures, and the wall time of the whole command (scene loading,
+    reference, theory, files and, with video, rendering and encoding)."""
+    out = os.path.join(tmp, os.path.basename(scene).replace(".toml", "") + ("_video" if video else ""))
+    start = time.perf_counter()
+    subprocess.run([castor, "run", scene, "--out", out] + (["--video"] if video else []), check=True,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    command_s = time.perf_counter() - start
     with open(os.path.join(out, "summary.json")) as f:
         ref = json.load(f)["reference"]
+    ref["command_s"] = command_s
+    ref["video"] = video
     return ref
 
 
@@ -194,7 +205,7 @@ def instructions(bench, tmp, names):
 
 
 def fmt_rate(x):
-    return f"{x / 1e6:.2f} M/s" if x >= 1e6 else f"{x / 1e3:.1f} k/s"
+    return f"{x / 1e6:.2f} M/s" if x >= 1e6 else f"{x / 1e3:.1f} k/s" if x >= 1e3 else f"{x:.0f} /s"
 
 
 def table(res, doc, runs, plots, ir):
@@ -209,7 +220,8 @@ def table(res, doc, runs, plots, ir):
                  f"({mach['cpu']}, {ctx['mhz_per_cpu']} MHz as Google Benchmark reads it), Linux {mach['kernel']}, "
                  f"load average at the start {', '.join(f'{x:.1f}' for x in ctx['load_avg'])}. "
                  f"Medians of {max(m['n'] for m in res.values())} repetitions; rates are per second of CPU time "
-                 f"(the machine is shared, so wall time is less stable). Library build of Google Benchmark: "
+                 f"(the machine is shared, so wall time is less stable), except the renderer's, marked (wall): "
+                 f"llvmpipe draws on threads of its own, so a frame is timed by the clock. Library build of Google Benchmark: "
                  f"{ctx.get('library_build_type', '?')} (Debian's; castor itself is RelWithDebInfo).")
     lines.append("")
     lines.append("| benchmark | CPU time per step (median) | fastest repetition | rate (median) | vs MuJoCo | vs bare Bullet | tracking from t = 0 (rad) | tracking swimming (rad) |")
@@ -224,14 +236,16 @@ def table(res, doc, runs, plots, ir):
         m = res[name]
         rate_key = next((k for k in ("steps_per_s", "frames_per_s", "calls_per_s") if k in m), None)
         rate = fmt_rate(m[rate_key]) + " " + rate_key.split("_")[0] if rate_key else ""
-        vs_mj = f"{mj['cpu_ns'] / m['cpu_ns']:.2f}x" if mj and rate_key == "steps_per_s" else ""
-        vs_bare = f"{bare['cpu_ns'] / m['cpu_ns']:.2f}x" if bare and rate_key == "steps_per_s" else ""
+        engine = rate_key == "steps_per_s" and not name.startswith("BM_TheoryStep")  # the theory is another model
+        vs_mj = f"{mj['cpu_ns'] / m['cpu_ns']:.2f}x" if mj and engine else ""
+        vs_bare = f"{bare['cpu_ns'] / m['cpu_ns']:.2f}x" if bare and engine else ""
         track = f"{m['tracking_rad']:.2e}" if "tracking_rad" in m else ""
         swim = f"{m['swim_tracking_rad']:.3e}" if "swim_tracking_rad" in m else ""
         t = m["cpu_ns"]
-        t_s = f"{t / 1e3:.2f} us" if t >= 1e3 else f"{t:.0f} ns"
-        t_min = m["min_ns"]
-        t_min_s = f"{t_min / 1e3:.2f} us" if t_min >= 1e3 else f"{t_min:.0f} ns"
+        def fmt_t(x):
+            return f"{x / 1e6:.2f} ms" if x >= 1e6 else f"{x / 1e3:.2f} us" if x >= 1e3 else f"{x:.0f} ns"
+        wall = " (wall)" if m.get("wall") else ""
+        t_s, t_min_s = fmt_t(t) + wall, fmt_t(m["min_ns"]) + wall
         lines.append(f"| `{name}` | {t_s} | {t_min_s} | {rate} | {vs_mj} | {vs_bare} | {track} | {swim} |")
     lines.append("")
     lines.append("\"vs MuJoCo\" and \"vs bare Bullet\" are speed ratios (their CPU time per step divided by this "
@@ -248,7 +262,10 @@ def table(res, doc, runs, plots, ir):
                      f"(MuJoCo {mj['tracking_rad']:.1e} rad): **{'met' if ok else 'not met'}**")
     if ref and "BM_PluginForces" in res:
         share = res["BM_PluginForces"]["cpu_ns"] / ref["cpu_ns"]
-        lines.append(f"- plugin at most 5 % of a reference step: {100 * share:.1f} %: **{'met' if share <= 0.05 else 'not met'}**")
+        text = f"- plugin at most 5 % of a reference step: {100 * share:.1f} % of the CPU time"
+        if ir and "BM_PluginForces" in ir and "BM_ReferenceStep" in ir:
+            text += f" ({100 * ir['BM_PluginForces'] / ir['BM_ReferenceStep']:.1f} % of the instructions)"
+        lines.append(text + f": **{'met' if share <= 0.05 else 'not met'}**")
     if "BM_TheoryStep" in res:
         r = res["BM_TheoryStep"].get("steps_per_s", 0)
         lines.append(f"- theory step at least 1,000,000 steps/s: {fmt_rate(r)}: **{'met' if r >= 1e6 else 'not met'}**")
@@ -281,14 +298,18 @@ def table(res, doc, runs, plots, ir):
                 lines.append(f"| `{name}` | {ir[name]:,.0f} | {vs} | {share} |")
     if runs:
         lines.append("")
-        lines.append("Whole runs (`castor run`, writing reference.csv and summary.json; no video yet, the renderer "
-                     "is not in this build):")
+        lines.append("Whole runs (`castor run`: the reference, the theory, reference.csv, theory.csv and "
+                     "summary.json; with `--video` also rendering and encoding video.mp4). The reference's "
+                     "real-time factor is summary.json's (its stepping loop only); the whole command's is the "
+                     "simulated time over the command's wall time:")
         lines.append("")
-        lines.append("| scene | simulated | wall time | real-time factor | steps/s |")
-        lines.append("|---|---:|---:|---:|---:|")
-        for scene, r in runs.items():
-            lines.append(f"| `{scene}` | {r['real_time_factor'] * r['wall_time_s']:.0f} s | "
-                         f"{r['wall_time_s']:.2f} s | {r['real_time_factor']:.0f} | {fmt_rate(r['steps_per_second'])} |")
+        lines.append("| scene | video | simulated | reference wall time | reference real-time factor | "
+                     "whole command wall time | whole command real-time factor |")
+        lines.append("|---|---|---:|---:|---:|---:|---:|")
+        for (scene, video), r in runs.items():
+            sim_s = r["real_time_factor"] * r["wall_time_s"]
+            lines.append(f"| `{scene}` | {'yes' if video else 'no'} | {sim_s:.0f} s | {r['wall_time_s']:.2f} s | "
+                         f"{r['real_time_factor']:.0f} | {r['command_s']:.2f} s | {sim_s / r['command_s']:.1f} |")
     lines.append("")
     for key in plots:
         lines.append(f"![{key}](plots/{key}.png)")
@@ -334,7 +355,8 @@ def main():
         runs = {}
         if args.castor:
             for scene in ("scenes/alternate.toml", "scenes/synchronous.toml"):
-                runs[scene] = whole_run(args.castor, os.path.join(ROOT, scene), tmp)
+                for video in (False, True):
+                    runs[(scene, video)] = whole_run(args.castor, os.path.join(ROOT, scene), tmp, video)
 
     res = medians(doc)
     os.makedirs(os.path.join(HERE, "plots"), exist_ok=True)
