@@ -41,6 +41,13 @@ struct VideoRequest {
   std::string camera;  // "" = the scene's [render] camera
 };
 
+#if CASTOR_HAS_RENDER
+void reportVideo(const castor::app::RenderRunResult& r) {
+  // stdio and iostreams are synchronised (the default), so this keeps its place among the couts.
+  std::printf("wrote %s (%zu frames, rendered in %.1f s)\n", r.video_path.c_str(), r.frames, r.wall_s);
+}
+#endif
+
 // Renders the finished run folder as [render] in the scene says (castor run --video).
 int renderAfterRun(const castor::scene::Scene& sc, const std::string& out_dir, const VideoRequest& video) {
 #if CASTOR_HAS_RENDER
@@ -57,7 +64,7 @@ int renderAfterRun(const castor::scene::Scene& sc, const std::string& out_dir, c
     std::cerr << "castor: interrupted while rendering; no video written\n";
     return kExitInterrupted;
   }
-  std::cout << "wrote " << r.video_path << " (" << r.frames << " frames, " << r.wall_s << " s)\n";
+  reportVideo(r);
   return 0;
 #else
   (void)sc, (void)out_dir, (void)video;
@@ -176,7 +183,7 @@ struct RenderArgs {
       return kExitInterrupted;
     }
     if (!r.video_path.empty())
-      std::cout << "wrote " << r.video_path << " (" << r.frames << " frames, " << r.wall_s << " s)\n";
+      reportVideo(r);
     return 0;
   }
 };
