@@ -571,8 +571,8 @@ void Renderer::Impl::buildHud(const Frame& f) {
   // Legend, bottom left.
   const float by = static_cast<float>(opt.height) - pad;
   float x = pad;
-  x = a.appendText(x, by, "solid: reference   ", ref_colour, hud_vertices);
-  x = a.appendText(x, by, "ghost: theory", ghost_colour, hud_vertices);
+  x = a.appendText(x, by, "solid: reference", ref_colour, hud_vertices);
+  if (f.theory) x = a.appendText(x, by, "   ghost: theory", ghost_colour, hud_vertices);  // legend only for a drawn ghost
   if (opt.arrows && !f.arrows.empty()) {
     const std::uint8_t drag[4] = {std::uint8_t(255 * Palette::drag_rgb[0]), std::uint8_t(255 * Palette::drag_rgb[1]),
                                   std::uint8_t(255 * Palette::drag_rgb[2]), 255};
