@@ -13,6 +13,17 @@ if(CMAKE_CXX_FLAGS_RELWITHDEBINFO MATCHES "-O2")
   set(CASTOR_OPTIMIZE $<$<CONFIG:RelWithDebInfo>:-O3>)
 endif()
 
+# What every castor library has: the castor:: alias, the public headers, the warnings and
+# optimisation, and its name in the exported package (castor::<export_name>).
+function(castor_library_target target export_name)
+  add_library(castor::${export_name} ALIAS ${target})
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_options(${target} PRIVATE ${CASTOR_WARNINGS} ${CASTOR_OPTIMIZE})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name} POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
 add_library(castor_core
   src/core/euler.cpp
   src/hydro/foot_coefficients.cpp
@@ -46,15 +57,10 @@ add_library(castor_core
   src/theory/body_frame_dynamics.cpp
   src/theory/theory_simulation.cpp
 )
-add_library(castor::core ALIAS castor_core)
-target_include_directories(castor_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_options(castor_core PRIVATE ${CASTOR_WARNINGS} ${CASTOR_OPTIMIZE})
+castor_library_target(castor_core core)
 target_link_libraries(castor_core
   PUBLIC Eigen3::Eigen
   PRIVATE urdfdom::urdfdom_model tomlplusplus::tomlplusplus assimp::assimp)
-set_target_properties(castor_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
 if(CASTOR_SANITIZE)
   # A program built against an installed sanitize build must be sanitized too: the static
   # libraries need the sanitizer runtimes at link time, and Eigen's allocator differs with
@@ -72,28 +78,18 @@ add_library(castor_bullet
   src/reference/joint_drive.cpp
   src/reference/reference_simulation.cpp
 )
-add_library(castor::bullet ALIAS castor_bullet)
-target_include_directories(castor_bullet PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_options(castor_bullet PRIVATE ${CASTOR_WARNINGS} ${CASTOR_OPTIMIZE})
+castor_library_target(castor_bullet bullet)
 # Bullet is public: a user's program includes Bullet to build its own world, and must see the
 # same BT_USE_DOUBLE_PRECISION as the library it links.
 target_link_libraries(castor_bullet PUBLIC castor_core PkgConfig::BULLET)
-set_target_properties(castor_bullet PROPERTIES EXPORT_NAME bullet POSITION_INDEPENDENT_CODE ON)
 
 add_library(castor_app
   src/app/progress.cpp
   src/app/run.cpp
   src/app/ablation.cpp
 )
-add_library(castor::app ALIAS castor_app)
-target_include_directories(castor_app PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_options(castor_app PRIVATE ${CASTOR_WARNINGS} ${CASTOR_OPTIMIZE})
+castor_library_target(castor_app app)
 target_link_libraries(castor_app PUBLIC castor_bullet PRIVATE nlohmann_json::nlohmann_json)
-set_target_properties(castor_app PROPERTIES EXPORT_NAME app POSITION_INDEPENDENT_CODE ON)
 
 set(CASTOR_EXPORTED_TARGETS castor_core castor_bullet castor_app)
 
@@ -114,15 +110,10 @@ if(CASTOR_BUILD_RENDER)
     src/render/png_writer.cpp
     src/render/run_data.cpp
   )
-  add_library(castor::render ALIAS castor_render)
-  target_include_directories(castor_render PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  target_compile_options(castor_render PRIVATE ${CASTOR_WARNINGS})
+  castor_library_target(castor_render render)
   target_link_libraries(castor_render
     PUBLIC castor_core
     PRIVATE PkgConfig::OSMESA Freetype::Freetype PkgConfig::LIBAV meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json)
-  set_target_properties(castor_render PROPERTIES EXPORT_NAME render POSITION_INDEPENDENT_CODE ON)
 
   target_sources(castor_app PRIVATE src/app/render_run.cpp)
   target_link_libraries(castor_app PUBLIC castor_render)

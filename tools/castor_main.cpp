@@ -42,9 +42,17 @@ struct VideoRequest {
 };
 
 #if CASTOR_HAS_RENDER
-void reportVideo(const castor::app::RenderRunResult& r) {
+// What a render wrote, and its exit status; `interrupted_message` if a signal stopped it.
+int reportRender(const castor::app::RenderRunResult& r, const char* interrupted_message) {
+  for (const auto& s : r.still_paths) std::cout << "wrote " << s << "\n";
+  if (r.interrupted) {
+    std::cerr << "castor: " << interrupted_message << "\n";
+    return kExitInterrupted;
+  }
   // stdio and iostreams are synchronised (the default), so this keeps its place among the couts.
-  std::printf("wrote %s (%zu frames, rendered in %.1f s)\n", r.video_path.c_str(), r.frames, r.wall_s);
+  if (!r.video_path.empty())
+    std::printf("wrote %s (%zu frames, rendered in %.1f s)\n", r.video_path.c_str(), r.frames, r.wall_s);
+  return 0;
 }
 #endif
 
@@ -58,14 +66,7 @@ int renderAfterRun(const castor::scene::Scene& sc, const std::string& out_dir, c
   o.fps = sc.render.fps;
   o.still_times_s = sc.render.still_times_s;
   o.stop = &g_stop;
-  const castor::app::RenderRunResult r = castor::app::renderRun(out_dir, o);
-  for (const auto& s : r.still_paths) std::cout << "wrote " << s << "\n";
-  if (r.interrupted) {
-    std::cerr << "castor: interrupted while rendering; no video written\n";
-    return kExitInterrupted;
-  }
-  reportVideo(r);
-  return 0;
+  return reportRender(castor::app::renderRun(out_dir, o), "interrupted while rendering; no video written");
 #else
   (void)sc, (void)out_dir, (void)video;
   std::cerr << "castor: this build has no renderer (CASTOR_BUILD_RENDER=OFF); --video is not available\n";
@@ -176,15 +177,7 @@ struct RenderArgs {
     options.hud = !no_hud;
     options.foot_forces = !no_forces;
     options.stop = &g_stop;
-    const castor::app::RenderRunResult r = castor::app::renderRun(run_dir, options);
-    for (const auto& s : r.still_paths) std::cout << "wrote " << s << "\n";
-    if (r.interrupted) {
-      std::cerr << "castor: interrupted; no video written\n";
-      return kExitInterrupted;
-    }
-    if (!r.video_path.empty())
-      reportVideo(r);
-    return 0;
+    return reportRender(castor::app::renderRun(run_dir, options), "interrupted; no video written");
   }
 };
 #endif

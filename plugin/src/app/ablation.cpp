@@ -142,8 +142,8 @@ AblationResult runAblation(const scene::Scene& sc, const std::vector<AblationVar
 std::string ablationMarkdown(const std::vector<AblationResult>& results) {
   std::ostringstream md;
   char cell[64];
-  auto header = [&]() {
-    md << "| theory variant |";
+  auto header = [&](const char* first_cell) {  // e.g. "| theory variant |"
+    md << first_cell;
     for (const AblationResult& r : results)
       for (const char* a : {"roll", "pitch", "yaw"}) md << " " << gaitName(r.gait) << " " << a << " |";
     md << "\n|---|";
@@ -151,7 +151,7 @@ std::string ablationMarkdown(const std::vector<AblationResult>& results) {
     md << "\n";
   };
   auto table = [&](bool rms) {
-    header();
+    header("| theory variant |");
     if (results.empty()) return;
     for (std::size_t v = 0; v < results.front().rows.size(); ++v) {
       md << "| " << results.front().rows[v].variant.name << " |";
@@ -187,12 +187,8 @@ std::string ablationMarkdown(const std::vector<AblationResult>& results) {
   md << "\nRMS posture error after t = " << settle.str() << " s, degrees:\n\n";
   table(true);
   md << "\nPeak-to-peak amplitude after t = " << settle.str() << " s, degrees (reference, then each variant):\n\n";
-  md << "| |";
-  for (const AblationResult& r : results)
-    for (const char* a : {"roll", "pitch", "yaw"}) md << " " << gaitName(r.gait) << " " << a << " |";
-  md << "\n|---|";
-  for (std::size_t i = 0; i < 3 * results.size(); ++i) md << "---:|";
-  md << "\n| reference |";
+  header("| |");
+  md << "| reference |";
   for (const AblationResult& r : results)
     for (double a : r.reference_amplitude_rad) {
       std::snprintf(cell, sizeof cell, " %.2f |", a * kRad2Deg);

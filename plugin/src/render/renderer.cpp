@@ -107,6 +107,9 @@ struct Renderer::Impl {
   void createPrograms();
   void uploadGeometry();
   void createHud();
+  /// A new vertex array, left bound, whose attribute 0 is `components` floats a vertex from a new
+  /// buffer of `floats` floats (`data` nullptr: contents uploaded later).
+  void floatVertexArray(GLuint& vao, GLuint& vbo, int components, const float* data, std::size_t floats, GLenum usage);
   void createMsaa();
 
   void setFrameUniforms(const Program& p, const Mat4f& view_proj, const Vec3& eye, double t_s);
@@ -282,13 +285,7 @@ void Renderer::Impl::uploadGeometry() {
       floor_idx.insert(floor_idx.end(), {a, b, d, a, d, c});
     }
   floor_indices = static_cast<GLsizei>(floor_idx.size());
-  gl.GenVertexArrays(1, &floor_vao);
-  gl.BindVertexArray(floor_vao);
-  gl.GenBuffers(1, &floor_vbo);
-  gl.BindBuffer(GL_ARRAY_BUFFER, floor_vbo);
-  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(offsets.size() * sizeof(float)), offsets.data(), GL_STATIC_DRAW);
-  gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
-  gl.EnableVertexAttribArray(0);
+  floatVertexArray(floor_vao, floor_vbo, 2, offsets.data(), offsets.size(), GL_STATIC_DRAW);
   gl.GenBuffers(1, &floor_ibo);
   gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, floor_ibo);
   gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(floor_idx.size() * sizeof(GLuint)), floor_idx.data(), GL_STATIC_DRAW);
@@ -299,24 +296,23 @@ void Renderer::Impl::uploadGeometry() {
   std::uniform_real_distribution<float> u01(0.0f, 1.0f);
   std::vector<float> seeds(3 * kParticles);
   for (float& s : seeds) s = u01(rng);
-  gl.GenVertexArrays(1, &particle_vao);
-  gl.BindVertexArray(particle_vao);
-  gl.GenBuffers(1, &particle_vbo);
-  gl.BindBuffer(GL_ARRAY_BUFFER, particle_vbo);
-  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(seeds.size() * sizeof(float)), seeds.data(), GL_STATIC_DRAW);
-  gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
-  gl.EnableVertexAttribArray(0);
+  floatVertexArray(particle_vao, particle_vbo, 3, seeds.data(), seeds.size(), GL_STATIC_DRAW);
 
   // Background: a coarse grid of screen quads at the far plane, uploaded per frame without the
   // quads the floor covers (background_quads()).
   background_ndc.reserve(2 * 6 * kBackgroundRows * kBackgroundColumns);
   covered.resize((kBackgroundRows + 1) * (kBackgroundColumns + 1));
-  gl.GenVertexArrays(1, &background_vao);
-  gl.BindVertexArray(background_vao);
-  gl.GenBuffers(1, &background_vbo);
-  gl.BindBuffer(GL_ARRAY_BUFFER, background_vbo);
-  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(background_ndc.capacity() * sizeof(float)), nullptr, GL_DYNAMIC_DRAW);
-  gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+  floatVertexArray(background_vao, background_vbo, 2, nullptr, background_ndc.capacity(), GL_DYNAMIC_DRAW);
+}
+
+void Renderer::Impl::floatVertexArray(GLuint& vao, GLuint& vbo, int components, const float* data, std::size_t floats,
+                                      GLenum usage) {
+  gl.GenVertexArrays(1, &vao);
+  gl.BindVertexArray(vao);
+  gl.GenBuffers(1, &vbo);
+  gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
+  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(floats * sizeof(float)), data, usage);
+  gl.VertexAttribPointer(0, components, GL_FLOAT, GL_FALSE, static_cast<GLsizei>(components * sizeof(float)), nullptr);
   gl.EnableVertexAttribArray(0);
 }
 
