@@ -8,9 +8,12 @@ set(CASTOR_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 # default preset): measured faster for every simulator step (benchmarks/README.md) with
 # byte-identical outputs, since without -ffast-math GCC keeps IEEE semantics at -O3 and only
 # inlines and vectorises more. Presets that choose their own level (fuzz's -O1, Debug) keep it.
-set(CASTOR_OPTIMIZE "")
+# -fno-math-errno: castor never reads errno after a math function, and with it sqrt is one
+# instruction instead of an instruction plus a check and a possible call (the foot force law takes
+# several square roots per step); results are unchanged.
+set(CASTOR_OPTIMIZE -fno-math-errno)
 if(CMAKE_CXX_FLAGS_RELWITHDEBINFO MATCHES "-O2")
-  set(CASTOR_OPTIMIZE $<$<CONFIG:RelWithDebInfo>:-O3>)
+  list(APPEND CASTOR_OPTIMIZE $<$<CONFIG:RelWithDebInfo>:-O3>)
 endif()
 
 # What every castor library has: the castor:: alias, the public headers, the warnings and

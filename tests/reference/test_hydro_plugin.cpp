@@ -83,10 +83,10 @@ TEST(BulletRobot, LinkVelocitiesAgreeWithNewtonEulerKinematics) {
   ne.kinematics(base, q, qd, Eigen::VectorXd::Zero(n));
   for (std::size_t i = 0; i < states.size(); ++i) {
     const dynamics::LinkKinematics& k = ne.links()[i];
-    EXPECT_TRUE(states[i].T_W_P.translation().isApprox(k.p_com_W, 1e-12)) << sc.robot.links[i].name;
+    EXPECT_TRUE(states[i].p_W.isApprox(k.p_com_W, 1e-12)) << sc.robot.links[i].name;
     EXPECT_TRUE(states[i].v_W.isApprox(k.v_com_W, 1e-12)) << sc.robot.links[i].name;
     EXPECT_TRUE(states[i].omega_W.isApprox(k.omega_W, 1e-12)) << sc.robot.links[i].name;
-    const Mat3 R_WL = states[i].T_W_P.linear() * robot.T_LP(static_cast<int>(i)).linear().transpose();
+    const Mat3 R_WL = states[i].R_W_P * robot.T_LP(static_cast<int>(i)).linear().transpose();
     EXPECT_TRUE(R_WL.isApprox(k.T_W.linear(), 1e-12)) << sc.robot.links[i].name;
   }
 }
@@ -117,9 +117,9 @@ TEST(BulletRobot, PartialLinkStatesAreTheFullOnesForTheMarkedLinks) {
   robot.linkStates(part, moving);
   for (std::size_t i = 0; i < full.size(); ++i) {
     // Same operations in the same order: equal to the last bit.
-    EXPECT_TRUE(part[i].T_W_P.linear() == full[i].T_W_P.linear()) << sc.robot.links[i].name;
+    EXPECT_TRUE(part[i].R_W_P == full[i].R_W_P) << sc.robot.links[i].name;
     if (!moving[i]) continue;
-    EXPECT_TRUE(part[i].T_W_P.translation() == full[i].T_W_P.translation()) << sc.robot.links[i].name;
+    EXPECT_TRUE(part[i].p_W == full[i].p_W) << sc.robot.links[i].name;
     EXPECT_TRUE(part[i].v_W == full[i].v_W) << sc.robot.links[i].name;
     EXPECT_TRUE(part[i].omega_W == full[i].omega_W) << sc.robot.links[i].name;
   }

@@ -34,13 +34,13 @@ inline Mechanics mechanics(reference::ReferenceSimulation& sim) {
   Mechanics m;
   for (std::size_t i = 0; i < states.size(); ++i) {
     const robot::Inertial& in = robot.model().links[i].inertial;
-    const Mat3 R_WL = states[i].T_W_P.linear() * robot.T_LP(static_cast<int>(i)).linear().transpose();
+    const Mat3 R_WL = states[i].R_W_P * robot.T_LP(static_cast<int>(i)).linear().transpose();
     const Mat3 I_W = R_WL * in.inertia_com_L * R_WL.transpose();
     const Vec3& v = states[i].v_W;
     const Vec3& w = states[i].omega_W;
     m.kinetic_J += 0.5 * in.mass_kg * v.squaredNorm() + 0.5 * w.dot(I_W * w);
     m.momentum_W += in.mass_kg * v;
-    m.angular_momentum_W += I_W * w + states[i].T_W_P.translation().cross(in.mass_kg * v);
+    m.angular_momentum_W += I_W * w + states[i].p_W.cross(in.mass_kg * v);
   }
   return m;
 }

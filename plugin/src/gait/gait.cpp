@@ -34,9 +34,11 @@ double smoothStep(double x) {
   return y * y * (3.0 - 2.0 * y);
 }
 
+// phi modulo 2 pi in [0, 2 pi). A floor instead of fmod: a tenth of the instructions, with an
+// error of a few ulp of phi (phases here are below 1e4 rad, so below 1e-12 rad).
 double wrapToCycle(double phi) {
-  double p = std::fmod(phi, kTwoPi);
-  return p < 0.0 ? p + kTwoPi : p;
+  const double p = phi - kTwoPi * std::floor(phi * (1.0 / kTwoPi));
+  return p >= kTwoPi ? p - kTwoPi : (p < 0.0 ? p + kTwoPi : p);
 }
 
 }  // namespace
@@ -100,12 +102,12 @@ JointTarget Gait::joint(std::size_t j, double t_s) const {
 double Gait::webExtension(int leg, double t_s) const {
   if (params_.type == GaitType::none) return 1.0;
   const double phi = wrapToCycle(kTwoPi * params_.frequency_hz * t_s + legPhase(leg) - params_.web_phase_lag_rad);
-  const double width = kTwoPi * params_.web_switch_fraction;
+  const double per_width = 1.0 / (kTwoPi * params_.web_switch_fraction);  // one division, not three
   const double end_power = kTwoPi * params_.power_stroke_fraction;
   // Extend centred on phi = 0 (start of the power stroke, also phi = 2 pi), contract centred on
   // the end of the power stroke. Distances are measured within one cycle.
-  const double rise = smoothStep(phi / width) + smoothStep((phi - kTwoPi) / width);
-  const double fall = smoothStep((phi - end_power) / width);
+  const double rise = smoothStep(phi * per_width) + smoothStep((phi - kTwoPi) * per_width);
+  const double fall = smoothStep((phi - end_power) * per_width);
   return std::clamp(rise - fall, 0.0, 1.0);
 }
 

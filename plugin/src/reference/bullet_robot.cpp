@@ -85,8 +85,9 @@ void BulletRobot::linkStates(std::vector<LinkState>& out, const std::vector<char
   const std::size_t n = model_.links.size();
   out.resize(n);
   LinkState& base = out[0];
-  base.T_W_P.linear() = bt::toEigen(mb_->getWorldToBaseRot()).toRotationMatrix().transpose();
-  base.T_W_P.translation() = bt::toEigen(mb_->getBasePos());
+  // Bullet keeps world-to-link rotations: R_W_P is their transpose.
+  base.R_W_P = bt::toEigen(mb_->getWorldToBaseRot()).toRotationMatrix().transpose();
+  base.p_W = bt::toEigen(mb_->getBasePos());
   base.v_W = bt::toEigen(mb_->getBaseVel());
   base.omega_W = bt::toEigen(mb_->getBaseOmega());
   // Joint speeds follow the base's six entries in Bullet's velocity vector (as getJointVel reads them).
@@ -95,18 +96,20 @@ void BulletRobot::linkStates(std::vector<LinkState>& out, const std::vector<char
     const btMultibodyLink& link = mb_->getLink(j);
     const LinkState& p = out[static_cast<std::size_t>(link.m_parent + 1)];
     LinkState& c = out[static_cast<std::size_t>(j + 1)];
-    // m_cachedRotParentToThis maps parent coordinates to this link's coordinates.
+    // m_cachedRotParentToThis maps parent coordinates to this link's (R_c_p): R_W_c = R_W_p R_c_p^T.
     const Mat3 R_c_p = bt::toEigen(link.m_cachedRotParentToThis).toRotationMatrix();
-    c.T_W_P.linear().noalias() = p.T_W_P.linear() * R_c_p.transpose();
+    c.R_W_P.noalias() = p.R_W_P * R_c_p.transpose();
     if (!moving[static_cast<std::size_t>(j + 1)]) continue;
-    const Mat3& R = c.T_W_P.linear();
-    c.T_W_P.translation() = p.T_W_P.translation() + R * bt::toEigen(link.m_cachedRVector);
-    const Vec3 axis_W = R * bt::toEigen(link.getAxisTop(0));
+    // Three link-frame vectors to world in one product: parent's centre of mass -> this one, the
+    // joint axis, and (Bullet's axisBottom of a revolute joint, axis x (pivot -> centre of mass))
+    // the centre of mass's velocity per unit joint rate.
+    Mat3 local;
+    local << bt::toEigen(link.m_cachedRVector), bt::toEigen(link.getAxisTop(0)), bt::toEigen(link.getAxisBottom(0));
+    const Mat3 world = c.R_W_P * local;
     const double qd = qd_all[link.m_dofOffset];
-    const Vec3 r_pc = c.T_W_P.translation() - p.T_W_P.translation();
-    const Vec3 r_oc = R * bt::toEigen(link.m_dVector);  // pivot -> this centre of mass
-    c.omega_W = p.omega_W + axis_W * qd;
-    c.v_W = p.v_W + p.omega_W.cross(r_pc) + (axis_W * qd).cross(r_oc);
+    c.p_W = p.p_W + world.col(0);
+    c.omega_W = p.omega_W + qd * world.col(1);
+    c.v_W = p.v_W + p.omega_W.cross(world.col(0)) + qd * world.col(2);
   }
 }
 
@@ -155,18 +158,15 @@ void BulletRobot::addLinkWrench(int link, const Wrench& w) {
 }
 
 void BulletRobot::addLinkWrenches(const std::vector<Wrench>& w_W) {
-  // Bullet's addLinkForce and addLinkTorque add to these world-frame members; done here in line.
-  for (std::size_t i = 0; i < w_W.size(); ++i) {
-    const Wrench& w = w_W[i];
-    const bool has_force = !w.force_N.isZero(0.0), has_moment = !w.moment_Nm.isZero(0.0);
-    if (i == 0) {
-      if (has_force) mb_->addBaseForce(bt::toBt(w.force_N));
-      if (has_moment) mb_->addBaseTorque(bt::toBt(w.moment_Nm));
-    } else {
-      btMultibodyLink& link = mb_->getLink(bulletIndex(static_cast<int>(i)));
-      if (has_force) link.m_appliedForce += bt::toBt(w.force_N);
-      if (has_moment) link.m_appliedTorque += bt::toBt(w.moment_Nm);
-    }
+  // Bullet's addBaseForce, addLinkForce and the torque versions add to these world-frame
+  // members; done here in line.
+  btMultiBody& mb = *mb_;
+  mb.addBaseForce(bt::toBt(w_W[0].force_N));
+  mb.addBaseTorque(bt::toBt(w_W[0].moment_Nm));
+  for (std::size_t i = 1; i < w_W.size(); ++i) {
+    btMultibodyLink& link = mb.getLink(bulletIndex(static_cast<int>(i)));
+    link.m_appliedForce += bt::toBt(w_W[i].force_N);
+    link.m_appliedTorque += bt::toBt(w_W[i].moment_Nm);
   }
 }
 

@@ -18,15 +18,19 @@ HydroPlugin::HydroPlugin(BulletRobot& robot, HydroConfig config) : robot_(robot)
     g.normal_L = T_PL.linear() * f.geometry_L.normal_L;
     foot_geometry_P_.push_back(g);
   }
-  for (const HydroConfig::Buoyancy& b : cfg_.buoyancy) {
-    buoyancy_r_P_.push_back(robot_.T_LP(b.link).inverse() * b.centre_L);
-    buoyancy_F_W_.push_back(hydro::buoyancyForce_W(cfg_.density_kgm3, b.volume_m3, cfg_.gravity_W));
-    if (b.link == 0) body_volume_m3_ += b.volume_m3;
-  }
   // Buoyancy needs every link's orientation only; velocities are used for the feet and the body.
   std::vector<int> feet_links;
   for (const HydroConfig::Foot& f : cfg_.feet) feet_links.push_back(f.link);
   moving_ = robot_.withAncestors(feet_links);
+  for (const HydroConfig::Buoyancy& b : cfg_.buoyancy) {
+    BuoyancyTerm term;
+    term.link = static_cast<std::size_t>(b.link);
+    term.r_P = robot_.T_LP(b.link).inverse() * b.centre_L;
+    term.F_W = hydro::buoyancyForce_W(cfg_.density_kgm3, b.volume_m3, cfg_.gravity_W);
+    buoyancy_.push_back(term);
+    if (b.link == 0) body_volume_m3_ += b.volume_m3;
+  }
+  steady_current_ = cfg_.current.isSteady();
   R_P0_B_ = robot_.T_LP(0).linear().transpose();
   body_axes_principal_ = R_P0_B_ == Mat3::Identity();
   body_params_.cfd = cfg_.cfd;
@@ -36,30 +40,35 @@ HydroPlugin::HydroPlugin(BulletRobot& robot, HydroConfig config) : robot_(robot)
 }
 
 void HydroPlugin::compute(double t_s, double dt_s) {
+  // The web areas depend on time only: evaluated first, their latency hides behind the link pass.
+  for (std::size_t k = 0; k < cfg_.feet.size(); ++k) foot_report_[k].area_m2 = cfg_.feet[k].area_m2(t_s);
   robot_.linkStates(states_, moving_);
   for (Wrench& w : wrench_W_) w = Wrench{};
-  const Vec3 v_c_W = cfg_.current.velocity_W(t_s);
+  const Vec3 v_c_W = steady_current_ ? cfg_.current.mean_W : cfg_.current.velocity_W(t_s);
 
   // Webbed feet (3-20), textbook quasi-steady form.
   for (std::size_t k = 0; k < cfg_.feet.size(); ++k) {
     const HydroConfig::Foot& f = cfg_.feet[k];
     const LinkState& s = states_[static_cast<std::size_t>(f.link)];
     RigidState rs;
-    rs.p_W = s.T_W_P.translation();
-    rs.R_WL = s.T_W_P.linear();
+    rs.p_W = s.p_W;
+    rs.R_WL = s.R_W_P;
     rs.v_W = s.v_W;
     rs.omega_W = s.omega_W;
-    const double area = f.area_m2(t_s);
-    const hydro::FootLoad load = hydro::footLoad(foot_geometry_P_[k], rs, v_c_W, area, cfg_.density_kgm3, f.law);
+    FootReport& report = foot_report_[k];
+    const hydro::FootLoad load = hydro::footLoad(foot_geometry_P_[k], rs, v_c_W, report.area_m2, cfg_.density_kgm3, f.law);
     wrench_W_[static_cast<std::size_t>(f.link)] += load.wrench_W;
-    foot_report_[k] = {load.drag_N, load.lift_N, load.sin_alpha_centre, area};
+    report.drag_N = load.drag_N;
+    report.lift_N = load.lift_N;
+    report.sin_alpha = load.sin_alpha_centre;
   }
 
   // Body: CFD fit, hull damping, tow force, added mass.
   {
     const LinkState& s = states_[0];
     // Multiplying by an identity changes nothing, so it is skipped when the axes coincide.
-    const Mat3 R_WB = body_axes_principal_ ? Mat3(s.T_W_P.linear()) : Mat3(s.T_W_P.linear() * R_P0_B_);
+    if (!body_axes_principal_) R_WB_ = s.R_W_P * R_P0_B_;
+    const Mat3& R_WB = body_axes_principal_ ? s.R_W_P : R_WB_;
     Wrench body_B;
     if (cfg_.body_enabled) {
       Vec6 nu_rel;
@@ -72,12 +81,13 @@ void HydroPlugin::compute(double t_s, double dt_s) {
     body_B.force_N += cfg_.tow_force_B;
     // Added mass: the folded part is in Bullet's inertia; its weight is cancelled here, the
     // anisotropic remainder uses the last step's acceleration, and an accelerating current
-    // pushes with (rho V + M_A) a_c.
-    if (cfg_.added_mass.folded_mass_kg > 0.0 || !cfg_.added_mass.residual_mass_kg.isZero(0.0) || !cfg_.current.isSteady()) {
-      const Vec3 a_W = has_previous_ && dt_s > 0.0 ? Vec3((s.v_W - previous_v_com_W_) / dt_s) : Vec3::Zero();
+    // pushes with (rho V + M_A) a_c (zero in a steady current, so skipped there).
+    if (cfg_.added_mass.folded_mass_kg > 0.0 || !cfg_.added_mass.residual_mass_kg.isZero(0.0) || !steady_current_) {
+      const Vec3 a_W = has_previous_ && dt_s > 0.0 ? Vec3((s.v_W - previous_v_com_W_) * (1.0 / dt_s)) : Vec3::Zero();
       body_B.force_N += hydro::residualAddedMassForce_B(cfg_.added_mass, R_WB.transpose() * a_W);
-      body_B.force_N += hydro::fluidAccelerationForce_B(cfg_.density_kgm3, body_volume_m3_, cfg_.added_mass_trans_kg,
-                                                        R_WB.transpose() * cfg_.current.acceleration_W(t_s));
+      if (!steady_current_)
+        body_B.force_N += hydro::fluidAccelerationForce_B(cfg_.density_kgm3, body_volume_m3_, cfg_.added_mass_trans_kg,
+                                                          R_WB.transpose() * cfg_.current.acceleration_W(t_s));
       wrench_W_[0].force_N += -cfg_.added_mass.folded_mass_kg * cfg_.gravity_W;
     }
     previous_v_com_W_ = s.v_W;
@@ -87,13 +97,12 @@ void HydroPlugin::compute(double t_s, double dt_s) {
   }
 
   // Buoyancy at each link's centre of buoyancy.
-  for (std::size_t k = 0; k < cfg_.buoyancy.size(); ++k) {
-    const HydroConfig::Buoyancy& b = cfg_.buoyancy[k];
-    const LinkState& s = states_[static_cast<std::size_t>(b.link)];
-    const Vec3& F = buoyancy_F_W_[k];
-    Wrench& w = wrench_W_[static_cast<std::size_t>(b.link)];
-    w.force_N += F;
-    w.moment_Nm += (s.T_W_P.linear() * buoyancy_r_P_[k]).cross(F);
+  for (const BuoyancyTerm& b : buoyancy_) {
+    const LinkState& s = states_[b.link];
+    Wrench& w = wrench_W_[b.link];
+    const Vec3 r_W = s.R_W_P * b.r_P;
+    w.force_N += b.F_W;
+    w.moment_Nm += r_W.cross(b.F_W);
   }
 }
 

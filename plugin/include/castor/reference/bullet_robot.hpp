@@ -14,10 +14,19 @@ class btMultiBody;
 
 namespace castor::reference {
 
+/// A link's principal frame P (origin at its centre of mass, axes its principal axes) in world.
 struct LinkState {
-  robot::Pose T_W_P = robot::Pose::Identity();  // principal frame (centre of mass) in world
-  Vec3 v_W = Vec3::Zero();                      // centre-of-mass velocity, m/s
-  Vec3 omega_W = Vec3::Zero();                  // rad/s
+  Mat3 R_W_P = Mat3::Identity();  // orientation
+  Vec3 p_W = Vec3::Zero();        // centre of mass, m
+  Vec3 v_W = Vec3::Zero();        // centre-of-mass velocity, m/s
+  Vec3 omega_W = Vec3::Zero();    // rad/s
+
+  robot::Pose pose_W() const {
+    robot::Pose T = robot::Pose::Identity();
+    T.linear() = R_W_P;
+    T.translation() = p_W;
+    return T;
+  }
 };
 
 class BulletRobot {
@@ -59,8 +68,7 @@ class BulletRobot {
   void addJointTorque(int j, double tau);
   /// Force at a link's centre of mass and moment, world frame.
   void addLinkWrench(int link, const Wrench& w_W);
-  /// addLinkWrench for every link, w_W[link]; exact zeros are not added (adding them would
-  /// change nothing).
+  /// addLinkWrench for every link: w_W has one entry per model link, w_W[link].
   void addLinkWrenches(const std::vector<Wrench>& w_W);
 
  private:

@@ -87,11 +87,17 @@ class HydroPlugin {
   HydroConfig cfg_;
   hydro::BodyHydroParams body_params_;   // centre of pressure relative to the centre of mass
   std::vector<hydro::FootGeometry> foot_geometry_P_;  // feet in their principal frames
-  std::vector<Vec3> buoyancy_r_P_;       // centre of buoyancy relative to the centre of mass, principal axes
-  std::vector<Vec3> buoyancy_F_W_;       // buoyancy force per entry (constant)
+  struct BuoyancyTerm {
+    std::size_t link = 0;
+    Vec3 r_P = Vec3::Zero();   // centre of buoyancy relative to the centre of mass, principal axes
+    Vec3 F_W = Vec3::Zero();   // buoyancy force (constant)
+  };
+  std::vector<BuoyancyTerm> buoyancy_;
+  bool steady_current_ = true;           // cfg_.current.isSteady()
   std::vector<char> moving_;             // links whose velocity the forces use, and their ancestors
   bool body_axes_principal_ = false;     // R_P0_B_ is the identity
   Mat3 R_P0_B_;                          // body axes in the base principal frame
+  Mat3 R_WB_ = Mat3::Identity();         // body axes in world, when they differ from the principal axes
   double body_volume_m3_ = 0.0;          // displaced volume of the root link
   std::vector<LinkState> states_;
   std::vector<Wrench> wrench_W_;
