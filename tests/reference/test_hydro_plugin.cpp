@@ -165,3 +165,45 @@ TEST(HydroPlugin, FootWrenchIsTheForceLawAtTheFootsVelocity) {
   ASSERT_GT(expected_moment.norm(), 1e-4);
   EXPECT_TRUE(got.moment_Nm.isApprox(expected_moment, 1e-12));
 }
+
+// Buoyancy per link: -rho V g at the centre of buoyancy, as a force at the centre of mass and a
+// moment about it, checked against the link poses of an independent Newton-Euler pass. Gravity
+// along z (the plugin's two-row shortcut) and tilted (the general cross product).
+TEST(HydroPlugin, BuoyancyIsTheDisplacedWeightAtEachCentreOfBuoyancy) {
+  const scene::Scene sc = test::sceneWith({});
+  robot::Pose T = robot::Pose::Identity();
+  T.linear() = rotationFromEuler({0.3, -0.2, 0.5});
+  T.translation() = Vec3(0.1, -0.3, 0.2);
+  const auto n = static_cast<Eigen::Index>(sc.robot.numJoints());
+  Eigen::VectorXd q(n);
+  for (Eigen::Index j = 0; j < n; ++j) q[j] = 0.15 * static_cast<double>(j) - 0.6;
+  for (const Vec3& g_W : {Vec3(0.0, 0.0, -9.81), Vec3(1.2, -0.7, -9.7)}) {
+    BulletRobot robot(sc.robot, false, T);
+    for (Eigen::Index j = 0; j < n; ++j) robot.setJointState(static_cast<int>(j), q[j], 0.0);
+    HydroConfig cfg;
+    cfg.density_kgm3 = 1012.0;
+    cfg.gravity_W = g_W;
+    for (std::size_t i = 0; i < sc.robot.links.size(); ++i) {
+      // General centres: off every principal axis, different per link.
+      const double s = static_cast<double>(i);
+      cfg.buoyancy.push_back({static_cast<int>(i), 1e-5 * (2.0 + s), Vec3(0.01 - 0.002 * s, 0.004 + 0.001 * s, -0.03 + 0.005 * s)});
+    }
+    HydroPlugin plugin(robot, cfg);
+    plugin.compute(0.0, 0.001);
+
+    dynamics::BaseMotion base;
+    base.T_W_root = robot.rootPose_W();
+    dynamics::NewtonEuler ne(sc.robot);
+    ne.kinematics(base, q, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n));
+    for (const HydroConfig::Buoyancy& b : cfg.buoyancy) {
+      const dynamics::LinkKinematics& k = ne.links()[static_cast<std::size_t>(b.link)];
+      const Vec3 F_W = -cfg.density_kgm3 * b.volume_m3 * g_W;
+      const Vec3 M_W = (k.T_W * b.centre_L - k.p_com_W).cross(F_W);
+      const Wrench& got = plugin.linkWrenches_W()[static_cast<std::size_t>(b.link)];
+      const std::string& name = sc.robot.links[static_cast<std::size_t>(b.link)].name;
+      EXPECT_TRUE(got.force_N.isApprox(F_W, 1e-14)) << name;
+      ASSERT_GT(M_W.norm(), 1e-5) << name;
+      EXPECT_LT((got.moment_Nm - M_W).norm(), 1e-12 * M_W.norm()) << name << " g = " << g_W.transpose();
+    }
+  }
+}

@@ -31,6 +31,7 @@ HydroPlugin::HydroPlugin(BulletRobot& robot, HydroConfig config) : robot_(robot)
     if (b.link == 0) body_volume_m3_ += b.volume_m3;
   }
   steady_current_ = cfg_.current.isSteady();
+  vertical_buoyancy_ = cfg_.gravity_W.x() == 0.0 && cfg_.gravity_W.y() == 0.0;
   R_P0_B_ = robot_.T_LP(0).linear().transpose();
   body_axes_principal_ = R_P0_B_ == Mat3::Identity();
   body_params_.cfd = cfg_.cfd;
@@ -100,9 +101,16 @@ void HydroPlugin::compute(double t_s, double dt_s) {
   for (const BuoyancyTerm& b : buoyancy_) {
     const LinkState& s = states_[b.link];
     Wrench& w = wrench_W_[b.link];
-    const Vec3 r_W = s.R_W_P * b.r_P;
     w.force_N += b.F_W;
-    w.moment_Nm += r_W.cross(b.F_W);
+    if (vertical_buoyancy_) {
+      // F = (0, 0, F_z): r x F = (r_y F_z, -r_x F_z, 0), so only two rows of R r are needed
+      // (the full cross product with F_x = F_y = 0).
+      const double F_z = b.F_W.z();
+      w.moment_Nm.x() += s.R_W_P.row(1).dot(b.r_P) * F_z;
+      w.moment_Nm.y() -= s.R_W_P.row(0).dot(b.r_P) * F_z;
+    } else {
+      w.moment_Nm += (s.R_W_P * b.r_P).cross(b.F_W);
+    }
   }
 }
 

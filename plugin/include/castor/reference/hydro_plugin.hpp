@@ -94,6 +94,7 @@ class HydroPlugin {
   };
   std::vector<BuoyancyTerm> buoyancy_;
   bool steady_current_ = true;           // cfg_.current.isSteady()
+  bool vertical_buoyancy_ = true;        // gravity along world z, so every buoyancy force is too
   std::vector<char> moving_;             // links whose velocity the forces use, and their ancestors
   bool body_axes_principal_ = false;     // R_P0_B_ is the identity
   Mat3 R_P0_B_;                          // body axes in the base principal frame
