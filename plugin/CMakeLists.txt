@@ -30,7 +30,6 @@ endfunction()
 add_library(castor_core
   src/core/euler.cpp
   src/hydro/foot_coefficients.cpp
-  src/hydro/foot_force.cpp
   src/hydro/body_cfd_fit.cpp
   src/hydro/body_load.cpp
   src/hydro/hull_damping.cpp

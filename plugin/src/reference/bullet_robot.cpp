@@ -105,7 +105,7 @@ void BulletRobot::linkStates(std::vector<LinkState>& out, const std::vector<char
     // the centre of mass's velocity per unit joint rate.
     Mat3 local;
     local << bt::toEigen(link.m_cachedRVector), bt::toEigen(link.getAxisTop(0)), bt::toEigen(link.getAxisBottom(0));
-    const Mat3 world = c.R_W_P * local;
+    const Mat3 world = c.R_W_P.lazyProduct(local);
     const double qd = qd_all[link.m_dofOffset];
     c.p_W = p.p_W + world.col(0);
     c.omega_W = p.omega_W + qd * world.col(1);
