@@ -34,8 +34,8 @@ double smoothStep(double x) {
   return y * y * (3.0 - 2.0 * y);
 }
 
-// phi modulo 2 pi in [0, 2 pi). A floor instead of fmod: a tenth of the instructions, with an
-// error of a few ulp of phi (phases here are below 1e4 rad, so below 1e-12 rad).
+// phi modulo 2 pi in [0, 2 pi). A floor instead of fmod: half the instructions (callgrind) and
+// no library call, with an error of about an ulp of phi (4e-12 rad after an hour at 1 Hz).
 double wrapToCycle(double phi) {
   const double p = phi - kTwoPi * std::floor(phi * (1.0 / kTwoPi));
   return p >= kTwoPi ? p - kTwoPi : (p < 0.0 ? p + kTwoPi : p);
