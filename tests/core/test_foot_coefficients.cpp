@@ -59,6 +59,26 @@ TEST(Evaluate, AtTheSineAgreesWithAtTheAngleForEveryLaw) {
     }
 }
 
+// plateForce's coefficients: C_D and C_L / cos(alpha), against evaluate() at the angle.
+TEST(Evaluate, PlateCoefficientsAreDragAndLiftOverCosineForEveryLaw) {
+  CoefficientLaw table;
+  table.model = CoefficientModel::table;
+  table.table = CoefficientTable{{0.0, 0.5, M_PI / 2}, {0.1, 0.9, 1.7}, {0.0, 0.6, 0.2}};
+  CoefficientLaw constant;
+  constant.model = CoefficientModel::constant;
+  constant.constant = {1.3, 0.4};
+  CoefficientLaw flat;
+  for (const CoefficientLaw* law : {&table, &constant, &flat})
+    for (double a : {0.0, 0.25, 0.8, 1.4}) {
+      const PlateCoefficients c = plateCoefficientsAtSine(*law, std::sin(a));
+      EXPECT_NEAR(c.drag, evaluate(*law, a).drag, 1e-12) << a;
+      EXPECT_NEAR(c.lift_per_cos, evaluate(*law, a).lift / std::cos(a), 1e-12) << a;
+    }
+  // At 90 degrees there is no lift direction: no lift for the laws that divide by the cosine.
+  EXPECT_EQ(plateCoefficientsAtSine(constant, 1.0).lift_per_cos, 0.0);
+  EXPECT_EQ(plateCoefficientsAtSine(flat, 1.0).lift_per_cos, 2.0);  // times a zero-length direction
+}
+
 TEST(Table, InterpolatesLinearlyAndClampsAtEnds) {
   CoefficientTable t{{0.0, 0.5, M_PI / 2}, {0.1, 0.9, 1.7}, {0.0, 0.6, 0.2}};
   EXPECT_NEAR(tableCoefficients(t, 0.25).drag, 0.5, 1e-12);

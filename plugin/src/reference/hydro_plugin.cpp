@@ -31,6 +31,8 @@ HydroPlugin::HydroPlugin(BulletRobot& robot, HydroConfig config) : robot_(robot)
     if (b.link == 0) body_volume_m3_ += b.volume_m3;
   }
   steady_current_ = cfg_.current.isSteady();
+  added_mass_active_ = cfg_.added_mass.folded_mass_kg > 0.0 || !cfg_.added_mass.residual_mass_kg.isZero(0.0) || !steady_current_;
+  folded_weight_cancel_W_ = -cfg_.added_mass.folded_mass_kg * cfg_.gravity_W;
   vertical_buoyancy_ = cfg_.gravity_W.x() == 0.0 && cfg_.gravity_W.y() == 0.0;
   R_P0_B_ = robot_.T_LP(0).linear().transpose();
   body_axes_principal_ = R_P0_B_ == Mat3::Identity();
@@ -41,8 +43,6 @@ HydroPlugin::HydroPlugin(BulletRobot& robot, HydroConfig config) : robot_(robot)
 }
 
 void HydroPlugin::compute(double t_s, double dt_s) {
-  // The web areas depend on time only: evaluated first, their latency hides behind the link pass.
-  for (std::size_t k = 0; k < cfg_.feet.size(); ++k) foot_report_[k].area_m2 = cfg_.feet[k].area_m2(t_s);
   robot_.linkStates(states_, moving_);
   for (Wrench& w : wrench_W_) w = Wrench{};
   const Vec3 v_c_W = steady_current_ ? cfg_.current.mean_W : cfg_.current.velocity_W(t_s);
@@ -56,20 +56,18 @@ void HydroPlugin::compute(double t_s, double dt_s) {
     rs.R_WL = s.R_W_P;
     rs.v_W = s.v_W;
     rs.omega_W = s.omega_W;
-    FootReport& report = foot_report_[k];
-    const hydro::FootLoad load = hydro::footLoad(foot_geometry_P_[k], rs, v_c_W, report.area_m2, cfg_.density_kgm3, f.law);
+    const double area = f.area_m2(t_s);
+    const hydro::FootLoad load = hydro::footLoad(foot_geometry_P_[k], rs, v_c_W, area, cfg_.density_kgm3, f.law);
     wrench_W_[static_cast<std::size_t>(f.link)] += load.wrench_W;
-    report.drag_N = load.drag_N;
-    report.lift_N = load.lift_N;
-    report.sin_alpha = load.sin_alpha_centre;
+    foot_report_[k] = {load.drag_N, load.lift_N, load.sin_alpha_centre, area};
   }
 
   // Body: CFD fit, hull damping, tow force, added mass.
   {
     const LinkState& s = states_[0];
     // Multiplying by an identity changes nothing, so it is skipped when the axes coincide.
-    if (!body_axes_principal_) R_WB_ = s.R_W_P * R_P0_B_;
-    const Mat3& R_WB = body_axes_principal_ ? s.R_W_P : R_WB_;
+    Mat3 R_WB_rotated;  // only when the body axes are not the principal axes
+    const Mat3& R_WB = body_axes_principal_ ? s.R_W_P : (R_WB_rotated = s.R_W_P * R_P0_B_);
     Wrench body_B;
     if (cfg_.body_enabled) {
       Vec6 nu_rel;
@@ -83,13 +81,13 @@ void HydroPlugin::compute(double t_s, double dt_s) {
     // Added mass: the folded part is in Bullet's inertia; its weight is cancelled here, the
     // anisotropic remainder uses the last step's acceleration, and an accelerating current
     // pushes with (rho V + M_A) a_c (zero in a steady current, so skipped there).
-    if (cfg_.added_mass.folded_mass_kg > 0.0 || !cfg_.added_mass.residual_mass_kg.isZero(0.0) || !steady_current_) {
+    if (added_mass_active_) {
       const Vec3 a_W = has_previous_ && dt_s > 0.0 ? Vec3((s.v_W - previous_v_com_W_) * (1.0 / dt_s)) : Vec3::Zero();
       body_B.force_N += hydro::residualAddedMassForce_B(cfg_.added_mass, R_WB.transpose() * a_W);
       if (!steady_current_)
         body_B.force_N += hydro::fluidAccelerationForce_B(cfg_.density_kgm3, body_volume_m3_, cfg_.added_mass_trans_kg,
                                                           R_WB.transpose() * cfg_.current.acceleration_W(t_s));
-      wrench_W_[0].force_N += -cfg_.added_mass.folded_mass_kg * cfg_.gravity_W;
+      wrench_W_[0].force_N += folded_weight_cancel_W_;
     }
     previous_v_com_W_ = s.v_W;
     has_previous_ = true;

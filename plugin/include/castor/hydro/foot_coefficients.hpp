@@ -65,4 +65,20 @@ inline FootCoefficients evaluateAtSine(const CoefficientLaw& law, double sin_alp
   return {};
 }
 
+/// What plateForce needs from a law: C_D, and C_L / cos(alpha) (the lift acts along a vector of
+/// length cos(alpha)), from s = sin(alpha) in [0, 1]. The flat plate's is 2 s exactly (no square
+/// root, no division); the other laws divide evaluateAtSine's C_L by cos(alpha), with no lift
+/// when cos(alpha) <= 1e-12.
+struct PlateCoefficients {
+  double drag = 0.0;          // C_D
+  double lift_per_cos = 0.0;  // C_L / cos(alpha)
+};
+inline PlateCoefficients plateCoefficientsAtSine(const CoefficientLaw& law, double sin_alpha) {
+  const double s = sin_alpha;
+  if (law.model == CoefficientModel::flat_plate) return {2.0 * s * s, 2.0 * s};
+  const FootCoefficients c = evaluateAtSine(law, s);
+  const double cos_alpha = std::sqrt(std::max(0.0, (1.0 - s) * (1.0 + s)));
+  return {c.drag, cos_alpha > 1e-12 ? c.lift / cos_alpha : 0.0};
+}
+
 }  // namespace castor::hydro

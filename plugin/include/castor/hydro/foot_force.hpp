@@ -22,11 +22,6 @@ struct PlateForce {
   double alpha_rad() const { return std::asin(sin_alpha); }
 };
 
-/// Force on one flat element of area `area_m2` with unit normal `n_W`, moving at `v_rel_W`
-/// through water of density `rho_kgm3`. Zero at zero relative speed.
-PlateForce plateForce(const Vec3& v_rel_W, const Vec3& n_W, double area_m2, double rho_kgm3,
-                      const CoefficientLaw& law);
-
 /// Geometry of a webbed foot in the frame L of the RigidState passed to footLoad (origin at that
 /// state's reference point). The web is a plate of `length_m` along `axis_L` centred at `centre_L`,
 /// split into `blade_elements` strips of equal area along the axis (N = 1: the paper's force at
@@ -47,13 +42,12 @@ struct FootLoad {
   double alpha_centre_rad() const { return std::asin(sin_alpha_centre); }
 };
 
-/// Sums plateForce over the blade elements, each with its own point velocity and area A/N.
-FootLoad footLoad(const FootGeometry& foot, const RigidState& state, const Vec3& v_current_W,
-                  double area_m2, double rho_kgm3, const CoefficientLaw& law);
+// Both are defined in line, and forced to be (GCC otherwise calls them): they run every step,
+// and called out of line they hand their results back through memory (measured with the link
+// pass's product also in line: 4,310 -> 4,115 instructions a plugin call, 334 -> 326 ns).
 
-// Defined in line (and forced to be: GCC otherwise calls them): both run every step, and called
-// out of line they hand their results back through memory (measured with the link pass's product
-// also in line: 4,310 -> 4,115 instructions a plugin call, 334 -> 326 ns).
+/// Force on one flat element of area `area_m2` with unit normal `n_W`, moving at `v_rel_W`
+/// through water of density `rho_kgm3`. Zero at zero relative speed.
 [[gnu::always_inline]] inline PlateForce plateForce(const Vec3& v_rel_W, const Vec3& n_W, double area_m2, double rho_kgm3,
                              const CoefficientLaw& law) {
   PlateForce out;
@@ -70,20 +64,13 @@ FootLoad footLoad(const FootGeometry& foot, const RigidState& state, const Vec3&
   // Lift direction: the part of -n_s normal to the flow. Both are unit vectors and
   // n_s . e_v = sin(alpha), so its length is cos(alpha).
   const Vec3 l = -n_s + sin_alpha * e_v;
-  if (law.model == CoefficientModel::flat_plate) {
-    // C_D = 2 sin^2(alpha) and C_L / cos(alpha) = 2 sin(alpha): the flat plate needs neither
-    // the cosine nor a division (the same law as flatPlateCoefficientsFromSine).
-    out.drag_N = (-2.0 * q_A * sin_alpha * sin_alpha) * e_v;
-    out.lift_N = (2.0 * q_A * sin_alpha) * l;
-    return out;
-  }
-  const FootCoefficients c = evaluateAtSine(law, sin_alpha);
-  out.drag_N = -q_A * c.drag * e_v;
-  const double cos_alpha = std::sqrt(std::max(0.0, (1.0 - sin_alpha) * (1.0 + sin_alpha)));
-  if (cos_alpha > 1e-12) out.lift_N = (q_A * c.lift / cos_alpha) * l;
+  const PlateCoefficients c = plateCoefficientsAtSine(law, sin_alpha);
+  out.drag_N = (-q_A * c.drag) * e_v;
+  out.lift_N = (q_A * c.lift_per_cos) * l;
   return out;
 }
 
+/// Sums plateForce over the blade elements, each with its own point velocity and area A/N.
 [[gnu::always_inline]] inline FootLoad footLoad(const FootGeometry& foot, const RigidState& state, const Vec3& v_current_W,
                          double area_m2, double rho_kgm3, const CoefficientLaw& law) {
   FootLoad out;

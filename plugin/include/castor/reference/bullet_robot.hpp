@@ -20,13 +20,6 @@ struct LinkState {
   Vec3 p_W = Vec3::Zero();        // centre of mass, m
   Vec3 v_W = Vec3::Zero();        // centre-of-mass velocity, m/s
   Vec3 omega_W = Vec3::Zero();    // rad/s
-
-  robot::Pose pose_W() const {
-    robot::Pose T = robot::Pose::Identity();
-    T.linear() = R_W_P;
-    T.translation() = p_W;
-    return T;
-  }
 };
 
 class BulletRobot {
