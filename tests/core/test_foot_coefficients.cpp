@@ -44,14 +44,22 @@ TEST(FlatPlate, FromTheSineIsTheSameLawAsFromTheAngle) {
   EXPECT_EQ(flatPlateCoefficientsFromSine(0.0).drag, 0.0);
 }
 
+namespace {
+// One law of each model: a table, a constant and the flat plate (in that order).
+struct EveryLaw {
+  CoefficientLaw table, constant, flat;
+  EveryLaw() {
+    table.model = CoefficientModel::table;
+    table.table = CoefficientTable{{0.0, 0.5, M_PI / 2}, {0.1, 0.9, 1.7}, {0.0, 0.6, 0.2}};
+    constant.model = CoefficientModel::constant;
+    constant.constant = {1.3, 0.4};
+  }
+};
+}  // namespace
+
 TEST(Evaluate, AtTheSineAgreesWithAtTheAngleForEveryLaw) {
-  CoefficientLaw table;
-  table.model = CoefficientModel::table;
-  table.table = CoefficientTable{{0.0, 0.5, M_PI / 2}, {0.1, 0.9, 1.7}, {0.0, 0.6, 0.2}};
-  CoefficientLaw constant;
-  constant.model = CoefficientModel::constant;
-  constant.constant = {1.3, 0.4};
-  CoefficientLaw flat;
+  const EveryLaw laws;
+  const CoefficientLaw &table = laws.table, &constant = laws.constant, &flat = laws.flat;
   for (const CoefficientLaw* law : {&table, &constant, &flat})
     for (double a : {0.0, 0.25, 0.8, 1.4, M_PI / 2}) {
       EXPECT_NEAR(evaluateAtSine(*law, std::sin(a)).drag, evaluate(*law, a).drag, 1e-12) << a;
@@ -61,13 +69,8 @@ TEST(Evaluate, AtTheSineAgreesWithAtTheAngleForEveryLaw) {
 
 // plateForce's coefficients: C_D and C_L / cos(alpha), against evaluate() at the angle.
 TEST(Evaluate, PlateCoefficientsAreDragAndLiftOverCosineForEveryLaw) {
-  CoefficientLaw table;
-  table.model = CoefficientModel::table;
-  table.table = CoefficientTable{{0.0, 0.5, M_PI / 2}, {0.1, 0.9, 1.7}, {0.0, 0.6, 0.2}};
-  CoefficientLaw constant;
-  constant.model = CoefficientModel::constant;
-  constant.constant = {1.3, 0.4};
-  CoefficientLaw flat;
+  const EveryLaw laws;
+  const CoefficientLaw &table = laws.table, &constant = laws.constant, &flat = laws.flat;
   for (const CoefficientLaw* law : {&table, &constant, &flat})
     for (double a : {0.0, 0.25, 0.8, 1.4}) {
       const PlateCoefficients c = plateCoefficientsAtSine(*law, std::sin(a));
