@@ -29,6 +29,7 @@ endfunction()
 
 add_library(castor_core
   src/core/euler.cpp
+  src/core/file_checks.cpp
   src/hydro/foot_coefficients.cpp
   src/hydro/body_cfd_fit.cpp
   src/hydro/body_load.cpp

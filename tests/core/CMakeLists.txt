@@ -7,6 +7,7 @@ castor_add_test(castor_core_tests
     test_added_mass.cpp
     test_current.cpp
     test_euler.cpp
+    test_file_checks.cpp
     test_gait.cpp
     test_kinematics.cpp
     test_urdf_loader.cpp

@@ -9,6 +9,7 @@
 
 #include "castor/app/progress.hpp"
 #include "castor/core/errors.hpp"
+#include "castor/core/file_checks.hpp"
 #include "castor/render/png_writer.hpp"
 #include "castor/render/renderer.hpp"
 #include "castor/render/run_data.hpp"
@@ -37,7 +38,8 @@ RenderRunResult renderRun(const std::string& run_dir, const RenderRunOptions& op
   const render::RunData run = render::RunData::load(run_dir);
   const fs::path out = opt.out_path.empty() ? fs::path(run_dir) / "video.mp4" : fs::path(opt.out_path);
   const fs::path out_dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
-  if (!fs::is_directory(out_dir)) throw InputError(out.string(), "--out", "the folder '" + out_dir.string() + "' does not exist");
+  if (const std::string why = whyNotDirectory(out_dir.string()); !why.empty())
+    throw InputError(out.string(), "--out", "the folder '" + out_dir.string() + "' " + why);
   if (opt.fps < 1 || opt.fps > 240) throw InputError("", "--fps", "frame rate must be 1 to 240, not " + std::to_string(opt.fps));
   for (double t : opt.still_times_s)
     if (!(t >= run.beginTime() - 1e-9 && t <= run.endTime() + 1e-9)) {

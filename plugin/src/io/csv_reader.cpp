@@ -1,11 +1,11 @@
 #include "castor/io/csv_reader.hpp"
 
 #include <charconv>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "castor/core/errors.hpp"
+#include "castor/core/file_checks.hpp"
 
 namespace castor::io {
 
@@ -79,7 +79,7 @@ CsvTable parseCsv(const std::string& text, const std::string& source_name) {
 }
 
 CsvTable readCsv(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path, "", "file does not exist");
+  if (const std::string why = whyNotRegularFile(path); !why.empty()) throw InputError(path, "", "file " + why);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot be read");
   std::ostringstream s;

@@ -4,11 +4,11 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
-#include <filesystem>
 #include <map>
 #include <sstream>
 
 #include "castor/core/errors.hpp"
+#include "castor/core/file_checks.hpp"
 
 namespace castor::mesh {
 
@@ -45,7 +45,7 @@ std::string closednessProblem(const TriangleMesh& mesh) {
 }
 
 TriangleMesh loadMesh(const std::string& path, const Vec3& scale) {
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path, "", "mesh file does not exist");
+  if (const std::string why = whyNotRegularFile(path); !why.empty()) throw InputError(path, "", "mesh file " + why);
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
   if (!scene || !scene->mRootNode) throw InputError(path, "", std::string("cannot read the mesh: ") + importer.GetErrorString());

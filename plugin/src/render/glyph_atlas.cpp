@@ -4,9 +4,9 @@
 #include FT_FREETYPE_H
 
 #include <algorithm>
-#include <filesystem>
 
 #include "castor/core/errors.hpp"
+#include "castor/core/file_checks.hpp"
 
 namespace castor::render::detail {
 
@@ -48,8 +48,8 @@ struct FreeTypeFace {
 }  // namespace
 
 GlyphAtlas::GlyphAtlas(const std::string& font_path, int pixel_height) {
-  if (!std::filesystem::is_regular_file(font_path))
-    throw InputError(font_path, "", "font file does not exist (Debian package fonts-dejavu-core)");
+  if (const std::string why = whyNotRegularFile(font_path); !why.empty())
+    throw InputError(font_path, "", "font file " + why + " (Debian package fonts-dejavu-core)");
   FreeTypeFace ft;
   if (FT_Init_FreeType(&ft.lib)) throw std::runtime_error("FreeType cannot be initialised");
   if (FT_New_Face(ft.lib, font_path.c_str(), 0, &ft.face)) throw InputError(font_path, "", "not a font FreeType can read");

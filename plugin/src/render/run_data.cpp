@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "castor/core/errors.hpp"
+#include "castor/core/file_checks.hpp"
 #include "castor/robot/kinematics.hpp"
 #include "castor/robot/urdf_loader.hpp"
 
@@ -51,12 +52,12 @@ void checkTimes(const std::vector<double>& t, const std::string& file) {
 RunData RunData::load(const std::string& run_dir) {
   RunData d;
   d.run_dir_ = run_dir;
-  if (!fs::is_directory(run_dir)) throw InputError(run_dir, "", "run folder does not exist");
+  if (const std::string why = whyNotDirectory(run_dir); !why.empty()) throw InputError(run_dir, "", "run folder " + why);
   const std::string summary_path = (fs::path(run_dir) / "summary.json").string();
   const std::string reference_path = (fs::path(run_dir) / "reference.csv").string();
-  if (!fs::is_regular_file(summary_path))
+  if (!whyNotRegularFile(summary_path).empty())
     throw InputError(run_dir, "", "not a run folder: no summary.json (castor run SCENE --out DIR writes one)");
-  if (!fs::is_regular_file(reference_path)) throw InputError(run_dir, "", "the run has no data: no reference.csv");
+  if (!whyNotRegularFile(reference_path).empty()) throw InputError(run_dir, "", "the run has no data: no reference.csv");
 
   json summary;
   {
@@ -76,7 +77,7 @@ RunData RunData::load(const std::string& run_dir) {
   const fs::path scene_file = scene_file_j.get<std::string>();
   fs::path urdf = urdf_j.get<std::string>();
   if (urdf.is_relative()) urdf = scene_file.parent_path() / urdf;
-  if (!fs::is_regular_file(urdf))
+  if (!whyNotRegularFile(urdf.string()).empty())
     throw InputError(summary_path, "scene.robot.urdf",
                      "the robot '" + urdf.string() + "' does not exist (resolved against the folder of scene_file '" +
                          scene_file.string() + "'" + (scene_file.is_relative() ? ", which is relative to the folder castor run was started in" : "") + ")");
@@ -118,7 +119,7 @@ RunData RunData::load(const std::string& run_dir) {
   d.reference_ = io::readCsv(reference_path);
   if (d.reference_.numRows() == 0) throw InputError(reference_path, "", "the run has no data (a header and no rows)");
   const std::string theory_path = (fs::path(run_dir) / "theory.csv").string();
-  if (fs::is_regular_file(theory_path)) {
+  if (whyNotRegularFile(theory_path).empty()) {
     d.theory_ = io::readCsv(theory_path);
     if (d.theory_->numRows() == 0) d.theory_.reset();  // nothing to show; the reference still is
   }

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "castor/core/errors.hpp"
+#include "castor/core/file_checks.hpp"
 
 namespace castor::robot {
 
@@ -158,7 +159,8 @@ struct Loader {
     fs::path p(f);
     if (p.is_relative()) p = fs::path(base_dir) / p;
     p = p.lexically_normal();
-    if (!fs::is_regular_file(p)) fail("link '" + link + "'", "mesh file '" + p.string() + "' does not exist");
+    if (const std::string why = whyNotRegularFile(p.string()); !why.empty())
+      fail("link '" + link + "'", "mesh file '" + p.string() + "' " + why);
     return p.string();
   }
 

@@ -1,0 +1,15 @@
+<?xml version="1.0"?>
+<!-- Found by fuzz_urdf: a mesh file name longer than the file system allows (255 bytes) made
+     std::filesystem throw, which aborted the fuzzer and made castor exit 1 with no file named. -->
+<robot name="one_link">
+  <link name="body">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="3.28"/>
+      <inertia ixx="0.1387" ixy="0" ixz="0" iyy="0.2056" iyz="0" izz="0.3029"/>
+    </inertial>
+    <visual>
+      <geometry><mesh filename="../meshes/xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx.obj"/></geometry>
+    </visual>
+  </link>
+</robot>
