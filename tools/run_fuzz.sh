@@ -2,6 +2,8 @@
 # Builds the libFuzzer targets (the `fuzz` preset: clang, ASan + UBSan, coverage) and runs each for
 # a bounded time, seeded with the shipped scenes and URDF and the bad-input corpus.
 #   tools/run_fuzz.sh [SECONDS_PER_TARGET]     (default 60)
+# libFuzzer's random seed is fixed (FUZZ_SEED, default 1) so that a run's first inputs are the same
+# on every machine; set FUZZ_SEED=0 for a fresh random seed when hunting for new bugs.
 # The growing corpus is kept in build/fuzz/run/corpus_<target> between runs. A crash, leak,
 # sanitizer report or hang (10 s per input) stops that target and leaves the input in
 # build/fuzz/run/artifacts/; then reproduce it with
@@ -11,6 +13,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 secs=${1:-60}
+seed=${FUZZ_SEED:-1}
 
 tools/install_deps.sh
 cmake --preset fuzz >/dev/null
@@ -42,14 +45,22 @@ status=0
 for target in scene urdf; do
   corpus="$run/corpus_$target"
   mkdir -p "$corpus"
-  echo "== fuzz_$target for $secs s (corpus $corpus)" >&2
-  if ! build/fuzz/tests/fuzz/fuzz_$target "$corpus" "$run/seeds/$target" \
+  echo "== fuzz_$target for $secs s, seed $seed (corpus $corpus)" >&2
+  if ! build/fuzz/tests/fuzz/fuzz_$target "$corpus" "$run/seeds/$target" -seed="$seed" \
       -dict="tests/fuzz/$target.dict" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 \
       -max_len=16384 -print_final_stats=1 -artifact_prefix="$run/artifacts/$target-" \
       2> "$run/fuzz_$target.log"; then
     status=1
     echo "fuzz_$target FOUND A PROBLEM; log: $run/fuzz_$target.log" >&2
-    grep -E "^(==[0-9]+==ERROR|SUMMARY|artifact_prefix|Test unit written)" "$run/fuzz_$target.log" >&2 || true
+    # The report (from the first sanitizer or libFuzzer error line) and the input itself, so that
+    # a CI log alone is enough to reproduce it: base64 -d > crash; fuzz_<target> crash.
+    sed -n '/^==[0-9]*== *\(ERROR\|WARNING\)\|^==[0-9]*== *libFuzzer\|deadly signal\|^=* *Timeout\|out-of-memory/,$p' \
+      "$run/fuzz_$target.log" | head -n 80 >&2
+    for f in "$run/artifacts/$target-"*; do
+      [ -f "$f" ] || continue
+      echo "-- $f ($(wc -c < "$f") bytes), base64:" >&2
+      base64 -w 100 "$f" | head -n 200 >&2
+    done
   fi
   grep -E "^stat::(number_of_executed_units|peak_rss_mb|new_units_added)|^#[0-9]+ *DONE" "$run/fuzz_$target.log" >&2 || true
 done
