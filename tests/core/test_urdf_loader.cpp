@@ -68,3 +68,18 @@ TEST(UrdfLoader, RejectsBadRobotsWithAMessage) {
   EXPECT_NE(errorOf(urdfRobot(urdfLink("a") + urdfJoint("p", "prismatic", "a", "b") + urdfLink("b"))).find("prismatic"), std::string::npos);
   EXPECT_NE(errorOf(urdfRobot("<link name=\"a\"/>")).find("no <inertial>"), std::string::npos);
 }
+
+// TinyXML, under urdfdom, reads past the end of a text that ends in a UTF-8 lead byte (fuzz_urdf
+// found it); the loader checks the encoding first and names the line.
+TEST(UrdfLoader, RejectsTextThatIsNotUtf8AndNamesTheByte) {
+  const std::string robot = urdfRobot(urdfLink("a"));
+  EXPECT_EQ(errorOf(robot + "\n\xE9"),
+            "test.urdf: line 2, byte 1: the text is not UTF-8 (byte 0xE9 does not start a complete UTF-8 character); a URDF must be UTF-8");
+  EXPECT_NE(errorOf("<!-- caf\xE9 -->" + robot).find("line 1, byte 9: the text is not UTF-8 (byte 0xE9"), std::string::npos);
+  // A lone continuation byte, an overlong '/', a surrogate, above U+10FFFF, a truncated emoji.
+  for (const std::string bad : {"\x80", "\xC0\xAF", "\xED\xA0\x80", "\xF4\x90\x80\x80", "\xF0\x9F\x98"})
+    EXPECT_NE(errorOf("<?xml version=\"1.0\"?>\n" + bad + robot).find("line 2, byte 1: the text is not UTF-8"), std::string::npos)
+        << testing::PrintToString(bad);
+  // Two-, three- and four-byte characters, a byte-order mark: accepted.
+  EXPECT_EQ(errorOf("\xEF\xBB\xBF<!-- \xC3\xA9 \xE2\x82\xAC \xF0\x9F\xA6\xAB -->" + robot), "");
+}

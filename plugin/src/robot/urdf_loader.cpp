@@ -4,7 +4,9 @@
 #include <Eigen/Eigenvalues>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <map>
 #include <filesystem>
@@ -91,6 +93,41 @@ std::size_t xmlNestingDepth(const std::string& xml) {
   return deepest;
 }
 constexpr std::size_t kMaxXmlDepth = 1000;
+
+// Where `text` stops being UTF-8 (the byte offset of the first byte of a sequence that is
+// truncated, overlong, a surrogate, above U+10FFFF or not a sequence at all), or npos if it is
+// UTF-8 throughout (RFC 3629, section 4). TinyXML 2.6, under urdfdom, trusts a lead byte's
+// length: a lead byte at the very end of the text makes it read past the end (found by fuzz_urdf).
+std::size_t firstInvalidUtf8(const std::string& text) {
+  const auto* b = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  auto continuation = [&](std::size_t at, unsigned char lo = 0x80, unsigned char hi = 0xBF) {
+    return at < n && b[at] >= lo && b[at] <= hi;
+  };
+  for (std::size_t i = 0; i < n;) {
+    const unsigned char c = b[i];
+    std::size_t len = 0;
+    if (c < 0x80) len = 1;
+    else if (c >= 0xC2 && c <= 0xDF) len = continuation(i + 1) ? 2 : 0;
+    else if (c >= 0xE0 && c <= 0xEF) {
+      const unsigned char lo = c == 0xE0 ? 0xA0 : 0x80, hi = c == 0xED ? 0x9F : 0xBF;  // no overlong, no surrogate
+      len = continuation(i + 1, lo, hi) && continuation(i + 2) ? 3 : 0;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      const unsigned char lo = c == 0xF0 ? 0x90 : 0x80, hi = c == 0xF4 ? 0x8F : 0xBF;  // no overlong, <= U+10FFFF
+      len = continuation(i + 1, lo, hi) && continuation(i + 2) && continuation(i + 3) ? 4 : 0;
+    }
+    if (len == 0) return i;
+    i += len;
+  }
+  return std::string::npos;
+}
+
+std::string lineAndColumn(const std::string& text, std::size_t at) {
+  const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+  const std::size_t newline = at == 0 ? std::string::npos : text.rfind('\n', at - 1);
+  const std::size_t column = at - (newline == std::string::npos ? 0 : newline + 1) + 1;
+  return "line " + std::to_string(line) + ", byte " + std::to_string(column);
+}
 
 class ScopedHandler {
  public:
@@ -343,6 +380,12 @@ RobotModel parseUrdf(const std::string& xml, const std::string& source_name, con
   Loader L;
   L.file = source_name;
   L.base_dir = base_dir;
+  if (const std::size_t bad = firstInvalidUtf8(xml); bad != std::string::npos) {
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned>(static_cast<unsigned char>(xml[bad])));
+    throw InputError(source_name, lineAndColumn(xml, bad),
+                     std::string("the text is not UTF-8 (byte ") + hex + " does not start a complete UTF-8 character); a URDF must be UTF-8");
+  }
   if (xmlNestingDepth(xml) > kMaxXmlDepth)
     throw InputError(source_name, "", "XML elements nested more than " + std::to_string(kMaxXmlDepth) +
                                           " deep; a URDF needs 5 levels (robot, link, visual, geometry, mesh)");
