@@ -61,9 +61,14 @@ void BM_ReferenceStep_StepSimulation(benchmark::State& state) {
 }
 BENCHMARK(BM_ReferenceStep_StepSimulation);
 
-// The plugin's whole per-step work (gather link states, force laws, add the wrenches to the
-// multibody), at a state reached by swimming. The wrenches pile up in Bullet's accumulators
-// because no step clears them; that does not change the work.
+// The plugin's per-step work (read the link states, force laws, add the wrenches to the
+// multibody), at a state reached by swimming. The link states are the robot's, computed once a
+// step and shared with the joint drive's feed-forward, which needs them all
+// (BulletRobot::currentLinkStates; BM_LinkStates measures that pass): here they are computed on
+// the first call and read after, as the second of the step's two users reads them. What the plugin
+// adds to a step is this; BM_ReferenceStep - BM_BareBulletStep measures the same thing from
+// outside. The wrenches pile up in Bullet's accumulators because no step clears them; that does
+// not change the work.
 void BM_PluginForces(benchmark::State& state) {
   const scene::Scene sc = paperScene();
   SwimmerWorld world(sc, 1, /*fluid=*/true);
@@ -74,6 +79,23 @@ void BM_PluginForces(benchmark::State& state) {
   reportRate(state, "calls_per_s");
 }
 BENCHMARK(BM_PluginForces);
+
+// The link-state pass the plugin and the drive share: every link's orientation, centre of mass
+// and velocities from Bullet's cached joint transforms, once a step.
+void BM_LinkStates(benchmark::State& state) {
+  const scene::Scene sc = paperScene();
+  SwimmerWorld world(sc, 1, /*fluid=*/true);
+  for (int i = 0; i < kWarmupSteps; ++i) world.step();
+  reference::BulletRobot& robot = world.swimmer(0).robot();
+  std::vector<reference::LinkState> states;
+  for (auto _ : state) {
+    robot.linkStates(states);
+    benchmark::DoNotOptimize(states.data());
+    benchmark::ClobberMemory();
+  }
+  reportRate(state, "passes_per_s");
+}
+BENCHMARK(BM_LinkStates);
 
 void BM_ReferenceStep_LinksPerLeg(benchmark::State& state) {
   const scene::Scene sc = withLinksPerHindLeg(paperScene(), static_cast<int>(state.range(0)));

@@ -163,6 +163,7 @@ CALLGRIND = [
     ("BM_ReferenceStep", "castor::reference::ReferenceSimulation::step()", "runReference"),
     ("BM_ReferenceStep_StepSimulation", "castor::bench::SwimmerWorld::stepSimulation()", "BM_ReferenceStep_StepSimulation"),
     ("BM_PluginForces", "castor::reference::HydroPlugin::apply(double, double)", "BM_PluginForces"),
+    ("BM_LinkStates", "castor::reference::BulletRobot::linkStates(", "BM_LinkStates"),
     ("BM_MuJoCoStep", "castor::bench::MuJoCoSwimmer::step()", "BM_MuJoCoStep"),
 ]
 
@@ -226,7 +227,7 @@ def table(res, doc, runs, plots, ir):
     lines.append("")
     lines.append("| benchmark | CPU time per step (median) | fastest repetition | rate (median) | vs MuJoCo | vs bare Bullet | tracking from t = 0 (rad) | tracking swimming (rad) |")
     lines.append("|---|---:|---:|---:|---:|---:|---:|---:|")
-    order = ["BM_BareBulletStep", "BM_ReferenceStep", "BM_ReferenceStep_StepSimulation", "BM_PluginForces",
+    order = ["BM_BareBulletStep", "BM_ReferenceStep", "BM_ReferenceStep_StepSimulation", "BM_PluginForces", "BM_LinkStates",
              "BM_MuJoCoStep", "BM_TheoryStep", "BM_RenderFrame/640/480", "BM_RenderFrame/1280/720"]
     def key(name):
         base, _, arg = name.partition("/")
@@ -234,7 +235,7 @@ def table(res, doc, runs, plots, ir):
     names = [n for n in order if n in res] + sorted((n for n in res if n not in order), key=key)
     for name in names:
         m = res[name]
-        rate_key = next((k for k in ("steps_per_s", "frames_per_s", "calls_per_s") if k in m), None)
+        rate_key = next((k for k in ("steps_per_s", "frames_per_s", "calls_per_s", "passes_per_s") if k in m), None)
         rate = fmt_rate(m[rate_key]) + " " + rate_key.split("_")[0] if rate_key else ""
         engine = rate_key == "steps_per_s" and not name.startswith("BM_TheoryStep")  # the theory is another model
         vs_mj = f"{mj['cpu_ns'] / m['cpu_ns']:.2f}x" if mj and engine else ""
@@ -266,6 +267,19 @@ def table(res, doc, runs, plots, ir):
         if ir and "BM_PluginForces" in ir and "BM_ReferenceStep" in ir:
             text += f" ({100 * ir['BM_PluginForces'] / ir['BM_ReferenceStep']:.1f} % of the instructions)"
         lines.append(text + f": **{'met' if share <= 0.05 else 'not met'}**")
+        # The same cost seen from outside: what a step costs more with the plugin than without.
+        if bare:
+            text = (f"  - cross-check, BM_ReferenceStep - BM_BareBulletStep: "
+                    f"{100 * (ref['cpu_ns'] - bare['cpu_ns']) / ref['cpu_ns']:.1f} % of the CPU time")
+            if ir and "BM_BareBulletStep" in ir and "BM_ReferenceStep" in ir:
+                text += f" ({100 * (ir['BM_ReferenceStep'] - ir['BM_BareBulletStep']) / ir['BM_ReferenceStep']:.1f} % of the instructions)"
+            lines.append(text)
+        if "BM_LinkStates" in res:
+            text = (f"  - the link-state pass the plugin shares with the drive (`BM_LinkStates`, once a step, in both "
+                    f"steps): {100 * res['BM_LinkStates']['cpu_ns'] / ref['cpu_ns']:.1f} % of the CPU time")
+            if ir and "BM_LinkStates" in ir and "BM_ReferenceStep" in ir:
+                text += f" ({100 * ir['BM_LinkStates'] / ir['BM_ReferenceStep']:.1f} % of the instructions)"
+            lines.append(text)
     if "BM_TheoryStep" in res:
         r = res["BM_TheoryStep"].get("steps_per_s", 0)
         lines.append(f"- theory step at least 1,000,000 steps/s: {fmt_rate(r)}: **{'met' if r >= 1e6 else 'not met'}**")
@@ -293,7 +307,7 @@ def table(res, doc, runs, plots, ir):
         lines.append("|---|---:|---:|---:|")
         for name in ir:
             if "/" not in name:
-                vs = f"{ir['BM_MuJoCoStep'] / ir[name]:.2f}x" if "BM_MuJoCoStep" in ir and name != "BM_PluginForces" else ""
+                vs = f"{ir['BM_MuJoCoStep'] / ir[name]:.2f}x" if "BM_MuJoCoStep" in ir and name not in ("BM_PluginForces", "BM_LinkStates") else ""
                 share = f"{100 * ir[name] / ir['BM_ReferenceStep']:.1f} %" if "BM_ReferenceStep" in ir else ""
                 lines.append(f"| `{name}` | {ir[name]:,.0f} | {vs} | {share} |")
     if runs:

@@ -91,7 +91,7 @@ TEST(BulletRobot, LinkVelocitiesAgreeWithNewtonEulerKinematics) {
   }
 }
 
-TEST(BulletRobot, PartialLinkStatesAreTheFullOnesForTheMarkedLinks) {
+TEST(BulletRobot, CurrentLinkStatesFollowEveryChangeOfBulletsState) {
   const scene::Scene sc = test::sceneWith({});
   robot::Pose T = robot::Pose::Identity();
   T.linear() = rotationFromEuler({-0.4, 0.25, 1.1});
@@ -100,28 +100,88 @@ TEST(BulletRobot, PartialLinkStatesAreTheFullOnesForTheMarkedLinks) {
   for (int j = 0; j < static_cast<int>(sc.robot.numJoints()); ++j) robot.setJointState(j, 0.2 - 0.07 * j, 0.09 * j - 0.5);
   robot.multiBody()->setBaseVel(btVector3(-0.2, 0.07, 0.03));
   robot.multiBody()->setBaseOmega(btVector3(-0.1, 0.5, 0.25));
-  std::vector<LinkState> full, part;
-  robot.linkStates(full);
-  // The last link (a leaf) with its ancestors: a chain from the root.
-  const int leaf = static_cast<int>(sc.robot.links.size()) - 1;
-  const std::vector<char> moving = robot.withAncestors({leaf});
-  int marked = 0;
-  for (int l = leaf; l >= 0; l = l == 0 ? -1 : sc.robot.joints[static_cast<std::size_t>(l - 1)].parent_link) {
-    EXPECT_TRUE(moving[static_cast<std::size_t>(l)]) << sc.robot.links[static_cast<std::size_t>(l)].name;
-    ++marked;
+  // Same operations in the same order as a fresh linkStates: equal to the last bit.
+  auto expectFresh = [&robot, &sc](const char* after) {
+    std::vector<LinkState> fresh;
+    robot.linkStates(fresh);
+    const std::vector<LinkState>& cur = robot.currentLinkStates();
+    ASSERT_EQ(cur.size(), fresh.size());
+    for (std::size_t i = 0; i < fresh.size(); ++i) {
+      EXPECT_TRUE(cur[i].R_W_P == fresh[i].R_W_P && cur[i].p_W == fresh[i].p_W && cur[i].v_W == fresh[i].v_W &&
+                  cur[i].omega_W == fresh[i].omega_W)
+          << sc.robot.links[i].name << " after " << after;
+    }
+  };
+  expectFresh("the first call");
+  const auto moved = static_cast<std::size_t>(sc.robot.joints[3].child_link);
+  const Vec3 omega_before = robot.currentLinkStates()[moved].omega_W;
+  expectFresh("no change");
+  robot.setJointState(3, 0.31, -1.2);
+  expectFresh("a joint's position and speed");
+  EXPECT_FALSE(robot.currentLinkStates()[moved].omega_W == omega_before);
+  robot.multiBody()->setJointVel(7, 2.5);
+  expectFresh("a joint speed alone");
+  robot.multiBody()->setBaseOmega(btVector3(0.4, -0.3, 0.1));
+  expectFresh("the base's angular velocity");
+  robot.multiBody()->setBasePos(btVector3(1.0, 2.0, -3.0));
+  expectFresh("the base's position");
+  robot.multiBody()->setWorldToBaseRot(btQuaternion(btVector3(1, 1, 0).normalized(), 0.6));
+  expectFresh("the base's orientation");
+  robot.multiBody()->stepPositionsMultiDof(1e-3);
+  expectFresh("a position step");
+}
+
+// The joint drive's feed-forward runs Newton-Euler on the link states Bullet's state gives
+// (currentLinkStates) instead of on the joint positions: two kinematics that must give the same
+// torques, for a general state with fluid wrenches on every link.
+TEST(BulletRobot, NewtonEulerOnBulletsLinkStatesGivesTheTorquesOfTheJointPositions) {
+  const scene::Scene sc = test::sceneWith({});
+  robot::Pose T = robot::Pose::Identity();
+  T.linear() = rotationFromEuler({0.35, 0.2, -0.8});
+  T.translation() = Vec3(0.2, 0.1, -0.4);
+  BulletRobot robot(sc.robot, false, T);
+  const auto n = static_cast<Eigen::Index>(sc.robot.numJoints());
+  Eigen::VectorXd q(n), qd(n), qdd(n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    q[j] = 0.45 - 0.11 * static_cast<double>(j);
+    qd[j] = 0.08 * static_cast<double>(j) - 0.6;
+    qdd[j] = 3.0 - 0.7 * static_cast<double>(j);
+    robot.setJointState(static_cast<int>(j), q[j], qd[j]);
   }
-  int count = 0;
-  for (char m : moving) count += m ? 1 : 0;
-  EXPECT_EQ(count, marked);  // nothing but the chain
-  ASSERT_LT(count, static_cast<int>(moving.size()));
-  robot.linkStates(part, moving);
-  for (std::size_t i = 0; i < full.size(); ++i) {
-    // Same operations in the same order: equal to the last bit.
-    EXPECT_TRUE(part[i].R_W_P == full[i].R_W_P) << sc.robot.links[i].name;
-    if (!moving[i]) continue;
-    EXPECT_TRUE(part[i].p_W == full[i].p_W) << sc.robot.links[i].name;
-    EXPECT_TRUE(part[i].v_W == full[i].v_W) << sc.robot.links[i].name;
-    EXPECT_TRUE(part[i].omega_W == full[i].omega_W) << sc.robot.links[i].name;
+  robot.multiBody()->setBaseVel(btVector3(0.21, -0.04, 0.06));
+  robot.multiBody()->setBaseOmega(btVector3(-0.35, 0.15, 0.5));
+  std::vector<Wrench> ext(sc.robot.links.size());
+  for (std::size_t i = 0; i < ext.size(); ++i) {
+    const double s = static_cast<double>(i) + 1.0;
+    ext[i].force_N = Vec3(0.3 * s, -0.2, 0.1 * s - 0.5);
+    ext[i].moment_Nm = Vec3(0.01, -0.004 * s, 0.002 * s);
+  }
+  const Vec3 g(0.0, 0.0, -9.81);
+
+  dynamics::BaseMotion base;
+  base.T_W_root = robot.rootPose_W();
+  base.v_W = robot.rootOriginVelocity_W();
+  base.omega_W = robot.rootOmega_W();
+  dynamics::NewtonEuler from_q(sc.robot);
+  from_q.inverseDynamics(base, q, qd, qdd, ext, g);
+
+  const std::vector<LinkState>& states = robot.currentLinkStates();
+  std::vector<dynamics::LinkMotion> motion(states.size());
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    motion[i].R_W_L = states[i].R_W_P * robot.T_LP(static_cast<int>(i)).linear().transpose();
+    motion[i].p_com_W = states[i].p_W;
+    motion[i].v_com_W = states[i].v_W;
+    motion[i].omega_W = states[i].omega_W;
+  }
+  dynamics::NewtonEuler from_states(sc.robot);
+  from_states.inverseDynamics(motion, qd, qdd, Vec3::Zero(), Vec3::Zero(), ext, g);
+
+  const Eigen::VectorXd tau = from_q.torques();
+  EXPECT_GT(tau.cwiseAbs().minCoeff(), 1e-4);  // every joint loaded: nothing compared trivially
+  EXPECT_LT((from_states.torques() - tau).cwiseAbs().maxCoeff(), 1e-11 * tau.cwiseAbs().maxCoeff());
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    EXPECT_TRUE(from_states.links()[i].a_com_W.isApprox(from_q.links()[i].a_com_W, 1e-11)) << sc.robot.links[i].name;
+    EXPECT_TRUE(from_states.links()[i].alpha_W.isApprox(from_q.links()[i].alpha_W, 1e-11)) << sc.robot.links[i].name;
   }
 }
 

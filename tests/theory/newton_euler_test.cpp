@@ -162,5 +162,47 @@ TEST(NewtonEuler, BaseAccelerationActsLikeReversedGravity) {
   EXPECT_LT((tau_accel - ne.torques()).norm(), 1e-12 * std::max(1.0, tau_accel.norm()));
 }
 
+// The entry point for callers that have the link states (the joint drive) against the one that
+// computes them from q: same torques and accelerations, here on an accelerating, turning base with
+// external wrenches. (tests/reference checks it on Bullet's link states.)
+TEST(NewtonEuler, GivenLinkMotionGivesTheTorquesOfTheJointPositions) {
+  const robot::RobotModel m = spatialChain();
+  Eigen::VectorXd q(3), qd(3), qdd(3);
+  q << 0.5, -0.9, 1.2;
+  qd << -1.1, 0.7, 1.6;
+  qdd << 0.4, -2.5, 1.9;
+  dynamics::BaseMotion base;
+  base.T_W_root.linear() = Eigen::AngleAxisd(0.7, Vec3(0.3, -1.0, 0.4).normalized()).toRotationMatrix();
+  base.T_W_root.translation() = Vec3(0.4, -1.2, 0.8);
+  base.v_W = Vec3(0.25, 0.1, -0.3);
+  base.omega_W = Vec3(0.6, -0.2, 0.9);
+  base.a_W = Vec3(-0.7, 1.1, 0.3);
+  base.alpha_W = Vec3(0.5, 0.8, -1.3);
+  std::vector<Wrench> ext(4);
+  for (std::size_t i = 0; i < ext.size(); ++i) {
+    ext[i].force_N = Vec3(0.2, -0.1 * static_cast<double>(i), 0.3);
+    ext[i].moment_Nm = Vec3(-0.01 * static_cast<double>(i), 0.02, 0.005);
+  }
+  const Vec3 g(0.3, -0.1, -9.81);
+  dynamics::NewtonEuler from_q(m);
+  from_q.inverseDynamics(base, q, qd, qdd, ext, g);
+  std::vector<dynamics::LinkMotion> motion(4);
+  for (std::size_t i = 0; i < 4; ++i) {
+    const dynamics::LinkKinematics& k = from_q.links()[i];
+    motion[i] = {k.T_W.linear(), k.p_com_W, k.v_com_W, k.omega_W};
+  }
+  dynamics::NewtonEuler from_motion(m);
+  from_motion.inverseDynamics(motion, qd, qdd, base.a_W, base.alpha_W, ext, g);
+  const Eigen::VectorXd tau = from_q.torques();
+  EXPECT_GT(tau.cwiseAbs().minCoeff(), 1e-3);
+  EXPECT_LT((from_motion.torques() - tau).cwiseAbs().maxCoeff(), 1e-13 * tau.cwiseAbs().maxCoeff());
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_TRUE(from_motion.links()[i].a_com_W.isApprox(from_q.links()[i].a_com_W, 1e-13)) << i;
+    EXPECT_TRUE(from_motion.links()[i].T_W.isApprox(from_q.links()[i].T_W, 1e-13)) << i;
+  }
+  const Wrench w_q = from_q.wrenchOnRootFromChildren(), w_m = from_motion.wrenchOnRootFromChildren();
+  EXPECT_TRUE(w_m.force_N.isApprox(w_q.force_N, 1e-13) && w_m.moment_Nm.isApprox(w_q.moment_Nm, 1e-13));
+}
+
 }  // namespace
 }  // namespace castor

@@ -45,6 +45,50 @@ void NewtonEuler::inverseDynamics(const BaseMotion& base, const Eigen::VectorXd&
                                   const Eigen::VectorXd& qdd, const std::vector<Wrench>& ext_W,
                                   const Vec3& gravity_W) {
   kinematics(base, q, qd, qdd);
+  inwardPass(ext_W, gravity_W);
+}
+
+void NewtonEuler::inverseDynamics(const std::vector<LinkMotion>& motion, const Eigen::VectorXd& qd,
+                                  const Eigen::VectorXd& qdd, const Vec3& a_root_W, const Vec3& alpha_root_W,
+                                  const std::vector<Wrench>& ext_W, const Vec3& gravity_W) {
+  // The outward pass of kinematics() with poses and velocities read instead of computed: the
+  // link frame origin is the centre of mass less R com_L, and the joint origin is the child's
+  // link frame origin (URDF).
+  auto place = [&](std::size_t li, LinkKinematics& k) {
+    const LinkMotion& m = motion[li];
+    const Vec3 r_oc = m.R_W_L * model_.links[li].inertial.com_L;
+    k.T_W.linear() = m.R_W_L;
+    k.T_W.translation() = m.p_com_W - r_oc;
+    k.p_com_W = m.p_com_W;
+    k.v_com_W = m.v_com_W;
+    k.omega_W = m.omega_W;
+    return r_oc;
+  };
+  {
+    LinkKinematics& r = links_[0];
+    const Vec3 c = place(0, r);
+    r.alpha_W = alpha_root_W;
+    r.a_com_W = a_root_W + alpha_root_W.cross(c) + r.omega_W.cross(r.omega_W.cross(c));
+  }
+  for (std::size_t i = 0; i < model_.joints.size(); ++i) {
+    const robot::Joint& j = model_.joints[i];
+    const auto ii = static_cast<Eigen::Index>(i);
+    const LinkKinematics& p = links_[j.parent_link];
+    LinkKinematics& c = links_[j.child_link];
+    const Vec3 r_oc = place(static_cast<std::size_t>(j.child_link), c);
+    const Vec3 z = c.T_W.linear() * j.axis_J;
+    z_W_[i] = z;
+    const Vec3 o = c.T_W.translation();
+    const Vec3 r_po = o - p.p_com_W;
+    c.alpha_W = p.alpha_W + z * qdd[ii] + p.omega_W.cross(z * qd[ii]);
+    const Vec3 a_o = p.a_com_W + p.alpha_W.cross(r_po) + p.omega_W.cross(p.omega_W.cross(r_po));
+    c.a_com_W = a_o + c.alpha_W.cross(r_oc) + c.omega_W.cross(c.omega_W.cross(r_oc));
+    joints_[i].origin_W = o;
+  }
+  inwardPass(ext_W, gravity_W);
+}
+
+void NewtonEuler::inwardPass(const std::vector<Wrench>& ext_W, const Vec3& gravity_W) {
   for (JointWrench& jw : joints_) {
     jw.force_W.setZero();
     jw.moment_W.setZero();

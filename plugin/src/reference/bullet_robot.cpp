@@ -3,6 +3,8 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 
 #include <Eigen/Eigenvalues>
+#include <cstdint>
+#include <cstring>
 
 #include "bullet_convert.hpp"
 
@@ -74,14 +76,11 @@ BulletRobot::BulletRobot(const robot::RobotModel& model, bool fixed_base, const 
   mb_->setWorldToBaseRot(bt::toBtQuat(T_W_P0.linear().transpose()));
   mb_->setBaseVel(btVector3(0, 0, 0));
   mb_->setBaseOmega(btVector3(0, 0, 0));
-  all_moving_.assign(n, 1);
 }
 
 BulletRobot::~BulletRobot() = default;
 
-void BulletRobot::linkStates(std::vector<LinkState>& out) const { linkStates(out, all_moving_); }
-
-void BulletRobot::linkStates(std::vector<LinkState>& out, const std::vector<char>& moving) const {
+void BulletRobot::linkStates(std::vector<LinkState>& out) const {
   const std::size_t n = model_.links.size();
   out.resize(n);
   LinkState& base = out[0];
@@ -99,7 +98,6 @@ void BulletRobot::linkStates(std::vector<LinkState>& out, const std::vector<char
     // m_cachedRotParentToThis maps parent coordinates to this link's (R_c_p): R_W_c = R_W_p R_c_p^T.
     const Mat3 R_c_p = bt::toEigen(link.m_cachedRotParentToThis).toRotationMatrix();
     c.R_W_P.noalias() = p.R_W_P * R_c_p.transpose();
-    if (!moving[static_cast<std::size_t>(j + 1)]) continue;
     // Three link-frame vectors to world in one product: parent's centre of mass -> this one, the
     // joint axis, and (Bullet's axisBottom of a revolute joint, axis x (pivot -> centre of mass))
     // the centre of mass's velocity per unit joint rate.
@@ -113,13 +111,39 @@ void BulletRobot::linkStates(std::vector<LinkState>& out, const std::vector<char
   }
 }
 
-std::vector<char> BulletRobot::withAncestors(const std::vector<int>& links) const {
-  std::vector<char> moving(model_.links.size(), 0);
-  moving[0] = 1;
-  for (int l : links)
-    for (; l > 0 && !moving[static_cast<std::size_t>(l)]; l = mb_->getLink(bulletIndex(l)).m_parent + 1)
-      moving[static_cast<std::size_t>(l)] = 1;
-  return moving;
+bool BulletRobot::updateStateKey() const {
+  // Everything linkStates reads: the base pose, the joint positions behind the cached joint
+  // transforms, and the velocity vector (base twist, then joint speeds), compared bit for bit
+  // (equal bits give equal states, NaN included) and stored.
+  const int n = mb_->getNumLinks();
+  const auto n_vel = static_cast<std::size_t>(6 + mb_->getNumDofs());
+  const std::size_t size = 7 + n_vel + static_cast<std::size_t>(n);
+  bool changed = current_key_.size() != size;
+  if (changed) current_key_.assign(size, 0.0);
+  double* k = current_key_.data();
+  auto put = [&k, &changed](const double* x, std::size_t count) {
+    if (std::memcmp(k, x, count * sizeof(double)) != 0) {
+      changed = true;
+      std::memcpy(k, x, count * sizeof(double));
+    }
+    k += count;
+  };
+  put(&mb_->getBasePos()[0], 3);
+  put(&mb_->getWorldToBaseRot()[0], 4);
+  put(mb_->getVelocityVector(), n_vel);
+  for (int j = 0; j < n; ++j) {
+    std::uint64_t stored, now;  // one value: compared as bits in a register, not through memcmp
+    std::memcpy(&stored, k, sizeof stored);
+    std::memcpy(&now, &mb_->getLink(j).m_jointPos[0], sizeof now);
+    changed |= stored != now;
+    std::memcpy(k++, &now, sizeof now);
+  }
+  return changed;
+}
+
+const std::vector<LinkState>& BulletRobot::currentLinkStates() const {
+  if (updateStateKey()) linkStates(current_);
+  return current_;
 }
 
 Pose BulletRobot::rootPose_W() const {

@@ -18,10 +18,6 @@ HydroPlugin::HydroPlugin(BulletRobot& robot, HydroConfig config) : robot_(robot)
     g.normal_L = T_PL.linear() * f.geometry_L.normal_L;
     foot_geometry_P_.push_back(g);
   }
-  // Buoyancy needs every link's orientation only; velocities are used for the feet and the body.
-  std::vector<int> feet_links;
-  for (const HydroConfig::Foot& f : cfg_.feet) feet_links.push_back(f.link);
-  moving_ = robot_.withAncestors(feet_links);
   for (const HydroConfig::Buoyancy& b : cfg_.buoyancy) {
     BuoyancyTerm term;
     term.link = static_cast<std::size_t>(b.link);
@@ -43,14 +39,15 @@ HydroPlugin::HydroPlugin(BulletRobot& robot, HydroConfig config) : robot_(robot)
 }
 
 void HydroPlugin::compute(double t_s, double dt_s) {
-  robot_.linkStates(states_, moving_);
+  // Shared with the joint drive's feed-forward, which needs every link's state: one pass a step.
+  const std::vector<LinkState>& states = robot_.currentLinkStates();
   for (Wrench& w : wrench_W_) w = Wrench{};
   const Vec3 v_c_W = steady_current_ ? cfg_.current.mean_W : cfg_.current.velocity_W(t_s);
 
   // Webbed feet (3-20), textbook quasi-steady form.
   for (std::size_t k = 0; k < cfg_.feet.size(); ++k) {
     const HydroConfig::Foot& f = cfg_.feet[k];
-    const LinkState& s = states_[static_cast<std::size_t>(f.link)];
+    const LinkState& s = states[static_cast<std::size_t>(f.link)];
     RigidState rs;
     rs.p_W = s.p_W;
     rs.R_WL = s.R_W_P;
@@ -64,7 +61,7 @@ void HydroPlugin::compute(double t_s, double dt_s) {
 
   // Body: CFD fit, hull damping, tow force, added mass.
   {
-    const LinkState& s = states_[0];
+    const LinkState& s = states[0];
     // Multiplying by an identity changes nothing, so it is skipped when the axes coincide.
     Mat3 R_WB_rotated;  // only when the body axes are not the principal axes
     const Mat3& R_WB = body_axes_principal_ ? s.R_W_P : (R_WB_rotated = s.R_W_P * R_P0_B_);
@@ -97,7 +94,7 @@ void HydroPlugin::compute(double t_s, double dt_s) {
 
   // Buoyancy at each link's centre of buoyancy.
   for (const BuoyancyTerm& b : buoyancy_) {
-    const LinkState& s = states_[b.link];
+    const LinkState& s = states[b.link];
     Wrench& w = wrench_W_[b.link];
     w.force_N += b.F_W;
     if (vertical_buoyancy_) {

@@ -17,6 +17,11 @@ JointDrive::JointDrive(BulletRobot& robot, const gait::Gait& gait, DriveConfig c
   error_.setZero(n);
   inertia_.setZero(n);
   ext_.assign(robot.model().links.size(), Wrench{});
+  motion_.resize(robot.model().links.size());
+  for (std::size_t i = 0; i < robot.model().links.size(); ++i) {
+    R_P_L_.push_back(robot.T_LP(static_cast<int>(i)).linear().transpose());
+    principal_is_link_.push_back(R_P_L_.back() == Mat3::Identity());
+  }
   // Diagonal of the fixed-base joint-space inertia at the gait's offsets: M_jj = tau_j for a unit
   // acceleration of joint j alone (only used without feed-forward).
   Eigen::VectorXd q0(n), zero = Eigen::VectorXd::Zero(n);
@@ -44,16 +49,21 @@ void JointDrive::apply(double t_s, double /*dt_s*/) {
     qdd_cmd_[j] = d.qdd_radps2 + pd_[j];
   }
   if (cfg_.feedforward) {
-    dynamics::BaseMotion base;
-    base.T_W_root = robot_.rootPose_W();
-    base.v_W = robot_.rootOriginVelocity_W();
-    base.omega_W = robot_.rootOmega_W();
-    // The base's acceleration is left out: fed back from the previous step it closes a loop
-    // through the legs' reaction on the body that is unstable for legs swept back (measured:
-    // divergence within 0.1 s at a hip offset of 30 deg); without it the PD absorbs the
-    // difference and tracking stays below 1e-3 rad.
+    const std::vector<LinkState>& states = robot_.currentLinkStates();
+    for (std::size_t i = 0; i < motion_.size(); ++i) {
+      const LinkState& s = states[i];
+      dynamics::LinkMotion& m = motion_[i];
+      m.R_W_L = principal_is_link_[i] ? s.R_W_P : Mat3(s.R_W_P * R_P_L_[i]);
+      m.p_com_W = s.p_W;
+      m.v_com_W = s.v_W;
+      m.omega_W = s.omega_W;
+    }
+    // The base's acceleration is left out (the root's origin is taken as unaccelerated): fed
+    // back from the previous step it closes a loop through the legs' reaction on the body that is
+    // unstable for legs swept back (measured: divergence within 0.1 s at a hip offset of 30 deg);
+    // without it the PD absorbs the difference and tracking stays below 1e-3 rad.
     if (hydro_) ext_ = hydro_->linkWrenches_W();
-    rnea_.inverseDynamics(base, q_, qd_, qdd_cmd_, ext_, cfg_.gravity_W);
+    rnea_.inverseDynamics(motion_, qd_, qdd_cmd_, Vec3::Zero(), Vec3::Zero(), ext_, cfg_.gravity_W);
     for (Eigen::Index j = 0; j < n; ++j) tau_[j] = rnea_.joints()[static_cast<std::size_t>(j)].torque_Nm;
   } else {
     tau_ = inertia_.cwiseProduct(pd_);

@@ -38,6 +38,15 @@ struct LinkKinematics {
   Vec3 alpha_W = Vec3::Zero();
 };
 
+/// A link's pose and velocity as a simulator already has them: what the outward pass would
+/// compute from q and qd. World coordinates.
+struct LinkMotion {
+  Mat3 R_W_L = Mat3::Identity();  // link frame orientation
+  Vec3 p_com_W = Vec3::Zero();    // centre of mass, m
+  Vec3 v_com_W = Vec3::Zero();    // centre-of-mass velocity, m/s
+  Vec3 omega_W = Vec3::Zero();    // rad/s
+};
+
 struct JointWrench {
   Vec3 force_W = Vec3::Zero();    // exerted by the parent link on the child, N
   Vec3 moment_W = Vec3::Zero();   // about the joint origin, N m
@@ -58,6 +67,15 @@ class NewtonEuler {
   void inverseDynamics(const BaseMotion& base, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                        const Eigen::VectorXd& qdd, const std::vector<Wrench>& ext_W, const Vec3& gravity_W);
 
+  /// The same inverse dynamics with every link's pose and velocity given (one LinkMotion per
+  /// link, consistent with qd) instead of computed from q: only the accelerations are propagated
+  /// outward, from the root's origin accelerating at a_root_W, alpha_root_W. For a caller whose
+  /// simulator has the link states at hand (the joint drive), this skips a joint transform (a
+  /// sine and a cosine) and a pose product per joint.
+  void inverseDynamics(const std::vector<LinkMotion>& motion, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                       const Vec3& a_root_W, const Vec3& alpha_root_W, const std::vector<Wrench>& ext_W,
+                       const Vec3& gravity_W);
+
   const std::vector<LinkKinematics>& links() const { return links_; }
   const std::vector<JointWrench>& joints() const { return joints_; }
   /// Joint torques from the last inverseDynamics call.
@@ -68,6 +86,8 @@ class NewtonEuler {
   Wrench wrenchOnRootFromChildren() const;
 
  private:
+  void inwardPass(const std::vector<Wrench>& ext_W, const Vec3& gravity_W);
+
   const robot::RobotModel& model_;
   std::vector<LinkKinematics> links_;
   std::vector<JointWrench> joints_;

@@ -42,13 +42,10 @@ class BulletRobot {
   /// Poses and velocities of every link's centre of mass, one outward pass over Bullet's cached
   /// joint transforms (valid between steps, for the current joint positions). `out` is resized.
   void linkStates(std::vector<LinkState>& out) const;
-  /// The same pass doing only what a caller needs: every link's orientation, but the position
-  /// and velocities only of the links with `moving[link]` set (one entry per model link; a
-  /// marked link's parent must be marked too, see withAncestors). The other links' position and
-  /// velocities in `out` are left as they were. Marked links get the values linkStates gives.
-  void linkStates(std::vector<LinkState>& out, const std::vector<char>& moving) const;
-  /// `links` marked together with all their ancestors up to the root: a valid `moving` mask.
-  std::vector<char> withAncestors(const std::vector<int>& links) const;
+  /// linkStates for Bullet's current state, computed on first use and then reused until the
+  /// state it came from (base pose, joint positions, velocities) changes: the hydrodynamics plugin
+  /// and the joint drive share one pass per step. The reference stays valid until the next call.
+  const std::vector<LinkState>& currentLinkStates() const;
 
   /// Root link frame (URDF frame) pose and the velocity of its origin, world frame.
   robot::Pose rootPose_W() const;
@@ -69,7 +66,10 @@ class BulletRobot {
   std::unique_ptr<btMultiBody> mb_;
   std::vector<robot::Pose> T_LP_;
   robot::Pose T_P0L0_ = robot::Pose::Identity();  // root link frame in the root's principal frame
-  std::vector<char> all_moving_;                   // every link marked, for linkStates(out)
+  // currentLinkStates' cache and the Bullet state it was computed from.
+  bool updateStateKey() const;  // stores the state's key; true if it differs from the stored one
+  mutable std::vector<LinkState> current_;
+  mutable std::vector<double> current_key_;
 };
 
 }  // namespace castor::reference

@@ -97,11 +97,9 @@ class HydroPlugin {
   bool added_mass_active_ = false;       // any added-mass term is non-zero
   Vec3 folded_weight_cancel_W_ = Vec3::Zero();  // -(folded added mass) g: that mass has no weight
   bool vertical_buoyancy_ = true;        // gravity along world z, so every buoyancy force is too
-  std::vector<char> moving_;             // links whose velocity the forces use, and their ancestors
   bool body_axes_principal_ = false;     // R_P0_B_ is the identity
   Mat3 R_P0_B_;                          // body axes in the base principal frame
   double body_volume_m3_ = 0.0;          // displaced volume of the root link
-  std::vector<LinkState> states_;
   std::vector<Wrench> wrench_W_;
   std::vector<FootReport> foot_report_;
   Vec3 cfd_force_B_ = Vec3::Zero();

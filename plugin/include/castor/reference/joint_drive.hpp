@@ -5,7 +5,9 @@
 //   tau     = RNEA(q, qd, qdd_cmd; base motion, external wrenches, gravity)
 // using the same Newton-Euler recursion as the theory (dynamics/newton_euler.hpp), with the
 // base's actual pose and velocity (not its acceleration, see joint_drive.cpp) and the
-// hydrodynamic wrenches the plugin has just computed. The feed-forward carries almost all of the torque, so modest gains track to well
+// hydrodynamic wrenches the plugin has just computed. The links' poses and velocities are the
+// robot's current link states (BulletRobot::currentLinkStates, shared with the plugin), so the
+// recursion only propagates accelerations. The feed-forward carries almost all of the torque, so modest gains track to well
 // under 0.01 rad. Without feed-forward it is a PD with gains scaled by each joint's inertia.
 
 #include <vector>
@@ -45,6 +47,9 @@ class JointDrive {
   dynamics::NewtonEuler rnea_;
   Eigen::VectorXd q_, qd_, qdd_cmd_, pd_, tau_, error_, inertia_;
   std::vector<Wrench> ext_;
+  std::vector<dynamics::LinkMotion> motion_;  // the robot's link states, in link frames
+  std::vector<Mat3> R_P_L_;                   // each link frame in its principal frame
+  std::vector<char> principal_is_link_;       // R_P_L_ is the identity (skip the product)
   double max_error_ = 0.0;
 };
 
