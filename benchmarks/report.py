@@ -261,25 +261,24 @@ def table(res, doc, runs, plots, ir):
         lines.append(f"- reference step at least as fast as MuJoCo with tracking within 0.01 rad: "
                      f"{mj['cpu_ns'] / ref['cpu_ns']:.2f}x MuJoCo's rate, tracking {ref['tracking_rad']:.1e} rad "
                      f"(MuJoCo {mj['tracking_rad']:.1e} rad): **{'met' if ok else 'not met'}**")
+    def share_of_step(label, names, sign=(1,)):
+        """'label: x % of the CPU time (y % of the instructions)' for sum(sign * benchmark) over a reference step."""
+        cpu = sum(k * res[n]["cpu_ns"] for k, n in zip(sign, names)) / ref["cpu_ns"]
+        text = f"{label}: {100 * cpu:.1f} % of the CPU time"
+        if ir and all(n in ir for n in names) and "BM_ReferenceStep" in ir:
+            text += f" ({100 * sum(k * ir[n] for k, n in zip(sign, names)) / ir['BM_ReferenceStep']:.1f} % of the instructions)"
+        return cpu, text
+
     if ref and "BM_PluginForces" in res:
-        share = res["BM_PluginForces"]["cpu_ns"] / ref["cpu_ns"]
-        text = f"- plugin at most 5 % of a reference step: {100 * share:.1f} % of the CPU time"
-        if ir and "BM_PluginForces" in ir and "BM_ReferenceStep" in ir:
-            text += f" ({100 * ir['BM_PluginForces'] / ir['BM_ReferenceStep']:.1f} % of the instructions)"
+        share, text = share_of_step("- plugin at most 5 % of a reference step", ["BM_PluginForces"])
         lines.append(text + f": **{'met' if share <= 0.05 else 'not met'}**")
         # The same cost seen from outside: what a step costs more with the plugin than without.
         if bare:
-            text = (f"  - cross-check, BM_ReferenceStep - BM_BareBulletStep: "
-                    f"{100 * (ref['cpu_ns'] - bare['cpu_ns']) / ref['cpu_ns']:.1f} % of the CPU time")
-            if ir and "BM_BareBulletStep" in ir and "BM_ReferenceStep" in ir:
-                text += f" ({100 * (ir['BM_ReferenceStep'] - ir['BM_BareBulletStep']) / ir['BM_ReferenceStep']:.1f} % of the instructions)"
-            lines.append(text)
+            lines.append(share_of_step("  - cross-check, BM_ReferenceStep - BM_BareBulletStep",
+                                       ["BM_ReferenceStep", "BM_BareBulletStep"], (1, -1))[1])
         if "BM_LinkStates" in res:
-            text = (f"  - the link-state pass the plugin shares with the drive (`BM_LinkStates`, once a step, in both "
-                    f"steps): {100 * res['BM_LinkStates']['cpu_ns'] / ref['cpu_ns']:.1f} % of the CPU time")
-            if ir and "BM_LinkStates" in ir and "BM_ReferenceStep" in ir:
-                text += f" ({100 * ir['BM_LinkStates'] / ir['BM_ReferenceStep']:.1f} % of the instructions)"
-            lines.append(text)
+            lines.append(share_of_step("  - the link-state pass the plugin shares with the drive (`BM_LinkStates`, "
+                                       "once a step, in both steps)", ["BM_LinkStates"])[1])
     if "BM_TheoryStep" in res:
         r = res["BM_TheoryStep"].get("steps_per_s", 0)
         lines.append(f"- theory step at least 1,000,000 steps/s: {fmt_rate(r)}: **{'met' if r >= 1e6 else 'not met'}**")
