@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "castor/core/errors.hpp"
+#include "castor/core/file_checks.hpp"
 
 namespace castor::hydro {
 
@@ -44,10 +44,8 @@ FootCoefficients evaluate(const CoefficientLaw& law, double alpha_rad) {
 }
 
 CoefficientTable readCoefficientTable(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "the coefficient table does not exist (expected a CSV file alpha_deg,cd,cl)");
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(path, "", "is not a regular file, expected a coefficient table (a CSV file alpha_deg,cd,cl)");
+  if (const std::string why = whyNotRegularFile(path); !why.empty())
+    throw InputError(path, "", "the coefficient table " + why + " (expected a CSV file alpha_deg,cd,cl)");
   std::ifstream in(path);
   if (!in) throw InputError(path, "", "cannot open the coefficient table (expected a CSV file alpha_deg,cd,cl)");
   CoefficientTable t;

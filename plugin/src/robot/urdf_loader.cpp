@@ -415,9 +415,7 @@ RobotModel parseUrdf(const std::string& xml, const std::string& source_name, con
 }
 
 RobotModel loadUrdf(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "the URDF file does not exist");
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "", "is not a regular file, expected a URDF file");
+  if (const std::string why = whyNotRegularFile(path); !why.empty()) throw InputError(path, "", "the URDF file " + why);
   std::ifstream in(path);
   if (!in) throw InputError(path, "", "cannot open the URDF file");
   std::stringstream ss;

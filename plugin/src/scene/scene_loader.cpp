@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "castor/core/errors.hpp"
+#include "castor/core/file_checks.hpp"
 #include "castor/hydro/added_mass.hpp"
 #include "castor/mesh/triangle_mesh.hpp"
 #include "castor/robot/urdf_loader.hpp"
@@ -241,10 +242,8 @@ toml::table parseToml(const std::string& text, const std::string& source_name) {
 }
 
 std::string readText(const std::string& path, const std::string& what) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError(path, "", "the " + what + " does not exist");
   // Not a directory, FIFO or device (reading /dev/zero would never end).
-  if (!fs::is_regular_file(path, ec)) throw InputError(path, "", "the " + what + " is not a regular file");
+  if (const std::string why = whyNotRegularFile(path); !why.empty()) throw InputError(path, "", "the " + what + " " + why);
   std::ifstream in(path);
   if (!in) throw InputError(path, "", "cannot open the " + what);
   std::stringstream ss;
@@ -280,10 +279,8 @@ toml::table resolveExtends(toml::table root, const std::string& source_name, con
   const std::string where = "extends (line " + std::to_string(ext->source().begin.line) + ")";
   if (!ext->is_string()) throw InputError(source_name, where, "expected the path of a base scene as a string");
   const std::string base_path = resolve(base_dir, *ext->value<std::string>());
-  std::error_code ec;
-  if (!fs::exists(base_path, ec)) throw InputError(source_name, where, "the base scene '" + base_path + "' does not exist");
-  if (!fs::is_regular_file(base_path, ec))
-    throw InputError(source_name, where, "the base scene '" + base_path + "' is not a regular file");
+  if (const std::string why = whyNotRegularFile(base_path); !why.empty())
+    throw InputError(source_name, where, "the base scene '" + base_path + "' " + why);
   chain.push_back(identity(source_name));
   if (std::find(chain.begin(), chain.end(), identity(base_path)) != chain.end())
     throw InputError(source_name, where, "the base scene '" + base_path + "' extends this one, directly or through others: a cycle");
@@ -439,9 +436,8 @@ Scene parseScene(const std::string& toml_text, const std::string& source_name, c
   try {
     sc.robot = robot::loadUrdf(urdf_path);
   } catch (const InputError& e) {
-    std::error_code ec;
-    if (!fs::exists(urdf_path, ec)) rob.fail("urdf", "the URDF file '" + urdf_path + "' does not exist");
-    if (!fs::is_regular_file(urdf_path, ec)) rob.fail("urdf", "'" + urdf_path + "' is not a regular file, expected a URDF file");
+    if (const std::string why = whyNotRegularFile(urdf_path); !why.empty())
+      rob.fail("urdf", "the URDF file '" + urdf_path + "' " + why);
     throw;
   }
   sc.fixed_base = rob.boolean("fixed_base");
