@@ -4,6 +4,26 @@
 
 namespace castor::dynamics {
 
+namespace {
+
+// Acceleration of a point at r from a body point moving with acceleration a, on a body turning at
+// omega with angular acceleration alpha: a + alpha x r + omega x (omega x r).
+Vec3 pointAcceleration(const Vec3& a, const Vec3& alpha, const Vec3& omega, const Vec3& r) {
+  return a + alpha.cross(r) + omega.cross(omega.cross(r));
+}
+
+// The acceleration half of the outward pass for child c of parent p through a joint with axis z
+// (c.omega_W already set): r_po parent's centre of mass -> joint origin, r_oc joint origin ->
+// child's centre of mass.
+void accelerate(const LinkKinematics& p, LinkKinematics& c, const Vec3& z, const Vec3& r_po, const Vec3& r_oc, double qd,
+                double qdd) {
+  c.alpha_W = p.alpha_W + z * qdd + p.omega_W.cross(z * qd);
+  const Vec3 a_o = pointAcceleration(p.a_com_W, p.alpha_W, p.omega_W, r_po);
+  c.a_com_W = pointAcceleration(a_o, c.alpha_W, c.omega_W, r_oc);
+}
+
+}  // namespace
+
 NewtonEuler::NewtonEuler(const robot::RobotModel& model)
     : model_(model), links_(model.links.size()), joints_(model.joints.size()), z_W_(model.joints.size()) {}
 
@@ -17,7 +37,7 @@ void NewtonEuler::kinematics(const BaseMotion& base, const Eigen::VectorXd& q, c
     r.omega_W = base.omega_W;
     r.alpha_W = base.alpha_W;
     r.v_com_W = base.v_W + base.omega_W.cross(c);
-    r.a_com_W = base.a_W + base.alpha_W.cross(c) + base.omega_W.cross(base.omega_W.cross(c));
+    r.a_com_W = pointAcceleration(base.a_W, base.alpha_W, base.omega_W, c);
   }
   for (std::size_t i = 0; i < model_.joints.size(); ++i) {
     const robot::Joint& j = model_.joints[i];
@@ -32,11 +52,9 @@ void NewtonEuler::kinematics(const BaseMotion& base, const Eigen::VectorXd& q, c
     const Vec3 r_oc = c.T_W.linear() * model_.links[j.child_link].inertial.com_L;
     c.p_com_W = o + r_oc;
     c.omega_W = p.omega_W + z * qd[ii];
-    c.alpha_W = p.alpha_W + z * qdd[ii] + p.omega_W.cross(z * qd[ii]);
     const Vec3 v_o = p.v_com_W + p.omega_W.cross(r_po);
-    const Vec3 a_o = p.a_com_W + p.alpha_W.cross(r_po) + p.omega_W.cross(p.omega_W.cross(r_po));
     c.v_com_W = v_o + c.omega_W.cross(r_oc);
-    c.a_com_W = a_o + c.alpha_W.cross(r_oc) + c.omega_W.cross(c.omega_W.cross(r_oc));
+    accelerate(p, c, z, r_po, r_oc, qd[ii], qdd[ii]);
     joints_[i].origin_W = o;
   }
 }
@@ -68,7 +86,7 @@ void NewtonEuler::inverseDynamics(const std::vector<LinkMotion>& motion, const E
     LinkKinematics& r = links_[0];
     const Vec3 c = place(0, r);
     r.alpha_W = alpha_root_W;
-    r.a_com_W = a_root_W + alpha_root_W.cross(c) + r.omega_W.cross(r.omega_W.cross(c));
+    r.a_com_W = pointAcceleration(a_root_W, alpha_root_W, r.omega_W, c);
   }
   for (std::size_t i = 0; i < model_.joints.size(); ++i) {
     const robot::Joint& j = model_.joints[i];
@@ -80,9 +98,7 @@ void NewtonEuler::inverseDynamics(const std::vector<LinkMotion>& motion, const E
     z_W_[i] = z;
     const Vec3 o = c.T_W.translation();
     const Vec3 r_po = o - p.p_com_W;
-    c.alpha_W = p.alpha_W + z * qdd[ii] + p.omega_W.cross(z * qd[ii]);
-    const Vec3 a_o = p.a_com_W + p.alpha_W.cross(r_po) + p.omega_W.cross(p.omega_W.cross(r_po));
-    c.a_com_W = a_o + c.alpha_W.cross(r_oc) + c.omega_W.cross(c.omega_W.cross(r_oc));
+    accelerate(p, c, z, r_po, r_oc, qd[ii], qdd[ii]);
     joints_[i].origin_W = o;
   }
   inwardPass(ext_W, gravity_W);
