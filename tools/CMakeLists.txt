@@ -8,3 +8,8 @@ install(TARGETS castor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # cannot rot (tests/cli also builds it against an installed castor through find_package).
 add_executable(own_world examples/own_world/own_world.cpp)
 target_link_libraries(own_world PRIVATE castor::bullet)
+
+# The example of a controller of your own (control.type = "external"), built here against the
+# build tree too; tests/cli builds and runs it against an installed castor.
+add_executable(own_controller examples/own_controller/own_controller.cpp)
+target_link_libraries(own_controller PRIVATE castor::app)

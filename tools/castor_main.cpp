@@ -123,6 +123,7 @@ int runCommand(const std::string& scene_path, const std::string& out_dir, const 
   for (const auto& s : sets) overrides.push_back(castor::scene::parseOverride(s));
   const castor::scene::Scene sc = castor::scene::loadScene(scene_path, overrides);
   for (const auto& w : sc.robot.warnings) std::cerr << "castor: warning: " << w << "\n";
+  castor::app::checkControllerSource(sc, {});
   // A SIGINT that was ignored when castor started (a background job of a script, nohup) stays
   // ignored, as the shell meant; SIGTERM always stops the run cleanly.
   if (std::signal(SIGINT, onSignal) == SIG_IGN) std::signal(SIGINT, SIG_IGN);

@@ -1,6 +1,7 @@
 # Installs castor from BUILD_DIR into WORK_DIR/prefix, builds tools/examples/own_world against it
 # with find_package(castor), and runs it (it checks the still robot's rest and the CFD fit's
-# terminal speed itself); then the same for the README's snippet.
+# terminal speed itself); then the same for tools/examples/own_controller (a turn to 30 deg) and
+# for the README's snippet.
 file(REMOVE_RECURSE ${WORK_DIR})
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix
                 RESULT_VARIABLE rc OUTPUT_QUIET)
@@ -21,6 +22,33 @@ execute_process(COMMAND ${WORK_DIR}/build/own_world ${SOURCE_DIR}/scenes/alterna
 message(STATUS "${out}")
 if(rc)
   message(FATAL_ERROR "the example built against the installed castor failed (${rc})")
+endif()
+
+# The controller of one's own (tools/examples/own_controller), against the same installed package:
+# it must turn the robot onto the commanded heading (the run is shortened: turn at 4 s of 20).
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tools/examples/own_controller -B ${WORK_DIR}/controller_build
+                        -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc)
+  message(FATAL_ERROR "configuring own_controller against the installed castor failed:\n${out}\n${err}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/controller_build RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc)
+  message(FATAL_ERROR "building own_controller against the installed castor failed:\n${out}\n${err}")
+endif()
+execute_process(COMMAND ${WORK_DIR}/controller_build/own_controller ${SOURCE_DIR}/scenes/alternate.toml
+                        --out ${WORK_DIR}/controller_run --turn-deg 30 --turn-at 4
+                        --set simulation.duration=20 --set analysis.settle_time=4
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message(STATUS "own_controller: ${out}")
+if(rc OR NOT out MATCHES "final heading: ([-+0-9.eE]+) deg")
+  message(FATAL_ERROR "own_controller failed (${rc}):\n${out}\n${err}")
+endif()
+if(CMAKE_MATCH_1 LESS 27 OR CMAKE_MATCH_1 GREATER 33)
+  message(FATAL_ERROR "own_controller: the heading after the turn is ${CMAKE_MATCH_1} deg, not within 3 deg of the commanded 30")
+endif()
+if(NOT EXISTS ${WORK_DIR}/controller_run/summary.json OR NOT EXISTS ${WORK_DIR}/controller_run/theory.csv)
+  message(FATAL_ERROR "own_controller left no run folder at ${WORK_DIR}/controller_run")
 endif()
 
 # The README's snippet ("The plugin in your own Bullet program"), taken from README.md as it

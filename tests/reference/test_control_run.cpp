@@ -9,6 +9,7 @@
 
 #include "castor/app/run_session.hpp"
 #include "castor/control/controllers.hpp"
+#include "castor/core/errors.hpp"
 #include "world_fixture.hpp"
 
 using namespace castor;
@@ -114,5 +115,110 @@ TEST(ControlRun, HeadingHoldBeatsTheOpenLoopInACrossCurrent) {
     const double o = cycleMeanYawRms(theory ? open.th : open.ref, 2.0, 1.0);
     const double c = cycleMeanYawRms(theory ? closed.th : closed.ref, 2.0, 1.0);
     EXPECT_LT(c, 0.7 * o) << (theory ? "theory" : "reference") << ": open " << o << " rad, closed " << c << " rad";
+  }
+}
+
+namespace {
+
+// A program's own controller (control.type = "external") that plays a fixed script on every
+// channel: the stroke frequency steps to 1.2 f0 at t = 1 s, the legs' phase offset to 0.5 rad at
+// 2 s, the left amplitude to 0.8 and both hip biases to 0.1 rad at 3 s. A script depends on time
+// alone, so both simulators get the same commands and must still agree.
+class Script : public control::Controller {
+ public:
+  explicit Script(double f0_hz) : f0_hz_(f0_hz) {}
+  control::GaitModulation update(double t_s, const control::SensorReadings&) override {
+    control::GaitModulation m;
+    if (t_s >= 1.0) m.frequency_hz = 1.2 * f0_hz_;
+    if (t_s >= 2.0) m.phase_offset_rad = 0.5;
+    if (t_s >= 3.0) {
+      m.amplitude_scale = {0.8, 1.0};
+      m.hip_bias_rad = {0.1, 0.1};
+    }
+    return m;
+  }
+
+ private:
+  double f0_hz_;
+};
+
+Rows runScripted(const std::vector<std::string>& sets) {
+  const scene::Scene sc = test::sceneWith(sets);
+  app::RunSession s(sc, true, "", [](const scene::Scene& scene) { return std::make_unique<Script>(scene.gait.frequency_hz); });
+  while (!s.finished()) s.advance(100000);
+  EXPECT_EQ(s.finish().status, app::RunStatus::completed) << s.message();
+  return {s.referenceRows(), *s.theoryRows()};
+}
+
+double maxAbsDifference(const std::vector<double>& a, const std::vector<double>& b) {
+  double m = 0.0;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) m = std::max(m, std::abs(a[i] - b[i]));
+  return m;
+}
+
+// Times at which x crosses zero upwards (linear interpolation between samples).
+std::vector<double> upCrossings(const std::vector<double>& t, const std::vector<double>& x) {
+  std::vector<double> c;
+  for (std::size_t i = 1; i < x.size(); ++i)
+    if (x[i - 1] < 0.0 && x[i] >= 0.0) c.push_back(t[i - 1] + (t[i] - t[i - 1]) * (-x[i - 1]) / (x[i] - x[i - 1]));
+  return c;
+}
+
+}  // namespace
+
+// Every channel of the modulation, driven by a program's own controller through both simulators:
+// the stroke's period follows the commanded frequency, the joint rates stay continuous across
+// each command step, and the reference and the theory (whose leg-terms table the modulation
+// bypasses) still agree as closely as in the open loop.
+TEST(ControlRun, ScriptedFrequencyAndPhaseStepsAgreeInBothSimulators) {
+  const std::vector<std::string> sets = {"simulation.duration=6", "analysis.settle_time=1", "control.type=external",
+                                         "control.ideal_sensors=true"};
+  const Rows r = runScripted(sets);
+  const std::vector<double> t = column(r.ref, "t");
+  const std::vector<double> freq = column(r.ref, "cmd_frequency_hz");
+  EXPECT_DOUBLE_EQ(freq.back(), 1.2);
+  EXPECT_DOUBLE_EQ(column(r.ref, "cmd_phase_offset_rad").back(), 0.5);
+  EXPECT_EQ(column(r.th, "cmd_frequency_hz"), freq);
+
+  // The left hip's stroke period after the frequency has settled (the filter's 2 Hz, the slew
+  // rate's 0.4 s): 1 / 1.2 s, against 1 s before the step.
+  const std::vector<double> qd = column(r.ref, "qd_left_hip_radps");
+  std::vector<double> crossings = upCrossings(t, qd), late;
+  for (double c : crossings)
+    if (c > 2.5) late.push_back(c);
+  ASSERT_GE(late.size(), 3u);
+  const double period_s = (late.back() - late.front()) / static_cast<double>(late.size() - 1);
+  EXPECT_NEAR(period_s, 1.0 / 1.2, 0.01);
+
+  // Continuity: the largest change of a joint rate between samples is no larger than the open
+  // loop's own (a jump of q-dot at a command step would show as an outlier).
+  const Rows open = run({"simulation.duration=6", "analysis.settle_time=1"}, "alternate.toml");
+  const std::vector<double> qd_open = column(open.ref, "qd_left_hip_radps");
+  double jump = 0.0, jump_open = 0.0;
+  for (std::size_t i = 1; i < qd.size(); ++i) jump = std::max(jump, std::abs(qd[i] - qd[i - 1]));
+  for (std::size_t i = 1; i < qd_open.size(); ++i) jump_open = std::max(jump_open, std::abs(qd_open[i] - qd_open[i - 1]));
+  EXPECT_LT(jump, 1.5 * 1.2 * jump_open);  // the faster stroke's rates are 1.2 x larger
+
+  // The two simulators, same commands: within 0.1 deg (the open loop's errors are about 0.05).
+  for (const char* angle : {"roll", "pitch", "yaw"}) {
+    const double e = maxAbsDifference(column(r.ref, angle), column(r.th, angle));
+    const double deg = M_PI / 180.0;
+    EXPECT_LT(e, 0.1 * deg) << angle << ": max |reference - theory| " << e / deg << " deg";
+  }
+}
+
+TEST(ControlRun, AnExternalControllerNeedsTheProgramsFactoryAndTheSceneType) {
+  const scene::Scene external = test::sceneWith({"simulation.duration=1", "analysis.settle_time=0.5", "control.type=external", "control.ideal_sensors=true"});
+  EXPECT_THROW({ app::RunSession s(external, true, ""); }, InputError);
+  const scene::Scene hold = test::sceneWith({"simulation.duration=1", "analysis.settle_time=0.5", "control.type=heading_hold"}, "cross_current.toml");
+  const app::ControllerFactory f = [](const scene::Scene& sc) { return std::make_unique<Script>(sc.gait.frequency_hz); };
+  EXPECT_THROW({ app::RunSession s(hold, true, "", f); }, InputError);
+  const scene::Scene none = test::sceneWith({"simulation.duration=1", "analysis.settle_time=0.5"});
+  EXPECT_THROW({ app::RunSession s(none, true, "", f); }, InputError);
+  try {
+    app::RunSession s(external, true, "");
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("control.type"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("RunOptions::controller"), std::string::npos) << e.what();
   }
 }

@@ -178,10 +178,19 @@ control::SensorReadings controlReadings(const scene::Scene& sc, double t_s, cons
   return r;
 }
 
-std::optional<control::ControlLoop> makeControlLoop(const scene::Scene& sc, const std::shared_ptr<control::ModulationSource>& src) {
+// The scene's controller, or the program's for control.type = "external".
+std::unique_ptr<control::Controller> makeSceneController(const scene::Scene& sc, const ControllerFactory& external) {
+  if (sc.control.type != control::ControllerType::external) return control::makeController(sc.control, sc.gait.frequency_hz);
+  std::unique_ptr<control::Controller> c = external(sc);
+  if (!c) throw InputError(sc.path, "control.type", "is \"external\", but the program's controller factory returned none");
+  return c;
+}
+
+std::optional<control::ControlLoop> makeControlLoop(const scene::Scene& sc, const std::shared_ptr<control::ModulationSource>& src,
+                                                    const ControllerFactory& external) {
+  checkControllerSource(sc, external);
   if (!sc.control.enabled()) return std::nullopt;
-  return std::optional<control::ControlLoop>(std::in_place, sc.control, control::makeController(sc.control, sc.gait.frequency_hz),
-                                             sc.gait.frequency_hz, src);
+  return std::optional<control::ControlLoop>(std::in_place, sc.control, makeSceneController(sc, external), sc.gait.frequency_hz, src);
 }
 
 // The columns both records end with, from column c on: the joint rates and powers, the sensors'
@@ -228,7 +237,7 @@ struct RowSink {
 
 /// The theory stepping beside the reference: its own CSV, statistics and the online comparison.
 struct TheoryTrack {
-  TheoryTrack(const scene::Scene& sc, const std::string& out_dir)
+  TheoryTrack(const scene::Scene& sc, const std::string& out_dir, const ControllerFactory& controller)
       : scene(sc), sim_dt_s(sc.dt_s), sim(sc), stats(sc.settle_time_s, 1.0 / sc.gait.frequency_hz),
         comparison(sc.settle_time_s, jointNames(sc)), power_stats(sc.settle_time_s) {
     std::vector<std::string> columns(io::kPostureColumns.begin(), io::kPostureColumns.end());
@@ -241,7 +250,7 @@ struct TheoryTrack {
       sensors.emplace(sc.sensors, sc.gravity_W);
       sampleSensors();
     }
-    control = makeControlLoop(sc, sim.modulation());
+    control = makeControlLoop(sc, sim.modulation(), controller);
   }
 
   // The theory's controller on the theory's own sensors, after each step.
@@ -377,7 +386,7 @@ std::vector<std::string> theoryExtraColumns(const scene::Scene& sc) {
 }
 
 struct RunSession::Impl {
-  Impl(const scene::Scene& scene, bool with_theory, const std::string& stream_dir)
+  Impl(const scene::Scene& scene, bool with_theory, const std::string& stream_dir, const ControllerFactory& controller)
       : sc(scene), sim(scene), stats(scene.settle_time_s, 1.0 / scene.gait.frequency_hz), power_stats(scene.settle_time_s),
         steps(scene.numSteps()), every(scene.sampleEvery()) {
     std::vector<std::string> columns(io::kPostureColumns.begin(), io::kPostureColumns.end());
@@ -386,7 +395,7 @@ struct RunSession::Impl {
     csv = std::make_unique<RowSink>(columns, stream_dir, "reference.csv", "the reference's samples");
     row.resize(columns.size());
     theory_unsupported = with_theory ? theory::theoryUnsupported(sc) : "";
-    if (with_theory && theory_unsupported.empty()) theory = std::make_unique<TheoryTrack>(sc, stream_dir);
+    if (with_theory && theory_unsupported.empty()) theory = std::make_unique<TheoryTrack>(sc, stream_dir, controller);
     last = sim.posture(nullptr);
     if (sc.sensors.any()) {
       // At t = 0 no step has run, so no acceleration is known yet: the first reading takes the
@@ -395,7 +404,7 @@ struct RunSession::Impl {
       body = sim.bodyFrameState();
       sensors->sample(sim.time(), body.p_W, sensors::motionOverStep(body.R_WB, body.v_W, body.v_W, body.omega_W, body.omega_W, sc.dt_s));
     }
-    control = makeControlLoop(sc, sim.modulation());
+    control = makeControlLoop(sc, sim.modulation(), controller);
     const auto t0 = std::chrono::steady_clock::now();
     record();  // t = 0 (joint torques are zero until the first step has run)
     loop_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -571,8 +580,8 @@ struct RunSession::Impl {
   std::string summary_text;
 };
 
-RunSession::RunSession(const scene::Scene& scene, bool theory, const std::string& stream_dir)
-    : impl_(std::make_unique<Impl>(scene, theory, stream_dir)) {}
+RunSession::RunSession(const scene::Scene& scene, bool theory, const std::string& stream_dir, const ControllerFactory& controller)
+    : impl_(std::make_unique<Impl>(scene, theory, stream_dir, controller)) {}
 RunSession::~RunSession() = default;
 
 std::size_t RunSession::totalSteps() const { return impl_->steps; }
@@ -626,7 +635,7 @@ namespace {
 RunResult runTheoryAlone(const scene::Scene& sc, const RunOptions& opt, io::StagedRun& stage) {
   const std::string unsupported = theory::theoryUnsupported(sc);
   if (!unsupported.empty()) throw InputError(sc.path, "--no-reference", "the theory cannot run this scene alone: " + unsupported);
-  TheoryTrack theory(sc, stage.stagingDir());
+  TheoryTrack theory(sc, stage.stagingDir(), opt.controller);
   theory.compare = false;
   const io::PostureSample none;
   const Eigen::VectorXd no_tau;
@@ -690,7 +699,21 @@ RunResult runTheoryAlone(const scene::Scene& sc, const RunOptions& opt, io::Stag
 
 }  // namespace
 
+void checkControllerSource(const scene::Scene& sc, const ControllerFactory& controller) {
+  const bool external = sc.control.type == control::ControllerType::external;
+  if (external && !controller)
+    throw InputError(sc.path, "control.type",
+                     "is \"external\": the controller comes from the program running the scene (app::RunOptions::controller, "
+                     "see tools/examples/own_controller), and this one has none; expected none, heading_hold, pitch_hold or "
+                     "depth_hold");
+  if (!external && controller)
+    throw InputError(sc.path, "control.type",
+                     std::string("is \"") + control::controllerName(sc.control.type) +
+                         "\", but the program supplies a controller of its own (RunOptions::controller); expected \"external\"");
+}
+
 RunResult runScene(const scene::Scene& sc, const RunOptions& opt) {
+  checkControllerSource(sc, opt.controller);  // before the folder is touched
   // The files go to a staging folder inside the output folder and are published together at the
   // end, so the folder never shows half of this run beside half of the previous one.
   std::unique_ptr<io::StagedRun> own_stage;
@@ -704,7 +727,7 @@ RunResult runScene(const scene::Scene& sc, const RunOptions& opt) {
     if (own_stage) own_stage->publish();
     return r;
   }
-  RunSession session(sc, opt.theory, stage->stagingDir());
+  RunSession session(sc, opt.theory, stage->stagingDir(), opt.controller);
   Progress progress("castor run", opt.progress);
   while (!session.finished()) {
     session.advance(1024, opt.stop);

@@ -15,6 +15,7 @@ const char* controllerName(ControllerType t) {
     case ControllerType::heading_hold: return "heading_hold";
     case ControllerType::pitch_hold: return "pitch_hold";
     case ControllerType::depth_hold: return "depth_hold";
+    case ControllerType::external: return "external";
   }
   return "?";
 }
@@ -175,6 +176,7 @@ std::unique_ptr<Controller> makeController(const ControlSpec& spec, double f0_hz
     case ControllerType::heading_hold: return std::make_unique<HeadingHold>(spec, f0_hz);
     case ControllerType::pitch_hold: return std::make_unique<PitchHold>(spec, f0_hz);
     case ControllerType::depth_hold: return std::make_unique<DepthHold>(spec, f0_hz);
+    case ControllerType::external: return nullptr;  // the program running the scene supplies it
   }
   return nullptr;
 }

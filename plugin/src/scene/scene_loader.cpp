@@ -804,10 +804,11 @@ Scene parseScene(const std::string& toml_text, const std::string& source_name, c
   if (auto co = top.optionalTable("control")) {
     using control::ControllerType;
     control::ControlSpec& c = sc.control;
-    const std::string type = co->string("type", "none", {"none", "heading_hold", "pitch_hold", "depth_hold"});
+    const std::string type = co->string("type", "none", {"none", "heading_hold", "pitch_hold", "depth_hold", "external"});
     c.type = type == "heading_hold" ? ControllerType::heading_hold
              : type == "pitch_hold" ? ControllerType::pitch_hold
              : type == "depth_hold" ? ControllerType::depth_hold
+             : type == "external"   ? ControllerType::external
                                     : ControllerType::none;
     c.rate_hz = co->number("rate_hz", 100.0, Range::positive());
     if (c.rate_hz * sc.dt_s > 1.0 + 1e-9)
@@ -851,7 +852,8 @@ Scene parseScene(const std::string& toml_text, const std::string& source_name, c
     if (l.filter_hz * sc.dt_s > 0.05)
       co->fail("filter_hz", "is " + num(l.filter_hz) + " Hz: its filter is stepped at simulation.dt = " + num(sc.dt_s) +
                                 " s and needs 2 pi filter_hz dt < 0.3; expected at most " + num(0.05 / sc.dt_s) + " Hz");
-    if (c.enabled() && !c.ideal_sensors) {
+    // An external controller reads whichever sensors the scene mounts (absent ones are empty).
+    if (c.enabled() && c.type != ControllerType::external && !c.ideal_sensors) {
       if (depth && !sc.sensors.depth)
         co->fail("type", "is \"depth_hold\", which reads the depth sensor, but the scene mounts none; add [sensors.depth] or "
                          "set control.ideal_sensors = true");

@@ -10,8 +10,11 @@
 // the comparison table for the command line to print.
 
 #include <atomic>
+#include <functional>
+#include <memory>
 #include <string>
 
+#include "castor/control/controller.hpp"
 #include "castor/scene/scene.hpp"
 
 namespace castor::io {
@@ -19,6 +22,12 @@ class StagedRun;
 }
 
 namespace castor::app {
+
+/// Makes the controller of a scene whose [control] type is "external". Called once for each
+/// simulator (the reference and the theory each run their own instance on their own sensors, so
+/// the two still compare like with like); the scene's [control] table still sets the rate, the
+/// readings (ideal_sensors) and the modulation's bounds and slew rates.
+using ControllerFactory = std::function<std::unique_ptr<control::Controller>(const scene::Scene&)>;
 
 struct RunOptions {
   std::string out_dir = "out";
@@ -30,6 +39,8 @@ struct RunOptions {
   /// and publishes itself.
   io::StagedRun* staged = nullptr;
   bool reference = true;                      // false: the theory alone, no reference.csv (--no-reference)
+  /// Required when the scene's control.type is "external", refused otherwise.
+  ControllerFactory controller;
 };
 
 enum class RunStatus { completed, diverged, interrupted };
@@ -43,6 +54,11 @@ struct RunResult {
   std::string posture_table;     // the reference's p-p, peak and mean angles and speeds
   std::string theory_message;    // why the theory stopped early, if it did
 };
+
+/// InputError naming control.type unless the scene's [control] type is "external" exactly when the
+/// program supplies a controller. runScene and RunSession check it; a caller that prepares the
+/// run folder first checks it before.
+void checkControllerSource(const scene::Scene& scene, const ControllerFactory& controller);
 
 /// Throws InputError if the output folder cannot be created (std::runtime_error if writing fails).
 RunResult runScene(const scene::Scene& scene, const RunOptions& options);

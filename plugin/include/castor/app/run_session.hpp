@@ -37,8 +37,8 @@ class RunSession {
  public:
   /// The scene must outlive the session. stream_dir: a prepared folder the rows are streamed to
   /// as reference.csv and theory.csv; "" keeps them in memory for write(). The t = 0 row is
-  /// recorded here.
-  RunSession(const scene::Scene& scene, bool theory, const std::string& stream_dir);
+  /// recorded here. controller: as RunOptions::controller.
+  RunSession(const scene::Scene& scene, bool theory, const std::string& stream_dir, const ControllerFactory& controller = {});
   ~RunSession();
   RunSession(const RunSession&) = delete;
   RunSession& operator=(const RunSession&) = delete;

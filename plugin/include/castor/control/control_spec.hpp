@@ -8,7 +8,9 @@
 
 namespace castor::control {
 
-enum class ControllerType { none, heading_hold, pitch_hold, depth_hold };
+/// external: a controller supplied by the program that runs the scene (app::RunOptions::controller),
+/// such as tools/examples/own_controller; castor run alone cannot run it.
+enum class ControllerType { none, heading_hold, pitch_hold, depth_hold, external };
 
 /// A PID's gains and limits, in the controller's own units (error in rad or m, output in the
 /// channel it drives: amplitude scale difference or hip bias, rad).

@@ -64,7 +64,7 @@ class MovingAverage {
   double sum_ = 0.0;
 };
 
-/// The controller the spec names; null for type none.
+/// The controller the spec names; null for type none and external.
 std::unique_ptr<Controller> makeController(const ControlSpec& spec, double gait_frequency_hz);
 
 /// Runs a controller beside one simulator: after each step, steps the modulation's filter, calls
