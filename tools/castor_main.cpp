@@ -354,7 +354,7 @@ int main(int argc, char** argv) {
   run->add_flag("--no-reference", no_reference, "run the theory only: no reference.csv, no comparison");
   bool figures = false;
   run->add_flag("--figures", figures,
-                "write the run's figures (posture.png, posture_error.png, joint_torques.png, sensors.png) with tools/plot_run.py");
+                "write the run's figures (posture.png, posture_error.png, joint_torques.png, sensors.png, commands.png) with tools/plot_run.py");
   VideoRequest video;
   run->add_flag("--video", video.enabled, "render the run to RUN_DIR/video.mp4 when it is done ([render] in the scene)");
   run->add_option("--camera", video.camera, "with --video: follow, side, top or fixed (default: the scene's [render] camera)");

@@ -11,6 +11,10 @@ disturbance"): per run, after t >= --from,
   CoT      the reference's cost of transport after the settle time (summary.json)
 
     /usr/bin/python3 tools/disturbance_metrics.py --from 10 out/cross_open out/cross_heading
+
+With --plot FILE it also draws the runs' posture on the same axes, one colour per run: the
+heading and the pitch (each averaged over the last gait period, the raw pitch faint behind it),
+the lateral drift and the depth against time, the disturbance's start marked.
 """
 import argparse
 import csv
@@ -58,11 +62,44 @@ def metrics(run, t_from, f_hz):
     }
 
 
+def plot(runs, t_from, f_hz, out, title):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    colours = ["#555555", "#d7191c", "#2c7bb6", "#1a9641", "#7b3294"]
+    fig, axes = plt.subplots(4, 1, sharex=True, figsize=(10, 9))
+    for k, r in enumerate(runs):
+        d = load(r)
+        t, c = d["t"], colours[k % len(colours)]
+        label = os.path.basename(r.rstrip("/"))
+        axes[0].plot(t, np.degrees(period_mean(t, np.unwrap(d["yaw"]), 1.0 / f_hz)), color=c, label=label)
+        axes[1].plot(t, np.degrees(d["pitch"]), color=c, linewidth=0.5, alpha=0.35)
+        axes[1].plot(t, np.degrees(period_mean(t, d["pitch"], 1.0 / f_hz)), color=c)
+        axes[2].plot(t, d["y"] - d["y"][0], color=c)
+        axes[3].plot(t, -(d["z"] - d["z"][0]), color=c)
+    labels = ["heading, mean over\nthe last period (deg)", "pitch (deg): raw (faint),\nmean over the last period",
+              "lateral drift y (m)", "depth change (m)"]
+    for ax, lab in zip(axes, labels):
+        ax.axvline(t_from, color="0.4", linestyle=":", linewidth=0.9)
+        ax.set_ylabel(lab, fontsize=9)
+        ax.grid(True, alpha=0.3)
+    axes[3].invert_yaxis()  # deeper is down
+    axes[3].set_xlabel("Time (s)")
+    axes[0].legend(fontsize=8, loc="best")
+    fig.suptitle(title or "posture under the disturbance (reference), from t = %g s (dotted)" % t_from)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    print("wrote " + out)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("runs", nargs="+")
     p.add_argument("--from", dest="t_from", type=float, required=True, help="disturbance start, s")
     p.add_argument("--frequency", type=float, default=1.0, help="gait frequency, Hz")
+    p.add_argument("--plot", help="also draw the runs' posture on the same axes into this PNG file")
+    p.add_argument("--title", help="the figure's title (with --plot)")
     a = p.parse_args()
     keys = ["heading_rms_deg", "heading_max_deg", "pitch_rms_deg", "pitch_max_deg", "pitch_raw_max_deg", "drift_y_m",
             "depth_change_m", "depth_max_m", "cot"]
@@ -72,6 +109,8 @@ def main():
         m = metrics(r, a.t_from, a.frequency)
         print("| " + os.path.basename(r.rstrip("/")) + " | " + " | ".join(
             "%.3f" % m[k] if m[k] is not None else "-" for k in keys) + " |")
+    if a.plot:
+        plot(a.runs, a.t_from, a.frequency, a.plot, a.title)
 
 
 if __name__ == "__main__":

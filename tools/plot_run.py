@@ -14,6 +14,9 @@ and writes
                        the last three gait cycles (the periodic state)
     sensors.png        the scene's sensors against time (when reference.csv has their columns):
                        gyro, accelerometer (sensor axes) and depth, reference and theory
+    commands.png       when a controller ran (cmd_* columns): each channel of the gait
+                       modulation it commanded against time (bounded, before the slew limit and
+                       filter), reference and theory, with the stroke's posture under it
 
 Like castor itself, it holds the folder's lock (flock on RUN_DIR/.castor.lock) while it works,
 refuses a folder whose files do not match the record in summary.json (a folder that mixes two
@@ -85,7 +88,7 @@ def digest(path):
 def is_run_output(name):
     """The names castor writes into a run folder (castor::io::isRunOutputName)."""
     return (name in ("reference.csv", "theory.csv", "video.mp4", "posture.png", "posture_error.png", "joint_torques.png",
-                     "sensors.png")
+                     "sensors.png", "commands.png")
             or (name.startswith("video_t") and name.endswith("s.png")))
 
 
@@ -351,6 +354,78 @@ def plot_sensors(run_dir, ref, th, summary):
     return out
 
 
+COMMAND_PANELS = [
+    # (columns, label, unit, scale): what each channel of the gait modulation asked for.
+    (("cmd_amplitude_left", "cmd_amplitude_right"), "amplitude scale", "\u2013", 1.0),
+    (("cmd_hip_bias_left_rad", "cmd_hip_bias_right_rad"), "hip offset bias", "deg", 180.0 / np.pi),
+    (("cmd_phase_offset_rad",), "legs' phase offset", "deg", 180.0 / np.pi),
+    (("cmd_frequency_hz",), "stroke frequency", "Hz", 1.0),
+]
+LEG_COLOURS = {"left": "#1a9641", "right": "#d7191c"}
+POSTURE_COLOURS = ("#7b3294", "#e66101", "#2c7bb6")  # roll, pitch, yaw: apart from the legs' colours
+
+
+def has_commands(ref):
+    return "cmd_frequency_hz" in ref
+
+
+def plot_commands(run_dir, ref, th, summary):
+    """The controller's commands against time, and the period-averaged posture they act on."""
+    from matplotlib.lines import Line2D
+    _, title = gait_title(summary)
+    scene = summary.get("scene", {})
+    control = scene.get("control", {}) if isinstance(scene, dict) else {}
+    kind = control.get("type", "controller") if isinstance(control, dict) else "controller"
+    fig, axes = plt.subplots(len(COMMAND_PANELS) + 1, 1, sharex=True, figsize=(10, 2.0 * len(COMMAND_PANELS) + 3.2))
+    settle_s = summary.get("settle_time_s", 10.0)
+    for ax, (cols, label, unit, scale) in zip(axes, COMMAND_PANELS):
+        for col in cols:
+            side = "left" if "_left" in col else "right" if "_right" in col else None
+            colour = LEG_COLOURS.get(side, "#1f5fa8")
+            ax.step(ref["t"], ref[col] * scale, where="post", color=colour, linewidth=1.1)
+            if th is not None and col in th:
+                ax.step(th["t"], th[col] * scale, where="post", color=colour, linewidth=1.1, linestyle="--", alpha=0.8)
+        settle_line(ax, settle_s)
+        ax.set_ylabel(f"{label} ({unit})", fontsize=9)
+        ax.grid(True, alpha=0.3)
+    # The posture the commands act on, averaged over the last gait period (the stroke's own
+    # swing averages out; what is left is what a controller corrects).
+    ax = axes[-1]
+    period_s = 1.0 / float(scene.get("gait", {}).get("frequency", 1.0)) if isinstance(scene, dict) else 1.0
+    for (key, name), colour in zip(ANGLES, POSTURE_COLOURS):
+        for data, style in ((ref, "-"), (th, "--")):
+            if data is None:
+                continue
+            angle = np.unwrap(data[key]) if key == "yaw" else data[key]
+            ax.plot(data["t"], np.degrees(period_mean(data["t"], angle, period_s)), color=colour, linestyle=style,
+                    linewidth=1.0)
+    settle_line(ax, settle_s)
+    ax.set_ylabel("posture, mean over\nthe last period (deg)", fontsize=9)
+    ax.grid(True, alpha=0.3)
+    axes[-1].set_xlabel("Time (s)")
+    handles = [Line2D([], [], color="0.2", linewidth=1.1, label="reference (Bullet multibody)")]
+    if th is not None:
+        handles.append(Line2D([], [], color="0.2", linewidth=1.1, linestyle="--", label="theory (posture model)"))
+    handles += [Line2D([], [], color=LEG_COLOURS[s], linewidth=2, label=f"{s} leg") for s in ("left", "right")]
+    handles += [Line2D([], [], color=c, linewidth=2, label=n) for (_, n), c in zip(ANGLES, POSTURE_COLOURS)]
+    fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8)
+    fig.suptitle(f"{title}: {kind} commands (bounded; the gait follows them slew-limited and filtered)")
+    fig.tight_layout(rect=(0, 0.04, 1, 1))
+    out = os.path.join(run_dir, "commands.png")
+    save_figure(fig, out)
+    plt.close(fig)
+    return out
+
+
+def period_mean(t, x, period_s):
+    """Mean of x over the last period_s at each sample (fewer samples at the start)."""
+    c = np.concatenate(([0.0], np.cumsum(x)))
+    n = max(1, int(round(period_s / (t[1] - t[0])))) if len(t) > 1 else 1
+    i = np.arange(1, len(x) + 1)
+    lo = np.maximum(0, i - n)
+    return (c[i] - c[lo]) / (i - lo)
+
+
 def plot_run(run_dir):
     if not os.path.isdir(run_dir):
         raise RunFolderError("the run folder does not exist")
@@ -374,6 +449,8 @@ def plot_run(run_dir):
         written.append(plot_torques(run_dir, ref, th, summary))
         if has_sensors(ref):
             written.append(plot_sensors(run_dir, ref, th, summary))
+        if has_commands(ref):
+            written.append(plot_commands(run_dir, ref, th, summary))
         record_files(run_dir, [os.path.basename(p) for p in written])
     finally:
         os.close(lock)

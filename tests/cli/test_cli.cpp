@@ -52,16 +52,18 @@ TEST(Cli, RunWritesDataAndSummary) {
 TEST(Cli, FiguresAreWrittenIntoTheRunAndRecordedInItsSummary) {
   const std::string out = tmp("castor_cli_figures");
   fs::remove_all(out);
-  const Result r = castor("run " + kScene + " --out " + out + " --figures --set simulation.duration=2 --set analysis.settle_time=1");
+  // With a controller, so that its commands are drawn too.
+  const Result r = castor("run " + kScene + " --out " + out +
+                          " --figures --set simulation.duration=2 --set analysis.settle_time=1 --set control.type=heading_hold");
   ASSERT_EQ(r.status, 0) << r.output;
-  for (const char* f : {"posture.png", "posture_error.png", "joint_torques.png", "sensors.png"}) {
+  for (const char* f : {"posture.png", "posture_error.png", "joint_torques.png", "sensors.png", "commands.png"}) {
     EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
     EXPECT_GT(fs::exists(out + "/" + f) ? fs::file_size(out + "/" + f) : 0u, 10000u) << f;  // a drawn figure
   }
   // Published with the run, so the folder checks as one run with its figures (and its two CSVs).
   const Result check = castor("check " + out);
   EXPECT_EQ(check.status, 0) << check.output;
-  EXPECT_NE(check.output.find("6 files match"), std::string::npos) << check.output;
+  EXPECT_NE(check.output.find("7 files match"), std::string::npos) << check.output;
   // The theory alone draws no reference: refused before anything runs.
   const Result theory_only = castor("run " + kScene + " --out " + out + "_t --figures --no-reference");
   EXPECT_EQ(theory_only.status, 2) << theory_only.output;

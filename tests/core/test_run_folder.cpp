@@ -160,7 +160,8 @@ TEST(RunFolder, RecordingAddedFilesKeepsTheFolderConsistent) {
   EXPECT_EQ(c.verdict, Verdict::consistent);
   EXPECT_EQ(c.files_matching, 2u);
   EXPECT_TRUE(io::isRunOutputName("posture.png"));
-  EXPECT_TRUE(io::isRunOutputName("sensors.png"));  // plot_run.py's sensor traces
+  EXPECT_TRUE(io::isRunOutputName("sensors.png"));   // plot_run.py's sensor traces
+  EXPECT_TRUE(io::isRunOutputName("commands.png"));  // and its controller commands
   EXPECT_TRUE(io::isRunOutputName("theory.csv"));
   EXPECT_FALSE(io::isRunOutputName("notes.csv"));
   EXPECT_TRUE(io::isRunOutputName("video_t12.50s.png"));

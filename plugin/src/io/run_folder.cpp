@@ -124,7 +124,7 @@ const std::string& ensureFolder(const std::string& dir) {
 // with --out DIR/clip.mp4) are known by the summary's record.
 bool isRunOutputName(const std::string& n) {
   static const char* kNames[] = {"reference.csv", "theory.csv", "video.mp4", "posture.png", "posture_error.png", "joint_torques.png",
-                                 "sensors.png"};
+                                 "sensors.png", "commands.png"};
   for (const char* k : kNames)
     if (n == k) return true;
   return n.rfind("video_t", 0) == 0 && endsWith(n, "s.png");  // stills of video.mp4: video_t12.50s.png

@@ -32,7 +32,8 @@
 namespace castor::io {
 
 /// Names castor writes into a run folder: reference.csv, theory.csv, video.mp4, its stills
-/// video_t<T>s.png, and the figures posture.png, posture_error.png, joint_torques.png. In a
+/// video_t<T>s.png, and the figures posture.png, posture_error.png, joint_torques.png,
+/// sensors.png and commands.png. In a
 /// checked folder each must be one the summary records; a new run removes the previous run's.
 bool isRunOutputName(const std::string& file_name);
 
