@@ -30,15 +30,16 @@ if(TARGET castor_render)
   target_link_libraries(castor_bench PRIVATE castor::render castor::app)
 endif()
 
-# The benchmarks compare like with like only if the lean step equals Bullet's own: checked here.
+# The benchmarks' own robot variants and MuJoCo twin are checked here (the lean step's equality
+# with Bullet's own, which the benchmarks rely on, is tests/reference/test_multibody_stepper.cpp).
 if(CASTOR_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  add_executable(castor_bench_tests multibody_stepper_test.cpp robot_variants_test.cpp robot_variants.cpp bullet_world.cpp)
+  add_executable(castor_bench_tests test_robot_variants.cpp robot_variants.cpp bullet_world.cpp)
   target_link_libraries(castor_bench_tests PRIVATE castor::bullet GTest::gtest GTest::gtest_main)
   target_compile_definitions(castor_bench_tests PRIVATE CASTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
-    target_sources(castor_bench_tests PRIVATE mujoco_swimmer.cpp mujoco_swimmer_test.cpp)
+    target_sources(castor_bench_tests PRIVATE mujoco_swimmer.cpp test_mujoco_swimmer.cpp)
     target_include_directories(castor_bench_tests SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
     target_link_libraries(castor_bench_tests PRIVATE ${MUJOCO_LIBRARY})
   endif()

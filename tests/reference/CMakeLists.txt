@@ -11,4 +11,8 @@ castor_add_test(castor_reference_tests
     test_sensors_run.cpp
     test_joint_drive.cpp
     test_control_run.cpp
+    test_multibody_stepper.cpp
+    # The worlds of several robots, with and without the fluid, that the benchmarks step too.
+    ${PROJECT_SOURCE_DIR}/benchmarks/bullet_world.cpp
   LIBS castor::app)
+target_include_directories(castor_reference_tests PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)

@@ -1,7 +1,7 @@
 // Tests plugin/src/reference/multibody_stepper.cpp: the lean step is stepSimulation without the
 // work a multibody-only world does not need, so the two must give bit-identical trajectories.
-// (Kept beside the benchmarks it makes comparable; BM_ReferenceStep_StepSimulation measures
-// what it saves.)
+// (The worlds are the benchmarks' (benchmarks/bullet_world.hpp), which this makes comparable;
+// BM_ReferenceStep_StepSimulation measures what the lean step saves.)
 
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>

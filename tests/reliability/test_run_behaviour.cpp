@@ -256,7 +256,7 @@ TEST(InterruptIgnored, InheritedIgnoredSigintIsRespectedSigtermStillStops) {
 
 // A run that is killed outright (no chance to clean up) leaves no file of its own under a final
 // name, and the previous run's files are still there, whole and unchanged (the run writes into
-// its staging folder; run_folder_test.cpp has what castor check and the next run make of it).
+// its staging folder; test_run_folder.cpp has what castor check and the next run make of it).
 TEST(WriteThenRename, KilledRunLeavesNoFileUnderAFinalName) {
   const fs::path out = freshDir("sigkill");
   ASSERT_EQ(runChild(castorRun("alternate.toml", out, {"simulation.duration=0.5", "analysis.settle_time=0"}), "", 300.0).exit_status, 0);
