@@ -213,7 +213,15 @@ include(CMakePackageConfigHelpers)
 install(TARGETS ${CASTOR_EXPORTED_TARGETS} EXPORT castorTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/castor DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+include(public_headers.cmake)
+set(castor_installed_headers ${CASTOR_PUBLIC_HEADERS})
+if(CASTOR_BUILD_RENDER)
+  list(APPEND castor_installed_headers ${CASTOR_PUBLIC_RENDER_HEADERS})
+endif()
+foreach(header ${castor_installed_headers})
+  get_filename_component(header_dir ${header} DIRECTORY)
+  install(FILES include/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${header_dir})
+endforeach()
 install(EXPORT castorTargets NAMESPACE castor:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/castor)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/castorConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/castorConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/castor)

@@ -24,6 +24,37 @@ if(rc)
   message(FATAL_ERROR "the example built against the installed castor failed (${rc})")
 endif()
 
+# Only the public API is installed (plugin/public_headers.cmake), and it stands on its own: one
+# file including every installed header compiles against the installed tree alone.
+if(EXISTS ${WORK_DIR}/prefix/include/castor/app/sweep_runner.hpp)
+  message(FATAL_ERROR "an internal header (castor/app/sweep_runner.hpp) was installed")
+endif()
+file(GLOB_RECURSE installed_headers RELATIVE ${WORK_DIR}/prefix/include ${WORK_DIR}/prefix/include/castor/*.hpp)
+list(LENGTH installed_headers n_headers)
+if(n_headers LESS 40)
+  message(FATAL_ERROR "only ${n_headers} headers were installed under ${WORK_DIR}/prefix/include/castor")
+endif()
+set(all_headers "")
+foreach(h ${installed_headers})
+  string(APPEND all_headers "#include \"${h}\"\n")
+endforeach()
+file(WRITE ${WORK_DIR}/headers/all_headers.cpp "${all_headers}int main() { return 0; }\n")
+file(WRITE ${WORK_DIR}/headers/CMakeLists.txt
+  "cmake_minimum_required(VERSION 3.22)\nproject(all_headers CXX)\nset(CMAKE_CXX_STANDARD 17)\nfind_package(castor REQUIRED)\n"
+  "add_executable(all_headers all_headers.cpp)\ntarget_link_libraries(all_headers PRIVATE castor::app)\n"
+  "if(TARGET castor::render)\n  target_link_libraries(all_headers PRIVATE castor::render)\nendif()\n")
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${WORK_DIR}/headers -B ${WORK_DIR}/headers/build
+                        -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc)
+  execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/headers/build RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+endif()
+if(rc)
+  message(FATAL_ERROR "the ${n_headers} installed headers do not compile on their own (a header they include is not "
+                      "installed? plugin/public_headers.cmake):\n${out}\n${err}")
+endif()
+message(STATUS "${n_headers} installed headers compile against the installed tree")
+
 # The controller of one's own (tools/examples/own_controller), against the same installed package:
 # it must turn the robot onto the commanded heading (the run is shortened: turn at 4 s of 20).
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tools/examples/own_controller -B ${WORK_DIR}/controller_build
