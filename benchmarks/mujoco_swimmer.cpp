@@ -44,8 +44,8 @@ void emitBody(std::ostringstream& xml, const robot::RobotModel& model, int link,
   for (std::size_t j = 0; j < model.joints.size(); ++j) {
     const robot::Joint& joint = model.joints[j];
     if (joint.parent_link != link) continue;
-    const Vec3 p = joint.origin_P.translation();
-    const Quat q(joint.origin_P.linear());
+    const Vec3 p = joint.T_LpJ.translation();
+    const Quat q(joint.T_LpJ.linear());
     const robot::Link& child = model.links[static_cast<std::size_t>(joint.child_link)];
     xml << pad << "  <body name=\"" << child.name << "\" pos=\"" << numbers({p.x(), p.y(), p.z()}) << "\" quat=\""
         << numbers({q.w(), q.x(), q.y(), q.z()}) << "\">\n";

@@ -79,10 +79,10 @@ scene::Scene withLinksPerHindLeg(const scene::Scene& base, int links_per_leg) {
     const robot::Link& calf = old.links[old.joints[knee].child_link];
     const scene::LinkBuoyancy& b_thigh = base.link_buoyancy[static_cast<std::size_t>(old.joints[hip].child_link)];
     const scene::LinkBuoyancy& b_calf = base.link_buoyancy[static_cast<std::size_t>(old.joints[knee].child_link)];
-    const Vec3 p_knee = old.joints[knee].origin_P.translation(), p_ankle = old.joints[ankle].origin_P.translation();
+    const Vec3 p_knee = old.joints[knee].T_LpJ.translation(), p_ankle = old.joints[ankle].T_LpJ.translation();
     const double l_thigh = p_knee.norm(), l_calf = p_ankle.norm();
     const Vec3 d = p_knee / l_thigh;  // along the leg, in the thigh's (and calf's) frame
-    if (!isPureTranslation(old.joints[knee].origin_P) || !p_ankle.normalized().isApprox(d, 1e-9))
+    if (!isPureTranslation(old.joints[knee].T_LpJ) || !p_ankle.normalized().isApprox(d, 1e-9))
       throw std::invalid_argument("withLinksPerHindLeg: the thigh and calf of '" + old.links[static_cast<std::size_t>(foot_link)].name +
                                   "' are not along one straight line");
 
@@ -102,8 +102,8 @@ scene::Scene withLinksPerHindLeg(const scene::Scene& base, int links_per_leg) {
       gait::JointMotion motion = base.joint_motions[s == 0 ? hip : knee];
       if (s > 0) {
         if (n > 3) joint.name += "_" + std::to_string(s);
-        joint.origin_P = robot::Pose::Identity();
-        joint.origin_P.translation() = l * d;
+        joint.T_LpJ = robot::Pose::Identity();
+        joint.T_LpJ.translation() = l * d;
         motion.offset_rad /= (n - 2);
         motion.amplitude_rad /= (n - 2);
       }
@@ -122,7 +122,7 @@ scene::Scene withLinksPerHindLeg(const scene::Scene& base, int links_per_leg) {
       }
     }
     robot::Joint aj = old.joints[ankle];
-    aj.origin_P.translation() = l * d;
+    aj.T_LpJ.translation() = l * d;
     aj.parent_link = parent;
     new_link[static_cast<std::size_t>(foot_link)] = add(old.links[static_cast<std::size_t>(foot_link)], aj, base.joint_motions[ankle],
                                                         base.link_buoyancy[static_cast<std::size_t>(foot_link)]);

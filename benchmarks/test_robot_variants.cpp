@@ -22,7 +22,7 @@ double totalVolume(const scene::Scene& sc) {
 double legLength(const scene::Scene& sc, int foot) {
   double l = 0.0;
   const std::vector<int> chain = sc.robot.chainTo(sc.feet[static_cast<std::size_t>(foot)].link);
-  for (std::size_t k = 1; k < chain.size(); ++k) l += sc.robot.joints[static_cast<std::size_t>(chain[k])].origin_P.translation().norm();
+  for (std::size_t k = 1; k < chain.size(); ++k) l += sc.robot.joints[static_cast<std::size_t>(chain[k])].T_LpJ.translation().norm();
   return l;
 }
 

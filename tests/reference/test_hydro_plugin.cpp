@@ -86,7 +86,7 @@ TEST(BulletRobot, LinkVelocitiesAgreeWithNewtonEulerKinematics) {
     EXPECT_TRUE(states[i].p_W.isApprox(k.p_com_W, 1e-12)) << sc.robot.links[i].name;
     EXPECT_TRUE(states[i].v_W.isApprox(k.v_com_W, 1e-12)) << sc.robot.links[i].name;
     EXPECT_TRUE(states[i].omega_W.isApprox(k.omega_W, 1e-12)) << sc.robot.links[i].name;
-    const Mat3 R_WL = states[i].R_W_P * robot.T_LP(static_cast<int>(i)).linear().transpose();
+    const Mat3 R_WL = states[i].R_WP * robot.T_LP(static_cast<int>(i)).linear().transpose();
     EXPECT_TRUE(R_WL.isApprox(k.T_W.linear(), 1e-12)) << sc.robot.links[i].name;
   }
 }
@@ -107,7 +107,7 @@ TEST(BulletRobot, CurrentLinkStatesFollowEveryChangeOfBulletsState) {
     const std::vector<LinkState>& cur = robot.currentLinkStates();
     ASSERT_EQ(cur.size(), fresh.size());
     for (std::size_t i = 0; i < fresh.size(); ++i) {
-      EXPECT_TRUE(cur[i].R_W_P == fresh[i].R_W_P && cur[i].p_W == fresh[i].p_W && cur[i].v_W == fresh[i].v_W &&
+      EXPECT_TRUE(cur[i].R_WP == fresh[i].R_WP && cur[i].p_W == fresh[i].p_W && cur[i].v_W == fresh[i].v_W &&
                   cur[i].omega_W == fresh[i].omega_W)
           << sc.robot.links[i].name << " after " << after;
     }
@@ -168,7 +168,7 @@ TEST(BulletRobot, NewtonEulerOnBulletsLinkStatesGivesTheTorquesOfTheJointPositio
   const std::vector<LinkState>& states = robot.currentLinkStates();
   std::vector<dynamics::LinkMotion> motion(states.size());
   for (std::size_t i = 0; i < states.size(); ++i) {
-    motion[i].R_W_L = states[i].R_W_P * robot.T_LP(static_cast<int>(i)).linear().transpose();
+    motion[i].R_WL = states[i].R_WP * robot.T_LP(static_cast<int>(i)).linear().transpose();
     motion[i].p_com_W = states[i].p_W;
     motion[i].v_com_W = states[i].v_W;
     motion[i].omega_W = states[i].omega_W;

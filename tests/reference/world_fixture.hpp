@@ -34,7 +34,7 @@ inline Mechanics mechanics(reference::ReferenceSimulation& sim) {
   Mechanics m;
   for (std::size_t i = 0; i < states.size(); ++i) {
     const robot::Inertial& in = robot.model().links[i].inertial;
-    const Mat3 R_WL = states[i].R_W_P * robot.T_LP(static_cast<int>(i)).linear().transpose();
+    const Mat3 R_WL = states[i].R_WP * robot.T_LP(static_cast<int>(i)).linear().transpose();
     const Mat3 I_W = R_WL * in.inertia_com_L * R_WL.transpose();
     const Vec3& v = states[i].v_W;
     const Vec3& w = states[i].omega_W;

@@ -24,13 +24,13 @@ robot::Link link(const std::string& name, double mass, const Vec3& com_L, const 
   return l;
 }
 
-robot::Joint joint(int parent, int child, const Pose& origin_P, const Vec3& axis) {
+robot::Joint joint(int parent, int child, const Pose& T_LpJ, const Vec3& axis) {
   robot::Joint j;
   j.name = "j" + std::to_string(child - 1);
   j.continuous = true;
   j.parent_link = parent;
   j.child_link = child;
-  j.origin_P = origin_P;
+  j.T_LpJ = T_LpJ;
   j.axis_J = axis.normalized();
   return j;
 }

@@ -43,7 +43,7 @@ Momentum limbMomentum(const scene::Scene& sc, reference::BulletRobot& robot, con
   Momentum m;
   for (std::size_t i = 1; i < s.size(); ++i) {
     const robot::Inertial& in = sc.robot.links[i].inertial;
-    const Mat3 R_WL = s[i].R_W_P * robot.T_LP(static_cast<int>(i)).linear().transpose();
+    const Mat3 R_WL = s[i].R_WP * robot.T_LP(static_cast<int>(i)).linear().transpose();
     const Mat3 I_W = R_WL * in.inertia_com_L * R_WL.transpose();
     m.P += in.mass_kg * s[i].v_W;
     m.H_O += (s[i].p_W - O).cross(in.mass_kg * s[i].v_W) + I_W * s[i].omega_W;

@@ -80,8 +80,8 @@ void NewtonEuler::accelerations(const std::vector<LinkMotion>& motion, const Eig
   // link frame origin (URDF).
   auto place = [&](std::size_t li, LinkKinematics& k) {
     const LinkMotion& m = motion[li];
-    const Vec3 r_oc = m.R_W_L * model_.links[li].inertial.com_L;
-    k.T_W.linear() = m.R_W_L;
+    const Vec3 r_oc = m.R_WL * model_.links[li].inertial.com_L;
+    k.T_W.linear() = m.R_WL;
     k.T_W.translation() = m.p_com_W - r_oc;
     k.p_com_W = m.p_com_W;
     k.v_com_W = m.v_com_W;

@@ -55,12 +55,12 @@ BulletRobot::BulletRobot(const robot::RobotModel& model, bool fixed_base, const 
   for (int j = 0; j < num_links; ++j) {
     const robot::Joint& joint = model_.joints[static_cast<std::size_t>(j)];
     const auto p = static_cast<std::size_t>(joint.parent_link), c = static_cast<std::size_t>(joint.child_link);
-    const Pose T_Pp_J = T_LP_[p].inverse() * joint.origin_P;  // joint frame in the parent's principal frame
+    const Pose T_PpJ = T_LP_[p].inverse() * joint.T_LpJ;  // joint frame in the parent's principal frame
     const Pose& T_J_Pc = T_LP_[c];                             // child principal frame in the joint frame
-    const Mat3 R_Pp_Pc = T_Pp_J.linear() * T_J_Pc.linear();
+    const Mat3 R_Pp_Pc = T_PpJ.linear() * T_J_Pc.linear();
     mb_->setupRevolute(j, model_.links[c].inertial.mass_kg, bt::toBt(I_P[c]), bulletIndex(joint.parent_link),
                        bt::toBtQuat(R_Pp_Pc.transpose()), bt::toBt(T_J_Pc.linear().transpose() * joint.axis_J),
-                       bt::toBt(T_Pp_J.translation()), bt::toBt(T_J_Pc.linear().transpose() * T_J_Pc.translation()),
+                       bt::toBt(T_PpJ.translation()), bt::toBt(T_J_Pc.linear().transpose() * T_J_Pc.translation()),
                        /*disableParentCollision=*/true);
   }
   mb_->finalizeMultiDof();
@@ -84,8 +84,8 @@ void BulletRobot::linkStates(std::vector<LinkState>& out) const {
   const std::size_t n = model_.links.size();
   out.resize(n);
   LinkState& base = out[0];
-  // Bullet keeps world-to-link rotations: R_W_P is their transpose.
-  base.R_W_P = bt::toEigen(mb_->getWorldToBaseRot()).toRotationMatrix().transpose();
+  // Bullet keeps world-to-link rotations: R_WP is their transpose.
+  base.R_WP = bt::toEigen(mb_->getWorldToBaseRot()).toRotationMatrix().transpose();
   base.p_W = bt::toEigen(mb_->getBasePos());
   base.v_W = bt::toEigen(mb_->getBaseVel());
   base.omega_W = bt::toEigen(mb_->getBaseOmega());
@@ -95,15 +95,15 @@ void BulletRobot::linkStates(std::vector<LinkState>& out) const {
     const btMultibodyLink& link = mb_->getLink(j);
     const LinkState& p = out[static_cast<std::size_t>(link.m_parent + 1)];
     LinkState& c = out[static_cast<std::size_t>(j + 1)];
-    // m_cachedRotParentToThis maps parent coordinates to this link's (R_c_p): R_W_c = R_W_p R_c_p^T.
-    const Mat3 R_c_p = bt::toEigen(link.m_cachedRotParentToThis).toRotationMatrix();
-    c.R_W_P.noalias() = p.R_W_P * R_c_p.transpose();
+    // m_cachedRotParentToThis maps parent coordinates to this link's (R_PcPp): R_WPc = R_WPp R_PcPp^T.
+    const Mat3 R_PcPp = bt::toEigen(link.m_cachedRotParentToThis).toRotationMatrix();
+    c.R_WP.noalias() = p.R_WP * R_PcPp.transpose();
     // Three link-frame vectors to world in one product: parent's centre of mass -> this one, the
     // joint axis, and (Bullet's axisBottom of a revolute joint, axis x (pivot -> centre of mass))
     // the centre of mass's velocity per unit joint rate.
     Mat3 local;
     local << bt::toEigen(link.m_cachedRVector), bt::toEigen(link.getAxisTop(0)), bt::toEigen(link.getAxisBottom(0));
-    const Mat3 world = c.R_W_P.lazyProduct(local);
+    const Mat3 world = c.R_WP.lazyProduct(local);
     const double qd = qd_all[link.m_dofOffset];
     c.p_W = p.p_W + world.col(0);
     c.omega_W = p.omega_W + qd * world.col(1);

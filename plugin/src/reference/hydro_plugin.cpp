@@ -41,7 +41,7 @@ HydroPlugin::HydroPlugin(BulletRobot& robot, HydroConfig config)
   if (!cfg_.foot_masses.empty()) {
     if (!cfg_.gait) throw std::invalid_argument("HydroPlugin: foot added mass needs the gait (HydroConfig::gait)");
     motion_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) R_P_L_.push_back(robot_.T_LP(static_cast<int>(i)).linear().transpose());
+    for (std::size_t i = 0; i < n; ++i) R_PL_.push_back(robot_.T_LP(static_cast<int>(i)).linear().transpose());
     qd_.setZero(static_cast<Eigen::Index>(robot_.model().numJoints()));
     qdd_.setZero(qd_.size());
   }
@@ -60,8 +60,8 @@ HydroPlugin::HydroPlugin(BulletRobot& robot, HydroConfig config)
   added_mass_active_ = cfg_.added_mass.folded_mass_kg > 0.0 || !cfg_.added_mass.residual_mass_kg.isZero(0.0) || !steady_current_;
   folded_weight_cancel_W_ = -cfg_.added_mass.folded_mass_kg * cfg_.gravity_W;
   vertical_buoyancy_ = cfg_.gravity_W.x() == 0.0 && cfg_.gravity_W.y() == 0.0;
-  R_P0_B_ = robot_.T_LP(0).linear().transpose();
-  body_axes_principal_ = R_P0_B_ == Mat3::Identity();
+  R_PB_ = robot_.T_LP(0).linear().transpose();
+  body_axes_principal_ = R_PB_ == Mat3::Identity();
   body_params_.cfd = cfg_.cfd;
   body_params_.damping = cfg_.damping;
   // Centre of pressure relative to the centre of mass, body axes.
@@ -80,7 +80,7 @@ void HydroPlugin::compute(double t_s, double dt_s) {
     const LinkState& s = states[static_cast<std::size_t>(f.link)];
     RigidState rs;
     rs.p_W = s.p_W;
-    rs.R_WL = s.R_W_P;
+    rs.R_WL = s.R_WP;
     rs.v_W = s.v_W;
     rs.omega_W = s.omega_W;
     const double area = f.area_m2(t_s);
@@ -95,7 +95,7 @@ void HydroPlugin::compute(double t_s, double dt_s) {
     const LinkState& s = states[li];
     RigidState rs;
     rs.p_W = s.p_W;
-    rs.R_WL = s.R_W_P;
+    rs.R_WL = s.R_WP;
     rs.v_W = s.v_W;
     rs.omega_W = s.omega_W;
     wrench_W_[li] += hydro::limbDrag(limb_segment_P_[k], rs, v_c_W, cfg_.density_kgm3);
@@ -113,7 +113,7 @@ void HydroPlugin::compute(double t_s, double dt_s) {
     for (std::size_t i = 0; i < motion_.size(); ++i) {
       const LinkState& s = states[i];
       dynamics::LinkMotion& m = motion_[i];
-      m.R_W_L = s.R_W_P * R_P_L_[i];
+      m.R_WL = s.R_WP * R_PL_[i];
       m.p_com_W = s.p_W;
       m.v_com_W = s.v_W;
       m.omega_W = s.omega_W;
@@ -123,7 +123,7 @@ void HydroPlugin::compute(double t_s, double dt_s) {
       qdd_[j] = cfg_.gait->joint(static_cast<std::size_t>(j), t_s).qdd_radps2;
     }
     // The pass starts from the root frame's origin: c = origin -> centre of mass.
-    const Vec3 c = motion_[0].R_W_L * robot_.model().links[0].inertial.com_L;
+    const Vec3 c = motion_[0].R_WL * robot_.model().links[0].inertial.com_L;
     const Vec3 a_root_W = a_com_W - alpha_W.cross(c) - b.omega_W.cross(b.omega_W.cross(c));
     accel_pass_.accelerations(motion_, qd_, qdd_, a_root_W, alpha_W);
     const Vec3 a_c_W = steady_current_ ? Vec3::Zero() : Vec3(cfg_.current.acceleration_W(t_s));
@@ -132,10 +132,10 @@ void HydroPlugin::compute(double t_s, double dt_s) {
       const std::size_t li = static_cast<std::size_t>(f.link);
       const LinkState& s = states[li];
       const dynamics::LinkKinematics& lk = accel_pass_.links()[li];
-      const Vec3 r = s.R_W_P * foot_mass_geometry_P_[k].centre_L;
+      const Vec3 r = s.R_WP * foot_mass_geometry_P_[k].centre_L;
       const Vec3 a_p = lk.a_com_W + lk.alpha_W.cross(r) + s.omega_W.cross(s.omega_W.cross(r));
       const Vec3 F = hydro::plateAddedMassForce(hydro::plateAddedMass_kg(cfg_.density_kgm3, f.area_m2(t_s)),
-                                                s.R_W_P * foot_mass_geometry_P_[k].normal_L, a_p - a_c_W);
+                                                s.R_WP * foot_mass_geometry_P_[k].normal_L, a_p - a_c_W);
       wrench_W_[li].force_N += F;
       wrench_W_[li].moment_Nm += r.cross(F);
     }
@@ -143,8 +143,8 @@ void HydroPlugin::compute(double t_s, double dt_s) {
     // again with the same lagged angular acceleration: Bullet's (I + C) alpha + omega x (I + C) omega
     // then stands for I alpha + omega x I omega, up to C (alpha_k - alpha_k-1).
     if (has_counter_inertia_) {
-      const Mat3 R_W_body = b.R_W_P * R_P_L_[0];
-      const Mat3 C_W = R_W_body * cfg_.web_counter_inertia_kgm2.asDiagonal() * R_W_body.transpose();
+      const Mat3 R_WB = b.R_WP * R_PL_[0];
+      const Mat3 C_W = R_WB * cfg_.web_counter_inertia_kgm2.asDiagonal() * R_WB.transpose();
       wrench_W_[0].moment_Nm += C_W * alpha_W + b.omega_W.cross(C_W * b.omega_W);
     }
   }
@@ -154,7 +154,7 @@ void HydroPlugin::compute(double t_s, double dt_s) {
     const LinkState& s = states[0];
     // Multiplying by an identity changes nothing, so it is skipped when the axes coincide.
     Mat3 R_WB_rotated;  // only when the body axes are not the principal axes
-    const Mat3& R_WB = body_axes_principal_ ? s.R_W_P : (R_WB_rotated = s.R_W_P * R_P0_B_);
+    const Mat3& R_WB = body_axes_principal_ ? s.R_WP : (R_WB_rotated = s.R_WP * R_PB_);
     Wrench body_B;
     if (cfg_.munk_moment)
       body_B += hydro::munkWrench_B(cfg_.added_mass_trans_kg, R_WB.transpose() * (s.v_W - v_c_W), R_WB.transpose() * s.omega_W);
@@ -193,10 +193,10 @@ void HydroPlugin::compute(double t_s, double dt_s) {
       // F = (0, 0, F_z): r x F = (r_y F_z, -r_x F_z, 0), so only two rows of R r are needed
       // (the full cross product with F_x = F_y = 0).
       const double F_z = b.F_W.z();
-      w.moment_Nm.x() += s.R_W_P.row(1).dot(b.r_P) * F_z;
-      w.moment_Nm.y() -= s.R_W_P.row(0).dot(b.r_P) * F_z;
+      w.moment_Nm.x() += s.R_WP.row(1).dot(b.r_P) * F_z;
+      w.moment_Nm.y() -= s.R_WP.row(0).dot(b.r_P) * F_z;
     } else {
-      w.moment_Nm += (s.R_W_P * b.r_P).cross(b.F_W);
+      w.moment_Nm += (s.R_WP * b.r_P).cross(b.F_W);
     }
   }
 }

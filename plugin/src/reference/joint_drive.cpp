@@ -23,8 +23,8 @@ JointDrive::JointDrive(BulletRobot& robot, const gait::Gait& gait, DriveConfig c
   ext_.assign(robot.model().links.size(), Wrench{});
   motion_.resize(robot.model().links.size());
   for (std::size_t i = 0; i < robot.model().links.size(); ++i) {
-    R_P_L_.push_back(robot.T_LP(static_cast<int>(i)).linear().transpose());
-    principal_is_link_.push_back(R_P_L_.back() == Mat3::Identity());
+    R_PL_.push_back(robot.T_LP(static_cast<int>(i)).linear().transpose());
+    principal_is_link_.push_back(R_PL_.back() == Mat3::Identity());
   }
   // Diagonal of the fixed-base joint-space inertia at the gait's offsets: M_jj = tau_j for a unit
   // acceleration of joint j alone (only used without feed-forward).
@@ -75,7 +75,7 @@ void JointDrive::apply(double t_s, double dt_s) {
     for (std::size_t i = 0; i < motion_.size(); ++i) {
       const LinkState& s = states[i];
       dynamics::LinkMotion& m = motion_[i];
-      m.R_W_L = principal_is_link_[i] ? s.R_W_P : Mat3(s.R_W_P * R_P_L_[i]);
+      m.R_WL = principal_is_link_[i] ? s.R_WP : Mat3(s.R_WP * R_PL_[i]);
       m.p_com_W = s.p_W;
       m.v_com_W = s.v_W;
       m.omega_W = s.omega_W;

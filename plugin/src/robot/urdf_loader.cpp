@@ -316,7 +316,7 @@ struct Loader {
           j.name = uj.name;
           j.continuous = uj.type == urdf::Joint::CONTINUOUS;
           j.parent_link = p.target;
-          j.origin_P = origin;
+          j.T_LpJ = origin;
           const Vec3 axis(uj.axis.x, uj.axis.y, uj.axis.z);
           if (!axis.allFinite() || axis.norm() < 1e-9) fail(where, "axis is zero or not finite");
           j.axis_J = axis.normalized();

@@ -1,7 +1,14 @@
 #pragma once
 // Small value types shared by the force laws, the gait and both simulators.
-// Frames are named in the variable, Drake style: p_W (position in world), R_WB (rotation taking
-// body-frame coordinates to world coordinates), v_W (velocity expressed in world).
+//
+// Frames are named in the variable, Drake's monogram style, one letter per frame:
+//   W  the world (z up);                 B  the body (the hull's link frame, REP-103 axes);
+//   L  a link's own frame (URDF);        Lp the parent link's frame, Lc a child's;
+//   J  a joint's frame;                  P  a link's principal frame (centre of mass, principal
+//   S  a sensor's frame;                    axes), which Bullet keeps; Pp, Pc as for L.
+// A suffix names the frame a vector is expressed in: p_W (position in world), v_B, F_L. Two
+// letters name a relative quantity: R_WB rotates B-frame coordinates into W (so v_W = R_WB v_B),
+// T_LpJ is the pose of J in Lp, R_PL rotates L into P. "P" is never "parent".
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

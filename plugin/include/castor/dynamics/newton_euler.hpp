@@ -41,7 +41,7 @@ struct LinkKinematics {
 /// A link's pose and velocity as a simulator already has them: what the outward pass would
 /// compute from q and qd. World coordinates.
 struct LinkMotion {
-  Mat3 R_W_L = Mat3::Identity();  // link frame orientation
+  Mat3 R_WL = Mat3::Identity();  // link frame orientation
   Vec3 p_com_W = Vec3::Zero();    // centre of mass, m
   Vec3 v_com_W = Vec3::Zero();    // centre-of-mass velocity, m/s
   Vec3 omega_W = Vec3::Zero();    // rad/s

@@ -121,7 +121,7 @@ class HydroPlugin {
   // The webs' acceleration: an outward acceleration pass over the link states.
   dynamics::NewtonEuler accel_pass_;
   std::vector<dynamics::LinkMotion> motion_;
-  std::vector<Mat3> R_P_L_;              // each link frame in its principal frame
+  std::vector<Mat3> R_PL_;              // each link frame in its principal frame
   Eigen::VectorXd qd_, qdd_;
   Vec3 previous_omega_W_ = Vec3::Zero();
   struct BuoyancyTerm {
@@ -134,8 +134,8 @@ class HydroPlugin {
   bool added_mass_active_ = false;       // any added-mass term is non-zero
   Vec3 folded_weight_cancel_W_ = Vec3::Zero();  // -(folded added mass) g: that mass has no weight
   bool vertical_buoyancy_ = true;        // gravity along world z, so every buoyancy force is too
-  bool body_axes_principal_ = false;     // R_P0_B_ is the identity
-  Mat3 R_P0_B_;                          // body axes in the base principal frame
+  bool body_axes_principal_ = false;     // R_PB_ is the identity
+  Mat3 R_PB_;                          // body axes in the base principal frame
   double body_volume_m3_ = 0.0;          // displaced volume of the root link
   std::vector<Wrench> wrench_W_;
   std::vector<FootReport> foot_report_;

@@ -9,7 +9,7 @@ namespace castor::robot {
 
 /// Pose of the joint frame (= child link frame) of joint i relative to its parent link frame.
 inline Pose jointTransform(const Joint& j, double q_rad) {
-  return j.origin_P * Pose(Eigen::AngleAxisd(q_rad, j.axis_J));
+  return j.T_LpJ * Pose(Eigen::AngleAxisd(q_rad, j.axis_J));
 }
 
 /// World poses of every link frame, given the root link's world pose and the joint angles.

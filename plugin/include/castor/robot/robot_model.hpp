@@ -45,7 +45,7 @@ struct Joint {
   bool continuous = false;          // revolute without limits
   int parent_link = -1;
   int child_link = -1;              // always (joint index + 1)
-  Pose origin_P = Pose::Identity(); // joint frame in the parent link frame at q = 0
+  Pose T_LpJ = Pose::Identity(); // joint frame in the parent link frame at q = 0
   Vec3 axis_J = Vec3::UnitY();      // unit rotation axis in the joint (= child link) frame
   double lower_rad = 0.0, upper_rad = 0.0;  // position limits (ignored if continuous)
   double effort_Nm = 0.0;           // 0: no limit given
