@@ -30,6 +30,8 @@ endfunction()
 add_library(castor_core
   src/core/euler.cpp
   src/core/file_checks.cpp
+  src/core/nearest_name.cpp
+  src/core/number_text.cpp
   src/hydro/foot_coefficients.cpp
   src/hydro/body_cfd_fit.cpp
   src/hydro/body_load.cpp
@@ -51,6 +53,11 @@ add_library(castor_core
   src/mesh/triangle_mesh.cpp
   src/scene/toml_section.cpp
   src/scene/scene_loader.cpp
+  src/scene/scene_table_helpers.cpp
+  src/scene/scene_tables_run.cpp
+  src/scene/scene_tables_robot.cpp
+  src/scene/scene_tables_water.cpp
+  src/scene/scene_tables_sensing.cpp
   src/scene/stability.cpp
   src/scene/ballast.cpp
   src/dynamics/newton_euler.cpp

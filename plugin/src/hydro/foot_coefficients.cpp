@@ -7,16 +7,9 @@
 
 #include "castor/core/errors.hpp"
 #include "castor/core/file_checks.hpp"
+#include "castor/core/number_text.hpp"
 
 namespace castor::hydro {
-
-namespace {
-std::string num(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
-}  // namespace
 
 FootCoefficients flatPlateCoefficients(double alpha_rad) {
   const double s = std::sin(alpha_rad), c = std::cos(alpha_rad);
@@ -84,9 +77,9 @@ CoefficientTable readCoefficientTable(const std::string& path) {
     const double alpha = v[0] * M_PI / 180.0;
     if (!t.alpha_rad.empty() && alpha <= t.alpha_rad.back())
       throw InputError(path, "line " + std::to_string(line_no),
-                       "alpha_deg is " + num(v[0]) + " after " + num(t.alpha_rad.back() * 180.0 / M_PI) +
+                       "alpha_deg is " + numberText(v[0]) + " after " + numberText(t.alpha_rad.back() * 180.0 / M_PI) +
                            " on the row before; expected alpha_deg to increase strictly from row to row");
-    if (v[1] < 0.0) throw InputError(path, "line " + std::to_string(line_no), "cd is " + num(v[1]) + ", expected >= 0");
+    if (v[1] < 0.0) throw InputError(path, "line " + std::to_string(line_no), "cd is " + numberText(v[1]) + ", expected >= 0");
     t.alpha_rad.push_back(alpha);
     t.drag.push_back(v[1]);
     t.lift.push_back(v[2]);
@@ -95,8 +88,8 @@ CoefficientTable readCoefficientTable(const std::string& path) {
   if (t.alpha_rad.size() < 2) throw InputError(path, "", "a table needs at least two rows, found " + std::to_string(t.alpha_rad.size()));
   constexpr double tol = 1e-9;
   if (t.alpha_rad.front() > tol || t.alpha_rad.back() < M_PI / 2 - tol)
-    throw InputError(path, "", "the table covers alpha_deg from " + num(t.alpha_rad.front() * 180.0 / M_PI) + " to " +
-                                   num(t.alpha_rad.back() * 180.0 / M_PI) +
+    throw InputError(path, "", "the table covers alpha_deg from " + numberText(t.alpha_rad.front() * 180.0 / M_PI) + " to " +
+                                   numberText(t.alpha_rad.back() * 180.0 / M_PI) +
                                    "; expected 0 to 90 (the angle of attack of a two-sided plate)");
   return t;
 }

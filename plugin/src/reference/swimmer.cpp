@@ -4,22 +4,20 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 
 #include <cmath>
-#include <sstream>
 
 #include "bullet_convert.hpp"
 #include "castor/core/errors.hpp"
 #include "castor/core/euler.hpp"
+#include "castor/core/number_text.hpp"
 #include "castor/reference/reference_simulation.hpp"
 
 namespace castor {
 
 namespace {
 
+// Gravities that should agree are shown to ten digits, where a near miss still shows.
 std::string vec(const Vec3& v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
-  return s.str();
+  return "[" + numberText(v.x(), 10) + ", " + numberText(v.y(), 10) + ", " + numberText(v.z(), 10) + "]";
 }
 
 // The world's gravity is what Bullet applies to every link; buoyancy and the drive's feed-forward

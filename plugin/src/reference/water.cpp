@@ -7,10 +7,10 @@
 #include <cmath>
 #include <memory>
 #include <set>
-#include <sstream>
 
 #include "bullet_convert.hpp"
 #include "castor/core/errors.hpp"
+#include "castor/core/number_text.hpp"
 #include "castor/hydro/added_mass.hpp"
 #include "castor/hydro/buoyancy.hpp"
 #include "castor/reference/tick_hooks.hpp"
@@ -19,12 +19,8 @@ namespace castor {
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
+// Values checked against others are shown to ten digits, where a near miss still shows.
+constexpr int kDigits = 10;
 
 [[noreturn]] void fail(const std::string& where, const std::string& what) {
   throw InputError("", "castor::addWater: " + where, what);
@@ -37,7 +33,7 @@ void checkSpecs(const btMultiBodyDynamicsWorld& world, const btMultiBody& mb, co
   for (int i = 0; i < world.getNumMultibodies(); ++i) in_world = in_world || world.getMultiBody(i) == &mb;
   if (!in_world) fail("multibody", "is not in this world (add it with world.addMultiBody first)");
   if (!(std::isfinite(specs.density_kgm3) && specs.density_kgm3 > 0.0))
-    fail("specs.density_kgm3", "is " + num(specs.density_kgm3) + "; expected a positive density in kg/m^3");
+    fail("specs.density_kgm3", "is " + numberText(specs.density_kgm3, kDigits) + "; expected a positive density in kg/m^3");
   const int n = mb.getNumLinks();
   std::set<int> seen;
   for (std::size_t k = 0; k < specs.links.size(); ++k) {
@@ -49,17 +45,17 @@ void checkSpecs(const btMultiBodyDynamicsWorld& world, const btMultiBody& mb, co
       fail(at + ".link", "link " + std::to_string(l.link) + " has a spec already; give one spec per link");
     const double m = bulletMass(mb, l.link);
     if (!std::isnan(l.mass_kg) && std::abs(l.mass_kg - m) > 1e-9 * std::max(1.0, std::abs(m)))
-      fail(at + ".mass_kg", "is " + num(l.mass_kg) + " kg but the multibody's link " + std::to_string(l.link) + " has " +
-                                num(m) + " kg: is the spec meant for another link?");
+      fail(at + ".mass_kg", "is " + numberText(l.mass_kg, kDigits) + " kg but the multibody's link " + std::to_string(l.link) + " has " +
+                                numberText(m, kDigits) + " kg: is the spec meant for another link?");
     if (!(std::isfinite(l.volume_m3) && l.volume_m3 >= 0.0))
-      fail(at + ".volume_m3", "is " + num(l.volume_m3) + "; expected a volume >= 0 in m^3");
+      fail(at + ".volume_m3", "is " + numberText(l.volume_m3, kDigits) + "; expected a volume >= 0 in m^3");
     if (!l.centre_of_buoyancy.allFinite()) fail(at + ".centre_of_buoyancy", "is not finite");
     if (l.foot) {
       const FootWater& f = *l.foot;
       if (!f.area_schedule_m2 && !(std::isfinite(f.area_m2) && f.area_m2 > 0.0))
-        fail(at + ".foot.area_m2", "is " + num(f.area_m2) + "; expected a positive area in m^2 (or an area_schedule_m2)");
+        fail(at + ".foot.area_m2", "is " + numberText(f.area_m2, kDigits) + "; expected a positive area in m^2 (or an area_schedule_m2)");
       if (std::abs(f.geometry.normal_L.norm() - 1.0) > 1e-6)
-        fail(at + ".foot.geometry.normal_L", "has length " + num(f.geometry.normal_L.norm()) + "; expected a unit vector");
+        fail(at + ".foot.geometry.normal_L", "has length " + numberText(f.geometry.normal_L.norm(), kDigits) + "; expected a unit vector");
       if (f.geometry.blade_elements < 1)
         fail(at + ".foot.geometry.blade_elements", "is " + std::to_string(f.geometry.blade_elements) + "; expected >= 1");
       if (f.geometry.blade_elements > 1 &&
@@ -71,7 +67,7 @@ void checkSpecs(const btMultiBodyDynamicsWorld& world, const btMultiBody& mb, co
       const HullWater& h = *l.hull;
       if (!((h.damping.linear.array() >= 0.0).all() && (h.damping.quadratic.array() >= 0.0).all()))
         fail(at + ".hull.damping", "has a negative coefficient; damping must take energy out");
-      if (!(h.cfd.max_speed_mps > 0.0)) fail(at + ".hull.cfd.max_speed_mps", "is " + num(h.cfd.max_speed_mps) + "; expected > 0");
+      if (!(h.cfd.max_speed_mps > 0.0)) fail(at + ".hull.cfd.max_speed_mps", "is " + numberText(h.cfd.max_speed_mps, kDigits) + "; expected > 0");
       if (!h.centre_of_pressure.allFinite() || !h.tow_force_N.allFinite()) fail(at + ".hull", "has a non-finite vector");
     }
   }

@@ -16,6 +16,7 @@
 
 #include "castor/core/errors.hpp"
 #include "castor/core/file_checks.hpp"
+#include "castor/core/number_text.hpp"
 #include "castor/mesh/triangle_mesh.hpp"
 #include "castor/robot/package_uri.hpp"
 
@@ -148,12 +149,6 @@ Pose toPose(const urdf::Pose& p) {
 
 bool finite(const Pose& T) { return T.matrix().allFinite(); }
 
-std::string num(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
-
 struct Loader {
   std::string file;
   std::string base_dir;
@@ -168,7 +163,7 @@ struct Loader {
     if (!l.inertial) fail(where, "has no <inertial>; every link needs a mass and an inertia");
     const urdf::Inertial& in = *l.inertial;
     if (!std::isfinite(in.mass) || in.mass <= 0.0)
-      fail(where, "mass is " + num(in.mass) + ", expected a finite value > 0 kg");
+      fail(where, "mass is " + numberText(in.mass) + ", expected a finite value > 0 kg");
     const Pose T = toPose(in.origin);
     if (!finite(T)) fail(where, "inertial origin is not finite");
     Mat3 I;
@@ -178,11 +173,11 @@ struct Loader {
     const Vec3 ev = eig.eigenvalues();  // ascending
     const double scale = std::max(1e-12, ev.cwiseAbs().maxCoeff());
     if (ev.minCoeff() <= 1e-12 * scale || ev.minCoeff() <= 0.0)
-      fail(where, "inertia is not positive definite (principal moments " + num(ev[0]) + ", " + num(ev[1]) + ", " +
-                      num(ev[2]) + " kg m^2)");
+      fail(where, "inertia is not positive definite (principal moments " + numberText(ev[0]) + ", " + numberText(ev[1]) + ", " +
+                      numberText(ev[2]) + " kg m^2)");
     if (ev[0] + ev[1] < ev[2] * (1.0 - 1e-9))
-      fail(where, "inertia violates the triangle inequality (principal moments " + num(ev[0]) + " + " + num(ev[1]) + " < " +
-                      num(ev[2]) + " kg m^2): no rigid body has it; expected I1 + I2 >= I3");
+      fail(where, "inertia violates the triangle inequality (principal moments " + numberText(ev[0]) + " + " + numberText(ev[1]) + " < " +
+                      numberText(ev[2]) + " kg m^2): no rigid body has it; expected I1 + I2 >= I3");
     Inertial out;
     out.mass_kg = in.mass;
     out.com_L = T.translation();
@@ -247,8 +242,8 @@ struct Loader {
           vis.mesh_scale = Vec3(m.scale.x, m.scale.y, m.scale.z);
           // A mirroring or flattening scale would turn a mesh's volume (buoyancy) negative or zero.
           if (!finiteVec(m.scale) || !(vis.mesh_scale.minCoeff() > 0.0))
-            fail(where, "mesh scale must be finite and > 0 in every axis (found " + num(m.scale.x) + " " + num(m.scale.y) +
-                            " " + num(m.scale.z) + ")");
+            fail(where, "mesh scale must be finite and > 0 in every axis (found " + numberText(m.scale.x) + " " + numberText(m.scale.y) +
+                            " " + numberText(m.scale.z) + ")");
           break;
         }
       }
@@ -326,7 +321,7 @@ struct Loader {
             j.upper_rad = uj.limits->upper;
             if (!std::isfinite(j.lower_rad) || !std::isfinite(j.upper_rad)) fail(where, "limit lower and upper must be finite");
             if (!(j.lower_rad < j.upper_rad))
-              fail(where, "limit lower = " + num(j.lower_rad) + " is not below upper = " + num(j.upper_rad) + "; expected lower < upper");
+              fail(where, "limit lower = " + numberText(j.lower_rad) + " is not below upper = " + numberText(j.upper_rad) + "; expected lower < upper");
           }
           if (uj.limits) {
             j.effort_Nm = uj.limits->effort;

@@ -5,8 +5,18 @@
 #include <sstream>
 
 #include "castor/core/errors.hpp"
+#include "castor/core/nearest_name.hpp"
 
 namespace castor::scene::detail {
+
+namespace {
+
+// A key this close to a known one is taken for a misspelling of it: a third of its letters
+// (at least two) for a key, three for one of a few allowed words.
+std::size_t maxKeyTypos(const std::string& key) { return std::max<std::size_t>(2, key.size() / 3); }
+constexpr std::size_t kMaxWordTypos = 3;
+
+}  // namespace
 
 std::string Source::overrideText(const std::string& key) const {
   for (const auto& [k, v] : overrides)
@@ -28,18 +38,6 @@ std::string Range::describe() const {
   else if (hi) s << "a number " << (max_inclusive ? "<= " : "< ") << max;
   else s << "a finite number";
   return s.str();
-}
-
-std::size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
 }
 
 Section::Section(const toml::table* table, std::string prefix, const Source* source, const toml::node* node)
@@ -73,19 +71,16 @@ void Section::failMissing(const std::string& k, const std::string& expected) con
   // A misspelt key is both unknown and leaves the right one missing: name the unknown one here,
   // as finish() would have.
   std::string hint;
-  std::size_t best_d = std::max<std::size_t>(2, k.size() / 3) + 1;
-  if (table_ && k.size() >= 4)  // short keys (dt, cd, cl) are too close to each other to guess
-    for (const auto& [name, v] : *table_) {
-      const std::string other(name.str());
-      if (read_.count(other)) continue;
-      const std::size_t d = editDistance(other, k);
-      if (d < best_d) {
-        best_d = d;
-        hint = " (found the unknown key '" + key(other) + "'" +
-               (v.source().begin.line > 0 ? " on line " + std::to_string(v.source().begin.line) : std::string()) +
-               ": misspelt?)";
-      }
+  if (table_ && k.size() >= 4) {  // short keys (dt, cd, cl) are too close to each other to guess
+    std::vector<std::string> unknown;
+    for (const auto& [name, v] : *table_)
+      if (!read_.count(std::string(name.str()))) unknown.emplace_back(name.str());
+    if (const auto other = nearestName(k, unknown, maxKeyTypos(k))) {
+      const std::size_t line = table_->get(*other)->source().begin.line;
+      hint = " (found the unknown key '" + key(*other) + "'" + (line > 0 ? " on line " + std::to_string(line) : std::string()) +
+             ": misspelt?)";
     }
+  }
   fail(k, "missing; expected " + expected + hint);
 }
 
@@ -181,11 +176,8 @@ std::string Section::string(const std::string& k, const std::vector<std::string>
   if (!n->is_string()) fail(k, "found " + typeName(*n) + " " + show(*n) + ", expected " + expected);
   const std::string v = *n->value<std::string>();
   if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
-    std::string best;
-    std::size_t best_d = 1000;
-    for (const auto& a : allowed)
-      if (editDistance(a, v) < best_d) best_d = editDistance(a, v), best = a;
-    fail(k, "found \"" + v + "\", expected " + expected + (best_d <= 3 ? " (did you mean \"" + best + "\"?)" : ""));
+    const auto best = nearestName(v, allowed, kMaxWordTypos);
+    fail(k, "found \"" + v + "\", expected " + expected + (best ? " (did you mean \"" + *best + "\"?)" : ""));
   }
   return v;
 }
@@ -294,12 +286,9 @@ void Section::finish() const {
   for (const auto& [k, v] : *table_) {
     const std::string name(k.str());
     if (read_.count(name)) continue;
-    std::string best;
-    std::size_t best_d = 1000;
-    for (const auto& r : read_)
-      if (editDistance(r, name) < best_d) best_d = editDistance(r, name), best = r;
     std::string msg = "unknown key";
-    if (!best.empty() && best_d <= std::max<std::size_t>(2, name.size() / 3)) msg += " (did you mean '" + key(best) + "'?)";
+    if (const auto best = nearestName(name, std::vector<std::string>(read_.begin(), read_.end()), maxKeyTypos(name)))
+      msg += " (did you mean '" + key(*best) + "'?)";
     else if (!read_.empty()) {
       msg += "; known keys here:";
       for (const auto& r : read_) msg += " " + r;

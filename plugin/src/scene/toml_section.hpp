@@ -37,9 +37,6 @@ struct Range {
   std::string describe() const;
 };
 
-/// Levenshtein distance, for "did you mean" suggestions.
-std::size_t editDistance(const std::string& a, const std::string& b);
-
 class Section {
  public:
   Section(const toml::table* table, std::string prefix, const Source* source, const toml::node* node = nullptr);

@@ -1,0 +1,67 @@
+#include <filesystem>
+
+#include "castor/core/nearest_name.hpp"
+#include "castor/core/number_text.hpp"
+#include "castor/scene/ballast.hpp"
+#include "scene_tables.hpp"
+
+namespace castor::scene::detail {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A name this close to a link's or joint's is taken for a misspelling of it.
+constexpr std::size_t kMaxNameTypos = 3;
+
+std::string suggestion(const std::string& name, const std::vector<std::string>& known) {
+  const auto best = nearestName(name, known, kMaxNameTypos);
+  return best ? " (did you mean '" + *best + "'?)" : "";
+}
+
+}  // namespace
+
+std::string resolvePath(const std::string& base_dir, const std::string& p) {
+  fs::path path(p);
+  if (path.is_relative()) path = fs::path(base_dir) / path;
+  return path.lexically_normal().string();
+}
+
+std::string resolveKeyPath(Section& s, const std::string& k, const std::string& value, const ScenePaths& paths) {
+  const std::string file = s.definedIn(k);
+  if (file.empty() || file == paths.top_file) return resolvePath(paths.base_dir, value);
+  const std::string dir = fs::path(file).parent_path().string();
+  return resolvePath(dir.empty() ? "." : dir, value);
+}
+
+int legIndex(Section& s, const std::string& k) { return s.string(k, {"left", "right"}) == "left" ? 0 : 1; }
+
+Vec3 unitVector(Section& s, const std::string& k) {
+  const Vec3 v = s.vec3(k);
+  if (!std::isfinite(v.norm())) s.fail(k, "is too long to normalise, expected a direction of moderate length");
+  if (v.norm() < 1e-9) s.fail(k, "is a zero vector, expected a direction");
+  return v.normalized();
+}
+
+std::string linkSuggestion(const robot::RobotModel& model, const std::string& name) {
+  std::vector<std::string> links;
+  for (const auto& l : model.links) links.push_back(l.name);
+  return suggestion(name, links);
+}
+
+std::string jointSuggestion(const robot::RobotModel& model, const std::string& name) {
+  std::vector<std::string> joints;
+  for (const auto& j : model.joints) joints.push_back(j.name);
+  return suggestion(name, joints);
+}
+
+std::string outsideHullProblem(const robot::RobotModel& model, const Vec3& p_B) {
+  Vec3 lo, hi;
+  if (!hullBounds(model, lo, hi) || !((p_B.array() < lo.array()).any() || (p_B.array() > hi.array()).any())) return "";
+  return "is [" + numberText(p_B.x()) + ", " + numberText(p_B.y()) + ", " + numberText(p_B.z()) +
+         "] m, outside the body's hull (x " + numberText(lo.x()) + " ... " + numberText(hi.x()) + ", y " +
+         numberText(lo.y()) + " ... " + numberText(hi.y()) + ", z " + numberText(lo.z()) + " ... " + numberText(hi.z()) +
+         " m in the body frame); expected a point in or on the hull";
+}
+
+}  // namespace castor::scene::detail

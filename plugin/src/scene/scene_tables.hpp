@@ -1,0 +1,73 @@
+#pragma once
+// Private to the scene loader: one reader per TOML table of a scene (scene_tables_*.cpp). Each
+// reads its table from the scene's top level, checks it and returns (or fills) its part of the
+// Scene. parseScene calls them in a fixed order, since a table's checks may use what an earlier
+// one read (the time step, the robot model, the feet); that order is also the order in which a
+// scene with several errors reports them, so it must not change.
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "castor/scene/scene.hpp"
+#include "toml_section.hpp"
+
+namespace castor::scene::detail {
+
+constexpr double kDeg = M_PI / 180.0;
+
+/// Where the paths a scene names resolve: the scene file given to the loader and its folder.
+struct ScenePaths {
+  std::string top_file;
+  std::string base_dir;
+};
+
+// ---- helpers shared by the tables (scene_table_helpers.cpp) ----
+
+/// `p` made absolute against `base_dir` if it is relative, and normalised.
+std::string resolvePath(const std::string& base_dir, const std::string& p);
+/// A path read from key k resolves against the folder of the file it is written in (a base
+/// scene's paths against the base's folder); an override's against the scene's folder.
+std::string resolveKeyPath(Section& s, const std::string& k, const std::string& value, const ScenePaths& paths);
+/// "left" is leg 0, "right" leg 1.
+int legIndex(Section& s, const std::string& k);
+/// A direction: the vector at k normalised; zero and overflowing vectors are errors.
+Vec3 unitVector(Section& s, const std::string& k);
+/// " (did you mean 'x'?)" naming the link or joint of `model` nearest `name`, or "".
+std::string linkSuggestion(const robot::RobotModel& model, const std::string& name);
+std::string jointSuggestion(const robot::RobotModel& model, const std::string& name);
+/// Why the body-frame point p_B cannot be carried by the hull (outside the box of the body's
+/// mesh, ballast.hpp hullBounds), as the rest of a message after the key; "" if it can.
+std::string outsideHullProblem(const robot::RobotModel& model, const Vec3& p_B);
+
+// ---- the run: time, outputs and the simulators' options (scene_tables_run.cpp) ----
+
+void parseSimulation(Section& top, Scene& sc);
+void parseAnalysis(Section& top, Scene& sc);
+void parseOutput(Section& top, Scene& sc);
+DriveSpec parseDrive(Section& top, DriveSpec drive);
+LimitsSpec parseLimits(Section& top, LimitsSpec limits);
+RenderSpec parseRender(Section& top, RenderSpec render, double duration_s);
+TheorySpec parseTheory(Section& top, TheorySpec theory);
+
+// ---- the robot and its gait (scene_tables_robot.cpp) ----
+
+void parseRobot(Section& top, Scene& sc, const ScenePaths& paths);
+void parseGait(Section& top, Scene& sc);
+
+// ---- the water and what it acts on (scene_tables_water.cpp) ----
+
+void parseFluid(Section& top, Scene& sc);
+void parseHydro(Section& top, Scene& sc);
+BodySpec parseBody(Section& top);
+std::vector<FootSpec> parseFeet(Section& top, const Scene& sc, const ScenePaths& paths);
+std::vector<LimbDragSpec> parseLimbDrag(Section& top, const Scene& sc);
+std::vector<LinkBuoyancy> parseLinks(Section& top, const Scene& sc);
+void parseBallast(Section& top, Scene& sc);
+
+// ---- sensors and the closed loop (scene_tables_sensing.cpp) ----
+
+sensors::SensorSetSpec parseSensors(Section& top, const Scene& sc);
+control::ControlSpec parseControl(Section& top, const Scene& sc);
+
+}  // namespace castor::scene::detail

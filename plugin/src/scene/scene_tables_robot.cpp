@@ -1,0 +1,107 @@
+// [robot] and [gait]: the URDF robot, where it starts, and how its joints move.
+
+#include "castor/core/errors.hpp"
+#include "castor/core/file_checks.hpp"
+#include "castor/core/number_text.hpp"
+#include "castor/robot/urdf_loader.hpp"
+#include "scene_tables.hpp"
+
+namespace castor::scene::detail {
+
+namespace {
+
+gait::GaitParams parseGaitTiming(Section& ga, double dt_s) {
+  using gait::GaitType;
+  gait::GaitParams g;
+  const std::string type = ga.string("type", {"alternate", "synchronous", "phase_offset", "none"});
+  g.type = type == "alternate" ? GaitType::alternate
+           : type == "synchronous" ? GaitType::synchronous
+           : type == "phase_offset" ? GaitType::phase_offset
+                                    : GaitType::none;
+  g.frequency_hz = ga.number("frequency", Range::positive());
+  g.power_stroke_fraction =
+      ga.number("power_stroke_fraction", Range::closed(gait::minPowerStrokeFraction(), gait::maxPowerStrokeFraction()));
+  g.ramp_cycles = ga.number("ramp_cycles", Range::nonNegative());
+  if (g.type == GaitType::phase_offset) {
+    g.leg_phase_offset_rad = ga.number("phase_offset_deg", Range::closed(-360.0, 360.0)) * kDeg;
+  } else if (ga.has("phase_offset_deg")) {
+    ga.fail("phase_offset_deg", "is only used with gait.type = \"phase_offset\" (found gait.type = \"" + type + "\")");
+  }
+  g.web_switch_fraction = ga.number("web_switch_fraction", 0.05, Range::open(0.0, 0.5));
+  const double d = g.power_stroke_fraction;
+  if (g.web_switch_fraction > std::min(d, 1.0 - d))
+    ga.fail("web_switch_fraction", "must not exceed the shorter stroke (power_stroke_fraction " + numberText(d) + ")");
+  g.web_phase_lag_rad = ga.number("web_phase_lag_deg", 0.0, Range::closed(-360.0, 360.0)) * kDeg;
+  // The web area switches smoothly (physics.md 4.1); a switch shorter than a step is a jump.
+  if (g.type != GaitType::none && g.web_switch_fraction / g.frequency_hz < dt_s)
+    ga.fail("frequency", "is " + numberText(g.frequency_hz) + " Hz: the web switch (web_switch_fraction = " +
+                             numberText(g.web_switch_fraction) + " of a cycle) lasts " +
+                             numberText(g.web_switch_fraction / g.frequency_hz) + " s, less than simulation.dt = " +
+                             numberText(dt_s) + " s; expected frequency <= " + numberText(g.web_switch_fraction / dt_s) + " Hz");
+  return g;
+}
+
+// [gait.joints.<joint>]: every joint of the robot, in the robot's joint order.
+std::vector<gait::JointMotion> parseGaitJoints(Section& ga, const robot::RobotModel& model) {
+  // A robot without joints (a hull alone) needs no empty [gait.joints].
+  Section joints = model.numJoints() == 0 ? ga.tableOrEmpty("joints") : ga.table("joints");
+  std::vector<gait::JointMotion> motions(model.numJoints(), gait::JointMotion{});
+  std::vector<bool> seen(model.numJoints(), false);
+  for (const std::string& name : joints.keys()) {
+    const int j = model.jointIndex(name);
+    if (j < 0) joints.fail(name, "is not a joint of " + model.source_path + jointSuggestion(model, name));
+    Section js = joints.table(name);
+    gait::JointMotion& m = motions[static_cast<std::size_t>(j)];
+    m.offset_rad = js.number("offset_deg", Range::closed(-360.0, 360.0)) * kDeg;
+    if (js.has("leg")) {
+      m.leg = legIndex(js, "leg");
+      m.amplitude_rad = js.number("amplitude_deg", Range::closed(0.0, 180.0)) * kDeg;
+      m.phase_lag_rad = js.number("phase_lag_deg", Range::closed(-360.0, 360.0)) * kDeg;
+    } else if (js.has("amplitude_deg") || js.has("phase_lag_deg")) {
+      js.fail(js.has("amplitude_deg") ? "amplitude_deg" : "phase_lag_deg",
+              "is given but the joint has no 'leg', so it is held at its offset; add leg = \"left\" or \"right\"");
+    }
+    const robot::Joint& rj = model.joints[static_cast<std::size_t>(j)];
+    if (!rj.continuous && (m.offset_rad - m.amplitude_rad < rj.lower_rad - 1e-9 || m.offset_rad + m.amplitude_rad > rj.upper_rad + 1e-9))
+      js.fail(m.amplitude_rad > 0.0 ? "amplitude_deg" : "offset_deg",
+              "offset_deg +- amplitude_deg = " + numberText(m.offset_rad / kDeg) + " +- " + numberText(m.amplitude_rad / kDeg) +
+                  " deg leaves the joint's URDF limits [" + numberText(rj.lower_rad / kDeg) + ", " +
+                  numberText(rj.upper_rad / kDeg) + "] deg");
+    js.finish();
+    seen[static_cast<std::size_t>(j)] = true;
+  }
+  for (std::size_t j = 0; j < model.numJoints(); ++j)
+    if (!seen[j]) joints.failTable("has no entry for joint '" + model.joints[j].name + "' of " + model.source_path +
+                                   " (every joint needs an offset_deg; add leg, amplitude_deg and phase_lag_deg to move it)");
+  return motions;
+}
+
+}  // namespace
+
+void parseRobot(Section& top, Scene& sc, const ScenePaths& paths) {
+  Section rob = top.table("robot");
+  const std::string urdf_path = resolveKeyPath(rob, "urdf", rob.string("urdf"), paths);
+  try {
+    sc.robot = robot::loadUrdf(urdf_path);
+  } catch (const InputError& e) {
+    if (const std::string why = whyNotRegularFile(urdf_path); !why.empty())
+      rob.fail("urdf", "the URDF file '" + urdf_path + "' " + why);
+    throw;
+  }
+  sc.fixed_base = rob.boolean("fixed_base");
+  sc.initial_position_W = rob.vec3("initial_position", Vec3::Zero(), Range::any());
+  const Vec3 rpy = rob.vec3("initial_rpy_deg", Vec3::Zero(), Range::closed(-180.0, 180.0));
+  sc.initial_attitude = {rpy.x() * kDeg, rpy.y() * kDeg, rpy.z() * kDeg};
+  if (std::abs(rpy.y()) >= 89.0) rob.fail("initial_rpy_deg", "pitch must be within (-89, 89) degrees (Z-Y-X Euler singularity)");
+  sc.initial_velocity_W = rob.vec3("initial_velocity", Vec3::Zero(), Range::any());
+  rob.finish();
+}
+
+void parseGait(Section& top, Scene& sc) {
+  Section ga = top.table("gait");
+  sc.gait = parseGaitTiming(ga, sc.dt_s);
+  sc.joint_motions = parseGaitJoints(ga, sc.robot);
+  ga.finish();
+}
+
+}  // namespace castor::scene::detail

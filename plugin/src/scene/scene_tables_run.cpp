@@ -1,0 +1,117 @@
+// [simulation], [analysis], [output], [drive], [limits], [render] and [theory]: how long and how
+// finely the run goes, what it records, and the simulators' options.
+
+#include <optional>
+
+#include "castor/core/number_text.hpp"
+#include "scene_tables.hpp"
+
+namespace castor::scene::detail {
+
+namespace {
+
+// Step counts are exact integers in a double (t = n dt) up to 2^53.
+constexpr double kMaxSteps = 9007199254740992.0;
+
+}  // namespace
+
+void parseSimulation(Section& top, Scene& sc) {
+  Section sim = top.table("simulation");
+  sc.duration_s = sim.number("duration", Range::positive());
+  sc.dt_s = sim.number("dt", Range::positive());
+  if (sc.dt_s > sc.duration_s)
+    sim.fail("dt", "is " + numberText(sc.dt_s) + " s, larger than simulation.duration = " + numberText(sc.duration_s) + " s");
+  if (sc.duration_s / sc.dt_s > kMaxSteps)
+    sim.fail("duration", "is " + numberText(sc.duration_s) + " s, " + numberText(sc.duration_s / sc.dt_s) +
+                             " time steps of simulation.dt; expected at most 2^53 steps (counted exactly)");
+  sc.gravity_W = sim.vec3("gravity", Vec3(0, 0, -9.81), Range::any());
+  sim.finish();
+}
+
+void parseAnalysis(Section& top, Scene& sc) {
+  if (auto an = top.optionalTable("analysis")) {
+    sc.settle_time_s = an->number("settle_time", 10.0, Range::nonNegative());
+    sc.paper_scene = an->boolean("paper_scene", sc.paper_scene);
+    if (sc.settle_time_s >= sc.duration_s)
+      an->fail("settle_time", "is " + numberText(sc.settle_time_s) + " s, expected less than simulation.duration = " +
+                                  numberText(sc.duration_s) + " s (amplitudes are measured after it)");
+    an->finish();
+  } else if (sc.settle_time_s >= sc.duration_s) {
+    top.fail("analysis", "missing: the default settle time of 10 s is not shorter than simulation.duration = " +
+                             numberText(sc.duration_s) + " s; set analysis.settle_time");
+  }
+}
+
+void parseOutput(Section& top, Scene& sc) {
+  std::optional<Section> out = top.optionalTable("output");
+  if (out) sc.sample_rate_hz = out->number("sample_rate", 100.0, Range::positive());
+  // A default rate that does not fit is reported at [output], which the scene may not have.
+  auto failRate = [&](const std::string& what) {
+    if (out && out->has("sample_rate")) out->fail("sample_rate", what);
+    top.fail("output", "the default output.sample_rate " + what);
+  };
+  if (sc.sample_rate_hz * sc.duration_s < 1.0)
+    failRate("is " + numberText(sc.sample_rate_hz) + " Hz, which gives no sample after t = 0 in simulation.duration = " +
+             numberText(sc.duration_s) + " s; expected at least 1 / duration = " + numberText(1.0 / sc.duration_s) + " Hz");
+  if (sc.sample_rate_hz * sc.dt_s > 1.0 + 1e-9)
+    failRate("is " + numberText(sc.sample_rate_hz) + " Hz, faster than the time step allows; expected at most 1 / simulation.dt = " +
+             numberText(1.0 / sc.dt_s) + " Hz");
+  if (out) out->finish();
+}
+
+DriveSpec parseDrive(Section& top, DriveSpec drive) {
+  if (auto dr = top.optionalTable("drive")) {
+    drive.enabled = dr->boolean("enabled", drive.enabled);
+    drive.bandwidth_hz = dr->number("bandwidth_hz", drive.bandwidth_hz, Range::positive());
+    drive.damping_ratio = dr->number("damping_ratio", drive.damping_ratio, Range::closed(0.1, 5.0));
+    drive.feedforward = dr->boolean("feedforward", drive.feedforward);
+    dr->finish();
+  }
+  return drive;
+}
+
+LimitsSpec parseLimits(Section& top, LimitsSpec limits) {
+  if (auto lm = top.optionalTable("limits")) {
+    limits.max_speed_mps = lm->number("max_speed", limits.max_speed_mps, Range::positive());
+    limits.max_angular_speed_radps = lm->number("max_angular_speed", limits.max_angular_speed_radps, Range::positive());
+    limits.max_tracking_error_rad = lm->number("max_tracking_error", limits.max_tracking_error_rad, Range::positive());
+    lm->finish();
+  }
+  return limits;
+}
+
+RenderSpec parseRender(Section& top, RenderSpec render, double duration_s) {
+  if (auto rd = top.optionalTable("render")) {
+    render.camera = rd->string("camera", "follow", {"follow", "side", "top", "fixed"});
+    render.width = rd->integer("width", 960, 16, 7680);
+    render.height = rd->integer("height", 540, 16, 4320);
+    if (render.width % 2 || render.height % 2) rd->fail("width", "width and height must be even (H.264 with yuv420p)");
+    render.fps = rd->integer("fps", 30, 1, 240);
+    render.still_times_s = rd->numberList("stills", Range::closed(0.0, duration_s), /*optional=*/true);
+    render.gl = rd->string("gl", "auto", {"egl", "osmesa", "auto"});
+    rd->finish();
+  }
+  return render;
+}
+
+TheorySpec parseTheory(Section& top, TheorySpec theory) {
+  if (auto th = top.optionalTable("theory")) {
+    using TS = TheorySpec;
+    const std::string mm = th->string("mass_matrix", "urdf", {"urdf", "paper_full", "paper_diagonal"});
+    theory.mass_matrix = mm == "urdf" ? TS::MassMatrix::urdf : mm == "paper_full" ? TS::MassMatrix::paper_full
+                                                                                  : TS::MassMatrix::paper_diagonal;
+    const std::string kin = th->string("kinematics", "euler_rates", {"euler_rates", "small_angle"});
+    theory.kinematics = kin == "euler_rates" ? TS::Kinematics::euler_rates : TS::Kinematics::small_angle;
+    theory.body_motion_feedback = th->boolean("body_motion_feedback", true);
+    theory.hydrostatics = th->boolean("hydrostatics", true);
+    theory.point_masses = th->boolean("point_masses", false);
+    theory.foot_force_at_centre = th->boolean("foot_force_at_centre", false);
+    theory.limb_drag = th->boolean("limb_drag", true);
+    theory.foot_added_mass = th->boolean("foot_added_mass", true);
+    theory.munk_moment = th->boolean("munk_moment", true);
+    th->finish();
+  }
+  return theory;
+}
+
+}  // namespace castor::scene::detail
