@@ -58,7 +58,6 @@ add_library(castor_core
   src/scene/scene_tables_robot.cpp
   src/scene/scene_tables_water.cpp
   src/scene/scene_tables_sensing.cpp
-  src/scene/stability.cpp
   src/scene/ballast.cpp
   src/dynamics/newton_euler.cpp
   src/io/csv_writer.cpp
@@ -105,6 +104,7 @@ add_library(castor_bullet
   src/reference/swimmer.cpp
   src/reference/water.cpp
   src/reference/hydro_config_check.cpp
+  src/reference/step_stability.cpp
 )
 castor_library_target(castor_bullet bullet)
 # Bullet is public: a user's program includes Bullet to build its own world, and must see the

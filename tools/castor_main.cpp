@@ -29,6 +29,7 @@
 #include "castor/core/errors.hpp"
 #include "castor/io/csv_writer.hpp"
 #include "castor/io/run_folder.hpp"
+#include "castor/reference/step_stability.hpp"
 #include "castor/scene/scene_loader.hpp"
 #include "castor/validation/command.hpp"  // castor validate
 #if CASTOR_HAS_RENDER
@@ -122,6 +123,9 @@ int runCommand(const std::string& scene_path, const std::string& out_dir, const 
   std::vector<castor::scene::Override> overrides;
   for (const auto& s : sets) overrides.push_back(castor::scene::parseOverride(s));
   const castor::scene::Scene sc = castor::scene::loadScene(scene_path, overrides);
+  // Refused before anything is written, with or without the reference: a scene the reference
+  // cannot step is bad input for every run of it.
+  castor::reference::checkStepStability(sc);
   for (const auto& w : sc.robot.warnings) std::cerr << "castor: warning: " << w << "\n";
   // A SIGINT that was ignored when castor started (a background job of a script, nohup) stays
   // ignored, as the shell meant; SIGTERM always stops the run cleanly.
@@ -195,7 +199,10 @@ int ablationCommand(const std::vector<std::string>& scene_paths, const std::stri
   std::vector<castor::scene::Override> overrides;
   for (const auto& s : sets) overrides.push_back(castor::scene::parseOverride(s));
   std::vector<castor::scene::Scene> scenes;
-  for (const auto& p : scene_paths) scenes.push_back(castor::scene::loadScene(p, overrides));
+  for (const auto& p : scene_paths) {
+    scenes.push_back(castor::scene::loadScene(p, overrides));
+    castor::reference::checkStepStability(scenes.back());
+  }
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   const auto variants = castor::app::standardAblationVariants();
@@ -233,6 +240,7 @@ struct TrimArgs {
     std::vector<castor::scene::Override> overrides;
     for (const auto& s : sets) overrides.push_back(castor::scene::parseOverride(s));
     const castor::scene::Scene sc = castor::scene::loadScene(scene_path, overrides);
+    castor::reference::checkStepStability(sc);
     for (const auto& w : sc.robot.warnings) std::cerr << "castor: warning: " << w << "\n";
     if (!write_file.empty()) {  // checked before the search, not after it
       const std::filesystem::path dir = std::filesystem::absolute(write_file).parent_path();

@@ -24,6 +24,7 @@
 #include "castor/app/run_session.hpp"
 #include "castor/core/errors.hpp"
 #include "castor/reference/reference_simulation.hpp"
+#include "castor/reference/step_stability.hpp"
 #include "castor/scene/scene_loader.hpp"
 #include "castor/sensors/sensor_set.hpp"
 #include "castor/theory/theory_simulation.hpp"
@@ -55,7 +56,9 @@ struct PyScene {
 PyScene loadScene(const std::string& path, const std::vector<std::string>& sets) {
   std::vector<castor::scene::Override> overrides;
   for (const auto& s : sets) overrides.push_back(castor::scene::parseOverride(s));
-  return PyScene{std::make_shared<const castor::scene::Scene>(castor::scene::loadScene(path, overrides))};
+  auto sc = std::make_shared<const castor::scene::Scene>(castor::scene::loadScene(path, overrides));
+  castor::reference::checkStepStability(*sc);  // refused at load, before any simulator is built from it
+  return PyScene{sc};
 }
 
 py::list jointNames(const castor::scene::Scene& sc) {

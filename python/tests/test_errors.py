@@ -29,6 +29,14 @@ def test_out_of_range_value_message_matches_command_line(scenes, castor_exe):
     assert str(e.value) == expected
 
 
+def test_unstable_time_step_is_refused_at_load_as_on_the_command_line(scenes, castor_exe):
+    expected = cli_message(castor_exe, "run", scenes / "alternate.toml", "--set", "simulation.dt=0.01", "--out", "/tmp/never")
+    with pytest.raises(castor.InputError) as e:
+        castor.load_scene(scenes / "alternate.toml", set={"simulation.dt": 0.01})
+    assert str(e.value) == expected
+    assert "too large for the joint drive" in str(e.value)
+
+
 def test_missing_scene_file(tmp_path, castor_exe):
     missing = tmp_path / "nope.toml"
     expected = cli_message(castor_exe, "run", missing)

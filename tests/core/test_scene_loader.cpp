@@ -69,8 +69,8 @@ TEST(SceneLoader, ErrorsNameTheFileTheKeyAndWhatWasExpected) {
   EXPECT_NE(e.find("simulation.dt"), std::string::npos) << e;
   e = errorOf({parseOverride("simulation.dt=50")});
   EXPECT_NE(e.find("larger than simulation.duration"), std::string::npos) << e;
-  e = errorOf({parseOverride("simulation.dt=0.01")});
-  EXPECT_NE(e.find("too large for the joint drive"), std::string::npos) << e;
+  // Whether the reference can step it is the reference's check (reference/step_stability.hpp).
+  EXPECT_EQ(errorOf({parseOverride("simulation.dt=0.01")}), "");
   e = errorOf({parseOverride("fluid.density=0")});
   EXPECT_NE(e.find("fluid.density"), std::string::npos) << e;
   e = errorOf({parseOverride("feet.left_foot.area_extended=-0.1")});

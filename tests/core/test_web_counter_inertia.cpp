@@ -8,7 +8,6 @@
 #include "castor/hydro/foot_added_mass.hpp"
 #include "castor/robot/kinematics.hpp"
 #include "castor/scene/scene_loader.hpp"
-#include "castor/scene/stability.hpp"
 
 using namespace castor;
 
@@ -29,7 +28,6 @@ TEST(WebCounterInertia, CoversTheWebsInertiaAtEveryInstantOfTheCycleAndIsARigidB
     const scene::Scene sc = scene::loadScene(kScenes + name);
     const gait::Gait gait = sc.makeGait();
     const Vec3 C = hydro::webCounterInertia_L(sc.robot, gait, websOf(sc), sc.density_kgm3);
-    EXPECT_TRUE(C.isApprox(scene::webCounterInertia_L(sc), 1e-15)) << name;
     // At instants the sampling did not see (an irrational fraction of the period apart), the
     // webs' inertia about the body's centre of mass, summed by this test from the poses, stays
     // within C on the diagonal (to the sampling's resolution: 200 samples a cycle).
@@ -60,6 +58,5 @@ TEST(WebCounterInertia, CoversTheWebsInertiaAtEveryInstantOfTheCycleAndIsARigidB
 
 TEST(WebCounterInertia, ZeroWithoutWebsOrWithTheirAddedMassOff) {
   const scene::Scene sc = scene::loadScene(kScenes + "alternate.toml", {{"hydro.foot_added_mass", "false"}});
-  EXPECT_TRUE(scene::webCounterInertia_L(sc).isZero(0.0));
   EXPECT_TRUE(hydro::webCounterInertia_L(sc.robot, sc.makeGait(), {}, sc.density_kgm3).isZero(0.0));
 }

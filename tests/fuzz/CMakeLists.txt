@@ -8,3 +8,5 @@ foreach(target fuzz_scene fuzz_urdf)
   target_compile_definitions(${target} PRIVATE CASTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# The scene target also runs the reference's step-stability check on each accepted scene.
+target_link_libraries(fuzz_scene PRIVATE castor::bullet)

@@ -1,4 +1,5 @@
-// libFuzzer target for the scene parser: castor::scene::parseScene on arbitrary text.
+// libFuzzer target for the scene parser: castor::scene::parseScene on arbitrary text, then the
+// reference's step-stability check on what it accepts (as castor run does).
 // Leading comment lines "#set KEY=VALUE" are also fed through parseOverride as --set overrides
 // (they are TOML comments, so the rest of the input is parsed unchanged). Paths in the text resolve
 // against tests/corpus/scenes, where the seed scenes and the kept crashers live (tools/run_fuzz.sh).
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "castor/core/errors.hpp"
+#include "castor/reference/step_stability.hpp"
 #include "castor/scene/scene_loader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -25,7 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (end == std::string::npos) break;
       pos = end + 1;
     }
-    castor::scene::parseScene(text, dir + "/fuzz_input.toml", dir, overrides);
+    castor::reference::checkStepStability(castor::scene::parseScene(text, dir + "/fuzz_input.toml", dir, overrides));
   } catch (const castor::InputError&) {
     // Rejected with a message: the expected outcome for most inputs.
   }

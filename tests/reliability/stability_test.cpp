@@ -1,4 +1,4 @@
-// Tests: plugin/src/scene/stability.cpp, the time-step criteria the scene loader enforces.
+// Tests: plugin/src/reference/step_stability.cpp, the time-step criteria castor enforces before a run.
 // Each closed form is checked against the spectral radius of the step's own update matrix, and
 // the drive and hull criteria against the Bullet reference simulator itself: a step inside the
 // criterion stays bounded, one outside it diverges.
@@ -8,15 +8,18 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "castor/core/errors.hpp"
+#include "castor/hydro/web_counter_inertia.hpp"
 #include "castor/reference/reference_simulation.hpp"
+#include "castor/reference/step_stability.hpp"
 #include "castor/scene/scene_loader.hpp"
-#include "castor/scene/stability.hpp"
 
 namespace {
 
-using castor::scene::dampingStepRatio;
-using castor::scene::driveGainRatio;
-using castor::scene::pdStepRatio;
+using castor::reference::checkStepStability;
+using castor::reference::dampingStepRatio;
+using castor::reference::driveGainRatio;
+using castor::reference::pdStepRatio;
 
 double spectralRadius(const Eigen::Matrix2d& A) { return A.eigenvalues().cwiseAbs().maxCoeff(); }
 
@@ -70,6 +73,51 @@ TEST(DampingStepRatio, IsOneExactlyWhereTheStepStopsBeingStable) {
 
 castor::scene::Scene beaver(const std::vector<castor::scene::Override>& overrides) {
   return castor::scene::loadScene(CASTOR_SOURCE_DIR "/scenes/alternate.toml", overrides);
+}
+
+// The scene loads (its keys are valid); the reference refuses its step, naming the key where the
+// scene loader names it: the --set override, or the file and line.
+TEST(CheckStepStability, NamesTheKeyWhereTheSceneWroteIt) {
+  EXPECT_NO_THROW(checkStepStability(beaver({})));
+  const castor::scene::Scene fast = beaver({{"simulation.dt", "0.01"}});
+  try {
+    checkStepStability(fast);
+    FAIL() << "dt = 0.01 s passed";
+  } catch (const castor::InputError& e) {
+    EXPECT_EQ(e.file(), "--set simulation.dt=0.01");
+    EXPECT_EQ(e.where(), "simulation.dt");
+    EXPECT_NE(std::string(e.what()).find("too large for the joint drive"), std::string::npos) << e.what();
+  }
+  castor::scene::Scene sway = beaver({});
+  sway.body.damping.linear[1] = 1e6;
+  try {
+    checkStepStability(sway);
+    FAIL() << "sway damping of 1e6 N s/m passed";
+  } catch (const castor::InputError& e) {
+    EXPECT_NE(e.file().find("beaver.toml"), std::string::npos) << e.what();  // alternate.toml extends it
+    EXPECT_EQ(e.where().rfind("body.damping_linear (line ", 0), 0u) << e.what();
+  }
+  // A scene built in code has no origins: the scene's path and the bare key.
+  castor::scene::Scene built = fast;
+  built.key_origins.clear();
+  try {
+    checkStepStability(built);
+    FAIL();
+  } catch (const castor::InputError& e) {
+    EXPECT_EQ(e.file(), built.path);
+    EXPECT_EQ(e.where(), "simulation.dt");
+  }
+}
+
+// The scene's web counter-inertia is the hydro one for its feet; zero with the webs' added mass off.
+TEST(WebCounterInertiaOfAScene, IsTheHydroOneForItsFeet) {
+  const castor::scene::Scene sc = beaver({});
+  std::vector<castor::hydro::WebSpec> webs;
+  for (const castor::scene::FootSpec& f : sc.feet)
+    webs.push_back({f.link, f.leg, f.geometry, f.area_contracted_m2, f.area_extended_m2});
+  EXPECT_TRUE(castor::hydro::webCounterInertia_L(sc.robot, sc.makeGait(), webs, sc.density_kgm3)
+                  .isApprox(castor::reference::webCounterInertia_L(sc), 1e-15));
+  EXPECT_TRUE(castor::reference::webCounterInertia_L(beaver({{"hydro.foot_added_mass", "false"}})).isZero(0.0));
 }
 
 TEST(DriveGainRatio, IsOneOnAFixedBaseWithFeedForward) {

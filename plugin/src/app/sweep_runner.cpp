@@ -19,6 +19,7 @@
 #include "castor/app/run.hpp"
 #include "castor/app/sweep_results.hpp"
 #include "castor/core/errors.hpp"
+#include "castor/reference/step_stability.hpp"
 #include "castor/scene/scene_loader.hpp"
 
 namespace castor::app {
@@ -62,6 +63,7 @@ constexpr int kExitInput = 2;
                 : spec.simulators == SweepSimulators::theory  ? " --no-reference"
                                                               : "");
     const scene::Scene sc = scene::loadScene(spec.scene_path, overrides);
+    reference::checkStepStability(sc);
     RunOptions o;
     o.out_dir = dir;
     o.progress = false;

@@ -12,6 +12,7 @@
 
 #include "castor/core/errors.hpp"
 #include "castor/core/file_checks.hpp"
+#include "castor/reference/step_stability.hpp"
 #include "castor/scene/scene_loader.hpp"
 
 namespace castor::app {
@@ -350,7 +351,7 @@ void validateRuns(const SweepSpec& spec, const std::vector<SweepRun>& runs) {
     std::vector<scene::Override> overrides;
     for (const auto& [k, v] : r.sets) overrides.push_back({k, v});
     try {
-      scene::loadScene(spec.scene_path, overrides);
+      reference::checkStepStability(scene::loadScene(spec.scene_path, overrides));
     } catch (const InputError& e) {
       throw InputError(spec.path, "run " + r.id + " (" + params + ")", e.what());
     }

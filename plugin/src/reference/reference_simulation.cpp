@@ -12,11 +12,11 @@
 
 #include "bullet_convert.hpp"
 #include "castor/hydro/added_mass.hpp"
-#include "castor/scene/stability.hpp"
 #include "castor/reference/joint_drive.hpp"
 #include "castor/reference/multibody_stepper.hpp"
 #include "castor/reference/swimmer.hpp"
 #include "castor/reference/tick_hooks.hpp"
+#include "castor/reference/step_stability.hpp"
 
 namespace castor::reference {
 
@@ -59,7 +59,7 @@ HydroConfig hydroConfigFromScene(const scene::Scene& sc, const gait::Gait& gait)
       cfg.foot_masses.push_back(foot);
     }
     cfg.gait = &gait;
-    cfg.web_counter_inertia_kgm2 = scene::webCounterInertia_L(sc);
+    cfg.web_counter_inertia_kgm2 = webCounterInertia_L(sc);
   }
   cfg.munk_moment = sc.munk_moment && sc.added_mass;
   cfg.body_enabled = sc.body_forces;
@@ -80,7 +80,9 @@ HydroConfig hydroConfigFromScene(const scene::Scene& sc, const gait::Gait& gait)
 ReferenceSimulation::ReferenceSimulation(const scene::Scene& sc) : scene_(sc), parts_(std::make_unique<BulletParts>()) {
   world_ = &parts_->world;
   world_->setGravity(bt::toBt(sc.gravity_W));
-  swimmer_ = addToWorld(*world_, sc);
+  // Not addToWorld: whoever loaded the scene has run its step check, and a scene changed in code
+  // (trim's ballast, the stability tests' steps past the limits) is simulated as it is.
+  swimmer_ = std::make_unique<Swimmer>(*world_, sc);
   stepper_ = std::make_unique<MultiBodyStepper>(*world_, swimmer_->hooks());
 }
 

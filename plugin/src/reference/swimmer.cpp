@@ -10,6 +10,7 @@
 #include "castor/core/euler.hpp"
 #include "castor/core/number_text.hpp"
 #include "castor/reference/reference_simulation.hpp"
+#include "castor/reference/step_stability.hpp"
 
 namespace castor {
 
@@ -86,6 +87,7 @@ io::PostureSample Swimmer::posture(const io::PostureSample* previous) const {
 }
 
 std::unique_ptr<Swimmer> addToWorld(btMultiBodyDynamicsWorld& world, scene::Scene scene) {
+  reference::checkStepStability(scene);
   return std::make_unique<Swimmer>(world, std::move(scene));
 }
 

@@ -9,9 +9,6 @@
 
 #include "castor/core/errors.hpp"
 #include "castor/core/file_checks.hpp"
-#include "castor/core/number_text.hpp"
-#include "castor/hydro/added_mass.hpp"
-#include "castor/scene/stability.hpp"
 #include "scene_tables.hpp"
 #include "toml_section.hpp"
 
@@ -21,15 +18,6 @@ namespace fs = std::filesystem;
 using detail::Section;
 
 namespace {
-
-// The drive's stability ratio (stability.hpp) is computed at sampled postures, without the
-// velocity terms and the fluid's loads: keep a factor-two margin on the loop gain. Measured on
-// the beaver (alternate gait, dt = 1 ms): the computed limit w dt = 0.62 (feed-forward) and 0.072
-// (PD alone) against observed divergence between 0.57 and 0.63, and between 0.069 and 0.075.
-constexpr double kMaxDriveRatio = 0.5;
-
-// Derived quantities (limits, ratios), to three significant digits.
-std::string derivedText(double v) { return numberText(v, 3); }
 
 // toml++ 3.3 recurses once per part of a dotted key or table header ([a.b.c]) and overflows the
 // stack at about 40,000 parts; inside an inline table its time and memory grow with the square of
@@ -130,6 +118,11 @@ void applyOverride(toml::table& root, const Override& o, const std::string& file
 
 std::size_t Scene::numSteps() const { return static_cast<std::size_t>(std::llround(duration_s / dt_s)); }
 
+KeyOrigin Scene::origin(const std::string& dotted_key) const {
+  const auto it = key_origins.find(dotted_key);
+  return it != key_origins.end() ? it->second : KeyOrigin{path, dotted_key};
+}
+
 std::size_t Scene::sampleEvery() const {
   return std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(1.0 / (sample_rate_hz * dt_s))));
 }
@@ -214,80 +207,6 @@ toml::table resolveExtends(toml::table root, const std::string& source_name, con
 
 }  // namespace
 
-namespace {
-
-// Rejects a time step that an explicitly applied part of the step cannot keep stable
-// (stability.hpp): the joint drive, then each axis of the hull's damping and lagged added mass.
-void checkStepStability(const Scene& sc, Section& top) {
-  const double h = sc.dt_s;
-  Section sim = top.table("simulation");
-  {
-    const double w = 2.0 * M_PI * sc.drive.bandwidth_hz, z = sc.drive.damping_ratio;
-    const double lambda = driveGainRatio(sc);
-    const double ratio = pdStepRatio(lambda, w * h, z);
-    if (ratio > kMaxDriveRatio) {
-      // Largest w h with lambda (w h)(w h + 4 z) / 4 <= kMaxDriveRatio.
-      const double wh_max = -2.0 * z + std::sqrt(4.0 * z * z + 4.0 * kMaxDriveRatio / lambda);
-      sim.fail("dt", "is " + numberText(h) + " s, too large for the joint drive (drive.bandwidth_hz = " + numberText(sc.drive.bandwidth_hz) +
-                         ", damping_ratio = " + numberText(z) + ", feedforward = " + (sc.drive.feedforward ? "true" : "false") +
-                         "): its PD, stepped explicitly, acts " + derivedText(lambda) +
-                         " times stiffer on this robot than its gains assume and is stable for lambda (w dt)(w dt + 4 zeta) < 4; "
-                         "expected at most half that, dt <= " + derivedText(wh_max / w) + " s, or drive.bandwidth_hz <= " +
-                         derivedText(wh_max / (2.0 * M_PI * h)) + (sc.drive.feedforward ? "" : ", or drive.feedforward = true"));
-    }
-  }
-
-  // The body as the least inertia the hull's loads can act on: its own link, with the folded
-  // added mass (the legs, free or driven, only add to it).
-  const robot::Inertial& body = sc.robot.links[0].inertial;
-  const hydro::AddedMassSplit split = sc.added_mass ? hydro::splitAddedMass(sc.body.added_mass) : hydro::AddedMassSplit{};
-  const double m = body.mass_kg + split.folded_mass_kg;
-  const Mat3 I_inv = (body.inertia_com_L + Mat3(split.folded_inertia_kgm2.asDiagonal())).inverse();
-  // Speeds through the water up to the divergence limits (the run may legitimately reach them).
-  const double current = sc.current.mean_W.norm() + sc.current.amplitude_W.norm() + sc.current.pulse_W.norm();
-  const double V = sc.limits.max_speed_mps + current, W = sc.limits.max_angular_speed_radps;
-  static const char* kAxis[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
-  Section bo = top.table("body");
-  for (int i = 0; i < 6; ++i) {
-    const bool rot = i >= 3;
-    const double speed = rot ? W : V;
-    const double mass = rot ? 1.0 / I_inv(i - 3, i - 3) : m;
-    const double lin = sc.body_forces ? sc.body.damping.linear[i] : 0.0;
-    const double quad = sc.body_forces ? 2.0 * sc.body.damping.quadratic[i] * speed : 0.0;
-    // The CFD fit's surge force -(c0 + c1 |u| + c2 u^2) sign(u) has slope c1 + 2 c2 |u|.
-    const double cfd = (sc.body_forces && i == 0)
-                           ? std::max({0.0, sc.body.cfd.x[1], sc.body.cfd.x[1] + 2.0 * sc.body.cfd.x[2] * speed})
-                           : 0.0;
-    const double lag = rot ? 0.0 : split.residual_mass_kg[i];
-    const double c = lin + quad + cfd;
-    if (dampingStepRatio(c, h, lag, mass) < 1.0) continue;
-    const std::string unit = rot ? " kg m^2" : " kg", speed_name = rot ? "limits.max_angular_speed" : "limits.max_speed";
-    const std::string who = std::string(kAxis[i]) + " (item " + std::to_string(i + 1) + ")";
-    if (lag >= mass)
-      bo.fail("added_mass", who + ": the part above the folded isotropic added mass, " + derivedText(lag) +
-                                " kg, is applied from the last step's acceleration and exceeds the body's own " + derivedText(mass) +
-                                " kg (with the folded part): each step amplifies the last; expected less than " + derivedText(mass) + " kg");
-    const std::string key = cfd > std::max(lin, quad) ? "cfd_fit_x" : quad > lin ? "damping_quadratic" : "damping_linear";
-    std::string what = who + ": the hull's damping, applied explicitly each step" +
-                       (quad > 0.0 || cfd > 0.0 ? ", linearised at " + speed_name + " = " + numberText(rot ? W : sc.limits.max_speed_mps) +
-                                                      (rot ? " rad/s" : " m/s")
-                                                : std::string()) +
-                       ", is " + derivedText(c) + (rot ? " N m s" : " N s/m") + " on the body's " + derivedText(mass) + unit +
-                       (lag > 0.0 ? " with " + derivedText(lag) + " kg of lagged added mass" : std::string()) +
-                       "; explicit damping is stable for c dt + 2 M_lag < 2 m; expected simulation.dt < " +
-                       derivedText((2.0 * mass - 2.0 * lag) / c) + " s";
-    if (quad > 0.0 && key != "damping_linear") {
-      const double v_max = ((2.0 * mass - 2.0 * lag) / h - lin - (i == 0 ? std::max(0.0, sc.body.cfd.x[1]) : 0.0)) /
-                           (2.0 * (sc.body.damping.quadratic[i] + (i == 0 ? std::max(0.0, sc.body.cfd.x[2]) : 0.0)));
-      if (v_max > current && !rot) what += " or " + speed_name + " < " + derivedText(v_max - current) + " m/s";
-      if (v_max > 0.0 && rot) what += " or " + speed_name + " < " + derivedText(v_max) + " rad/s";
-    }
-    bo.fail(key, what);
-  }
-}
-
-}  // namespace
-
 Scene parseScene(const std::string& toml_text, const std::string& source_name, const std::string& base_dir,
                  const std::vector<Override>& overrides) {
   toml::table root = resolveExtends(parseToml(toml_text, source_name), source_name, base_dir, {});
@@ -329,8 +248,7 @@ Scene parseScene(const std::string& toml_text, const std::string& source_name, c
   sc.control = detail::parseControl(top, sc);
   sc.theory = detail::parseTheory(top, sc.theory);
   top.finish();
-
-  checkStepStability(sc, top);
+  sc.key_origins = std::move(src.origins);
   return sc;
 }
 

@@ -40,14 +40,16 @@ std::string Range::describe() const {
   return s.str();
 }
 
-Section::Section(const toml::table* table, std::string prefix, const Source* source, const toml::node* node)
+Section::Section(const toml::table* table, std::string prefix, Source* source, const toml::node* node)
     : table_(table), prefix_(std::move(prefix)), source_(source), node_(node) {}
 
 bool Section::has(const std::string& k) const { return table_ && table_->get(k) != nullptr; }
 
 const toml::node* Section::get(const std::string& k) {
   read_.insert(k);
-  return table_ ? table_->get(k) : nullptr;
+  const toml::node* n = table_ ? table_->get(k) : nullptr;
+  if (n && !source_->origins.count(key(k))) source_->origins[key(k)] = KeyOrigin{fileFor(k), where(k, n)};
+  return n;
 }
 
 std::string Section::fileFor(const std::string& k) const {

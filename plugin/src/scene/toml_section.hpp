@@ -6,12 +6,14 @@
 
 #include <array>
 #include <limits>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "castor/core/types.hpp"
+#include "castor/scene/scene.hpp"
 
 namespace castor::scene::detail {
 
@@ -21,6 +23,8 @@ struct Source {
   std::set<std::string> overridden;  // dotted keys
   std::string overrideText(const std::string& key) const;  // "--set key=value" or ""
   std::vector<std::pair<std::string, std::string>> overrides;
+  /// Filled as keys are read (Scene::key_origins).
+  std::map<std::string, KeyOrigin> origins;
 };
 
 struct Range {
@@ -39,7 +43,7 @@ struct Range {
 
 class Section {
  public:
-  Section(const toml::table* table, std::string prefix, const Source* source, const toml::node* node = nullptr);
+  Section(const toml::table* table, std::string prefix, Source* source, const toml::node* node = nullptr);
 
   const std::string& prefix() const { return prefix_; }
   std::string key(const std::string& k) const { return prefix_.empty() ? k : prefix_ + "." + k; }
@@ -92,7 +96,7 @@ class Section {
 
   const toml::table* table_;
   std::string prefix_;
-  const Source* source_;
+  Source* source_;
   const toml::node* node_;
   mutable std::set<std::string> read_;
 };

@@ -12,6 +12,7 @@
 #include "cases.hpp"
 #include "castor/reference/bullet_robot.hpp"
 #include "castor/reference/reference_simulation.hpp"
+#include "castor/reference/step_stability.hpp"
 #include "castor/scene/scene_loader.hpp"
 #include "hull_scene.hpp"
 #include "signals.hpp"
@@ -272,6 +273,7 @@ std::vector<Row> conservation(const CaseContext& ctx, bool driven) {
   o.push_back(scene::parseOverride(ctx.corrupt ? "simulation.gravity=[0, 0, -0.5]" : "simulation.gravity=[0, 0, 0]"));
   o.push_back(scene::parseOverride(driven ? "drive.enabled=true" : "drive.enabled=false"));
   const scene::Scene sc = scene::loadScene(ctx.source_dir + "/scenes/alternate.toml", o);
+  reference::checkStepStability(sc);
   reference::ReferenceSimulation sim(sc);
   const Invariants m0 = invariants(sim);
   for (std::size_t i = 0; i < sc.numSteps(); ++i) sim.step();

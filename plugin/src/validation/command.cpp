@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "castor/core/errors.hpp"
+#include "castor/reference/step_stability.hpp"
 #include "castor/scene/scene_loader.hpp"
 #include "castor/validation/sensitivity.hpp"
 #include "castor/validation/suite.hpp"
@@ -28,6 +29,7 @@ int validateCommand(const ValidateOptions& o, std::ostream& out, std::ostream& e
     std::vector<scene::Scene> scenes;
     for (const char* s : {"scenes/alternate.toml", "scenes/synchronous.toml"})
       scenes.push_back(scene::loadScene((fs::path(o.root) / s).string()));
+    for (const scene::Scene& sc : scenes) reference::checkStepStability(sc);
     err << "castor validate: sensitivity of " << scenes.size() << " scenes to " << standardSensitivityInputs().size()
         << " inputs\n";
     const std::string md = sensitivityMarkdown(runSensitivity(scenes, standardSensitivityInputs()));

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "castor/core/errors.hpp"
+#include "castor/reference/step_stability.hpp"
 #include "castor/scene/scene_loader.hpp"
 
 namespace castor::validation {
@@ -67,7 +68,9 @@ scene::Scene hullScene(const HullSpec& h, const std::string& dir) {
     << "[gait]\ntype = \"none\"\nfrequency = 1.0\npower_stroke_fraction = 0.5\nramp_cycles = 0.0\n[gait.joints]\n";
   const fs::path scene_path = fs::path(dir) / "hull.toml";
   writeFile(scene_path, t.str());
-  return scene::loadScene(scene_path.string());
+  scene::Scene sc = scene::loadScene(scene_path.string());
+  reference::checkStepStability(sc);
+  return sc;
 }
 
 }  // namespace castor::validation

@@ -13,6 +13,7 @@
 #include "cases.hpp"
 #include "castor/core/errors.hpp"
 #include "castor/reference/reference_simulation.hpp"
+#include "castor/reference/step_stability.hpp"
 #include "castor/scene/scene_loader.hpp"
 
 namespace castor::validation {
@@ -108,6 +109,7 @@ double plateNormalCoefficient(const CaseContext& ctx, double alpha_deg, std::str
   const fs::path scene_path = fs::path(ctx.work_dir) / "plate.toml";
   std::ofstream(scene_path) << t.str();
   const scene::Scene sc = scene::loadScene(scene_path.string());
+  reference::checkStepStability(sc);
   reference::ReferenceSimulation sim(sc);
   for (std::size_t i = 0; i < sc.numSteps(); ++i) sim.step();
   const reference::FootReport& f = sim.feet().at(0);

@@ -70,8 +70,9 @@ class Swimmer {
 };
 
 /// Adds the scene's robot (initial pose, velocity and joint states), water and joint drive to
-/// `world`. The world's gravity must equal the scene's simulation.gravity (InputError naming
-/// both otherwise). Several swimmers may share a world; each owns what its hooks refer to.
+/// `world`. The scene's time step must pass checkStepStability (step_stability.hpp) and the
+/// world's gravity must equal the scene's simulation.gravity (InputError naming the key, or both
+/// gravities, otherwise). Several swimmers may share a world; each owns what its hooks refer to.
 std::unique_ptr<Swimmer> addToWorld(btMultiBodyDynamicsWorld& world, scene::Scene scene);
 
 }  // namespace castor

@@ -3,6 +3,7 @@
 // and validated before anything is simulated (scene_loader.hpp). Units: SI, angles in radians
 // here (the file gives degrees where the key name ends in _deg).
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -104,9 +105,19 @@ struct LimitsSpec {
   double max_tracking_error_rad = 0.5;
 };
 
+/// Where a key's value was written, as the loader's errors name it: the file (the scene, a base
+/// scene, or "--set key=value") and the dotted key with its line.
+struct KeyOrigin {
+  std::string file;
+  std::string where;
+};
+
 struct Scene {
   std::string path;        // the scene file
   std::string as_run_json; // the scene table after overrides, as JSON text
+  /// Every key the loader read, dotted, and where it was written: a check made after loading
+  /// (reference/step_stability.hpp) names a key as the loader would. Empty for a scene built in code.
+  std::map<std::string, KeyOrigin> key_origins;
 
   // [simulation]
   double duration_s = 0.0;
@@ -164,6 +175,8 @@ struct Scene {
 
   gait::Gait makeGait() const { return gait::Gait(gait, joint_motions); }
   std::size_t numSteps() const;
+  /// Where `dotted_key` was written; for a key the loader did not read, the scene file and the key.
+  KeyOrigin origin(const std::string& dotted_key) const;
   /// Steps between output samples.
   std::size_t sampleEvery() const;
 };

@@ -1,8 +1,9 @@
 #pragma once
 // Reads and validates a scene (TOML). Every key is checked: unknown keys (with the nearest known
 // key suggested), wrong types, NaN or infinite numbers, out-of-range values, a time step larger
-// than the duration or too large for the joint drive. Errors are castor::InputError naming the
-// file (or the --set override) and the dotted key with its line.
+// than the duration. Errors are castor::InputError naming the file (or the --set override) and
+// the dotted key with its line. Whether the reference can step the scene stably is its own check
+// (reference/step_stability.hpp), which callers run before simulating.
 
 #include <string>
 #include <vector>

@@ -2,15 +2,17 @@
 // Time-step stability of the parts of a reference step that castor applies explicitly, from the
 // state at the start of the step (semi-implicit Euler, as Bullet's btMultiBody steps): the joint
 // drive's PD, the hull damping and CFD drag, and the anisotropic part of the added mass, which
-// uses the last step's acceleration. The scene loader rejects a scene that fails any of them
-// before anything is simulated; these functions are the criteria, each a closed form.
+// uses the last step's acceleration. checkStepStability refuses a scene that fails any of them;
+// whoever builds the reference from a loaded scene (castor run, trim, sweep, validate, the
+// Python module, addToWorld) calls it before anything is simulated. The *Ratio functions are the
+// criteria, each a closed form.
 //
 // Each *Ratio is below 1 exactly when the linearised step is stable (Jury's criterion for the
 // step's 2x2 recurrence), so 1 / ratio is the margin.
 
 #include "castor/scene/scene.hpp"
 
-namespace castor::scene {
+namespace castor::reference {
 
 /// x'' = -lambda (w^2 x + 2 zeta w x') stepped by semi-implicit Euler with step h (w h = omega_h):
 /// stable iff lambda (w h)^2 + 4 lambda zeta (w h) < 4. Returns lambda (w h)(w h + 4 zeta) / 4.
@@ -28,11 +30,18 @@ double dampingStepRatio(double c, double h, double lagged_mass, double mass);
 /// law multiplies by; without it, the diagonal of M_qq at the gait's offsets). 1 for a fixed base
 /// with feed-forward; 0 for a robot without joints. Uses the robot with the folded added mass
 /// and the webs' counter-inertia, as the reference simulator does.
-double driveGainRatio(const Scene& scene);
+double driveGainRatio(const scene::Scene& scene);
 
 /// The counter-inertia that stabilises the webs' lagged added mass in the reference
 /// (hydro/web_counter_inertia.hpp) for this scene's feet, robot and gait; zero when
 /// hydro.foot_added_mass is off. Body link axes, about its centre of mass, kg m^2.
-Vec3 webCounterInertia_L(const Scene& scene);
+Vec3 webCounterInertia_L(const scene::Scene& scene);
 
-}  // namespace castor::scene
+/// Throws an InputError if the scene's time step is too large for the joint drive (with a
+/// factor-two margin on driveGainRatio, which is computed at sampled postures) or for any axis of
+/// the hull's damping and lagged added mass at the speeds up to [limits]. The message names the
+/// scene key to change where the loader would (the file or --set override, and its line) and the
+/// largest stable value.
+void checkStepStability(const scene::Scene& scene);
+
+}  // namespace castor::reference

@@ -1,0 +1,193 @@
+#include "castor/reference/step_stability.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "castor/core/errors.hpp"
+#include "castor/core/number_text.hpp"
+#include "castor/dynamics/newton_euler.hpp"
+#include "castor/hydro/added_mass.hpp"
+#include "castor/hydro/web_counter_inertia.hpp"
+#include "castor/robot/kinematics.hpp"
+
+namespace castor::reference {
+
+double pdStepRatio(double lambda, double omega_h, double zeta) {
+  // In (x, h x'): trace 2 - a - b, determinant 1 - b, a = lambda (w h)^2, b = 2 lambda zeta w h.
+  // Jury: |1 - b| < 1 and a + 2 b < 4; the second is the binding one for b > 0 (a > 0).
+  return lambda * omega_h * (omega_h + 4.0 * zeta) / 4.0;
+}
+
+double dampingStepRatio(double c, double h, double lagged_mass, double mass) {
+  // In (v, h a_prev): a = -(k v + r h a_prev) / h with k = c h / m, r = M_lag / m:
+  // characteristic polynomial z^2 - (1 - k - r) z - r; Jury: r < 1 and k < 2 (1 - r).
+  return std::max(lagged_mass / mass, (c * h + 2.0 * lagged_mass) / (2.0 * mass));
+}
+
+Vec3 webCounterInertia_L(const scene::Scene& sc) {
+  if (!sc.foot_added_mass) return Vec3::Zero();
+  std::vector<hydro::WebSpec> webs;
+  for (const scene::FootSpec& f : sc.feet) webs.push_back({f.link, f.leg, f.geometry, f.area_contracted_m2, f.area_extended_m2});
+  return hydro::webCounterInertia_L(sc.robot, sc.makeGait(), webs, sc.density_kgm3);
+}
+
+double driveGainRatio(const scene::Scene& sc) {
+  robot::RobotModel model = sc.robot;
+  model.links[0].inertial.inertia_com_L += Mat3(webCounterInertia_L(sc).asDiagonal());
+  const auto n = static_cast<Eigen::Index>(model.numJoints());
+  if (n == 0) return 0.0;
+  if (sc.added_mass) {
+    const hydro::AddedMassSplit split = hydro::splitAddedMass(sc.body.added_mass);
+    model.links[0].inertial.mass_kg += split.folded_mass_kg;
+    model.links[0].inertial.inertia_com_L += Mat3(split.folded_inertia_kgm2.asDiagonal());
+  }
+  dynamics::NewtonEuler rnea(model);
+  const std::vector<Wrench> no_load(model.links.size());
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+
+  // Joint-space inertia M_qq(q) column by column: torques for a unit joint acceleration, at rest,
+  // without gravity; M_qb likewise for unit base accelerations (root origin, root axes).
+  auto jointInertia = [&](const Eigen::VectorXd& q) {
+    Eigen::MatrixXd M(n, n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      Eigen::VectorXd e = zero;
+      e[j] = 1.0;
+      rnea.inverseDynamics(dynamics::BaseMotion{}, q, zero, e, no_load, Vec3::Zero());
+      M.col(j) = rnea.torques();
+    }
+    return M;
+  };
+  auto effectiveInertia = [&](const Eigen::VectorXd& q, const Eigen::MatrixXd& Mqq) -> Eigen::MatrixXd {
+    if (sc.fixed_base) return Mqq;
+    Eigen::MatrixXd Mqb(n, 6);
+    for (int k = 0; k < 6; ++k) {
+      dynamics::BaseMotion base;
+      (k < 3 ? base.a_W[k] : base.alpha_W[k - 3]) = 1.0;
+      rnea.inverseDynamics(base, q, zero, zero, no_load, Vec3::Zero());
+      Mqb.col(k) = rnea.torques();
+    }
+    const Mat6 Mbb = robot::compositeRigidBodyMatrix(model, q, Vec3::Zero());
+    return Mqq - Mqb * Mbb.ldlt().solve(Mqb.transpose());
+  };
+
+  const gait::Gait gait = sc.makeGait();
+  Eigen::VectorXd q0(n);
+  for (Eigen::Index j = 0; j < n; ++j) q0[j] = gait.motion(static_cast<std::size_t>(j)).offset_rad;
+  const Eigen::MatrixXd D = jointInertia(q0).diagonal().asDiagonal();  // the PD gains' scale
+
+  // Postures over one full-amplitude cycle (after the ramp); a held gait has only its offsets.
+  const int samples = sc.gait.type == gait::GaitType::none ? 1 : 16;
+  const double period_s = 1.0 / sc.gait.frequency_hz, t0_s = (sc.gait.ramp_cycles + 1.0) * period_s;
+  double lambda = 0.0;
+  for (int s = 0; s < samples; ++s) {
+    Eigen::VectorXd q = q0;
+    if (samples > 1)
+      for (Eigen::Index j = 0; j < n; ++j) q[j] = gait.joint(static_cast<std::size_t>(j), t0_s + s * period_s / samples).q_rad;
+    const Eigen::MatrixXd Mqq = jointInertia(q);
+    const Eigen::MatrixXd H = effectiveInertia(q, Mqq);
+    const Eigen::MatrixXd G = sc.drive.feedforward ? Mqq : D;
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (G + G.transpose()), 0.5 * (H + H.transpose()));
+    if (eig.info() == Eigen::Success) lambda = std::max(lambda, eig.eigenvalues().maxCoeff());
+  }
+  return lambda;
+}
+
+namespace {
+
+// The drive's stability ratio is computed at sampled postures, without the velocity terms and
+// the fluid's loads: keep a factor-two margin on the loop gain. Measured on the beaver
+// (alternate gait, dt = 1 ms): the computed limit w dt = 0.62 (feed-forward) and 0.072 (PD
+// alone) against observed divergence between 0.57 and 0.63, and between 0.069 and 0.075.
+constexpr double kMaxDriveRatio = 0.5;
+
+// Derived quantities (limits, ratios), to three significant digits.
+std::string derivedText(double v) { return numberText(v, 3); }
+
+// The error the scene loader would give for `key`, where the scene wrote it.
+[[noreturn]] void failAt(const scene::Scene& sc, const std::string& key, const std::string& what) {
+  const scene::KeyOrigin o = sc.origin(key);
+  throw InputError(o.file, o.where, what);
+}
+
+// The joint drive's PD (pdStepRatio) with a margin on the loop gain.
+void checkDriveStep(const scene::Scene& sc) {
+  const double h = sc.dt_s;
+  const double w = 2.0 * M_PI * sc.drive.bandwidth_hz, z = sc.drive.damping_ratio;
+  const double lambda = driveGainRatio(sc);
+  const double ratio = pdStepRatio(lambda, w * h, z);
+  if (ratio > kMaxDriveRatio) {
+    // Largest w h with lambda (w h)(w h + 4 z) / 4 <= kMaxDriveRatio.
+    const double wh_max = -2.0 * z + std::sqrt(4.0 * z * z + 4.0 * kMaxDriveRatio / lambda);
+    failAt(sc, "simulation.dt",
+           "is " + numberText(h) + " s, too large for the joint drive (drive.bandwidth_hz = " + numberText(sc.drive.bandwidth_hz) +
+               ", damping_ratio = " + numberText(z) + ", feedforward = " + (sc.drive.feedforward ? "true" : "false") +
+               "): its PD, stepped explicitly, acts " + derivedText(lambda) +
+               " times stiffer on this robot than its gains assume and is stable for lambda (w dt)(w dt + 4 zeta) < 4; "
+               "expected at most half that, dt <= " + derivedText(wh_max / w) + " s, or drive.bandwidth_hz <= " +
+               derivedText(wh_max / (2.0 * M_PI * h)) + (sc.drive.feedforward ? "" : ", or drive.feedforward = true"));
+  }
+}
+
+// Each axis of the hull's damping (with the CFD fit's surge drag) and lagged added mass
+// (dampingStepRatio).
+void checkHullStep(const scene::Scene& sc) {
+  const double h = sc.dt_s;
+  // The body as the least inertia the hull's loads can act on: its own link, with the folded
+  // added mass (the legs, free or driven, only add to it).
+  const robot::Inertial& body = sc.robot.links[0].inertial;
+  const hydro::AddedMassSplit split = sc.added_mass ? hydro::splitAddedMass(sc.body.added_mass) : hydro::AddedMassSplit{};
+  const double m = body.mass_kg + split.folded_mass_kg;
+  const Mat3 I_inv = (body.inertia_com_L + Mat3(split.folded_inertia_kgm2.asDiagonal())).inverse();
+  // Speeds through the water up to the divergence limits (the run may legitimately reach them).
+  const double current = sc.current.mean_W.norm() + sc.current.amplitude_W.norm() + sc.current.pulse_W.norm();
+  const double V = sc.limits.max_speed_mps + current, W = sc.limits.max_angular_speed_radps;
+  static const char* kAxis[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  for (int i = 0; i < 6; ++i) {
+    const bool rot = i >= 3;
+    const double speed = rot ? W : V;
+    const double mass = rot ? 1.0 / I_inv(i - 3, i - 3) : m;
+    const double lin = sc.body_forces ? sc.body.damping.linear[i] : 0.0;
+    const double quad = sc.body_forces ? 2.0 * sc.body.damping.quadratic[i] * speed : 0.0;
+    // The CFD fit's surge force -(c0 + c1 |u| + c2 u^2) sign(u) has slope c1 + 2 c2 |u|.
+    const double cfd = (sc.body_forces && i == 0)
+                           ? std::max({0.0, sc.body.cfd.x[1], sc.body.cfd.x[1] + 2.0 * sc.body.cfd.x[2] * speed})
+                           : 0.0;
+    const double lag = rot ? 0.0 : split.residual_mass_kg[i];
+    const double c = lin + quad + cfd;
+    if (dampingStepRatio(c, h, lag, mass) < 1.0) continue;
+    const std::string unit = rot ? " kg m^2" : " kg", speed_name = rot ? "limits.max_angular_speed" : "limits.max_speed";
+    const std::string who = std::string(kAxis[i]) + " (item " + std::to_string(i + 1) + ")";
+    if (lag >= mass)
+      failAt(sc, "body.added_mass",
+             who + ": the part above the folded isotropic added mass, " + derivedText(lag) +
+                 " kg, is applied from the last step's acceleration and exceeds the body's own " + derivedText(mass) +
+                 " kg (with the folded part): each step amplifies the last; expected less than " + derivedText(mass) + " kg");
+    const std::string key = cfd > std::max(lin, quad) ? "cfd_fit_x" : quad > lin ? "damping_quadratic" : "damping_linear";
+    std::string what = who + ": the hull's damping, applied explicitly each step" +
+                       (quad > 0.0 || cfd > 0.0 ? ", linearised at " + speed_name + " = " + numberText(rot ? W : sc.limits.max_speed_mps) +
+                                                      (rot ? " rad/s" : " m/s")
+                                                : std::string()) +
+                       ", is " + derivedText(c) + (rot ? " N m s" : " N s/m") + " on the body's " + derivedText(mass) + unit +
+                       (lag > 0.0 ? " with " + derivedText(lag) + " kg of lagged added mass" : std::string()) +
+                       "; explicit damping is stable for c dt + 2 M_lag < 2 m; expected simulation.dt < " +
+                       derivedText((2.0 * mass - 2.0 * lag) / c) + " s";
+    if (quad > 0.0 && key != "damping_linear") {
+      const double v_max = ((2.0 * mass - 2.0 * lag) / h - lin - (i == 0 ? std::max(0.0, sc.body.cfd.x[1]) : 0.0)) /
+                           (2.0 * (sc.body.damping.quadratic[i] + (i == 0 ? std::max(0.0, sc.body.cfd.x[2]) : 0.0)));
+      if (v_max > current && !rot) what += " or " + speed_name + " < " + derivedText(v_max - current) + " m/s";
+      if (v_max > 0.0 && rot) what += " or " + speed_name + " < " + derivedText(v_max) + " rad/s";
+    }
+    failAt(sc, "body." + key, what);
+  }
+}
+
+}  // namespace
+
+void checkStepStability(const scene::Scene& sc) {
+  checkDriveStep(sc);
+  checkHullStep(sc);
+}
+
+}  // namespace castor::reference
