@@ -155,7 +155,7 @@ TEST_P(DriveAgainstBullet, BoundedInsideTheCriterionDivergesOutside) {
   castor::scene::Scene sc = beaver({{"drive.feedforward", feedforward ? "true" : "false"},
                                     {"gait.type", feedforward ? "alternate" : "none"},
                                     {"simulation.dt", "0.0001"}});
-  sc.dt_s = 1e-3;  // past the loader's margin on purpose
+  sc.dt_s = 1e-3;  // past the check's margin on purpose
   const double lambda = driveGainRatio(sc), z = sc.drive.damping_ratio;
   for (const double r : {0.8, 1.25}) {
     const double wh = -2.0 * z + std::sqrt(4.0 * z * z + 4.0 * r / lambda);
