@@ -30,6 +30,8 @@ endfunction()
 add_library(castor_core
   src/core/euler.cpp
   src/core/file_checks.cpp
+  src/core/nearest_name.cpp
+  src/core/number_text.cpp
   src/hydro/foot_coefficients.cpp
   src/hydro/body_cfd_fit.cpp
   src/hydro/body_load.cpp
@@ -51,7 +53,11 @@ add_library(castor_core
   src/mesh/triangle_mesh.cpp
   src/scene/toml_section.cpp
   src/scene/scene_loader.cpp
-  src/scene/stability.cpp
+  src/scene/scene_table_helpers.cpp
+  src/scene/scene_tables_run.cpp
+  src/scene/scene_tables_robot.cpp
+  src/scene/scene_tables_water.cpp
+  src/scene/scene_tables_sensing.cpp
   src/scene/ballast.cpp
   src/dynamics/newton_euler.cpp
   src/io/csv_writer.cpp
@@ -98,6 +104,7 @@ add_library(castor_bullet
   src/reference/swimmer.cpp
   src/reference/water.cpp
   src/reference/hydro_config_check.cpp
+  src/reference/step_stability.cpp
 )
 castor_library_target(castor_bullet bullet)
 # Bullet is public: a user's program includes Bullet to build its own world, and must see the
