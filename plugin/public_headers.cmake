@@ -36,6 +36,7 @@ set(CASTOR_PUBLIC_HEADERS
   castor/reference/hydro_plugin.hpp
   castor/reference/joint_drive.hpp
   castor/reference/reference_simulation.hpp
+  castor/reference/step_stability.hpp
   castor/reference/swimmer.hpp
   castor/reference/tick_hooks.hpp
   castor/reference/water.hpp

@@ -32,6 +32,7 @@
 #include "castor/control/controllers.hpp"
 #include "castor/core/errors.hpp"
 #include "castor/io/csv_reader.hpp"
+#include "castor/reference/step_stability.hpp"
 #include "castor/scene/scene_loader.hpp"
 
 namespace {
@@ -134,6 +135,7 @@ int main(int argc, char** argv) {
       else throw castor::InputError("command line", a, "expected --out, --turn-deg, --turn-at, --cadence or --set");
     }
     const castor::scene::Scene scene = castor::scene::loadScene(argv[1], sets);
+    castor::reference::checkStepStability(scene);  // as castor run does: refuse a step the drive or hull cannot take
 
     castor::app::RunOptions options;
     options.out_dir = out;
