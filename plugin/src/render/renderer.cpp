@@ -18,6 +18,7 @@
 #include "glyph_atlas.hpp"
 #include "mesh_geometry.hpp"
 #include "shaders.hpp"
+#include "stage_trace.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
 // Mesa's OSMesa keeps every buffer a context was made current on in a process-wide list that
@@ -610,16 +611,22 @@ void Renderer::submit(const Frame& f) {
   Impl& m = *impl_;
   if (pending() >= kInFlight) throw std::logic_error("Renderer::submit: " + std::to_string(kInFlight) + " frames already wait for collect()");
   m.makeCurrent();
+  detail::trace("draw_begin", m.submitted);
   m.draw(f);
   detail::GlApi& gl = m.gl;
   const std::size_t slot = m.submitted % kInFlight;
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER, m.target_fbo);
   gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
   gl.BindBuffer(GL_PIXEL_PACK_BUFFER, m.pbo[slot]);
+  detail::trace("read_begin", m.submitted);
+  // On llvmpipe this copies on this thread through a map of the framebuffer, which first waits
+  // for every scene queued so far, this frame's included: the read-back is not asynchronous.
   gl.ReadPixels(0, 0, m.opt.width, m.opt.height, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);  // into the buffer object
+  detail::trace("read_end", m.submitted);
   gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
   m.fence[slot] = gl.FenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
   gl.Flush();  // start drawing now; collect() waits for it
+  detail::trace("submitted", m.submitted);
   ++m.submitted;
 }
 
@@ -629,8 +636,10 @@ void Renderer::collect(std::uint8_t* rgba) {
   m.makeCurrent();
   detail::GlApi& gl = m.gl;
   const std::size_t slot = m.collected % kInFlight;
+  detail::trace("fence_wait_begin", m.collected);
   while (gl.ClientWaitSync(m.fence[slot], GL_SYNC_FLUSH_COMMANDS_BIT, 1000000000ull) == GL_TIMEOUT_EXPIRED) {
   }
+  detail::trace("fence_wait_end", m.collected);
   gl.DeleteSync(m.fence[slot]);
   m.fence[slot] = nullptr;
   ++m.collected;
@@ -647,6 +656,7 @@ void Renderer::collect(std::uint8_t* rgba) {
   for (std::size_t y = 0; y < h; ++y) std::copy_n(pixels + (h - 1 - y) * row, row, rgba + y * row);
   gl.UnmapBuffer(GL_PIXEL_PACK_BUFFER);
   gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+  detail::trace("collected", m.collected - 1);
 }
 
 void Renderer::Impl::draw(const Frame& f) {

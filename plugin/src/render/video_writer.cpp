@@ -21,6 +21,7 @@ extern "C" {
 #include "bounded_queue.hpp"
 #include "castor/core/errors.hpp"
 #include "castor/render/thread_cpu.hpp"
+#include "stage_trace.hpp"
 
 namespace castor::render {
 
@@ -92,7 +93,9 @@ void VideoWriter::Impl::convertLoop() {
       const int r = av_frame_make_writable(f);
       if (r < 0) throw std::runtime_error("video frame: " + avErrorText(r));
       const std::uint8_t* src[1] = {rgba[static_cast<std::size_t>(*slot)].data()};
+      detail::trace("convert_begin", static_cast<std::size_t>(pts));
       sws_scale(sws, src, src_stride, 0, height, f->data, f->linesize);
+      detail::trace("convert_end", static_cast<std::size_t>(pts));
       f->pts = pts++;  // frames leave the queue in the order they entered
       free_rgba.push(*slot);
       full_yuv.push(*out);
@@ -109,9 +112,11 @@ void VideoWriter::Impl::encodeLoop() {
   try {
     while (auto slot = full_yuv.pop()) {
       if (failed) break;
+      detail::trace("encode_begin", static_cast<std::size_t>(yuv[static_cast<std::size_t>(*slot)]->pts));
       const int r = avcodec_send_frame(codec, yuv[static_cast<std::size_t>(*slot)]);
       if (r < 0) throw std::runtime_error("video encoder refused a frame: " + avErrorText(r));
       drain(false);
+      detail::trace("encode_end", static_cast<std::size_t>(yuv[static_cast<std::size_t>(*slot)]->pts));
       free_yuv.push(*slot);
     }
     if (!failed) {
@@ -256,7 +261,9 @@ std::uint8_t* VideoWriter::frameBuffer() {
   if (m.closed) throw std::logic_error("VideoWriter: a frame after close");
   if (m.filling < 0) {
     m.rethrowIfFailed();
+    detail::trace("slot_wait_begin", m.committed);
     const auto slot = m.free_rgba.pop();
+    detail::trace("slot_wait_end", m.committed);
     if (!slot) {
       m.rethrowIfFailed();
       throw std::logic_error("VideoWriter: the pipeline has stopped");
@@ -272,6 +279,7 @@ void VideoWriter::commitFrame() {
   const int slot = m.filling;
   m.filling = -1;
   if (!m.full_rgba.push(slot)) m.rethrowIfFailed();
+  detail::trace("committed", m.committed);
   ++m.committed;
 }
 
