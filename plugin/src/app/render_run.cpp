@@ -110,8 +110,9 @@ RenderRunResult renderRun(const std::string& run_dir, const RenderRunOptions& op
     const auto w0 = std::chrono::steady_clock::now();
     const double draw0 = render::threadCpuSeconds();
     const std::map<std::string, double> threads0 = render::threadCpuByName();
-    // Frame k is read back (collect) after frame k+1 is submitted, so its read-back overlaps
-    // the next drawing; the writer's queue takes it from there.
+    // Frame k is collected after frame k+1 is submitted, so that where the read-back is
+    // asynchronous it overlaps the next drawing; on llvmpipe submit() itself waits for
+    // the frame (renderer.hpp). The writer's queue takes it from there.
     auto collectOne = [&] {
       renderer.collect(video->frameBuffer());
       video->commitFrame();

@@ -10,6 +10,7 @@
 #include <pthread.h>
 #include <time.h>
 
+#include <cstddef>
 #include <cstdio>
 #include <cstdlib>
 #include <mutex>

@@ -3,8 +3,9 @@
 // (GlBackend), so it runs on machines with no display and no GPU (llvmpipe) and, with EGL, on a
 // GPU where Mesa has a driver. Meshes are the URDF's
 // visuals, loaded once with assimp and kept in GL buffers; each render() draws one Frame and
-// reads it back into memory; submit() and collect() overlap the read-back of one frame with the
-// drawing of the next (pixel-buffer objects).
+// reads it back into memory; submit() and collect() are meant to overlap the read-back of one
+// frame with the drawing of the next (pixel-buffer objects); on llvmpipe they do not: its
+// glReadPixels waits in submit() until the frame is rasterised.
 //
 // The picture: the reference robot shaded and lit, the theory's posture as a translucent ghost
 // (only where it differs from the solid robot), optional foot-force arrows, a sand floor with a
@@ -16,7 +17,7 @@
 //   castor::render::ImageView img = r.render(frame);   // valid until the next render()
 //
 //   r.submit(frame0); r.submit(frame1);                 // a video: two frames in flight
-//   r.collect(buffer);                                  // frame0's pixels, while frame1 draws
+//   r.collect(buffer);                                  // frame0's pixels
 //
 // Not thread-safe: one Renderer per thread. Several Renderers may live in one process.
 
@@ -78,7 +79,9 @@ class Renderer {
   ImageView render(const Frame& frame);
 
   /// Draws the frame and starts reading it back into a pixel-buffer object; returns without
-  /// waiting for either. At most kInFlight frames may wait for collect() (std::logic_error).
+  /// waiting for either where the driver reads back asynchronously, on llvmpipe once the frame
+  /// is rasterised and copied. At most kInFlight frames may wait for collect()
+  /// (std::logic_error).
   void submit(const Frame& frame);
   /// Waits for the oldest submitted frame and copies its pixels to `rgba` (width * height * 4
   /// bytes, top row first). The same pixels render() gives for that frame. std::logic_error if
