@@ -33,14 +33,13 @@ std::string numbers(std::initializer_list<double> v) {
   return s.str();
 }
 
-void emitBody(std::ostringstream& xml, const robot::RobotModel& model, int link, const robot::Inertial& inertial,
-              int depth) {
+void emitBody(std::ostringstream& xml, const robot::RobotModel& model, int link, const robot::Inertial& inertial, int depth) {
   const robot::Link& l = model.links[static_cast<std::size_t>(link)];
   const std::string pad(static_cast<std::size_t>(2 * depth), ' ');
   const Mat3& I = inertial.inertia_com_L;
-  xml << pad << "  <inertial pos=\"" << numbers({inertial.com_L.x(), inertial.com_L.y(), inertial.com_L.z()})
-      << "\" mass=\"" << numbers({inertial.mass_kg}) << "\" fullinertia=\""
-      << numbers({I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)}) << "\"/>\n";
+  xml << pad << "  <inertial pos=\"" << numbers({inertial.com_L.x(), inertial.com_L.y(), inertial.com_L.z()}) << "\" mass=\""
+      << numbers({inertial.mass_kg}) << "\" fullinertia=\"" << numbers({I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)})
+      << "\"/>\n";
   for (std::size_t j = 0; j < model.joints.size(); ++j) {
     const robot::Joint& joint = model.joints[j];
     if (joint.parent_link != link) continue;
@@ -189,7 +188,9 @@ MuJoCoSwimmer::~MuJoCoSwimmer() {
 void MuJoCoSwimmer::step() { mj_step(m_, d_); }
 double MuJoCoSwimmer::time() const { return d_->time; }
 double MuJoCoSwimmer::jointPosition(int j) const { return d_->qpos[qpos_adr_[static_cast<std::size_t>(j)]]; }
-Vec3 MuJoCoSwimmer::rootPosition_W() const { return Vec3(d_->xpos[3 * body_[0]], d_->xpos[3 * body_[0] + 1], d_->xpos[3 * body_[0] + 2]); }
+Vec3 MuJoCoSwimmer::rootPosition_W() const {
+  return Vec3(d_->xpos[3 * body_[0]], d_->xpos[3 * body_[0] + 1], d_->xpos[3 * body_[0] + 2]);
+}
 int MuJoCoSwimmer::numDof() const { return m_->nv; }
 
 void MuJoCoSwimmer::passiveCallback(const mjModel_*, mjData_*) { g_active->fluidForces(); }
@@ -249,8 +250,8 @@ void MuJoCoSwimmer::fluidForces() {
       qdd_gait_[j] = gait_.joint(static_cast<std::size_t>(j), t).qdd_radps2;
     }
     const Vec3 c = b.R_WL * model_.links[0].inertial.com_L;
-    accel_pass_.accelerations(motion_, qd_fluid_, qdd_gait_,
-                              a_com_W - alpha_W.cross(c) - b.omega_W.cross(b.omega_W.cross(c)), alpha_W);
+    accel_pass_.accelerations(motion_, qd_fluid_, qdd_gait_, a_com_W - alpha_W.cross(c) - b.omega_W.cross(b.omega_W.cross(c)),
+                              alpha_W);
     const Vec3 a_c_W = scene_.current.acceleration_W(t);
     for (const Foot& f : foot_masses_) {
       const auto li = static_cast<std::size_t>(f.link);

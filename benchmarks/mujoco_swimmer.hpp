@@ -65,7 +65,7 @@ class MuJoCoSwimmer {
   dynamics::NewtonEuler rnea_;
   mjModel_* m_ = nullptr;
   mjData_* d_ = nullptr;
-  std::vector<int> body_;                  // MuJoCo body id per model link
+  std::vector<int> body_;                           // MuJoCo body id per model link
   std::vector<int> qpos_adr_, dof_adr_, actuator_;  // per model joint
 
   // Fluid, as HydroPlugin composes it.
@@ -73,12 +73,12 @@ class MuJoCoSwimmer {
     int link;
     int leg;
     double area_contracted_m2, area_extended_m2;
-    hydro::FootGeometry geometry_C;        // relative to the link's centre of mass, link axes
+    hydro::FootGeometry geometry_C;  // relative to the link's centre of mass, link axes
     hydro::CoefficientLaw law;
   };
   std::vector<Foot> feet_;
   bool body_enabled_ = false;
-  hydro::BodyHydroParams body_params_;     // centre of pressure relative to the centre of mass
+  hydro::BodyHydroParams body_params_;         // centre of pressure relative to the centre of mass
   Vec3 web_counter_inertia_L_ = Vec3::Zero();  // folded into the root, taken out per step
   hydro::AddedMassSplit added_mass_;
   Vec3 added_mass_trans_kg_ = Vec3::Zero();
@@ -86,7 +86,7 @@ class MuJoCoSwimmer {
   struct Buoyancy {
     int link;
     double volume_m3;
-    Vec3 r_C_L;                            // centre of buoyancy relative to the centre of mass, link axes
+    Vec3 r_C_L;  // centre of buoyancy relative to the centre of mass, link axes
   };
   std::vector<Buoyancy> buoyancy_;
   Vec3 previous_v_com_W_ = Vec3::Zero();
@@ -94,17 +94,17 @@ class MuJoCoSwimmer {
   bool has_previous_ = false;
   struct Limb {
     int link;
-    hydro::LimbSegment segment_C;          // relative to the link's centre of mass, link axes
+    hydro::LimbSegment segment_C;  // relative to the link's centre of mass, link axes
   };
   std::vector<Limb> limbs_;
-  std::vector<Foot> foot_masses_;          // webs with added mass (geometry_C as the feet's)
+  std::vector<Foot> foot_masses_;  // webs with added mass (geometry_C as the feet's)
   bool munk_moment_ = false;
-  dynamics::NewtonEuler accel_pass_;       // the webs' acceleration, as HydroPlugin finds it
+  dynamics::NewtonEuler accel_pass_;  // the webs' acceleration, as HydroPlugin finds it
   std::vector<dynamics::LinkMotion> motion_;
   Eigen::VectorXd qd_fluid_, qdd_gait_;
 
   std::vector<LinkFrame> links_;
-  std::vector<Wrench> wrench_W_;           // per link, at the centre of mass, world frame
+  std::vector<Wrench> wrench_W_;  // per link, at the centre of mass, world frame
   Eigen::VectorXd q_, qd_, qdd_cmd_;
   double max_error_ = 0.0;
 };

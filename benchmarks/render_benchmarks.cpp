@@ -29,11 +29,11 @@ namespace {
 
 const std::string& runDir() {
   static const std::string dir = [] {
-    const std::string path = (std::filesystem::temp_directory_path() / ("castor_bench_render_run_" + std::to_string(::getpid()))).string();
-    const castor::scene::Scene sc =
-        castor::scene::loadScene(std::string(CASTOR_SOURCE_DIR) + "/scenes/alternate.toml",
-                                 {castor::scene::parseOverride("simulation.duration=4"),
-                                  castor::scene::parseOverride("analysis.settle_time=1")});
+    const std::string path =
+        (std::filesystem::temp_directory_path() / ("castor_bench_render_run_" + std::to_string(::getpid()))).string();
+    const castor::scene::Scene sc = castor::scene::loadScene(
+        std::string(CASTOR_SOURCE_DIR) + "/scenes/alternate.toml",
+        {castor::scene::parseOverride("simulation.duration=4"), castor::scene::parseOverride("analysis.settle_time=1")});
     castor::app::RunOptions opt;
     opt.out_dir = path;
     opt.progress = false;

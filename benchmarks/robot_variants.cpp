@@ -83,8 +83,8 @@ scene::Scene withLinksPerHindLeg(const scene::Scene& base, int links_per_leg) {
     const double l_thigh = p_knee.norm(), l_calf = p_ankle.norm();
     const Vec3 d = p_knee / l_thigh;  // along the leg, in the thigh's (and calf's) frame
     if (!isPureTranslation(old.joints[knee].T_LpJ) || !p_ankle.normalized().isApprox(d, 1e-9))
-      throw std::invalid_argument("withLinksPerHindLeg: the thigh and calf of '" + old.links[static_cast<std::size_t>(foot_link)].name +
-                                  "' are not along one straight line");
+      throw std::invalid_argument("withLinksPerHindLeg: the thigh and calf of '" +
+                                  old.links[static_cast<std::size_t>(foot_link)].name + "' are not along one straight line");
 
     const double l = (l_thigh + l_calf) / (n - 1);
     robot::Link seg;
@@ -124,8 +124,9 @@ scene::Scene withLinksPerHindLeg(const scene::Scene& base, int links_per_leg) {
     robot::Joint aj = old.joints[ankle];
     aj.T_LpJ.translation() = l * d;
     aj.parent_link = parent;
-    new_link[static_cast<std::size_t>(foot_link)] = add(old.links[static_cast<std::size_t>(foot_link)], aj, base.joint_motions[ankle],
-                                                        base.link_buoyancy[static_cast<std::size_t>(foot_link)]);
+    new_link[static_cast<std::size_t>(foot_link)] =
+        add(old.links[static_cast<std::size_t>(foot_link)], aj, base.joint_motions[ankle],
+            base.link_buoyancy[static_cast<std::size_t>(foot_link)]);
   }
   for (scene::FootSpec& f : sc.feet) f.link = new_link[static_cast<std::size_t>(f.link)];
   return sc;

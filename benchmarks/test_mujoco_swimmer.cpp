@@ -33,10 +33,11 @@ void expectSameSwimming(const scene::Scene& sc) {
   // same forces agree to a small fraction of that.
   const double travelled = p_bullet.norm();
   EXPECT_GT(travelled, 0.02);
-  EXPECT_LT((p_bullet - p_mujoco).norm(), 0.01 * travelled) << "bullet " << p_bullet.transpose() << ", mujoco " << p_mujoco.transpose();
+  EXPECT_LT((p_bullet - p_mujoco).norm(), 0.01 * travelled)
+      << "bullet " << p_bullet.transpose() << ", mujoco " << p_mujoco.transpose();
   EXPECT_LT(max_dq, 1e-4);  // both drives track the same gait
-  std::cout << "travelled " << travelled << " m, engines differ by " << (p_bullet - p_mujoco).norm()
-            << " m in position and " << max_dq << " rad in joint angle\n";
+  std::cout << "travelled " << travelled << " m, engines differ by " << (p_bullet - p_mujoco).norm() << " m in position and "
+            << max_dq << " rad in joint angle\n";
 }
 
 TEST(MuJoCoSwimmer, FollowsTheBulletReferenceAlternate) { expectSameSwimming(paperScene()); }

@@ -22,7 +22,8 @@ double totalVolume(const scene::Scene& sc) {
 double legLength(const scene::Scene& sc, int foot) {
   double l = 0.0;
   const std::vector<int> chain = sc.robot.chainTo(sc.feet[static_cast<std::size_t>(foot)].link);
-  for (std::size_t k = 1; k < chain.size(); ++k) l += sc.robot.joints[static_cast<std::size_t>(chain[k])].T_LpJ.translation().norm();
+  for (std::size_t k = 1; k < chain.size(); ++k)
+    l += sc.robot.joints[static_cast<std::size_t>(chain[k])].T_LpJ.translation().norm();
   return l;
 }
 
@@ -42,7 +43,8 @@ TEST(RobotVariants, ThreeLinksGiveThePaperLegsJointsAndGait) {
     EXPECT_DOUBLE_EQ(a.phase_lag_rad, b.phase_lag_rad);
   }
   for (std::size_t k = 0; k < base.feet.size(); ++k)
-    EXPECT_EQ(sc.robot.links[static_cast<std::size_t>(sc.feet[k].link)].name, base.robot.links[static_cast<std::size_t>(base.feet[k].link)].name);
+    EXPECT_EQ(sc.robot.links[static_cast<std::size_t>(sc.feet[k].link)].name,
+              base.robot.links[static_cast<std::size_t>(base.feet[k].link)].name);
 }
 
 TEST(RobotVariants, ManyLinksKeepMassVolumeLengthAndKneeBend) {

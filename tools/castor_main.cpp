@@ -102,14 +102,17 @@ castor::app::RenderRunResult renderStaged(const castor::scene::Scene& sc, const 
 }
 #endif
 
-int runCommand(const std::string& scene_path, const std::string& out_dir, const std::vector<std::string>& sets,
-               bool with_theory, const VideoRequest& video, bool with_reference = true, bool figures = false) {
-  if (figures && !with_reference) throw castor::InputError("", "--figures", "with --no-reference: the figures draw the reference run");
+int runCommand(const std::string& scene_path, const std::string& out_dir, const std::vector<std::string>& sets, bool with_theory,
+               const VideoRequest& video, bool with_reference = true, bool figures = false) {
+  if (figures && !with_reference)
+    throw castor::InputError("", "--figures", "with --no-reference: the figures draw the reference run");
   if (figures && castor::app::plotScriptPath().empty())
-    throw castor::InputError("", "--figures", "needs tools/plot_run.py, which is neither installed nor in the source tree castor was built from");
+    throw castor::InputError("", "--figures",
+                             "needs tools/plot_run.py, which is neither installed nor in the source tree castor was built from");
   if (!video.camera.empty() && !video.enabled) throw castor::InputError("", "--camera", "is only used with --video");
   if (!with_reference && !with_theory) throw castor::InputError("", "--no-reference", "with --no-theory leaves nothing to run");
-  if (!with_reference && video.enabled) throw castor::InputError("", "--no-reference", "with --video: the video draws the reference run");
+  if (!with_reference && video.enabled)
+    throw castor::InputError("", "--no-reference", "with --video: the video draws the reference run");
 #if CASTOR_HAS_RENDER
   if (!video.camera.empty()) castor::render::parseCameraMode(video.camera, "--camera");  // checked before the run
   if (!video.gl.empty()) castor::render::parseGlBackend(video.gl, "--gl");
@@ -157,8 +160,8 @@ int runCommand(const std::string& scene_path, const std::string& out_dir, const 
     stage.publish();
     std::cout << r.posture_table;
   } catch (const castor::WriteError& e) {
-    std::cerr << "castor: " << e.what() << "; what was written so far is kept in " << stage.stagingDir()
-              << " (the next run into " << out_dir << " clears it); the previous run there, if any, is untouched\n";
+    std::cerr << "castor: " << e.what() << "; what was written so far is kept in " << stage.stagingDir() << " (the next run into "
+              << out_dir << " clears it); the previous run there, if any, is untouched\n";
     return kExitWriteFailed;
   }
   if (!with_reference) {
@@ -230,8 +233,9 @@ struct TrimArgs {
   std::string command;  // as typed, for the comment above the keys
 
   void addTo(CLI::App& app) {
-    CLI::App* t = app.add_subcommand(
-        "trim", "find the ballast (mass and x) that makes the robot swim level: zero mean vertical speed and pitch after the settle time");
+    CLI::App* t = app.add_subcommand("trim",
+                                     "find the ballast (mass and x) that makes the robot swim level: zero mean vertical speed "
+                                     "and pitch after the settle time");
     t->add_option("scene", scene_path, "scene file (TOML)")->required();
     t->add_option("--set", sets, "override a scene key, e.g. --set fluid.density=1020 (repeatable)");
     t->add_option("--write", write_file, "also write a scene that extends SCENE with the ballast");
@@ -246,7 +250,8 @@ struct TrimArgs {
     if (!write_file.empty()) {  // checked before the search, not after it
       const std::filesystem::path dir = std::filesystem::absolute(write_file).parent_path();
       if (!std::filesystem::is_directory(dir))
-        throw castor::InputError(write_file, "--write", "its folder " + dir.string() + " does not exist; expected a file in an existing folder");
+        throw castor::InputError(write_file, "--write",
+                                 "its folder " + dir.string() + " does not exist; expected a file in an existing folder");
     }
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
@@ -264,10 +269,11 @@ struct TrimArgs {
     for (const auto& e : r.iterations)
       std::printf("%9d  %-9s %8.4f %8.5f   %+10.5f  %+14.4f\n", i++, e.reference ? "reference" : "theory", e.ballast.mass_kg,
                   e.ballast.position_B.x(), e.mean_vertical_speed_mps, e.mean_pitch_rad * 180.0 / M_PI);
-    std::printf("%d simulations; residual in the reference: mean vertical speed %+.5f m/s, mean pitch %+.4f deg "
-                "(theory: %+.5f m/s, %+.4f deg)\n\nAdd to the scene:\n",
-                r.simulations, r.reference.mean_vertical_speed_mps, r.reference.mean_pitch_rad * 180.0 / M_PI,
-                r.theory.mean_vertical_speed_mps, r.theory.mean_pitch_rad * 180.0 / M_PI);
+    std::printf(
+        "%d simulations; residual in the reference: mean vertical speed %+.5f m/s, mean pitch %+.4f deg "
+        "(theory: %+.5f m/s, %+.4f deg)\n\nAdd to the scene:\n",
+        r.simulations, r.reference.mean_vertical_speed_mps, r.reference.mean_pitch_rad * 180.0 / M_PI,
+        r.theory.mean_vertical_speed_mps, r.theory.mean_pitch_rad * 180.0 / M_PI);
     std::cout << castor::app::ballastToml(r, command);
     if (!write_file.empty()) {
       castor::io::writeFileAtomically(write_file, castor::app::trimmedSceneText(scene_path, write_file, overrides, r, command));
@@ -332,7 +338,8 @@ int main(int argc, char** argv) {
   CLI::App app{"castor: swimming posture dynamics of a beaver-like robot (Bullet reference vs. theory)"};
   app.require_subcommand(1);
   // ---- --version, exit statuses and examples in --help; bare `castor` prints the help ----
-  app.set_version_flag("--version", castor::app::versionText(), "print castor's version, commit, Bullet, compiler and build type");
+  app.set_version_flag("--version", castor::app::versionText(),
+                       "print castor's version, commit, Bullet, compiler and build type");
   app.footer(
       "Exit status: 0 done, 1 internal error, 2 bad input (the message names the file, key and line) or the\n"
       "output folder is in use by another castor process, 3 the run diverged (data up to there kept; trim: no\n"
@@ -353,7 +360,8 @@ int main(int argc, char** argv) {
   std::string scene_path, out_dir = "out";
   std::vector<std::string> sets;
   bool no_theory = false;
-  CLI::App* run = app.add_subcommand("run", "run a scene (reference and theory) and write reference.csv, theory.csv and summary.json");
+  CLI::App* run =
+      app.add_subcommand("run", "run a scene (reference and theory) and write reference.csv, theory.csv and summary.json");
   run->add_option("scene", scene_path, "scene file (TOML)")->required();
   run->add_option("--out", out_dir, "output folder")->capture_default_str();
   run->add_option("--set", sets, "override a scene key, e.g. --set gait.frequency=1.2 (repeatable)");
@@ -362,7 +370,8 @@ int main(int argc, char** argv) {
   run->add_flag("--no-reference", no_reference, "run the theory only: no reference.csv, no comparison");
   bool figures = false;
   run->add_flag("--figures", figures,
-                "write the run's figures (posture.png, posture_error.png, joint_torques.png, sensors.png, commands.png) with tools/plot_run.py");
+                "write the run's figures (posture.png, posture_error.png, joint_torques.png, sensors.png, commands.png) with "
+                "tools/plot_run.py");
   VideoRequest video;
   run->add_flag("--video", video.enabled, "render the run to RUN_DIR/video.mp4 when it is done ([render] in the scene)");
   run->add_option("--camera", video.camera, "with --video: follow, side, top or fixed (default: the scene's [render] camera)");
@@ -372,8 +381,10 @@ int main(int argc, char** argv) {
   std::vector<std::string> ablation_scenes, ablation_sets;
   std::string ablation_out;
   CLI::App* ablation = app.add_subcommand(
-      "ablation", "switch the theory's simplifications on one at a time against one reference run per scene; prints a markdown table");
-  ablation->add_option("scenes", ablation_scenes, "scene files (TOML), e.g. scenes/alternate.toml scenes/synchronous.toml")->required();
+      "ablation",
+      "switch the theory's simplifications on one at a time against one reference run per scene; prints a markdown table");
+  ablation->add_option("scenes", ablation_scenes, "scene files (TOML), e.g. scenes/alternate.toml scenes/synchronous.toml")
+      ->required();
   ablation->add_option("--out", ablation_out, "also write the markdown table to this file");
   ablation->add_option("--set", ablation_sets, "override a scene key in every scene (repeatable)");
   // ---- end castor ablation ----
@@ -394,25 +405,31 @@ int main(int argc, char** argv) {
   // ---- end castor validate ----
   // ---- castor check (run folders) ----
   std::string check_dir;
-  CLI::App* check = app.add_subcommand(
-      "check", "verify a run folder: every file is the run's, whole (size and SHA-256 recorded in summary.json); "
-               "exit 0 consistent, 1 not (each file listed), 2 not a run folder");
+  CLI::App* check =
+      app.add_subcommand("check",
+                         "verify a run folder: every file is the run's, whole (size and SHA-256 recorded in summary.json); "
+                         "exit 0 consistent, 1 not (each file listed), 2 not a run folder");
   check->add_option("run_dir", check_dir, "run folder written by castor run")->required();
   // ---- end castor check ----
   // ---- castor sweep ----
   castor::app::SweepArgs sweep_args;
-  CLI::App* sweep = app.add_subcommand("sweep", "run a sweep file's runs (a grid and/or a sampled design over scene keys) and write DIR/results.csv");
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "run a sweep file's runs (a grid and/or a sampled design over scene keys) and write DIR/results.csv");
   sweep->add_option("spec", sweep_args.spec_path, "sweep file (TOML), e.g. sweeps/gait_map.toml")->required();
   sweep->add_option("--out", sweep_args.out_dir, "output folder (default out/sweeps/<sweep file's name>)");
   sweep->add_option("-j,--jobs", sweep_args.jobs, "runs at once (default: the number of cores)");
   sweep->add_flag("--plan", sweep_args.plan, "print the runs (id and command line) after validating them all; run nothing");
-  sweep->add_option("--shard", sweep_args.shard, "run only shard I of N (0 <= I < N), e.g. $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT");
+  sweep->add_option("--shard", sweep_args.shard,
+                    "run only shard I of N (0 <= I < N), e.g. $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT");
   sweep->add_flag("--collect", sweep_args.collect, "rebuild DIR/results.csv from the run folders");
-  sweep->add_option("--run", sweep_args.only_runs, "run only this run id (repeatable; no results table: the Dask helper's tasks)");
-  sweep->add_option("--engine", sweep_args.engine, "local (default), slurm (a job array of shards) or dask")->capture_default_str();
+  sweep->add_option("--run", sweep_args.only_runs,
+                    "run only this run id (repeatable; no results table: the Dask helper's tasks)");
+  sweep->add_option("--engine", sweep_args.engine, "local (default), slurm (a job array of shards) or dask")
+      ->capture_default_str();
   sweep->add_option("--shards", sweep_args.shards, "slurm: number of shards (default: one per 100 runs)");
   sweep->add_option("--max-running", sweep_args.max_running, "slurm: at most this many shards at once");
-  sweep->add_option("--sbatch-arg", sweep_args.sbatch_args, "slurm: pass this argument to sbatch (repeatable)")->allow_extra_args(false);
+  sweep->add_option("--sbatch-arg", sweep_args.sbatch_args, "slurm: pass this argument to sbatch (repeatable)")
+      ->allow_extra_args(false);
   sweep->add_option("--scheduler", sweep_args.scheduler, "dask: the scheduler's address, e.g. tcp://10.0.0.1:8786");
   // ---- end castor sweep ----
 #if CASTOR_HAS_RENDER

@@ -23,6 +23,7 @@ packages=(
   libmujoco-dev                           # benchmark comparison
   python3-matplotlib python3-numpy        # figures (tools/plot_run.py, run with /usr/bin/python3)
   clang libclang-rt-14-dev                # libFuzzer targets (tools/run_fuzz.sh, the fuzz preset)
+  clang-format                            # tools/check_format.sh (.clang-format)
   slurm-wlm munge                         # castor sweep --engine slurm (and its test: a one-node Slurm on 127.0.0.1)
   python3-distributed python3-dask        # castor sweep --engine dask (tools/sweep_dask.py, and its test)
   pybind11-dev python3-pybind11 python3-dev python3-pytest   # the Python module (python/) and its tests

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Sets up a fresh Debian 12 machine (apt packages) and runs the tests, as CI does (.ci/run):
+#   0. the C++ sources' format (.clang-format, tools/check_format.sh: a second or so);
 #   1. the whole suite in the `default` build (RelWithDebInfo), benchmarks' smoke run included;
 #   2. the whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer (`sanitize`);
 #   3. each libFuzzer target (scene parser, URDF loader) for FUZZ_SECONDS (default 60).
@@ -17,6 +18,9 @@ jobs="$(nproc)"
 stage() { echo "== $* ($(date -u +%H:%M:%S))" >&2; }
 
 tools/install_deps.sh
+
+stage "format"
+tools/check_format.sh
 
 stage "default build and tests"
 cmake --preset default >/dev/null

@@ -160,7 +160,8 @@ class Simulation {
 
   void setJointOffsets(py::object offsets) {
     if (session_->theory())
-      throw std::invalid_argument("set_joint_offsets: the theory cannot follow target offsets; make the Simulation with theory=False");
+      throw std::invalid_argument(
+          "set_joint_offsets: the theory cannot follow target offsets; make the Simulation with theory=False");
     requireRunning("set_joint_offsets");
     applyOffsets(offsets, "set_joint_offsets");
   }
@@ -257,8 +258,10 @@ class Simulation {
 
   std::size_t stepsPer(const py::object& f, double rate_hz, const char* name) const {
     if (f.is_none()) return 0;
-    if (!PyCallable_Check(f.ptr())) throw std::invalid_argument(std::string("Simulation: the callback for ") + name + " is not callable");
-    if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) throw std::invalid_argument(std::string("Simulation: ") + name + " must be > 0");
+    if (!PyCallable_Check(f.ptr()))
+      throw std::invalid_argument(std::string("Simulation: the callback for ") + name + " is not callable");
+    if (!(rate_hz > 0.0) || !std::isfinite(rate_hz))
+      throw std::invalid_argument(std::string("Simulation: ") + name + " must be > 0");
     const double steps = 1.0 / (rate_hz * scene_->dt_s);
     const auto every = static_cast<std::size_t>(std::llround(steps));
     if (every < 1 || std::abs(steps - static_cast<double>(every)) > 1e-6 * steps)
@@ -279,7 +282,8 @@ class Simulation {
 
   void applyOffsets(const py::object& offsets, const char* who) {
     const auto n = static_cast<py::ssize_t>(scene_->robot.numJoints());
-    py::array_t<double, py::array::c_style | py::array::forcecast> a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(offsets);
+    py::array_t<double, py::array::c_style | py::array::forcecast> a =
+        py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(offsets);
     if (!a || a.ndim() != 1 || a.shape(0) != n)
       throw std::invalid_argument(std::string(who) + ": expected one target offset per joint (" + std::to_string(n) +
                                   " values, rad, in the order of Simulation.joint_names)");

@@ -107,8 +107,9 @@ TEST(Cli, TomlSyntaxErrorNamesTheFileAndLine) {
 TEST(Cli, ADivergingRunExitsWithStatusThreeAndKeepsItsData) {
   const std::string out = tmp("castor_cli_div");
   fs::remove_all(out);
-  const Result r = castor("run " + kScene + " --out " + out +
-                          " --set simulation.duration=5 --set analysis.settle_time=1 --set body.tow_force=[300,0,0] --set limits.max_speed=1");
+  const Result r =
+      castor("run " + kScene + " --out " + out +
+             " --set simulation.duration=5 --set analysis.settle_time=1 --set body.tow_force=[300,0,0] --set limits.max_speed=1");
   EXPECT_EQ(r.status, 3) << r.output;
   EXPECT_NE(r.output.find("diverged at t = "), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(out + "/reference.csv"));
@@ -118,8 +119,9 @@ TEST(Cli, ADivergingRunExitsWithStatusThreeAndKeepsItsData) {
 TEST(Cli, VideoDoesNotChangeTheDataAndIsWritten) {
   // Determinism with and without video (issue 6): rendering reads the finished files only.
   const std::string plain = tmp("castor_cli_novideo"), with = tmp("castor_cli_video");
-  const std::string sets = " --set simulation.duration=2 --set analysis.settle_time=1 --set render.width=160 --set render.height=120"
-                           " --set render.fps=10 --set render.stills=[1.5]";
+  const std::string sets =
+      " --set simulation.duration=2 --set analysis.settle_time=1 --set render.width=160 --set render.height=120"
+      " --set render.fps=10 --set render.stills=[1.5]";
   fs::remove_all(plain);
   fs::remove_all(with);
   ASSERT_EQ(castor("run " + kScene + " --out " + plain + sets).status, 0);
@@ -191,18 +193,19 @@ TEST(Cli, BareCastorPrintsTheHelpWithExitStatusesAndExamples) {
 TEST(Cli, SummaryCarriesProvenance) {
   const std::string out = tmp("castor_cli_provenance");
   fs::remove_all(out);
-  const Result r = castor("run " + kScene + " --out " + out + " --no-theory --set simulation.duration=0.5 --set analysis.settle_time=0.1");
+  const Result r =
+      castor("run " + kScene + " --out " + out + " --no-theory --set simulation.duration=0.5 --set analysis.settle_time=0.1");
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream in(out + "/summary.json");
   const std::string summary((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const Result version = castor("--version");
-  const std::string commit = version.output.substr(version.output.find("commit ") + 7,
-                                                   version.output.find('\n', version.output.find("commit ")) -
-                                                       version.output.find("commit ") - 7);
-  const std::vector<std::string> expected = {"\"provenance\"", "\"castor_version\": \"0.", "\"git_commit\": \"" + commit + "\"",
-                                             "\"bullet_version\": \"3.", "\"bullet_precision\": \"double\"", "\"compiler\": \"",
-                                             "\"build_type\": \""};
-  for (const std::string& s : expected)
-    EXPECT_NE(summary.find(s), std::string::npos) << s;
+  const std::string commit =
+      version.output.substr(version.output.find("commit ") + 7,
+                            version.output.find('\n', version.output.find("commit ")) - version.output.find("commit ") - 7);
+  const std::vector<std::string> expected = {
+      "\"provenance\"",           "\"castor_version\": \"0.",         "\"git_commit\": \"" + commit + "\"",
+      "\"bullet_version\": \"3.", "\"bullet_precision\": \"double\"", "\"compiler\": \"",
+      "\"build_type\": \""};
+  for (const std::string& s : expected) EXPECT_NE(summary.find(s), std::string::npos) << s;
   fs::remove_all(out);
 }

@@ -23,8 +23,7 @@ TEST(AddedMass, TotalForceIsMaTimesRelativeAcceleration) {
   const AddedMassSplit s = splitAddedMass(ma);
   const Vec3 a(0.3, -0.2, 0.11), ac(0.05, 0.02, -0.07);
   const double rho = 1000.0, V = 0.0021;
-  const Vec3 total = -s.folded_mass_kg * a + residualAddedMassForce_B(s, a) +
-                     fluidAccelerationForce_B(rho, V, ma.head<3>(), ac);
+  const Vec3 total = -s.folded_mass_kg * a + residualAddedMassForce_B(s, a) + fluidAccelerationForce_B(rho, V, ma.head<3>(), ac);
   const Vec3 expected = (ma.head<3>().array() * (ac - a).array()).matrix() + rho * V * ac;
   EXPECT_TRUE(total.isApprox(expected, 1e-12));
 }

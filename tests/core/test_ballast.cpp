@@ -58,7 +58,8 @@ TEST(Ballast, AVolumeMovesTheCentreOfBuoyancyByVolumeWeight) {
 }
 
 TEST(Ballast, TheSceneTableReachesTheBodyAndItsBuoyancy) {
-  const scene::Scene plain = scene::loadScene(kScenes + "alternate.toml", {{"ballast.mass", "0"}, {"ballast.position", "[0, 0, 0]"}});
+  const scene::Scene plain =
+      scene::loadScene(kScenes + "alternate.toml", {{"ballast.mass", "0"}, {"ballast.position", "[0, 0, 0]"}});
   const scene::Scene weight =
       scene::loadScene(kScenes + "alternate.toml", {{"ballast.mass", "0.2"}, {"ballast.position", "[0.05, 0.0, -0.02]"}});
   const scene::Scene flt =
@@ -85,7 +86,8 @@ TEST(Ballast, TheSceneTableReachesTheBodyAndItsBuoyancy) {
 }
 
 TEST(Ballast, BadValuesAreInputErrors) {
-  EXPECT_NE(loadError({{"ballast.mass", "0.1"}, {"ballast.position", "[0.5, 0, 0]"}}).find("outside the body's hull"), std::string::npos);
+  EXPECT_NE(loadError({{"ballast.mass", "0.1"}, {"ballast.position", "[0.5, 0, 0]"}}).find("outside the body's hull"),
+            std::string::npos);
   EXPECT_NE(loadError({{"ballast.mass", "9"}, {"ballast.position", "[0, 0, 0]"}}).find("ballast.mass"), std::string::npos);
   EXPECT_NE(loadError({{"ballast.mass", "nan"}, {"ballast.position", "[0, 0, 0]"}}).find("ballast.mass"), std::string::npos);
   EXPECT_NE(loadError({{"ballast.mass", "0.1"}}).find("ballast.position"), std::string::npos);

@@ -47,7 +47,9 @@ TEST(FolderLock, ExclusiveKeepsEveryoneOutAndNamesItsHolder) {
       const std::string e = lockError(d, mode);
       EXPECT_NE(e.find(d.string()), std::string::npos) << e;
       EXPECT_NE(e.find("--out"), std::string::npos) << e;
-      EXPECT_NE(e.find("in use by process " + std::to_string(getpid()) + " (castor run scenes/alternate.toml)"), std::string::npos) << e;
+      EXPECT_NE(e.find("in use by process " + std::to_string(getpid()) + " (castor run scenes/alternate.toml)"),
+                std::string::npos)
+          << e;
     }
   }
   // Released with its holder.

@@ -27,10 +27,10 @@ TEST(FootAddedMass, PlateOscillatingNormalToItselfFeelsMaOmegaSquaredXInPhaseWit
     const double t = k / 64.0 / 1.3;
     const Vec3 a = -omega * omega * X * std::sin(omega * t) * n;  // x = X sin(w t) along n
     const Vec3 F = plateAddedMassForce(m_a, n, a);
-    EXPECT_LT((F + m_a * a).norm(), 1e-14);                   // in phase with -a
+    EXPECT_LT((F + m_a * a).norm(), 1e-14);  // in phase with -a
     max_force = std::max(max_force, F.norm());
   }
-  EXPECT_NEAR(max_force, m_a * omega * omega * X, 1e-12);     // amplitude m_a w^2 X
+  EXPECT_NEAR(max_force, m_a * omega * omega * X, 1e-12);  // amplitude m_a w^2 X
 }
 
 TEST(FootAddedMass, NoForceForMotionInThePlateItsPlane) {

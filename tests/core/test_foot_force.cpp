@@ -10,7 +10,7 @@ using namespace castor::hydro;
 
 namespace {
 
-constexpr double kRho = 998.2;   // general values, not round numbers
+constexpr double kRho = 998.2;  // general values, not round numbers
 constexpr double kArea = 0.0037;
 const Vec3 kNormal = Vec3(0.8, -0.36, 0.48).normalized();
 

@@ -58,7 +58,7 @@ TEST(LimbDrag, ObliqueTowOnlyTheNormalComponentCounts) {
   const Wrench w = limbDrag(s, st, Vec3::Zero(), kRho);
   const double expected = 0.5 * kRho * s.drag_coefficient * s.diameter_m * s.length_m * std::pow(u * std::sin(theta), 2);
   EXPECT_NEAR(w.force_N.norm(), expected, 1e-12 * expected);
-  EXPECT_LT(std::abs(w.force_N.dot(e_W)), 1e-14);   // no axial part
+  EXPECT_LT(std::abs(w.force_N.dot(e_W)), 1e-14);  // no axial part
   EXPECT_NEAR(w.force_N.normalized().dot(-n), 1.0, 1e-12);
   // Along the axis: nothing.
   st.v_W = u * e_W;

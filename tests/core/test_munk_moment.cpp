@@ -45,7 +45,7 @@ TEST(MunkMoment, ComponentsInCastorsFrames) {
   EXPECT_NEAR(m.moment_Nm.x(), (kMt.y() - kMt.z()) * v * w, 1e-15);  // roll
   EXPECT_NEAR(m.moment_Nm.y(), (kMt.z() - kMt.x()) * u * w, 1e-15);  // pitch, physics.md's (A33 - A11) u w
   EXPECT_NEAR(m.moment_Nm.z(), (kMt.x() - kMt.y()) * u * v, 1e-15);  // yaw
-  EXPECT_EQ(m.force_N, Vec3::Zero());  // the force needs rotation
+  EXPECT_EQ(m.force_N, Vec3::Zero());                                // the force needs rotation
 }
 
 TEST(MunkMoment, ZeroForIsotropicAddedMass) {

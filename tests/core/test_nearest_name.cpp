@@ -9,9 +9,9 @@ using castor::nearestName;
 TEST(EditDistance, CountsInsertionsDeletionsAndSubstitutions) {
   EXPECT_EQ(editDistance("", ""), 0u);
   EXPECT_EQ(editDistance("frequency", "frequency"), 0u);
-  EXPECT_EQ(editDistance("frequncy", "frequency"), 1u);   // one insertion
-  EXPECT_EQ(editDistance("frequency", "frequncy"), 1u);   // one deletion
-  EXPECT_EQ(editDistance("left_hip", "left_hop"), 1u);    // one substitution
+  EXPECT_EQ(editDistance("frequncy", "frequency"), 1u);  // one insertion
+  EXPECT_EQ(editDistance("frequency", "frequncy"), 1u);  // one deletion
+  EXPECT_EQ(editDistance("left_hip", "left_hop"), 1u);   // one substitution
   EXPECT_EQ(editDistance("kitten", "sitting"), 3u);
   EXPECT_EQ(editDistance("", "abc"), 3u);
   EXPECT_EQ(editDistance("abc", ""), 3u);

@@ -61,8 +61,10 @@ TEST(PackageUri, FoundThroughRosPackagePathAndAmentPrefixPath) {
     EXPECT_EQ(castor::robot::resolvePackageUri("package://turtle_description/flipper.stl", why),
               (root / "install/share/turtle_description/flipper.stl").string());
     EXPECT_EQ(castor::robot::resolvePackageUri("package://beaver_description/meshes/body.obj", why), "");
-    EXPECT_EQ(why, "names package 'beaver_description', which is in none of ROS_PACKAGE_PATH (unset) and AMENT_PREFIX_PATH "
-                   "(/nonexistent:" + (root / "install").string() + ")");
+    EXPECT_EQ(why,
+              "names package 'beaver_description', which is in none of ROS_PACKAGE_PATH (unset) and AMENT_PREFIX_PATH "
+              "(/nonexistent:" +
+                  (root / "install").string() + ")");
   }
   fs::remove_all(root);
 }
@@ -72,8 +74,9 @@ TEST(PackageUri, UnsetVariablesAndMalformedUrisAreSaidSo) {
   ScopedEnv ament("AMENT_PREFIX_PATH", nullptr);
   std::string why;
   EXPECT_EQ(castor::robot::resolvePackageUri("package://beaver/meshes/body.obj", why), "");
-  EXPECT_EQ(why, "names package 'beaver', but neither ROS_PACKAGE_PATH nor AMENT_PREFIX_PATH is set; set one, or give a path "
-                 "relative to the URDF");
+  EXPECT_EQ(why,
+            "names package 'beaver', but neither ROS_PACKAGE_PATH nor AMENT_PREFIX_PATH is set; set one, or give a path "
+            "relative to the URDF");
   EXPECT_EQ(castor::robot::resolvePackageUri("package://beaver", why), "");
   EXPECT_EQ(why, "is not package://<package>/<path>");
 }

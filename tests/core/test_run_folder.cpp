@@ -144,7 +144,8 @@ TEST(RunFolder, WhatADeadRunLeftIsReportedAndClearedByTheNextRun) {
       io::StagedRun second(d.string(), "second");
       FAIL() << "two runs in one folder";
     } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("in use by process " + std::to_string(getpid()) + " (test)"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("in use by process " + std::to_string(getpid()) + " (test)"), std::string::npos)
+          << e.what();
     }
   }
   fs::remove_all(d);

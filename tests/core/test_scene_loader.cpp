@@ -46,9 +46,9 @@ TEST(SceneLoader, ShippedScenesLoad) {
 }
 
 TEST(SceneLoader, OverridesReplaceValuesOfAnyType) {
-  const Scene s = loadScene(kScenes + "alternate.toml", {parseOverride("gait.frequency=1.3"), parseOverride("hydro.feet=false"),
-                                                          parseOverride("fluid.current=[0.1, 0, 0]"),
-                                                          parseOverride("gait.type=synchronous")});
+  const Scene s =
+      loadScene(kScenes + "alternate.toml", {parseOverride("gait.frequency=1.3"), parseOverride("hydro.feet=false"),
+                                             parseOverride("fluid.current=[0.1, 0, 0]"), parseOverride("gait.type=synchronous")});
   EXPECT_DOUBLE_EQ(s.gait.frequency_hz, 1.3);
   EXPECT_FALSE(s.feet_forces);
   EXPECT_DOUBLE_EQ(s.current.mean_W.x(), 0.1);
@@ -123,7 +123,8 @@ TEST(SceneLoader, SensorsAreReadFromTheirTablesAndOffWithout) {
   EXPECT_DOUBLE_EQ(alt.sensors.imu->accel.bias_instability, 4.0e-4);
   EXPECT_DOUBLE_EQ(alt.sensors.depth->noise_m, 0.002);
   EXPECT_EQ(alt.sensors.depth->seed, 2u);
-  const Scene rotated = loadScene(kScenes + "alternate.toml", {parseOverride("sensors.imu.rpy_B_rad=[0, 0, 1.5707963267948966]")});
+  const Scene rotated =
+      loadScene(kScenes + "alternate.toml", {parseOverride("sensors.imu.rpy_B_rad=[0, 0, 1.5707963267948966]")});
   EXPECT_NEAR((rotated.sensors.imu->mount.R_BS * Vec3::UnitX() - Vec3::UnitY()).norm(), 0.0, 1e-15);
   // An empty [sensors] table mounts nothing.
   const Scene none = loadScene(kScenes + "alternate.toml", {parseOverride("sensors={}")});
@@ -163,7 +164,8 @@ TEST(SceneLoader, ARobotWithoutJointsOrFeetNeedsNoEmptyTables) {
   ss << in.rdbuf();
   std::string text;
   for (std::string line; std::getline(ss, line);)
-    if (line != "[feet]" && line != "[gait.joints]") text += (line == "foot_added_mass = true" ? "foot_added_mass = false" : line) + "\n";
+    if (line != "[feet]" && line != "[gait.joints]")
+      text += (line == "foot_added_mass = true" ? "foot_added_mass = false" : line) + "\n";
   const Scene sc = parseScene(text, "hull_alone.toml", corpus);
   EXPECT_EQ(sc.robot.numJoints(), 0u);
   EXPECT_TRUE(sc.feet.empty());

@@ -53,9 +53,9 @@ TEST(SensorSet, ReadingsAreHeldBetweenSamplesAtEachSensorsOwnRate) {
     EXPECT_EQ(due, n % 10 == 0) << t;
     set.sample(t, p_W, m);
     set.write(out);
-    EXPECT_DOUBLE_EQ(out[2], std::floor(n / 10) * 10 * dt) << t;                 // 100 Hz
-    EXPECT_NEAR(out[6], std::floor(n / 100) * 100 * dt, 1e-15) << t;            // 10 Hz
-    EXPECT_NEAR(out[5], 9.81, 1e-12);                                           // at rest: +g up
+    EXPECT_DOUBLE_EQ(out[2], std::floor(n / 10) * 10 * dt) << t;      // 100 Hz
+    EXPECT_NEAR(out[6], std::floor(n / 100) * 100 * dt, 1e-15) << t;  // 10 Hz
+    EXPECT_NEAR(out[5], 9.81, 1e-12);                                 // at rest: +g up
   }
 }
 
@@ -68,10 +68,10 @@ TEST(JointPower, PowerIsTorqueTimesRateAndItsMeansStartAtTheSettleTime) {
   EXPECT_EQ(p[1], -3.0);
   analysis::JointPowerStats s(1.0);
   s.add(0.5, Eigen::VectorXd::Constant(2, 100.0));  // before the settle time: left out
-  s.add(1.0, p);                                     // net -2, positive 1
+  s.add(1.0, p);                                    // net -2, positive 1
   Eigen::VectorXd p2(2);
   p2 << 4.0, 2.0;
-  s.add(1.5, p2);                                    // net 6, positive 6
+  s.add(1.5, p2);  // net 6, positive 6
   EXPECT_EQ(s.count(), 2u);
   EXPECT_DOUBLE_EQ(s.meanNet_W(), 2.0);
   EXPECT_DOUBLE_EQ(s.meanPositive_W(), 3.5);

@@ -108,18 +108,21 @@ std::string colladaCube(const std::string& mirror) {
   <asset><unit name="millimeter" meter="0.001"/><up_axis>Z_UP</up_axis></asset>
   <library_geometries>
     <geometry id="cube" name="cube"><mesh>
-      <source id="cube-pos"><float_array id="cube-pos-array" count="24">)" + positions + R"(</float_array>
+      <source id="cube-pos"><float_array id="cube-pos-array" count="24">)" +
+         positions + R"(</float_array>
         <technique_common><accessor source="#cube-pos-array" count="8" stride="3">
           <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
         </accessor></technique_common></source>
       <vertices id="cube-vtx"><input semantic="POSITION" source="#cube-pos"/></vertices>
-      <triangles count="12"><input semantic="VERTEX" source="#cube-vtx" offset="0"/><p>)" + triangles + R"(</p></triangles>
+      <triangles count="12"><input semantic="VERTEX" source="#cube-vtx" offset="0"/><p>)" +
+         triangles + R"(</p></triangles>
     </mesh></geometry>
   </library_geometries>
   <library_visual_scenes>
     <visual_scene id="scene">
       <node id="outer"><translate>300 0 0</translate>
-        <node id="inner"><translate>0 200 0</translate><rotate>0 0 1 90</rotate>)" + mirror + R"(
+        <node id="inner"><translate>0 200 0</translate><rotate>0 0 1 90</rotate>)" +
+         mirror + R"(
           <instance_geometry url="#cube"/>
         </node>
       </node>
@@ -148,12 +151,12 @@ TEST(MeshVolume, ColladaUnitsAndNodeTransformsAreApplied) {
 
 TEST(MeshVolume, DisplacementImplausibleForTheLinkIsReported) {
   EXPECT_EQ(displacementProblem(0.004, 1000.0, 4.2, "body"), "");
-  EXPECT_EQ(displacementProblem(0.004, 1000.0, 0.41, "body"), "");    // 9.8 times
-  EXPECT_EQ(displacementProblem(0.004, 1000.0, 39.0, "body"), "");    // 0.103 times
-  EXPECT_EQ(displacementProblem(1.0, 1000.0, 0.0, "massless"), "");   // nothing to compare with
+  EXPECT_EQ(displacementProblem(0.004, 1000.0, 0.41, "body"), "");   // 9.8 times
+  EXPECT_EQ(displacementProblem(0.004, 1000.0, 39.0, "body"), "");   // 0.103 times
+  EXPECT_EQ(displacementProblem(1.0, 1000.0, 0.0, "massless"), "");  // nothing to compare with
   EXPECT_EQ(displacementProblem(8e6, 1000.0, 3.28, "body"),
             "the mesh encloses 8e+06 m^3, which displaces 8e+09 kg of water (density 1000 kg/m^3) for link 'body' of "
             "3.28 kg: 2.439e+09 times its mass, expected between 0.1 and 10 (is the mesh in other units, such as "
             "millimetres, or its scale wrong?)");
-  EXPECT_NE(displacementProblem(1e-5, 1000.0, 3.28, "body"), "");       // 0.003 times
+  EXPECT_NE(displacementProblem(1e-5, 1000.0, 3.28, "body"), "");  // 0.003 times
 }

@@ -14,14 +14,16 @@ using namespace castor::robot;
 
 namespace {
 
-std::string urdfLink(const std::string& name, const std::string& inertia = "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"",
-                 double mass = 1.0) {
+std::string urdfLink(const std::string& name,
+                     const std::string& inertia = "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"",
+                     double mass = 1.0) {
   return "<link name=\"" + name + "\"><inertial><mass value=\"" + std::to_string(mass) + "\"/><inertia " + inertia +
          "/></inertial></link>";
 }
 std::string urdfJoint(const std::string& name, const std::string& type, const std::string& parent, const std::string& child) {
   return "<joint name=\"" + name + "\" type=\"" + type + "\"><parent link=\"" + parent + "\"/><child link=\"" + child +
-         "\"/><origin xyz=\"0 0 -0.1\"/><axis xyz=\"0 1 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>";
+         "\"/><origin xyz=\"0 0 -0.1\"/><axis xyz=\"0 1 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" "
+         "velocity=\"1\"/></joint>";
 }
 std::string urdfRobot(const std::string& body) { return "<robot name=\"r\">" + body + "</robot>"; }
 
@@ -51,7 +53,8 @@ TEST(UrdfLoader, LoadsTheShippedRobot) {
 }
 
 TEST(UrdfLoader, FixedJointsAreMergedIntoTheParent) {
-  const std::string xml = urdfRobot(urdfLink("a") + urdfJoint("f", "fixed", "a", "b") + urdfLink("b", "ixx=\"0.02\" ixy=\"0\" ixz=\"0\" iyy=\"0.02\" iyz=\"0\" izz=\"0.02\"", 3.0));
+  const std::string xml = urdfRobot(urdfLink("a") + urdfJoint("f", "fixed", "a", "b") +
+                                    urdfLink("b", "ixx=\"0.02\" ixy=\"0\" ixz=\"0\" iyy=\"0.02\" iyz=\"0\" izz=\"0.02\"", 3.0));
   const RobotModel m = parseUrdf(xml, "t.urdf", ".");
   ASSERT_EQ(m.links.size(), 1u);
   EXPECT_NEAR(m.links[0].inertial.mass_kg, 4.0, 1e-12);
@@ -63,13 +66,17 @@ TEST(UrdfLoader, FixedJointsAreMergedIntoTheParent) {
 TEST(UrdfLoader, RejectsBadRobotsWithAMessage) {
   EXPECT_NE(errorOf("<robot name=\"r\"><link name=\"a\"></robot>").find("not a valid URDF"), std::string::npos);
   EXPECT_NE(errorOf(urdfRobot(urdfLink("a") + urdfJoint("j", "revolute", "a", "missing"))).find("test.urdf"), std::string::npos);
-  EXPECT_NE(errorOf(urdfRobot(urdfLink("a", "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"", 0.0))).find("mass"),
+  EXPECT_NE(
+      errorOf(urdfRobot(urdfLink("a", "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"", 0.0))).find("mass"),
+      std::string::npos);
+  EXPECT_NE(errorOf(urdfRobot(urdfLink("a", "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"-0.01\" iyz=\"0\" izz=\"0.01\"")))
+                .find("positive definite"),
             std::string::npos);
-  EXPECT_NE(errorOf(urdfRobot(urdfLink("a", "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"-0.01\" iyz=\"0\" izz=\"0.01\""))).find("positive definite"),
+  EXPECT_NE(
+      errorOf(urdfRobot(urdfLink("a", "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.05\""))).find("triangle"),
+      std::string::npos);
+  EXPECT_NE(errorOf(urdfRobot(urdfLink("a") + urdfJoint("p", "prismatic", "a", "b") + urdfLink("b"))).find("prismatic"),
             std::string::npos);
-  EXPECT_NE(errorOf(urdfRobot(urdfLink("a", "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.05\""))).find("triangle"),
-            std::string::npos);
-  EXPECT_NE(errorOf(urdfRobot(urdfLink("a") + urdfJoint("p", "prismatic", "a", "b") + urdfLink("b"))).find("prismatic"), std::string::npos);
   EXPECT_NE(errorOf(urdfRobot("<link name=\"a\"/>")).find("no <inertial>"), std::string::npos);
 }
 
@@ -78,7 +85,8 @@ TEST(UrdfLoader, RejectsBadRobotsWithAMessage) {
 TEST(UrdfLoader, RejectsTextThatIsNotUtf8AndNamesTheByte) {
   const std::string robot = urdfRobot(urdfLink("a"));
   EXPECT_EQ(errorOf(robot + "\n\xE9"),
-            "test.urdf: line 2, byte 1: the text is not UTF-8 (byte 0xE9 does not start a complete UTF-8 character); a URDF must be UTF-8");
+            "test.urdf: line 2, byte 1: the text is not UTF-8 (byte 0xE9 does not start a complete UTF-8 character); a URDF must "
+            "be UTF-8");
   EXPECT_NE(errorOf("<!-- caf\xE9 -->" + robot).find("line 1, byte 9: the text is not UTF-8 (byte 0xE9"), std::string::npos);
   // A lone continuation byte, an overlong '/', a surrogate, above U+10FFFF, a truncated emoji.
   for (const std::string bad : {"\x80", "\xC0\xAF", "\xED\xA0\x80", "\xF4\x90\x80\x80", "\xF0\x9F\x98"})
@@ -94,7 +102,8 @@ TEST(UrdfLoader, WarnsWhenAnInertiaCannotFitInTheLinksGeometry) {
   ASSERT_EQ(paper.warnings.size(), 3u);
   for (const char* axis : {"(about x)", "(about y)", "(about z)"}) {
     bool found = false;
-    for (const auto& w : paper.warnings) found = found || (w.find(axis) != std::string::npos && w.find("link 'body'") != std::string::npos);
+    for (const auto& w : paper.warnings)
+      found = found || (w.find(axis) != std::string::npos && w.find("link 'body'") != std::string::npos);
     EXPECT_TRUE(found) << axis;
   }
   EXPECT_NE(paper.warnings[0].find("principal inertia 0.138713 kg m^2"), std::string::npos) << paper.warnings[0];
@@ -115,9 +124,12 @@ TEST(UrdfLoader, TheInertiaBoundUsesPrimitivesAndPrincipalAxes) {
   // m max(y^2 + z^2) = 0.005. Rotated 30 degrees about z the principal axes are not the link's.
   auto robot = [](const std::string& inertia) {
     return "<robot name=\"r\"><link name=\"b\"><inertial><origin rpy=\"0 0 0.5235987756\"/><mass value=\"1\"/><inertia " +
-           inertia + "/></inertial><visual><origin rpy=\"0 0 0.5235987756\"/><geometry><box size=\"0.2 0.1 0.1\"/></geometry></visual></link></robot>";
+           inertia +
+           "/></inertial><visual><origin rpy=\"0 0 0.5235987756\"/><geometry><box size=\"0.2 0.1 "
+           "0.1\"/></geometry></visual></link></robot>";
   };
-  EXPECT_TRUE(parseUrdf(robot("ixx=\"0.00167\" ixy=\"0\" ixz=\"0\" iyy=\"0.00417\" iyz=\"0\" izz=\"0.00417\""), "t.urdf", ".").warnings.empty());
+  EXPECT_TRUE(parseUrdf(robot("ixx=\"0.00167\" ixy=\"0\" ixz=\"0\" iyy=\"0.00417\" iyz=\"0\" izz=\"0.00417\""), "t.urdf", ".")
+                  .warnings.empty());
   const RobotModel m = parseUrdf(robot("ixx=\"0.006\" ixy=\"0\" ixz=\"0\" iyy=\"0.009\" iyz=\"0\" izz=\"0.009\""), "t.urdf", ".");
   ASSERT_EQ(m.warnings.size(), 1u);
   EXPECT_NE(m.warnings[0].find("link 'b': principal inertia 0.006 kg m^2"), std::string::npos) << m.warnings[0];

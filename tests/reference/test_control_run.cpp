@@ -89,7 +89,8 @@ TEST(ControlRun, TypeNoneAndAnIdleControllerChangeNothing) {
   EXPECT_EQ(open.th.values, bare.th.values);
   // A controller with zero gains commands the identity: the physics is bit for bit the open
   // loop's, only the command columns are added.
-  const Rows idle = run(with(kShort, {"control.type=heading_hold", "control.kp=0", "control.ki=0", "control.kd=0"}), "cross_current.toml");
+  const Rows idle =
+      run(with(kShort, {"control.type=heading_hold", "control.kp=0", "control.ki=0", "control.kd=0"}), "cross_current.toml");
   ASSERT_EQ(idle.ref.columns.size(), open.ref.columns.size() + control::ControlLoop::kColumns);
   EXPECT_EQ(leading(idle.ref, open.ref.columns.size()), open.ref.values);
   EXPECT_EQ(leading(idle.th, open.th.columns.size()), open.th.values);
@@ -208,9 +209,11 @@ TEST(ControlRun, ScriptedFrequencyAndPhaseStepsAgreeInBothSimulators) {
 }
 
 TEST(ControlRun, AnExternalControllerNeedsTheProgramsFactoryAndTheSceneType) {
-  const scene::Scene external = test::sceneWith({"simulation.duration=1", "analysis.settle_time=0.5", "control.type=external", "control.ideal_sensors=true"});
+  const scene::Scene external = test::sceneWith(
+      {"simulation.duration=1", "analysis.settle_time=0.5", "control.type=external", "control.ideal_sensors=true"});
   EXPECT_THROW({ app::RunSession s(external, true, ""); }, InputError);
-  const scene::Scene hold = test::sceneWith({"simulation.duration=1", "analysis.settle_time=0.5", "control.type=heading_hold"}, "cross_current.toml");
+  const scene::Scene hold =
+      test::sceneWith({"simulation.duration=1", "analysis.settle_time=0.5", "control.type=heading_hold"}, "cross_current.toml");
   const app::ControllerFactory f = [](const scene::Scene& sc) { return std::make_unique<Script>(sc.gait.frequency_hz); };
   EXPECT_THROW({ app::RunSession s(hold, true, "", f); }, InputError);
   const scene::Scene none = test::sceneWith({"simulation.duration=1", "analysis.settle_time=0.5"});

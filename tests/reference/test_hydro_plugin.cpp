@@ -246,7 +246,8 @@ TEST(HydroPlugin, BuoyancyIsTheDisplacedWeightAtEachCentreOfBuoyancy) {
     for (std::size_t i = 0; i < sc.robot.links.size(); ++i) {
       // General centres: off every principal axis, different per link.
       const double s = static_cast<double>(i);
-      cfg.buoyancy.push_back({static_cast<int>(i), 1e-5 * (2.0 + s), Vec3(0.01 - 0.002 * s, 0.004 + 0.001 * s, -0.03 + 0.005 * s)});
+      cfg.buoyancy.push_back(
+          {static_cast<int>(i), 1e-5 * (2.0 + s), Vec3(0.01 - 0.002 * s, 0.004 + 0.001 * s, -0.03 + 0.005 * s)});
     }
     HydroPlugin plugin(robot, cfg);
     plugin.compute(0.0, 0.001);

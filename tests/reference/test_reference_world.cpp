@@ -19,8 +19,14 @@ double terminalSpeed(const std::array<double, 3>& c, double F) {
 }
 
 std::vector<std::string> towSets(double F, double yaw_deg) {
-  return {"gait.type=\"none\"", "hydro.feet=false", "hydro.limb_drag=false", "hydro.munk_moment=false", "ballast.mass=0", "body.tow_force=[" + std::to_string(F) + ", 0, 0]",
-          "robot.initial_rpy_deg=[0, 0, " + std::to_string(yaw_deg) + "]", "simulation.duration=20",
+  return {"gait.type=\"none\"",
+          "hydro.feet=false",
+          "hydro.limb_drag=false",
+          "hydro.munk_moment=false",
+          "ballast.mass=0",
+          "body.tow_force=[" + std::to_string(F) + ", 0, 0]",
+          "robot.initial_rpy_deg=[0, 0, " + std::to_string(yaw_deg) + "]",
+          "simulation.duration=20",
           "analysis.settle_time=5"};
 }
 
@@ -102,10 +108,10 @@ TEST(ReferenceWorld, FreeRobotInACurrentDriftsWithIt) {
 TEST(ReferenceWorld, WithoutFluidAndGravityFreeJointsConserveEnergyAndMomentum) {
   // Start moving: no start-up ramp, so the joints have the gait's velocity at t = 0, and the
   // drive is off so nothing acts but the joints' internal forces.
-  const scene::Scene sc = sceneWith({"simulation.gravity=[0, 0, 0]", "hydro.feet=false", "hydro.body=false",
-                                     "hydro.buoyancy=false", "hydro.added_mass=false", "hydro.limb_drag=false",
-                                     "hydro.foot_added_mass=false", "drive.enabled=false",
-                                     "gait.ramp_cycles=0", "gait.type=\"alternate\""});
+  const scene::Scene sc =
+      sceneWith({"simulation.gravity=[0, 0, 0]", "hydro.feet=false", "hydro.body=false", "hydro.buoyancy=false",
+                 "hydro.added_mass=false", "hydro.limb_drag=false", "hydro.foot_added_mass=false", "drive.enabled=false",
+                 "gait.ramp_cycles=0", "gait.type=\"alternate\""});
   reference::ReferenceSimulation sim(sc);
   const test::Mechanics m0 = test::mechanics(sim);
   ASSERT_GT(m0.kinetic_J, 1e-3);
@@ -177,9 +183,11 @@ TEST(ReferenceWorld, FeetAddedMassOnTheRealizableBodyIsStableThroughTheCounterIn
     runFor(c, 0.01, without.dt_s);
     ASSERT_EQ(a.divergence(), "") << "t = " << a.time();
     const io::PostureSample sa = a.posture(nullptr), sb = b.posture(nullptr), sc = c.posture(nullptr);
-    for (double d : {sa.euler.roll_rad - sb.euler.roll_rad, sa.euler.pitch_rad - sb.euler.pitch_rad, sa.euler.yaw_rad - sb.euler.yaw_rad})
+    for (double d :
+         {sa.euler.roll_rad - sb.euler.roll_rad, sa.euler.pitch_rad - sb.euler.pitch_rad, sa.euler.yaw_rad - sb.euler.yaw_rad})
       max_diff = std::max(max_diff, std::abs(d));
-    for (double d : {sa.euler.roll_rad - sc.euler.roll_rad, sa.euler.pitch_rad - sc.euler.pitch_rad, sa.euler.yaw_rad - sc.euler.yaw_rad})
+    for (double d :
+         {sa.euler.roll_rad - sc.euler.roll_rad, sa.euler.pitch_rad - sc.euler.pitch_rad, sa.euler.yaw_rad - sc.euler.yaw_rad})
       max_effect = std::max(max_effect, std::abs(d));
     lo = std::min({lo, sa.euler.roll_rad, sa.euler.yaw_rad});
     hi = std::max({hi, sa.euler.roll_rad, sa.euler.yaw_rad});
@@ -194,8 +202,12 @@ TEST(ReferenceWorld, FeetAddedMassStaysStableAtOneMillisecondAndConvergesWithThe
   // the web by the gait's joint accelerations. With webs 2.5 times the shipped area (extended
   // m_a = 0.63 kg, ten times the 0.06 kg foot) the run stays bounded at dt = 1 ms and agrees with
   // dt = 0.5 ms to a small fraction of the swing, while the force is large enough to move it.
-  const std::vector<std::string> big = {"hydro.foot_added_mass=true", "simulation.duration=8", "analysis.settle_time=2", "feet.left_foot.area_extended=0.012",
-                                        "feet.right_foot.area_extended=0.012", "feet.left_foot.area_contracted=0.004",
+  const std::vector<std::string> big = {"hydro.foot_added_mass=true",
+                                        "simulation.duration=8",
+                                        "analysis.settle_time=2",
+                                        "feet.left_foot.area_extended=0.012",
+                                        "feet.right_foot.area_extended=0.012",
+                                        "feet.left_foot.area_contracted=0.004",
                                         "feet.right_foot.area_contracted=0.004"};
   auto with = [&](std::vector<std::string> extra) {
     std::vector<std::string> s = big;
@@ -212,9 +224,11 @@ TEST(ReferenceWorld, FeetAddedMassStaysStableAtOneMillisecondAndConvergesWithThe
     runFor(c, 0.01, without.dt_s);
     ASSERT_EQ(a.divergence(), "") << "t = " << a.time();
     const io::PostureSample sa = a.posture(nullptr), sb = b.posture(nullptr), sc = c.posture(nullptr);
-    for (double d : {sa.euler.roll_rad - sb.euler.roll_rad, sa.euler.pitch_rad - sb.euler.pitch_rad, sa.euler.yaw_rad - sb.euler.yaw_rad})
+    for (double d :
+         {sa.euler.roll_rad - sb.euler.roll_rad, sa.euler.pitch_rad - sb.euler.pitch_rad, sa.euler.yaw_rad - sb.euler.yaw_rad})
       max_diff = std::max(max_diff, std::abs(d));
-    for (double d : {sa.euler.roll_rad - sc.euler.roll_rad, sa.euler.pitch_rad - sc.euler.pitch_rad, sa.euler.yaw_rad - sc.euler.yaw_rad})
+    for (double d :
+         {sa.euler.roll_rad - sc.euler.roll_rad, sa.euler.pitch_rad - sc.euler.pitch_rad, sa.euler.yaw_rad - sc.euler.yaw_rad})
       max_effect = std::max(max_effect, std::abs(d));
     lo = std::min({lo, sa.euler.roll_rad, sa.euler.yaw_rad});
     hi = std::max({hi, sa.euler.roll_rad, sa.euler.yaw_rad});

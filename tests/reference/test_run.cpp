@@ -20,9 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Per process, so that two test runs on one machine (two build trees) never share a folder.
-fs::path tmpDir(const std::string& name) {
-  return fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
-}
+fs::path tmpDir(const std::string& name) { return fs::temp_directory_path() / (name + "_" + std::to_string(::getpid())); }
 
 std::string readAll(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -72,8 +70,8 @@ TEST(Run, SameSceneTwiceGivesByteIdenticalData) {
 }
 
 TEST(Run, ADivergingRunStopsAndKeepsItsData) {
-  const scene::Scene sc = test::sceneWith({"simulation.duration=5", "analysis.settle_time=1", "body.tow_force=[200, 0, 0]",
-                                           "limits.max_speed=1.5"});
+  const scene::Scene sc =
+      test::sceneWith({"simulation.duration=5", "analysis.settle_time=1", "body.tow_force=[200, 0, 0]", "limits.max_speed=1.5"});
   const nlohmann::json s = runAndSummarise(sc, "castor_run_div");
   EXPECT_EQ(s["status"], "diverged");
   EXPECT_NE(s["message"].get<std::string>().find("speed"), std::string::npos) << s["message"];

@@ -58,8 +58,7 @@ TEST(RunSession, SteppedInMemoryWritesWhatRunSceneStreams) {
   EXPECT_EQ(s.finish().status, app::RunStatus::completed);
   const fs::path dir = tmpDir("castor_session_memory");
   s.write(dir.string());
-  for (const char* f : {"reference.csv", "theory.csv"})
-    EXPECT_EQ(readAll(dir / f), readAll(fs::path(opt.out_dir) / f)) << f;
+  for (const char* f : {"reference.csv", "theory.csv"}) EXPECT_EQ(readAll(dir / f), readAll(fs::path(opt.out_dir) / f)) << f;
   EXPECT_EQ(withoutWallTimes(nlohmann::json::parse(readAll(dir / "summary.json"))),
             withoutWallTimes(nlohmann::json::parse(readAll(fs::path(opt.out_dir) / "summary.json"))));
   fs::remove_all(dir);

@@ -104,7 +104,8 @@ TEST(SensorsRun, WithoutNoiseTheGyroReadsTheBodyRates) {
     EXPECT_GT(largest, 0.1);  // the body does turn
   }
   // A sensor turned by 90 degrees about body z: its x axis is the body's y.
-  const FinishedRun turned(plus(plus(kShort, kNoNoise), {"sensors.imu.rpy_B_rad=[0, 0, 1.5707963267948966]"}), "alternate.toml", false);
+  const FinishedRun turned(plus(plus(kShort, kNoNoise), {"sensors.imu.rpy_B_rad=[0, 0, 1.5707963267948966]"}), "alternate.toml",
+                           false);
   for (std::size_t i = 0; i < turned.ref().rows(); ++i) {
     EXPECT_NEAR(at(turned.ref(), i, "imu_gyro_x_radps"), at(turned.ref(), i, "q"), 1e-12);
     EXPECT_NEAR(at(turned.ref(), i, "imu_gyro_y_radps"), -at(turned.ref(), i, "p"), 1e-12);
@@ -137,8 +138,8 @@ TEST(SensorsRun, PowerIsTorqueTimesRateOfTheSameRow) {
 TEST(SensorsRun, SameSeedSameSamplesOtherSeedOtherSamples) {
   const FinishedRun a(kShort, "alternate.toml", false), b(kShort, "alternate.toml", false);
   const FinishedRun c(plus(kShort, {"sensors.imu.seed=7", "sensors.depth.seed=8"}), "alternate.toml", false);
-  const std::vector<std::string> sensor_cols = {"imu_gyro_x_radps", "imu_gyro_y_radps", "imu_gyro_z_radps",
-                                                "imu_acc_x_mps2",   "imu_acc_y_mps2",   "imu_acc_z_mps2", "depth_m"};
+  const std::vector<std::string> sensor_cols = {"imu_gyro_x_radps", "imu_gyro_y_radps", "imu_gyro_z_radps", "imu_acc_x_mps2",
+                                                "imu_acc_y_mps2",   "imu_acc_z_mps2",   "depth_m"};
   for (const std::string& name : sensor_cols) {
     std::size_t differ = 0;
     for (std::size_t i = 0; i < a.ref().rows(); ++i) {
@@ -204,8 +205,8 @@ TEST(SensorsRun, CostOfTransportIsTheClosedFormOfTheCsvColumns) {
     EXPECT_NEAR(r.at("cost_of_transport").get<double>(), positive / (m * g * u), 1e-12 * positive / (m * g * u)) << who;
   }
   // A robot that does not swim forward has no cost of transport, and says why.
-  const scene::Scene still = test::sceneWith({"simulation.duration=1", "analysis.settle_time=0.5", "gait.type=synchronous",
-                                              "body.tow_force=[-1, 0, 0]"});
+  const scene::Scene still = test::sceneWith(
+      {"simulation.duration=1", "analysis.settle_time=0.5", "gait.type=synchronous", "body.tow_force=[-1, 0, 0]"});
   fs::remove_all(opt.out_dir);
   app::runScene(still, opt);
   const nlohmann::json s2 = nlohmann::json::parse(readAll(fs::path(opt.out_dir) / "summary.json"));
@@ -218,8 +219,8 @@ TEST(SensorsRun, AccelerometerIsTheSensorPointsAccelerationLessGravityLeverArmIn
   // A mount far from the body frame origin, noise off: the reading against the second difference
   // of the sensor point's recorded trajectory, p_S = p + R_WB p_BoS, rotated into sensor axes.
   const Vec3 lever(0.12, 0.08, 0.05);
-  const FinishedRun run(plus(plus({"simulation.duration=4", "analysis.settle_time=1"}, kNoNoise),
-                             {"sensors.imu.position_B_m=[0.12, 0.08, 0.05]"}));
+  const FinishedRun run(
+      plus(plus({"simulation.duration=4", "analysis.settle_time=1"}, kNoNoise), {"sensors.imu.position_B_m=[0.12, 0.08, 0.05]"}));
   const Vec3 g_W = run.sc.gravity_W;
   for (const app::RowTable* t : {&run.ref(), &run.th()}) {
     const std::size_t n = t->rows();
@@ -235,8 +236,8 @@ TEST(SensorsRun, AccelerometerIsTheSensorPointsAccelerationLessGravityLeverArmIn
       const Vec3 expected = R(i).transpose() * (a_S - g_W);
       const Vec3 f(at(*t, i, "imu_acc_x_mps2"), at(*t, i, "imu_acc_y_mps2"), at(*t, i, "imu_acc_z_mps2"));
       err2 += (f - expected).cwiseAbs2();
-      signal2 += (expected + R(i).transpose() * g_W).cwiseAbs2();        // what moving adds to +g
-      lever2 += (R(i).transpose() * (a_S - a_O)).cwiseAbs2();           // the lever arm's share
+      signal2 += (expected + R(i).transpose() * g_W).cwiseAbs2();  // what moving adds to +g
+      lever2 += (R(i).transpose() * (a_S - a_O)).cwiseAbs2();      // the lever arm's share
       ++m;
     }
     const Vec3 err = (err2 / m).cwiseSqrt(), signal = (signal2 / m).cwiseSqrt(), lever_part = (lever2 / m).cwiseSqrt();

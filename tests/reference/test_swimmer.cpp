@@ -29,9 +29,7 @@ struct UserWorld {
   }
 };
 
-double speed(const Swimmer& s) {
-  return s.posture().v_B.norm();
-}
+double speed(const Swimmer& s) { return s.posture().v_B.norm(); }
 
 int g_user_calls = 0;
 void userCallback(btDynamicsWorld*, btScalar) { ++g_user_calls; }
@@ -52,7 +50,9 @@ TEST(Swimmer, StillRobotStaysAtRest) {
 // 11.2 u^2 + 0.2 u = 0.5 N (docs/physics.md §4.2), written out here.
 TEST(Swimmer, TowedRobotReachesTheCfdFitsSpeed) {
   UserWorld w;
-  auto swimmer = addToWorld(w.world, test::sceneWith({"gait.type=none", "hydro.feet=false", "hydro.limb_drag=false", "hydro.munk_moment=false", "ballast.mass=0", "body.tow_force=[0.5, 0, 0]"}));
+  auto swimmer =
+      addToWorld(w.world, test::sceneWith({"gait.type=none", "hydro.feet=false", "hydro.limb_drag=false",
+                                           "hydro.munk_moment=false", "ballast.mass=0", "body.tow_force=[0.5, 0, 0]"}));
   w.run(20.0);
   const double u_fit = (-0.2 + std::sqrt(0.04 + 4 * 11.2 * 0.5)) / (2 * 11.2);
   EXPECT_NEAR(swimmer->posture().v_B.x(), u_fit, 0.005 * u_fit);

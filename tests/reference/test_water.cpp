@@ -162,19 +162,22 @@ TEST(Water, SpecsAreCheckedAgainstTheMultibody) {
   expectError(s, "castor::addWater: specs.links[0] ('fin').link: is 1; the multibody has links -1 (base) to 0");
   s = ok;
   s.links[0].mass_kg = 0.2;
-  expectError(s, "castor::addWater: specs.links[0] ('fin').mass_kg: is 0.2 kg but the multibody's link 0 has 0.1 kg: is the "
-                 "spec meant for another link?");
+  expectError(s,
+              "castor::addWater: specs.links[0] ('fin').mass_kg: is 0.2 kg but the multibody's link 0 has 0.1 kg: is the "
+              "spec meant for another link?");
   s = ok;
   s.links.push_back(s.links[0]);
   s.links[1].name = "";
   expectError(s, "castor::addWater: specs.links[1].link: link 0 has a spec already; give one spec per link");
   s = ok;
   s.links[0].foot->geometry.normal_L = Vec3(1, 1, 0);
-  expectError(s, "castor::addWater: specs.links[0] ('fin').foot.geometry.normal_L: has length 1.414213562; expected a unit vector");
+  expectError(s,
+              "castor::addWater: specs.links[0] ('fin').foot.geometry.normal_L: has length 1.414213562; expected a unit vector");
   s = ok;
   s.links[0].foot->area_m2 = 0.0;
-  expectError(s, "castor::addWater: specs.links[0] ('fin').foot.area_m2: is 0; expected a positive area in m^2 (or an "
-                 "area_schedule_m2)");
+  expectError(s,
+              "castor::addWater: specs.links[0] ('fin').foot.area_m2: is 0; expected a positive area in m^2 (or an "
+              "area_schedule_m2)");
   s = ok;
   s.density_kgm3 = -1.0;
   expectError(s, "castor::addWater: specs.density_kgm3: is -1; expected a positive density in kg/m^3");
@@ -184,9 +187,9 @@ TEST(Water, SpecsAreCheckedAgainstTheMultibody) {
 // The beaver read from its scene by link name gets from addWater what HydroPlugin gives it
 // (added mass off: addWater leaves it to addToWorld), link by link, in a general state.
 TEST(Water, SceneSpecsByLinkNameMatchTheHydroPlugin) {
-  const scene::Scene sc = test::sceneWith({"hydro.added_mass=false", "hydro.foot_added_mass=false", "hydro.limb_drag=false",
-                                           "fluid.current=[0.05, -0.02, 0.01]"},
-                                           "paper_inertia.toml");  // its body inertia is diagonal in the URDF frame
+  const scene::Scene sc = test::sceneWith(
+      {"hydro.added_mass=false", "hydro.foot_added_mass=false", "hydro.limb_drag=false", "fluid.current=[0.05, -0.02, 0.01]"},
+      "paper_inertia.toml");  // its body inertia is diagonal in the URDF frame
   const gait::Gait gait = sc.makeGait();
   UserWorld w;
   w.world.setGravity(btVector3(0, 0, -9.81));

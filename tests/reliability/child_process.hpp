@@ -13,8 +13,8 @@ struct ChildResult {
   int exit_status = -1;  // exit code, or -1 if killed by a signal
   int signal = 0;        // the signal that ended it, 0 if it exited
   bool timed_out = false;
-  std::string out;       // stdout
-  std::string err;       // stderr
+  std::string out;  // stdout
+  std::string err;  // stderr
 };
 
 /// Runs argv[0] (a path) with argv in `cwd`, waits at most timeout_s, kills it after that.
@@ -29,7 +29,7 @@ class BackgroundChild {
   /// ignore_sigint: start it with SIGINT ignored, as a shell starts a script's background job.
   BackgroundChild(const std::vector<std::string>& argv, const std::string& cwd, const std::string& out_file,
                   const std::string& err_file, bool ignore_sigint = false);
-  bool running();  // not exited yet
+  bool running();      // not exited yet
   ~BackgroundChild();  // kills the child if it is still running
   BackgroundChild(const BackgroundChild&) = delete;
   BackgroundChild& operator=(const BackgroundChild&) = delete;

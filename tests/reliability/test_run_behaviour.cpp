@@ -236,8 +236,9 @@ TEST_P(Interrupt, StopsCleanlyWithCompleteDataAndSaysWhen) {
   EXPECT_DOUBLE_EQ(csv.rows.back()[0], t_stop);
 }
 
-INSTANTIATE_TEST_SUITE_P(Signals, Interrupt, testing::Values(SIGINT, SIGTERM),
-                         [](const testing::TestParamInfo<int>& i) { return std::string(i.param == SIGINT ? "SIGINT" : "SIGTERM"); });
+INSTANTIATE_TEST_SUITE_P(Signals, Interrupt, testing::Values(SIGINT, SIGTERM), [](const testing::TestParamInfo<int>& i) {
+  return std::string(i.param == SIGINT ? "SIGINT" : "SIGTERM");
+});
 
 // A SIGINT ignored when castor started (a script's background job, nohup) stays ignored, as the
 // shell meant; SIGTERM still stops the run cleanly.
@@ -259,7 +260,9 @@ TEST(InterruptIgnored, InheritedIgnoredSigintIsRespectedSigtermStillStops) {
 // its staging folder; test_run_folder.cpp has what castor check and the next run make of it).
 TEST(WriteThenRename, KilledRunLeavesNoFileUnderAFinalName) {
   const fs::path out = freshDir("sigkill");
-  ASSERT_EQ(runChild(castorRun("alternate.toml", out, {"simulation.duration=0.5", "analysis.settle_time=0"}), "", 300.0).exit_status, 0);
+  ASSERT_EQ(
+      runChild(castorRun("alternate.toml", out, {"simulation.duration=0.5", "analysis.settle_time=0"}), "", 300.0).exit_status,
+      0);
   const std::string reference = readFile((out / "reference.csv").string()), summary = readFile((out / "summary.json").string());
   ASSERT_FALSE(reference.empty());
   auto child = startLongRun(out);

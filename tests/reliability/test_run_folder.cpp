@@ -146,11 +146,13 @@ TEST(OneRunPerFolder, AStaleLockOfAKilledRunDoesNotBlockAndCheckSaysIncomplete) 
 
   killed.signal(SIGKILL);
   EXPECT_EQ(killed.wait(60.0).signal, SIGKILL);
-  EXPECT_EQ(readFile((out / ".castor.lock").string()).rfind(std::to_string(killed.pid()) + "\n", 0), 0u) << "the stale record stays";
+  EXPECT_EQ(readFile((out / ".castor.lock").string()).rfind(std::to_string(killed.pid()) + "\n", 0), 0u)
+      << "the stale record stays";
   const ChildResult incomplete = check(out);
   EXPECT_EQ(incomplete.exit_status, 1) << incomplete.out << incomplete.err;
   EXPECT_NE(incomplete.out.find("incomplete"), std::string::npos) << incomplete.out;
-  EXPECT_NE(incomplete.out.find("the files in place are run " + previous_id + "'s and match"), std::string::npos) << incomplete.out;
+  EXPECT_NE(incomplete.out.find("the files in place are run " + previous_id + "'s and match"), std::string::npos)
+      << incomplete.out;
 
   const ChildResult next = runChild(castorRun("alternate.toml", out, kShort), "", 300.0);
   EXPECT_EQ(next.exit_status, 0) << next.err;
@@ -188,8 +190,9 @@ void writeBytes(const fs::path& p, const std::string& bytes) { std::ofstream(p, 
 TEST(FolderIsOneRun, CheckFindsASwappedTheoryATruncatedReferenceAndAMissingVideoAndReadersRefuse) {
   const fs::path run = freshDir("whole"), other = freshDir("other"), elsewhere = freshDir("elsewhere");
   fs::create_directories(elsewhere);
-  std::vector<std::string> args = castorRun("alternate.toml", run, {"simulation.duration=0.4", "analysis.settle_time=0.2",
-                                                                    "render.width=64", "render.height=48", "render.stills=[0.2]"});
+  std::vector<std::string> args = castorRun(
+      "alternate.toml", run,
+      {"simulation.duration=0.4", "analysis.settle_time=0.2", "render.width=64", "render.height=48", "render.stills=[0.2]"});
   args.push_back("--video");
   const ChildResult made = runChild(args, "", 300.0);
   ASSERT_EQ(made.exit_status, 0) << made.err;
@@ -203,8 +206,8 @@ TEST(FolderIsOneRun, CheckFindsASwappedTheoryATruncatedReferenceAndAMissingVideo
   ASSERT_EQ(c.exit_status, 0) << c.out << c.err;
   EXPECT_NE(c.out.find("4 files match"), std::string::npos) << c.out;
   // What the main job adds, a still from castor render and the figures, joins the record.
-  const ChildResult still = runChild({CASTOR_BINARY, "render", run.string(), "--no-video", "--width", "64", "--height", "48",
-                                      "--still", "0.3"}, "", 300.0);
+  const ChildResult still = runChild(
+      {CASTOR_BINARY, "render", run.string(), "--no-video", "--width", "64", "--height", "48", "--still", "0.3"}, "", 300.0);
   ASSERT_EQ(still.exit_status, 0) << still.err;
   const ChildResult plotted = runChild({"/usr/bin/python3", CASTOR_SOURCE_DIR "/tools/plot_run.py", run.string()}, "", 300.0);
   ASSERT_EQ(plotted.exit_status, 0) << plotted.err;
@@ -214,7 +217,9 @@ TEST(FolderIsOneRun, CheckFindsASwappedTheoryATruncatedReferenceAndAMissingVideo
   EXPECT_NE(c.out.find("9 files match"), std::string::npos) << c.out;
   EXPECT_TRUE(fs::exists(run / "sensors.png"));
 
-  ASSERT_EQ(runChild(castorRun("synchronous.toml", other, {"simulation.duration=0.4", "analysis.settle_time=0.2"}), "", 300.0).exit_status, 0);
+  ASSERT_EQ(runChild(castorRun("synchronous.toml", other, {"simulation.duration=0.4", "analysis.settle_time=0.2"}), "", 300.0)
+                .exit_status,
+            0);
   const std::string theory = readFile((run / "theory.csv").string()), reference = readFile((run / "reference.csv").string());
 
   // Another run's theory.csv (the same columns and rows, other numbers).
@@ -223,8 +228,9 @@ TEST(FolderIsOneRun, CheckFindsASwappedTheoryATruncatedReferenceAndAMissingVideo
   EXPECT_EQ(c.exit_status, 1) << c.out << c.err;
   EXPECT_NE(c.out.find("summary.json: theory.csv: "), std::string::npos) << c.out;
   EXPECT_EQ(c.out.find("reference.csv"), std::string::npos) << c.out;
-  const ChildResult render = runChild({CASTOR_BINARY, "render", run.string(), "--no-video", "--still", "0.2", "--out",
-                                       (elsewhere / "v.mp4").string()}, "", 300.0);
+  const ChildResult render =
+      runChild({CASTOR_BINARY, "render", run.string(), "--no-video", "--still", "0.2", "--out", (elsewhere / "v.mp4").string()},
+               "", 300.0);
   EXPECT_EQ(render.exit_status, kExitInput) << render.err;
   EXPECT_NE(render.err.find("do not match its summary.json"), std::string::npos) << render.err;
   EXPECT_NE(render.err.find("theory.csv"), std::string::npos) << render.err;
@@ -268,8 +274,8 @@ TEST(WriteErrors, AFileSizeLimitGivesTheReasonAndExit4AndThePreviousRunStaysWhol
   for (const char* f : {"reference.csv", "theory.csv", "summary.json"}) before[f] = readFile((out / f).string());
   ASSERT_LT(before["reference.csv"].size(), 256u * 1024u);
 
-  const ChildResult r = runChild(castorRun("alternate.toml", out, {"simulation.duration=20", "analysis.settle_time=1"}), "", 300.0,
-                                 256 * 1024);
+  const ChildResult r =
+      runChild(castorRun("alternate.toml", out, {"simulation.duration=20", "analysis.settle_time=1"}), "", 300.0, 256 * 1024);
   EXPECT_EQ(r.signal, 0);
   EXPECT_EQ(r.exit_status, kExitWriteFailed) << r.err;
   EXPECT_NE(r.err.find("File too large"), std::string::npos) << r.err;

@@ -29,7 +29,7 @@ Eigen::Matrix2d pdStep(double lambda, double w, double zeta, double h) {
   const double kx = lambda * w * w, kv = 2.0 * lambda * zeta * w;
   Eigen::Matrix2d A;
   A << 1.0 - h * h * kx, h * (1.0 - h * kv),  // x+
-      -h * kx, 1.0 - h * kv;                 // v+
+      -h * kx, 1.0 - h * kv;                  // v+
   return A;
 }
 

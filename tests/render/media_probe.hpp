@@ -15,11 +15,11 @@ namespace castor::test {
 
 struct MediaInfo {
   bool opened = false;
-  std::string codec;        // "h264", "png"
-  std::string pixel_format; // "yuv420p", "rgb24"
+  std::string codec;         // "h264", "png"
+  std::string pixel_format;  // "yuv420p", "rgb24"
   int width = 0, height = 0;
-  int decoded_frames = 0;   // frames the decoder actually produced
-  double frame_rate = 0.0;  // average, frames per second
+  int decoded_frames = 0;         // frames the decoder actually produced
+  double frame_rate = 0.0;        // average, frames per second
   std::vector<double> mean_luma;  // per decoded frame, in decoding order: the mean of its first plane
 };
 

@@ -53,15 +53,13 @@ struct TempDir {
 /// the run folder resolves its robot from any working folder); the reference only unless `theory`.
 inline std::string makeRun(const TempDir& dir, double duration_s, bool theory = false) {
   const std::string run = (dir.path / "run").string();
-  const CommandResult r = runCommand("run " + std::string(CASTOR_SOURCE_DIR) + "/scenes/alternate.toml --set simulation.duration=" +
-                                     std::to_string(duration_s) + " --set analysis.settle_time=" + std::to_string(0.5 * duration_s) +
-                                     (theory ? "" : " --no-theory") + " --out " + run);
+  const CommandResult r = runCommand(
+      "run " + std::string(CASTOR_SOURCE_DIR) + "/scenes/alternate.toml --set simulation.duration=" + std::to_string(duration_s) +
+      " --set analysis.settle_time=" + std::to_string(0.5 * duration_s) + (theory ? "" : " --no-theory") + " --out " + run);
   if (r.status != 0) throw std::runtime_error("castor run failed: " + r.output);
   return run;
 }
 
-inline void writeText(const fs::path& p, const std::string& text) {
-  std::ofstream(p) << text;
-}
+inline void writeText(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
 }  // namespace castor::test

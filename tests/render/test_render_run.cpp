@@ -130,9 +130,13 @@ TEST(RenderCommand, BadInputExitsWithStatus2AndSaysWhy) {
       {"render " + run + " --camera orbit", "unknown camera mode"},
       {"render " + run + " --width 101", "even width"},
       {"render " + run + " --gl vulkan", "expected egl, osmesa or auto, not 'vulkan'"},
-      {"run " + std::string(CASTOR_SOURCE_DIR) + "/scenes/alternate.toml --gl egl --out " + (dir.path / "r").string(), "only used with --video"},
-      {"run " + std::string(CASTOR_SOURCE_DIR) + "/scenes/alternate.toml --video --gl glx --out " + (dir.path / "r").string(), "--gl"},
-      {"run " + std::string(CASTOR_SOURCE_DIR) + "/scenes/alternate.toml --video --set render.gl=glx --out " + (dir.path / "r").string(), "gl"},
+      {"run " + std::string(CASTOR_SOURCE_DIR) + "/scenes/alternate.toml --gl egl --out " + (dir.path / "r").string(),
+       "only used with --video"},
+      {"run " + std::string(CASTOR_SOURCE_DIR) + "/scenes/alternate.toml --video --gl glx --out " + (dir.path / "r").string(),
+       "--gl"},
+      {"run " + std::string(CASTOR_SOURCE_DIR) + "/scenes/alternate.toml --video --set render.gl=glx --out " +
+           (dir.path / "r").string(),
+       "gl"},
   };
   for (const Case& c : cases) {
     const test::CommandResult r = test::runCommand(c.args);

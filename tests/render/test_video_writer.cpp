@@ -86,7 +86,8 @@ TEST(VideoWriter, KeepsTheOrderAndCountOfFramesThroughItsThreads) {
   ASSERT_EQ(m.decoded_frames, kFrames);
   ASSERT_EQ(m.mean_luma.size(), static_cast<std::size_t>(kFrames));
   for (int k = 0; k < kFrames; ++k)
-    EXPECT_NEAR(m.mean_luma[static_cast<std::size_t>(k)], 16.0 + 219.0 * grey[static_cast<std::size_t>(k)] / 255.0, 1.5) << "frame " << k;
+    EXPECT_NEAR(m.mean_luma[static_cast<std::size_t>(k)], 16.0 + 219.0 * grey[static_cast<std::size_t>(k)] / 255.0, 1.5)
+        << "frame " << k;
 }
 
 TEST(VideoWriter, AbandonedVideoLeavesNoFile) {

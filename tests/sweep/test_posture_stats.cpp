@@ -23,9 +23,9 @@ TEST(PostureStats, PeakMeanAndVerticalSpeedOfASinusoidalSwingWhileClimbing) {
     s.add(p);
   }
   EXPECT_NEAR(s.peak(1), std::abs(c) + A, 1e-4 * A);  // |c - A| at the trough, sampled to within (2 pi / 400)^2 / 2
-  EXPECT_NEAR(s.mean(1), c, 1e-12);                    // whole periods: the sine averages out
-  EXPECT_NEAR(s.peak(0), 0.3 * A, 1e-15);              // the transient is not counted
-  EXPECT_NEAR(s.mean(0), 0.3 * A, 1e-12);  // a sum of 4,000 samples
+  EXPECT_NEAR(s.mean(1), c, 1e-12);                   // whole periods: the sine averages out
+  EXPECT_NEAR(s.peak(0), 0.3 * A, 1e-15);             // the transient is not counted
+  EXPECT_NEAR(s.mean(0), 0.3 * A, 1e-12);             // a sum of 4,000 samples
   EXPECT_NEAR(s.meanVerticalSpeed(), w, 1e-12 * w);
   EXPECT_NEAR(s.pitchAmplitude(), 2.0 * A, 1e-4 * A);
   PostureStats empty(settle);

@@ -76,7 +76,8 @@ TEST_F(SweepRunnerTest, EachRunIsACastorRunOfTheSceneWithItsSets) {
   for (const auto& row : rows) EXPECT_EQ(row.at("status"), "completed");
   EXPECT_EQ(rows[1].at("gait.frequency"), "1.2");
   // The same run by hand: byte-identical data, the same summary but for wall times.
-  const auto bare = runChild({CASTOR_BINARY, "run", "short.toml", "--out", "bare", "--set", "gait.frequency=1.2"}, dir_.string(), 60);
+  const auto bare =
+      runChild({CASTOR_BINARY, "run", "short.toml", "--out", "bare", "--set", "gait.frequency=1.2"}, dir_.string(), 60);
   ASSERT_EQ(bare.exit_status, 0) << bare.err;
   const std::string id = rows[1].at("id");
   for (const char* f : {"reference.csv", "theory.csv"})
@@ -187,10 +188,20 @@ TEST_F(SweepRunnerTest, AKilledRunIsRetriedOnceThenFailedWithItsMessage) {
   write("s.toml", "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [1.0]\n");
   BackgroundChild c({CASTOR_BINARY, "sweep", "s.toml", "--out", "out", "-j", "1"}, dir_.string(), path("o"), path("e"));
   pid_t first = 0;
-  ASSERT_TRUE(waitFor([&] { auto k = childrenOf(c.pid()); return !k.empty() && (first = k[0]) > 0; }, 30));
+  ASSERT_TRUE(waitFor(
+      [&] {
+        auto k = childrenOf(c.pid());
+        return !k.empty() && (first = k[0]) > 0;
+      },
+      30));
   kill(first, SIGKILL);
   pid_t second = 0;
-  ASSERT_TRUE(waitFor([&] { auto k = childrenOf(c.pid()); return !k.empty() && k[0] != first && (second = k[0]) > 0; }, 30));
+  ASSERT_TRUE(waitFor(
+      [&] {
+        auto k = childrenOf(c.pid());
+        return !k.empty() && k[0] != first && (second = k[0]) > 0;
+      },
+      30));
   kill(second, SIGKILL);
   const auto r = c.wait(30);
   EXPECT_EQ(r.exit_status, 1);
@@ -209,15 +220,22 @@ TEST_F(SweepRunnerTest, ARunKilledOnceIsRetriedAndCompletes) {
   write("s.toml", "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [1.0]\n");
   BackgroundChild c({CASTOR_BINARY, "sweep", "s.toml", "--out", "out", "-j", "1"}, dir_.string(), path("o"), path("e"));
   pid_t first = 0;
-  ASSERT_TRUE(waitFor([&] { auto k = childrenOf(c.pid()); return !k.empty() && (first = k[0]) > 0; }, 30));
+  ASSERT_TRUE(waitFor(
+      [&] {
+        auto k = childrenOf(c.pid());
+        return !k.empty() && (first = k[0]) > 0;
+      },
+      30));
   kill(first, SIGKILL);
   const auto r = c.wait(120);
   EXPECT_EQ(r.exit_status, 0) << readFile(path("e"));
-  EXPECT_NE(readFile(path("o")).find("1 completed, 0 diverged, 0 failed, 0 interrupted; 1 retried"), std::string::npos) << readFile(path("o"));
+  EXPECT_NE(readFile(path("o")).find("1 completed, 0 diverged, 0 failed, 0 interrupted; 1 retried"), std::string::npos)
+      << readFile(path("o"));
 }
 
 TEST_F(SweepRunnerTest, ShardsRunDisjointPartsAndCollectRebuildsTheTable) {
-  write("s.toml", "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [0.8, 1.0, 1.2]\n\"gait.power_stroke_fraction\" = [0.4, 0.5]\n");
+  write("s.toml",
+        "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [0.8, 1.0, 1.2]\n\"gait.power_stroke_fraction\" = [0.4, 0.5]\n");
   ASSERT_EQ(sweep({"s.toml", "--out", "out", "--shard", "0/2"}).exit_status, 0);
   EXPECT_EQ(results("out/results.shard-0-of-2.csv").size(), 3u);
   EXPECT_EQ(fs::exists(path("out/results.csv")), false);
@@ -238,7 +256,9 @@ TEST_F(SweepRunnerTest, ShardsRunDisjointPartsAndCollectRebuildsTheTable) {
 }
 
 TEST_F(SweepRunnerTest, PlanValidatesAndPrintsEveryRunWithoutRunningAny) {
-  write("s.toml", "scene = \"short.toml\"\nsimulators = \"reference\"\n[grid]\n\"gait.frequency\" = [0.8, 1.2]\n\"fluid.current\" = [[0.1, 0.0, 0.0]]\n");
+  write("s.toml",
+        "scene = \"short.toml\"\nsimulators = \"reference\"\n[grid]\n\"gait.frequency\" = [0.8, 1.2]\n\"fluid.current\" = [[0.1, "
+        "0.0, 0.0]]\n");
   const auto r = sweep({"s.toml", "--out", "out", "--plan"});
   ASSERT_EQ(r.exit_status, 0) << r.err;
   std::stringstream ps(r.out);

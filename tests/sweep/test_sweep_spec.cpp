@@ -18,9 +18,10 @@ using test::SweepFixture;
 using SweepSpecTest = SweepFixture;
 
 TEST_F(SweepSpecTest, GridExpandsToEveryCombinationLastParameterFastest) {
-  const auto p = write("s.toml",
-                       "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [0.8, 1.2]\n"
-                       "web = { keys = [\"feet.left_foot.area_extended\", \"feet.right_foot.area_extended\"], values = [0.004, 0.005, 0.006] }\n");
+  const auto p = write(
+      "s.toml",
+      "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [0.8, 1.2]\n"
+      "web = { keys = [\"feet.left_foot.area_extended\", \"feet.right_foot.area_extended\"], values = [0.004, 0.005, 0.006] }\n");
   const SweepSpec spec = loadSweepSpec(p);
   EXPECT_EQ(spec.scene_path, path("short.toml"));
   EXPECT_EQ(spec.simulators, SweepSimulators::both);
@@ -53,10 +54,12 @@ TEST_F(SweepSpecTest, NestedTablesAreDottedKeysAndValuesKeepTheirTomlType) {
 }
 
 TEST_F(SweepSpecTest, IdsDependOnTheSortedSetsOnlySoAddingValuesKeepsFinishedIds) {
-  const auto small = expandRuns(loadSweepSpec(write("a.toml", "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [0.8, 1.2]\n"
-                                                              "\"gait.power_stroke_fraction\" = [0.4]\n")));
-  const auto big = expandRuns(loadSweepSpec(write("b.toml", "scene = \"short.toml\"\n[grid]\n\"gait.power_stroke_fraction\" = [0.5, 0.4]\n"
-                                                            "\"gait.frequency\" = [1.0, 1.2, 0.8]\n")));
+  const auto small = expandRuns(loadSweepSpec(write("a.toml",
+                                                    "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [0.8, 1.2]\n"
+                                                    "\"gait.power_stroke_fraction\" = [0.4]\n")));
+  const auto big = expandRuns(loadSweepSpec(write("b.toml",
+                                                  "scene = \"short.toml\"\n[grid]\n\"gait.power_stroke_fraction\" = [0.5, 0.4]\n"
+                                                  "\"gait.frequency\" = [1.0, 1.2, 0.8]\n")));
   std::set<std::string> big_ids;
   for (const auto& r : big) big_ids.insert(r.id);
   EXPECT_EQ(big_ids.size(), big.size());
@@ -72,10 +75,11 @@ TEST_F(SweepSpecTest, IdsDependOnTheSortedSetsOnlySoAddingValuesKeepsFinishedIds
 }
 
 TEST_F(SweepSpecTest, LatinHypercubePutsOnePointInEveryStratumOfEveryRange) {
-  const auto p = write("s.toml",
-                       "scene = \"short.toml\"\n[sample]\nmethod = \"latin_hypercube\"\ncount = 16\nseed = 7\n[sample.ranges]\n"
-                       "\"gait.frequency\" = [0.6, 1.4]\n"
-                       "hip = { keys = [\"gait.joints.left_hip.offset_deg\", \"gait.joints.right_hip.offset_deg\"], range = [5.0, 25.0] }\n");
+  const auto p = write(
+      "s.toml",
+      "scene = \"short.toml\"\n[sample]\nmethod = \"latin_hypercube\"\ncount = 16\nseed = 7\n[sample.ranges]\n"
+      "\"gait.frequency\" = [0.6, 1.4]\n"
+      "hip = { keys = [\"gait.joints.left_hip.offset_deg\", \"gait.joints.right_hip.offset_deg\"], range = [5.0, 25.0] }\n");
   const SweepSpec spec = loadSweepSpec(p);
   const auto runs = expandRuns(spec);
   ASSERT_EQ(runs.size(), 16u);
@@ -121,8 +125,10 @@ TEST_F(SweepSpecTest, RandomSampleIsCrossedWithTheGridAndStaysInRange) {
 }
 
 TEST_F(SweepSpecTest, ShardsPartitionTheRunsExactly) {
-  const auto runs = expandRuns(loadSweepSpec(write("s.toml", "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2]\n"
-                                                             "\"gait.power_stroke_fraction\" = [0.4, 0.45, 0.5]\n")));
+  const auto runs =
+      expandRuns(loadSweepSpec(write("s.toml",
+                                     "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2]\n"
+                                     "\"gait.power_stroke_fraction\" = [0.4, 0.45, 0.5]\n")));
   for (std::size_t n = 1; n <= 25; ++n) {
     std::multiset<std::string> all;
     std::size_t lo = runs.size(), hi = 0;
@@ -174,7 +180,8 @@ TEST_P(BadSweepFile, IsAnInputErrorNamingTheFileAndKey) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadSweepFile,
     ::testing::Values(
-        BadSpec{"unknown_top_key", "scene = \"short.toml\"\nsimulator = \"both\"\n[grid]\n\"gait.frequency\" = [1.0]\n", "simulator", "not a sweep key"},
+        BadSpec{"unknown_top_key", "scene = \"short.toml\"\nsimulator = \"both\"\n[grid]\n\"gait.frequency\" = [1.0]\n",
+                "simulator", "not a sweep key"},
         BadSpec{"no_scene", "[grid]\n\"gait.frequency\" = [1.0]\n", "scene", "is missing"},
         BadSpec{"scene_missing", "scene = \"nope.toml\"\n[grid]\n\"gait.frequency\" = [1.0]\n", "scene", "does not exist"},
         BadSpec{"toml_syntax", "scene = \"short.toml\"\n[grid\n", "line 2", "TOML syntax error"},
@@ -182,30 +189,71 @@ INSTANTIATE_TEST_SUITE_P(
         BadSpec{"empty_list", "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = []\n", "grid.gait.frequency", "empty list"},
         BadSpec{"empty_grid", "scene = \"short.toml\"\n[grid]\n", "grid", "is empty"},
         BadSpec{"not_a_list", "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = 1.0\n", "grid.gait.frequency", "not a list"},
-        BadSpec{"duplicate_value", "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [1.0, 1.0]\n", "grid.gait.frequency", "twice"},
+        BadSpec{"duplicate_value", "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [1.0, 1.0]\n", "grid.gait.frequency",
+                "twice"},
         BadSpec{"nan_value", "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [nan]\n", "grid.gait.frequency", "not finite"},
-        BadSpec{"table_value", "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [{a = 1}]\n", "grid.gait.frequency", "is a table"},
-        BadSpec{"key_not_in_scene", "scene = \"short.toml\"\n[grid]\n\"gait.frequncy\" = [1.0]\n", "gait.frequncy", "did you mean"},
-        BadSpec{"value_out_of_range", "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [1.0, -1.0]\n", "gait.frequency = -1.0", "gait.frequency"},
+        BadSpec{"table_value", "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [{a = 1}]\n", "grid.gait.frequency",
+                "is a table"},
+        BadSpec{"key_not_in_scene", "scene = \"short.toml\"\n[grid]\n\"gait.frequncy\" = [1.0]\n", "gait.frequncy",
+                "did you mean"},
+        BadSpec{"value_out_of_range", "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [1.0, -1.0]\n",
+                "gait.frequency = -1.0", "gait.frequency"},
         BadSpec{"wrong_type", "scene = \"short.toml\"\n[grid]\n\"gait.type\" = [\"trot\"]\n", "gait.type", "trot"},
-        BadSpec{"bad_dotted_key", "scene = \"short.toml\"\n[grid]\n\"gait..frequency\" = [1.0]\n", "gait..frequency", "not a scene key"},
-        BadSpec{"linked_no_keys", "scene = \"short.toml\"\n[grid]\nweb = { keys = [], values = [1.0] }\n", "grid.web.keys", "non-empty list"},
-        BadSpec{"linked_no_values", "scene = \"short.toml\"\n[grid]\nweb = { keys = [\"gait.frequency\"] }\n", "grid.web.values", "missing"},
-        BadSpec{"linked_unknown", "scene = \"short.toml\"\n[grid]\nweb = { keys = [\"gait.frequency\"], values = [1.0], vals = 2 }\n", "grid.web.vals", "not a sweep key"},
-        BadSpec{"swept_twice", "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [1.0]\nf = { keys = [\"gait.frequency\"], values = [2.0] }\n", "gait.frequency", "swept twice"},
-        BadSpec{"bad_simulators", "scene = \"short.toml\"\nsimulators = \"bullet\"\n[grid]\n\"gait.frequency\" = [1.0]\n", "simulators", "\"bullet\""},
+        BadSpec{"bad_dotted_key", "scene = \"short.toml\"\n[grid]\n\"gait..frequency\" = [1.0]\n", "gait..frequency",
+                "not a scene key"},
+        BadSpec{"linked_no_keys", "scene = \"short.toml\"\n[grid]\nweb = { keys = [], values = [1.0] }\n", "grid.web.keys",
+                "non-empty list"},
+        BadSpec{"linked_no_values", "scene = \"short.toml\"\n[grid]\nweb = { keys = [\"gait.frequency\"] }\n", "grid.web.values",
+                "missing"},
+        BadSpec{"linked_unknown",
+                "scene = \"short.toml\"\n[grid]\nweb = { keys = [\"gait.frequency\"], values = [1.0], vals = 2 }\n",
+                "grid.web.vals", "not a sweep key"},
+        BadSpec{
+            "swept_twice",
+            "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [1.0]\nf = { keys = [\"gait.frequency\"], values = [2.0] }\n",
+            "gait.frequency", "swept twice"},
+        BadSpec{"bad_simulators", "scene = \"short.toml\"\nsimulators = \"bullet\"\n[grid]\n\"gait.frequency\" = [1.0]\n",
+                "simulators", "\"bullet\""},
         BadSpec{"bad_keep", "scene = \"short.toml\"\nkeep = 3\n[grid]\n\"gait.frequency\" = [1.0]\n", "keep", "not a string"},
-        BadSpec{"sample_no_method", "scene = \"short.toml\"\n[sample]\ncount = 3\nseed = 1\n[sample.ranges]\n\"gait.frequency\" = [0.5, 1.0]\n", "sample.method", "is missing"},
-        BadSpec{"sample_bad_method", "scene = \"short.toml\"\n[sample]\nmethod = \"sobol\"\ncount = 3\nseed = 1\n[sample.ranges]\n\"gait.frequency\" = [0.5, 1.0]\n", "sample.method", "latin_hypercube"},
-        BadSpec{"sample_no_seed", "scene = \"short.toml\"\n[sample]\nmethod = \"random\"\ncount = 3\n[sample.ranges]\n\"gait.frequency\" = [0.5, 1.0]\n", "sample.seed", "is missing"},
-        BadSpec{"sample_zero_count", "scene = \"short.toml\"\n[sample]\nmethod = \"random\"\ncount = 0\nseed = 1\n[sample.ranges]\n\"gait.frequency\" = [0.5, 1.0]\n", "sample.count", ">= 1"},
-        BadSpec{"sample_no_ranges", "scene = \"short.toml\"\n[sample]\nmethod = \"random\"\ncount = 3\nseed = 1\n", "sample.ranges", "missing or empty"},
-        BadSpec{"sample_unknown", "scene = \"short.toml\"\n[sample]\nmethod = \"random\"\ncount = 3\nseed = 1\npoints = 2\n[sample.ranges]\n\"gait.frequency\" = [0.5, 1.0]\n", "sample.points", "not a sweep key"},
-        BadSpec{"range_reversed", "scene = \"short.toml\"\n[sample]\nmethod = \"random\"\ncount = 3\nseed = 1\n[sample.ranges]\n\"gait.frequency\" = [1.0, 0.5]\n", "sample.ranges.gait.frequency", "low < high"},
-        BadSpec{"range_size", "scene = \"short.toml\"\n[sample]\nmethod = \"random\"\ncount = 3\nseed = 1\n[sample.ranges]\n\"gait.frequency\" = [0.5]\n", "sample.ranges.gait.frequency", "1 entries"},
-        BadSpec{"range_text", "scene = \"short.toml\"\n[sample]\nmethod = \"random\"\ncount = 3\nseed = 1\n[sample.ranges]\n\"gait.frequency\" = [\"a\", 1.0]\n", "sample.ranges.gait.frequency", "not a finite number"},
-        BadSpec{"range_outside_scene", "scene = \"short.toml\"\n[sample]\nmethod = \"random\"\ncount = 3\nseed = 1\n[sample.ranges]\n\"gait.power_stroke_fraction\" = [0.5, 2.0]\n", "gait.power_stroke_fraction", "run "},
-        BadSpec{"key_only_with_other_type", "scene = \"short.toml\"\n[grid]\n\"gait.phase_offset_deg\" = [30.0]\n", "gait.phase_offset_deg", "only used with"}),
+        BadSpec{"sample_no_method",
+                "scene = \"short.toml\"\n[sample]\ncount = 3\nseed = 1\n[sample.ranges]\n\"gait.frequency\" = [0.5, 1.0]\n",
+                "sample.method", "is missing"},
+        BadSpec{"sample_bad_method",
+                "scene = \"short.toml\"\n[sample]\nmethod = \"sobol\"\ncount = 3\nseed = 1\n[sample.ranges]\n\"gait.frequency\" "
+                "= [0.5, 1.0]\n",
+                "sample.method", "latin_hypercube"},
+        BadSpec{"sample_no_seed",
+                "scene = \"short.toml\"\n[sample]\nmethod = \"random\"\ncount = 3\n[sample.ranges]\n\"gait.frequency\" = [0.5, "
+                "1.0]\n",
+                "sample.seed", "is missing"},
+        BadSpec{"sample_zero_count",
+                "scene = \"short.toml\"\n[sample]\nmethod = \"random\"\ncount = 0\nseed = 1\n[sample.ranges]\n\"gait.frequency\" "
+                "= [0.5, 1.0]\n",
+                "sample.count", ">= 1"},
+        BadSpec{"sample_no_ranges", "scene = \"short.toml\"\n[sample]\nmethod = \"random\"\ncount = 3\nseed = 1\n",
+                "sample.ranges", "missing or empty"},
+        BadSpec{"sample_unknown",
+                "scene = \"short.toml\"\n[sample]\nmethod = \"random\"\ncount = 3\nseed = 1\npoints = "
+                "2\n[sample.ranges]\n\"gait.frequency\" = [0.5, 1.0]\n",
+                "sample.points", "not a sweep key"},
+        BadSpec{"range_reversed",
+                "scene = \"short.toml\"\n[sample]\nmethod = \"random\"\ncount = 3\nseed = 1\n[sample.ranges]\n\"gait.frequency\" "
+                "= [1.0, 0.5]\n",
+                "sample.ranges.gait.frequency", "low < high"},
+        BadSpec{"range_size",
+                "scene = \"short.toml\"\n[sample]\nmethod = \"random\"\ncount = 3\nseed = 1\n[sample.ranges]\n\"gait.frequency\" "
+                "= [0.5]\n",
+                "sample.ranges.gait.frequency", "1 entries"},
+        BadSpec{"range_text",
+                "scene = \"short.toml\"\n[sample]\nmethod = \"random\"\ncount = 3\nseed = 1\n[sample.ranges]\n\"gait.frequency\" "
+                "= [\"a\", 1.0]\n",
+                "sample.ranges.gait.frequency", "not a finite number"},
+        BadSpec{"range_outside_scene",
+                "scene = \"short.toml\"\n[sample]\nmethod = \"random\"\ncount = 3\nseed = "
+                "1\n[sample.ranges]\n\"gait.power_stroke_fraction\" = [0.5, 2.0]\n",
+                "gait.power_stroke_fraction", "run "},
+        BadSpec{"key_only_with_other_type", "scene = \"short.toml\"\n[grid]\n\"gait.phase_offset_deg\" = [30.0]\n",
+                "gait.phase_offset_deg", "only used with"}),
     [](const ::testing::TestParamInfo<BadSpec>& i) { return std::string(i.param.name); });
 
 }  // namespace

@@ -194,7 +194,7 @@ TEST(LegMotion, LegRatesAreTheTimeDerivativesOfTheLegTerms) {
   theory::PostureDynamics dyn(sc, sc.theory, gait);
   theory::LegMotion motion(dyn);
   InstantTerms now(motion), minus(motion), plus(motion);
-  const std::vector<theory::FootElementTerms> &e = now.elements, &e_minus = minus.elements, &e_plus = plus.elements;
+  const std::vector<theory::FootElementTerms>&e = now.elements, &e_minus = minus.elements, &e_plus = plus.elements;
   const theory::LegTerms &L = now.legs, &Lm = minus.legs, &Lp = plus.legs;
   for (double t : {0.43, 1.37, 2.05}) {
     const double dt = 1e-5;
@@ -216,7 +216,8 @@ TEST(LegMotion, LegRatesAreTheTimeDerivativesOfTheLegTerms) {
     for (std::size_t k = 0; k < now.masses.size(); ++k) {
       const theory::FootMassTerms& m = now.masses[k];
       EXPECT_LT(((plus.masses[k].p_B - minus.masses[k].p_B) / (2 * dt) - m.u_B).norm(), tol * std::max(1.0, m.u_B.norm()));
-      EXPECT_LT(((plus.masses[k].u_B - minus.masses[k].u_B) / (2 * dt) - m.a_rel_B).norm(), 1e-6 * std::max(1.0, m.a_rel_B.norm()));
+      EXPECT_LT(((plus.masses[k].u_B - minus.masses[k].u_B) / (2 * dt) - m.a_rel_B).norm(),
+                1e-6 * std::max(1.0, m.a_rel_B.norm()));
     }
   }
 }

@@ -63,10 +63,10 @@ TEST(NewtonEuler, PlanarTwoLinkArmWithPointMassesMatchesTheTextbookClosedForm) {
   const double c1 = std::cos(q[0]), c2 = std::cos(q[1]), s2 = std::sin(q[1]), c12 = std::cos(q[0] + q[1]);
   // Craig eq. 6.60, gravity along -y.
   const double tau1 = m2 * l2 * l2 * (qdd[0] + qdd[1]) + m2 * l1 * l2 * c2 * (2 * qdd[0] + qdd[1]) +
-                      (m1 + m2) * l1 * l1 * qdd[0] - m2 * l1 * l2 * s2 * qd[1] * qd[1] -
-                      2 * m2 * l1 * l2 * s2 * qd[0] * qd[1] + m2 * l2 * g * c12 + (m1 + m2) * l1 * g * c1;
-  const double tau2 = m2 * l1 * l2 * c2 * qdd[0] + m2 * l1 * l2 * s2 * qd[0] * qd[0] + m2 * l2 * g * c12 +
-                      m2 * l2 * l2 * (qdd[0] + qdd[1]);
+                      (m1 + m2) * l1 * l1 * qdd[0] - m2 * l1 * l2 * s2 * qd[1] * qd[1] - 2 * m2 * l1 * l2 * s2 * qd[0] * qd[1] +
+                      m2 * l2 * g * c12 + (m1 + m2) * l1 * g * c1;
+  const double tau2 =
+      m2 * l1 * l2 * c2 * qdd[0] + m2 * l1 * l2 * s2 * qd[0] * qd[0] + m2 * l2 * g * c12 + m2 * l2 * l2 * (qdd[0] + qdd[1]);
   const Eigen::VectorXd tau = ne.torques();
   EXPECT_NEAR(tau[0], tau1, 1e-12 * std::max(1.0, std::abs(tau1)));
   EXPECT_NEAR(tau[1], tau2, 1e-12 * std::max(1.0, std::abs(tau2)));

@@ -51,8 +51,7 @@ TEST(PostureDynamics, BodyEquationHoldsWithTheHipWrenchAtTheSolvedAcceleration) 
   const Mat3 M_At = R * Mat3(sc.body.added_mass.head<3>().asDiagonal()) * R.transpose();
   const Mat3 I_W = R * (body.inertia_com_L + Mat3(sc.body.added_mass.tail<3>().asDiagonal())) * R.transpose();
   const theory::ExternalLoads loads(sc, sc.theory, gait, dyn.model());
-  const theory::ExternalLoads::BodyLoad load =
-      loads.bodyLoad(t, R, x.p_W + c_W, R * x.v_B + omega_W.cross(c_W), omega_W);
+  const theory::ExternalLoads::BodyLoad load = loads.bodyLoad(t, R, x.p_W + c_W, R * x.v_B + omega_W.cross(c_W), omega_W);
   const Vec3 F_hip = R * legs.hips_on_body_B.force_N, M_hip = R * legs.hips_on_body_B.moment_Nm;
   // m a_com + M_A a_com = F; I alpha + w x I w = M (about the centre of mass).
   const Vec3 force_residual = body.mass_kg * a_com + M_At * a_com - load.wrench_W.force_N - F_hip;
@@ -110,10 +109,10 @@ struct Drift {
 
 Drift paddleInVacuum(const TS& spec, double duration_s) {
   // No gravity, no fluid: nothing outside the robot acts on it.
-  const scene::Scene sc = test::paperScene(
-      "alternate.toml", test::concat(test::fluidOff(), {{"simulation.gravity", "[0.0, 0.0, 0.0]"},
-                                                        {"simulation.duration", std::to_string(duration_s)},
-                                                        {"analysis.settle_time", "0.5"}}));
+  const scene::Scene sc =
+      test::paperScene("alternate.toml", test::concat(test::fluidOff(), {{"simulation.gravity", "[0.0, 0.0, 0.0]"},
+                                                                         {"simulation.duration", std::to_string(duration_s)},
+                                                                         {"analysis.settle_time", "0.5"}}));
   theory::TheorySimulation th(sc, spec);
   const gait::Gait gait = sc.makeGait();
   const RobotMomentum m0 = momentum(th.model(), gait, 0.0, th.state());

@@ -48,16 +48,16 @@ const std::string kShort = " --set simulation.duration=3.0 --set analysis.settle
 
 TEST(RunComparison, WritesTheoryCsvSummaryAndTable) {
   const fs::path out = freshDir("run");
-  const Output r = shell(std::string(CASTOR_BINARY) + " run " + CASTOR_SOURCE_DIR + "/scenes/alternate.toml --out " +
-                         out.string() + kShort);
+  const Output r =
+      shell(std::string(CASTOR_BINARY) + " run " + CASTOR_SOURCE_DIR + "/scenes/alternate.toml --out " + out.string() + kShort);
   ASSERT_EQ(r.status, 0) << r.text;
   EXPECT_NE(r.text.find("Verification"), std::string::npos) << r.text;
   EXPECT_NE(r.text.find("yaw 4.46"), std::string::npos) << r.text;  // the paper's alternate yaw, pointed to the ablation
 
   const std::string header = firstLine(out / "theory.csv");
   EXPECT_EQ(header.rfind("t,x,y,z,roll,pitch,yaw,u,v,w,p,q,r,", 0), 0u) << header;
-  for (const char* col : {"tau_left_hip_Nm", "tau_right_ankle_Nm", "hip_wrench_on_body_left_hip_Fx_B_N",
-                          "hip_wrench_on_body_total_Mz_B_Nm"})
+  for (const char* col :
+       {"tau_left_hip_Nm", "tau_right_ankle_Nm", "hip_wrench_on_body_left_hip_Fx_B_N", "hip_wrench_on_body_total_Mz_B_Nm"})
     EXPECT_NE(header.find(col), std::string::npos) << col;
   EXPECT_EQ(firstLine(out / "reference.csv").rfind("t,x,y,z,roll,pitch,yaw,u,v,w,p,q,r,", 0), 0u);
 
@@ -67,7 +67,8 @@ TEST(RunComparison, WritesTheoryCsvSummaryAndTable) {
     EXPECT_TRUE(s["theory"]["amplitude_deg"][a].is_number()) << a;
     EXPECT_GE(s["comparison"]["max_abs_error_deg"][a].get<double>(), s["comparison"]["rms_error_deg"][a].get<double>()) << a;
     EXPECT_GE(s["comparison"]["whole_run"]["max_abs_error_deg"][a].get<double>(),
-              s["comparison"]["max_abs_error_deg"][a].get<double>()) << a;
+              s["comparison"]["max_abs_error_deg"][a].get<double>())
+        << a;
   }
   EXPECT_EQ(s["comparison"]["settle_s"].get<double>(), 1.0);
   EXPECT_TRUE(s["comparison"]["joint_torque_error_Nm"]["max_abs"]["left_hip"].is_number());
@@ -100,11 +101,11 @@ TEST(RunComparison, AblationPrintsARowPerVariant) {
   std::ifstream in(out / "ablation.md");
   std::stringstream md;
   md << in.rdbuf();
-  for (const char* row : {"| full fidelity |", "| point-mass limbs (2-1...2-3) |", "| constant diagonal M_RB (3-32) |",
-                          "| legs on a still base (3-1...3-3) |", "| small-angle integration (3-41) |",
-                          "| one foot point at the web centre (3-20) |", "| paper's 5 simplifications, hydrostatics kept |",
-                          "| *paper, ADAMS vs MATLAB (compare with the row above)* |",
-                          "| paper's model term for term (3-36...3-41) |"})
+  for (const char* row :
+       {"| full fidelity |", "| point-mass limbs (2-1...2-3) |", "| constant diagonal M_RB (3-32) |",
+        "| legs on a still base (3-1...3-3) |", "| small-angle integration (3-41) |",
+        "| one foot point at the web centre (3-20) |", "| paper's 5 simplifications, hydrostatics kept |",
+        "| *paper, ADAMS vs MATLAB (compare with the row above)* |", "| paper's model term for term (3-36...3-41) |"})
     EXPECT_NE(md.str().find(row), std::string::npos) << row;
   fs::remove_all(out);
 }

@@ -15,7 +15,7 @@ inline scene::Scene paperScene(const std::string& name, std::vector<scene::Overr
 
 /// Every fluid force off (the reference's gravity stays on).
 inline std::vector<scene::Override> fluidOff() {
-  return {{"hydro.feet", "false"},      {"hydro.body", "false"},      {"hydro.buoyancy", "false"},
+  return {{"hydro.feet", "false"},       {"hydro.body", "false"},      {"hydro.buoyancy", "false"},
           {"hydro.added_mass", "false"}, {"hydro.limb_drag", "false"}, {"hydro.foot_added_mass", "false"}};
 }
 

@@ -24,8 +24,10 @@ double stateDistance(const theory::BodyState& a, const theory::BodyState& b) { r
 TEST(TheorySimulation, NoInputKeepsTheBodyAtRest) {
   // Joints held at their offsets, still water, no tow, no gravity: nothing may move the body,
   // with every force law and the added mass still switched on.
-  const scene::Scene sc = test::paperScene("alternate.toml", {{"gait.type", "none"}, {"simulation.gravity", "[0.0, 0.0, 0.0]"},
-                                                              {"simulation.duration", "1.0"}, {"analysis.settle_time", "0.5"}});
+  const scene::Scene sc = test::paperScene("alternate.toml", {{"gait.type", "none"},
+                                                              {"simulation.gravity", "[0.0, 0.0, 0.0]"},
+                                                              {"simulation.duration", "1.0"},
+                                                              {"analysis.settle_time", "0.5"}});
   const theory::BodyState x = run(sc, 1.0);
   EXPECT_EQ(x.pack(), theory::BodyState{}.pack());
 }
@@ -40,8 +42,10 @@ TEST(TheorySimulation, TrimmedRobotWithHeldJointsRisesByItsResidualBuoyancyOnly)
   // The robot as generated, neutral, without the scene's trim ballast for swimming. The slanted
   // legs' cross-flow drag and the webs' added mass would turn part of the rise into a sideways push
   // (the closed form has the heave damping only), so they are off here.
-  const scene::Scene sc = test::paperScene("alternate.toml", {{"gait.type", "none"}, {"simulation.duration", "3.0"},
-                                                              {"analysis.settle_time", "1.0"}, {"ballast.mass", "0"},
+  const scene::Scene sc = test::paperScene("alternate.toml", {{"gait.type", "none"},
+                                                              {"simulation.duration", "3.0"},
+                                                              {"analysis.settle_time", "1.0"},
+                                                              {"ballast.mass", "0"},
                                                               {"hydro.limb_drag", "false"},
                                                               {"hydro.foot_added_mass", "false"}});
   double volume = 0.0;
@@ -110,11 +114,12 @@ TEST(TheorySimulation, PostureDoesNotDependOnTheRobotsHeadingOrPosition) {
 
 // The drive's bandwidth only matters to the reference; lower it so the loader accepts big steps.
 scene::Scene synchronousAt(double dt, std::vector<scene::Override> more = {}) {
-  return test::paperScene("synchronous.toml",
-                          test::concat({{"simulation.dt", std::to_string(dt)}, {"simulation.duration", "1.2"},
-                                        {"analysis.settle_time", "0.5"}, {"drive.bandwidth_hz", "5.0"},
-                                        {"output.sample_rate", "10.0"}},
-                                       more));
+  return test::paperScene("synchronous.toml", test::concat({{"simulation.dt", std::to_string(dt)},
+                                                            {"simulation.duration", "1.2"},
+                                                            {"analysis.settle_time", "0.5"},
+                                                            {"drive.bandwidth_hz", "5.0"},
+                                                            {"output.sample_rate", "10.0"}},
+                                                           more));
 }
 
 TEST(TheorySimulation, RungeKuttaConvergesAtFourthOrderOnASmoothProblem) {

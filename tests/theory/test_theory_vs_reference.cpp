@@ -131,7 +131,7 @@ Agreement runFixedBase(const scene::Scene& sc) {
   }
   a.torque_tolerance = pd_max + 2.0 * lag_max + 1e-6 * a.torque_scale;
   a.wrench_tolerance = pd_w_max + 2.0 * lag_w_max + 0.5 * dt * rate_w_max + 1e-6 * a.wrench_scale +
-                      Vec6::Constant(1e-12);  // round-off floor for components that are zero by symmetry
+                       Vec6::Constant(1e-12);  // round-off floor for components that are zero by symmetry
   return a;
 }
 
@@ -157,8 +157,9 @@ TEST(TheoryVsReference, FixedBaseFluidOffTorquesAndHipWrenchAgree) {
 
 TEST(TheoryVsReference, FixedBaseFluidOnTorquesAndHipWrenchAgree) {
   // Without the trim ballast: its tolerances scale with components that are exactly zero then.
-  const scene::Scene sc = test::paperScene("alternate.toml", {{"robot.fixed_base", "true"}, {"simulation.duration", "2.0"},
-                                                              {"analysis.settle_time", "1.0"}, {"ballast.mass", "0"}});
+  const scene::Scene sc = test::paperScene(
+      "alternate.toml",
+      {{"robot.fixed_base", "true"}, {"simulation.duration", "2.0"}, {"analysis.settle_time", "1.0"}, {"ballast.mass", "0"}});
   expectAgreement(sc, runFixedBase(sc));
 }
 

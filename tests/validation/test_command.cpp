@@ -15,8 +15,8 @@ namespace {
 namespace fs = std::filesystem;
 
 int run(const std::string& args) {
-  const std::string cmd = std::string("cd ") + CASTOR_SOURCE_DIR + " && " + CASTOR_BINARY + " validate " + args +
-                          " > /dev/null 2>&1";
+  const std::string cmd =
+      std::string("cd ") + CASTOR_SOURCE_DIR + " && " + CASTOR_BINARY + " validate " + args + " > /dev/null 2>&1";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }

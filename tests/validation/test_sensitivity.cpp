@@ -49,8 +49,7 @@ TEST(Sensitivity, EachInputScalesWhatItNames) {
 
 TEST(Sensitivity, RanksInputsAndConfirmsTheLargestInTheReference) {
   const std::vector<scene::Scene> scenes{shortScene("synchronous.toml")};
-  const SensitivityResult r =
-      runSensitivity(scenes, {input("added mass"), input("body inertia")}, /*confirm=*/1);
+  const SensitivityResult r = runSensitivity(scenes, {input("added mass"), input("body inertia")}, /*confirm=*/1);
   EXPECT_EQ(r.dominant_axis.at(0), 1);  // synchronous paddling swings most in pitch
   ASSERT_EQ(r.confirmed.size(), 1u);
   EXPECT_EQ(r.confirmed[0], "body inertia");  // halving it moves pitch far more than the added mass does

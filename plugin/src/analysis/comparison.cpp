@@ -38,8 +38,7 @@ PostureComparison::PostureComparison(double settle_s, std::vector<std::string> j
 
 void PostureComparison::add(const io::PostureSample& ref, const io::PostureSample& th) {
   requireSameTime(ref.t_s, th.t_s);
-  const double e[3] = {wrappedDifference(ref.euler.roll_rad, th.euler.roll_rad),
-                       ref.euler.pitch_rad - th.euler.pitch_rad,
+  const double e[3] = {wrappedDifference(ref.euler.roll_rad, th.euler.roll_rad), ref.euler.pitch_rad - th.euler.pitch_rad,
                        wrappedDifference(ref.euler.yaw_rad, th.euler.yaw_rad)};
   for (int i = 0; i < 3; ++i) {
     r_.whole_run[static_cast<std::size_t>(i)].add(e[i]);
@@ -77,8 +76,8 @@ bool paperMaxErrorDeg(gait::GaitType type, std::array<double, 3>& e) {
   }
 }
 
-std::string comparisonTable(const ComparisonResult& r, const std::array<double, 3>& ref_amp,
-                            const std::array<double, 3>& th_amp, gait::GaitType type, bool paper_scene) {
+std::string comparisonTable(const ComparisonResult& r, const std::array<double, 3>& ref_amp, const std::array<double, 3>& th_amp,
+                            gait::GaitType type, bool paper_scene) {
   std::array<double, 3> paper{};
   const bool has_paper = paper_scene && paperMaxErrorDeg(type, paper);
   const char* names[3] = {"roll", "pitch", "yaw"};
@@ -87,8 +86,8 @@ std::string comparisonTable(const ComparisonResult& r, const std::array<double, 
   // Verification: both simulators share the force laws, gait and robot, so the error measures
   // the two solvers; the paper's ADAMS-vs-MATLAB errors measure its simplifications and belong
   // beside the ablation's variant that makes them (docs/physics.md §7), not in this table.
-  std::snprintf(line, sizeof line,
-                "Verification, reference (Bullet) vs theory, degrees; errors after t = %.1f s unless marked\n", r.settle_s);
+  std::snprintf(line, sizeof line, "Verification, reference (Bullet) vs theory, degrees; errors after t = %.1f s unless marked\n",
+                r.settle_s);
   out += line;
   std::snprintf(line, sizeof line, "%-6s %10s %10s %10s %10s %12s %12s\n", "angle", "ref p-p", "theory p-p", "max |err|",
                 "rms err", "max (whole)", "rms (whole)");

@@ -109,7 +109,8 @@ std::vector<AblationVariant> standardAblationVariants() {
   });
   add("paper's model term for term (3-36...3-41)",
       "M_RB nu' = tau_shell + tau_hip with the 5 simplifications, no weight or buoyancy, no hull damping, added mass, "
-      "limb drag, feet added mass or Munk moment (the paper has none); only the slips of docs/physics.md §5 corrected. Still not the paper's: the "
+      "limb drag, feet added mass or Munk moment (the paper has none); only the slips of docs/physics.md §5 corrected. Still not "
+      "the paper's: the "
       "rigid-body gyroscopic terms stay (the theory balances momentum in world axes)",
       [&](TS& s) {
         five(s);
@@ -125,8 +126,7 @@ std::vector<AblationVariant> standardAblationVariants() {
   return v;
 }
 
-AblationResult runAblation(const scene::Scene& sc, const std::vector<AblationVariant>& variants,
-                           const std::atomic<bool>* stop) {
+AblationResult runAblation(const scene::Scene& sc, const std::vector<AblationVariant>& variants, const std::atomic<bool>* stop) {
   if (const std::string why = theory::theoryUnsupported(sc); !why.empty()) throw InputError(sc.path, "drive.enabled", why);
   AblationResult res;
   res.scene_path = sc.path;
@@ -202,8 +202,10 @@ std::string ablationMarkdown(const std::vector<AblationResult>& results) {
       std::array<double, 3> p{};
       const bool has = r.paper_scene && analysis::paperMaxErrorDeg(r.gait, p);
       for (std::size_t a = 0; a < 3; ++a) {
-        if (has) std::snprintf(cell, sizeof cell, " *%.2f* |", p[a]);
-        else std::snprintf(cell, sizeof cell, " |");
+        if (has)
+          std::snprintf(cell, sizeof cell, " *%.2f* |", p[a]);
+        else
+          std::snprintf(cell, sizeof cell, " |");
         md << cell;
       }
     }
@@ -256,7 +258,8 @@ std::string ablationMarkdown(const std::vector<AblationResult>& results) {
     }
   md << "\nVariants:\n\n";
   if (!results.empty())
-    for (const AblationRow& row : results.front().rows) md << "- **" << row.variant.name << "**: " << row.variant.description << "\n";
+    for (const AblationRow& row : results.front().rows)
+      md << "- **" << row.variant.name << "**: " << row.variant.description << "\n";
   md << "\nScenes:";
   for (const AblationResult& r : results) {
     md << " `" << std::filesystem::path(r.scene_path).filename().string() << "` (" << gaitName(r.gait) << ")";

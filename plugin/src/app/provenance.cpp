@@ -20,9 +20,8 @@ Provenance provenance() {
 
 std::string versionText() {
   const Provenance p = provenance();
-  return "castor " + p.castor_version + "\ncommit " + p.git_commit + "\nBullet " + p.bullet_version + " (" +
-         p.bullet_precision + " precision)\ncompiler " + p.compiler + "\nbuild type " +
-         (p.build_type.empty() ? std::string("(none)") : p.build_type);
+  return "castor " + p.castor_version + "\ncommit " + p.git_commit + "\nBullet " + p.bullet_version + " (" + p.bullet_precision +
+         " precision)\ncompiler " + p.compiler + "\nbuild type " + (p.build_type.empty() ? std::string("(none)") : p.build_type);
 }
 
 }  // namespace castor::app

@@ -57,8 +57,9 @@ RenderRunResult renderRun(const std::string& run_dir, const RenderRunOptions& op
       lock.emplace(run_dir, io::FolderLock::Mode::exclusive, "castor render " + run_dir, "");
     } else {
       if (fs::exists(out_dir / "summary.json", ec))
-        throw InputError(out.string(), "--out", "the folder '" + out_dir.string() + "' holds another run (it has a summary.json); a video of '" +
-                                                    run_dir + "' there would mix two runs");
+        throw InputError(out.string(), "--out",
+                         "the folder '" + out_dir.string() + "' holds another run (it has a summary.json); a video of '" +
+                             run_dir + "' there would mix two runs");
       lock.emplace(run_dir, io::FolderLock::Mode::shared, "castor render " + run_dir, "");
     }
   }

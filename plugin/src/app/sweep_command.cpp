@@ -60,7 +60,8 @@ int sweepCommand(const SweepArgs& a) {
   if (modes > 1) throw InputError("", "castor sweep", "--plan, --collect, --shard, --run and --engine are used one at a time");
   if (a.engine != "local" && a.engine != "slurm" && a.engine != "dask")
     throw InputError("", "--engine " + a.engine, "expected local, slurm or dask");
-  if (a.engine == "dask" && a.scheduler.empty()) throw InputError("", "--engine dask", "needs --scheduler ADDRESS (e.g. tcp://10.0.0.1:8786)");
+  if (a.engine == "dask" && a.scheduler.empty())
+    throw InputError("", "--engine dask", "needs --scheduler ADDRESS (e.g. tcp://10.0.0.1:8786)");
   if (a.engine != "dask" && !a.scheduler.empty()) throw InputError("", "--scheduler", "is only used with --engine dask");
   if (a.engine != "slurm" && (a.shards || a.max_running || !a.sbatch_args.empty()))
     throw InputError("", "--shards/--max-running/--sbatch-arg", "are only used with --engine slurm");
@@ -77,7 +78,8 @@ int sweepCommand(const SweepArgs& a) {
     std::vector<SweepRun> picked;
     for (const std::string& id : a.only_runs) {
       auto it = std::find_if(runs.begin(), runs.end(), [&](const SweepRun& r) { return r.id == id; });
-      if (it == runs.end()) throw InputError(a.spec_path, "--run " + id, "is not a run of this sweep (castor sweep --plan lists them)");
+      if (it == runs.end())
+        throw InputError(a.spec_path, "--run " + id, "is not a run of this sweep (castor sweep --plan lists them)");
       picked.push_back(*it);
     }
     runs = picked;
@@ -92,7 +94,8 @@ int sweepCommand(const SweepArgs& a) {
                                                                     : "";
     for (const SweepRun& r : runs)
       std::cout << r.id << "\tcastor run " << spec.scene_path << " --out " << runDir(out, r) << " " << r.setList() << sim << "\n";
-    std::cerr << "castor sweep: " << runs.size() << " runs of " << spec.scene_path << " (" << names.size() << " parameters), all valid\n";
+    std::cerr << "castor sweep: " << runs.size() << " runs of " << spec.scene_path << " (" << names.size()
+              << " parameters), all valid\n";
     return 0;
   }
   if (a.collect) {
@@ -125,10 +128,11 @@ int sweepCommand(const SweepArgs& a) {
     const char* env = std::getenv("CASTOR_SWEEP_DASK_HELPER");
     const std::string helper = env && *env ? env : CASTOR_SWEEP_DASK_HELPER;
     if (helper.empty() || !fs::is_regular_file(helper))
-      throw InputError(helper, "--engine dask", "the Dask helper (tools/sweep_dask.py) is not there; set CASTOR_SWEEP_DASK_HELPER to its path");
+      throw InputError(helper, "--engine dask",
+                       "the Dask helper (tools/sweep_dask.py) is not there; set CASTOR_SWEEP_DASK_HELPER to its path");
     const std::string exe = selfExe(), spec_abs = absolute(a.spec_path), out_abs = absolute(out);
-    std::vector<const char*> argv = {"/usr/bin/python3", helper.c_str(), spec_abs.c_str(), "--out", out_abs.c_str(),
-                                     "--scheduler", a.scheduler.c_str(), "--castor", exe.c_str(), nullptr};
+    std::vector<const char*> argv = {"/usr/bin/python3", helper.c_str(),      spec_abs.c_str(), "--out",     out_abs.c_str(),
+                                     "--scheduler",      a.scheduler.c_str(), "--castor",       exe.c_str(), nullptr};
     std::cout.flush();
     execv(argv[0], const_cast<char* const*>(argv.data()));
     throw std::runtime_error("cannot run /usr/bin/python3 for the Dask helper: " + std::string(std::strerror(errno)));

@@ -74,7 +74,8 @@ std::string number(const json& j, const char* pointer) {
 
 // A parameter's value as a table cell: strings without their TOML quotes.
 std::string cell(const std::string& toml_value) {
-  if (toml_value.size() >= 2 && toml_value.front() == '"' && toml_value.back() == '"') return toml_value.substr(1, toml_value.size() - 2);
+  if (toml_value.size() >= 2 && toml_value.front() == '"' && toml_value.back() == '"')
+    return toml_value.substr(1, toml_value.size() - 2);
   return toml_value;
 }
 
@@ -93,7 +94,8 @@ std::string runFolderStatus(const std::string& dir) {
 }
 
 void writeFailed(const std::string& dir, const std::string& message) {
-  io::writeFileAtomically((fs::path(dir) / "failed.json").string(), json{{"status", "failed"}, {"message", message}}.dump(2) + "\n");
+  io::writeFileAtomically((fs::path(dir) / "failed.json").string(),
+                          json{{"status", "failed"}, {"message", message}}.dump(2) + "\n");
 }
 
 std::vector<std::string> resultColumns(const SweepSpec& spec) {

@@ -45,7 +45,8 @@ std::string quoteTomlString(const std::string& s) {
 std::string valueText(const toml::node& n, const std::string& file, const std::string& key) {
   if (auto i = n.as_integer()) return std::to_string(i->get());
   if (auto d = n.as_floating_point()) {
-    if (!std::isfinite(d->get())) throw InputError(file, key, "has a value that is not finite" + lineOf(n) + "; expected finite numbers");
+    if (!std::isfinite(d->get()))
+      throw InputError(file, key, "has a value that is not finite" + lineOf(n) + "; expected finite numbers");
     return tomlNumber(d->get());
   }
   if (auto b = n.as_boolean()) return b->get() ? "true" : "false";
@@ -55,7 +56,8 @@ std::string valueText(const toml::node& n, const std::string& file, const std::s
     for (std::size_t k = 0; k < a->size(); ++k) out += (k ? "," : "") + valueText(*a->get(k), file, key);
     return out + "]";
   }
-  throw InputError(file, key, "has a value that is a table" + lineOf(n) + "; expected numbers, strings, booleans or arrays of them");
+  throw InputError(file, key,
+                   "has a value that is a table" + lineOf(n) + "; expected numbers, strings, booleans or arrays of them");
 }
 
 void checkKey(const std::string& key, const std::string& file, const std::string& where, const toml::node& n) {
@@ -73,7 +75,8 @@ std::vector<std::string> keyList(const toml::table& t, const std::string& file, 
     throw InputError(file, where + ".keys", "must be a non-empty list of dotted scene keys" + (k ? lineOf(*k) : lineOf(t)));
   std::vector<std::string> keys;
   for (const auto& e : *a) {
-    if (!e.is_string()) throw InputError(file, where + ".keys", "has an entry that is not a string" + lineOf(e) + "; expected dotted scene keys");
+    if (!e.is_string())
+      throw InputError(file, where + ".keys", "has an entry that is not a string" + lineOf(e) + "; expected dotted scene keys");
     keys.push_back(*e.value<std::string>());
     checkKey(keys.back(), file, where + ".keys", e);
   }
@@ -108,7 +111,8 @@ void readGrid(const toml::table& t, const std::string& prefix, const std::string
       p.keys = keyList(*sub, file, where);
       const toml::node* vn = sub->get("values");
       values = vn ? vn->as_array() : nullptr;
-      if (!values) throw InputError(file, where + ".values", "is missing or not a list" + lineOf(v) + "; expected the values to sweep");
+      if (!values)
+        throw InputError(file, where + ".values", "is missing or not a list" + lineOf(v) + "; expected the values to sweep");
     } else if (values) {
       checkKey(name, file, where, v);
       p.keys = {name};
@@ -156,17 +160,20 @@ void readRanges(const toml::table& t, const std::string& prefix, const std::stri
     } else {
       throw InputError(file, where, "is not a range" + lineOf(v) + "; expected [low, high]");
     }
-    if (range->size() != 2) throw InputError(file, where, "has " + std::to_string(range->size()) + " entries" + lineOf(v) + "; expected [low, high]");
+    if (range->size() != 2)
+      throw InputError(file, where, "has " + std::to_string(range->size()) + " entries" + lineOf(v) + "; expected [low, high]");
     p.low = rangeEnd(*range->get(0), file, where);
     p.high = rangeEnd(*range->get(1), file, where);
     if (!(p.low < p.high))
-      throw InputError(file, where, "is [" + tomlNumber(p.low) + ", " + tomlNumber(p.high) + "]" + lineOf(v) + "; expected low < high");
+      throw InputError(file, where,
+                       "is [" + tomlNumber(p.low) + ", " + tomlNumber(p.high) + "]" + lineOf(v) + "; expected low < high");
     out.push_back(p);
   }
 }
 
 std::string shellQuote(const std::string& s) {
-  if (!s.empty() && s.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._=+-/:,@%") == std::string::npos)
+  if (!s.empty() &&
+      s.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._=+-/:,@%") == std::string::npos)
     return s;
   std::string out = "'";
   for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -188,8 +195,9 @@ std::vector<std::vector<std::string>> samplePoints(const SweepSpec& spec) {
     if (spec.sample_method == "latin_hypercube")
       for (std::size_t i = n; i-- > 1;) std::swap(stratum[i], stratum[g() % (i + 1)]);
     for (std::size_t i = 0; i < n; ++i) {
-      const double u = spec.sample_method == "latin_hypercube" ? (static_cast<double>(stratum[i]) + unit(g)) / static_cast<double>(n)
-                                                               : unit(g);
+      const double u = spec.sample_method == "latin_hypercube"
+                           ? (static_cast<double>(stratum[i]) + unit(g)) / static_cast<double>(n)
+                           : unit(g);
       points[i].push_back(tomlNumber(p.low + u * (p.high - p.low)));
     }
   }
@@ -226,7 +234,8 @@ SweepSpec loadSweepSpec(const std::string& path) {
   spec.path = path;
 
   const toml::node* scene = root.get("scene");
-  if (!scene || !scene->is_string()) throw InputError(path, "scene", "is missing or not a string; expected the scene file, relative to the sweep file");
+  if (!scene || !scene->is_string())
+    throw InputError(path, "scene", "is missing or not a string; expected the scene file, relative to the sweep file");
   const fs::path dir = fs::path(path).parent_path();
   spec.scene_path = (dir / *scene->value<std::string>()).lexically_normal().string();
   const std::string scene_why = whyNotRegularFile(spec.scene_path);
@@ -239,34 +248,44 @@ SweepSpec loadSweepSpec(const std::string& path) {
     if (!n->is_string() || std::find(allowed.begin(), allowed.end(), *s) == allowed.end()) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
-      throw InputError(path, key, "is " + (n->is_string() ? "\"" + *s + "\"" : std::string("not a string")) + lineOf(*n) + "; expected one of " + list);
+      throw InputError(
+          path, key,
+          "is " + (n->is_string() ? "\"" + *s + "\"" : std::string("not a string")) + lineOf(*n) + "; expected one of " + list);
     }
     return *s;
   };
   const std::string sims = choice("simulators", "both", {"reference", "theory", "both"});
-  spec.simulators = sims == "reference" ? SweepSimulators::reference : sims == "theory" ? SweepSimulators::theory : SweepSimulators::both;
+  spec.simulators = sims == "reference" ? SweepSimulators::reference
+                    : sims == "theory"  ? SweepSimulators::theory
+                                        : SweepSimulators::both;
   spec.keep_all = choice("keep", "summary", {"summary", "all"}) == "all";
 
   if (const toml::node* g = root.get("grid")) {
-    if (!g->is_table()) throw InputError(path, "grid", "is not a table" + lineOf(*g) + "; expected [grid] with scene keys and their values");
+    if (!g->is_table())
+      throw InputError(path, "grid", "is not a table" + lineOf(*g) + "; expected [grid] with scene keys and their values");
     readGrid(*g->as_table(), "", path, spec.grid);
-    if (spec.grid.empty()) throw InputError(path, "grid", "is empty" + lineOf(*g) + "; expected at least one scene key and its values");
+    if (spec.grid.empty())
+      throw InputError(path, "grid", "is empty" + lineOf(*g) + "; expected at least one scene key and its values");
   }
   if (const toml::node* sn = root.get("sample")) {
     const toml::table* s = sn->as_table();
-    if (!s) throw InputError(path, "sample", "is not a table" + lineOf(*sn) + "; expected [sample] with method, count, seed and ranges");
+    if (!s)
+      throw InputError(path, "sample",
+                       "is not a table" + lineOf(*sn) + "; expected [sample] with method, count, seed and ranges");
     refuseUnknown(*s, {"method", "count", "seed", "ranges"}, path, "sample.");
     const toml::node* m = s->get("method");
     const auto ms = m ? m->value<std::string>() : std::nullopt;
     if (!m || !m->is_string() || (*ms != "random" && *ms != "latin_hypercube"))
-      throw InputError(path, "sample.method", (m ? "is not \"random\" or \"latin_hypercube\"" + lineOf(*m) : std::string("is missing")) +
-                                                  "; expected \"random\" or \"latin_hypercube\"");
+      throw InputError(path, "sample.method",
+                       (m ? "is not \"random\" or \"latin_hypercube\"" + lineOf(*m) : std::string("is missing")) +
+                           "; expected \"random\" or \"latin_hypercube\"");
     spec.sample_method = *ms;
     auto positiveInt = [&](const char* key, std::int64_t min) {
       const toml::node* n = s->get(key);
       if (!n || !n->is_integer() || n->as_integer()->get() < min)
-        throw InputError(path, std::string("sample.") + key, (n ? "is not an integer >= " + std::to_string(min) + lineOf(*n) : std::string("is missing")) +
-                                                               "; expected an integer >= " + std::to_string(min));
+        throw InputError(path, std::string("sample.") + key,
+                         (n ? "is not an integer >= " + std::to_string(min) + lineOf(*n) : std::string("is missing")) +
+                             "; expected an integer >= " + std::to_string(min));
       return n->as_integer()->get();
     };
     spec.sample_count = static_cast<std::size_t>(positiveInt("count", 1));
@@ -284,7 +303,8 @@ SweepSpec loadSweepSpec(const std::string& path) {
     for (const SweepParameter& p : *list)
       for (const std::string& k : p.keys)
         if (!owner.emplace(k, p.name).second)
-          throw InputError(path, k, "is swept twice (by " + owner[k] + " and by " + p.name + "); expected each scene key in one parameter");
+          throw InputError(
+              path, k, "is swept twice (by " + owner[k] + " and by " + p.name + "); expected each scene key in one parameter");
   return spec;
 }
 
@@ -346,8 +366,9 @@ void validateRuns(const SweepSpec& spec, const std::vector<SweepRun>& runs) {
     std::string params;
     for (std::size_t k = 0; k < names.size(); ++k) params += (k ? ", " : "") + names[k] + " = " + r.parameter_values[k];
     if (!seen.emplace(r.id, i).second)
-      throw InputError(spec.path, "run " + r.id, "(" + params + ") sets the same scene keys as run " + std::to_string(seen[r.id] + 1) +
-                                                     "; expected distinct combinations");
+      throw InputError(spec.path, "run " + r.id,
+                       "(" + params + ") sets the same scene keys as run " + std::to_string(seen[r.id] + 1) +
+                           "; expected distinct combinations");
     std::vector<scene::Override> overrides;
     for (const auto& [k, v] : r.sets) overrides.push_back({k, v});
     try {
@@ -374,7 +395,9 @@ std::pair<std::size_t, std::size_t> parseShard(const std::string& text) {
     const auto r2 = std::from_chars(b + slash + 1, b + text.size(), n);
     ok = r1.ec == std::errc() && r1.ptr == b + slash && r2.ec == std::errc() && r2.ptr == b + text.size() && n > 0 && i < n;
   }
-  if (!ok) throw InputError("", "--shard " + text, "expected I/N with 0 <= I < N (Slurm's $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT)");
+  if (!ok)
+    throw InputError("", "--shard " + text,
+                     "expected I/N with 0 <= I < N (Slurm's $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT)");
   return {i, n};
 }
 

@@ -120,8 +120,7 @@ TrimResult trimScene(const scene::Scene& base, const TrimOptions& o) {
     if (std::abs(want[0]) > m_max) bound_hit = "a ballast of " + fmt("%.3f", want[0]) + " kg";
     u[0] = std::clamp(want[0], -m_max, m_max);
     const double x = u[0] != 0.0 ? want[1] / u[0] : 0.0;
-    if (x < lo.x() || x > hi.x())
-      bound_hit = "a ballast of " + fmt("%.3f", u[0]) + " kg at x = " + fmt("%.3f", x) + " m";
+    if (x < lo.x() || x > hi.x()) bound_hit = "a ballast of " + fmt("%.3f", u[0]) + " kg at x = " + fmt("%.3f", x) + " m";
     u[1] = u[0] * std::clamp(x, lo.x(), hi.x());
     return u;
   };
@@ -171,9 +170,9 @@ TrimResult trimScene(const scene::Scene& base, const TrimOptions& o) {
       std::ostringstream m;
       m << "no ballast levels " << base.path << ": ";
       if (!bound_hit.empty())
-        m << "the search ran into the bounds asking for " << bound_hit << ", outside the allowed |m| <= " << fmt("%.3f", m_max) << " kg ("
-          << o.max_mass_fraction << " of the robot's " << fmt("%.3f", robot_kg) << " kg) within the hull (x " << fmt("%.3f", lo.x())
-          << " ... " << fmt("%.3f", hi.x()) << " m)";
+        m << "the search ran into the bounds asking for " << bound_hit << ", outside the allowed |m| <= " << fmt("%.3f", m_max)
+          << " kg (" << o.max_mass_fraction << " of the robot's " << fmt("%.3f", robot_kg) << " kg) within the hull (x "
+          << fmt("%.3f", lo.x()) << " ... " << fmt("%.3f", hi.x()) << " m)";
       else
         m << "the search stalled";
       m << "; best found: " << fmt("%.4f", e.ballast.mass_kg) << " kg at x = " << fmt("%.4f", e.ballast.position_B.x())
@@ -185,8 +184,9 @@ TrimResult trimScene(const scene::Scene& base, const TrimOptions& o) {
   if (!converged) {
     std::ostringstream m;
     m << "the search did not converge in " << o.max_iterations << " iterations; last: " << fmt("%.4f", e.ballast.mass_kg)
-      << " kg at x = " << fmt("%.4f", e.ballast.position_B.x()) << " m, mean vertical speed " << fmt("%+.4f", e.mean_vertical_speed_mps)
-      << " m/s, mean pitch " << fmt("%+.3f", e.mean_pitch_rad / kDeg) << " deg (theory)";
+      << " kg at x = " << fmt("%.4f", e.ballast.position_B.x()) << " m, mean vertical speed "
+      << fmt("%+.4f", e.mean_vertical_speed_mps) << " m/s, mean pitch " << fmt("%+.3f", e.mean_pitch_rad / kDeg)
+      << " deg (theory)";
     throw TrimFailure(m.str());
   }
 
@@ -204,7 +204,8 @@ TrimResult trimScene(const scene::Scene& base, const TrimOptions& o) {
   const double ref_w = o.reference_tolerance_mps, ref_p = o.reference_tolerance_deg * kDeg;
   // Correct in the reference when it is off by more than a tenth of what it must meet.
   for (int c = 0; c < o.max_reference_corrections; ++c) {
-    if (std::abs(res.reference.mean_vertical_speed_mps) < 0.1 * ref_w && std::abs(res.reference.mean_pitch_rad) < 0.1 * ref_p) break;
+    if (std::abs(res.reference.mean_vertical_speed_mps) < 0.1 * ref_w && std::abs(res.reference.mean_pitch_rad) < 0.1 * ref_p)
+      break;
     const Vec2 ur(res.ballast.mass_kg, res.ballast.mass_kg * res.ballast.position_B.x());
     const Vec2 r(res.reference.mean_vertical_speed_mps, res.reference.mean_pitch_rad);
     const Vec2 un = clampToBounds(ur, ur - J.fullPivLu().solve(r));
@@ -215,10 +216,11 @@ TrimResult trimScene(const scene::Scene& base, const TrimOptions& o) {
   }
   if (std::abs(res.reference.mean_vertical_speed_mps) > ref_w || std::abs(res.reference.mean_pitch_rad) > ref_p) {
     std::ostringstream m;
-    m << "the theory levels " << base.path << " with " << fmt("%.4f", res.ballast.mass_kg) << " kg at x = "
-      << fmt("%.5f", res.ballast.position_B.x()) << " m, but the reference does not: mean vertical speed "
-      << fmt("%+.4f", res.reference.mean_vertical_speed_mps) << " m/s, mean pitch " << fmt("%+.3f", res.reference.mean_pitch_rad / kDeg)
-      << " deg (allowed " << ref_w << " m/s, " << o.reference_tolerance_deg << " deg)";
+    m << "the theory levels " << base.path << " with " << fmt("%.4f", res.ballast.mass_kg)
+      << " kg at x = " << fmt("%.5f", res.ballast.position_B.x()) << " m, but the reference does not: mean vertical speed "
+      << fmt("%+.4f", res.reference.mean_vertical_speed_mps) << " m/s, mean pitch "
+      << fmt("%+.3f", res.reference.mean_pitch_rad / kDeg) << " deg (allowed " << ref_w << " m/s, " << o.reference_tolerance_deg
+      << " deg)";
     throw TrimFailure(m.str());
   }
   return res;
@@ -231,8 +233,9 @@ std::string ballastToml(const TrimResult& r, const std::string& command) {
     << "# Reference after the settle time, over " << e.whole_cycles << " whole gait cycles: mean vertical speed "
     << fmt("%+.5f", e.mean_vertical_speed_mps) << " m/s, mean pitch " << fmt("%+.4f", e.mean_pitch_rad / kDeg) << " deg.\n"
     << "[ballast]\n"
-    << "mass = " << fmt("%.4f", r.ballast.mass_kg) << (r.ballast.mass_kg < 0 ? "               # kg; negative: a float of this net buoyancy\n"
-                                                                                : "                # kg (a weight)\n")
+    << "mass = " << fmt("%.4f", r.ballast.mass_kg)
+    << (r.ballast.mass_kg < 0 ? "               # kg; negative: a float of this net buoyancy\n"
+                              : "                # kg (a weight)\n")
     << "position = [" << fmt("%.5f", r.ballast.position_B.x()) << ", " << fmt("%.5f", r.ballast.position_B.y()) << ", "
     << fmt("%.5f", r.ballast.position_B.z()) << "]   # m, body frame\n";
   return t.str();
@@ -249,7 +252,8 @@ std::string trimmedSceneText(const std::string& input_path, const std::string& o
     if (o.key.rfind("ballast.", 0) == 0) continue;  // replaced by the trim's own
     // parseOverride takes a bare word that is not TOML as a string: quote it here.
     const bool bare = !o.value.empty() && o.value != "true" && o.value != "false" && o.value != "inf" && o.value != "nan" &&
-                      std::all_of(o.value.begin(), o.value.end(), [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; });
+                      std::all_of(o.value.begin(), o.value.end(),
+                                  [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; });
     t << o.key << " = " << (bare ? "\"" + o.value + "\"" : o.value) << "\n";
   }
   t << "\n" << ballastToml(r, command);

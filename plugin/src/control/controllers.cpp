@@ -75,8 +75,11 @@ namespace {
 class HoldController : public Controller {
  public:
   HoldController(const ControlSpec& spec, double f0_hz)
-      : spec_(spec), pid_(spec.pid), average_(static_cast<std::size_t>(std::max(1.0, std::round(spec.rate_hz / f0_hz)))),
-        estimator_(spec.tilt_time_constant_s), dt_s_(1.0 / spec.rate_hz) {}
+      : spec_(spec),
+        pid_(spec.pid),
+        average_(static_cast<std::size_t>(std::max(1.0, std::round(spec.rate_hz / f0_hz)))),
+        estimator_(spec.tilt_time_constant_s),
+        dt_s_(1.0 / spec.rate_hz) {}
 
   GaitModulation update(double t_s, const SensorReadings& r) override {
     const double raw = measure(r);
@@ -200,8 +203,8 @@ void ControlLoop::advance(double t_s, double dt_s, const SensorReadings& r) {
 }
 
 std::vector<std::string> ControlLoop::columns() {
-  return {"cmd_amplitude_left", "cmd_amplitude_right", "cmd_hip_bias_left_rad", "cmd_hip_bias_right_rad",
-          "cmd_phase_offset_rad", "cmd_frequency_hz"};
+  return {"cmd_amplitude_left",     "cmd_amplitude_right",  "cmd_hip_bias_left_rad",
+          "cmd_hip_bias_right_rad", "cmd_phase_offset_rad", "cmd_frequency_hz"};
 }
 
 void ControlLoop::write(double* out) const {

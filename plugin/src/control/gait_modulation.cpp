@@ -9,9 +9,7 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * M_PI;
 
-double slew(double value, double target, double max_step) {
-  return value + std::clamp(target - value, -max_step, max_step);
-}
+double slew(double value, double target, double max_step) { return value + std::clamp(target - value, -max_step, max_step); }
 
 // Semi-implicit Euler on o'' = w^2 (s - o) - 2 w o': the rate first, then the value with the new
 // rate (stable and well damped while w dt << 1; 2 Hz at 1 kHz: 0.013).
@@ -96,8 +94,7 @@ void ModulationFilter::step(double dt) {
 
 std::vector<char> hipJoints(const gait::Gait& gait, const std::vector<int>& parent_link) {
   std::vector<char> hip(gait.numJoints(), 0);
-  for (std::size_t j = 0; j < hip.size() && j < parent_link.size(); ++j)
-    hip[j] = parent_link[j] == 0 && gait.motion(j).leg >= 0;
+  for (std::size_t j = 0; j < hip.size() && j < parent_link.size(); ++j) hip[j] = parent_link[j] == 0 && gait.motion(j).leg >= 0;
   return hip;
 }
 
@@ -121,9 +118,7 @@ gait::JointShift jointShift(const ModulationState& m, int leg, bool is_hip) {
   return s;
 }
 
-double legPhaseShift(const ModulationState& m, int leg) {
-  return m.extra_phase_rad.v - (leg == 1 ? m.phase_offset_rad.v : 0.0);
-}
+double legPhaseShift(const ModulationState& m, int leg) { return m.extra_phase_rad.v - (leg == 1 ? m.phase_offset_rad.v : 0.0); }
 
 gait::JointTarget modulatedJoint(const gait::Gait& gait, std::size_t j, double t_s, const ModulationState& m, bool is_hip) {
   const int leg = gait.motion(j).leg;

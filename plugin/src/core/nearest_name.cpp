@@ -16,8 +16,7 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
   return prev[b.size()];
 }
 
-std::optional<std::string> nearestName(const std::string& name, const std::vector<std::string>& known,
-                                       std::size_t max_distance) {
+std::optional<std::string> nearestName(const std::string& name, const std::vector<std::string>& known, std::size_t max_distance) {
   std::optional<std::string> best;
   std::size_t best_distance = 0;
   for (const std::string& k : known) {

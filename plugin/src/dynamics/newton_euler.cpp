@@ -60,21 +60,20 @@ void NewtonEuler::kinematics(const BaseMotion& base, const Eigen::VectorXd& q, c
 }
 
 void NewtonEuler::inverseDynamics(const BaseMotion& base, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                                  const Eigen::VectorXd& qdd, const std::vector<Wrench>& ext_W,
-                                  const Vec3& gravity_W) {
+                                  const Eigen::VectorXd& qdd, const std::vector<Wrench>& ext_W, const Vec3& gravity_W) {
   kinematics(base, q, qd, qdd);
   inwardPass(ext_W, gravity_W);
 }
 
-void NewtonEuler::inverseDynamics(const std::vector<LinkMotion>& motion, const Eigen::VectorXd& qd,
-                                  const Eigen::VectorXd& qdd, const Vec3& a_root_W, const Vec3& alpha_root_W,
-                                  const std::vector<Wrench>& ext_W, const Vec3& gravity_W) {
+void NewtonEuler::inverseDynamics(const std::vector<LinkMotion>& motion, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                                  const Vec3& a_root_W, const Vec3& alpha_root_W, const std::vector<Wrench>& ext_W,
+                                  const Vec3& gravity_W) {
   accelerations(motion, qd, qdd, a_root_W, alpha_root_W);
   inwardPass(ext_W, gravity_W);
 }
 
-void NewtonEuler::accelerations(const std::vector<LinkMotion>& motion, const Eigen::VectorXd& qd,
-                                const Eigen::VectorXd& qdd, const Vec3& a_root_W, const Vec3& alpha_root_W) {
+void NewtonEuler::accelerations(const std::vector<LinkMotion>& motion, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                                const Vec3& a_root_W, const Vec3& alpha_root_W) {
   // The outward pass of kinematics() with poses and velocities read instead of computed: the
   // link frame origin is the centre of mass less R com_L, and the joint origin is the child's
   // link frame origin (URDF).

@@ -18,8 +18,18 @@ double warpBeta(double d) {
 
 // C2 ramp 0 -> 1 on x in [0, 1] (quintic smoothstep) and its first two derivatives in x.
 void ramp(double x, double& r, double& dr, double& ddr) {
-  if (x >= 1.0) { r = 1.0; dr = 0.0; ddr = 0.0; return; }
-  if (x <= 0.0) { r = 0.0; dr = 0.0; ddr = 0.0; return; }
+  if (x >= 1.0) {
+    r = 1.0;
+    dr = 0.0;
+    ddr = 0.0;
+    return;
+  }
+  if (x <= 0.0) {
+    r = 0.0;
+    dr = 0.0;
+    ddr = 0.0;
+    return;
+  }
   const double x2 = x * x, x3 = x2 * x;
   r = x3 * (10.0 - 15.0 * x + 6.0 * x2);
   dr = 30.0 * x2 * (1.0 - 2.0 * x + x2);
@@ -79,8 +89,8 @@ JointTarget Gait::joint(std::size_t j, double t_s) const {
   const double phi = w_phi * t_s + legPhase(m.leg) - m.phase_lag_rad;
   const double sphi = std::sin(phi), cphi = std::cos(phi);
   const double psi = phi + beta_ * (1.0 - cphi);
-  const double dpsi = 1.0 + beta_ * sphi;   // dpsi/dphi
-  const double ddpsi = beta_ * cphi;        // d2psi/dphi2
+  const double dpsi = 1.0 + beta_ * sphi;  // dpsi/dphi
+  const double ddpsi = beta_ * cphi;       // d2psi/dphi2
   const double spsi = std::sin(psi), cpsi = std::cos(psi);
   const double w = -cpsi;
   const double dw = spsi * dpsi * w_phi;

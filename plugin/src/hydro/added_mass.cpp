@@ -15,8 +15,7 @@ Vec3 residualAddedMassForce_B(const AddedMassSplit& split, const Vec3& a_body_B)
   return -(split.residual_mass_kg.array() * a_body_B.array()).matrix();
 }
 
-Vec3 fluidAccelerationForce_B(double rho_kgm3, double volume_m3, const Vec3& added_mass_trans_kg,
-                              const Vec3& a_current_B) {
+Vec3 fluidAccelerationForce_B(double rho_kgm3, double volume_m3, const Vec3& added_mass_trans_kg, const Vec3& a_current_B) {
   return ((rho_kgm3 * volume_m3 + added_mass_trans_kg.array()) * a_current_B.array()).matrix();
 }
 

@@ -23,8 +23,7 @@ FootCoefficients tableCoefficients(const CoefficientTable& table, double alpha_r
   const auto hi = static_cast<std::size_t>(std::upper_bound(a.begin(), a.end(), alpha_rad) - a.begin());
   const std::size_t lo = hi - 1;
   const double w = (alpha_rad - a[lo]) / (a[hi] - a[lo]);
-  return {table.drag[lo] + w * (table.drag[hi] - table.drag[lo]),
-          table.lift[lo] + w * (table.lift[hi] - table.lift[lo])};
+  return {table.drag[lo] + w * (table.drag[hi] - table.drag[lo]), table.lift[lo] + w * (table.lift[hi] - table.lift[lo])};
 }
 
 FootCoefficients evaluate(const CoefficientLaw& law, double alpha_rad) {
@@ -85,12 +84,14 @@ CoefficientTable readCoefficientTable(const std::string& path) {
     t.lift.push_back(v[2]);
   }
   if (!header_seen) throw InputError(path, "", "empty table, expected header 'alpha_deg,cd,cl' and at least two rows");
-  if (t.alpha_rad.size() < 2) throw InputError(path, "", "a table needs at least two rows, found " + std::to_string(t.alpha_rad.size()));
+  if (t.alpha_rad.size() < 2)
+    throw InputError(path, "", "a table needs at least two rows, found " + std::to_string(t.alpha_rad.size()));
   constexpr double tol = 1e-9;
   if (t.alpha_rad.front() > tol || t.alpha_rad.back() < M_PI / 2 - tol)
-    throw InputError(path, "", "the table covers alpha_deg from " + numberText(t.alpha_rad.front() * 180.0 / M_PI) + " to " +
-                                   numberText(t.alpha_rad.back() * 180.0 / M_PI) +
-                                   "; expected 0 to 90 (the angle of attack of a two-sided plate)");
+    throw InputError(path, "",
+                     "the table covers alpha_deg from " + numberText(t.alpha_rad.front() * 180.0 / M_PI) + " to " +
+                         numberText(t.alpha_rad.back() * 180.0 / M_PI) +
+                         "; expected 0 to 90 (the angle of attack of a two-sided plate)");
   return t;
 }
 

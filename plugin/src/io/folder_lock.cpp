@@ -58,8 +58,7 @@ FolderLock::FolderLock(const std::string& folder, Mode mode, const std::string& 
     const std::string who = err == EWOULDBLOCK ? describeHolder(fd_) : std::string();
     ::close(fd_);
     fd_ = -1;
-    if (err != EWOULDBLOCK)
-      throw WriteError(path, "the lock that keeps other runs out of the folder", std::strerror(err));
+    if (err != EWOULDBLOCK) throw WriteError(path, "the lock that keeps other runs out of the folder", std::strerror(err));
     throw InputError(folder, where,
                      "the folder is in use by " + who + (mode == Mode::exclusive ? "" : ", which is writing it") +
                          "; wait for it to finish or choose another folder");

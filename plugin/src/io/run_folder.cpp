@@ -112,8 +112,9 @@ const std::string& ensureFolder(const std::string& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir))
-    throw InputError(dir, "--out", "cannot create the output folder (" + (ec ? ec.message() : std::string("not a folder")) +
-                                       "); expected a folder castor can write to");
+    throw InputError(dir, "--out",
+                     "cannot create the output folder (" + (ec ? ec.message() : std::string("not a folder")) +
+                         "); expected a folder castor can write to");
   return dir;
 }
 
@@ -123,8 +124,8 @@ const std::string& ensureFolder(const std::string& dir) {
 // and must leave the user's own pictures alone. Other files a run folder holds (a video rendered
 // with --out DIR/clip.mp4) are known by the summary's record.
 bool isRunOutputName(const std::string& n) {
-  static const char* kNames[] = {"reference.csv", "theory.csv", "video.mp4", "posture.png", "posture_error.png", "joint_torques.png",
-                                 "sensors.png", "commands.png"};
+  static const char* kNames[] = {"reference.csv",     "theory.csv",        "video.mp4",   "posture.png",
+                                 "posture_error.png", "joint_torques.png", "sensors.png", "commands.png"};
   for (const char* k : kNames)
     if (n == k) return true;
   return n.rfind("video_t", 0) == 0 && endsWith(n, "s.png");  // stills of video.mp4: video_t12.50s.png
@@ -143,7 +144,8 @@ RunFolderCheck checkRunFolder(const std::string& dir) {
     if (n.rfind(StagedRun::kStagingPrefix, 0) == 0 && e.is_directory(ec)) {
       const std::string id = n.substr(std::strlen(StagedRun::kStagingPrefix));
       if (fs::exists(e.path() / kSummary, ec))
-        c.incomplete.push_back("run " + id + " was stopped while moving its files into place (killed?): the folder may mix its "
+        c.incomplete.push_back("run " + id +
+                               " was stopped while moving its files into place (killed?): the folder may mix its "
                                "files with an earlier run's");
       else
         c.incomplete.push_back("run " + id + " stopped before it finished (killed, or a write failed); what it wrote is in " + n +
@@ -173,8 +175,9 @@ RunFolderCheck checkRunFolder(const std::string& dir) {
   }
   const json& j = s.value;
   if (!j.contains("run_id") || !j["run_id"].is_string() || !j.contains("files") || !j["files"].is_object()) {
-    c.not_run_folder_reason = "summary.json has no \"run_id\" and \"files\" (written by a castor that did not record "
-                              "its files?); run the scene again";
+    c.not_run_folder_reason =
+        "summary.json has no \"run_id\" and \"files\" (written by a castor that did not record "
+        "its files?); run the scene again";
     return c;
   }
   c.run_id = j["run_id"].get<std::string>();
@@ -215,19 +218,23 @@ RunFolderCheck checkRunFolder(const std::string& dir) {
     }
   }
   for (const auto& n : present)
-    if (!recorded.count(n)) c.mismatches.push_back(n + ": not one of run " + c.run_id + "'s files (left by another run, or copied in)");
-  c.verdict = c.mismatches.empty() && c.incomplete.empty() ? RunFolderCheck::Verdict::consistent : RunFolderCheck::Verdict::inconsistent;
+    if (!recorded.count(n))
+      c.mismatches.push_back(n + ": not one of run " + c.run_id + "'s files (left by another run, or copied in)");
+  c.verdict =
+      c.mismatches.empty() && c.incomplete.empty() ? RunFolderCheck::Verdict::consistent : RunFolderCheck::Verdict::inconsistent;
   return c;
 }
 
 void requireMatchingRunFolder(const std::string& dir) {
   const RunFolderCheck c = checkRunFolder(dir);
-  if (c.verdict == RunFolderCheck::Verdict::not_run_folder) throw InputError(dir, "", "not a run folder: " + c.not_run_folder_reason);
+  if (c.verdict == RunFolderCheck::Verdict::not_run_folder)
+    throw InputError(dir, "", "not a run folder: " + c.not_run_folder_reason);
   if (c.mismatches.empty()) return;
   std::string list;
   for (const auto& m : c.mismatches) list += (list.empty() ? "" : "; ") + m;
-  throw InputError(dir, "", "its files do not match its summary.json" + (c.run_id.empty() ? "" : " (run " + c.run_id + ")") +
-                                ", so it may mix two runs: " + list + " (castor check " + dir + ")");
+  throw InputError(dir, "",
+                   "its files do not match its summary.json" + (c.run_id.empty() ? "" : " (run " + c.run_id + ")") +
+                       ", so it may mix two runs: " + list + " (castor check " + dir + ")");
 }
 
 void recordFilesInSummary(const std::string& dir, const std::vector<std::string>& file_names) {
@@ -256,7 +263,8 @@ StagedRun::StagedRun(const std::string& dir, const std::string& holder)
     }
   }
   staging_ = (fs::path(dir_) / (kStagingPrefix + id_)).string();
-  if (::mkdir(staging_.c_str(), 0755) != 0) throw WriteError(staging_, "the folder the run is written into first", std::strerror(errno));
+  if (::mkdir(staging_.c_str(), 0755) != 0)
+    throw WriteError(staging_, "the folder the run is written into first", std::strerror(errno));
 }
 
 void StagedRun::writeSummary(const std::string& summary_json) {

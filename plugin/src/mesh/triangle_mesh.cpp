@@ -103,7 +103,8 @@ std::string fileKey(const std::string& path, const Vec3& scale) {
   if (ec) return "";
   std::ostringstream key;
   key.precision(17);
-  key << path << '|' << scale.x() << ',' << scale.y() << ',' << scale.z() << '|' << size << '|' << mtime.time_since_epoch().count();
+  key << path << '|' << scale.x() << ',' << scale.y() << ',' << scale.z() << '|' << size << '|'
+      << mtime.time_since_epoch().count();
   return key.str();
 }
 
@@ -148,7 +149,8 @@ VolumeProperties closedMeshVolume(const std::string& path, const Vec3& scale) {
   if (!(p.volume_m3 > 0.0)) {
     std::ostringstream v;
     v << p.volume_m3;
-    throw InputError(path, "", "the mesh encloses a volume of " + v.str() + " m^3; expected > 0 (are its triangles oriented inward?)");
+    throw InputError(path, "",
+                     "the mesh encloses a volume of " + v.str() + " m^3; expected > 0 (are its triangles oriented inward?)");
   }
   if (!ec) {
     std::lock_guard<std::mutex> lock(cache_mutex);
@@ -164,8 +166,8 @@ std::string displacementProblem(double volume_m3, double density_kgm3, double ma
   if (ratio >= 0.1 && ratio <= 10.0) return "";
   std::ostringstream s;
   s.precision(4);
-  s << "the mesh encloses " << volume_m3 << " m^3, which displaces " << displaced_kg << " kg of water (density "
-    << density_kgm3 << " kg/m^3) for link '" << link << "' of " << mass_kg << " kg: " << ratio
+  s << "the mesh encloses " << volume_m3 << " m^3, which displaces " << displaced_kg << " kg of water (density " << density_kgm3
+    << " kg/m^3) for link '" << link << "' of " << mass_kg << " kg: " << ratio
     << " times its mass, expected between 0.1 and 10 (is the mesh in other units, such as millimetres, or its scale wrong?)";
   return s.str();
 }

@@ -31,8 +31,8 @@ void principal(const Mat3& I_L, Mat3& R_LP, Vec3& I_P) {
 
 }  // namespace
 
-BulletRobot::BulletRobot(const robot::RobotModel& model, bool fixed_base, const Pose& T_W_root,
-                         double extra_body_mass_kg, const Mat3& extra_body_inertia_L)
+BulletRobot::BulletRobot(const robot::RobotModel& model, bool fixed_base, const Pose& T_W_root, double extra_body_mass_kg,
+                         const Mat3& extra_body_inertia_L)
     : model_(model), folded_mass_kg_(extra_body_mass_kg), folded_inertia_L_(extra_body_inertia_L) {
   model_.links[0].inertial.mass_kg += extra_body_mass_kg;
   model_.links[0].inertial.inertia_com_L += extra_body_inertia_L;
@@ -56,7 +56,7 @@ BulletRobot::BulletRobot(const robot::RobotModel& model, bool fixed_base, const 
     const robot::Joint& joint = model_.joints[static_cast<std::size_t>(j)];
     const auto p = static_cast<std::size_t>(joint.parent_link), c = static_cast<std::size_t>(joint.child_link);
     const Pose T_PpJ = T_LP_[p].inverse() * joint.T_LpJ;  // joint frame in the parent's principal frame
-    const Pose& T_J_Pc = T_LP_[c];                             // child principal frame in the joint frame
+    const Pose& T_J_Pc = T_LP_[c];                        // child principal frame in the joint frame
     const Mat3 R_Pp_Pc = T_PpJ.linear() * T_J_Pc.linear();
     mb_->setupRevolute(j, model_.links[c].inertial.mass_kg, bt::toBt(I_P[c]), bulletIndex(joint.parent_link),
                        bt::toBtQuat(R_Pp_Pc.transpose()), bt::toBt(T_J_Pc.linear().transpose() * joint.axis_J),
@@ -185,4 +185,3 @@ void BulletRobot::addLinkWrenches(const std::vector<Wrench>& w_W) {
 }
 
 }  // namespace castor::reference
-

@@ -34,7 +34,8 @@ void checkHydroConfig(const BulletRobot& robot, const HydroConfig& cfg) {
     checkLink(f.link, n, at + ".link");
     if (!f.area_m2) fail(at + ".area_m2", "is empty; expected the web area as a function of time");
     if (std::abs(f.geometry_L.normal_L.norm() - 1.0) > 1e-6)
-      fail(at + ".geometry_L.normal_L", "has length " + numberText(f.geometry_L.normal_L.norm(), kDigits) + "; expected a unit vector");
+      fail(at + ".geometry_L.normal_L",
+           "has length " + numberText(f.geometry_L.normal_L.norm(), kDigits) + "; expected a unit vector");
     if (f.geometry_L.blade_elements < 1)
       fail(at + ".geometry_L.blade_elements", "is " + std::to_string(f.geometry_L.blade_elements) + "; expected >= 1");
   }
@@ -49,12 +50,12 @@ void checkHydroConfig(const BulletRobot& robot, const HydroConfig& cfg) {
   const Mat3 I_fold = cfg.foldedBodyInertia_L();
   if (std::abs(m_fold - robot.foldedBodyMass_kg()) > 1e-12 * std::max(1.0, m_fold) ||
       (I_fold - robot.foldedBodyInertia_L()).norm() > 1e-12 * std::max(1.0, I_fold.norm()))
-    fail("added_mass",
-         "folds " + numberText(m_fold, kDigits) + " kg of added mass into the body, but the BulletRobot was built with " +
-             numberText(robot.foldedBodyMass_kg(), kDigits) +
-             " kg (and the folded inertia must match too); build it with BulletRobot(model, fixed_base, T_W_root, "
-             "config.added_mass.folded_mass_kg, config.foldedBodyInertia_L()), or use "
-             "castor::addToWorld, which does");
+    fail("added_mass", "folds " + numberText(m_fold, kDigits) +
+                           " kg of added mass into the body, but the BulletRobot was built with " +
+                           numberText(robot.foldedBodyMass_kg(), kDigits) +
+                           " kg (and the folded inertia must match too); build it with BulletRobot(model, fixed_base, T_W_root, "
+                           "config.added_mass.folded_mass_kg, config.foldedBodyInertia_L()), or use "
+                           "castor::addToWorld, which does");
 }
 
 }  // namespace castor::reference

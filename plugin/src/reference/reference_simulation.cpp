@@ -96,9 +96,7 @@ void ReferenceSimulation::step() {
   t_s_ = swimmer_->time();
 }
 
-io::PostureSample ReferenceSimulation::posture(const io::PostureSample* previous) const {
-  return swimmer_->posture(previous);
-}
+io::PostureSample ReferenceSimulation::posture(const io::PostureSample* previous) const { return swimmer_->posture(previous); }
 
 ReferenceSimulation::BodyFrameState ReferenceSimulation::bodyFrameState() const {
   const BulletRobot& r = swimmer_->robot();
@@ -137,7 +135,8 @@ std::string ReferenceSimulation::divergence() const {
   // (constructing an ostringstream costs about as much as the plugin's whole step).
   const btMultiBody* mb = swimmer_->multiBody();
   const Vec3 p = bt::toEigen(mb->getBasePos()), v = bt::toEigen(mb->getBaseVel()), w = bt::toEigen(mb->getBaseOmega());
-  if (!p.allFinite() || !v.allFinite() || !w.allFinite()) return "the body's position or velocity is not finite (NaN or infinity)";
+  if (!p.allFinite() || !v.allFinite() || !w.allFinite())
+    return "the body's position or velocity is not finite (NaN or infinity)";
   if (v.norm() > scene_.limits.max_speed_mps) {
     std::ostringstream msg;
     msg << "the body's speed is " << v.norm() << " m/s, above limits.max_speed = " << scene_.limits.max_speed_mps << " m/s";
@@ -145,8 +144,8 @@ std::string ReferenceSimulation::divergence() const {
   }
   if (w.norm() > scene_.limits.max_angular_speed_radps) {
     std::ostringstream msg;
-    msg << "the body's angular speed is " << w.norm() << " rad/s, above limits.max_angular_speed = "
-        << scene_.limits.max_angular_speed_radps << " rad/s";
+    msg << "the body's angular speed is " << w.norm()
+        << " rad/s, above limits.max_angular_speed = " << scene_.limits.max_angular_speed_radps << " rad/s";
     return msg.str();
   }
   for (int j = 0; j < mb->getNumLinks(); ++j) {

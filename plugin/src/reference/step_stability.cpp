@@ -121,12 +121,14 @@ void checkDriveStep(const scene::Scene& sc) {
     // Largest w h with lambda (w h)(w h + 4 z) / 4 <= kMaxDriveRatio.
     const double wh_max = -2.0 * z + std::sqrt(4.0 * z * z + 4.0 * kMaxDriveRatio / lambda);
     failAt(sc, "simulation.dt",
-           "is " + numberText(h) + " s, too large for the joint drive (drive.bandwidth_hz = " + numberText(sc.drive.bandwidth_hz) +
+           "is " + numberText(h) +
+               " s, too large for the joint drive (drive.bandwidth_hz = " + numberText(sc.drive.bandwidth_hz) +
                ", damping_ratio = " + numberText(z) + ", feedforward = " + (sc.drive.feedforward ? "true" : "false") +
                "): its PD, stepped explicitly, acts " + derivedText(lambda) +
                " times stiffer on this robot than its gains assume and is stable for lambda (w dt)(w dt + 4 zeta) < 4; "
-               "expected at most half that, dt <= " + derivedText(wh_max / w) + " s, or drive.bandwidth_hz <= " +
-               derivedText(wh_max / (2.0 * M_PI * h)) + (sc.drive.feedforward ? "" : ", or drive.feedforward = true"));
+               "expected at most half that, dt <= " +
+               derivedText(wh_max / w) + " s, or drive.bandwidth_hz <= " + derivedText(wh_max / (2.0 * M_PI * h)) +
+               (sc.drive.feedforward ? "" : ", or drive.feedforward = true"));
   }
 }
 
@@ -151,9 +153,8 @@ void checkHullStep(const scene::Scene& sc) {
     const double lin = sc.body_forces ? sc.body.damping.linear[i] : 0.0;
     const double quad = sc.body_forces ? 2.0 * sc.body.damping.quadratic[i] * speed : 0.0;
     // The CFD fit's surge force -(c0 + c1 |u| + c2 u^2) sign(u) has slope c1 + 2 c2 |u|.
-    const double cfd = (sc.body_forces && i == 0)
-                           ? std::max({0.0, sc.body.cfd.x[1], sc.body.cfd.x[1] + 2.0 * sc.body.cfd.x[2] * speed})
-                           : 0.0;
+    const double cfd =
+        (sc.body_forces && i == 0) ? std::max({0.0, sc.body.cfd.x[1], sc.body.cfd.x[1] + 2.0 * sc.body.cfd.x[2] * speed}) : 0.0;
     const double lag = rot ? 0.0 : split.residual_mass_kg[i];
     const double c = lin + quad + cfd;
     if (dampingStepRatio(c, h, lag, mass) < 1.0) continue;
@@ -166,8 +167,8 @@ void checkHullStep(const scene::Scene& sc) {
                  " kg (with the folded part): each step amplifies the last; expected less than " + derivedText(mass) + " kg");
     const std::string key = cfd > std::max(lin, quad) ? "cfd_fit_x" : quad > lin ? "damping_quadratic" : "damping_linear";
     std::string what = who + ": the hull's damping, applied explicitly each step" +
-                       (quad > 0.0 || cfd > 0.0 ? ", linearised at " + speed_name + " = " + numberText(rot ? W : sc.limits.max_speed_mps) +
-                                                      (rot ? " rad/s" : " m/s")
+                       (quad > 0.0 || cfd > 0.0 ? ", linearised at " + speed_name + " = " +
+                                                      numberText(rot ? W : sc.limits.max_speed_mps) + (rot ? " rad/s" : " m/s")
                                                 : std::string()) +
                        ", is " + derivedText(c) + (rot ? " N m s" : " N s/m") + " on the body's " + derivedText(mass) + unit +
                        (lag > 0.0 ? " with " + derivedText(lag) + " kg of lagged added mass" : std::string()) +

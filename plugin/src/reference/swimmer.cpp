@@ -50,8 +50,7 @@ Swimmer::Swimmer(btMultiBodyDynamicsWorld& world, scene::Scene sc)
   T_W_root.translation() = scene_.initial_position_W;
   // The water's configuration reads gait_ (the web schedule), which this object owns.
   reference::HydroConfig cfg = reference::hydroConfigFromScene(scene_, gait_);
-  robot_ = std::make_unique<reference::BulletRobot>(scene_.robot, scene_.fixed_base, T_W_root,
-                                                    cfg.added_mass.folded_mass_kg,
+  robot_ = std::make_unique<reference::BulletRobot>(scene_.robot, scene_.fixed_base, T_W_root, cfg.added_mass.folded_mass_kg,
                                                     cfg.foldedBodyInertia_L());
   for (std::size_t j = 0; j < scene_.robot.numJoints(); ++j) {
     const gait::JointTarget d = gait_.joint(j, 0.0);
@@ -82,8 +81,8 @@ Swimmer::~Swimmer() {
 
 io::PostureSample Swimmer::posture(const io::PostureSample* previous) const {
   const robot::Pose T = robot_->rootPose_W();
-  return io::makePostureSample(hooks_->time(), T.translation(), T.linear(), robot_->rootOriginVelocity_W(),
-                               robot_->rootOmega_W(), previous);
+  return io::makePostureSample(hooks_->time(), T.translation(), T.linear(), robot_->rootOriginVelocity_W(), robot_->rootOmega_W(),
+                               previous);
 }
 
 std::unique_ptr<Swimmer> addToWorld(btMultiBodyDynamicsWorld& world, scene::Scene scene) {

@@ -14,9 +14,7 @@ namespace {
 // member, formed inside a derived class, reads it without touching the world's user-info
 // pointer (which belongs to the user's program).
 struct CallbackAccess : btDynamicsWorld {
-  static btInternalTickCallback preTick(const btDynamicsWorld& w) {
-    return w.*(&CallbackAccess::m_internalPreTickCallback);
-  }
+  static btInternalTickCallback preTick(const btDynamicsWorld& w) { return w.*(&CallbackAccess::m_internalPreTickCallback); }
 };
 
 // Which TickHooks serve which world, in the order they were installed. Several may share a

@@ -45,21 +45,22 @@ void checkSpecs(const btMultiBodyDynamicsWorld& world, const btMultiBody& mb, co
       fail(at + ".link", "link " + std::to_string(l.link) + " has a spec already; give one spec per link");
     const double m = bulletMass(mb, l.link);
     if (!std::isnan(l.mass_kg) && std::abs(l.mass_kg - m) > 1e-9 * std::max(1.0, std::abs(m)))
-      fail(at + ".mass_kg", "is " + numberText(l.mass_kg, kDigits) + " kg but the multibody's link " + std::to_string(l.link) + " has " +
-                                numberText(m, kDigits) + " kg: is the spec meant for another link?");
+      fail(at + ".mass_kg", "is " + numberText(l.mass_kg, kDigits) + " kg but the multibody's link " + std::to_string(l.link) +
+                                " has " + numberText(m, kDigits) + " kg: is the spec meant for another link?");
     if (!(std::isfinite(l.volume_m3) && l.volume_m3 >= 0.0))
       fail(at + ".volume_m3", "is " + numberText(l.volume_m3, kDigits) + "; expected a volume >= 0 in m^3");
     if (!l.centre_of_buoyancy.allFinite()) fail(at + ".centre_of_buoyancy", "is not finite");
     if (l.foot) {
       const FootWater& f = *l.foot;
       if (!f.area_schedule_m2 && !(std::isfinite(f.area_m2) && f.area_m2 > 0.0))
-        fail(at + ".foot.area_m2", "is " + numberText(f.area_m2, kDigits) + "; expected a positive area in m^2 (or an area_schedule_m2)");
+        fail(at + ".foot.area_m2",
+             "is " + numberText(f.area_m2, kDigits) + "; expected a positive area in m^2 (or an area_schedule_m2)");
       if (std::abs(f.geometry.normal_L.norm() - 1.0) > 1e-6)
-        fail(at + ".foot.geometry.normal_L", "has length " + numberText(f.geometry.normal_L.norm(), kDigits) + "; expected a unit vector");
+        fail(at + ".foot.geometry.normal_L",
+             "has length " + numberText(f.geometry.normal_L.norm(), kDigits) + "; expected a unit vector");
       if (f.geometry.blade_elements < 1)
         fail(at + ".foot.geometry.blade_elements", "is " + std::to_string(f.geometry.blade_elements) + "; expected >= 1");
-      if (f.geometry.blade_elements > 1 &&
-          (std::abs(f.geometry.axis_L.norm() - 1.0) > 1e-6 || !(f.geometry.length_m > 0.0)))
+      if (f.geometry.blade_elements > 1 && (std::abs(f.geometry.axis_L.norm() - 1.0) > 1e-6 || !(f.geometry.length_m > 0.0)))
         fail(at + ".foot.geometry", "with several blade elements needs a unit axis_L and a positive length_m");
       if (!f.geometry.centre_L.allFinite()) fail(at + ".foot.geometry.centre_L", "is not finite");
     }
@@ -67,7 +68,8 @@ void checkSpecs(const btMultiBodyDynamicsWorld& world, const btMultiBody& mb, co
       const HullWater& h = *l.hull;
       if (!((h.damping.linear.array() >= 0.0).all() && (h.damping.quadratic.array() >= 0.0).all()))
         fail(at + ".hull.damping", "has a negative coefficient; damping must take energy out");
-      if (!(h.cfd.max_speed_mps > 0.0)) fail(at + ".hull.cfd.max_speed_mps", "is " + numberText(h.cfd.max_speed_mps, kDigits) + "; expected > 0");
+      if (!(h.cfd.max_speed_mps > 0.0))
+        fail(at + ".hull.cfd.max_speed_mps", "is " + numberText(h.cfd.max_speed_mps, kDigits) + "; expected > 0");
       if (!h.centre_of_pressure.allFinite() || !h.tow_force_N.allFinite()) fail(at + ".hull", "has a non-finite vector");
     }
   }
@@ -190,8 +192,9 @@ WaterSpecs waterSpecsFromScene(const scene::Scene& sc, const btMultiBody& mb, co
     const Mat3& I = link.inertial.inertia_com_L;
     if ((I - Mat3(I.diagonal().asDiagonal())).norm() > 1e-12 * std::max(1e-300, I.norm()))
       throw InputError(sc.path, key,
-                       "link '" + link.name + "' has an inertia that is not diagonal in its URDF frame, so its Bullet "
-                       "axes are not the URDF's; give its spec in code, in the multibody's link frame");
+                       "link '" + link.name +
+                           "' has an inertia that is not diagonal in its URDF frame, so its Bullet "
+                           "axes are not the URDF's; give its spec in code, in the multibody's link frame");
     LinkWater l;
     l.link = found->second;
     l.name = link.name;

@@ -13,6 +13,8 @@
 
 namespace castor::render::detail {
 
+// The list by hand: clang-format would indent it deeper on every line.
+// clang-format off
 #define CASTOR_GL_FUNCTIONS(X)                                                                        \
   X(GetString) X(GetError) X(GetIntegerv) X(Viewport) X(ClearColor) X(ClearDepth) X(Clear) X(Enable) \
   X(Disable) X(DepthFunc) X(DepthMask) X(ColorMask) X(BlendFuncSeparate) X(PolygonOffset)           \
@@ -28,6 +30,7 @@ namespace castor::render::detail {
   X(BindRenderbuffer) X(RenderbufferStorageMultisample) X(CheckFramebufferStatus)                   \
   X(BlitFramebuffer) X(DeleteFramebuffers) X(DeleteRenderbuffers) X(MapBufferRange)     \
   X(UnmapBuffer) X(FenceSync) X(ClientWaitSync) X(DeleteSync) X(Flush)
+// clang-format on
 
 struct GlApi {
 #define CASTOR_GL_MEMBER(name) decltype(&::gl##name) name = nullptr;
@@ -37,8 +40,8 @@ struct GlApi {
   /// Needs a current context; `proc` looks an entry point up by name.
   template <class Proc>
   void load(const Proc& proc, const char* library) {
-#define CASTOR_GL_LOAD(name)                                                                      \
-  name = reinterpret_cast<decltype(name)>(proc("gl" #name));                                      \
+#define CASTOR_GL_LOAD(name)                                 \
+  name = reinterpret_cast<decltype(name)>(proc("gl" #name)); \
   if (!name) throw std::runtime_error(std::string(library) + " does not provide gl" #name);
     CASTOR_GL_FUNCTIONS(CASTOR_GL_LOAD)
 #undef CASTOR_GL_LOAD

@@ -46,8 +46,19 @@ class OsMesaContext final : public GlContext {
  public:
   OsMesaContext(int width, int height)
       : width_(width), height_(height), buffer_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4, 0) {
-    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 0,
-                           OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           24,
+                           OSMESA_STENCIL_BITS,
+                           0,
+                           OSMESA_PROFILE,
+                           OSMESA_CORE_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION,
+                           3,
+                           OSMESA_CONTEXT_MINOR_VERSION,
+                           3,
+                           0};
     ctx_ = OSMesaCreateContextAttribs(attribs, nullptr);
     if (!ctx_) throw std::runtime_error("OSMesa cannot create an OpenGL 3.3 core context");
     makeCurrent();
@@ -60,7 +71,8 @@ class OsMesaContext final : public GlContext {
     if (OSMesaGetCurrentContext() == ctx_) return;
     // OSMesa also copies each finished picture into buffer_; the renderer reads it with
     // glReadPixels like EGL's.
-    if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) throw std::runtime_error("OSMesaMakeCurrent failed");
+    if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
+      throw std::runtime_error("OSMesaMakeCurrent failed");
   }
   void* proc(const char* name) const override { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); }
   GlBackend backend() const override { return GlBackend::osmesa; }
@@ -105,7 +117,8 @@ EGLDisplay openDisplay() {
   }
   char* end = nullptr;
   const long index = std::strtol(device, &end, 10);
-  if (*end || index < 0) throw InputError("", "CASTOR_EGL_DEVICE", std::string("expected a device number 0, 1, ..., not '") + device + "'");
+  if (*end || index < 0)
+    throw InputError("", "CASTOR_EGL_DEVICE", std::string("expected a device number 0, 1, ..., not '") + device + "'");
   auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
   if (!queryDevices) throw std::runtime_error("EGL has no eglQueryDevicesEXT (EGL_EXT_device_enumeration)");
   EGLint count = 0;
@@ -113,7 +126,8 @@ EGLDisplay openDisplay() {
   std::vector<EGLDeviceEXT> devices(static_cast<std::size_t>(count));
   queryDevices(count, devices.data(), &count);
   if (index >= count)
-    throw InputError("", "CASTOR_EGL_DEVICE", "device " + std::to_string(index) + " does not exist: EGL lists " + std::to_string(count));
+    throw InputError("", "CASTOR_EGL_DEVICE",
+                     "device " + std::to_string(index) + " does not exist: EGL lists " + std::to_string(count));
   EGLDisplay d = getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[static_cast<std::size_t>(index)], nullptr);
   if (d == EGL_NO_DISPLAY) throw std::runtime_error("EGL cannot open device " + std::to_string(index) + ": " + eglErrorText());
   return d;
@@ -133,8 +147,21 @@ class EglContext final : public GlContext {
     display_ = s.display;
     try {
       if (!eglBindAPI(EGL_OPENGL_API)) throw std::runtime_error("EGL has no desktop OpenGL: " + eglErrorText());
-      const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_RED_SIZE, 8,
-                                       EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8, EGL_DEPTH_SIZE, 24, EGL_NONE};
+      const EGLint config_attribs[] = {EGL_SURFACE_TYPE,
+                                       EGL_PBUFFER_BIT,
+                                       EGL_RENDERABLE_TYPE,
+                                       EGL_OPENGL_BIT,
+                                       EGL_RED_SIZE,
+                                       8,
+                                       EGL_GREEN_SIZE,
+                                       8,
+                                       EGL_BLUE_SIZE,
+                                       8,
+                                       EGL_ALPHA_SIZE,
+                                       8,
+                                       EGL_DEPTH_SIZE,
+                                       24,
+                                       EGL_NONE};
       EGLint count = 0;
       eglChooseConfig(display_, config_attribs, nullptr, 0, &count);
       std::vector<EGLConfig> configs(static_cast<std::size_t>(std::max(count, 0)));
@@ -156,8 +183,9 @@ class EglContext final : public GlContext {
           break;
         }
       }
-      const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+      const EGLint context_attribs[] = {
+          EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+          EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
       ctx_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, context_attribs);
       if (ctx_ == EGL_NO_CONTEXT) throw std::runtime_error("EGL cannot create an OpenGL 3.3 core context: " + eglErrorText());
       const EGLint surface_attribs[] = {EGL_WIDTH, width, EGL_HEIGHT, height, EGL_NONE};
@@ -165,7 +193,8 @@ class EglContext final : public GlContext {
       if (surface_ == EGL_NO_SURFACE) {
         const std::string why = eglErrorText();
         eglDestroyContext(display_, ctx_);
-        throw std::runtime_error("EGL cannot create a " + std::to_string(width) + " x " + std::to_string(height) + " pbuffer: " + why);
+        throw std::runtime_error("EGL cannot create a " + std::to_string(width) + " x " + std::to_string(height) +
+                                 " pbuffer: " + why);
       }
       ++s.users;
     } catch (...) {

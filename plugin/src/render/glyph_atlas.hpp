@@ -9,16 +9,16 @@
 namespace castor::render::detail {
 
 struct Glyph {
-  int width = 0, height = 0;    // bitmap size, px
-  int bearing_x = 0;            // pen position to the bitmap's left edge, px
-  int bearing_y = 0;            // baseline to the bitmap's top edge, px (up is positive)
-  int advance = 0;              // pen advance, px
+  int width = 0, height = 0;             // bitmap size, px
+  int bearing_x = 0;                     // pen position to the bitmap's left edge, px
+  int bearing_y = 0;                     // baseline to the bitmap's top edge, px (up is positive)
+  int advance = 0;                       // pen advance, px
   float u0 = 0, v0 = 0, u1 = 0, v1 = 0;  // atlas texture coordinates
 };
 
 struct HudVertex {
-  float x, y;        // pixels, origin top-left, y down
-  float u, v;        // atlas coordinates; u < 0: solid colour (panels)
+  float x, y;  // pixels, origin top-left, y down
+  float u, v;  // atlas coordinates; u < 0: solid colour (panels)
   std::uint8_t rgba[4];
 };
 
@@ -40,7 +40,7 @@ class GlyphAtlas {
   float textWidth(const char* text) const;
 
  private:
-  std::vector<Glyph> glyphs_;   // index: code point 32..126, then the degree sign
+  std::vector<Glyph> glyphs_;  // index: code point 32..126, then the degree sign
   int width_ = 0, height_ = 0;
   std::vector<std::uint8_t> pixels_;
   int line_height_ = 0, ascender_ = 0;

@@ -59,8 +59,9 @@ void writePng(const ImageView& image, const std::string& path) {
   std::FILE* f = std::fopen(partial.c_str(), "wb");
   if (!f) throw InputError(path, "", std::string("cannot write the picture: ") + std::strerror(errno));
   errno = 0;
-  const bool ok = std::fwrite(e.packet->data, 1, static_cast<std::size_t>(e.packet->size), f) == static_cast<std::size_t>(e.packet->size) &&
-                  std::fflush(f) == 0;
+  const bool ok =
+      std::fwrite(e.packet->data, 1, static_cast<std::size_t>(e.packet->size), f) == static_cast<std::size_t>(e.packet->size) &&
+      std::fflush(f) == 0;
   const int err = errno;
   const bool closed = std::fclose(f) == 0;
   if (!ok || !closed) throw WriteError(partial, "a still picture", std::strerror(!ok ? (err ? err : EIO) : errno));

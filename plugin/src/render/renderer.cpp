@@ -57,8 +57,8 @@ struct Program {
 // One visual of one link, a range of the shared vertex buffer in the visual's own frame.
 struct DrawItem {
   int link = 0;
-  int web = -1;  // index into the webs, or -1
-  GLint first = 0;      // in the index buffer
+  int web = -1;     // index into the webs, or -1
+  GLint first = 0;  // in the index buffer
   GLsizei count = 0;
   Vec3 centre_V = Vec3::Zero();  // mean vertex, visual frame: for sorting the ghost's parts
   robot::Pose origin_L = robot::Pose::Identity();
@@ -89,7 +89,8 @@ struct Renderer::Impl {
   GLint particle_centre = -1, particle_cell = -1, particle_scale = -1;
   GLint hud_viewport = -1, hud_atlas = -1;
 
-  GLuint mesh_vao = 0, mesh_vbo = 0, mesh_ibo = 0, floor_vao = 0, floor_vbo = 0, floor_ibo = 0, background_vao = 0, background_vbo = 0;
+  GLuint mesh_vao = 0, mesh_vbo = 0, mesh_ibo = 0, floor_vao = 0, floor_vbo = 0, floor_ibo = 0, background_vao = 0,
+         background_vbo = 0;
   GLuint particle_vao = 0, particle_vbo = 0, hud_vao = 0, hud_vbo = 0, atlas_texture = 0;
   GLsizei floor_indices = 0;
   std::vector<float> background_ndc;  // reused every frame
@@ -235,7 +236,8 @@ void Renderer::Impl::uploadGeometry() {
       mesh::TriangleMesh shape;
       switch (v.shape) {
         case robot::Visual::Shape::mesh: {
-          const auto key = std::make_pair(v.mesh_path, std::array<double, 3>{v.mesh_scale.x(), v.mesh_scale.y(), v.mesh_scale.z()});
+          const auto key =
+              std::make_pair(v.mesh_path, std::array<double, 3>{v.mesh_scale.x(), v.mesh_scale.y(), v.mesh_scale.z()});
           auto it = loaded.find(key);
           if (it == loaded.end()) it = loaded.emplace(key, mesh::loadMesh(v.mesh_path, v.mesh_scale)).first;
           shape = it->second;
@@ -243,7 +245,9 @@ void Renderer::Impl::uploadGeometry() {
         }
         case robot::Visual::Shape::box: shape = mesh::boxMesh(v.size_m); break;
         case robot::Visual::Shape::sphere: shape = mesh::sphereMesh(v.radius_m, 16, 32); break;
-        case robot::Visual::Shape::cylinder: shape = mesh::cylinderMesh(v.radius_m, -0.5 * v.length_m, 0.5 * v.length_m, 32); break;
+        case robot::Visual::Shape::cylinder:
+          shape = mesh::cylinderMesh(v.radius_m, -0.5 * v.length_m, 0.5 * v.length_m, 32);
+          break;
       }
       detail::appendTriangles(detail::simplifiedForDisplay(shape, tol), kCreaseAngle_rad, vertices, indices);
       item.count = static_cast<GLsizei>(indices.size()) - item.first;
@@ -272,7 +276,8 @@ void Renderer::Impl::uploadGeometry() {
   gl.EnableVertexAttribArray(1);
   gl.GenBuffers(1, &mesh_ibo);
   gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_ibo);
-  gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(unsigned)), indices.data(), GL_STATIC_DRAW);
+  gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(unsigned)), indices.data(),
+                GL_STATIC_DRAW);
 
   // Floor: (n+1)^2 vertices at offsets R u^3 for u in [-1, 1], so cells are small under the
   // camera (where per-vertex fog must be accurate) and large far away (where fog hides all).
@@ -296,8 +301,8 @@ void Renderer::Impl::uploadGeometry() {
   floatVertexArray(floor_vao, floor_vbo, 2, offsets.data(), offsets.size(), GL_STATIC_DRAW);
   gl.GenBuffers(1, &floor_ibo);
   gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, floor_ibo);
-  gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(floor_idx.size() * sizeof(GLuint)), floor_idx.data(), GL_STATIC_DRAW);
-
+  gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(floor_idx.size() * sizeof(GLuint)), floor_idx.data(),
+                GL_STATIC_DRAW);
 
   // Fixed seed: the same particles in every run and every frame.
   std::mt19937 rng(20240601u);
@@ -330,7 +335,8 @@ void Renderer::Impl::createHud() {
   gl.GenTextures(1, &atlas_texture);
   gl.BindTexture(GL_TEXTURE_2D, atlas_texture);
   gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, font->atlasWidth(), font->atlasHeight(), 0, GL_RED, GL_UNSIGNED_BYTE, font->coverage().data());
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, font->atlasWidth(), font->atlasHeight(), 0, GL_RED, GL_UNSIGNED_BYTE,
+                font->coverage().data());
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -387,8 +393,9 @@ Renderer::Renderer(const robot::RobotModel& model, std::vector<WebFoot> webs, co
   m.model = model;
   m.webs = std::move(webs);
   if (options.width < 16 || options.height < 16 || options.width > 8192 || options.height > 8192)
-    throw InputError("", "size", "width and height must be 16 to 8192 pixels, not " + std::to_string(options.width) + " x " +
-                                     std::to_string(options.height));
+    throw InputError("", "size",
+                     "width and height must be 16 to 8192 pixels, not " + std::to_string(options.width) + " x " +
+                         std::to_string(options.height));
   if (options.msaa_samples < 0 || options.msaa_samples == 1)
     throw InputError("", "msaa", "samples must be 0 (off) or 2 or more, not " + std::to_string(options.msaa_samples));
   for (const WebFoot& w : m.webs)
@@ -441,7 +448,6 @@ void Renderer::Impl::setFrameUniforms(const Program& p, const Mat4f& view_proj, 
   if (p.eye >= 0) gl.Uniform3f(p.eye, float(eye.x()), float(eye.y()), float(eye.z()));
   if (p.sun >= 0) gl.Uniform3f(p.sun, float(kSun_W.x()), float(kSun_W.y()), float(kSun_W.z()));
   if (p.time >= 0) gl.Uniform1f(p.time, float(t_s));
-
 }
 
 void Renderer::Impl::drawRobot(const RobotPose& pose, const float* rgba, const Vec3* eye_W) {
@@ -530,7 +536,8 @@ void Renderer::Impl::drawArrow(const ForceArrow& a) {
     const Mat4f model_f = M.matrix().cast<float>();
     gl.UniformMatrix4fv(mesh_model, 1, GL_FALSE, model_f.data());
     gl.UniformMatrix3fv(mesh_normal, 1, GL_FALSE, normal.data());
-    gl.DrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, reinterpret_cast<void*>(sizeof(unsigned) * static_cast<std::size_t>(first)));
+    gl.DrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT,
+                    reinterpret_cast<void*>(sizeof(unsigned) * static_cast<std::size_t>(first)));
   };
   if (shaft > 1e-4) draw(a.origin_W, kArrowShaftRadius_m, shaft, arrow_shaft_first, arrow_shaft_count);
   draw(a.origin_W + shaft * dir, kArrowHeadRadius_m * head / kArrowHeadLength_m, head, arrow_head_first, arrow_head_count);
@@ -609,7 +616,8 @@ ImageView Renderer::render(const Frame& f) {
 
 void Renderer::submit(const Frame& f) {
   Impl& m = *impl_;
-  if (pending() >= kInFlight) throw std::logic_error("Renderer::submit: " + std::to_string(kInFlight) + " frames already wait for collect()");
+  if (pending() >= kInFlight)
+    throw std::logic_error("Renderer::submit: " + std::to_string(kInFlight) + " frames already wait for collect()");
   m.makeCurrent();
   detail::trace("draw_begin", m.submitted);
   m.draw(f);
@@ -758,7 +766,8 @@ void Renderer::Impl::draw(const Frame& f) {
       m.hud_capacity = m.hud_vertices.size();
       gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.hud_capacity * sizeof(HudVertex)), nullptr, GL_DYNAMIC_DRAW);
     }
-    gl.BufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(m.hud_vertices.size() * sizeof(HudVertex)), m.hud_vertices.data());
+    gl.BufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(m.hud_vertices.size() * sizeof(HudVertex)),
+                     m.hud_vertices.data());
     gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(m.hud_vertices.size()));
   }
   gl.Disable(GL_BLEND);

@@ -47,11 +47,11 @@ struct VideoWriter::Impl {
   std::vector<std::vector<std::uint8_t>> rgba;
   std::vector<AVFrame*> yuv;
   detail::BoundedQueue<int> free_rgba{kQueueFrames}, full_rgba{kQueueFrames}, free_yuv{kQueueFrames}, full_yuv{kQueueFrames};
-  int filling = -1;           // the rgba slot frameBuffer() handed out
+  int filling = -1;  // the rgba slot frameBuffer() handed out
   std::size_t committed = 0;
   std::thread converter, encoder;
   std::mutex error_mutex;
-  std::exception_ptr error;   // the first error of either thread
+  std::exception_ptr error;  // the first error of either thread
   std::atomic<bool> failed{false};
   VideoStageTimes times;
 
@@ -171,8 +171,9 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
   m.width = width;
   m.height = height;
   if (width < 16 || height < 16 || width % 2 || height % 2)
-    throw InputError(path, "size", "a yuv420p video needs an even width and height of 16 or more, not " +
-                                       std::to_string(width) + " x " + std::to_string(height));
+    throw InputError(path, "size",
+                     "a yuv420p video needs an even width and height of 16 or more, not " + std::to_string(width) + " x " +
+                         std::to_string(height));
   if (fps < 1 || fps > 240) throw InputError(path, "fps", "frame rate must be 1 to 240, not " + std::to_string(fps));
   // x264 reports its settings at "info" level on stderr; keep the terminal for castor's own output.
   if (av_log_get_level() == AV_LOG_INFO) av_log_set_level(AV_LOG_ERROR);

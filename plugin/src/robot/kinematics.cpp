@@ -39,8 +39,7 @@ Mat6 compositeRigidBodyMatrix(const RobotModel& model, const Eigen::VectorXd& q_
     I_point += R * in.inertia_com_L * R.transpose() + in.mass_kg * (r.squaredNorm() * Mat3::Identity() - r * r.transpose());
   }
   Mat3 S;  // skew(first_moment) = m S(r_g)
-  S << 0, -first_moment.z(), first_moment.y(), first_moment.z(), 0, -first_moment.x(), -first_moment.y(),
-      first_moment.x(), 0;
+  S << 0, -first_moment.z(), first_moment.y(), first_moment.z(), 0, -first_moment.x(), -first_moment.y(), first_moment.x(), 0;
   Mat6 M;
   M.topLeftCorner<3, 3>() = m * Mat3::Identity();
   M.topRightCorner<3, 3>() = -S;

@@ -54,11 +54,13 @@ std::string resolvePackageUri(const std::string& uri, std::string& why) {
     if (fs::is_directory(share, ec)) return (share / path).lexically_normal().string();
   }
   if (ros.empty() && ament.empty())
-    why = "names package '" + pkg + "', but neither ROS_PACKAGE_PATH nor AMENT_PREFIX_PATH is set; set one, or give a path "
+    why = "names package '" + pkg +
+          "', but neither ROS_PACKAGE_PATH nor AMENT_PREFIX_PATH is set; set one, or give a path "
           "relative to the URDF";
   else
-    why = "names package '" + pkg + "', which is in none of ROS_PACKAGE_PATH (" + std::string(std::getenv("ROS_PACKAGE_PATH") ? std::getenv("ROS_PACKAGE_PATH") : "unset") +
-          ") and AMENT_PREFIX_PATH (" + std::string(std::getenv("AMENT_PREFIX_PATH") ? std::getenv("AMENT_PREFIX_PATH") : "unset") + ")";
+    why = "names package '" + pkg + "', which is in none of ROS_PACKAGE_PATH (" +
+          std::string(std::getenv("ROS_PACKAGE_PATH") ? std::getenv("ROS_PACKAGE_PATH") : "unset") + ") and AMENT_PREFIX_PATH (" +
+          std::string(std::getenv("AMENT_PREFIX_PATH") ? std::getenv("AMENT_PREFIX_PATH") : "unset") + ")";
   return "";
 }
 

@@ -110,8 +110,10 @@ std::size_t firstInvalidUtf8(const std::string& text) {
   for (std::size_t i = 0; i < n;) {
     const unsigned char c = b[i];
     std::size_t len = 0;
-    if (c < 0x80) len = 1;
-    else if (c >= 0xC2 && c <= 0xDF) len = continuation(i + 1) ? 2 : 0;
+    if (c < 0x80)
+      len = 1;
+    else if (c >= 0xC2 && c <= 0xDF)
+      len = continuation(i + 1) ? 2 : 0;
     else if (c >= 0xE0 && c <= 0xEF) {
       const unsigned char lo = c == 0xE0 ? 0xA0 : 0x80, hi = c == 0xED ? 0x9F : 0xBF;  // no overlong, no surrogate
       len = continuation(i + 1, lo, hi) && continuation(i + 2) ? 3 : 0;
@@ -126,7 +128,8 @@ std::size_t firstInvalidUtf8(const std::string& text) {
 }
 
 std::string lineAndColumn(const std::string& text, std::size_t at) {
-  const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+  const std::size_t line =
+      1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
   const std::size_t newline = at == 0 ? std::string::npos : text.rfind('\n', at - 1);
   const std::size_t column = at - (newline == std::string::npos ? 0 : newline + 1) + 1;
   return "line " + std::to_string(line) + ", byte " + std::to_string(column);
@@ -176,8 +179,8 @@ struct Loader {
       fail(where, "inertia is not positive definite (principal moments " + numberText(ev[0]) + ", " + numberText(ev[1]) + ", " +
                       numberText(ev[2]) + " kg m^2)");
     if (ev[0] + ev[1] < ev[2] * (1.0 - 1e-9))
-      fail(where, "inertia violates the triangle inequality (principal moments " + numberText(ev[0]) + " + " + numberText(ev[1]) + " < " +
-                      numberText(ev[2]) + " kg m^2): no rigid body has it; expected I1 + I2 >= I3");
+      fail(where, "inertia violates the triangle inequality (principal moments " + numberText(ev[0]) + " + " + numberText(ev[1]) +
+                      " < " + numberText(ev[2]) + " kg m^2): no rigid body has it; expected I1 + I2 >= I3");
     Inertial out;
     out.mass_kg = in.mass;
     out.com_L = T.translation();
@@ -242,8 +245,8 @@ struct Loader {
           vis.mesh_scale = Vec3(m.scale.x, m.scale.y, m.scale.z);
           // A mirroring or flattening scale would turn a mesh's volume (buoyancy) negative or zero.
           if (!finiteVec(m.scale) || !(vis.mesh_scale.minCoeff() > 0.0))
-            fail(where, "mesh scale must be finite and > 0 in every axis (found " + numberText(m.scale.x) + " " + numberText(m.scale.y) +
-                            " " + numberText(m.scale.z) + ")");
+            fail(where, "mesh scale must be finite and > 0 in every axis (found " + numberText(m.scale.x) + " " +
+                            numberText(m.scale.y) + " " + numberText(m.scale.z) + ")");
           break;
         }
       }
@@ -273,8 +276,8 @@ struct Loader {
   void addTree(const urdf::Link& root) {
     struct Pending {
       urdf::JointSharedPtr joint;
-      int target;           // model link the joint's parent urdf link is merged into
-      Pose T_target_parent; // pose of that urdf link's frame in the target link
+      int target;            // model link the joint's parent urdf link is merged into
+      Pose T_target_parent;  // pose of that urdf link's frame in the target link
     };
     std::vector<Pending> stack;
     auto pushChildren = [&stack](const urdf::Link& l, int target, const Pose& T) {
@@ -321,7 +324,8 @@ struct Loader {
             j.upper_rad = uj.limits->upper;
             if (!std::isfinite(j.lower_rad) || !std::isfinite(j.upper_rad)) fail(where, "limit lower and upper must be finite");
             if (!(j.lower_rad < j.upper_rad))
-              fail(where, "limit lower = " + numberText(j.lower_rad) + " is not below upper = " + numberText(j.upper_rad) + "; expected lower < upper");
+              fail(where, "limit lower = " + numberText(j.lower_rad) + " is not below upper = " + numberText(j.upper_rad) +
+                              "; expected lower < upper");
           }
           if (uj.limits) {
             j.effort_Nm = uj.limits->effort;
@@ -373,7 +377,8 @@ std::vector<Vec3> hullPoints(const Visual& v) {
   if (v.shape == Visual::Shape::sphere) half = Vec3::Constant(v.radius_m);
   if (v.shape == Visual::Shape::cylinder) half = Vec3(v.radius_m, v.radius_m, 0.5 * v.length_m);
   for (int i = 0; i < 8; ++i)
-    out.push_back(v.origin_L * Vec3((i & 1) ? half.x() : -half.x(), (i & 2) ? half.y() : -half.y(), (i & 4) ? half.z() : -half.z()));
+    out.push_back(v.origin_L *
+                  Vec3((i & 1) ? half.x() : -half.x(), (i & 2) ? half.y() : -half.y(), (i & 4) ? half.z() : -half.z()));
   return out;
 }
 
@@ -411,10 +416,10 @@ std::vector<std::string> inertiaRealizabilityWarnings(const Link& link) {
     int dominant = 0;
     e.cwiseAbs().maxCoeff(&dominant);
     std::ostringstream m;
-    m << "link '" << link.name << "': principal inertia " << I << " kg m^2 (about " << (e.cwiseAbs().maxCoeff() > 0.999 ? "" : "~")
-      << names[dominant] << ") exceeds " << bound[k] << " kg m^2, the most its " << link.inertial.mass_kg
-      << " kg can have inside its geometry (" << where << "): m max(d^2) over it about the centre of mass (" << I / bound[k]
-      << " times that)";
+    m << "link '" << link.name << "': principal inertia " << I << " kg m^2 (about "
+      << (e.cwiseAbs().maxCoeff() > 0.999 ? "" : "~") << names[dominant] << ") exceeds " << bound[k] << " kg m^2, the most its "
+      << link.inertial.mass_kg << " kg can have inside its geometry (" << where
+      << "): m max(d^2) over it about the centre of mass (" << I / bound[k] << " times that)";
     out.push_back(m.str());
   }
   return out;
@@ -450,12 +455,14 @@ RobotModel parseUrdf(const std::string& xml, const std::string& source_name, con
   if (const std::size_t bad = firstInvalidUtf8(xml); bad != std::string::npos) {
     char hex[8];
     std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned>(static_cast<unsigned char>(xml[bad])));
-    throw InputError(source_name, lineAndColumn(xml, bad),
-                     std::string("the text is not UTF-8 (byte ") + hex + " does not start a complete UTF-8 character); a URDF must be UTF-8");
+    throw InputError(
+        source_name, lineAndColumn(xml, bad),
+        std::string("the text is not UTF-8 (byte ") + hex + " does not start a complete UTF-8 character); a URDF must be UTF-8");
   }
   if (xmlNestingDepth(xml) > kMaxXmlDepth)
-    throw InputError(source_name, "", "XML elements nested more than " + std::to_string(kMaxXmlDepth) +
-                                          " deep; a URDF needs 5 levels (robot, link, visual, geometry, mesh)");
+    throw InputError(source_name, "",
+                     "XML elements nested more than " + std::to_string(kMaxXmlDepth) +
+                         " deep; a URDF needs 5 levels (robot, link, visual, geometry, mesh)");
   CapturingHandler handler;
   CycleBreaker breaker(L.urdf_model);
   {

@@ -43,7 +43,8 @@ std::size_t lineOfOverlongDottedKey(const std::string& text) {
         const std::string close = multi ? std::string(3, c) : std::string(1, c);
         std::size_t j = i + close.size();
         while (j < n && text.compare(j, close.size(), close) != 0) {
-          if (text[j] == '\\' && c == '"') ++j;
+          if (text[j] == '\\' && c == '"')
+            ++j;
           else if (text[j] == '\n') {
             ++line;
             if (!multi) break;
@@ -83,7 +84,6 @@ void refuseOverlongDottedKeys(const std::string& text, const std::string& source
                      "a dotted key of more than " + std::to_string(kMaxKeyParts) + " parts; castor's keys have at most 4");
 }
 
-
 void applyOverride(toml::table& root, const Override& o, const std::string& file) {
   toml::table* t = &root;
   std::string path;
@@ -98,13 +98,15 @@ void applyOverride(toml::table& root, const Override& o, const std::string& file
       n = t->get(parts[i]);
     }
     if (!n->is_table())
-      throw InputError("--set " + o.key + "=" + o.value, path, "is not a table in " + file + ", so it has no key '" + parts[i + 1] + "'");
+      throw InputError("--set " + o.key + "=" + o.value, path,
+                       "is not a table in " + file + ", so it has no key '" + parts[i + 1] + "'");
     t = n->as_table();
   }
   toml::table parsed;
   if (lineOfOverlongDottedKey(o.value))
-    throw InputError("--set " + o.key + "=" + (o.value.size() > 80 ? o.value.substr(0, 80) + "..." : o.value), o.key,
-                     "the value has a dotted key of more than " + std::to_string(kMaxKeyParts) + " parts; castor's keys have at most 4");
+    throw InputError(
+        "--set " + o.key + "=" + (o.value.size() > 80 ? o.value.substr(0, 80) + "..." : o.value), o.key,
+        "the value has a dotted key of more than " + std::to_string(kMaxKeyParts) + " parts; castor's keys have at most 4");
   try {
     parsed = toml::parse("v = " + o.value);
   } catch (const toml::parse_error&) {
@@ -136,8 +138,8 @@ Override parseOverride(const std::string& text) {
     throw InputError("--set " + text, o.key, "is not a dotted key like simulation.dt");
   if (o.value.empty()) throw InputError("--set " + text, o.key, "has no value");
   if (std::count(o.key.begin(), o.key.end(), '.') >= static_cast<long>(kMaxKeyParts))
-    throw InputError("--set " + text.substr(0, 80) + "...", "", "a key of more than " + std::to_string(kMaxKeyParts) +
-                                                                 " parts; castor's keys have at most 4");
+    throw InputError("--set " + text.substr(0, 80) + "...", "",
+                     "a key of more than " + std::to_string(kMaxKeyParts) + " parts; castor's keys have at most 4");
   return o;
 }
 
@@ -195,11 +197,12 @@ toml::table resolveExtends(toml::table root, const std::string& source_name, con
     throw InputError(source_name, where, "the base scene '" + base_path + "' " + why);
   chain.push_back(identity(source_name));
   if (std::find(chain.begin(), chain.end(), identity(base_path)) != chain.end())
-    throw InputError(source_name, where, "the base scene '" + base_path + "' extends this one, directly or through others: a cycle");
+    throw InputError(source_name, where,
+                     "the base scene '" + base_path + "' extends this one, directly or through others: a cycle");
   if (chain.size() > 16) throw InputError(source_name, where, "scenes extend each other more than 16 deep");
   const std::string dir = fs::path(base_path).parent_path().string();
-  toml::table base = resolveExtends(parseToml(readText(base_path, "base scene"), base_path), base_path,
-                                    dir.empty() ? "." : dir, chain);
+  toml::table base =
+      resolveExtends(parseToml(readText(base_path, "base scene"), base_path), base_path, dir.empty() ? "." : dir, chain);
   root.erase("extends");
   mergeInto(base, root);
   return base;

@@ -14,8 +14,8 @@ gait::GaitParams parseGaitTiming(Section& ga, double dt_s) {
   using gait::GaitType;
   gait::GaitParams g;
   const std::string type = ga.string("type", {"alternate", "synchronous", "phase_offset", "none"});
-  g.type = type == "alternate" ? GaitType::alternate
-           : type == "synchronous" ? GaitType::synchronous
+  g.type = type == "alternate"      ? GaitType::alternate
+           : type == "synchronous"  ? GaitType::synchronous
            : type == "phase_offset" ? GaitType::phase_offset
                                     : GaitType::none;
   g.frequency_hz = ga.number("frequency", Range::positive());
@@ -34,10 +34,11 @@ gait::GaitParams parseGaitTiming(Section& ga, double dt_s) {
   g.web_phase_lag_rad = ga.number("web_phase_lag_deg", 0.0, Range::closed(-360.0, 360.0)) * kDeg;
   // The web area switches smoothly (physics.md 4.1); a switch shorter than a step is a jump.
   if (g.type != GaitType::none && g.web_switch_fraction / g.frequency_hz < dt_s)
-    ga.fail("frequency", "is " + numberText(g.frequency_hz) + " Hz: the web switch (web_switch_fraction = " +
-                             numberText(g.web_switch_fraction) + " of a cycle) lasts " +
-                             numberText(g.web_switch_fraction / g.frequency_hz) + " s, less than simulation.dt = " +
-                             numberText(dt_s) + " s; expected frequency <= " + numberText(g.web_switch_fraction / dt_s) + " Hz");
+    ga.fail("frequency", "is " + numberText(g.frequency_hz) +
+                             " Hz: the web switch (web_switch_fraction = " + numberText(g.web_switch_fraction) +
+                             " of a cycle) lasts " + numberText(g.web_switch_fraction / g.frequency_hz) +
+                             " s, less than simulation.dt = " + numberText(dt_s) +
+                             " s; expected frequency <= " + numberText(g.web_switch_fraction / dt_s) + " Hz");
   return g;
 }
 
@@ -62,7 +63,8 @@ std::vector<gait::JointMotion> parseGaitJoints(Section& ga, const robot::RobotMo
               "is given but the joint has no 'leg', so it is held at its offset; add leg = \"left\" or \"right\"");
     }
     const robot::Joint& rj = model.joints[static_cast<std::size_t>(j)];
-    if (!rj.continuous && (m.offset_rad - m.amplitude_rad < rj.lower_rad - 1e-9 || m.offset_rad + m.amplitude_rad > rj.upper_rad + 1e-9))
+    if (!rj.continuous &&
+        (m.offset_rad - m.amplitude_rad < rj.lower_rad - 1e-9 || m.offset_rad + m.amplitude_rad > rj.upper_rad + 1e-9))
       js.fail(m.amplitude_rad > 0.0 ? "amplitude_deg" : "offset_deg",
               "offset_deg +- amplitude_deg = " + numberText(m.offset_rad / kDeg) + " +- " + numberText(m.amplitude_rad / kDeg) +
                   " deg leaves the joint's URDF limits [" + numberText(rj.lower_rad / kDeg) + ", " +
@@ -71,8 +73,9 @@ std::vector<gait::JointMotion> parseGaitJoints(Section& ga, const robot::RobotMo
     seen[static_cast<std::size_t>(j)] = true;
   }
   for (std::size_t j = 0; j < model.numJoints(); ++j)
-    if (!seen[j]) joints.failTable("has no entry for joint '" + model.joints[j].name + "' of " + model.source_path +
-                                   " (every joint needs an offset_deg; add leg, amplitude_deg and phase_lag_deg to move it)");
+    if (!seen[j])
+      joints.failTable("has no entry for joint '" + model.joints[j].name + "' of " + model.source_path +
+                       " (every joint needs an offset_deg; add leg, amplitude_deg and phase_lag_deg to move it)");
   return motions;
 }
 

@@ -54,8 +54,8 @@ void parseOutput(Section& top, Scene& sc) {
     failRate("is " + numberText(sc.sample_rate_hz) + " Hz, which gives no sample after t = 0 in simulation.duration = " +
              numberText(sc.duration_s) + " s; expected at least 1 / duration = " + numberText(1.0 / sc.duration_s) + " Hz");
   if (sc.sample_rate_hz * sc.dt_s > 1.0 + 1e-9)
-    failRate("is " + numberText(sc.sample_rate_hz) + " Hz, faster than the time step allows; expected at most 1 / simulation.dt = " +
-             numberText(1.0 / sc.dt_s) + " Hz");
+    failRate("is " + numberText(sc.sample_rate_hz) +
+             " Hz, faster than the time step allows; expected at most 1 / simulation.dt = " + numberText(1.0 / sc.dt_s) + " Hz");
   if (out) out->finish();
 }
 
@@ -98,8 +98,9 @@ TheorySpec parseTheory(Section& top, TheorySpec theory) {
   if (auto th = top.optionalTable("theory")) {
     using TS = TheorySpec;
     const std::string mm = th->string("mass_matrix", "urdf", {"urdf", "paper_full", "paper_diagonal"});
-    theory.mass_matrix = mm == "urdf" ? TS::MassMatrix::urdf : mm == "paper_full" ? TS::MassMatrix::paper_full
-                                                                                  : TS::MassMatrix::paper_diagonal;
+    theory.mass_matrix = mm == "urdf"         ? TS::MassMatrix::urdf
+                         : mm == "paper_full" ? TS::MassMatrix::paper_full
+                                              : TS::MassMatrix::paper_diagonal;
     const std::string kin = th->string("kinematics", "euler_rates", {"euler_rates", "small_angle"});
     theory.kinematics = kin == "euler_rates" ? TS::Kinematics::euler_rates : TS::Kinematics::small_angle;
     theory.body_motion_feedback = th->boolean("body_motion_feedback", true);

@@ -68,8 +68,9 @@ control::ModulationLimits parseModulationLimits(Section& co, control::Modulation
   l.frequency_min_hz = co.number("frequency_min_hz", std::min(l.frequency_min_hz, f0), Range::positive());
   l.frequency_max_hz = co.number("frequency_max_hz", std::max(l.frequency_max_hz, f0), Range::positive());
   if (!(l.frequency_min_hz <= f0 && f0 <= l.frequency_max_hz))
-    co.fail("frequency_min_hz", "and frequency_max_hz (" + numberText(l.frequency_min_hz) + " ... " + numberText(l.frequency_max_hz) +
-                                    " Hz) must contain gait.frequency = " + numberText(f0) + " Hz");
+    co.fail("frequency_min_hz", "and frequency_max_hz (" + numberText(l.frequency_min_hz) + " ... " +
+                                    numberText(l.frequency_max_hz) + " Hz) must contain gait.frequency = " + numberText(f0) +
+                                    " Hz");
   l.frequency_rate_hzps = co.number("frequency_rate_hzps", l.frequency_rate_hzps, Range::positive());
   l.filter_hz = co.number("filter_hz", l.filter_hz, Range::positive());
   if (l.filter_hz * dt_s > 0.05)
@@ -108,7 +109,8 @@ control::ControlSpec parseControl(Section& top, const Scene& sc) {
                                   : ControllerType::none;
   c.rate_hz = co->number("rate_hz", 100.0, Range::positive());
   if (c.rate_hz * sc.dt_s > 1.0 + 1e-9)
-    co->fail("rate_hz", "is " + numberText(c.rate_hz) + " Hz, faster than the time step allows; expected at most 1 / simulation.dt = " +
+    co->fail("rate_hz", "is " + numberText(c.rate_hz) +
+                            " Hz, faster than the time step allows; expected at most 1 / simulation.dt = " +
                             numberText(1.0 / sc.dt_s) + " Hz");
   c.ideal_sensors = co->boolean("ideal_sensors", false);
   c.cycle_average = co->boolean("cycle_average", true);
@@ -131,11 +133,13 @@ control::ControlSpec parseControl(Section& top, const Scene& sc) {
   // An external controller reads whichever sensors the scene mounts (absent ones are empty).
   if (c.enabled() && c.type != ControllerType::external && !c.ideal_sensors) {
     if (depth && !sc.sensors.depth)
-      co->fail("type", "is \"depth_hold\", which reads the depth sensor, but the scene mounts none; add [sensors.depth] or "
-                       "set control.ideal_sensors = true");
+      co->fail("type",
+               "is \"depth_hold\", which reads the depth sensor, but the scene mounts none; add [sensors.depth] or "
+               "set control.ideal_sensors = true");
     if (!depth && !sc.sensors.imu)
-      co->fail("type", "is \"" + type + "\", which reads the IMU, but the scene mounts none; add [sensors.imu] or set "
-                       "control.ideal_sensors = true");
+      co->fail("type", "is \"" + type +
+                           "\", which reads the IMU, but the scene mounts none; add [sensors.imu] or set "
+                           "control.ideal_sensors = true");
   }
   co->finish();
   return c;

@@ -34,7 +34,8 @@ hydro::CoefficientLaw parseCoefficients(Section& foot, const ScenePaths& paths) 
       law.table = hydro::readCoefficientTable(resolveKeyPath(c, "file", file, paths));
     } catch (const InputError& e) {
       // Say which scene key asked for the table.
-      const std::string by = c.definedIn("file").empty() ? "--set " + c.key("file") + "=" + file : c.key("file") + " in " + c.definedIn("file");
+      const std::string by =
+          c.definedIn("file").empty() ? "--set " + c.key("file") + "=" + file : c.key("file") + " in " + c.definedIn("file");
       throw InputError(e.file(), e.where(), e.detail() + " (the coefficient table named by " + by + ")");
     }
   }
@@ -78,11 +79,15 @@ LinkBuoyancy meshBuoyancy(Section& ls, const std::string& name, int l, const Sce
   const robot::Link& link = model.links[static_cast<std::size_t>(l)];
   const robot::Visual* mesh_visual = nullptr;
   for (const auto& v : link.visuals)
-    if (v.shape == robot::Visual::Shape::mesh) { mesh_visual = &v; break; }
+    if (v.shape == robot::Visual::Shape::mesh) {
+      mesh_visual = &v;
+      break;
+    }
   if (!mesh_visual) ls.fail("volume", "is \"mesh\" but link '" + name + "' has no mesh visual in " + model.source_path);
   // Errors about the mesh say which scene key asked for it, and through which URDF.
   const std::string asked_by = " (the buoyancy mesh of link '" + name + "' in " + model.source_path + ", for links." + name +
-                               ".volume = \"mesh\" in " + (ls.definedIn("volume").empty() ? sc.path : ls.definedIn("volume")) + ")";
+                               ".volume = \"mesh\" in " + (ls.definedIn("volume").empty() ? sc.path : ls.definedIn("volume")) +
+                               ")";
   mesh::VolumeProperties vp;
   try {
     vp = mesh::closedMeshVolume(mesh_visual->mesh_path, mesh_visual->mesh_scale);
@@ -116,8 +121,7 @@ void parseFluid(Section& top, Scene& sc) {
     sc.current.pulse_W = pulse->vec3("velocity");
     sc.current.pulse_start_s = pulse->number("start_s", Range::nonNegative());
     sc.current.pulse_duration_s = pulse->number("duration_s", Range::positive());
-    sc.current.pulse_rise_s = pulse->number("rise_s", std::min(0.5, 0.5 * sc.current.pulse_duration_s),
-                                            Range::nonNegative());
+    sc.current.pulse_rise_s = pulse->number("rise_s", std::min(0.5, 0.5 * sc.current.pulse_duration_s), Range::nonNegative());
     if (2.0 * sc.current.pulse_rise_s > sc.current.pulse_duration_s)
       pulse->fail("rise_s", "is " + numberText(sc.current.pulse_rise_s) + " s: both edges must fit in duration_s = " +
                                 numberText(sc.current.pulse_duration_s) + " s; expected rise_s <= duration_s / 2");
@@ -158,8 +162,9 @@ std::vector<FootSpec> parseFeet(Section& top, const Scene& sc, const ScenePaths&
   // May be left out only where no foot force is asked for, so that a scene that wants feet
   // cannot lose them to a missing table.
   if (!top.has("feet") && (sc.feet_forces || sc.foot_added_mass))
-    top.failMissing("feet", "a table [feet.<link>] per webbed foot, since hydro.feet or hydro.foot_added_mass is true "
-                            "(set both to false for a robot without feet)");
+    top.failMissing("feet",
+                    "a table [feet.<link>] per webbed foot, since hydro.feet or hydro.foot_added_mass is true "
+                    "(set both to false for a robot without feet)");
   Section fe = top.tableOrEmpty("feet");
   std::vector<FootSpec> feet;
   for (const std::string& name : fe.keys()) feet.push_back(parseFoot(fe, name, sc.robot, paths, feet));
@@ -199,9 +204,10 @@ std::vector<LimbDragSpec> parseLimbDrag(Section& top, const Scene& sc) {
     bool foot = false;
     for (const FootSpec& f : sc.feet) foot = foot || f.link == static_cast<int>(l);
     if (!foot && !seen[l])
-      top.fail("limb_drag", "has no [limb_drag." + model.links[l].name + "] segment: hydro.limb_drag = true needs one for "
-                            "every link that is neither the body nor a foot (start, axis, length, diameter, "
-                            "drag_coefficient, strips), or set hydro.limb_drag = false");
+      top.fail("limb_drag", "has no [limb_drag." + model.links[l].name +
+                                "] segment: hydro.limb_drag = true needs one for "
+                                "every link that is neither the body nor a foot (start, axis, length, diameter, "
+                                "drag_coefficient, strips), or set hydro.limb_drag = false");
   }
   return segments;
 }
@@ -234,7 +240,8 @@ std::vector<LinkBuoyancy> parseLinks(Section& top, const Scene& sc) {
     seen[static_cast<std::size_t>(l)] = true;
   }
   for (std::size_t l = 0; l < model.links.size(); ++l)
-    if (!seen[l]) li->failTable("has no entry for link '" + model.links[l].name + "' (give volume = 0 for a link that displaces no water)");
+    if (!seen[l])
+      li->failTable("has no entry for link '" + model.links[l].name + "' (give volume = 0 for a link that displaces no water)");
   li->finish();
   return buoyancy;
 }
@@ -250,7 +257,8 @@ void parseBallast(Section& top, Scene& sc) {
   b.mass_kg = ba->number("mass", Range::any());
   if (std::abs(b.mass_kg) > robot_kg)
     ba->fail("mass", "is " + numberText(b.mass_kg) + " kg, more than the whole robot's " + numberText(robot_kg) +
-                         " kg; expected |mass| <= " + numberText(robot_kg) + " kg (a weight, or a float's net buoyancy if negative)");
+                         " kg; expected |mass| <= " + numberText(robot_kg) +
+                         " kg (a weight, or a float's net buoyancy if negative)");
   b.position_B = ba->vec3("position");
   // Ballast is carried in or on the hull.
   if (const std::string why = outsideHullProblem(sc.robot, b.position_B); !why.empty()) ba->fail("position", why);

@@ -33,10 +33,14 @@ bool Range::contains(double v) const {
 std::string Range::describe() const {
   std::ostringstream s;
   const bool lo = std::isfinite(min), hi = std::isfinite(max);
-  if (lo && hi) s << "a number in " << (min_inclusive ? "[" : "(") << min << ", " << max << (max_inclusive ? "]" : ")");
-  else if (lo) s << "a number " << (min_inclusive ? ">= " : "> ") << min;
-  else if (hi) s << "a number " << (max_inclusive ? "<= " : "< ") << max;
-  else s << "a finite number";
+  if (lo && hi)
+    s << "a number in " << (min_inclusive ? "[" : "(") << min << ", " << max << (max_inclusive ? "]" : ")");
+  else if (lo)
+    s << "a number " << (min_inclusive ? ">= " : "> ") << min;
+  else if (hi)
+    s << "a number " << (max_inclusive ? "<= " : "< ") << max;
+  else
+    s << "a finite number";
   return s.str();
 }
 
@@ -119,9 +123,12 @@ std::string Section::typeName(const toml::node& n) {
 
 std::string Section::show(const toml::node& n) {
   std::ostringstream s;
-  if (n.is_string()) s << '"' << *n.value<std::string>() << '"';
-  else if (n.is_table()) s << "a table";
-  else n.visit([&](auto&& v) { s << v; });
+  if (n.is_string())
+    s << '"' << *n.value<std::string>() << '"';
+  else if (n.is_table())
+    s << "a table";
+  else
+    n.visit([&](auto&& v) { s << v; });
   return s.str();
 }
 
@@ -193,7 +200,8 @@ std::array<double, 3> Section::array3(const std::string& k, Range r) {
   const std::string expected = "an array of 3 numbers, each " + r.describe();
   if (!n) failMissing(k, expected);
   const toml::array* a = n->as_array();
-  if (!a || a->size() != 3) fail(k, "found " + typeName(*n) + (a ? " of " + std::to_string(a->size()) + " items" : "") + ", expected " + expected);
+  if (!a || a->size() != 3)
+    fail(k, "found " + typeName(*n) + (a ? " of " + std::to_string(a->size()) + " items" : "") + ", expected " + expected);
   std::array<double, 3> out{};
   for (std::size_t i = 0; i < 3; ++i) {
     const toml::node& e = *a->get(i);
@@ -228,14 +236,17 @@ Vec3 Section::vec3(const std::string& k, Range r) {
   return Vec3(a[0], a[1], a[2]);
 }
 
-Vec3 Section::vec3(const std::string& k, const Vec3& fallback, Range r) { return has(k) ? vec3(k, r) : (read_.insert(k), fallback); }
+Vec3 Section::vec3(const std::string& k, const Vec3& fallback, Range r) {
+  return has(k) ? vec3(k, r) : (read_.insert(k), fallback);
+}
 
 Vec6 Section::vec6(const std::string& k, Range r) {
   const toml::node* n = get(k);
   const std::string expected = "an array of 6 numbers, each " + r.describe();
   if (!n) failMissing(k, expected);
   const toml::array* a = n->as_array();
-  if (!a || a->size() != 6) fail(k, "found " + typeName(*n) + (a ? " of " + std::to_string(a->size()) + " items" : "") + ", expected " + expected);
+  if (!a || a->size() != 6)
+    fail(k, "found " + typeName(*n) + (a ? " of " + std::to_string(a->size()) + " items" : "") + ", expected " + expected);
   Vec6 out;
   for (std::size_t i = 0; i < 6; ++i) {
     const toml::node& e = *a->get(i);
@@ -246,7 +257,9 @@ Vec6 Section::vec6(const std::string& k, Range r) {
   return out;
 }
 
-Vec6 Section::vec6(const std::string& k, const Vec6& fallback, Range r) { return has(k) ? vec6(k, r) : (read_.insert(k), fallback); }
+Vec6 Section::vec6(const std::string& k, const Vec6& fallback, Range r) {
+  return has(k) ? vec6(k, r) : (read_.insert(k), fallback);
+}
 
 bool Section::isString(const std::string& k) const { return has(k) && table_->get(k)->is_string(); }
 bool Section::isTable(const std::string& k) const { return has(k) && table_->get(k)->is_table(); }

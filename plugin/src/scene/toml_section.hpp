@@ -20,7 +20,7 @@ namespace castor::scene::detail {
 /// Where values come from: the scene file, and the keys that --set replaced.
 struct Source {
   std::string file;
-  std::set<std::string> overridden;  // dotted keys
+  std::set<std::string> overridden;                        // dotted keys
   std::string overrideText(const std::string& key) const;  // "--set key=value" or ""
   std::vector<std::pair<std::string, std::string>> overrides;
   /// Filled as keys are read (Scene::key_origins).

@@ -16,7 +16,9 @@ ImuReading idealImuReading(const ImuMount& m, const BodyMotion& b, const Vec3& g
 
 namespace {
 // Distinct, well-separated seeds for each stream from one user seed (SplitMix64's own increment).
-std::uint64_t streamSeed(std::uint64_t seed, unsigned stream) { return seed * 0x2545F4914F6CDD1DULL + 0x9E3779B97F4A7C15ULL * (stream + 1); }
+std::uint64_t streamSeed(std::uint64_t seed, unsigned stream) {
+  return seed * 0x2545F4914F6CDD1DULL + 0x9E3779B97F4A7C15ULL * (stream + 1);
+}
 
 // True once t_s has reached sample index k at rate_hz; robust to the round-off of t = n dt.
 bool dueAt(double t_s, long k, double rate_hz) { return t_s * rate_hz >= static_cast<double>(k) - 1e-9; }

@@ -2,8 +2,8 @@
 
 namespace castor::sensors {
 
-BodyMotion motionOverStep(const Mat3& R_WB, const Vec3& v0_Bo_W, const Vec3& v1_Bo_W, const Vec3& omega0_W,
-                          const Vec3& omega1_W, double dt_s) {
+BodyMotion motionOverStep(const Mat3& R_WB, const Vec3& v0_Bo_W, const Vec3& v1_Bo_W, const Vec3& omega0_W, const Vec3& omega1_W,
+                          double dt_s) {
   BodyMotion m;
   m.R_WB = R_WB;
   m.a_Bo_W = (v1_Bo_W - v0_Bo_W) / dt_s;

@@ -31,7 +31,8 @@ BodyFrameDynamics::BodyFrameDynamics(const PostureDynamics& dyn) : dyn_(dyn) {
   const Mat6& M_A = dyn.addedMass_B();
   K_t_kg_ = Vec3::Constant(body.mass_kg) + M_A.diagonal().head<3>();
   I_rot_B_ = body.inertia_com_L + M_A.bottomRightCorner<3, 3>();
-  for (const ExternalLoads::Foot& f : loads.feet()) num_elements_ += static_cast<std::size_t>(std::max(1, f.geometry_L.blade_elements));
+  for (const ExternalLoads::Foot& f : loads.feet())
+    num_elements_ += static_cast<std::size_t>(std::max(1, f.geometry_L.blade_elements));
   for (const ExternalLoads::Limb& l : loads.limbs()) num_strips_ += static_cast<std::size_t>(std::max(1, l.segment_L.strips));
   num_foot_masses_ = loads.footMasses().size();
 }
@@ -69,8 +70,8 @@ Rates BodyFrameDynamics::evaluate(const LegInstant& terms, double t_s, const Bod
   for (std::size_t e = 0; e < num_elements_; ++e) {
     const FootElementTerms& el = elements[e];
     const Vec3 v_pt_B = feedback_ ? Vec3(v + w.cross(el.p_B) + el.u_B) : Vec3(el.u_B + Vec3(v_com_B.x(), 0.0, 0.0));
-    const hydro::PlateForce pf = hydro::plateForce(v_pt_B - v_c_B, el.n_B, el.area_m2, rho,
-                                                   loads.feet()[static_cast<std::size_t>(el.foot)].law);
+    const hydro::PlateForce pf =
+        hydro::plateForce(v_pt_B - v_c_B, el.n_B, el.area_m2, rho, loads.feet()[static_cast<std::size_t>(el.foot)].law);
     const Vec3 f = pf.drag_N + pf.lift_N;
     F += f;
     M += el.p_B.cross(f);
@@ -128,8 +129,7 @@ Rates BodyFrameDynamics::evaluate(const LegInstant& terms, double t_s, const Bod
     const Vec3 p = legs_mass_kg_ * v + w.cross(legs.mc_B) + legs.h_rel_B.head<3>();
     const Vec3 L = legs.mc_B.cross(v) + legs.J_B * w + legs.h_rel_B.tail<3>();
     F -= w.cross(legs.mc_dot_B) + legs.h_rel_dot_B.head<3>() + w.cross(p) - legs_mass_kg_ * wxv;
-    M -= legs.mc_dot_B.cross(v) + legs.J_dot_B * w + legs.h_rel_dot_B.tail<3>() + w.cross(L) + v.cross(p) -
-         legs.mc_B.cross(wxv);
+    M -= legs.mc_dot_B.cross(v) + legs.J_dot_B * w + legs.h_rel_dot_B.tail<3>() + w.cross(L) + v.cross(p) - legs.mc_B.cross(wxv);
   } else {
     F -= legs.h_rel_dot_B.head<3>();
     M -= legs.h_rel_dot_B.tail<3>();
@@ -145,8 +145,7 @@ Rates BodyFrameDynamics::evaluate(const LegInstant& terms, double t_s, const Bod
   } else {
     // Fossen 2011 eq. 2.28 (castor::eulerRatesFromBodyRates) with the sines and cosines above.
     const double tp = sp / cp;
-    rates.eta_dot << R_WB * v, w.x() + (sr * w.y() + cr * w.z()) * tp, cr * w.y() - sr * w.z(),
-        (sr * w.y() + cr * w.z()) / cp;
+    rates.eta_dot << R_WB * v, w.x() + (sr * w.y() + cr * w.z()) * tp, cr * w.y() - sr * w.z(), (sr * w.y() + cr * w.z()) / cp;
   }
   return rates;
 }

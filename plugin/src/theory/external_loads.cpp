@@ -45,8 +45,7 @@ ExternalLoads::ExternalLoads(const scene::Scene& sc, const scene::TheorySpec& sp
   if (sc.added_mass) added_mass_trans_kg_ = sc.body.added_mass.head<3>();
 }
 
-void ExternalLoads::limbLoads(double t_s, const std::vector<dynamics::LinkKinematics>& links,
-                              std::vector<Wrench>& ext_W) const {
+void ExternalLoads::limbLoads(double t_s, const std::vector<dynamics::LinkKinematics>& links, std::vector<Wrench>& ext_W) const {
   ext_W.assign(links.size(), Wrench{});
   const Vec3 v_c_W = current_.velocity_W(t_s);
   for (const Foot& f : feet_) {
@@ -126,7 +125,7 @@ ExternalLoads::BodyLoad ExternalLoads::bodyLoad(double t_s, const Mat3& R_WB, co
   }
   if (munk_moment_) {
     const Wrench munk = hydro::munkWrench_B(added_mass_trans_kg_, R_WB.transpose() * (v_com_W - current_.velocity_W(t_s)),
-                                           R_WB.transpose() * omega_W);
+                                            R_WB.transpose() * omega_W);
     body_B += munk;
   }
   body_B.force_N += tow_force_B_;

@@ -17,7 +17,8 @@ LegMotion::LegMotion(const PostureDynamics& dyn) : dyn_(dyn), ne_(dyn.model()) {
   qdd_.setZero(n);
   for (const ExternalLoads::Foot& f : dyn.loads().feet())
     num_elements_ += static_cast<std::size_t>(std::max(1, f.geometry_L.blade_elements));
-  for (const ExternalLoads::Limb& l : dyn.loads().limbs()) num_strips_ += static_cast<std::size_t>(std::max(1, l.segment_L.strips));
+  for (const ExternalLoads::Limb& l : dyn.loads().limbs())
+    num_strips_ += static_cast<std::size_t>(std::max(1, l.segment_L.strips));
   num_foot_masses_ = dyn.loads().footMasses().size();
   // The part of the mass matrix that does not move with the legs, body axes about O
   // (posture_dynamics.cpp builds the same in world axes).
@@ -33,8 +34,7 @@ LegMotion::LegMotion(const PostureDynamics& dyn) : dyn_(dyn), ne_(dyn.model()) {
   }
 }
 
-void LegMotion::compute(double t_s, LegTerms& out, FootElementTerms* elements, LimbStripTerms* strips,
-                        FootMassTerms* masses) {
+void LegMotion::compute(double t_s, LegTerms& out, FootElementTerms* elements, LimbStripTerms* strips, FootMassTerms* masses) {
   const robot::RobotModel& m = dyn_.model();
   const gait::Gait& gait = dyn_.gait();
   for (Eigen::Index j = 0; j < q_.size(); ++j) {

@@ -58,8 +58,8 @@ void PostureDynamics::jointTargets(double t_s) {
 
 Mat6 PostureDynamics::massMatrix_W(const Mat3& R_WB, const Eigen::VectorXd& q) const {
   return massMatrixFromComposite_W(R_WB, spec_.mass_matrix == scene::TheorySpec::MassMatrix::urdf
-                                ? robot::compositeRigidBodyMatrix(model_, q, Vec3::Zero())
-                                : Mat6::Zero());
+                                             ? robot::compositeRigidBodyMatrix(model_, q, Vec3::Zero())
+                                             : Mat6::Zero());
 }
 
 Mat6 PostureDynamics::massMatrix_W(const Mat3& R_WB, const Eigen::VectorXd& q, double t_s) const {

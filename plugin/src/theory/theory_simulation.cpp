@@ -112,8 +112,8 @@ std::string TheorySimulation::divergence() const {
     return msg.str();
   }
   if (x_.omega_B.norm() > scene_.limits.max_angular_speed_radps) {
-    msg << "the theory's body angular speed is " << x_.omega_B.norm() << " rad/s, above limits.max_angular_speed = "
-        << scene_.limits.max_angular_speed_radps << " rad/s";
+    msg << "the theory's body angular speed is " << x_.omega_B.norm()
+        << " rad/s, above limits.max_angular_speed = " << scene_.limits.max_angular_speed_radps << " rad/s";
     return msg.str();
   }
   return "";

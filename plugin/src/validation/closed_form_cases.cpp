@@ -71,8 +71,10 @@ std::vector<Row> freeDecay(const CaseContext& ctx, int axis) {
   h.added << 0.89, 1.59, 3.77, 0.0017, 0.0067, 0.0011;  // the shipped hull's (scenes/beaver.toml)
   const double a0_deg = 5.0, hcb = 0.03;
   h.centre_of_buoyancy_B = Vec3(0, 0, ctx.corrupt ? -hcb : hcb);
-  if (axis == 0) h.initial_rpy_deg = Vec3(a0_deg, 0, 0);
-  else h.initial_rpy_deg = Vec3(0, a0_deg, 0);
+  if (axis == 0)
+    h.initial_rpy_deg = Vec3(a0_deg, 0, 0);
+  else
+    h.initial_rpy_deg = Vec3(0, a0_deg, 0);
   const double I = h.inertia_kgm2[axis] + h.added[3 + axis];
   const double k = h.mass_kg * 9.81 * hcb;
   const double T = 2.0 * kPi * std::sqrt(I / k) * amplitudeFactor(a0_deg * kDeg);
@@ -103,8 +105,10 @@ std::vector<Row> logDecrement(const CaseContext& ctx, int axis) {
   h.damping_linear[3 + axis] = ctx.corrupt ? 2.0 * d : d;
   const double a0_deg = 3.0, hcb = 0.03;
   h.centre_of_buoyancy_B = Vec3(0, 0, hcb);
-  if (axis == 0) h.initial_rpy_deg = Vec3(a0_deg, 0, 0);
-  else h.initial_rpy_deg = Vec3(0, a0_deg, 0);
+  if (axis == 0)
+    h.initial_rpy_deg = Vec3(a0_deg, 0, 0);
+  else
+    h.initial_rpy_deg = Vec3(0, a0_deg, 0);
   const double I = h.inertia_kgm2[axis] + h.added[3 + axis];
   const double k = h.mass_kg * 9.81 * hcb;
   const double zeta = d / (2.0 * std::sqrt(k * I));
@@ -138,8 +142,9 @@ std::vector<Row> buoyancyTilt(const CaseContext& ctx) {
   h.duration_s = 25.0;
   const Recording rec = record(hullScene(h, ctx.work_dir));
   const double phi = std::atan2(r.y(), r.z()), theta = -std::asin(r.x() / r.norm());
-  const std::string src = "tan(roll) = y_b / h, sin(pitch) = -x_b / |r| for a centre of buoyancy r = (-8, 12, 30) mm "
-                          "from the centre of mass (body axes)";
+  const std::string src =
+      "tan(roll) = y_b / h, sin(pitch) = -x_b / |r| for a centre of buoyancy r = (-8, 12, 30) mm "
+      "from the centre of mass (body axes)";
   return {{"", "rest roll, deg", rec.s.back().euler.roll_rad / kDeg, phi / kDeg, 0.05, src},
           {"", "rest pitch, deg", rec.s.back().euler.pitch_rad / kDeg, theta / kDeg, 0.05, src}};
 }
@@ -175,8 +180,8 @@ std::vector<Row> towed(const CaseContext& ctx, double beta_deg, double yaw_deg) 
   const double w = Fz >= 0 ? positiveRoot(22.0, 1.0, Fz) : -positiveRoot(22.0, 1.0, -Fz);
   const Vec3& vb = rec.s.back().v_B;
   std::ostringstream src;
-  src << "11.2 u^2 + 0.2 u = F cos(beta), 12.5 v^2 + v = F sin(beta), 22 w^2 + w = 12.6 u^2 - 0.5 u; F = 2 N, beta = "
-      << beta_deg << " deg, initial yaw " << yaw_deg << " deg";
+  src << "11.2 u^2 + 0.2 u = F cos(beta), 12.5 v^2 + v = F sin(beta), 22 w^2 + w = 12.6 u^2 - 0.5 u; F = 2 N, beta = " << beta_deg
+      << " deg, initial yaw " << yaw_deg << " deg";
   std::vector<Row> rows{{"", "terminal u, m/s", vb.x(), u, 0.002, src.str()}};
   if (beta_deg != 0.0) rows.push_back({"", "terminal v, m/s", vb.y(), v, 0.002, src.str()});
   rows.push_back({"", "terminal w, m/s", vb.z(), w, 0.002, src.str()});
@@ -266,9 +271,10 @@ std::vector<Row> conservation(const CaseContext& ctx, bool driven) {
   // The shipped robot (11 links, 10 joints) with every fluid force and gravity off; free joints
   // start with the gait's velocities (no ramp), driven joints follow the gait.
   std::vector<scene::Override> o;
-  for (const char* s : {"hydro.feet=false", "hydro.body=false", "hydro.buoyancy=false", "hydro.added_mass=false",
-                        "hydro.limb_drag=false", "hydro.foot_added_mass=false", "hydro.munk_moment=false", "ballast.mass=0",
-                        "gait.ramp_cycles=0", "simulation.duration=2", "analysis.settle_time=0", "robot.initial_velocity=[0.1, 0.05, -0.02]"})
+  for (const char* s :
+       {"hydro.feet=false", "hydro.body=false", "hydro.buoyancy=false", "hydro.added_mass=false", "hydro.limb_drag=false",
+        "hydro.foot_added_mass=false", "hydro.munk_moment=false", "ballast.mass=0", "gait.ramp_cycles=0", "simulation.duration=2",
+        "analysis.settle_time=0", "robot.initial_velocity=[0.1, 0.05, -0.02]"})
     o.push_back(scene::parseOverride(s));
   o.push_back(scene::parseOverride(ctx.corrupt ? "simulation.gravity=[0, 0, -0.5]" : "simulation.gravity=[0, 0, 0]"));
   o.push_back(scene::parseOverride(driven ? "drive.enabled=true" : "drive.enabled=false"));
@@ -286,8 +292,8 @@ std::vector<Row> conservation(const CaseContext& ctx, bool driven) {
   std::vector<Row> rows{
       {"", "momentum drift norm(dP) / norm(P0), 2 s", (m1.momentum_W - m0.momentum_W).norm() / p_scale, 0.0, 2e-3,
        "no external force: momentum is constant"},
-      {"", "angular momentum drift norm(dL) / (m v 0.3 m), 2 s", (m1.angular_momentum_W - m0.angular_momentum_W).norm() / L_scale, 0.0, 2e-3,
-       "no external moment: angular momentum about the world origin is constant"},
+      {"", "angular momentum drift norm(dL) / (m v 0.3 m), 2 s", (m1.angular_momentum_W - m0.angular_momentum_W).norm() / L_scale,
+       0.0, 2e-3, "no external moment: angular momentum about the world origin is constant"},
   };
   if (!driven)
     rows.push_back({"", "kinetic energy drift abs(dE) / E0, 2 s", std::abs(m1.kinetic_J - m0.kinetic_J) / m0.kinetic_J, 0.0, 5e-3,
@@ -299,8 +305,10 @@ std::vector<Row> conservation(const CaseContext& ctx, bool driven) {
 
 std::vector<Case> closedFormCases() {
   return {
-      {"roll_decay", "limbless hull, damping off: roll period and no growth", true, [](const CaseContext& c) { return freeDecay(c, 0); }},
-      {"pitch_decay", "limbless hull, damping off: pitch period and no growth", true, [](const CaseContext& c) { return freeDecay(c, 1); }},
+      {"roll_decay", "limbless hull, damping off: roll period and no growth", true,
+       [](const CaseContext& c) { return freeDecay(c, 0); }},
+      {"pitch_decay", "limbless hull, damping off: pitch period and no growth", true,
+       [](const CaseContext& c) { return freeDecay(c, 1); }},
       {"roll_decrement", "limbless hull, linear roll damping: logarithmic decrement", true,
        [](const CaseContext& c) { return logDecrement(c, 0); }},
       {"pitch_decrement", "limbless hull, linear pitch damping: logarithmic decrement", true,

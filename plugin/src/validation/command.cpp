@@ -22,8 +22,9 @@ int validateCommand(const ValidateOptions& o, std::ostream& out, std::ostream& e
   }
   for (const char* need : {"scenes/beaver.toml", "data/validation/flat_plate_normal_force.csv"})
     if (!fs::is_regular_file(fs::path(o.root) / need))
-      throw InputError("--root", o.root, std::string("is not the castor repository: ") + need +
-                                             " is missing (run from the repository or pass --root)");
+      throw InputError(
+          "--root", o.root,
+          std::string("is not the castor repository: ") + need + " is missing (run from the repository or pass --root)");
   fs::create_directories(o.out_dir);
   if (o.sensitivity) {
     std::vector<scene::Scene> scenes;

@@ -41,8 +41,8 @@ scene::Scene hullScene(const HullSpec& h, const std::string& dir) {
   urdf << std::setprecision(17);
   urdf << "<?xml version=\"1.0\"?>\n<robot name=\"hull\">\n  <link name=\"hull\">\n    <inertial>\n"
        << "      <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n      <mass value=\"" << h.mass_kg << "\"/>\n"
-       << "      <inertia ixx=\"" << h.inertia_kgm2.x() << "\" iyy=\"" << h.inertia_kgm2.y() << "\" izz=\""
-       << h.inertia_kgm2.z() << "\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>\n    </inertial>\n"
+       << "      <inertia ixx=\"" << h.inertia_kgm2.x() << "\" iyy=\"" << h.inertia_kgm2.y() << "\" izz=\"" << h.inertia_kgm2.z()
+       << "\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>\n    </inertial>\n"
        << "    <visual><geometry><box size=\"0.28 0.2 0.126\"/></geometry></visual>\n  </link>\n</robot>\n";
   writeFile(fs::path(dir) / "hull.urdf", urdf.str());
 

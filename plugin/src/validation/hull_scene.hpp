@@ -13,16 +13,16 @@
 namespace castor::validation {
 
 struct HullSpec {
-  double mass_kg = 3.28;                            // the robot's body (physics.md 4.3)
+  double mass_kg = 3.28;  // the robot's body (physics.md 4.3)
   // Principal inertia of a uniform 280 x 200 x 126 mm box of that mass, m (b^2 + c^2) / 12 etc.
   Vec3 inertia_kgm2 = Vec3(3.28 / 12 * (0.2 * 0.2 + 0.126 * 0.126), 3.28 / 12 * (0.28 * 0.28 + 0.126 * 0.126),
                            3.28 / 12 * (0.28 * 0.28 + 0.2 * 0.2));
   double density_kgm3 = 1000.0;
   Vec3 gravity_W = Vec3(0, 0, -9.81);
   bool buoyancy = true;
-  double volume_m3 = 3.28e-3;                       // neutral by default
-  Vec3 centre_of_buoyancy_B = Vec3(0, 0, 0.03);     // body frame, from the centre of mass
-  bool body_forces = false;                         // CFD fit and hull damping
+  double volume_m3 = 3.28e-3;                    // neutral by default
+  Vec3 centre_of_buoyancy_B = Vec3(0, 0, 0.03);  // body frame, from the centre of mass
+  bool body_forces = false;                      // CFD fit and hull damping
   std::array<double, 3> cfd_x{0, 0, 0}, cfd_y{0, 0, 0}, cfd_z{0, 0, 0};
   Vec6 damping_linear = Vec6::Zero();
   Vec6 damping_quadratic = Vec6::Zero();
@@ -32,7 +32,7 @@ struct HullSpec {
   Vec3 initial_rpy_deg = Vec3::Zero();
   Vec3 initial_velocity_W = Vec3::Zero();
   Vec3 current_W = Vec3::Zero();
-  Vec3 gust_amplitude_W = Vec3::Zero();             // sinusoidal part of the current
+  Vec3 gust_amplitude_W = Vec3::Zero();  // sinusoidal part of the current
   double gust_frequency_hz = 1.0;
   double duration_s = 10.0;
   double dt_s = 1e-3;

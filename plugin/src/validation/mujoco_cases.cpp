@@ -63,9 +63,9 @@ struct MjHull {
     std::filesystem::create_directories(dir);
     const std::string path = (std::filesystem::path(dir) / "hull_mujoco.xml").string();
     std::ostringstream x;
-    x << std::setprecision(17) << "<mujoco model=\"hull\">\n  <option timestep=\"" << h.dt_s << "\" gravity=\""
-      << h.gravity_W.x() << " " << h.gravity_W.y() << " " << h.gravity_W.z() << "\" density=\"" << kRho
-      << "\" viscosity=\"" << kMu << "\" integrator=\"Euler\">\n    <flag contact=\"disable\"/>\n  </option>\n"
+    x << std::setprecision(17) << "<mujoco model=\"hull\">\n  <option timestep=\"" << h.dt_s << "\" gravity=\"" << h.gravity_W.x()
+      << " " << h.gravity_W.y() << " " << h.gravity_W.z() << "\" density=\"" << kRho << "\" viscosity=\"" << kMu
+      << "\" integrator=\"Euler\">\n    <flag contact=\"disable\"/>\n  </option>\n"
       << "  <worldbody>\n    <body name=\"hull\">\n      <freejoint/>\n      <inertial pos=\"0 0 0\" mass=\"" << h.mass_kg
       << "\" diaginertia=\"" << h.inertia_kgm2.x() << " " << h.inertia_kgm2.y() << " " << h.inertia_kgm2.z()
       << "\"/>\n    </body>\n  </worldbody>\n</mujoco>\n";
@@ -183,8 +183,9 @@ std::vector<Row> mujocoBuoyancy(const CaseContext& ctx) {
   }
   const io::PostureSample s = sim.posture(nullptr);
   const double deg = 180.0 / kPi;
-  const std::string src = "MuJoCo 2.2 free body, inertia-box fluid model, castor's buoyancy mirrored as a force at the "
-                          "centre of buoyancy (-6, 10, 30) mm; released from roll -10, pitch 8 deg";
+  const std::string src =
+      "MuJoCo 2.2 free body, inertia-box fluid model, castor's buoyancy mirrored as a force at the "
+      "centre of buoyancy (-6, 10, 30) mm; released from roll -10, pitch 8 deg";
   return {{"", "roll at t = 1 s, deg", roll_castor_1 * deg, roll_mujoco_1 * deg, 0.1, src},
           {"", "rest roll, deg", s.euler.roll_rad * deg, mj.roll() * deg, 0.05, src},
           {"", "rest pitch, deg", s.euler.pitch_rad * deg, mj.pitch() * deg, 0.05, src}};
@@ -194,8 +195,7 @@ std::vector<Row> mujocoBuoyancy(const CaseContext& ctx) {
 
 std::vector<Case> mujocoCases() {
   return {{"mujoco_tow", "MuJoCo's inertia-box fluid model vs castor's hull damping: towed and released", true, mujocoTow},
-          {"mujoco_buoyancy", "MuJoCo free body with castor's buoyancy mirrored: decay and rest attitude", true,
-           mujocoBuoyancy}};
+          {"mujoco_buoyancy", "MuJoCo free body with castor's buoyancy mirrored: decay and rest attitude", true, mujocoBuoyancy}};
 }
 
 #else

@@ -149,7 +149,8 @@ std::string sensitivityMarkdown(const SensitivityResult& r) {
         "fidelity; in brackets the reference, for the "
      << r.confirmed.size() << " inputs that move the dominant swing most. Change of the dominant swing in %.\n\n| input | x |";
   for (std::size_t s = 0; s < r.scenes.size(); ++s)
-    for (int a = 0; a < 3; ++a) md << " " << r.scenes[s] << " " << kAxis[a] << (a == r.dominant_axis[s] ? " (dominant)" : "") << " |";
+    for (int a = 0; a < 3; ++a)
+      md << " " << r.scenes[s] << " " << kAxis[a] << (a == r.dominant_axis[s] ? " (dominant)" : "") << " |";
   md << "\n|---|---:|";
   for (std::size_t i = 0; i < 3 * r.scenes.size(); ++i) md << "---:|";
   md << "\n| shipped | 1 |";

@@ -32,8 +32,8 @@ const std::vector<Case>& allCases() {
   return cases;
 }
 
-Report runCases(const std::vector<std::string>& only, const std::string& work_root, const std::string& source_dir,
-                bool corrupt, const std::function<void(const std::string&)>& progress) {
+Report runCases(const std::vector<std::string>& only, const std::string& work_root, const std::string& source_dir, bool corrupt,
+                const std::function<void(const std::string&)>& progress) {
   const std::vector<Case>& cases = allCases();
   for (const std::string& name : only) {
     bool known = false;
@@ -105,8 +105,14 @@ std::string jsonReport(const Report& report) {
   j["all_pass"] = report.allPass();
   j["rows"] = nlohmann::json::array();
   for (const Row& r : report.rows)
-    j["rows"].push_back({{"case", r.case_name}, {"quantity", r.quantity}, {"castor", r.castor}, {"reference", r.reference},
-                         {"error", r.error()}, {"tolerance", r.tolerance}, {"pass", r.pass()}, {"source", r.source}});
+    j["rows"].push_back({{"case", r.case_name},
+                         {"quantity", r.quantity},
+                         {"castor", r.castor},
+                         {"reference", r.reference},
+                         {"error", r.error()},
+                         {"tolerance", r.tolerance},
+                         {"pass", r.pass()},
+                         {"source", r.source}});
   j["errors"] = report.errors;
   return j.dump(2) + "\n";
 }

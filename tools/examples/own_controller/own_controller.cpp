@@ -117,7 +117,8 @@ double finalHeadingDeg(const std::string& run_dir, double t_from_s) {
 int main(int argc, char** argv) {
   try {
     if (argc < 2) {
-      std::fprintf(stderr, "usage: own_controller SCENE [--out DIR] [--turn-deg D] [--turn-at T] [--cadence K] [--set key=value]...\n");
+      std::fprintf(stderr,
+                   "usage: own_controller SCENE [--out DIR] [--turn-deg D] [--turn-at T] [--cadence K] [--set key=value]...\n");
       return 2;
     }
     TurnPlan plan;
@@ -127,12 +128,18 @@ int main(int argc, char** argv) {
       const std::string a = argv[i];
       if (i + 1 >= argc) throw castor::InputError("command line", a, "expected a value after it");
       const char* v = argv[++i];
-      if (a == "--out") out = v;
-      else if (a == "--turn-deg") plan.heading_rad = number("--turn-deg", v) * kPi / 180.0;
-      else if (a == "--turn-at") plan.turn_at_s = number("--turn-at", v);
-      else if (a == "--cadence") plan.cadence_per_rad = number("--cadence", v);
-      else if (a == "--set") sets.push_back(castor::scene::parseOverride(v));
-      else throw castor::InputError("command line", a, "expected --out, --turn-deg, --turn-at, --cadence or --set");
+      if (a == "--out")
+        out = v;
+      else if (a == "--turn-deg")
+        plan.heading_rad = number("--turn-deg", v) * kPi / 180.0;
+      else if (a == "--turn-at")
+        plan.turn_at_s = number("--turn-at", v);
+      else if (a == "--cadence")
+        plan.cadence_per_rad = number("--cadence", v);
+      else if (a == "--set")
+        sets.push_back(castor::scene::parseOverride(v));
+      else
+        throw castor::InputError("command line", a, "expected --out, --turn-deg, --turn-at, --cadence or --set");
     }
     const castor::scene::Scene scene = castor::scene::loadScene(argv[1], sets);
     castor::reference::checkStepStability(scene);  // as castor run does: refuse a step the drive or hull cannot take

@@ -55,8 +55,10 @@ int main(int argc, char** argv) {
     const castor::Vec3 still = swim(argv[1], {"gait.type=none", "ballast.mass=0"}, 5.0);
     std::printf("still water, legs held, 5 s: |v| = %.2e m/s (at rest within 1 mm/s)\n", still.norm());
 
-    const castor::Vec3 towed = swim(argv[1], {"gait.type=none", "ballast.mass=0", "hydro.feet=false", "hydro.limb_drag=false",
-                                                  "hydro.munk_moment=false", "body.tow_force=[0.5, 0, 0]"}, 20.0);
+    const castor::Vec3 towed = swim(argv[1],
+                                    {"gait.type=none", "ballast.mass=0", "hydro.feet=false", "hydro.limb_drag=false",
+                                     "hydro.munk_moment=false", "body.tow_force=[0.5, 0, 0]"},
+                                    20.0);
     // The CFD fit's terminal speed at 0.5 N: 11.2 u^2 + 0.2 u = 0.5.
     const double u_fit = (-0.2 + std::sqrt(0.04 + 4 * 11.2 * 0.5)) / (2 * 11.2);
     std::printf("towed at 0.5 N for 20 s: u = %.4f m/s (the CFD fit predicts %.4f m/s)\n", towed.x(), u_fit);

@@ -35,8 +35,8 @@ using AngleErrors = std::array<ErrorAccumulator, 3>;
 
 struct ComparisonResult {
   double settle_s = 0.0;
-  AngleErrors after_settle, whole_run;        // rad
-  std::vector<std::string> joint_names;       // for the torque errors
+  AngleErrors after_settle, whole_run;                                  // rad
+  std::vector<std::string> joint_names;                                 // for the torque errors
   std::vector<ErrorAccumulator> torque_after_settle, torque_whole_run;  // N m, per joint
 };
 

@@ -22,8 +22,8 @@
 namespace castor::app {
 
 struct RenderRunOptions {
-  std::string out_path;               // the video; "" = <run_dir>/video.mp4. Stills go next to it.
-  int width = 960;                    // 960x540 renders a 40 s run at 30 fps in about 10 s of CPU here
+  std::string out_path;  // the video; "" = <run_dir>/video.mp4. Stills go next to it.
+  int width = 960;       // 960x540 renders a 40 s run at 30 fps in about 10 s of CPU here
   int height = 540;
   int fps = 30;
   render::CameraMode camera = render::CameraMode::follow;
@@ -31,11 +31,11 @@ struct RenderRunOptions {
   std::vector<double> still_times_s;  // a PNG per time, <out stem>_t<T>s.png
   bool video = true;                  // false: stills only
   bool hud = true;
-  bool foot_forces = true;            // arrows, when reference.csv has the force columns
+  bool foot_forces = true;  // arrows, when reference.csv has the force columns
   int msaa_samples = 0;
   int crf = 20;
   render::GlBackend gl = render::GlBackend::automatic;
-  bool progress = true;               // on a terminal only
+  bool progress = true;                     // on a terminal only
   const std::atomic<bool>* stop = nullptr;  // set asynchronously to stop; the partial video is removed
   /// The caller holds the run folder's lock and records the files itself (castor run --video,
   /// rendering its staged run). Otherwise renderRun locks the run folder (exclusive when the
@@ -56,13 +56,13 @@ struct RenderStageTimes {
 };
 
 struct RenderRunResult {
-  std::string video_path;               // "" if no video or interrupted
+  std::string video_path;  // "" if no video or interrupted
   std::vector<std::string> still_paths;
-  std::size_t frames = 0;               // video frames written
+  std::size_t frames = 0;  // video frames written
   double wall_s = 0.0;
   bool interrupted = false;
-  std::string gl_description;           // the OpenGL backend and driver used, Renderer::glDescription()
-  RenderStageTimes stages;              // of the video
+  std::string gl_description;  // the OpenGL backend and driver used, Renderer::glDescription()
+  RenderStageTimes stages;     // of the video
 };
 
 /// Throws castor::InputError (the command line exits 2) for a missing or empty run folder, one

@@ -31,14 +31,14 @@ using ControllerFactory = std::function<std::unique_ptr<control::Controller>(con
 
 struct RunOptions {
   std::string out_dir = "out";
-  bool progress = true;                       // on a terminal only
-  const std::atomic<bool>* stop = nullptr;    // set asynchronously (SIGINT/SIGTERM) to stop cleanly
-  bool theory = true;                         // run the theory alongside and compare (--no-theory: off)
+  bool progress = true;                     // on a terminal only
+  const std::atomic<bool>* stop = nullptr;  // set asynchronously (SIGINT/SIGTERM) to stop cleanly
+  bool theory = true;                       // run the theory alongside and compare (--no-theory: off)
   /// A run already staged by the caller (who adds files, the video, before it publishes):
   /// out_dir is then ignored and nothing is published. nullptr: runScene locks out_dir, stages
   /// and publishes itself.
   io::StagedRun* staged = nullptr;
-  bool reference = true;                      // false: the theory alone, no reference.csv (--no-reference)
+  bool reference = true;  // false: the theory alone, no reference.csv (--no-reference)
   /// Required when the scene's control.type is "external", refused otherwise.
   ControllerFactory controller;
 };
@@ -47,7 +47,7 @@ enum class RunStatus { completed, diverged, interrupted };
 
 struct RunResult {
   RunStatus status = RunStatus::completed;
-  std::string message;      // why it stopped early
+  std::string message;  // why it stopped early
   double simulated_s = 0.0;
   std::string summary_path;
   std::string comparison_table;  // empty without the theory

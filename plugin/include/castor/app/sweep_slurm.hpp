@@ -15,11 +15,11 @@
 namespace castor::app {
 
 struct SlurmOptions {
-  std::string castor_exe;  // absolute
-  std::string spec_path;   // absolute
-  std::string out_dir;     // absolute, shared by the nodes
-  std::size_t shards = 0;  // 0: one shard per 100 runs
-  std::size_t max_running = 0;  // 0: no limit (the array's %M)
+  std::string castor_exe;                // absolute
+  std::string spec_path;                 // absolute
+  std::string out_dir;                   // absolute, shared by the nodes
+  std::size_t shards = 0;                // 0: one shard per 100 runs
+  std::size_t max_running = 0;           // 0: no limit (the array's %M)
   std::vector<std::string> sbatch_args;  // passed to both sbatch calls, e.g. --partition=short
 };
 

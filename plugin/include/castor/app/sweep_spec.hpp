@@ -50,10 +50,10 @@ struct SweepSpec {
 };
 
 struct SweepRun {
-  std::string id;                                          // 12 hex digits
-  std::vector<std::pair<std::string, std::string>> sets;   // key, value text; sorted by key
-  std::vector<std::string> parameter_values;               // one per parameter (grid, then sample)
-  std::string setList() const;                             // "--set k=v --set ..." (shell-quoted)
+  std::string id;                                         // 12 hex digits
+  std::vector<std::pair<std::string, std::string>> sets;  // key, value text; sorted by key
+  std::vector<std::string> parameter_values;              // one per parameter (grid, then sample)
+  std::string setList() const;                            // "--set k=v --set ..." (shell-quoted)
 };
 
 /// Reads and checks the sweep file (not the scene: validateRuns does that). InputError on error.

@@ -28,10 +28,10 @@ class TrimFailure : public std::runtime_error {
 };
 
 struct TrimOptions {
-  double max_mass_fraction = 0.25;       // |m| <= this times the robot's mass: more is a redesign, not trim
-  double theory_tolerance_mps = 0.001;   // the search's target, |mean vertical speed|
-  double theory_tolerance_deg = 0.05;    // and |mean pitch|
-  double reference_tolerance_mps = 0.01; // what the reference must confirm
+  double max_mass_fraction = 0.25;        // |m| <= this times the robot's mass: more is a redesign, not trim
+  double theory_tolerance_mps = 0.001;    // the search's target, |mean vertical speed|
+  double theory_tolerance_deg = 0.05;     // and |mean pitch|
+  double reference_tolerance_mps = 0.01;  // what the reference must confirm
   double reference_tolerance_deg = 1.0;
   int max_iterations = 15;
   int max_reference_corrections = 3;
@@ -47,11 +47,11 @@ struct TrimEvaluation {
 };
 
 struct TrimResult {
-  scene::Ballast ballast;                    // rounded as printed: 0.1 g, 0.01 mm
-  std::vector<TrimEvaluation> iterations;    // the Newton iterates (theory), then reference runs
-  TrimEvaluation theory;                     // at the result
-  TrimEvaluation reference;                  // at the result
-  int simulations = 0;                       // theory and reference runs in all
+  scene::Ballast ballast;                  // rounded as printed: 0.1 g, 0.01 mm
+  std::vector<TrimEvaluation> iterations;  // the Newton iterates (theory), then reference runs
+  TrimEvaluation theory;                   // at the result
+  TrimEvaluation reference;                // at the result
+  int simulations = 0;                     // theory and reference runs in all
 };
 
 /// Mean vertical speed and mean pitch of `scene` with ballast `b`, from the theory or the reference.
@@ -63,8 +63,7 @@ TrimResult trimScene(const scene::Scene& scene, const TrimOptions& options);
 /// A scene file that extends `input_path` with the result's [ballast] (and the --set overrides,
 /// as dotted keys), paths relative to `out_path`'s folder, headed by the command that made it.
 std::string trimmedSceneText(const std::string& input_path, const std::string& out_path,
-                             const std::vector<scene::Override>& overrides, const TrimResult& result,
-                             const std::string& command);
+                             const std::vector<scene::Override>& overrides, const TrimResult& result, const std::string& command);
 
 /// The [ballast] keys to add, with comments.
 std::string ballastToml(const TrimResult& result, const std::string& command);

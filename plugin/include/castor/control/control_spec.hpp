@@ -22,11 +22,11 @@ struct PidGains {
 struct ControlSpec {
   ControllerType type = ControllerType::none;
   double rate_hz = 100.0;
-  bool ideal_sensors = false;       // true: the controller reads the true state, not the sensors
-  bool cycle_average = true;        // act on the average over the last gait period
+  bool ideal_sensors = false;          // true: the controller reads the true state, not the sensors
+  bool cycle_average = true;           // act on the average over the last gait period
   double tilt_time_constant_s = 30.0;  // the attitude estimate's pull towards the accelerometer's tilt
-  double setpoint = 0.0;            // heading or pitch (rad) or depth (m)
-  bool setpoint_given = false;      // false: hold the value measured at the first control tick
+  double setpoint = 0.0;               // heading or pitch (rad) or depth (m)
+  bool setpoint_given = false;         // false: hold the value measured at the first control tick
   PidGains pid;
   ModulationLimits limits;
   bool enabled() const { return type != ControllerType::none; }

@@ -16,7 +16,7 @@ struct SensorReadings {
   double t_s = 0.0;
   std::optional<Vec3> gyro_radps_B;           // IMU body rates, turned into body axes
   std::optional<Vec3> specific_force_mps2_B;  // IMU specific force, body axes
-  std::optional<double> depth_m;            // depth sensor, positive down from the surface
+  std::optional<double> depth_m;              // depth sensor, positive down from the surface
   /// Only with ideal_sensors: the true attitude (roll, pitch, yaw), rad.
   std::optional<Vec3> rpy_rad;
 };

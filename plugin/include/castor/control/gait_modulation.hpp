@@ -55,9 +55,9 @@ struct ModulationState {
   std::array<Channel, kLegs> amplitude_scale{Channel{1.0}, Channel{1.0}};
   std::array<Channel, kLegs> hip_bias_rad{};
   Channel phase_offset_rad{};
-  Channel frequency_hz{};       // filtered frequency (v > 0)
-  Channel extra_phase_rad{};    // integral of 2 pi (f - f0): v, 2 pi (f - f0), 2 pi f'
-  double t0_s = 0.0;            // time the state refers to
+  Channel frequency_hz{};     // filtered frequency (v > 0)
+  Channel extra_phase_rad{};  // integral of 2 pi (f - f0): v, 2 pi (f - f0), 2 pi f'
+  double t0_s = 0.0;          // time the state refers to
 
   /// The state tau seconds after t0 (second-order extrapolation of every channel).
   ModulationState at(double tau_s) const;
@@ -125,8 +125,7 @@ class ModulationSource : public gait::ShiftSource {
 /// state it equals gait.joint(j, t) to round-off; callers wanting bits use Gait itself then.
 ///   phi = 2 pi f0 t + leg phase - lag + extra phase (+ phase offset for leg 1)
 ///   q   = offset + [hip] bias_k + A r(t) a_k(t) w(psi(phi))
-gait::JointTarget modulatedJoint(const gait::Gait& gait, std::size_t j, double t_s, const ModulationState& m,
-                                 bool is_hip);
+gait::JointTarget modulatedJoint(const gait::Gait& gait, std::size_t j, double t_s, const ModulationState& m, bool is_hip);
 /// Leg k's web extension under the modulation's phase.
 double modulatedWebExtension(const gait::Gait& gait, int leg, double t_s, const ModulationState& m);
 

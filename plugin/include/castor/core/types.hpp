@@ -37,10 +37,10 @@ struct Wrench {
 /// Pose and velocity of a rigid body's reference point, everything in world coordinates.
 /// The reference point is the origin of the frame in which the body's geometry is given.
 struct RigidState {
-  Vec3 p_W = Vec3::Zero();          // position of the reference point, m
-  Mat3 R_WL = Mat3::Identity();     // orientation of the body frame L in world
-  Vec3 v_W = Vec3::Zero();          // velocity of the reference point, m/s
-  Vec3 omega_W = Vec3::Zero();      // angular velocity, rad/s
+  Vec3 p_W = Vec3::Zero();       // position of the reference point, m
+  Mat3 R_WL = Mat3::Identity();  // orientation of the body frame L in world
+  Vec3 v_W = Vec3::Zero();       // velocity of the reference point, m/s
+  Vec3 omega_W = Vec3::Zero();   // angular velocity, rad/s
 };
 
 }  // namespace castor

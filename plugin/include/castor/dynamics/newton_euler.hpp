@@ -22,10 +22,10 @@ namespace castor::dynamics {
 /// Motion of the root link frame, world coordinates.
 struct BaseMotion {
   robot::Pose T_W_root = robot::Pose::Identity();
-  Vec3 v_W = Vec3::Zero();       // velocity of the root frame origin, m/s
-  Vec3 omega_W = Vec3::Zero();   // rad/s
-  Vec3 a_W = Vec3::Zero();       // acceleration of the root frame origin, m/s^2
-  Vec3 alpha_W = Vec3::Zero();   // rad/s^2
+  Vec3 v_W = Vec3::Zero();      // velocity of the root frame origin, m/s
+  Vec3 omega_W = Vec3::Zero();  // rad/s
+  Vec3 a_W = Vec3::Zero();      // acceleration of the root frame origin, m/s^2
+  Vec3 alpha_W = Vec3::Zero();  // rad/s^2
 };
 
 /// Per-link kinematics from the outward pass, world coordinates, at each link's centre of mass.
@@ -42,16 +42,16 @@ struct LinkKinematics {
 /// compute from q and qd. World coordinates.
 struct LinkMotion {
   Mat3 R_WL = Mat3::Identity();  // link frame orientation
-  Vec3 p_com_W = Vec3::Zero();    // centre of mass, m
-  Vec3 v_com_W = Vec3::Zero();    // centre-of-mass velocity, m/s
-  Vec3 omega_W = Vec3::Zero();    // rad/s
+  Vec3 p_com_W = Vec3::Zero();   // centre of mass, m
+  Vec3 v_com_W = Vec3::Zero();   // centre-of-mass velocity, m/s
+  Vec3 omega_W = Vec3::Zero();   // rad/s
 };
 
 struct JointWrench {
-  Vec3 force_W = Vec3::Zero();    // exerted by the parent link on the child, N
-  Vec3 moment_W = Vec3::Zero();   // about the joint origin, N m
-  Vec3 origin_W = Vec3::Zero();   // joint origin position
-  double torque_Nm = 0.0;         // component along the joint axis: the actuator torque
+  Vec3 force_W = Vec3::Zero();   // exerted by the parent link on the child, N
+  Vec3 moment_W = Vec3::Zero();  // about the joint origin, N m
+  Vec3 origin_W = Vec3::Zero();  // joint origin position
+  double torque_Nm = 0.0;        // component along the joint axis: the actuator torque
 };
 
 class NewtonEuler {
@@ -59,13 +59,12 @@ class NewtonEuler {
   explicit NewtonEuler(const robot::RobotModel& model);
 
   /// Outward pass only: link poses, velocities and accelerations.
-  void kinematics(const BaseMotion& base, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                  const Eigen::VectorXd& qdd);
+  void kinematics(const BaseMotion& base, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd);
 
   /// Full inverse dynamics. ext_W[i]: external force on link i at its centre of mass and moment
   /// about it (fluid forces, buoyancy, ...), world frame; gravity_W acts on every link's mass.
-  void inverseDynamics(const BaseMotion& base, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                       const Eigen::VectorXd& qdd, const std::vector<Wrench>& ext_W, const Vec3& gravity_W);
+  void inverseDynamics(const BaseMotion& base, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                       const std::vector<Wrench>& ext_W, const Vec3& gravity_W);
 
   /// The same inverse dynamics with every link's pose and velocity given (one LinkMotion per
   /// link, consistent with qd) instead of computed from q: only the accelerations are propagated
@@ -73,8 +72,7 @@ class NewtonEuler {
   /// simulator has the link states at hand (the joint drive), this skips a joint transform (a
   /// sine and a cosine) and a pose product per joint.
   void inverseDynamics(const std::vector<LinkMotion>& motion, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
-                       const Vec3& a_root_W, const Vec3& alpha_root_W, const std::vector<Wrench>& ext_W,
-                       const Vec3& gravity_W);
+                       const Vec3& a_root_W, const Vec3& alpha_root_W, const std::vector<Wrench>& ext_W, const Vec3& gravity_W);
 
   /// The outward half of the LinkMotion inverse dynamics above: every link's acceleration from
   /// the root's origin accelerating at a_root_W, alpha_root_W, into links(); no wrenches.

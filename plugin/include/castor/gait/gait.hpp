@@ -35,11 +35,11 @@ struct JointMotion {
 struct GaitParams {
   GaitType type = GaitType::alternate;
   double frequency_hz = 1.0;
-  double power_stroke_fraction = 0.5;   // d, fraction of the cycle spent in the power stroke
-  double ramp_cycles = 1.0;             // start-up ramp length, cycles (0: none)
-  double leg_phase_offset_rad = 0.0;    // used when type == phase_offset
-  double web_switch_fraction = 0.05;    // width of each web extend/contract switch, fraction of cycle
-  double web_phase_lag_rad = 0.0;       // web schedule lag behind the leg's phase
+  double power_stroke_fraction = 0.5;  // d, fraction of the cycle spent in the power stroke
+  double ramp_cycles = 1.0;            // start-up ramp length, cycles (0: none)
+  double leg_phase_offset_rad = 0.0;   // used when type == phase_offset
+  double web_switch_fraction = 0.05;   // width of each web extend/contract switch, fraction of cycle
+  double web_phase_lag_rad = 0.0;      // web schedule lag behind the leg's phase
 };
 
 struct JointTarget {
@@ -51,9 +51,9 @@ struct JointTarget {
 /// A time-varying change of one joint's motion (control/gait_modulation.hpp builds it): each
 /// quantity with its first two time derivatives, so the changed target stays C2.
 struct JointShift {
-  double scale = 1.0, scale_d = 0.0, scale_dd = 0.0;        // multiplies the amplitude
-  double bias_rad = 0.0, bias_d = 0.0, bias_dd = 0.0;       // added to the offset
-  double phase_rad = 0.0, phase_d = 0.0, phase_dd = 0.0;    // added to the joint's cycle phase
+  double scale = 1.0, scale_d = 0.0, scale_dd = 0.0;      // multiplies the amplitude
+  double bias_rad = 0.0, bias_d = 0.0, bias_dd = 0.0;     // added to the offset
+  double phase_rad = 0.0, phase_d = 0.0, phase_dd = 0.0;  // added to the joint's cycle phase
 };
 
 /// Where a modulated gait gets its shifts from (a controller's smoothed modulation,

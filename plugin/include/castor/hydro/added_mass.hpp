@@ -12,9 +12,9 @@
 namespace castor::hydro {
 
 struct AddedMassSplit {
-  double folded_mass_kg = 0.0;           // added to the link's mass
-  Vec3 folded_inertia_kgm2 = Vec3::Zero(); // added to the link's principal inertia (body axes)
-  Vec3 residual_mass_kg = Vec3::Zero();  // per body axis, applied explicitly
+  double folded_mass_kg = 0.0;              // added to the link's mass
+  Vec3 folded_inertia_kgm2 = Vec3::Zero();  // added to the link's principal inertia (body axes)
+  Vec3 residual_mass_kg = Vec3::Zero();     // per body axis, applied explicitly
 };
 
 /// added_mass: [m_x m_y m_z (kg) I_x I_y I_z (kg m^2)], all >= 0.
@@ -27,7 +27,6 @@ Vec3 residualAddedMassForce_B(const AddedMassSplit& split, const Vec3& a_body_B)
 
 /// Force of an accelerating uniform current on a body of displaced volume V (Froude-Krylov plus
 /// added mass): (rho V I + M_A,trans) a_current, body frame. Zero for a steady current.
-Vec3 fluidAccelerationForce_B(double rho_kgm3, double volume_m3, const Vec3& added_mass_trans_kg,
-                              const Vec3& a_current_B);
+Vec3 fluidAccelerationForce_B(double rho_kgm3, double volume_m3, const Vec3& added_mass_trans_kg, const Vec3& a_current_B);
 
 }  // namespace castor::hydro

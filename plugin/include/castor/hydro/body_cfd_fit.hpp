@@ -13,10 +13,10 @@
 namespace castor::hydro {
 
 struct CfdFit {
-  std::array<double, 3> x{0.0, 0.2, 11.2};   // [c0 N, c1 N/(m/s), c2 N/(m/s)^2]
+  std::array<double, 3> x{0.0, 0.2, 11.2};  // [c0 N, c1 N/(m/s), c2 N/(m/s)^2]
   std::array<double, 3> y{0.0, 0.0, 0.0};
   std::array<double, 3> z{0.0, -0.5, 12.6};
-  double max_speed_mps = 1.0;                // upper end of the fitted range
+  double max_speed_mps = 1.0;  // upper end of the fitted range
 };
 
 struct CfdForce {

@@ -16,9 +16,9 @@ struct BodyHydroParams {
 };
 
 struct BodyHydroLoad {
-  Wrench wrench_B;              // body frame, moment about the reference point
+  Wrench wrench_B;  // body frame, moment about the reference point
   Vec3 cfd_force_B = Vec3::Zero();
-  bool extrapolated = false;    // the CFD fit was used past its fitted speed
+  bool extrapolated = false;  // the CFD fit was used past its fitted speed
 };
 
 /// nu_rel_B = [u v w p q r]: velocity of the reference point relative to the water and angular

@@ -10,11 +10,11 @@
 namespace castor::hydro {
 
 struct Current {
-  Vec3 mean_W = Vec3::Zero();        // m/s
-  Vec3 amplitude_W = Vec3::Zero();   // m/s
+  Vec3 mean_W = Vec3::Zero();       // m/s
+  Vec3 amplitude_W = Vec3::Zero();  // m/s
   double frequency_hz = 0.0;
   double phase_rad = 0.0;
-  Vec3 pulse_W = Vec3::Zero();       // m/s
+  Vec3 pulse_W = Vec3::Zero();  // m/s
   double pulse_start_s = 0.0, pulse_duration_s = 0.0, pulse_rise_s = 0.0;
 
   Vec3 velocity_W(double t_s) const;

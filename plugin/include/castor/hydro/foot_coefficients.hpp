@@ -49,8 +49,8 @@ enum class CoefficientModel { flat_plate, constant, table };
 /// One foot's choice of coefficient model (selectable per foot in the scene).
 struct CoefficientLaw {
   CoefficientModel model = CoefficientModel::flat_plate;
-  FootCoefficients constant;   // used when model == constant
-  CoefficientTable table;      // used when model == table
+  FootCoefficients constant;  // used when model == constant
+  CoefficientTable table;     // used when model == table
 };
 
 FootCoefficients evaluate(const CoefficientLaw& law, double alpha_rad);

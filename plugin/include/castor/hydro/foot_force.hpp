@@ -27,18 +27,18 @@ struct PlateForce {
 /// split into `blade_elements` strips of equal area along the axis (N = 1: the paper's force at
 /// the centre only).
 struct FootGeometry {
-  Vec3 centre_L = Vec3::Zero();  // m
-  Vec3 axis_L = -Vec3::UnitZ();  // unit, along the foot's length
-  Vec3 normal_L = Vec3::UnitX(); // unit, normal to the web
+  Vec3 centre_L = Vec3::Zero();   // m
+  Vec3 axis_L = -Vec3::UnitZ();   // unit, along the foot's length
+  Vec3 normal_L = Vec3::UnitX();  // unit, normal to the web
   double length_m = 0.08;
   int blade_elements = 1;
 };
 
 struct FootLoad {
-  Wrench wrench_W;               // force and moment about the state's reference point, world frame
-  Vec3 drag_N = Vec3::Zero();    // summed over elements, world frame
+  Wrench wrench_W;             // force and moment about the state's reference point, world frame
+  Vec3 drag_N = Vec3::Zero();  // summed over elements, world frame
   Vec3 lift_N = Vec3::Zero();
-  double sin_alpha_centre = 0.0; // sine of the angle of attack at the foot centre, [0, 1]
+  double sin_alpha_centre = 0.0;  // sine of the angle of attack at the foot centre, [0, 1]
 };
 
 // Both are defined in line, and forced to be (GCC otherwise calls them): they run every step,
@@ -48,7 +48,7 @@ struct FootLoad {
 /// Force on one flat element of area `area_m2` with unit normal `n_W`, moving at `v_rel_W`
 /// through water of density `rho_kgm3`. Zero at zero relative speed.
 [[gnu::always_inline]] inline PlateForce plateForce(const Vec3& v_rel_W, const Vec3& n_W, double area_m2, double rho_kgm3,
-                             const CoefficientLaw& law) {
+                                                    const CoefficientLaw& law) {
   PlateForce out;
   const double speed2 = v_rel_W.squaredNorm();
   if (speed2 == 0.0) return out;
@@ -71,13 +71,13 @@ struct FootLoad {
 
 /// Sums plateForce over the blade elements, each with its own point velocity and area A/N.
 [[gnu::always_inline]] inline FootLoad footLoad(const FootGeometry& foot, const RigidState& state, const Vec3& v_current_W,
-                         double area_m2, double rho_kgm3, const CoefficientLaw& law) {
+                                                double area_m2, double rho_kgm3, const CoefficientLaw& law) {
   FootLoad out;
   const int n = std::max(1, foot.blade_elements);
   const Vec3 n_W = state.R_WL * foot.normal_L;
-  const Vec3 centre_W = state.R_WL * foot.centre_L;  // reference point -> foot centre
+  const Vec3 centre_W = state.R_WL * foot.centre_L;                           // reference point -> foot centre
   const Vec3 axis_W = n > 1 ? Vec3(state.R_WL * foot.axis_L) : Vec3::Zero();  // a single element needs no axis
-  const Vec3 v_ref_rel_W = state.v_W - v_current_W;  // reference point, relative to the water
+  const Vec3 v_ref_rel_W = state.v_W - v_current_W;                           // reference point, relative to the water
   const double dA = area_m2 / n;
   const double ds = foot.length_m / n;  // element length, m
   for (int i = 0; i < n; ++i) {

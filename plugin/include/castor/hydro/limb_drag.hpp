@@ -17,8 +17,8 @@ namespace castor::hydro {
 /// A limb segment in the frame L of the RigidState passed to limbDrag (origin at that state's
 /// reference point): a cylinder from start_L along axis_L.
 struct LimbSegment {
-  Vec3 start_L = Vec3::Zero();    // m
-  Vec3 axis_L = -Vec3::UnitZ();   // unit
+  Vec3 start_L = Vec3::Zero();   // m
+  Vec3 axis_L = -Vec3::UnitZ();  // unit
   double length_m = 0.1;
   double diameter_m = 0.024;
   double drag_coefficient = 1.1;  // C_D in cross flow

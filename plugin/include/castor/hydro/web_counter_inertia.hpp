@@ -26,9 +26,9 @@
 namespace castor::hydro {
 
 struct WebSpec {
-  int link = -1;                         // robot model link index
-  int leg = 0;                           // whose web schedule it follows
-  FootGeometry geometry_L;        // URDF link frame
+  int link = -1;            // robot model link index
+  int leg = 0;              // whose web schedule it follows
+  FootGeometry geometry_L;  // URDF link frame
   double area_contracted_m2 = 0.0, area_extended_m2 = 0.0;
 };
 

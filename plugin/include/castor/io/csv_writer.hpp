@@ -2,9 +2,9 @@
 // Streams a table of numbers to CSV: header first, one row per sample, each number in its
 // shortest round-trip form (std::to_chars), so output is exact and byte-identical run to run.
 // Rows go to "<path>.partial", renamed to <path> by close(): a crash, or a writer destroyed
-// without close() (an exception unwinding), never leaves a half-written file under the final name. A write the system refuses throws
-// castor::WriteError naming the file, what it holds and the system's reason; the rows written
-// until then stay in "<path>.partial".
+// without close() (an exception unwinding), never leaves a half-written file under the final name. A write the system refuses
+// throws castor::WriteError naming the file, what it holds and the system's reason; the rows written until then stay in
+// "<path>.partial".
 
 #include <cstdio>
 #include <string>

@@ -12,7 +12,7 @@
 namespace castor::io {
 
 inline constexpr std::array<const char*, 13> kPostureColumns = {"t", "x", "y", "z", "roll", "pitch", "yaw",
-                                                                "u", "v", "w", "p", "q", "r"};
+                                                                "u", "v", "w", "p", "q",    "r"};
 
 struct PostureSample {
   double t_s = 0.0;
@@ -22,8 +22,8 @@ struct PostureSample {
   Vec3 omega_B = Vec3::Zero();
 
   void toArray(double* out) const {
-    const double v[13] = {t_s, p_W.x(), p_W.y(), p_W.z(), euler.roll_rad, euler.pitch_rad, euler.yaw_rad,
-                          v_B.x(), v_B.y(), v_B.z(), omega_B.x(), omega_B.y(), omega_B.z()};
+    const double v[13] = {t_s,     p_W.x(), p_W.y(), p_W.z(),     euler.roll_rad, euler.pitch_rad, euler.yaw_rad,
+                          v_B.x(), v_B.y(), v_B.z(), omega_B.x(), omega_B.y(),    omega_B.z()};
     for (int i = 0; i < 13; ++i) out[i] = v[i];
   }
 };

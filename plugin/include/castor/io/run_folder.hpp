@@ -40,8 +40,8 @@ bool isRunOutputName(const std::string& file_name);
 struct RunFolderCheck {
   enum class Verdict { consistent, inconsistent, not_run_folder };
   Verdict verdict = Verdict::not_run_folder;
-  std::string not_run_folder_reason;   // with not_run_folder
-  std::string run_id, status;          // from summary.json
+  std::string not_run_folder_reason;  // with not_run_folder
+  std::string run_id, status;         // from summary.json
   std::size_t files_matching = 0;
   std::vector<std::string> mismatches;  // published files that are not the run's, one line each
   std::vector<std::string> incomplete;  // what runs that did not finish left, one line each

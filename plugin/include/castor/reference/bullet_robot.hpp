@@ -17,17 +17,17 @@ namespace castor::reference {
 /// A link's principal frame P (origin at its centre of mass, axes its principal axes) in world.
 struct LinkState {
   Mat3 R_WP = Mat3::Identity();  // orientation
-  Vec3 p_W = Vec3::Zero();        // centre of mass, m
-  Vec3 v_W = Vec3::Zero();        // centre-of-mass velocity, m/s
-  Vec3 omega_W = Vec3::Zero();    // rad/s
+  Vec3 p_W = Vec3::Zero();       // centre of mass, m
+  Vec3 v_W = Vec3::Zero();       // centre-of-mass velocity, m/s
+  Vec3 omega_W = Vec3::Zero();   // rad/s
 };
 
 class BulletRobot {
  public:
   /// extra_body_mass_kg and extra_body_inertia_L (body link axes, about its centre of mass) are
   /// added to the root link: the folded part of the added mass (hydro/added_mass.hpp).
-  BulletRobot(const robot::RobotModel& model, bool fixed_base, const robot::Pose& T_W_root,
-              double extra_body_mass_kg = 0.0, const Mat3& extra_body_inertia_L = Mat3::Zero());
+  BulletRobot(const robot::RobotModel& model, bool fixed_base, const robot::Pose& T_W_root, double extra_body_mass_kg = 0.0,
+              const Mat3& extra_body_inertia_L = Mat3::Zero());
   ~BulletRobot();
   BulletRobot(const BulletRobot&) = delete;
   BulletRobot& operator=(const BulletRobot&) = delete;

@@ -29,8 +29,8 @@ struct HydroConfig {
   hydro::Current current;
 
   struct Foot {
-    int link = -1;                         // model link index
-    hydro::FootGeometry geometry_L;        // URDF link frame, origin at the link frame
+    int link = -1;                   // model link index
+    hydro::FootGeometry geometry_L;  // URDF link frame, origin at the link frame
     hydro::CoefficientLaw law;
     std::function<double(double t_s)> area_m2;  // web area schedule
   };
@@ -39,7 +39,7 @@ struct HydroConfig {
   /// Limb segments' cross-flow drag (hydro/limb_drag.hpp).
   struct Limb {
     int link = -1;
-    hydro::LimbSegment segment_L;          // URDF link frame
+    hydro::LimbSegment segment_L;  // URDF link frame
   };
   std::vector<Limb> limbs;
 
@@ -47,20 +47,20 @@ struct HydroConfig {
   /// is the body's, lagged one step, carried out to the web by the gait's joint accelerations
   /// (`gait`, which must outlive the plugin), so the light foot's own acceleration never feeds back.
   std::vector<Foot> foot_masses;
-  const gait::Gait* gait = nullptr;        // needed when foot_masses is not empty
+  const gait::Gait* gait = nullptr;  // needed when foot_masses is not empty
   /// The counter-inertia that keeps the webs' lagged added mass stable
   /// (hydro/web_counter_inertia.hpp): folded into the body's Bullet inertia like the added
   /// mass's folded part, and taken out again each step from the body's last angular acceleration.
   /// Body link axes, about its centre of mass, kg m^2; zero: none.
   Vec3 web_counter_inertia_kgm2 = Vec3::Zero();
 
-  bool munk_moment = false;                // the hull's Munk wrench from added_mass_trans_kg
+  bool munk_moment = false;  // the hull's Munk wrench from added_mass_trans_kg
 
-  bool body_enabled = false;               // CFD fit and hull damping on the root link
+  bool body_enabled = false;  // CFD fit and hull damping on the root link
   hydro::CfdFit cfd;
   hydro::HullDamping damping;
-  Vec3 centre_of_pressure_L = Vec3::Zero();   // root link frame
-  Vec3 tow_force_B = Vec3::Zero();             // at the centre of mass, body axes
+  Vec3 centre_of_pressure_L = Vec3::Zero();  // root link frame
+  Vec3 tow_force_B = Vec3::Zero();           // at the centre of mass, body axes
 
   /// Added mass of the body. folded_* must match what BulletRobot was built with.
   hydro::AddedMassSplit added_mass;
@@ -69,7 +69,7 @@ struct HydroConfig {
   Mat3 foldedBodyInertia_L() const {
     return Mat3(added_mass.folded_inertia_kgm2.asDiagonal()) + Mat3(web_counter_inertia_kgm2.asDiagonal());
   }
-  Vec3 added_mass_trans_kg = Vec3::Zero();     // full translational added mass, for the current's acceleration
+  Vec3 added_mass_trans_kg = Vec3::Zero();  // full translational added mass, for the current's acceleration
 
   struct Buoyancy {
     int link = -1;
@@ -81,9 +81,9 @@ struct HydroConfig {
 
 /// What the plugin computed in its last call, for recording.
 struct FootReport {
-  Vec3 drag_N = Vec3::Zero();   // world frame
+  Vec3 drag_N = Vec3::Zero();  // world frame
   Vec3 lift_N = Vec3::Zero();
-  double sin_alpha = 0.0;       // sine of the angle of attack at the foot centre
+  double sin_alpha = 0.0;  // sine of the angle of attack at the foot centre
   double area_m2 = 0.0;
   /// Angle of attack at the foot centre, [0, pi/2]; taken from the sine only when recorded.
   double alpha_rad() const { return std::asin(sin_alpha); }
@@ -114,29 +114,29 @@ class HydroPlugin {
  private:
   BulletRobot& robot_;
   HydroConfig cfg_;
-  hydro::BodyHydroParams body_params_;   // centre of pressure relative to the centre of mass
+  hydro::BodyHydroParams body_params_;                // centre of pressure relative to the centre of mass
   std::vector<hydro::FootGeometry> foot_geometry_P_;  // feet in their principal frames
   std::vector<hydro::LimbSegment> limb_segment_P_;    // limbs in their principal frames
   std::vector<hydro::FootGeometry> foot_mass_geometry_P_;
   // The webs' acceleration: an outward acceleration pass over the link states.
   dynamics::NewtonEuler accel_pass_;
   std::vector<dynamics::LinkMotion> motion_;
-  std::vector<Mat3> R_PL_;              // each link frame in its principal frame
+  std::vector<Mat3> R_PL_;  // each link frame in its principal frame
   Eigen::VectorXd qd_, qdd_;
   Vec3 previous_omega_W_ = Vec3::Zero();
   struct BuoyancyTerm {
     std::size_t link = 0;
-    Vec3 r_P = Vec3::Zero();   // centre of buoyancy relative to the centre of mass, principal axes
-    Vec3 F_W = Vec3::Zero();   // buoyancy force (constant)
+    Vec3 r_P = Vec3::Zero();  // centre of buoyancy relative to the centre of mass, principal axes
+    Vec3 F_W = Vec3::Zero();  // buoyancy force (constant)
   };
   std::vector<BuoyancyTerm> buoyancy_;
-  bool steady_current_ = true;           // cfg_.current.isSteady()
-  bool added_mass_active_ = false;       // any added-mass term is non-zero
+  bool steady_current_ = true;                  // cfg_.current.isSteady()
+  bool added_mass_active_ = false;              // any added-mass term is non-zero
   Vec3 folded_weight_cancel_W_ = Vec3::Zero();  // -(folded added mass) g: that mass has no weight
-  bool vertical_buoyancy_ = true;        // gravity along world z, so every buoyancy force is too
-  bool body_axes_principal_ = false;     // R_PB_ is the identity
-  Mat3 R_PB_;                          // body axes in the base principal frame
-  double body_volume_m3_ = 0.0;          // displaced volume of the root link
+  bool vertical_buoyancy_ = true;               // gravity along world z, so every buoyancy force is too
+  bool body_axes_principal_ = false;            // R_PB_ is the identity
+  Mat3 R_PB_;                                   // body axes in the base principal frame
+  double body_volume_m3_ = 0.0;                 // displaced volume of the root link
   std::vector<Wrench> wrench_W_;
   std::vector<FootReport> foot_report_;
   bool cfd_extrapolated_ = false;

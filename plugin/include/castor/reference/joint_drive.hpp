@@ -57,7 +57,7 @@ class JointDrive {
   Eigen::VectorXd q_, qd_, qdd_cmd_, pd_, tau_, error_, inertia_;
   std::vector<Wrench> ext_;
   std::vector<dynamics::LinkMotion> motion_;  // the robot's link states, in link frames
-  std::vector<Mat3> R_PL_;                   // each link frame in its principal frame
+  std::vector<Mat3> R_PL_;                    // each link frame in its principal frame
   std::vector<char> principal_is_link_;       // R_PL_ is the identity (skip the product)
   double max_error_ = 0.0;
   bool offsets_on_ = false;

@@ -24,7 +24,8 @@ class TickHooks {
 
   void add(Hook hook) { hooks_.push_back(std::move(hook)); }
   /// Runs every hook in order, then the older TickHooks on the world (or the world's previous
-  /// pre-tick callback), for one internal step of dt_s and advances the time: what the world's callback does (MultiBodyStepper calls it directly).
+  /// pre-tick callback), for one internal step of dt_s and advances the time: what the world's callback does (MultiBodyStepper
+  /// calls it directly).
   void run(double dt_s);
   /// Simulated time at the start of the next internal step, s.
   double time() const { return time_s_; }
@@ -35,7 +36,7 @@ class TickHooks {
   std::vector<Hook> hooks_;
   double time_s_ = 0.0;
   void (*previous_cb_)(btDynamicsWorld*, double) = nullptr;  // the world's own; only the oldest has it
-  TickHooks* older_ = nullptr;  // installed on the same world before this one
+  TickHooks* older_ = nullptr;                               // installed on the same world before this one
 };
 
 }  // namespace castor::reference

@@ -41,9 +41,9 @@ class TickHooks;
 
 /// A flat plate on a link: lift and drag of docs/physics.md §4.1.
 struct FootWater {
-  hydro::FootGeometry geometry;    // link frame (centre, axis, normal, length, blade elements)
-  hydro::CoefficientLaw law;       // flat_plate by default
-  double area_m2 = 0.0;            // plate area, used when area_schedule_m2 is empty
+  hydro::FootGeometry geometry;                        // link frame (centre, axis, normal, length, blade elements)
+  hydro::CoefficientLaw law;                           // flat_plate by default
+  double area_m2 = 0.0;                                // plate area, used when area_schedule_m2 is empty
   std::function<double(double t_s)> area_schedule_m2;  // plate area at time t (a web that opens)
 };
 
@@ -57,12 +57,12 @@ struct HullWater {
 };
 
 struct LinkWater {
-  int link = -2;                 // Bullet's link index, -1 for the base (required)
-  std::string name;              // for messages; "" names it by index
+  int link = -2;     // Bullet's link index, -1 for the base (required)
+  std::string name;  // for messages; "" names it by index
   /// If given, the multibody's mass of this link must equal it (a spec meant for another link or
   /// another robot is caught).
   double mass_kg = std::numeric_limits<double>::quiet_NaN();
-  double volume_m3 = 0.0;        // displaced volume: buoyancy rho V at centre_of_buoyancy
+  double volume_m3 = 0.0;                  // displaced volume: buoyancy rho V at centre_of_buoyancy
   Vec3 centre_of_buoyancy = Vec3::Zero();  // link frame, m
   std::optional<FootWater> foot;
   std::optional<HullWater> hull;
@@ -106,7 +106,7 @@ class Water {
   WaterSpecs specs_;
   std::vector<hydro::BodyHydroParams> hull_params_;  // per spec with a hull
   std::vector<Wrench> wrench_W_;
-  struct Scratch;                   // link velocities from Bullet, per step
+  struct Scratch;  // link velocities from Bullet, per step
   std::unique_ptr<Scratch> scratch_;
   std::unique_ptr<reference::TickHooks> hooks_;
 };

@@ -27,8 +27,8 @@ struct CameraRig {
   CameraMode mode = CameraMode::follow;
   double distance_m = 1.3;                 // eye to body, tracking modes
   double vertical_fov_rad = 0.70;          // about 40 degrees
-  Vec3 fixed_eye_W = Vec3(0.0, 3.0, 0.5);   // fixed mode
-  bool track_body = true;                   // fixed mode: turn to the body, or look at fixed_target_W
+  Vec3 fixed_eye_W = Vec3(0.0, 3.0, 0.5);  // fixed mode
+  bool track_body = true;                  // fixed mode: turn to the body, or look at fixed_target_W
   Vec3 fixed_target_W = Vec3::Zero();
 };
 

@@ -24,8 +24,8 @@ struct WebFoot {
 
 struct RobotPose {
   robot::Pose T_W_root = robot::Pose::Identity();  // body link frame in world
-  Eigen::VectorXd q_rad;                          // joint angles, RobotModel joint order
-  std::vector<double> web_area_m2;                // one per WebFoot given to the renderer; empty: extended
+  Eigen::VectorXd q_rad;                           // joint angles, RobotModel joint order
+  std::vector<double> web_area_m2;                 // one per WebFoot given to the renderer; empty: extended
 };
 
 struct ForceArrow {
@@ -36,17 +36,17 @@ struct ForceArrow {
 };
 
 struct Hud {
-  std::string gait;                  // e.g. "alternate 1.00 Hz"
-  EulerZYX reference;                // as recorded (unwrapped), rad
+  std::string gait;    // e.g. "alternate 1.00 Hz"
+  EulerZYX reference;  // as recorded (unwrapped), rad
   std::optional<EulerZYX> theory;
 };
 
 struct Frame {
   double t_s = 0.0;
   RobotPose reference;
-  std::optional<RobotPose> theory;   // drawn as the ghost when present
+  std::optional<RobotPose> theory;  // drawn as the ghost when present
   std::vector<ForceArrow> arrows;
-  double camera_heading_rad = 0.0;   // world yaw the tracking cameras look along (see camera.hpp)
+  double camera_heading_rad = 0.0;  // world yaw the tracking cameras look along (see camera.hpp)
   Hud hud;
 };
 

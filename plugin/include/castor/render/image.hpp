@@ -14,7 +14,8 @@ struct ImageView {
   const std::uint8_t* rgba = nullptr;  // width * height * 4 bytes, top row first
 
   std::array<std::uint8_t, 4> pixel(int x, int y) const {
-    const std::uint8_t* p = rgba + (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4;
+    const std::uint8_t* p =
+        rgba + (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4;
     return {p[0], p[1], p[2], p[3]};
   }
 };
@@ -27,7 +28,9 @@ struct Image {
 
   Image() = default;
   explicit Image(const ImageView& v)
-      : width(v.width), height(v.height), rgba(v.rgba, v.rgba + static_cast<std::size_t>(v.width) * static_cast<std::size_t>(v.height) * 4) {}
+      : width(v.width),
+        height(v.height),
+        rgba(v.rgba, v.rgba + static_cast<std::size_t>(v.width) * static_cast<std::size_t>(v.height) * 4) {}
   ImageView view() const { return {width, height, rgba.data()}; }
 };
 

@@ -42,9 +42,9 @@ struct RenderOptions {
   bool hud = true;
   bool floor = true;
   bool particles = true;
-  bool arrows = true;                      // draw Frame::arrows
-  double floor_z_m = -1.0;                 // world height of the floor plane
-  double force_scale_m_per_N = 0.05;       // arrow length per newton
+  bool arrows = true;                 // draw Frame::arrows
+  double floor_z_m = -1.0;            // world height of the floor plane
+  double force_scale_m_per_N = 0.05;  // arrow length per newton
   /// Meshes are drawn simplified wherever that moves their surface by less than this (the
   /// physics uses the meshes as they are). 0: every triangle. Negative (default): half a pixel
   /// at the camera's distance, 1 mm at 640x480, which draws 40 % of the beaver's triangles.
@@ -52,7 +52,7 @@ struct RenderOptions {
   /// Multisample anti-aliasing, 0 (off) or 2..8 (llvmpipe: 4). Costs about 3x the frame time here.
   int msaa_samples = 0;
   std::string font_path = "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf";
-  std::string title;                       // first HUD line, e.g. the run folder
+  std::string title;  // first HUD line, e.g. the run folder
   GlBackend gl = GlBackend::automatic;
 };
 

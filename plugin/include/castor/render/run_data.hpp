@@ -50,10 +50,10 @@ class RunData {
   CameraRig fixedRig(double vertical_fov_rad) const;
 
  private:
-  struct Columns {            // column indices in one table
-    std::size_t posture[7] = {0, 0, 0, 0, 0, 0, 0};   // t x y z roll pitch yaw
-    std::vector<int> q;        // per joint, -1 if absent
-    std::vector<int> area;     // per web, -1 if absent
+  struct Columns {                                   // column indices in one table
+    std::size_t posture[7] = {0, 0, 0, 0, 0, 0, 0};  // t x y z roll pitch yaw
+    std::vector<int> q;                              // per joint, -1 if absent
+    std::vector<int> area;                           // per web, -1 if absent
   };
   struct ForceColumns {
     int web = -1;

@@ -8,9 +8,7 @@
 namespace castor::robot {
 
 /// Pose of the joint frame (= child link frame) of joint i relative to its parent link frame.
-inline Pose jointTransform(const Joint& j, double q_rad) {
-  return j.T_LpJ * Pose(Eigen::AngleAxisd(q_rad, j.axis_J));
-}
+inline Pose jointTransform(const Joint& j, double q_rad) { return j.T_LpJ * Pose(Eigen::AngleAxisd(q_rad, j.axis_J)); }
 
 /// World poses of every link frame, given the root link's world pose and the joint angles.
 std::vector<Pose> linkPoses(const RobotModel& model, const Pose& T_W_root, const Eigen::VectorXd& q_rad);

@@ -17,17 +17,17 @@ using Pose = Eigen::Isometry3d;
 
 struct Inertial {
   double mass_kg = 0.0;
-  Vec3 com_L = Vec3::Zero();                 // centre of mass in the link frame, m
-  Mat3 inertia_com_L = Mat3::Identity();     // about the centre of mass, link axes, kg m^2
+  Vec3 com_L = Vec3::Zero();              // centre of mass in the link frame, m
+  Mat3 inertia_com_L = Mat3::Identity();  // about the centre of mass, link axes, kg m^2
 };
 
 struct Visual {
   enum class Shape { box, cylinder, sphere, mesh };
   Shape shape = Shape::box;
-  Vec3 size_m = Vec3::Zero();      // box edge lengths
-  double radius_m = 0.0;           // cylinder, sphere
-  double length_m = 0.0;           // cylinder, along its z axis
-  std::string mesh_path;           // absolute, resolved against the URDF's folder
+  Vec3 size_m = Vec3::Zero();  // box edge lengths
+  double radius_m = 0.0;       // cylinder, sphere
+  double length_m = 0.0;       // cylinder, along its z axis
+  std::string mesh_path;       // absolute, resolved against the URDF's folder
   Vec3 mesh_scale = Vec3::Ones();
   Pose origin_L = Pose::Identity();  // visual frame in the link frame
   std::array<double, 4> rgba{0.7, 0.7, 0.7, 1.0};
@@ -42,14 +42,14 @@ struct Link {
 
 struct Joint {
   std::string name;
-  bool continuous = false;          // revolute without limits
+  bool continuous = false;  // revolute without limits
   int parent_link = -1;
-  int child_link = -1;              // always (joint index + 1)
-  Pose T_LpJ = Pose::Identity(); // joint frame in the parent link frame at q = 0
-  Vec3 axis_J = Vec3::UnitY();      // unit rotation axis in the joint (= child link) frame
+  int child_link = -1;                      // always (joint index + 1)
+  Pose T_LpJ = Pose::Identity();            // joint frame in the parent link frame at q = 0
+  Vec3 axis_J = Vec3::UnitY();              // unit rotation axis in the joint (= child link) frame
   double lower_rad = 0.0, upper_rad = 0.0;  // position limits (ignored if continuous)
-  double effort_Nm = 0.0;           // 0: no limit given
-  double velocity_radps = 0.0;      // 0: no limit given
+  double effort_Nm = 0.0;                   // 0: no limit given
+  double velocity_radps = 0.0;              // 0: no limit given
 };
 
 struct RobotModel {

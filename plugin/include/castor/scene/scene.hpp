@@ -24,35 +24,35 @@ namespace castor::scene {
 
 /// [feet.<urdf link>]: a webbed foot.
 struct FootSpec {
-  int link = -1;                       // robot model link index
-  int leg = 0;                         // 0 left, 1 right: whose web schedule it follows
+  int link = -1;  // robot model link index
+  int leg = 0;    // 0 left, 1 right: whose web schedule it follows
   double area_extended_m2 = 0.0;
   double area_contracted_m2 = 0.0;
-  hydro::FootGeometry geometry;        // in the URDF link frame (origin at the link frame)
+  hydro::FootGeometry geometry;  // in the URDF link frame (origin at the link frame)
   hydro::CoefficientLaw coefficients;
 };
 
 /// [limb_drag.<urdf link>]: a limb segment's cross-flow drag (hydro/limb_drag.hpp).
 struct LimbDragSpec {
-  int link = -1;                       // robot model link index
-  hydro::LimbSegment segment;          // in the URDF link frame (origin at the link frame)
+  int link = -1;               // robot model link index
+  hydro::LimbSegment segment;  // in the URDF link frame (origin at the link frame)
 };
 
 /// [body]: the hull, the robot model's root link.
 struct BodySpec {
-  Vec3 tow_force_B = Vec3::Zero();     // N, body frame, at the centre of mass
+  Vec3 tow_force_B = Vec3::Zero();  // N, body frame, at the centre of mass
   hydro::CfdFit cfd;
   Vec3 centre_of_pressure_L = Vec3::Zero();  // body link frame, where the CFD force acts
   hydro::HullDamping damping;
-  Vec6 added_mass = Vec6::Zero();      // [kg kg kg kg m^2 kg m^2 kg m^2]
+  Vec6 added_mass = Vec6::Zero();  // [kg kg kg kg m^2 kg m^2 kg m^2]
 };
 
 /// [links.<urdf link>]: displaced volume and centre of buoyancy.
 struct LinkBuoyancy {
   int link = -1;
   double volume_m3 = 0.0;
-  Vec3 centre_L = Vec3::Zero();        // centre of buoyancy, link frame
-  std::string source;                  // "scene" or the mesh file it came from
+  Vec3 centre_L = Vec3::Zero();  // centre of buoyancy, link frame
+  std::string source;            // "scene" or the mesh file it came from
 };
 
 /// [ballast]: a point mass carried by the body (physics.md 4.7). mass > 0: a weight (lead) of
@@ -62,21 +62,21 @@ struct LinkBuoyancy {
 /// buoyancy there and changes neither the body's mass nor its inertia.
 struct Ballast {
   double mass_kg = 0.0;
-  Vec3 position_B = Vec3::Zero();   // body link frame, m
+  Vec3 position_B = Vec3::Zero();  // body link frame, m
 };
 
 struct DriveSpec {
   bool enabled = true;         // false: joints are free (passive), e.g. for conservation checks
   double bandwidth_hz = 40.0;  // closed-loop natural frequency of each joint's PD
   double damping_ratio = 1.0;
-  bool feedforward = true;     // inverse-dynamics feed-forward torque
+  bool feedforward = true;  // inverse-dynamics feed-forward torque
 };
 
 /// [theory]: options of the analytic posture model (issue 3, physics.md 5). Defaults are the
 /// theory at full fidelity; the paper's simplifications are switched on one at a time.
 struct TheorySpec {
-  enum class MassMatrix { urdf, paper_full, paper_diagonal };   // M_RB: from the URDF, (3-31), (3-32)
-  enum class Kinematics { euler_rates, small_angle };           // eta' = J(eta) nu, or (3-41)
+  enum class MassMatrix { urdf, paper_full, paper_diagonal };  // M_RB: from the URDF, (3-31), (3-32)
+  enum class Kinematics { euler_rates, small_angle };          // eta' = J(eta) nu, or (3-41)
   MassMatrix mass_matrix = MassMatrix::urdf;
   Kinematics kinematics = Kinematics::euler_rates;
   bool body_motion_feedback = true;   // leg kinematics see the body's motion (the paper's 3-1...3-3 do not)
@@ -92,15 +92,15 @@ struct TheorySpec {
 
 /// [render]: how `castor run --video` renders the run (the command line can override the camera).
 struct RenderSpec {
-  std::string camera = "follow";        // follow, side, top or fixed
-  int width = 960, height = 540;        // pixels, even
+  std::string camera = "follow";  // follow, side, top or fixed
+  int width = 960, height = 540;  // pixels, even
   int fps = 30;
-  std::vector<double> still_times_s;    // PNG stills at these times
-  std::string gl = "auto";              // OpenGL context: egl, osmesa or auto (the first that works)
+  std::vector<double> still_times_s;  // PNG stills at these times
+  std::string gl = "auto";            // OpenGL context: egl, osmesa or auto (the first that works)
 };
 
 struct LimitsSpec {
-  double max_speed_mps = 20.0;          // any link faster than this: the run has diverged
+  double max_speed_mps = 20.0;  // any link faster than this: the run has diverged
   double max_angular_speed_radps = 200.0;
   double max_tracking_error_rad = 0.5;
 };
@@ -113,8 +113,8 @@ struct KeyOrigin {
 };
 
 struct Scene {
-  std::string path;        // the scene file
-  std::string as_run_json; // the scene table after overrides, as JSON text
+  std::string path;         // the scene file
+  std::string as_run_json;  // the scene table after overrides, as JSON text
   /// Every key the loader read, dotted, and where it was written: a check made after loading
   /// (reference/step_stability.hpp) names a key as the loader would. Empty for a scene built in code.
   std::map<std::string, KeyOrigin> key_origins;
@@ -144,7 +144,7 @@ struct Scene {
 
   // [hydro]
   bool feet_forces = true;
-  bool body_forces = true;   // CFD fit and hull damping
+  bool body_forces = true;  // CFD fit and hull damping
   bool buoyancy = true;
   bool added_mass = true;
   bool limb_drag = true;        // cross-flow drag of the [limb_drag.*] segments
@@ -158,7 +158,7 @@ struct Scene {
   BodySpec body;
   std::vector<FootSpec> feet;
   std::vector<LimbDragSpec> limb_drag_segments;  // empty when hydro.limb_drag = false
-  std::vector<LinkBuoyancy> link_buoyancy;  // one per robot link, in link order
+  std::vector<LinkBuoyancy> link_buoyancy;       // one per robot link, in link order
   // [ballast], already applied to robot.links[0] and link_buoyancy[0] (scene/ballast.hpp); the
   // body as the URDF and [links.body] give it is kept so another ballast can replace it.
   Ballast ballast;

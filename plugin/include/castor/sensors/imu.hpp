@@ -28,9 +28,9 @@ struct ImuMount {
 /// The body's motion at one instant, as the IMU needs it.
 struct BodyMotion {
   Mat3 R_WB = Mat3::Identity();
-  Vec3 a_Bo_W = Vec3::Zero();      // m/s^2, acceleration of the body frame origin, world axes
-  Vec3 omega_B = Vec3::Zero();     // rad/s, body axes
-  Vec3 alpha_B = Vec3::Zero();     // rad/s^2, body axes
+  Vec3 a_Bo_W = Vec3::Zero();   // m/s^2, acceleration of the body frame origin, world axes
+  Vec3 omega_B = Vec3::Zero();  // rad/s, body axes
+  Vec3 alpha_B = Vec3::Zero();  // rad/s^2, body axes
 };
 
 struct ImuReading {
@@ -43,9 +43,9 @@ ImuReading idealImuReading(const ImuMount& mount, const BodyMotion& motion, cons
 
 struct ImuSpec {
   ImuMount mount;
-  double rate_hz = 100.0;            // samples per second; readings are held between samples
-  AxisNoiseSpec gyro;                // rad/s/sqrt(Hz), rad/s
-  AxisNoiseSpec accel;               // m/s^2/sqrt(Hz), m/s^2
+  double rate_hz = 100.0;  // samples per second; readings are held between samples
+  AxisNoiseSpec gyro;      // rad/s/sqrt(Hz), rad/s
+  AxisNoiseSpec accel;     // m/s^2/sqrt(Hz), m/s^2
   std::uint64_t seed = 1;
 };
 
@@ -73,10 +73,10 @@ class Imu {
 inline double depthBelowSurface_m(const Vec3& p_W, double surface_z_m) { return surface_z_m - p_W.z(); }
 
 struct DepthSpec {
-  Vec3 p_BoS_B = Vec3::Zero();   // m, sensor position from the body frame origin, body axes
-  double surface_z_m = 0.0;      // world height of the reference surface
+  Vec3 p_BoS_B = Vec3::Zero();  // m, sensor position from the body frame origin, body axes
+  double surface_z_m = 0.0;     // world height of the reference surface
   double rate_hz = 10.0;
-  double noise_m = 0.0;          // standard deviation of each sample's white noise, m
+  double noise_m = 0.0;  // standard deviation of each sample's white noise, m
   std::uint64_t seed = 2;
 };
 

@@ -43,8 +43,8 @@ class AxisNoise {
  private:
   GaussianSource source_;
   double white_sigma_ = 0.0;
-  double bias_decay_ = 1.0;   // exp(-1 / (rate tau))
-  double bias_drive_ = 0.0;   // sigma_b sqrt(1 - decay^2), keeps the bias stationary
+  double bias_decay_ = 1.0;  // exp(-1 / (rate tau))
+  double bias_drive_ = 0.0;  // sigma_b sqrt(1 - decay^2), keeps the bias stationary
   double bias_ = 0.0;
 };
 

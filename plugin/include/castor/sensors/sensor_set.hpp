@@ -22,8 +22,8 @@ struct SensorSetSpec {
 /// and end (v1, omega1, R_WB), world axes: a = (v1 - v0) / dt, alpha = (omega1 - omega0) / dt.
 /// For a semi-implicit Euler step (v1 = v0 + a dt, Bullet's) this is exactly the acceleration the
 /// step applied, not an approximation of it (physics.md 4.8).
-BodyMotion motionOverStep(const Mat3& R_WB, const Vec3& v0_Bo_W, const Vec3& v1_Bo_W, const Vec3& omega0_W,
-                          const Vec3& omega1_W, double dt_s);
+BodyMotion motionOverStep(const Mat3& R_WB, const Vec3& v0_Bo_W, const Vec3& v1_Bo_W, const Vec3& omega0_W, const Vec3& omega1_W,
+                          double dt_s);
 
 class SensorSet {
  public:

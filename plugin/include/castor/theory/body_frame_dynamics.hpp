@@ -51,13 +51,13 @@ class BodyFrameDynamics {
   bool small_angle_ = false;
   bool hydrostatics_ = false;
   bool steady_current_ = true;
-  bool still_water_ = true;          // no current at all
+  bool still_water_ = true;  // no current at all
   Vec3 gravity_W_ = Vec3::Zero();
   double net_weight_mass_kg_ = 0.0;  // sum m - sum rho V: (this) g is weight plus buoyancy
   double legs_mass_kg_ = 0.0;
-  Vec3 c_B_ = Vec3::Zero();          // body centre of mass
-  Vec3 K_t_kg_ = Vec3::Zero();       // body mass plus translational added mass, per body axis
-  Mat3 I_rot_B_ = Mat3::Zero();      // body inertia plus rotational added mass, about c
+  Vec3 c_B_ = Vec3::Zero();      // body centre of mass
+  Vec3 K_t_kg_ = Vec3::Zero();   // body mass plus translational added mass, per body axis
+  Mat3 I_rot_B_ = Mat3::Zero();  // body inertia plus rotational added mass, about c
 };
 
 }  // namespace castor::theory

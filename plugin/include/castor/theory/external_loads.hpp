@@ -10,8 +10,8 @@
 //          carry: the posture dynamics treat the rest implicitly, as inertia)
 //   body   CFD fit (3-29, 3-30, 3-36) at the centre of pressure and hull damping, tow force,
 //          weight and buoyancy, the force of an accelerating current (Froude-Krylov plus
-//          added mass), and the added mass's Munk wrench (hydro/munk_moment.hpp). The body's added-mass inertia is not here: the posture dynamics treat it
-//          implicitly, as inertia (posture_dynamics.hpp).
+//          added mass), and the added mass's Munk wrench (hydro/munk_moment.hpp). The body's added-mass inertia is not here: the
+//          posture dynamics treat it implicitly, as inertia (posture_dynamics.hpp).
 // Every wrench is world frame, force at the link's centre of mass and moment about it.
 
 #include <vector>
@@ -29,8 +29,7 @@ class ExternalLoads {
  public:
   /// model: the theory's copy of the robot (same links as scene.robot). Hydrostatics off means
   /// neither weight nor buoyancy anywhere (the paper's neutrally buoyant body).
-  ExternalLoads(const scene::Scene& scene, const scene::TheorySpec& spec, const gait::Gait& gait,
-                const robot::RobotModel& model);
+  ExternalLoads(const scene::Scene& scene, const scene::TheorySpec& spec, const gait::Gait& gait, const robot::RobotModel& model);
 
   /// Gravity the Newton-Euler recursion applies to every limb's mass (zero without hydrostatics).
   const Vec3& gravity_W() const { return gravity_W_; }
@@ -40,8 +39,8 @@ class ExternalLoads {
   void limbLoads(double t_s, const std::vector<dynamics::LinkKinematics>& links, std::vector<Wrench>& ext_W) const;
 
   struct BodyLoad {
-    Wrench wrench_W;               // at the body's centre of mass
-    bool cfd_extrapolated = false; // the CFD fit was used past its fitted speed
+    Wrench wrench_W;                // at the body's centre of mass
+    bool cfd_extrapolated = false;  // the CFD fit was used past its fitted speed
   };
   /// The webs' added mass as inertia of the body's acceleration A = [a_O; alpha] (world axes, O at
   /// p_O_W): sum over feet of J^T m_a n n^T J with J = [1, -S(p)], p the web centre from O in the
@@ -103,7 +102,7 @@ class ExternalLoads {
   bool body_forces_;
   hydro::BodyHydroParams body_params_;  // centre of pressure relative to the body's centre of mass
   Vec3 tow_force_B_;
-  double body_volume_m3_ = 0.0;         // root link's displaced volume (Froude-Krylov force)
+  double body_volume_m3_ = 0.0;  // root link's displaced volume (Froude-Krylov force)
   Vec3 added_mass_trans_kg_ = Vec3::Zero();
 };
 

@@ -37,10 +37,10 @@ struct FootElementTerms {
 /// One strip of a limb segment's cross-flow drag at one instant (hydro::limbDrag's layout), body
 /// axes, positions relative to O.
 struct LimbStripTerms {
-  Vec3 p_B = Vec3::Zero();         // strip centre, m
-  Vec3 e_B = Vec3::Zero();         // segment axis (unit)
-  Vec3 u_B = Vec3::Zero();         // velocity of the strip centre relative to the body, m/s
-  double half_rho_cd_d_ds = 0.0;   // 1/2 rho C_D d ds, kg/m
+  Vec3 p_B = Vec3::Zero();        // strip centre, m
+  Vec3 e_B = Vec3::Zero();        // segment axis (unit)
+  Vec3 u_B = Vec3::Zero();        // velocity of the strip centre relative to the body, m/s
+  double half_rho_cd_d_ds = 0.0;  // 1/2 rho C_D d ds, kg/m
 };
 
 /// One web's added mass at one instant, body axes, positions relative to O.
@@ -64,11 +64,11 @@ struct LegInstant {
 
 /// The time-only terms of the legs (every link but the body), body axes, about O.
 struct LegTerms {
-  Vec3 mc_B = Vec3::Zero();          // sum m_i c_i, kg m
-  Mat3 J_B = Mat3::Zero();           // rotational inertia about O, kg m^2
-  Vec3 mc_dot_B = Vec3::Zero();      // d/dt in B of the two above
+  Vec3 mc_B = Vec3::Zero();      // sum m_i c_i, kg m
+  Mat3 J_B = Mat3::Zero();       // rotational inertia about O, kg m^2
+  Vec3 mc_dot_B = Vec3::Zero();  // d/dt in B of the two above
   Mat3 J_dot_B = Mat3::Zero();
-  Vec6 h_rel_B = Vec6::Zero();       // [linear; angular about O] momentum relative to B
+  Vec6 h_rel_B = Vec6::Zero();  // [linear; angular about O] momentum relative to B
   Vec6 h_rel_dot_B = Vec6::Zero();
   Vec3 weight_arm_B = Vec3::Zero();  // sum m_i c_i - sum rho V_k b_k over every link, body included:
                                      // weight and buoyancy have the moment weight_arm x g_B about O

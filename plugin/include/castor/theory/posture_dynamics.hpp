@@ -106,10 +106,10 @@ class PostureDynamics {
   ExternalLoads loads_;
   dynamics::NewtonEuler ne_;
   bool fixed_base_;
-  Mat6 M_paper_B_ = Mat6::Zero();   // (3-31) or (3-32), used for the paper's mass matrices
-  Mat6 M_added_B_ = Mat6::Zero();   // diagonal added mass at the centre of mass, body axes
-  Eigen::VectorXd q_, qd_, qdd_;       // gait targets at targets_t_s_
-  Mat6 crb_root_ = Mat6::Zero();       // whole-robot composite inertia at q_, root axes and origin
+  Mat6 M_paper_B_ = Mat6::Zero();  // (3-31) or (3-32), used for the paper's mass matrices
+  Mat6 M_added_B_ = Mat6::Zero();  // diagonal added mass at the centre of mass, body axes
+  Eigen::VectorXd q_, qd_, qdd_;   // gait targets at targets_t_s_
+  Mat6 crb_root_ = Mat6::Zero();   // whole-robot composite inertia at q_, root axes and origin
   double targets_t_s_ = std::numeric_limits<double>::quiet_NaN();
   std::vector<Wrench> ext_W_;
 };

@@ -50,8 +50,7 @@ class TheorySimulation {
   /// With the scene's [theory] options.
   explicit TheorySimulation(const scene::Scene& scene);
   /// With other options (the ablation). The scene must outlive the simulation.
-  TheorySimulation(const scene::Scene& scene, const scene::TheorySpec& spec,
-                   Evaluation evaluation = Evaluation::tabulated);
+  TheorySimulation(const scene::Scene& scene, const scene::TheorySpec& spec, Evaluation evaluation = Evaluation::tabulated);
 
   /// One RK4 step of scene.dt.
   void step();
@@ -97,7 +96,7 @@ class TheorySimulation {
   BodyState x_;
   double t_s_ = 0.0;
   std::int64_t steps_ = 0;
-  BodyState x_start_;        // state and time at the start of the last step
+  BodyState x_start_;  // state and time at the start of the last step
   double t_start_s_ = 0.0;
   LegOutputs legs_now_, legs_start_;
   Rates rates_now_;

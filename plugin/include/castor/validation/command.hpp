@@ -11,10 +11,10 @@ namespace castor::validation {
 
 struct ValidateOptions {
   std::string out_dir = "out/validation";
-  std::vector<std::string> only;   // case names; empty: all
-  std::string root = ".";          // the repository: scenes/, meshes/, data/
-  bool list = false;               // print the case names and descriptions only
-  bool sensitivity = false;        // instead of the cases: the sensitivity table of the shipped scenes
+  std::vector<std::string> only;  // case names; empty: all
+  std::string root = ".";         // the repository: scenes/, meshes/, data/
+  bool list = false;              // print the case names and descriptions only
+  bool sensitivity = false;       // instead of the cases: the sensitivity table of the shipped scenes
 };
 
 int validateCommand(const ValidateOptions& options, std::ostream& out, std::ostream& err);

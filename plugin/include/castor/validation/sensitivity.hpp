@@ -32,10 +32,10 @@ struct SensitivityRow {
 
 struct SensitivityResult {
   std::vector<std::string> scenes;
-  std::vector<int> dominant_axis;                    // per scene: 0 roll, 1 pitch, 2 yaw (largest baseline swing)
+  std::vector<int> dominant_axis;  // per scene: 0 roll, 1 pitch, 2 yaw (largest baseline swing)
   std::vector<std::array<double, 3>> baseline_theory_deg, baseline_reference_deg;
   std::vector<SensitivityRow> rows;
-  std::vector<std::string> confirmed;                // inputs rerun in the reference, largest effect first
+  std::vector<std::string> confirmed;  // inputs rerun in the reference, largest effect first
 };
 
 SensitivityResult runSensitivity(const std::vector<scene::Scene>& scenes, const std::vector<SensitivityInput>& inputs,

@@ -14,18 +14,18 @@ namespace castor::validation {
 /// One compared figure of a case.
 struct Row {
   std::string case_name;
-  std::string quantity;      // what is compared, with its unit
-  double castor = 0.0;       // the reference simulator's figure
-  double reference = 0.0;    // the independent value
-  double tolerance = 0.0;    // allowed |castor - reference|, same unit
-  std::string source;        // where the reference value comes from
-  double error() const;      // |castor - reference|
-  bool pass() const;         // finite and error <= tolerance
+  std::string quantity;    // what is compared, with its unit
+  double castor = 0.0;     // the reference simulator's figure
+  double reference = 0.0;  // the independent value
+  double tolerance = 0.0;  // allowed |castor - reference|, same unit
+  std::string source;      // where the reference value comes from
+  double error() const;    // |castor - reference|
+  bool pass() const;       // finite and error <= tolerance
 };
 
 struct CaseContext {
-  std::string work_dir;      // the case's own folder for the robot and scene it writes
-  std::string source_dir;    // the repository (scenes/, meshes/, data/)
+  std::string work_dir;    // the case's own folder for the robot and scene it writes
+  std::string source_dir;  // the repository (scenes/, meshes/, data/)
   /// Make the castor side physically wrong (a sign flipped in the case's input) while the
   /// reference value stays: the case must then fail. Used by the tests to show each case can fail.
   bool corrupt = false;
@@ -34,7 +34,7 @@ struct CaseContext {
 struct Case {
   std::string name;
   std::string description;
-  bool fast = true;          // part of the CI subset (a few seconds at most)
+  bool fast = true;  // part of the CI subset (a few seconds at most)
   std::function<std::vector<Row>(const CaseContext&)> run;
 };
 
