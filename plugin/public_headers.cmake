@@ -31,6 +31,7 @@ set(CASTOR_PUBLIC_HEADERS
   castor/io/csv_reader.hpp
   castor/io/folder_lock.hpp
   castor/io/posture.hpp
+  castor/io/record_columns.hpp
   castor/io/run_folder.hpp
   castor/reference/bullet_robot.hpp
   castor/reference/hydro_plugin.hpp

@@ -20,6 +20,7 @@
 #include "castor/core/errors.hpp"
 #include "castor/core/euler.hpp"
 #include "castor/io/csv_writer.hpp"
+#include "castor/io/record_columns.hpp"
 #include "castor/io/run_folder.hpp"
 #include "castor/reference/reference_simulation.hpp"
 #include "castor/sensors/sensor_set.hpp"
@@ -61,7 +62,8 @@ std::string postureTable(const analysis::PostureStats& s, double settle_s) {
   out += line;
   out += "angle         p-p  peak |a|      mean\n";
   for (int i = 0; i < 3; ++i) {
-    std::snprintf(line, sizeof line, "%-6s %10.3f %10.3f %9.3f\n", names[i], pp[i] * kRad2Deg, peak[i] * kRad2Deg, mean[i] * kRad2Deg);
+    std::snprintf(line, sizeof line, "%-6s %10.3f %10.3f %9.3f\n", names[i], pp[i] * kRad2Deg, peak[i] * kRad2Deg,
+                  mean[i] * kRad2Deg);
     out += line;
   }
   std::snprintf(line, sizeof line, "forward speed u %.4f m/s, mean vertical speed %+.4f m/s\n", s.meanForwardSpeed(),
@@ -104,9 +106,9 @@ void addPower(json& j, const scene::Scene& sc, const analysis::JointPowerStats& 
 // Where a result came from (app/provenance.hpp).
 void addProvenance(json& summary) {
   const Provenance p = provenance();
-  summary["provenance"] = {{"castor_version", p.castor_version}, {"git_commit", p.git_commit},
-                           {"bullet_version", p.bullet_version}, {"bullet_precision", p.bullet_precision},
-                           {"compiler", p.compiler},             {"build_type", p.build_type}};
+  summary["provenance"] = {
+      {"castor_version", p.castor_version},     {"git_commit", p.git_commit}, {"bullet_version", p.bullet_version},
+      {"bullet_precision", p.bullet_precision}, {"compiler", p.compiler},     {"build_type", p.build_type}};
 }
 
 // ---- theory and comparison (issue 3) -------------------------------------------------------
@@ -147,8 +149,9 @@ json comparisonJson(const analysis::ComparisonResult& r, gait::GaitType type, bo
       {"joint_torque_error_Nm", torqueJson(r, r.torque_after_settle)},
       {"joint_torque_error_whole_run_Nm", torqueJson(r, r.torque_whole_run)},
       {"samples_after_settle", r.after_settle[0].count()},
-      {"note", "errors are reference - theory at the same sample times; joint torques pair the reference drive's torque "
-               "over each step with the theory's inverse dynamics at that step's start"},
+      {"note",
+       "errors are reference - theory at the same sample times; joint torques pair the reference drive's torque "
+       "over each step with the theory's inverse dynamics at that step's start"},
   };
   std::array<double, 3> paper{};
   if (paper_scene && analysis::paperMaxErrorDeg(type, paper))
@@ -190,13 +193,14 @@ std::optional<control::ControlLoop> makeControlLoop(const scene::Scene& sc, cons
                                                     const ControllerFactory& external) {
   checkControllerSource(sc, external);
   if (!sc.control.enabled()) return std::nullopt;
-  return std::optional<control::ControlLoop>(std::in_place, sc.control, makeSceneController(sc, external), sc.gait.frequency_hz, src);
+  return std::optional<control::ControlLoop>(std::in_place, sc.control, makeSceneController(sc, external), sc.gait.frequency_hz,
+                                             src);
 }
 
 // The columns both records end with, from column c on: the joint rates and powers, the sensors'
 // held readings and the controller's commands (when they run).
-void appendRatesSensorsCommands(std::vector<double>& row, std::size_t& c, const Eigen::VectorXd& qd,
-                                const Eigen::VectorXd& power, const std::optional<sensors::SensorSet>& sensors,
+void appendRatesSensorsCommands(std::vector<double>& row, std::size_t& c, const Eigen::VectorXd& qd, const Eigen::VectorXd& power,
+                                const std::optional<sensors::SensorSet>& sensors,
                                 const std::optional<control::ControlLoop>& control) {
   for (Eigen::Index j = 0; j < qd.size(); ++j) row[c++] = qd[j];
   for (Eigen::Index j = 0; j < qd.size(); ++j) row[c++] = power[j];
@@ -219,8 +223,10 @@ struct RowSink {
       csv = std::make_unique<io::CsvWriter>((fs::path(stream_dir) / file_name).string(), table.columns, what);
   }
   void row(const std::vector<double>& r) {
-    if (csv) csv->row(r);
-    else table.values.insert(table.values.end(), r.begin(), r.end());
+    if (csv)
+      csv->row(r);
+    else
+      table.values.insert(table.values.end(), r.begin(), r.end());
   }
   void close() {
     if (csv) csv->close();
@@ -238,8 +244,12 @@ struct RowSink {
 /// The theory stepping beside the reference: its own CSV, statistics and the online comparison.
 struct TheoryTrack {
   TheoryTrack(const scene::Scene& sc, const std::string& out_dir, const ControllerFactory& controller)
-      : scene(sc), sim_dt_s(sc.dt_s), sim(sc), stats(sc.settle_time_s, 1.0 / sc.gait.frequency_hz),
-        comparison(sc.settle_time_s, jointNames(sc)), power_stats(sc.settle_time_s) {
+      : scene(sc),
+        sim_dt_s(sc.dt_s),
+        sim(sc),
+        stats(sc.settle_time_s, 1.0 / sc.gait.frequency_hz),
+        comparison(sc.settle_time_s, jointNames(sc)),
+        power_stats(sc.settle_time_s) {
     std::vector<std::string> columns(io::kPostureColumns.begin(), io::kPostureColumns.end());
     const std::vector<std::string> extra = theoryExtraColumns(sc);
     columns.insert(columns.end(), extra.begin(), extra.end());
@@ -257,7 +267,8 @@ struct TheoryTrack {
   void runControl() {
     const theory::BodyState& x = sim.state();
     const Mat3 R = rotationFromEuler({x.rpy_rad.x(), x.rpy_rad.y(), x.rpy_rad.z()});
-    control->advance(sim.time(), sim_dt_s, controlReadings(scene, sim.time(), sensors ? &*sensors : nullptr, R, x.p_W, x.omega_B));
+    control->advance(sim.time(), sim_dt_s,
+                     controlReadings(scene, sim.time(), sensors ? &*sensors : nullptr, R, x.p_W, x.omega_B));
   }
 
   // The theory's own sensors: its state and its accelerations, exact at this instant (the
@@ -349,18 +360,18 @@ struct TheoryTrack {
 
 std::vector<std::string> referenceExtraColumns(const scene::Scene& sc) {
   std::vector<std::string> cols;
-  for (const auto& j : sc.robot.joints) cols.push_back("q_" + j.name + "_rad");
-  for (const auto& j : sc.robot.joints) cols.push_back("tau_" + j.name + "_Nm");
+  for (const auto& j : sc.robot.joints) cols.push_back(io::jointAngleColumn(j.name));
+  for (const auto& j : sc.robot.joints) cols.push_back(io::jointTorqueColumn(j.name));
   if (sc.feet_forces)
     for (const auto& f : sc.feet) {
       const std::string n = sc.robot.links[static_cast<std::size_t>(f.link)].name;
       for (const char* kind : {"drag", "lift"})
         for (const char* axis : {"x", "y", "z"}) cols.push_back(n + "_" + kind + "_" + axis + "_W_N");
       cols.push_back(n + "_alpha_rad");
-      cols.push_back(n + "_area_m2");
+      cols.push_back(io::webAreaColumn(n));
     }
-  for (const auto& j : sc.robot.joints) cols.push_back("qd_" + j.name + "_radps");
-  for (const auto& j : sc.robot.joints) cols.push_back("power_" + j.name + "_W");
+  for (const auto& j : sc.robot.joints) cols.push_back(io::jointRateColumn(j.name));
+  for (const auto& j : sc.robot.joints) cols.push_back(io::jointPowerColumn(j.name));
   for (const std::string& c : sensors::SensorSet::columns(sc.sensors)) cols.push_back(c);
   if (sc.control.enabled())
     for (const std::string& c : control::ControlLoop::columns()) cols.push_back(c);
@@ -369,7 +380,7 @@ std::vector<std::string> referenceExtraColumns(const scene::Scene& sc) {
 
 std::vector<std::string> theoryExtraColumns(const scene::Scene& sc) {
   std::vector<std::string> cols;
-  for (const auto& j : sc.robot.joints) cols.push_back("tau_" + j.name + "_Nm");
+  for (const auto& j : sc.robot.joints) cols.push_back(io::jointTorqueColumn(j.name));
   auto wrench = [&](const std::string& who) {
     for (const char* a : {"Fx", "Fy", "Fz"}) cols.push_back("hip_wrench_on_body_" + who + "_" + a + "_B_N");
     for (const char* a : {"Mx", "My", "Mz"}) cols.push_back("hip_wrench_on_body_" + who + "_" + a + "_B_Nm");
@@ -377,8 +388,8 @@ std::vector<std::string> theoryExtraColumns(const scene::Scene& sc) {
   for (const auto& j : sc.robot.joints)
     if (j.parent_link == 0) wrench(j.name);
   wrench("total");
-  for (const auto& j : sc.robot.joints) cols.push_back("qd_" + j.name + "_radps");
-  for (const auto& j : sc.robot.joints) cols.push_back("power_" + j.name + "_W");
+  for (const auto& j : sc.robot.joints) cols.push_back(io::jointRateColumn(j.name));
+  for (const auto& j : sc.robot.joints) cols.push_back(io::jointPowerColumn(j.name));
   for (const std::string& c : sensors::SensorSet::columns(sc.sensors)) cols.push_back(c);
   if (sc.control.enabled())
     for (const std::string& c : control::ControlLoop::columns()) cols.push_back(c);
@@ -387,8 +398,12 @@ std::vector<std::string> theoryExtraColumns(const scene::Scene& sc) {
 
 struct RunSession::Impl {
   Impl(const scene::Scene& scene, bool with_theory, const std::string& stream_dir, const ControllerFactory& controller)
-      : sc(scene), sim(scene), stats(scene.settle_time_s, 1.0 / scene.gait.frequency_hz), power_stats(scene.settle_time_s),
-        steps(scene.numSteps()), every(scene.sampleEvery()) {
+      : sc(scene),
+        sim(scene),
+        stats(scene.settle_time_s, 1.0 / scene.gait.frequency_hz),
+        power_stats(scene.settle_time_s),
+        steps(scene.numSteps()),
+        every(scene.sampleEvery()) {
     std::vector<std::string> columns(io::kPostureColumns.begin(), io::kPostureColumns.end());
     const std::vector<std::string> extra = referenceExtraColumns(sc);
     columns.insert(columns.end(), extra.begin(), extra.end());
@@ -402,7 +417,8 @@ struct RunSession::Impl {
       // body as unaccelerated (the scenes start from rest), as the torques are zero there.
       sensors.emplace(sc.sensors, sc.gravity_W);
       body = sim.bodyFrameState();
-      sensors->sample(sim.time(), body.p_W, sensors::motionOverStep(body.R_WB, body.v_W, body.v_W, body.omega_W, body.omega_W, sc.dt_s));
+      sensors->sample(sim.time(), body.p_W,
+                      sensors::motionOverStep(body.R_WB, body.v_W, body.v_W, body.omega_W, body.omega_W, sc.dt_s));
     }
     control = makeControlLoop(sc, sim.modulation(), controller);
     const auto t0 = std::chrono::steady_clock::now();
@@ -444,7 +460,8 @@ struct RunSession::Impl {
   void sampleSensors() {
     const reference::ReferenceSimulation::BodyFrameState now = sim.bodyFrameState();
     if (sensors->due(sim.time()))
-      sensors->sample(sim.time(), now.p_W, sensors::motionOverStep(now.R_WB, body.v_W, now.v_W, body.omega_W, now.omega_W, sc.dt_s));
+      sensors->sample(sim.time(), now.p_W,
+                      sensors::motionOverStep(now.R_WB, body.v_W, now.v_W, body.omega_W, now.omega_W, sc.dt_s));
     body = now;
   }
 
@@ -474,8 +491,9 @@ struct RunSession::Impl {
       if (sensors) sampleSensors();
       if (control) {
         const reference::ReferenceSimulation::BodyFrameState b = sim.bodyFrameState();
-        control->advance(sim.time(), sc.dt_s,
-                         controlReadings(sc, sim.time(), sensors ? &*sensors : nullptr, b.R_WB, b.p_W, b.R_WB.transpose() * b.omega_W));
+        control->advance(
+            sim.time(), sc.dt_s,
+            controlReadings(sc, sim.time(), sensors ? &*sensors : nullptr, b.R_WB, b.p_W, b.R_WB.transpose() * b.omega_W));
       }
       if (theory) theory->step();
       const std::string div = sim.divergence();
@@ -545,9 +563,10 @@ struct RunSession::Impl {
       addPower(summary["theory"], sc, theory->power_stats, theory->stats.meanForwardSpeed());
       const analysis::ComparisonResult& cr = theory->comparison.result();
       summary["comparison"] = comparisonJson(cr, sc.gait.type, sc.paper_scene);
-      result.comparison_table = analysis::comparisonTable(
-          cr, {stats.rollAmplitude(), stats.pitchAmplitude(), stats.yawAmplitude()},
-          {theory->stats.rollAmplitude(), theory->stats.pitchAmplitude(), theory->stats.yawAmplitude()}, sc.gait.type, sc.paper_scene);
+      result.comparison_table =
+          analysis::comparisonTable(cr, {stats.rollAmplitude(), stats.pitchAmplitude(), stats.yawAmplitude()},
+                                    {theory->stats.rollAmplitude(), theory->stats.pitchAmplitude(), theory->stats.yawAmplitude()},
+                                    sc.gait.type, sc.paper_scene);
       result.theory_message = theory->message;
     }
     if (!theory_unsupported.empty()) {
@@ -664,8 +683,7 @@ RunResult runTheoryAlone(const scene::Scene& sc, const RunOptions& opt, io::Stag
       break;
     }
     if ((done + 1) % every == 0) theory.record(none, no_tau, false);
-    if ((done & 1023) == 0)
-      progress.update(static_cast<double>(done) / static_cast<double>(steps), "theory only");
+    if ((done & 1023) == 0) progress.update(static_cast<double>(done) / static_cast<double>(steps), "theory only");
   }
   progress.finish();
   theory.csv->close();

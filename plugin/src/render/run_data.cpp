@@ -9,6 +9,8 @@
 
 #include "castor/core/errors.hpp"
 #include "castor/core/file_checks.hpp"
+#include "castor/io/posture.hpp"
+#include "castor/io/record_columns.hpp"
 #include "castor/io/run_folder.hpp"
 #include "castor/robot/kinematics.hpp"
 #include "castor/robot/urdf_loader.hpp"
@@ -20,7 +22,7 @@ using nlohmann::json;
 
 namespace {
 
-constexpr double kHeadingWindow_s = 1.5;    // half-width of the travel window that sets the heading
+constexpr double kHeadingWindow_s = 1.5;      // half-width of the travel window that sets the heading
 constexpr double kHeadingYawWeight_m = 0.05;  // below this much travel the body's yaw decides
 constexpr double kFloorBelow_m = 0.6;
 
@@ -44,8 +46,8 @@ std::vector<double> column(const io::CsvTable& t, std::size_t c) {
 void checkTimes(const std::vector<double>& t, const std::string& file) {
   for (std::size_t i = 1; i < t.size(); ++i)
     if (!(t[i] > t[i - 1]))
-      throw InputError(file, "line " + std::to_string(i + 2), "time does not increase (" + std::to_string(t[i]) + " s after " +
-                                                                  std::to_string(t[i - 1]) + " s)");
+      throw InputError(file, "line " + std::to_string(i + 2),
+                       "time does not increase (" + std::to_string(t[i]) + " s after " + std::to_string(t[i - 1]) + " s)");
 }
 
 }  // namespace
@@ -81,7 +83,8 @@ RunData RunData::load(const std::string& run_dir) {
   if (!whyNotRegularFile(urdf.string()).empty())
     throw InputError(summary_path, "scene.robot.urdf",
                      "the robot '" + urdf.string() + "' does not exist (resolved against the folder of scene_file '" +
-                         scene_file.string() + "'" + (scene_file.is_relative() ? ", which is relative to the folder castor run was started in" : "") + ")");
+                         scene_file.string() + "'" +
+                         (scene_file.is_relative() ? ", which is relative to the folder castor run was started in" : "") + ")");
   d.robot_ = robot::loadUrdf(urdf.lexically_normal().string());
 
   // Gait label for the overlay.
@@ -125,15 +128,16 @@ RunData RunData::load(const std::string& run_dir) {
     if (d.theory_->numRows() == 0) d.theory_.reset();  // nothing to show; the reference still is
   }
 
-  static const char* kPose[7] = {"t", "x", "y", "z", "roll", "pitch", "yaw"};
   auto columns = [&](const io::CsvTable& t, bool joints_required) {
     Columns c;
-    for (int k = 0; k < 7; ++k) c.posture[k] = t.requireColumn(kPose[k]);
+    for (int k = 0; k < 7; ++k)
+      c.posture[k] = t.requireColumn(io::kPostureColumns[static_cast<std::size_t>(k)]);  // t, x y z, roll pitch yaw
     for (const auto& j : d.robot_.joints) {
-      const std::string name = "q_" + j.name + "_rad";
+      const std::string name = io::jointAngleColumn(j.name);
       c.q.push_back(joints_required ? static_cast<int>(t.requireColumn(name)) : t.columnIndex(name));
     }
-    for (const WebFoot& w : d.webs_) c.area.push_back(t.columnIndex(d.robot_.links[static_cast<std::size_t>(w.link)].name + "_area_m2"));
+    for (const WebFoot& w : d.webs_)
+      c.area.push_back(t.columnIndex(io::webAreaColumn(d.robot_.links[static_cast<std::size_t>(w.link)].name)));
     return c;
   };
   d.ref_cols_ = columns(d.reference_, true);
@@ -179,14 +183,15 @@ RobotPose RunData::pose(const io::CsvTable& table, const std::vector<double>& ti
   const EulerZYX e{interpolate(table, times, c.posture[4], t), interpolate(table, times, c.posture[5], t),
                    interpolate(table, times, c.posture[6], t)};
   p.T_W_root.linear() = rotationFromEuler(e);
-  p.T_W_root.translation() = position_W ? *position_W
-                                        : Vec3(interpolate(table, times, c.posture[1], t), interpolate(table, times, c.posture[2], t),
-                                               interpolate(table, times, c.posture[3], t));
+  p.T_W_root.translation() = position_W
+                                 ? *position_W
+                                 : Vec3(interpolate(table, times, c.posture[1], t), interpolate(table, times, c.posture[2], t),
+                                        interpolate(table, times, c.posture[3], t));
   p.q_rad.resize(static_cast<Eigen::Index>(robot_.numJoints()));
   for (std::size_t j = 0; j < robot_.numJoints(); ++j)
-    p.q_rad[static_cast<Eigen::Index>(j)] =
-        c.q[j] >= 0 ? interpolate(table, times, static_cast<std::size_t>(c.q[j]), t)
-                    : interpolate(reference_, t_ref_, static_cast<std::size_t>(ref_cols_.q[j]), t);
+    p.q_rad[static_cast<Eigen::Index>(j)] = c.q[j] >= 0
+                                                ? interpolate(table, times, static_cast<std::size_t>(c.q[j]), t)
+                                                : interpolate(reference_, t_ref_, static_cast<std::size_t>(ref_cols_.q[j]), t);
   p.web_area_m2.resize(webs_.size());
   for (std::size_t w = 0; w < webs_.size(); ++w) {
     if (c.area[w] >= 0)
