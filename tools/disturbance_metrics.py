@@ -24,6 +24,8 @@ import os
 
 import numpy as np
 
+from plot_run import period_mean  # tools/plot_run.py, beside this file
+
 
 def load(run):
     with open(os.path.join(run, "reference.csv")) as f:
@@ -31,16 +33,6 @@ def load(run):
         cols = next(r)
         data = np.array([[float(x) for x in row] for row in r])
     return {c: data[:, i] for i, c in enumerate(cols)}
-
-
-def period_mean(t, x, period):
-    out = np.empty_like(x)
-    j = 0
-    for i in range(len(t)):
-        while t[j] < t[i] - period + 1e-9:
-            j += 1
-        out[i] = x[j:i + 1].mean()
-    return out
 
 
 def metrics(run, t_from, f_hz):

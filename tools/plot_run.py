@@ -118,11 +118,24 @@ def check_run_folder(run_dir, summary):
                              + "; ".join(problems) + f" (castor check {run_dir})")
 
 
-def save_figure(fig, path):
-    """Through a .partial name and a rename, as castor writes its files."""
+def write_figure(fig, run_dir, name):
+    """Writes RUN_DIR/name through a .partial name and a rename, as castor writes its files, and
+    closes the figure. Returns the path."""
+    path = os.path.join(run_dir, name)
     partial = path + ".partial"
     fig.savefig(partial, dpi=120, format="png")
     os.replace(partial, path)
+    plt.close(fig)
+    return path
+
+
+def simulator_handles(th):
+    """Legend entries for the line styles: reference solid, theory dashed (if it ran)."""
+    from matplotlib.lines import Line2D
+    handles = [Line2D([], [], color="0.2", linewidth=1.1, label="reference (Bullet multibody)")]
+    if th is not None:
+        handles.append(Line2D([], [], color="0.2", linewidth=1.1, linestyle="--", label="theory (posture model)"))
+    return handles
 
 
 def record_files(run_dir, names):
@@ -220,10 +233,7 @@ def plot_posture(run_dir, ref, th, summary):
     sub = theory_options(summary)
     fig.suptitle(f"{title}: body posture" + (f" ({sub})" if sub else ""))
     figure_legend(fig, axes[0])
-    out = os.path.join(run_dir, "posture.png")
-    save_figure(fig, out)
-    plt.close(fig)
-    return out
+    return write_figure(fig, run_dir, "posture.png")
 
 
 def plot_error(run_dir, ref, th, summary):
@@ -269,10 +279,7 @@ def plot_error(run_dir, ref, th, summary):
     fig.legend([h for h, _ in entries.values()], [lab.split(", \u00b1")[0] for _, lab in entries.values()],
                loc="lower center", ncol=len(entries), fontsize=9)
     fig.tight_layout(rect=(0, 0.04, 1, 1))
-    out = os.path.join(run_dir, "posture_error.png")
-    save_figure(fig, out)
-    plt.close(fig)
-    return out
+    return write_figure(fig, run_dir, "posture_error.png")
 
 
 def plot_torques(run_dir, ref, th, summary, cycles=3):
@@ -301,10 +308,7 @@ def plot_torques(run_dir, ref, th, summary, cycles=3):
     fig.suptitle(f"{title}: hind-leg joint torques, last {cycles} gait cycles "
                  f"(t = {t_start:.4g} to {t_end:.4g} s)")
     figure_legend(fig, axes[0][0])
-    out = os.path.join(run_dir, "joint_torques.png")
-    save_figure(fig, out)
-    plt.close(fig)
-    return out
+    return write_figure(fig, run_dir, "joint_torques.png")
 
 
 SENSOR_PANELS = [  # (columns, label, unit): the accelerometer's z axis, which carries +g, apart
@@ -340,18 +344,13 @@ def plot_sensors(run_dir, ref, th, summary):
         ax.set_ylabel(f"{label} ({unit})", fontsize=9)
         ax.grid(True, alpha=0.3)
     axes[-1].set_xlabel("Time (s)")
-    handles = [Line2D([], [], color="0.2", linewidth=1.1, label="reference (Bullet multibody)")]
-    if th is not None:
-        handles.append(Line2D([], [], color="0.2", linewidth=1.1, linestyle="--", label="theory (posture model)"))
+    handles = simulator_handles(th)
     handles += [Line2D([], [], color=AXIS_COLOURS[a], linewidth=2, label=f"sensor {a} axis") for a in "xyz"]
     handles.append(Line2D([], [], color="0.5", linewidth=0.8, linestyle=":", label=f"settle time ({settle_s:g} s)"))
     fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8)
     fig.suptitle(f"{title}: sensor readings (sensor axes, each held between its samples)")
     fig.tight_layout(rect=(0, 0.04, 1, 1))
-    out = os.path.join(run_dir, "sensors.png")
-    save_figure(fig, out)
-    plt.close(fig)
-    return out
+    return write_figure(fig, run_dir, "sensors.png")
 
 
 COMMAND_PANELS = [
@@ -403,27 +402,22 @@ def plot_commands(run_dir, ref, th, summary):
     ax.set_ylabel("posture, mean over\nthe last period (deg)", fontsize=9)
     ax.grid(True, alpha=0.3)
     axes[-1].set_xlabel("Time (s)")
-    handles = [Line2D([], [], color="0.2", linewidth=1.1, label="reference (Bullet multibody)")]
-    if th is not None:
-        handles.append(Line2D([], [], color="0.2", linewidth=1.1, linestyle="--", label="theory (posture model)"))
+    handles = simulator_handles(th)
     handles += [Line2D([], [], color=LEG_COLOURS[s], linewidth=2, label=f"{s} leg") for s in ("left", "right")]
     handles += [Line2D([], [], color=c, linewidth=2, label=n) for (_, n), c in zip(ANGLES, POSTURE_COLOURS)]
     fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8)
     fig.suptitle(f"{title}: {kind} commands (bounded; the gait follows them slew-limited and filtered)")
     fig.tight_layout(rect=(0, 0.04, 1, 1))
-    out = os.path.join(run_dir, "commands.png")
-    save_figure(fig, out)
-    plt.close(fig)
-    return out
+    return write_figure(fig, run_dir, "commands.png")
 
 
 def period_mean(t, x, period_s):
-    """Mean of x over the last period_s at each sample (fewer samples at the start)."""
+    """Mean of x over the samples of the last period_s at each sample, the sample itself
+    included (fewer at the start); tools/disturbance_metrics.py uses it too."""
     c = np.concatenate(([0.0], np.cumsum(x)))
-    n = max(1, int(round(period_s / (t[1] - t[0])))) if len(t) > 1 else 1
-    i = np.arange(1, len(x) + 1)
-    lo = np.maximum(0, i - n)
-    return (c[i] - c[lo]) / (i - lo)
+    i = np.arange(len(x))
+    lo = np.searchsorted(t, t - period_s + 1e-9, side="left")
+    return (c[i + 1] - c[lo]) / (i + 1 - lo)
 
 
 def plot_run(run_dir):

@@ -8,16 +8,22 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_
 if(rc)
   message(FATAL_ERROR "cmake --install failed: ${rc}")
 endif()
-execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tools/examples/own_world -B ${WORK_DIR}/build
-                        -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(rc)
-  message(FATAL_ERROR "configuring the example against the installed castor failed:\n${out}\n${err}")
-endif()
-execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/build RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(rc)
-  message(FATAL_ERROR "building the example against the installed castor failed:\n${out}\n${err}")
-endif()
+
+# Configures and builds the project in source_dir against the installed package only.
+function(build_against_install what source_dir build_dir)
+  execute_process(COMMAND ${CMAKE_COMMAND} -S ${source_dir} -B ${build_dir}
+                          -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc)
+    message(FATAL_ERROR "configuring ${what} against the installed castor failed:\n${out}\n${err}")
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} --build ${build_dir} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc)
+    message(FATAL_ERROR "building ${what} against the installed castor failed:\n${out}\n${err}")
+  endif()
+endfunction()
+
+build_against_install("the example" ${SOURCE_DIR}/tools/examples/own_world ${WORK_DIR}/build)
 execute_process(COMMAND ${WORK_DIR}/build/own_world ${SOURCE_DIR}/scenes/alternate.toml RESULT_VARIABLE rc OUTPUT_VARIABLE out)
 message(STATUS "${out}")
 if(rc)
@@ -43,30 +49,13 @@ file(WRITE ${WORK_DIR}/headers/CMakeLists.txt
   "cmake_minimum_required(VERSION 3.22)\nproject(all_headers CXX)\nset(CMAKE_CXX_STANDARD 17)\nfind_package(castor REQUIRED)\n"
   "add_executable(all_headers all_headers.cpp)\ntarget_link_libraries(all_headers PRIVATE castor::app)\n"
   "if(TARGET castor::render)\n  target_link_libraries(all_headers PRIVATE castor::render)\nendif()\n")
-execute_process(COMMAND ${CMAKE_COMMAND} -S ${WORK_DIR}/headers -B ${WORK_DIR}/headers/build
-                        -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc)
-  execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/headers/build RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-endif()
-if(rc)
-  message(FATAL_ERROR "the ${n_headers} installed headers do not compile on their own (a header they include is not "
-                      "installed? plugin/public_headers.cmake):\n${out}\n${err}")
-endif()
+# (If this fails, a header they include is not installed: plugin/public_headers.cmake.)
+build_against_install("one file including the ${n_headers} installed headers" ${WORK_DIR}/headers ${WORK_DIR}/headers/build)
 message(STATUS "${n_headers} installed headers compile against the installed tree")
 
 # The controller of one's own (tools/examples/own_controller), against the same installed package:
 # it must turn the robot onto the commanded heading (the run is shortened: turn at 4 s of 20).
-execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tools/examples/own_controller -B ${WORK_DIR}/controller_build
-                        -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(rc)
-  message(FATAL_ERROR "configuring own_controller against the installed castor failed:\n${out}\n${err}")
-endif()
-execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/controller_build RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(rc)
-  message(FATAL_ERROR "building own_controller against the installed castor failed:\n${out}\n${err}")
-endif()
+build_against_install(own_controller ${SOURCE_DIR}/tools/examples/own_controller ${WORK_DIR}/controller_build)
 execute_process(COMMAND ${WORK_DIR}/controller_build/own_controller ${SOURCE_DIR}/scenes/alternate.toml
                         --out ${WORK_DIR}/controller_run --turn-deg 30 --turn-at 4
                         --set simulation.duration=20 --set analysis.settle_time=4
@@ -102,16 +91,7 @@ file(WRITE ${WORK_DIR}/snippet/snippet.cpp "${snippet}")
 file(WRITE ${WORK_DIR}/snippet/CMakeLists.txt
   "cmake_minimum_required(VERSION 3.22)\nproject(snippet CXX)\nset(CMAKE_CXX_STANDARD 17)\nfind_package(castor REQUIRED)\n"
   "add_executable(snippet snippet.cpp)\ntarget_link_libraries(snippet PRIVATE castor::bullet)\n")
-execute_process(COMMAND ${CMAKE_COMMAND} -S ${WORK_DIR}/snippet -B ${WORK_DIR}/snippet/build
-                        -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(rc)
-  message(FATAL_ERROR "configuring the README's snippet against the installed castor failed:\n${out}\n${err}")
-endif()
-execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/snippet/build RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(rc)
-  message(FATAL_ERROR "building the README's snippet against the installed castor failed:\n${out}\n${err}")
-endif()
+build_against_install("the README's snippet" ${WORK_DIR}/snippet ${WORK_DIR}/snippet/build)
 execute_process(COMMAND ${WORK_DIR}/snippet/build/snippet ${SOURCE_DIR}/scenes/alternate.toml
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message(STATUS "README snippet: ${out}")

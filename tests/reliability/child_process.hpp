@@ -47,4 +47,13 @@ class BackgroundChild {
 
 std::string readFile(const std::string& path);
 
+/// The command line `castor run <shipped scene> --out <out> --set s...` (scene: a file name
+/// under scenes/).
+inline std::vector<std::string> castorRun(const std::string& scene, const std::string& out,
+                                          const std::vector<std::string>& sets) {
+  std::vector<std::string> argv{CASTOR_BINARY, "run", CASTOR_SOURCE_DIR "/scenes/" + scene, "--out", out};
+  for (const auto& s : sets) argv.insert(argv.end(), {"--set", s});
+  return argv;
+}
+
 }  // namespace castor::test

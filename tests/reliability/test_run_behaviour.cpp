@@ -16,6 +16,7 @@
 
 namespace fs = std::filesystem;
 using castor::test::BackgroundChild;
+using castor::test::castorRun;
 using castor::test::ChildResult;
 using castor::test::readFile;
 using castor::test::runChild;
@@ -23,19 +24,12 @@ using nlohmann::json;
 
 namespace {
 
-const std::string kScenes = CASTOR_SOURCE_DIR "/scenes";
 constexpr int kExitDiverged = 3, kExitInterrupted = 130;
 
 fs::path freshDir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("castor_run_" + std::to_string(getpid())) / name;
   fs::remove_all(d);
   return d;
-}
-
-std::vector<std::string> castorRun(const std::string& scene, const fs::path& out, const std::vector<std::string>& sets) {
-  std::vector<std::string> argv{CASTOR_BINARY, "run", kScenes + "/" + scene, "--out", out.string()};
-  for (const auto& s : sets) argv.insert(argv.end(), {"--set", s});
-  return argv;
 }
 
 // reference.csv read back strictly: a header, then rows of exactly as many numbers, each parsed

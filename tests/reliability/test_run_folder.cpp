@@ -20,6 +20,7 @@
 
 namespace fs = std::filesystem;
 using castor::test::BackgroundChild;
+using castor::test::castorRun;
 using castor::test::ChildResult;
 using castor::test::readFile;
 using castor::test::runChild;
@@ -27,7 +28,6 @@ using nlohmann::json;
 
 namespace {
 
-const std::string kScenes = CASTOR_SOURCE_DIR "/scenes";
 constexpr int kExitInput = 2, kExitWriteFailed = 4;
 
 fs::path freshDir(const std::string& name) {
@@ -35,12 +35,6 @@ fs::path freshDir(const std::string& name) {
   fs::remove_all(d);
   fs::create_directories(d.parent_path());
   return d;
-}
-
-std::vector<std::string> castorRun(const std::string& scene, const fs::path& out, const std::vector<std::string>& sets) {
-  std::vector<std::string> argv{CASTOR_BINARY, "run", kScenes + "/" + scene, "--out", out.string()};
-  for (const auto& s : sets) argv.insert(argv.end(), {"--set", s});
-  return argv;
 }
 
 ChildResult check(const fs::path& dir) { return runChild({CASTOR_BINARY, "check", dir.string()}, "", 120.0); }

@@ -36,6 +36,19 @@ void ramp(double x, double& r, double& dr, double& ddr) {
   ddr = 60.0 * x * (1.0 - 3.0 * x + 2.0 * x2);
 }
 
+// The start-up ramp of the amplitude over ramp_cycles gait periods, and its time derivatives
+// (1/s, 1/s^2); none (r = 1) when ramp_cycles <= 0.
+void startRamp(double t_s, double ramp_cycles, double frequency_hz, double& r, double& dr, double& ddr) {
+  r = 1.0;
+  dr = 0.0;
+  ddr = 0.0;
+  if (ramp_cycles <= 0.0) return;
+  const double T = ramp_cycles / frequency_hz;
+  ramp(t_s / T, r, dr, ddr);
+  dr /= T;
+  ddr /= T * T;
+}
+
 // C1 step from 0 to 1 as x goes from -1/2 to 1/2.
 double smoothStep(double x) {
   if (x <= -0.5) return 0.0;
@@ -96,13 +109,8 @@ JointTarget Gait::joint(std::size_t j, double t_s) const {
   const double dw = spsi * dpsi * w_phi;
   const double ddw = (cpsi * dpsi * dpsi + spsi * ddpsi) * w_phi * w_phi;
 
-  double r = 1.0, dr = 0.0, ddr = 0.0;
-  if (params_.ramp_cycles > 0.0) {
-    const double T = params_.ramp_cycles / params_.frequency_hz;
-    ramp(t_s / T, r, dr, ddr);
-    dr /= T;
-    ddr /= T * T;
-  }
+  double r, dr, ddr;
+  startRamp(t_s, params_.ramp_cycles, params_.frequency_hz, r, dr, ddr);
   const double A = m.amplitude_rad;
   out.q_rad = m.offset_rad + A * r * w;
   out.qd_radps = A * (dr * w + r * dw);
@@ -126,13 +134,8 @@ JointTarget Gait::joint(std::size_t j, double t_s, const JointShift& sh) const {
   const double dw = spsi * dpsi * phi_d;
   const double ddw = (cpsi * dpsi * dpsi + spsi * ddpsi) * phi_d * phi_d + spsi * dpsi * phi_dd;
 
-  double r = 1.0, dr = 0.0, ddr = 0.0;
-  if (params_.ramp_cycles > 0.0) {
-    const double T = params_.ramp_cycles / params_.frequency_hz;
-    ramp(t_s / T, r, dr, ddr);
-    dr /= T;
-    ddr /= T * T;
-  }
+  double r, dr, ddr;
+  startRamp(t_s, params_.ramp_cycles, params_.frequency_hz, r, dr, ddr);
   // P = r scale, the time-varying amplitude factor.
   const double P = r * sh.scale, dP = dr * sh.scale + r * sh.scale_d;
   const double ddP = ddr * sh.scale + 2.0 * dr * sh.scale_d + r * sh.scale_dd;
