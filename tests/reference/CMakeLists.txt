@@ -8,6 +8,7 @@ castor_add_test(castor_reference_tests
     test_water.cpp
     test_tick_hooks.cpp
     test_run_session.cpp
+    test_run_theory_alone.cpp
     test_sensors_run.cpp
     test_joint_drive.cpp
     test_control_run.cpp

@@ -53,6 +53,23 @@ TEST_F(SweepSpecTest, NestedTablesAreDottedKeysAndValuesKeepTheirTomlType) {
   EXPECT_EQ(runs[1].parameter_values[1], "0.15");
 }
 
+TEST_F(SweepSpecTest, SetKeysAreInEveryRunAndItsIdButAreNoParameter) {
+  const auto plain =
+      expandRuns(loadSweepSpec(write("p.toml", "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [0.8, 1.2]\n")));
+  const SweepSpec spec =
+      loadSweepSpec(write("f.toml",
+                          "scene = \"short.toml\"\nsimulators = \"theory\"\n[grid]\n\"gait.frequency\" = "
+                          "[0.8, 1.2]\n[set]\n\"theory.max_dt\" = 0.005\n[set.gait]\npower_stroke_fraction = 0.4\n"));
+  const auto runs = expandRuns(spec);
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(parameterNames(spec), (std::vector<std::string>{"gait.frequency"}));
+  const std::vector<std::pair<std::string, std::string>> want = {
+      {"gait.frequency", "1.2"}, {"gait.power_stroke_fraction", "0.4"}, {"theory.max_dt", "0.005"}};
+  EXPECT_EQ(runs[1].sets, want);
+  EXPECT_NE(runs[1].id, plain[1].id);  // a different run, so a different folder
+  EXPECT_NO_THROW(validateRuns(spec, runs));
+}
+
 TEST_F(SweepSpecTest, IdsDependOnTheSortedSetsOnlySoAddingValuesKeepsFinishedIds) {
   const auto small = expandRuns(loadSweepSpec(write("a.toml",
                                                     "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [0.8, 1.2]\n"
@@ -212,6 +229,15 @@ INSTANTIATE_TEST_SUITE_P(
             "swept_twice",
             "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [1.0]\nf = { keys = [\"gait.frequency\"], values = [2.0] }\n",
             "gait.frequency", "swept twice"},
+        BadSpec{"set_not_a_table", "scene = \"short.toml\"\nset = 1\n[grid]\n\"gait.frequency\" = [1.0]\n", "set", "not a table"},
+        BadSpec{"set_and_swept", "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [1.0]\n[set]\n\"gait.frequency\" = 2.0\n",
+                "set.gait.frequency", "also swept"},
+        BadSpec{"set_unknown_key",
+                "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [1.0]\n[set]\n\"theory.max_td\" = 0.005\n", "theory.max_td",
+                "did you mean"},
+        BadSpec{"max_dt_beside_the_reference",
+                "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [1.0]\n[set]\n\"theory.max_dt\" = 0.005\n", "theory.max_dt",
+                "runs beside the reference"},
         BadSpec{"bad_simulators", "scene = \"short.toml\"\nsimulators = \"bullet\"\n[grid]\n\"gait.frequency\" = [1.0]\n",
                 "simulators", "\"bullet\""},
         BadSpec{"bad_keep", "scene = \"short.toml\"\nkeep = 3\n[grid]\n\"gait.frequency\" = [1.0]\n", "keep", "not a string"},

@@ -149,6 +149,48 @@ TEST(TheorySimulation, ShippedSceneIsConvergedAtItsTimeStep) {
   EXPECT_LT(stateDistance(run(synchronousAt(0.001), 1.2), fine), 1e-7);
 }
 
+TEST(TheorySimulation, AloneStepDividesTheGaitPeriodSoOnePeriodIsStillTabulated) {
+  // A stroke frequency whose period is no whole number of milliseconds: the step is the largest
+  // not above theory.max_dt that fits the period a whole number of times, and the leg terms of one
+  // period are stored and complete after the ramp.
+  const double f_hz = 0.87;
+  const scene::Scene sc = test::paperScene(
+      "alternate.toml",
+      {{"gait.frequency", "0.87"}, {"theory.max_dt", "0.005"}, {"simulation.duration", "4.0"}, {"analysis.settle_time", "2.0"}});
+  const double h = theory::TheorySimulation::aloneStep(sc);
+  const double steps_per_period = 1.0 / (f_hz * h);
+  EXPECT_LE(h, 0.005);
+  EXPECT_GT(h, 0.005 * (1.0 - 1.0 / steps_per_period) - 1e-15);  // no smaller than it must be
+  EXPECT_NEAR(steps_per_period, std::round(steps_per_period), 1e-9 * steps_per_period);
+  theory::TheorySimulation th(sc, sc.theory, theory::TheorySimulation::Evaluation::tabulated, h);
+  EXPECT_EQ(th.legTerms().periodHalfSteps(), 2 * std::llround(steps_per_period));
+  while (th.time() < 3.0) th.step();
+  EXPECT_TRUE(th.legTerms().complete());
+  // Without max_dt the step is the scene's.
+  EXPECT_EQ(theory::TheorySimulation::aloneStep(test::paperScene("alternate.toml", {})), 0.001);
+}
+
+TEST(TheorySimulation, StateBetweenStepsFollowsTheFineRunToTheIntegratorsOrder) {
+  // The cubic Hermite interpolant of a 5 ms step against a 0.5 ms run at the same instants, in the
+  // stroke (t around 1.5 s, the body turning at about 1 rad/s): within 1e-6 (m, rad, m/s, rad/s;
+  // measured 5e-7, mostly the angular velocity, against 9e-8 for the step's own error at its end),
+  // a millionth of the swing; at the step's ends it is the step's state.
+  const scene::Scene sc = test::paperScene("alternate.toml", {{"simulation.duration", "2.0"}, {"analysis.settle_time", "1.0"}});
+  theory::TheorySimulation coarse(sc, sc.theory, theory::TheorySimulation::Evaluation::tabulated, 0.005);
+  theory::TheorySimulation fine(sc, sc.theory, theory::TheorySimulation::Evaluation::tabulated, 0.0005);
+  while (coarse.time() < 1.5 - 1e-9) coarse.step();
+  const double t0 = coarse.time() - coarse.stepSize();
+  EXPECT_EQ(coarse.stateAt(coarse.time()).pack(), coarse.state().pack());
+  double worst = 0.0;
+  for (int k = 1; k < 10; ++k) {
+    const double t = t0 + 0.0005 * k;
+    while (fine.time() < t - 1e-9) fine.step();
+    worst = std::max(worst, stateDistance(coarse.stateAt(t), fine.state()));
+  }
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_GT(worst, 0.0);  // the instants are really between the coarse steps
+}
+
 TEST(TheorySimulation, RunsAreDeterministic) {
   const scene::Scene sc = test::paperScene("alternate.toml", {{"simulation.duration", "1.0"}, {"analysis.settle_time", "0.5"}});
   EXPECT_EQ(run(sc, 1.0).pack(), run(sc, 1.0).pack());

@@ -20,6 +20,7 @@
 #include "castor/core/errors.hpp"
 #include "castor/core/euler.hpp"
 #include "castor/io/csv_writer.hpp"
+#include "castor/core/number_text.hpp"
 #include "castor/io/record_columns.hpp"
 #include "castor/io/run_folder.hpp"
 #include "castor/reference/reference_simulation.hpp"
@@ -242,21 +243,25 @@ struct RowSink {
 };
 
 /// The theory stepping beside the reference: its own CSV, statistics and the online comparison.
+/// Alone it may step longer than simulation.dt (theory.max_dt) and keep no CSV (records false).
 struct TheoryTrack {
-  TheoryTrack(const scene::Scene& sc, const std::string& out_dir, const ControllerFactory& controller)
+  TheoryTrack(const scene::Scene& sc, const std::string& out_dir, const ControllerFactory& controller, bool records = true,
+              double step_s = 0.0)
       : scene(sc),
         sim_dt_s(sc.dt_s),
-        sim(sc),
+        sim(sc, sc.theory, theory::TheorySimulation::Evaluation::tabulated, step_s),
         stats(sc.settle_time_s, 1.0 / sc.gait.frequency_hz),
         comparison(sc.settle_time_s, jointNames(sc)),
-        power_stats(sc.settle_time_s) {
+        power_stats(sc.settle_time_s),
+        interpolated(sim.stepSize() != sc.dt_s) {
     std::vector<std::string> columns(io::kPostureColumns.begin(), io::kPostureColumns.end());
     const std::vector<std::string> extra = theoryExtraColumns(sc);
     columns.insert(columns.end(), extra.begin(), extra.end());
     row.resize(columns.size());
-    csv = std::make_unique<RowSink>(columns, out_dir, "theory.csv", "the theory's samples");
+    if (records) csv = std::make_unique<RowSink>(columns, out_dir, "theory.csv", "the theory's samples");
     last = sim.posture(nullptr);
-    if (sc.sensors.any()) {
+    // The sensors feed the CSV and the controller; a run keeping neither does not need them.
+    if (sc.sensors.any() && (records || sc.control.enabled())) {
       sensors.emplace(sc.sensors, sc.gravity_W);
       sampleSensors();
     }
@@ -275,14 +280,16 @@ struct TheoryTrack {
   // reference's come from its last step, physics.md 4.8).
   void sampleSensors() {
     if (!sensors->due(sim.time())) return;
-    const theory::Rates& r = sim.ratesNow();
-    const theory::BodyState& x = sim.state();
+    sampleSensorsAt(sim.time(), sim.state(), sim.ratesNow());
+  }
+  void sampleSensorsAt(double t_s, const theory::BodyState& x, const theory::Rates& r) {
+    if (!sensors->due(t_s)) return;
     sensors::BodyMotion m;
     m.R_WB = rotationFromEuler({x.rpy_rad.x(), x.rpy_rad.y(), x.rpy_rad.z()});
     m.a_Bo_W = r.accel_W.head<3>();
     m.omega_B = x.omega_B;
     m.alpha_B = m.R_WB.transpose() * r.accel_W.tail<3>();
-    sensors->sample(sim.time(), x.p_W, m);
+    sensors->sample(t_s, x.p_W, m);
   }
 
   static std::vector<std::string> jointNames(const scene::Scene& sc) {
@@ -296,7 +303,8 @@ struct TheoryTrack {
     const auto t0 = std::chrono::steady_clock::now();
     sim.step();
     message = sim.divergence();
-    if (sensors && message.empty()) sampleSensors();
+    // Between steps longer than simulation.dt the sensors read at the samples (recordAt).
+    if (sensors && message.empty() && !interpolated) sampleSensors();
     if (control && message.empty()) runControl();
     if (!message.empty()) {
       std::ostringstream m;
@@ -314,13 +322,40 @@ struct TheoryTrack {
     recorded_final = !running;
     const auto t0 = std::chrono::steady_clock::now();
     const io::PostureSample s = sim.posture(&last);
-    last = s;
-    stats.add(s);
     if (compare) comparison.add(ref, s);
     if (compare && !first) comparison.addTorques(s.t_s, ref_tau, sim.legsAtStepStart().torque_Nm);
+    // Without a CSV the legs' recursion is needed only for the power's means, after the settle time.
+    addSample(s, csv || power_stats.counts(s.t_s) ? &sim.legsNow() : nullptr);
+    wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+  /// The theory alone, its steps longer than the samples' interval: the row at t_s within the
+  /// last step, from its interpolated state.
+  void recordAt(double t_s) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const theory::BodyState x = sim.stateAt(t_s);
+    const bool need_legs = csv || sensors || power_stats.counts(t_s);
+    if (need_legs) {
+      const theory::Rates r = sim.evaluateLegs(t_s, x, legs_at);
+      if (sensors) sampleSensorsAt(t_s, x, r);
+    }
+    addSample(sim.posture(t_s, x, &last), need_legs ? &legs_at : nullptr);
+    wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+  void addSample(const io::PostureSample& s, const theory::LegOutputs* legs_or_null) {
+    last = s;
+    stats.add(s);
+    if (!legs_or_null) return;
+    const theory::LegOutputs& legs = *legs_or_null;
+    // The theory prescribes the joints: their rates are the gait's.
+    Eigen::VectorXd qd(legs.torque_Nm.size());
+    for (Eigen::Index j = 0; j < qd.size(); ++j) qd[j] = sim.gait().joint(static_cast<std::size_t>(j), s.t_s).qd_radps;
+    const Eigen::VectorXd power = analysis::jointPower_W(legs.torque_Nm, qd);
+    power_stats.add(s.t_s, power);
+    if (!csv) return;
     s.toArray(row.data());
     std::size_t c = io::kPostureColumns.size();
-    const theory::LegOutputs& legs = sim.legsNow();
     for (Eigen::Index j = 0; j < legs.torque_Nm.size(); ++j) row[c++] = legs.torque_Nm[j];
     auto put = [&](const Wrench& w) {
       for (int k = 0; k < 3; ++k) row[c++] = w.force_N[k];
@@ -328,14 +363,8 @@ struct TheoryTrack {
     };
     for (const Wrench& w : legs.hip_on_body_B) put(w);
     put(legs.hips_on_body_B);
-    // The theory prescribes the joints: their rates are the gait's.
-    Eigen::VectorXd qd(legs.torque_Nm.size());
-    for (Eigen::Index j = 0; j < qd.size(); ++j) qd[j] = sim.gait().joint(static_cast<std::size_t>(j), s.t_s).qd_radps;
-    const Eigen::VectorXd power = analysis::jointPower_W(legs.torque_Nm, qd);
     appendRatesSensorsCommands(row, c, qd, power, sensors, control);
-    power_stats.add(s.t_s, power);
     csv->row(row);
-    wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
   const scene::Scene& scene;
@@ -352,6 +381,8 @@ struct TheoryTrack {
   bool compare = true;  // false: the theory runs alone (castor run --no-reference)
   bool running = true;
   bool recorded_final = false;  // the row at which the theory stopped has been written
+  bool interpolated;            // steps longer than simulation.dt: samples between steps
+  theory::LegOutputs legs_at;
   std::string message;
   double wall_s = 0.0;
 };
@@ -600,7 +631,7 @@ struct RunSession::Impl {
 };
 
 RunSession::RunSession(const scene::Scene& scene, bool theory, const std::string& stream_dir, const ControllerFactory& controller)
-    : impl_(std::make_unique<Impl>(scene, theory, stream_dir, controller)) {}
+    : impl_((checkTheoryStep(scene, theory), std::make_unique<Impl>(scene, theory, stream_dir, controller))) {}
 RunSession::~RunSession() = default;
 
 std::size_t RunSession::totalSteps() const { return impl_->steps; }
@@ -654,18 +685,35 @@ namespace {
 RunResult runTheoryAlone(const scene::Scene& sc, const RunOptions& opt, io::StagedRun& stage) {
   const std::string unsupported = theory::theoryUnsupported(sc);
   if (!unsupported.empty()) throw InputError(sc.path, "--no-reference", "the theory cannot run this scene alone: " + unsupported);
-  TheoryTrack theory(sc, stage.stagingDir(), opt.controller);
+  TheoryTrack theory(sc, stage.stagingDir(), opt.controller, opt.records, theory::TheorySimulation::aloneStep(sc));
   theory.compare = false;
   const io::PostureSample none;
   const Eigen::VectorXd no_tau;
   RunResult result;
-  const std::size_t steps = sc.numSteps(), every = sc.sampleEvery();
+  const double h_s = theory.sim.stepSize();
+  // Steps longer than simulation.dt cover the duration and the samples fall between them.
+  const bool interpolated = theory.interpolated;
+  const std::size_t steps = interpolated ? static_cast<std::size_t>(std::ceil(sc.duration_s / h_s - 1e-9)) : sc.numSteps();
+  const std::size_t every = sc.sampleEvery();
+  const double sample_s = 1.0 / sc.sample_rate_hz;
+  std::size_t next_sample = 1;
+  auto recordDue = [&](std::size_t steps_done) {
+    if (!interpolated) {
+      if (steps_done % every == 0) theory.record(none, no_tau, false);
+      return;
+    }
+    for (;; ++next_sample) {
+      const double t_s = static_cast<double>(next_sample) * sample_s;
+      if (t_s > sc.duration_s + 1e-9 * sample_s || t_s > theory.sim.time() + 1e-9 * h_s) break;
+      theory.recordAt(std::min(t_s, theory.sim.time()));
+    }
+  };
   Progress progress("castor run", opt.progress);
   std::size_t done = 0;
   theory.record(none, no_tau, true);
   for (; done < steps; ++done) {
     if (opt.stop && opt.stop->load(std::memory_order_relaxed)) {
-      if (done % every != 0) theory.record(none, no_tau, false);
+      if (interpolated ? theory.last.t_s < theory.sim.time() - 1e-9 * h_s : done % every != 0) theory.record(none, no_tau, false);
       result.status = RunStatus::interrupted;
       std::ostringstream m;
       m << "interrupted at t = " << theory.sim.time() << " s";
@@ -682,17 +730,18 @@ RunResult runTheoryAlone(const scene::Scene& sc, const RunOptions& opt, io::Stag
       ++done;
       break;
     }
-    if ((done + 1) % every == 0) theory.record(none, no_tau, false);
+    recordDue(done + 1);
     if ((done & 1023) == 0) progress.update(static_cast<double>(done) / static_cast<double>(steps), "theory only");
   }
   progress.finish();
-  theory.csv->close();
+  if (theory.csv) theory.csv->close();
   result.simulated_s = theory.sim.time();
   json th = {
       {"status", theory.running ? "completed" : "diverged"},
       {"message", theory.running ? std::string() : result.message},
       {"simulated_time_s", theory.sim.time()},
       {"options", theoryOptions(theory.sim.spec())},
+      {"step_s", h_s},
       {"wall_time_s", theory.wall_s},
       {"steps", done},
       {"cfd_fit_extrapolated", theory.sim.cfdExtrapolated()},
@@ -730,8 +779,19 @@ void checkControllerSource(const scene::Scene& sc, const ControllerFactory& cont
                          "\", but the program supplies a controller of its own (RunOptions::controller); expected \"external\"");
 }
 
+void checkTheoryStep(const scene::Scene& sc, bool with_reference) {
+  if (with_reference && sc.theory.max_dt_s > 0.0)
+    throw InputError(
+        sc.path, "theory.max_dt",
+        "is " + numberText(sc.theory.max_dt_s) +
+            " s, but the theory runs beside the reference, in step with it at simulation.dt = " + numberText(sc.dt_s) +
+            " s; expected theory.max_dt only for the theory alone (castor run --no-reference, a sweep with simulators = "
+            "\"theory\")");
+}
+
 RunResult runScene(const scene::Scene& sc, const RunOptions& opt) {
   checkControllerSource(sc, opt.controller);  // before the folder is touched
+  checkTheoryStep(sc, opt.reference && opt.theory);
   // The files go to a staging folder inside the output folder and are published together at the
   // end, so the folder never shows half of this run beside half of the previous one.
   std::unique_ptr<io::StagedRun> own_stage;

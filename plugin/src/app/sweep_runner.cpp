@@ -70,6 +70,7 @@ constexpr int kExitInput = 2;
     o.stop = &g_child_stop;
     o.theory = spec.simulators != SweepSimulators::reference;
     o.reference = spec.simulators != SweepSimulators::theory;
+    o.records = spec.keep_all;
     const RunResult r = runScene(sc, o);
     if (!r.message.empty()) std::printf("%s\n", r.message.c_str());
     if (!r.theory_message.empty()) std::printf("%s\n", r.theory_message.c_str());

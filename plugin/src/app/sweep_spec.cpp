@@ -10,6 +10,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "castor/app/run.hpp"
 #include "castor/core/errors.hpp"
 #include "castor/core/file_checks.hpp"
 #include "castor/reference/step_stability.hpp"
@@ -130,6 +131,20 @@ void readGrid(const toml::table& t, const std::string& prefix, const std::string
   }
 }
 
+// [set]: scene keys every run sets to one value (dotted keys, or nested tables of them).
+void readFixed(const toml::table& t, const std::string& prefix, const std::string& file,
+               std::vector<std::pair<std::string, std::string>>& out) {
+  for (const auto& [k, v] : t) {
+    const std::string name = prefix + std::string(k.str());
+    if (const toml::table* sub = v.as_table()) {
+      readFixed(*sub, name + ".", file, out);
+      continue;
+    }
+    checkKey(name, file, "set." + name, v);
+    out.emplace_back(name, valueText(v, file, "set." + name));
+  }
+}
+
 double rangeEnd(const toml::node& n, const std::string& file, const std::string& where) {
   const auto d = n.value<double>();
   if (!d || !std::isfinite(*d) || n.is_boolean())
@@ -229,7 +244,7 @@ SweepSpec loadSweepSpec(const std::string& path) {
   } catch (const toml::parse_error& e) {
     throw InputError(path, "line " + std::to_string(e.source().begin.line), "TOML syntax error: " + std::string(e.description()));
   }
-  refuseUnknown(root, {"scene", "simulators", "keep", "grid", "sample"}, path, "");
+  refuseUnknown(root, {"scene", "simulators", "keep", "grid", "sample", "set"}, path, "");
   SweepSpec spec;
   spec.path = path;
 
@@ -297,6 +312,16 @@ SweepSpec loadSweepSpec(const std::string& path) {
   }
   if (spec.grid.empty() && spec.sample.empty())
     throw InputError(path, "", "has no [grid] and no [sample]; expected at least one of them (the parameters to sweep)");
+  if (const toml::node* f = root.get("set")) {
+    if (!f->is_table())
+      throw InputError(path, "set", "is not a table" + lineOf(*f) + "; expected [set] with scene keys and one value each");
+    readFixed(*f->as_table(), "", path, spec.fixed);
+    for (const auto& [k, v] : spec.fixed)
+      for (const auto* params : {&spec.grid, &spec.sample})
+        for (const SweepParameter& p : *params)
+          if (std::find(p.keys.begin(), p.keys.end(), k) != p.keys.end())
+            throw InputError(path, "set." + k, "is also swept (by " + p.name + "); expected a key either set or swept");
+  }
 
   std::map<std::string, std::string> owner;  // scene key -> parameter
   for (const auto* list : {&spec.grid, &spec.sample})
@@ -342,6 +367,7 @@ std::vector<SweepRun> expandRuns(const SweepSpec& spec) {
         r.parameter_values.push_back(point[i]);
         for (const auto& k : spec.sample[i].keys) r.sets.emplace_back(k, point[i]);
       }
+      r.sets.insert(r.sets.end(), spec.fixed.begin(), spec.fixed.end());
       std::sort(r.sets.begin(), r.sets.end());
       r.id = runId(r.sets);
       runs.push_back(std::move(r));
@@ -372,7 +398,9 @@ void validateRuns(const SweepSpec& spec, const std::vector<SweepRun>& runs) {
     std::vector<scene::Override> overrides;
     for (const auto& [k, v] : r.sets) overrides.push_back({k, v});
     try {
-      reference::checkStepStability(scene::loadScene(spec.scene_path, overrides));
+      const scene::Scene sc = scene::loadScene(spec.scene_path, overrides);
+      reference::checkStepStability(sc);
+      checkTheoryStep(sc, spec.simulators == SweepSimulators::both);
     } catch (const InputError& e) {
       throw InputError(spec.path, "run " + r.id + " (" + params + ")", e.what());
     }

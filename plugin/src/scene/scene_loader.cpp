@@ -249,7 +249,7 @@ Scene parseScene(const std::string& toml_text, const std::string& source_name, c
   sc.render = detail::parseRender(top, sc.render, sc.duration_s);
   sc.sensors = detail::parseSensors(top, sc);
   sc.control = detail::parseControl(top, sc);
-  sc.theory = detail::parseTheory(top, sc.theory);
+  sc.theory = detail::parseTheory(top, sc.theory, sc.sample_rate_hz, sc.control.enabled());
   top.finish();
   sc.key_origins = std::move(src.origins);
   return sc;

@@ -48,7 +48,7 @@ void parseOutput(Section& top, Scene& sc);
 DriveSpec parseDrive(Section& top, DriveSpec drive);
 LimitsSpec parseLimits(Section& top, LimitsSpec limits);
 RenderSpec parseRender(Section& top, RenderSpec render, double duration_s);
-TheorySpec parseTheory(Section& top, TheorySpec theory);
+TheorySpec parseTheory(Section& top, TheorySpec theory, double sample_rate_hz, bool controlled);
 
 // ---- the robot and its gait (scene_tables_robot.cpp) ----
 

@@ -94,7 +94,7 @@ RenderSpec parseRender(Section& top, RenderSpec render, double duration_s) {
   return render;
 }
 
-TheorySpec parseTheory(Section& top, TheorySpec theory) {
+TheorySpec parseTheory(Section& top, TheorySpec theory, double sample_rate_hz, bool controlled) {
   if (auto th = top.optionalTable("theory")) {
     using TS = TheorySpec;
     const std::string mm = th->string("mass_matrix", "urdf", {"urdf", "paper_full", "paper_diagonal"});
@@ -110,6 +110,18 @@ TheorySpec parseTheory(Section& top, TheorySpec theory) {
     theory.limb_drag = th->boolean("limb_drag", true);
     theory.foot_added_mass = th->boolean("foot_added_mass", true);
     theory.munk_moment = th->boolean("munk_moment", true);
+    theory.max_dt_s = th->number("max_dt", 0.0, Range::positive());  // absent: 0, the reference's step
+    if (theory.max_dt_s > 0.0) {
+      // One step or more per output sample keeps the samples' interpolation local to one step.
+      if (theory.max_dt_s * sample_rate_hz > 1.0 + 1e-9)
+        th->fail("max_dt", "is " + numberText(theory.max_dt_s) +
+                               " s, longer than the output's sample interval 1 / output.sample_rate = " +
+                               numberText(1.0 / sample_rate_hz) + " s; expected at most that");
+      if (controlled)
+        th->fail("max_dt",
+                 "is set, and the scene runs a controller ([control]), which acts at every simulation.dt; expected "
+                 "no theory.max_dt with a controller");
+    }
     th->finish();
   }
   return theory;

@@ -1,5 +1,6 @@
 #include "castor/theory/theory_simulation.hpp"
 
+#include <cmath>
 #include <sstream>
 
 #include "castor/core/euler.hpp"
@@ -25,8 +26,9 @@ std::vector<int> parentLinks(const robot::RobotModel& m) {
 
 TheorySimulation::TheorySimulation(const scene::Scene& sc) : TheorySimulation(sc, sc.theory) {}
 
-TheorySimulation::TheorySimulation(const scene::Scene& sc, const scene::TheorySpec& spec, Evaluation evaluation)
+TheorySimulation::TheorySimulation(const scene::Scene& sc, const scene::TheorySpec& spec, Evaluation evaluation, double step_s)
     : scene_(sc),
+      h_s_(step_s > 0.0 ? step_s : sc.dt_s),
       gait_(sc.makeGait()),
       modulation_(sc.control.enabled() ? std::make_shared<control::ModulationSource>(
                                              control::hipJoints(gait_, parentLinks(sc.robot)), sc.gait.frequency_hz)
@@ -34,7 +36,7 @@ TheorySimulation::TheorySimulation(const scene::Scene& sc, const scene::TheorySp
       dynamics_(sc, spec, gait_),
       evaluation_(evaluation),
       leg_motion_(dynamics_),
-      table_(leg_motion_, sc.gait, sc.dt_s, evaluation == Evaluation::tabulated),
+      table_(leg_motion_, sc.gait, h_s_, evaluation == Evaluation::tabulated),
       body_frame_(dynamics_) {
   if (modulation_) gait_.attach(modulation_);
   x_.p_W = sc.initial_position_W;
@@ -43,31 +45,43 @@ TheorySimulation::TheorySimulation(const scene::Scene& sc, const scene::TheorySp
   x_start_ = x_;
 }
 
+double TheorySimulation::aloneStep(const scene::Scene& sc) {
+  const double max_dt = sc.theory.max_dt_s;
+  if (!(max_dt > 0.0)) return sc.dt_s;
+  const bool periodic = sc.gait.type != gait::GaitType::none && sc.gait.frequency_hz > 0.0;
+  if (!periodic) return max_dt;
+  const double period_s = 1.0 / sc.gait.frequency_hz;
+  const double n = std::ceil(period_s / max_dt - 1e-9);
+  return period_s / n;
+}
+
+StateVector TheorySimulation::rates(std::int64_t half_step, double t_s, const StateVector& xv) {
+  Rates r;
+  if (evaluation_ == Evaluation::newton_euler) {
+    r = dynamics_.evaluate(t_s, BodyState::unpack(xv), nullptr);
+  } else {
+    // A modulated gait is not periodic: its terms are computed afresh (LegTermsTable::fresh).
+    const LegTermsTable::View v = gait_.modulated() ? table_.fresh(t_s) : table_.at(half_step, t_s);
+    r = body_frame_.evaluate(v, t_s, BodyState::unpack(xv));
+  }
+  cfd_extrapolated_ = cfd_extrapolated_ || r.cfd_extrapolated;
+  StateVector d;
+  d << r.eta_dot, r.nu_dot_B;
+  return d;
+}
+
 void TheorySimulation::step() {
-  const double h = scene_.dt_s, t = t_s_;
+  const double h = h_s_, t = t_s_;
   const std::int64_t j = 2 * steps_;  // half-step index of t (leg_terms_table.hpp)
-  const bool modulated = gait_.modulated();
-  auto f = [&](std::int64_t half_step, double ts, const StateVector& xv) {
-    Rates r;
-    if (evaluation_ == Evaluation::newton_euler) {
-      r = dynamics_.evaluate(ts, BodyState::unpack(xv), nullptr);
-    } else {
-      // A modulated gait is not periodic: its terms are computed afresh (LegTermsTable::fresh).
-      const LegTermsTable::View v = modulated ? table_.fresh(ts) : table_.at(half_step, ts);
-      r = body_frame_.evaluate(v, ts, BodyState::unpack(xv));
-    }
-    cfd_extrapolated_ = cfd_extrapolated_ || r.cfd_extrapolated;
-    StateVector d;
-    d << r.eta_dot, r.nu_dot_B;
-    return d;
-  };
   const StateVector x0 = x_.pack();
-  const StateVector k1 = f(j, t, x0);
-  const StateVector k2 = f(j + 1, t + 0.5 * h, x0 + 0.5 * h * k1);
-  const StateVector k3 = f(j + 1, t + 0.5 * h, x0 + 0.5 * h * k2);
-  const StateVector k4 = f(j + 2, t + h, x0 + h * k3);
+  const StateVector k1 = rates(j, t, x0);
+  const StateVector k2 = rates(j + 1, t + 0.5 * h, x0 + 0.5 * h * k1);
+  const StateVector k3 = rates(j + 1, t + 0.5 * h, x0 + 0.5 * h * k2);
+  const StateVector k4 = rates(j + 2, t + h, x0 + h * k3);
   x_start_ = x_;
   t_start_s_ = t;
+  rates_start_ = k1;
+  rates_end_valid_ = false;
   x_ = BodyState::unpack(x0 + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4));
   // Time accumulated step by step, as the reference's tick hooks count it, so that samples of
   // the two simulators carry bit-identical times.
@@ -77,10 +91,30 @@ void TheorySimulation::step() {
   legs_start_valid_ = false;
 }
 
-io::PostureSample TheorySimulation::posture(const io::PostureSample* previous) const {
-  const Mat3 R = rotationFromEuler({x_.rpy_rad.x(), x_.rpy_rad.y(), x_.rpy_rad.z()});
-  return io::makePostureSample(t_s_, x_.p_W, R, R * x_.v_B, R * x_.omega_B, previous);
+BodyState TheorySimulation::stateAt(double t_s) {
+  const double h = t_s_ - t_start_s_;
+  if (steps_ == 0 || t_s >= t_s_) return x_;
+  if (t_s <= t_start_s_) return x_start_;
+  if (!rates_end_valid_) {
+    rates_end_ = rates(2 * steps_, t_s_, x_.pack());
+    rates_end_valid_ = true;
+  }
+  // Cubic Hermite basis on s in [0, 1].
+  const double s = (t_s - t_start_s_) / h, s2 = s * s, s3 = s2 * s;
+  const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
+  return BodyState::unpack(h00 * x_start_.pack() + h10 * h * rates_start_ + h01 * x_.pack() + h11 * h * rates_end_);
 }
+
+Rates TheorySimulation::evaluateLegs(double t_s, const BodyState& x, LegOutputs& legs) {
+  return dynamics_.evaluate(t_s, x, &legs);
+}
+
+io::PostureSample TheorySimulation::posture(double t_s, const BodyState& x, const io::PostureSample* previous) const {
+  const Mat3 R = rotationFromEuler({x.rpy_rad.x(), x.rpy_rad.y(), x.rpy_rad.z()});
+  return io::makePostureSample(t_s, x.p_W, R, R * x.v_B, R * x.omega_B, previous);
+}
+
+io::PostureSample TheorySimulation::posture(const io::PostureSample* previous) const { return posture(t_s_, x_, previous); }
 
 const LegOutputs& TheorySimulation::legsAtStepStart() {
   if (!legs_start_valid_) {

@@ -17,6 +17,8 @@ class JointPowerStats {
   explicit JointPowerStats(double settle_s) : settle_s_(settle_s) {}
   /// power_W: one sample's per-joint powers.
   void add(double t_s, const Eigen::VectorXd& power_W);
+  /// True when a sample at t_s enters the means (it is not before the settle time).
+  bool counts(double t_s) const { return t_s >= settle_s_; }
   /// Mean of sum_j tau_j qd_j: what the drives put in, less what the legs gave back.
   double meanNet_W() const { return n_ ? net_sum_ / static_cast<double>(n_) : 0.0; }
   /// Mean of sum_j max(tau_j qd_j, 0): what drives that cannot recover energy, and cannot pass

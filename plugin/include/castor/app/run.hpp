@@ -39,6 +39,9 @@ struct RunOptions {
   /// and publishes itself.
   io::StagedRun* staged = nullptr;
   bool reference = true;  // false: the theory alone, no reference.csv (--no-reference)
+  /// false: the theory alone keeps no theory.csv, only the summary (a sweep with keep =
+  /// "summary"). Runs with the reference write their CSVs whatever this says.
+  bool records = true;
   /// Required when the scene's control.type is "external", refused otherwise.
   ControllerFactory controller;
 };
@@ -59,6 +62,9 @@ struct RunResult {
 /// program supplies a controller. runScene and RunSession check it; a caller that prepares the
 /// run folder first checks it before.
 void checkControllerSource(const scene::Scene& scene, const ControllerFactory& controller);
+/// InputError naming theory.max_dt when the scene sets it and the theory runs beside the
+/// reference (in step with it). runScene and RunSession check it.
+void checkTheoryStep(const scene::Scene& scene, bool with_reference);
 
 /// Throws InputError if the output folder cannot be created (std::runtime_error if writing fails).
 RunResult runScene(const scene::Scene& scene, const RunOptions& options);

@@ -20,6 +20,8 @@
 //   [sample.ranges]
 //   "gait.joints.left_hip.offset_deg" = [0.0, 30.0]                    # [low, high]
 //   hip = { keys = ["gait.joints.left_hip.amplitude_deg", "..."], range = [20.0, 40.0] }
+//   [set]                                   # keys every run sets to one value, not swept
+//   "theory.max_dt" = 0.005                 # e.g. the theory's longer step when it runs alone
 
 #include <cstdint>
 #include <string>
@@ -47,6 +49,8 @@ struct SweepSpec {
   std::size_t sample_count = 0;
   std::uint64_t sample_seed = 0;
   std::vector<SweepParameter> sample;
+  /// [set]: scene keys every run sets to the same value (part of each run's sets and id).
+  std::vector<std::pair<std::string, std::string>> fixed;
 };
 
 struct SweepRun {

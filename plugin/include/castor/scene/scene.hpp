@@ -88,6 +88,9 @@ struct TheorySpec {
   bool limb_drag = true;
   bool foot_added_mass = true;
   bool munk_moment = true;
+  // The theory's RK4 step when it runs alone (docs/physics.md §5), s: the largest step not above
+  // this that divides the gait period; 0: simulation.dt. Beside the reference it steps with it.
+  double max_dt_s = 0.0;
 };
 
 /// [render]: how `castor run --video` renders the run (the command line can override the camera).

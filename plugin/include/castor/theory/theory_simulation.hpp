@@ -26,6 +26,12 @@
 //                implementation the others are tested against.
 // Joint torques and hip wrenches (legsNow, legsAtStepStart) always come from the straightforward
 // recursion, on demand.
+//
+// Step. Beside the reference the theory steps with it, at simulation.dt. Alone it may take longer
+// steps (theory.max_dt, docs/physics.md §5): the largest not above max_dt that divides the gait's
+// period, so that one period of leg terms is still tabulated whatever the frequency. Samples then
+// fall between steps and are read from the step's cubic Hermite interpolant (stateAt), built from
+// the states and rates at both ends: its error is O(h^4), the order of RK4's own.
 
 #include <string>
 
@@ -49,12 +55,25 @@ class TheorySimulation {
 
   /// With the scene's [theory] options.
   explicit TheorySimulation(const scene::Scene& scene);
-  /// With other options (the ablation). The scene must outlive the simulation.
-  TheorySimulation(const scene::Scene& scene, const scene::TheorySpec& spec, Evaluation evaluation = Evaluation::tabulated);
+  /// With other options (the ablation), and a step of step_s (0: the scene's simulation.dt). The
+  /// scene must outlive the simulation.
+  TheorySimulation(const scene::Scene& scene, const scene::TheorySpec& spec, Evaluation evaluation = Evaluation::tabulated,
+                   double step_s = 0.0);
 
-  /// One RK4 step of scene.dt.
+  /// The step of a theory running alone: simulation.dt without theory.max_dt, else the largest
+  /// step not above it that divides the gait's period (max_dt itself when the gait has none).
+  static double aloneStep(const scene::Scene& scene);
+
+  /// One RK4 step of stepSize().
   void step();
+  double stepSize() const { return h_s_; }
   double time() const { return t_s_; }
+  /// The state at t_s within the last step [time() - stepSize(), time()], from the step's cubic
+  /// Hermite interpolant (at either end: that end's state exactly).
+  BodyState stateAt(double t_s);
+  /// Joint torques, hip wrenches and the body's rates at (t_s, x), by the straightforward recursion.
+  Rates evaluateLegs(double t_s, const BodyState& x, LegOutputs& legs);
+  io::PostureSample posture(double t_s, const BodyState& x, const io::PostureSample* previous) const;
   const BodyState& state() const { return x_; }
   const scene::TheorySpec& spec() const { return dynamics_.spec(); }
   const robot::RobotModel& model() const { return dynamics_.model(); }
@@ -85,7 +104,10 @@ class TheorySimulation {
   std::string divergence() const;
 
  private:
+  StateVector rates(std::int64_t half_step, double t_s, const StateVector& x);
+
   const scene::Scene& scene_;
+  double h_s_;
   gait::Gait gait_;
   std::shared_ptr<control::ModulationSource> modulation_;
   PostureDynamics dynamics_;
@@ -98,6 +120,9 @@ class TheorySimulation {
   std::int64_t steps_ = 0;
   BodyState x_start_;  // state and time at the start of the last step
   double t_start_s_ = 0.0;
+  StateVector rates_start_ = StateVector::Zero();  // k1 of the last step
+  StateVector rates_end_ = StateVector::Zero();    // the rates at time(), once stateAt needed them
+  bool rates_end_valid_ = false;
   LegOutputs legs_now_, legs_start_;
   Rates rates_now_;
   bool legs_now_valid_ = false, legs_start_valid_ = false;
