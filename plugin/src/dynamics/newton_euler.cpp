@@ -59,6 +59,24 @@ void NewtonEuler::kinematics(const BaseMotion& base, const Eigen::VectorXd& q, c
   }
 }
 
+void NewtonEuler::reaccelerate(const BaseMotion& base, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
+  {
+    LinkKinematics& r = links_[0];
+    const Vec3 c = r.T_W.linear() * model_.links[0].inertial.com_L;
+    r.alpha_W = base.alpha_W;
+    r.a_com_W = pointAcceleration(base.a_W, base.alpha_W, base.omega_W, c);
+  }
+  for (std::size_t i = 0; i < model_.joints.size(); ++i) {
+    const robot::Joint& j = model_.joints[i];
+    const auto ii = static_cast<Eigen::Index>(i);
+    const LinkKinematics& p = links_[j.parent_link];
+    LinkKinematics& c = links_[j.child_link];
+    const Vec3 r_po = c.T_W.translation() - p.p_com_W;
+    const Vec3 r_oc = c.T_W.linear() * model_.links[j.child_link].inertial.com_L;
+    accelerate(p, c, z_W_[i], r_po, r_oc, qd[ii], qdd[ii]);
+  }
+}
+
 void NewtonEuler::inverseDynamics(const BaseMotion& base, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                   const Eigen::VectorXd& qdd, const std::vector<Wrench>& ext_W, const Vec3& gravity_W) {
   kinematics(base, q, qd, qdd);

@@ -107,7 +107,7 @@ Rates PostureDynamics::evaluate(double t_s, const BodyState& x, LegOutputs* legs
   // base acceleration set to zero: W_hip(0).
   ne_.kinematics(base, q_, qd_, qdd_);
   loads_.limbLoads(t_s, ne_.links(), ext_W_);
-  ne_.inverseDynamics(base, q_, qd_, qdd_, ext_W_, loads_.gravity_W());
+  ne_.forces(ext_W_, loads_.gravity_W());
 
   if (!fixed_base_) {
     const Wrench hip = ne_.wrenchOnRootFromChildren();  // about the body's centre of mass
@@ -138,12 +138,10 @@ Rates PostureDynamics::evaluate(double t_s, const BodyState& x, LegOutputs* legs
       // The legs ride on the body's actual acceleration; their loads depend on velocities only.
       base.a_W = rates.accel_W.head<3>();
       base.alpha_W = rates.accel_W.tail<3>();
-      if (!loads_.footMasses().empty()) {
-        // The webs' added-mass force follows the feet's acceleration, now with the body's.
-        ne_.kinematics(base, q_, qd_, qdd_);
-        loads_.limbLoads(t_s, ne_.links(), ext_W_);
-      }
-      ne_.inverseDynamics(base, q_, qd_, qdd_, ext_W_, loads_.gravity_W());
+      ne_.reaccelerate(base, qd_, qdd_);
+      // The webs' added-mass force follows the feet's acceleration, now with the body's.
+      if (!loads_.footMasses().empty()) loads_.limbLoads(t_s, ne_.links(), ext_W_);
+      ne_.forces(ext_W_, loads_.gravity_W());
     }
     fillLegOutputs(R, *legs);
   }

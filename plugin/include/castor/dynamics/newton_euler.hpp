@@ -79,6 +79,14 @@ class NewtonEuler {
   void accelerations(const std::vector<LinkMotion>& motion, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                      const Vec3& a_root_W, const Vec3& alpha_root_W);
 
+  /// The accelerations of the last kinematics() again, the base now accelerating at base.a_W,
+  /// base.alpha_W: base pose and velocity, q and qd must be the last call's. Poses and velocities
+  /// are kept, so this costs no joint transform; the result is kinematics()'s to the bit.
+  void reaccelerate(const BaseMotion& base, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd);
+  /// The inward pass on the last outward pass (kinematics, reaccelerate or accelerations): what
+  /// inverseDynamics does after its own outward pass.
+  void forces(const std::vector<Wrench>& ext_W, const Vec3& gravity_W) { inwardPass(ext_W, gravity_W); }
+
   const std::vector<LinkKinematics>& links() const { return links_; }
   const std::vector<JointWrench>& joints() const { return joints_; }
   /// Joint torques from the last inverseDynamics call.
