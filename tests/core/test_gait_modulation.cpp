@@ -71,7 +71,7 @@ TEST(GaitModulation, BoundsAndRateLimitsHold) {
     f.step(dt);
     const ModulationState& s = f.state();
     const double tol = 1e-9;
-    for (std::size_t k = 0; k < kLegs; ++k) {
+    for (std::size_t k = 0; k < s.amplitude_scale.size(); ++k) {
       EXPECT_GE(s.amplitude_scale[k].v, l.amplitude_scale_min - tol);
       EXPECT_LE(s.amplitude_scale[k].v, l.amplitude_scale_max + tol);
       EXPECT_LE(std::abs(s.amplitude_scale[k].d), l.amplitude_scale_rate_per_s * (1 + 1e-6));

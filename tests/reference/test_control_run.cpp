@@ -91,7 +91,7 @@ TEST(ControlRun, TypeNoneAndAnIdleControllerChangeNothing) {
   // loop's, only the command columns are added.
   const Rows idle =
       run(with(kShort, {"control.type=heading_hold", "control.kp=0", "control.ki=0", "control.kd=0"}), "cross_current.toml");
-  ASSERT_EQ(idle.ref.columns.size(), open.ref.columns.size() + control::ControlLoop::kColumns);
+  ASSERT_EQ(idle.ref.columns.size(), open.ref.columns.size() + control::ControlLoop::numColumns(2));
   EXPECT_EQ(leading(idle.ref, open.ref.columns.size()), open.ref.values);
   EXPECT_EQ(leading(idle.th, open.th.columns.size()), open.th.values);
   EXPECT_EQ(idle.ref.columns.back(), "cmd_frequency_hz");

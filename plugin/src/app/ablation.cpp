@@ -22,6 +22,7 @@ const char* gaitName(gait::GaitType t) {
     case gait::GaitType::alternate: return "alternate";
     case gait::GaitType::synchronous: return "synchronous";
     case gait::GaitType::phase_offset: return "phase offset";
+    case gait::GaitType::per_leg: return "per-leg phases";
     case gait::GaitType::none: return "no gait";
   }
   return "?";

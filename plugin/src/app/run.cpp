@@ -210,7 +210,7 @@ void appendRatesSensorsCommands(std::vector<double>& row, std::size_t& c, const 
   }
   if (control) {
     control->write(row.data() + c);
-    c += control::ControlLoop::kColumns;
+    c += control->size();
   }
 }
 
@@ -374,7 +374,7 @@ std::vector<std::string> referenceExtraColumns(const scene::Scene& sc) {
   for (const auto& j : sc.robot.joints) cols.push_back(io::jointPowerColumn(j.name));
   for (const std::string& c : sensors::SensorSet::columns(sc.sensors)) cols.push_back(c);
   if (sc.control.enabled())
-    for (const std::string& c : control::ControlLoop::columns()) cols.push_back(c);
+    for (const std::string& c : control::ControlLoop::columns(sc.control.leg_names)) cols.push_back(c);
   return cols;
 }
 
@@ -392,7 +392,7 @@ std::vector<std::string> theoryExtraColumns(const scene::Scene& sc) {
   for (const auto& j : sc.robot.joints) cols.push_back(io::jointPowerColumn(j.name));
   for (const std::string& c : sensors::SensorSet::columns(sc.sensors)) cols.push_back(c);
   if (sc.control.enabled())
-    for (const std::string& c : control::ControlLoop::columns()) cols.push_back(c);
+    for (const std::string& c : control::ControlLoop::columns(sc.control.leg_names)) cols.push_back(c);
   return cols;
 }
 

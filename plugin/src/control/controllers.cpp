@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <Eigen/Geometry>
 
@@ -124,19 +125,34 @@ class HoldController : public Controller {
   bool have_yaw_ = false;
 };
 
+// Index of the leg called `name`, or -1.
+int legNamed(const std::vector<std::string>& names, const std::string& name) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
+
 // Yaw positive turns left (about world +z): a stronger right stroke turns the body left, so a
-// heading below the setpoint (u > 0) strengthens the right leg.
+// heading below the setpoint (u > 0) strengthens the right leg. It steers by one left and one
+// right leg, so the gait must have exactly those two.
 class HeadingHold : public HoldController {
  public:
-  using HoldController::HoldController;
+  HeadingHold(const ControlSpec& spec, double f0_hz)
+      : HoldController(spec, f0_hz), left_(legNamed(spec.leg_names, "left")), right_(legNamed(spec.leg_names, "right")) {
+    if (spec.leg_names.size() != 2 || left_ < 0 || right_ < 0)
+      throw std::invalid_argument("heading_hold steers by the amplitudes of two legs named \"left\" and \"right\"");
+  }
 
  protected:
   double measure(const SensorReadings& r) override { return attitude(r).z(); }
   GaitModulation modulation(double u) const override {
-    GaitModulation m;
-    m.amplitude_scale = {1.0 - u, 1.0 + u};
+    GaitModulation m = GaitModulation::identity(2);
+    m.amplitude_scale[static_cast<std::size_t>(left_)] = 1.0 - u;
+    m.amplitude_scale[static_cast<std::size_t>(right_)] = 1.0 + u;
     return m;
   }
+
+ private:
+  int left_, right_;
 };
 
 // Sweeping both hind hips back (positive bias) pitches the body nose up (negative pitch, REP-103)
@@ -149,8 +165,8 @@ class PitchHold : public HoldController {
  protected:
   double measure(const SensorReadings& r) override { return attitude(r).y(); }
   GaitModulation modulation(double u) const override {
-    GaitModulation m;
-    m.hip_bias_rad = {-u, -u};
+    GaitModulation m = GaitModulation::identity(spec_.leg_names.size());
+    m.hip_bias_rad.assign(spec_.leg_names.size(), -u);
     return m;
   }
 };
@@ -163,8 +179,8 @@ class DepthHold : public HoldController {
   double measure(const SensorReadings& r) override { return r.depth_m.value_or(0.0); }
   // Too deep (u > 0): sweep the hips forward (negative bias), which sends the robot up.
   GaitModulation modulation(double u) const override {
-    GaitModulation m;
-    m.hip_bias_rad = {-u, -u};
+    GaitModulation m = GaitModulation::identity(spec_.leg_names.size());
+    m.hip_bias_rad.assign(spec_.leg_names.size(), -u);
     return m;
   }
   // Deeper than wanted is a positive depth error.
@@ -186,7 +202,10 @@ std::unique_ptr<Controller> makeController(const ControlSpec& spec, double f0_hz
 
 ControlLoop::ControlLoop(const ControlSpec& spec, std::unique_ptr<Controller> controller, double f0_hz,
                          std::shared_ptr<ModulationSource> source)
-    : spec_(spec), controller_(std::move(controller)), filter_(spec.limits, f0_hz), source_(std::move(source)) {}
+    : spec_(spec),
+      controller_(std::move(controller)),
+      filter_(spec.limits, f0_hz, spec.leg_names.size()),
+      source_(std::move(source)) {}
 
 bool ControlLoop::due(double t_s) const {
   // Tick k at k / rate; the half-step tolerance keeps accumulated time's round-off from skipping one.
@@ -202,19 +221,21 @@ void ControlLoop::advance(double t_s, double dt_s, const SensorReadings& r) {
   if (source_) source_->set(filter_.state());
 }
 
-std::vector<std::string> ControlLoop::columns() {
-  return {"cmd_amplitude_left",     "cmd_amplitude_right",  "cmd_hip_bias_left_rad",
-          "cmd_hip_bias_right_rad", "cmd_phase_offset_rad", "cmd_frequency_hz"};
+std::vector<std::string> ControlLoop::columns(const std::vector<std::string>& leg_names) {
+  std::vector<std::string> cols;
+  for (const std::string& leg : leg_names) cols.push_back("cmd_amplitude_" + leg);
+  for (const std::string& leg : leg_names) cols.push_back("cmd_hip_bias_" + leg + "_rad");
+  cols.push_back("cmd_phase_offset_rad");
+  cols.push_back("cmd_frequency_hz");
+  return cols;
 }
 
 void ControlLoop::write(double* out) const {
   const GaitModulation& c = filter_.commanded();
-  out[0] = c.amplitude_scale[0];
-  out[1] = c.amplitude_scale[1];
-  out[2] = c.hip_bias_rad[0];
-  out[3] = c.hip_bias_rad[1];
-  out[4] = c.phase_offset_rad;
-  out[5] = c.frequency_hz;
+  for (double a : c.amplitude_scale) *out++ = a;
+  for (double b : c.hip_bias_rad) *out++ = b;
+  out[0] = c.phase_offset_rad;
+  out[1] = c.frequency_hz;
 }
 
 }  // namespace castor::control

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace castor::gait {
 
@@ -79,14 +81,24 @@ double minPowerStrokeFraction() {
 double maxPowerStrokeFraction() { return 1.0 - minPowerStrokeFraction(); }
 
 Gait::Gait(const GaitParams& params, std::vector<JointMotion> joints)
-    : params_(params), joints_(std::move(joints)), beta_(warpBeta(params.power_stroke_fraction)) {}
+    : params_(params), joints_(std::move(joints)), beta_(warpBeta(params.power_stroke_fraction)) {
+  for (std::size_t j = 0; j < joints_.size(); ++j)
+    if (joints_[j].leg >= static_cast<int>(numLegs()))
+      throw std::invalid_argument("gait: joint " + std::to_string(j) + " belongs to leg " + std::to_string(joints_[j].leg) +
+                                  " of a gait with " + std::to_string(numLegs()) + " legs");
+}
+
+std::size_t Gait::numLegs() const { return params_.leg_phase_rad.empty() ? 2 : params_.leg_phase_rad.size(); }
 
 double Gait::legPhase(int leg) const {
+  if (params_.type == GaitType::per_leg)
+    return leg >= 0 && static_cast<std::size_t>(leg) < params_.leg_phase_rad.size() ? params_.leg_phase_rad[leg] : 0.0;
   if (leg <= 0) return 0.0;
   switch (params_.type) {
     case GaitType::alternate: return M_PI;
     case GaitType::synchronous: return 0.0;
     case GaitType::phase_offset: return -params_.leg_phase_offset_rad;  // leg 1 lags leg 0
+    case GaitType::per_leg:
     case GaitType::none: return 0.0;
   }
   return 0.0;

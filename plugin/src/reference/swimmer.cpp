@@ -42,7 +42,8 @@ Swimmer::Swimmer(btMultiBodyDynamicsWorld& world, scene::Scene sc)
     // Attached before the water's configuration copies the gait, so the copies share it.
     std::vector<int> parents;
     for (const auto& j : scene_.robot.joints) parents.push_back(j.parent_link);
-    modulation_ = std::make_shared<control::ModulationSource>(control::hipJoints(gait_, parents), scene_.gait.frequency_hz);
+    modulation_ = std::make_shared<control::ModulationSource>(control::hipJoints(gait_, parents), scene_.gait.frequency_hz,
+                                                            gait_.numLegs());
     gait_.attach(modulation_);
   }
   robot::Pose T_W_root = robot::Pose::Identity();

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <filesystem>
 
 #include "castor/core/nearest_name.hpp"
@@ -34,7 +35,10 @@ std::string resolveKeyPath(Section& s, const std::string& k, const std::string& 
   return resolvePath(dir.empty() ? "." : dir, value);
 }
 
-int legIndex(Section& s, const std::string& k) { return s.string(k, {"left", "right"}) == "left" ? 0 : 1; }
+int legIndex(Section& s, const std::string& k, const std::vector<std::string>& leg_names) {
+  const std::string name = s.string(k, leg_names);
+  return static_cast<int>(std::find(leg_names.begin(), leg_names.end(), name) - leg_names.begin());
+}
 
 Vec3 unitVector(Section& s, const std::string& k) {
   const Vec3 v = s.vec3(k);

@@ -29,8 +29,9 @@ std::string resolvePath(const std::string& base_dir, const std::string& p);
 /// A path read from key k resolves against the folder of the file it is written in (a base
 /// scene's paths against the base's folder); an override's against the scene's folder.
 std::string resolveKeyPath(Section& s, const std::string& k, const std::string& value, const ScenePaths& paths);
-/// "left" is leg 0, "right" leg 1.
-int legIndex(Section& s, const std::string& k);
+/// The index of the leg named at k among the scene's legs (Scene::leg_names); another name is an
+/// error listing them.
+int legIndex(Section& s, const std::string& k, const std::vector<std::string>& leg_names);
 /// A direction: the vector at k normalised; zero and overflowing vectors are errors.
 Vec3 unitVector(Section& s, const std::string& k);
 /// " (did you mean 'x'?)" naming the link or joint of `model` nearest `name`, or "".

@@ -1,5 +1,8 @@
 // [robot] and [gait]: the URDF robot, where it starts, and how its joints move.
 
+#include <algorithm>
+#include <cctype>
+
 #include "castor/core/errors.hpp"
 #include "castor/core/file_checks.hpp"
 #include "castor/core/number_text.hpp"
@@ -10,14 +13,54 @@ namespace castor::scene::detail {
 
 namespace {
 
-gait::GaitParams parseGaitTiming(Section& ga, double dt_s) {
+// "a" or "b", "a", "b" or "c": the leg names as a message offers them.
+std::string orList(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + ("\"" + names[i] + "\"");
+  return out;
+}
+
+// [gait.legs.<name>]: the legs in file order (leg k is the k-th table), each with its phase at
+// t = 0. Without the table the legs are "left" (0) and "right" (1) and gait.type phases them.
+std::vector<std::string> parseGaitLegs(Section& ga, gait::GaitParams& g) {
+  if (!ga.has("legs")) return {"left", "right"};
+  Section legs = ga.table("legs");
+  std::vector<std::string> names = legs.keys();
+  if (names.empty()) legs.failTable("names no leg; expected one table [gait.legs.NAME] per leg, each with phase_deg");
+  for (const std::string& name : names) {
+    // Leg names become parts of output column names (cmd_amplitude_NAME).
+    const bool word = std::all_of(name.begin(), name.end(), [](unsigned char c) { return std::isalnum(c) || c == '_'; });
+    if (!word) legs.fail(name, "is not a usable leg name; expected letters, digits and '_' only");
+    Section leg = legs.table(name);
+    g.leg_phase_rad.push_back(leg.number("phase_deg", Range::closed(-360.0, 360.0)) * kDeg);
+    leg.finish();
+  }
+  legs.finish();
+  return names;
+}
+
+gait::GaitParams parseGaitTiming(Section& ga, double dt_s, std::vector<std::string>& leg_names) {
   using gait::GaitType;
   gait::GaitParams g;
-  const std::string type = ga.string("type", {"alternate", "synchronous", "phase_offset", "none"});
+  const std::vector<std::string> types{"alternate", "synchronous", "phase_offset", "per_leg", "none"};
+  // Named legs carry their own phases, so their gait is per_leg unless the scene says otherwise.
+  const bool named_legs = ga.has("legs");
+  const std::string type = named_legs ? ga.string("type", "per_leg", types) : ga.string("type", types);
   g.type = type == "alternate"      ? GaitType::alternate
            : type == "synchronous"  ? GaitType::synchronous
            : type == "phase_offset" ? GaitType::phase_offset
+           : type == "per_leg"      ? GaitType::per_leg
                                     : GaitType::none;
+  if (g.type == GaitType::per_leg && !named_legs)
+    ga.fail("type", "is \"per_leg\", which gives each leg the phase_deg of its [gait.legs.NAME] table, but the scene has "
+                    "no [gait.legs]; add one table per leg, or use \"alternate\" or \"synchronous\" for the legs "
+                    "\"left\" and \"right\"");
+  if (named_legs && g.type != GaitType::per_leg && g.type != GaitType::none)
+    ga.fail("type", "is \"" + type +
+                        "\", which phases the two legs \"left\" and \"right\", but [gait.legs] names the legs and gives "
+                        "each its own phase_deg; expected \"per_leg\" (or no gait.type) or \"none\"");
+  leg_names = parseGaitLegs(ga, g);
   g.frequency_hz = ga.number("frequency", Range::positive());
   g.power_stroke_fraction =
       ga.number("power_stroke_fraction", Range::closed(gait::minPowerStrokeFraction(), gait::maxPowerStrokeFraction()));
@@ -43,7 +86,8 @@ gait::GaitParams parseGaitTiming(Section& ga, double dt_s) {
 }
 
 // [gait.joints.<joint>]: every joint of the robot, in the robot's joint order.
-std::vector<gait::JointMotion> parseGaitJoints(Section& ga, const robot::RobotModel& model) {
+std::vector<gait::JointMotion> parseGaitJoints(Section& ga, const robot::RobotModel& model,
+                                               const std::vector<std::string>& leg_names) {
   // A robot without joints (a hull alone) needs no empty [gait.joints].
   Section joints = model.numJoints() == 0 ? ga.tableOrEmpty("joints") : ga.table("joints");
   std::vector<gait::JointMotion> motions(model.numJoints(), gait::JointMotion{});
@@ -55,12 +99,12 @@ std::vector<gait::JointMotion> parseGaitJoints(Section& ga, const robot::RobotMo
     gait::JointMotion& m = motions[static_cast<std::size_t>(j)];
     m.offset_rad = js.number("offset_deg", Range::closed(-360.0, 360.0)) * kDeg;
     if (js.has("leg")) {
-      m.leg = legIndex(js, "leg");
+      m.leg = legIndex(js, "leg", leg_names);
       m.amplitude_rad = js.number("amplitude_deg", Range::closed(0.0, 180.0)) * kDeg;
       m.phase_lag_rad = js.number("phase_lag_deg", Range::closed(-360.0, 360.0)) * kDeg;
     } else if (js.has("amplitude_deg") || js.has("phase_lag_deg")) {
       js.fail(js.has("amplitude_deg") ? "amplitude_deg" : "phase_lag_deg",
-              "is given but the joint has no 'leg', so it is held at its offset; add leg = \"left\" or \"right\"");
+              "is given but the joint has no 'leg', so it is held at its offset; add leg = " + orList(leg_names));
     }
     const robot::Joint& rj = model.joints[static_cast<std::size_t>(j)];
     if (!rj.continuous &&
@@ -102,8 +146,8 @@ void parseRobot(Section& top, Scene& sc, const ScenePaths& paths) {
 
 void parseGait(Section& top, Scene& sc) {
   Section ga = top.table("gait");
-  sc.gait = parseGaitTiming(ga, sc.dt_s);
-  sc.joint_motions = parseGaitJoints(ga, sc.robot);
+  sc.gait = parseGaitTiming(ga, sc.dt_s, sc.leg_names);
+  sc.joint_motions = parseGaitJoints(ga, sc.robot, sc.leg_names);
   ga.finish();
 }
 

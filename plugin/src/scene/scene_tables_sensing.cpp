@@ -1,6 +1,8 @@
 // [sensors.*] and [control]: what the robot measures, and the controller that closes the loop
 // around the gait with it.
 
+#include <algorithm>
+
 #include "castor/core/number_text.hpp"
 #include "scene_tables.hpp"
 
@@ -99,6 +101,7 @@ sensors::SensorSetSpec parseSensors(Section& top, const Scene& sc) {
 control::ControlSpec parseControl(Section& top, const Scene& sc) {
   using control::ControllerType;
   control::ControlSpec c = sc.control;
+  c.leg_names = sc.leg_names;
   auto co = top.optionalTable("control");
   if (!co) return c;
   const std::string type = co->string("type", "none", {"none", "heading_hold", "pitch_hold", "depth_hold", "external"});
@@ -130,6 +133,16 @@ control::ControlSpec parseControl(Section& top, const Scene& sc) {
     c.setpoint = co->number("setpoint_deg", 0.0, Range::closed(-180.0, 180.0)) * kDeg;
   }
   c.limits = parseModulationLimits(*co, c.limits, sc.dt_s, sc.gait.frequency_hz);
+  // Heading hold steers by a left/right amplitude difference; other legs have no such pair.
+  const auto named = [&](const char* n) { return std::find(sc.leg_names.begin(), sc.leg_names.end(), n) != sc.leg_names.end(); };
+  if (heading && (sc.leg_names.size() != 2 || !named("left") || !named("right"))) {
+    std::string legs;
+    for (const std::string& n : sc.leg_names) legs += (legs.empty() ? "\"" : ", \"") + n + "\"";
+    co->fail("type",
+             "is \"heading_hold\", which steers by the difference between the amplitudes of a leg \"left\" and a leg "
+             "\"right\", but the scene's legs are " + legs +
+                 "; expected exactly two legs named \"left\" and \"right\", or another control.type");
+  }
   // An external controller reads whichever sensors the scene mounts (absent ones are empty).
   if (c.enabled() && c.type != ControllerType::external && !c.ideal_sensors) {
     if (depth && !sc.sensors.depth)

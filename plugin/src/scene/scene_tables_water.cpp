@@ -44,14 +44,15 @@ hydro::CoefficientLaw parseCoefficients(Section& foot, const ScenePaths& paths) 
 }
 
 // One foot; `earlier` are the feet read before it (each leg's web schedule has one foot).
-FootSpec parseFoot(Section& fe, const std::string& name, const robot::RobotModel& model, const ScenePaths& paths,
+FootSpec parseFoot(Section& fe, const std::string& name, const Scene& sc, const ScenePaths& paths,
                    const std::vector<FootSpec>& earlier) {
+  const robot::RobotModel& model = sc.robot;
   Section f = fe.table(name);
   FootSpec spec;
   spec.link = model.linkIndex(name);
   if (spec.link < 0) fe.fail(name, "is not a link of " + model.source_path + linkSuggestion(model, name));
   if (spec.link == 0) fe.fail(name, "is the root link (the body); a foot must be a limb link");
-  spec.leg = legIndex(f, "leg");
+  spec.leg = legIndex(f, "leg", sc.leg_names);
   spec.area_extended_m2 = f.number("area_extended", Range::positive());
   spec.area_contracted_m2 = f.number("area_contracted", Range::positive());
   if (spec.area_contracted_m2 > spec.area_extended_m2)
@@ -167,7 +168,7 @@ std::vector<FootSpec> parseFeet(Section& top, const Scene& sc, const ScenePaths&
                     "(set both to false for a robot without feet)");
   Section fe = top.tableOrEmpty("feet");
   std::vector<FootSpec> feet;
-  for (const std::string& name : fe.keys()) feet.push_back(parseFoot(fe, name, sc.robot, paths, feet));
+  for (const std::string& name : fe.keys()) feet.push_back(parseFoot(fe, name, sc, paths, feet));
   fe.finish();
   return feet;
 }

@@ -29,7 +29,7 @@ TheorySimulation::TheorySimulation(const scene::Scene& sc, const scene::TheorySp
     : scene_(sc),
       gait_(sc.makeGait()),
       modulation_(sc.control.enabled() ? std::make_shared<control::ModulationSource>(
-                                             control::hipJoints(gait_, parentLinks(sc.robot)), sc.gait.frequency_hz)
+                                             control::hipJoints(gait_, parentLinks(sc.robot)), sc.gait.frequency_hz, gait_.numLegs())
                                        : nullptr),
       dynamics_(sc, spec, gait_),
       evaluation_(evaluation),

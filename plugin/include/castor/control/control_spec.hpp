@@ -3,6 +3,7 @@
 // readings, its gains and the modulation's bounds and slew rates.
 
 #include <string>
+#include <vector>
 
 #include "castor/control/gait_modulation.hpp"
 
@@ -29,6 +30,8 @@ struct ControlSpec {
   bool setpoint_given = false;         // false: hold the value measured at the first control tick
   PidGains pid;
   ModulationLimits limits;
+  /// The legs of the gait it modulates (scene::Scene::leg_names): one per-leg channel each.
+  std::vector<std::string> leg_names{"left", "right"};
   bool enabled() const { return type != ControllerType::none; }
 };
 

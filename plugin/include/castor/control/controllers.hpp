@@ -1,8 +1,9 @@
 #pragma once
 // The shipped controllers (docs/physics.md §4.9) and the loop that runs one beside a simulator.
-//   heading_hold  cycle-averaged yaw error -> left/right amplitude difference
-//   pitch_hold    cycle-averaged pitch error -> both hind hips' offset bias
-//   depth_hold    cycle-averaged depth error -> both hind hips' offset bias
+//   heading_hold  cycle-averaged yaw error -> left/right amplitude difference (legs "left" and
+//                 "right" only: the scene loader rejects it for other legs)
+//   pitch_hold    cycle-averaged pitch error -> every leg's hip offset bias
+//   depth_hold    cycle-averaged depth error -> every leg's hip offset bias
 // Each is a PID on the estimate from the sensors: attitude by integrating the gyro's Euler rates,
 // roll and pitch pulled towards the accelerometer's tilt (a complementary filter), depth from the
 // pressure sensor. The alternate gait swings yaw +-12 deg at the stroke frequency, far more than
@@ -64,7 +65,8 @@ class MovingAverage {
   double sum_ = 0.0;
 };
 
-/// The controller the spec names; null for type none and external.
+/// The controller the spec names; null for type none and external. Its commands have one entry
+/// per leg of spec.leg_names; heading_hold needs legs named "left" and "right" (std::invalid_argument).
 std::unique_ptr<Controller> makeController(const ControlSpec& spec, double gait_frequency_hz);
 
 /// Runs a controller beside one simulator: after each step, steps the modulation's filter, calls
@@ -79,9 +81,12 @@ class ControlLoop {
   const GaitModulation& commanded() const { return filter_.commanded(); }
   const ModulationState& state() const { return filter_.state(); }
 
-  /// Output columns: the bounded command of each channel.
-  static std::vector<std::string> columns();
-  static constexpr std::size_t kColumns = 6;
+  /// Output columns: the bounded command of each channel, the per-leg ones for each leg by name
+  /// (cmd_amplitude_NAME ..., cmd_hip_bias_NAME_rad ..., cmd_phase_offset_rad, cmd_frequency_hz).
+  static std::vector<std::string> columns(const std::vector<std::string>& leg_names);
+  static std::size_t numColumns(std::size_t legs) { return 2 * legs + 2; }
+  /// This loop's number of columns.
+  std::size_t size() const { return numColumns(spec_.leg_names.size()); }
   void write(double* out) const;
 
  private:

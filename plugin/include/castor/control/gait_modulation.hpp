@@ -1,6 +1,7 @@
 #pragma once
 // A closed-loop controller's handle on the gait (docs/physics.md §4.9): per-leg amplitude scale
-// and hip offset bias, the legs' phase offset and the stroke frequency. A controller's command
+// and hip offset bias (one entry per leg of the gait, any number of legs), leg 1's phase offset
+// behind leg 0 and the stroke frequency. A controller's command
 // jumps at its own rate; the joints must not. Each channel is
 //   1. clamped to its scene bounds,
 //   2. slewed towards that value at no more than its scene rate (the slewed value is continuous),
@@ -12,7 +13,6 @@
 // steps the state is extrapolated to second order (ModulationState::at), so the theory's RK4
 // stages see a smooth modulation too.
 
-#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -20,14 +20,17 @@
 
 namespace castor::control {
 
-constexpr std::size_t kLegs = 2;
-
-/// What a controller asks of the gait. The identity leaves the gait as it is.
+/// What a controller asks of the gait. The identity leaves the gait as it is. The per-leg channels
+/// have one entry per leg of the gait (default: two, left and right).
 struct GaitModulation {
-  std::array<double, kLegs> amplitude_scale{1.0, 1.0};  // multiplies every joint amplitude of leg k
-  std::array<double, kLegs> hip_bias_rad{0.0, 0.0};     // added to leg k's hip offset
-  double phase_offset_rad = 0.0;                        // leg 1's extra phase lag behind leg 0
-  double frequency_hz = 0.0;                            // stroke frequency; <= 0: the gait's own
+  std::vector<double> amplitude_scale{1.0, 1.0};  // multiplies every joint amplitude of leg k
+  std::vector<double> hip_bias_rad{0.0, 0.0};     // added to leg k's hip offset
+  double phase_offset_rad = 0.0;                  // leg 1's extra phase lag behind leg 0
+  double frequency_hz = 0.0;                      // stroke frequency; <= 0: the gait's own
+
+  /// The identity for a gait of `legs` legs.
+  static GaitModulation identity(std::size_t legs);
+  std::size_t numLegs() const { return amplitude_scale.size(); }
 };
 
 /// Bounds and slew rates of each channel (scene [control] keys), and the smoothing filter.
@@ -52,12 +55,15 @@ struct Channel {
 
 /// The smoothed modulation at one instant: what the modulated gait reads.
 struct ModulationState {
-  std::array<Channel, kLegs> amplitude_scale{Channel{1.0}, Channel{1.0}};
-  std::array<Channel, kLegs> hip_bias_rad{};
+  std::vector<Channel> amplitude_scale{Channel{1.0}, Channel{1.0}};  // one per leg
+  std::vector<Channel> hip_bias_rad{Channel{}, Channel{}};
   Channel phase_offset_rad{};
   Channel frequency_hz{};     // filtered frequency (v > 0)
   Channel extra_phase_rad{};  // integral of 2 pi (f - f0): v, 2 pi (f - f0), 2 pi f'
   double t0_s = 0.0;          // time the state refers to
+
+  /// The identity state of a gait of `legs` legs at the nominal frequency.
+  static ModulationState identity(std::size_t legs, double nominal_frequency_hz);
 
   /// The state tau seconds after t0 (second-order extrapolation of every channel).
   ModulationState at(double tau_s) const;
@@ -66,15 +72,17 @@ struct ModulationState {
   bool isIdentity(double nominal_frequency_hz) const;
 };
 
-/// Clamps a command to the limits (the frequency's <= 0 means the nominal one).
+/// Clamps a command to the limits (the frequency's <= 0 means the nominal one). The command's
+/// per-leg channels must have equally many entries (std::invalid_argument otherwise).
 GaitModulation clampToBounds(const GaitModulation& command, const ModulationLimits& limits, double nominal_frequency_hz);
 
 /// The slew-rate limiter and filter of every channel, stepped at the simulation's dt.
 class ModulationFilter {
  public:
-  ModulationFilter(const ModulationLimits& limits, double nominal_frequency_hz);
+  ModulationFilter(const ModulationLimits& limits, double nominal_frequency_hz, std::size_t legs = 2);
 
-  /// A new command from the controller (held until the next one); clamped to the bounds here.
+  /// A new command from the controller (held until the next one); clamped to the bounds here. It
+  /// must have one entry per leg in each per-leg channel (std::invalid_argument otherwise).
   void command(const GaitModulation& cmd);
   /// Advances the slew limiter, the filter and the phase integral by dt.
   void step(double dt_s);
@@ -94,7 +102,8 @@ class ModulationFilter {
 /// Which joints are hips (their parent is the body): the hip bias goes to these only.
 std::vector<char> hipJoints(const gait::Gait& gait, const std::vector<int>& parent_link);
 
-/// The shift of one joint of leg `leg` under a state (evaluated at the state's own time).
+/// The shift of one joint of leg `leg` under a state (evaluated at the state's own time); a leg
+/// the state has no channel for is not shifted.
 gait::JointShift jointShift(const ModulationState& m, int leg, bool is_hip);
 /// Leg k's cycle phase advance under a state, rad.
 double legPhaseShift(const ModulationState& m, int leg);
@@ -103,7 +112,8 @@ double legPhaseShift(const ModulationState& m, int leg);
 /// simulation step; between sets the state is extrapolated to the time asked.
 class ModulationSource : public gait::ShiftSource {
  public:
-  ModulationSource(std::vector<char> hip, double nominal_frequency_hz) : hip_(std::move(hip)), f0_hz_(nominal_frequency_hz) {}
+  ModulationSource(std::vector<char> hip, double nominal_frequency_hz, std::size_t legs = 2)
+      : hip_(std::move(hip)), f0_hz_(nominal_frequency_hz), state_(ModulationState::identity(legs, nominal_frequency_hz)) {}
   void set(const ModulationState& s) {
     state_ = s;
     active_ = active_ || !s.isIdentity(f0_hz_);  // once modulated, it stays so (the theory's table)

@@ -6,6 +6,8 @@
 // Joint j of leg k follows
 //   q_j(t) = offset_j + r(t) A_j w(psi(phi_k(t) - lag_j)),   w(psi) = -cos(psi)
 //   phi_k(t) = 2 pi f t + leg_phase_k
+// Legs are numbered 0 ... numLegs() - 1. The two-leg types (alternate, synchronous, phase_offset)
+// give legs 0 and 1 their phases; per_leg gives each leg the phase of GaitParams::leg_phase_rad.
 // with psi(phi) = phi + beta (1 - cos phi) a smooth, monotone warp of the cycle phase that puts
 // psi = pi (the end of the power stroke, where w = +1) at phi = 2 pi d, d the power-stroke
 // fraction. Positive joint angles swing the limb backward (rotation about body +y), so the power
@@ -22,6 +24,7 @@ enum class GaitType {
   alternate,     // leg phases 0 and pi
   synchronous,   // both legs in phase
   phase_offset,  // leg 1 lags leg 0 by a given offset
+  per_leg,       // each leg its own phase at t = 0 (GaitParams::leg_phase_rad)
   none           // every joint held at its offset
 };
 
@@ -38,6 +41,9 @@ struct GaitParams {
   double power_stroke_fraction = 0.5;  // d, fraction of the cycle spent in the power stroke
   double ramp_cycles = 1.0;            // start-up ramp length, cycles (0: none)
   double leg_phase_offset_rad = 0.0;   // used when type == phase_offset
+  // Leg k's phase at t = 0, one entry per leg, for a scene that names its legs: per_leg uses it,
+  // none holds the joints anyway. Empty: the two legs of the other types.
+  std::vector<double> leg_phase_rad;
   double web_switch_fraction = 0.05;   // width of each web extend/contract switch, fraction of cycle
   double web_phase_lag_rad = 0.0;      // web schedule lag behind the leg's phase
 };
@@ -74,12 +80,15 @@ double maxPowerStrokeFraction();
 
 class Gait {
  public:
-  /// joints: one entry per actuated joint, in the robot model's joint order.
+  /// joints: one entry per actuated joint, in the robot model's joint order. A joint's leg must
+  /// be one of the gait's legs (std::invalid_argument otherwise).
   Gait(const GaitParams& params, std::vector<JointMotion> joints);
 
   std::size_t numJoints() const { return joints_.size(); }
   const GaitParams& params() const { return params_; }
   const JointMotion& motion(std::size_t j) const { return joints_[j]; }
+  /// Legs of the gait: one per entry of leg_phase_rad, or two (left and right) where it is empty.
+  std::size_t numLegs() const;
 
   JointTarget joint(std::size_t j, double t_s) const;
   /// The same under a shift: q = offset + bias + A r(t) scale w(psi(phi + phase)).

@@ -25,7 +25,7 @@ namespace castor::scene {
 /// [feet.<urdf link>]: a webbed foot.
 struct FootSpec {
   int link = -1;  // robot model link index
-  int leg = 0;    // 0 left, 1 right: whose web schedule it follows
+  int leg = 0;    // index into Scene::leg_names: whose web schedule it follows
   double area_extended_m2 = 0.0;
   double area_contracted_m2 = 0.0;
   hydro::FootGeometry geometry;  // in the URDF link frame (origin at the link frame)
@@ -153,6 +153,8 @@ struct Scene {
 
   // [gait]
   gait::GaitParams gait;
+  /// The legs, leg k named leg_names[k]: [gait.legs.NAME] in file order, else "left" and "right".
+  std::vector<std::string> leg_names{"left", "right"};
   std::vector<gait::JointMotion> joint_motions;  // robot joint order
 
   BodySpec body;
