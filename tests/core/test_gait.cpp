@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 using namespace castor::gait;
 
@@ -108,4 +109,59 @@ TEST(Gait, PowerStrokeFractionRangeIsWhereTheWarpIsMonotone) {
   EXPECT_GT(minPowerStrokeFraction(), 0.25);
   EXPECT_LT(minPowerStrokeFraction(), 0.35);
   EXPECT_NEAR(minPowerStrokeFraction() + maxPowerStrokeFraction(), 1.0, 1e-12);
+}
+
+TEST(Gait, PerLegPhasesShiftEachLegInTime) {
+  // Four legs with their own phases: each leg's joints and web follow the same stroke as a leg of
+  // phase 0, advanced by phase_k / (2 pi f) (after the ramp, which is shared by all legs).
+  GaitParams p = params(GaitType::per_leg);
+  p.ramp_cycles = 0.0;
+  p.leg_phase_rad = {0.35, -1.9, 2.6, 4.1};
+  GaitParams still = p;
+  still.leg_phase_rad = {0.0, 0.0, 0.0, 0.0};
+  std::vector<JointMotion> js;
+  for (int k = 0; k < 4; ++k) {
+    js.push_back({0.1 * k, 0.45 + 0.05 * k, 0.0, k});  // a hip
+    js.push_back({-0.2, 0.3, 0.8, k});                 // a lagging joint
+  }
+  const Gait g(p, js), g0(still, js);
+  ASSERT_EQ(g.numLegs(), 4u);
+  const double w = 2.0 * M_PI * p.frequency_hz;
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_DOUBLE_EQ(g.legPhase(k), p.leg_phase_rad[static_cast<std::size_t>(k)]);
+    const double dt = p.leg_phase_rad[static_cast<std::size_t>(k)] / w;
+    for (double t : {0.4, 1.37, 2.9}) {
+      for (std::size_t j = 2 * static_cast<std::size_t>(k); j < 2 * static_cast<std::size_t>(k) + 2; ++j) {
+        const JointTarget a = g.joint(j, t), b = g0.joint(j, t + dt);
+        EXPECT_NEAR(a.q_rad, b.q_rad, 1e-12);
+        EXPECT_NEAR(a.qd_radps, b.qd_radps, 1e-10);
+        EXPECT_NEAR(a.qdd_radps2, b.qdd_radps2, 1e-8);
+      }
+      EXPECT_NEAR(g.webExtension(k, t), g0.webExtension(k, t + dt), 1e-9);
+    }
+  }
+  // The phases matter: each hip is away from where a phase of 0 would put it.
+  for (std::size_t j = 0; j < js.size(); j += 2) EXPECT_GT(std::abs(g.joint(j, 1.0).q_rad - g0.joint(j, 1.0).q_rad), 0.05) << j;
+}
+
+TEST(Gait, TwoLegTypesKeepTheirPhasesAndPerLegTheGivenOnes) {
+  // The two-leg types phase legs 0 and 1 as before, whatever leg_phase_rad holds.
+  EXPECT_EQ(Gait(params(GaitType::alternate), joints()).numLegs(), 2u);
+  EXPECT_DOUBLE_EQ(Gait(params(GaitType::alternate), joints()).legPhase(1), M_PI);
+  EXPECT_DOUBLE_EQ(Gait(params(GaitType::synchronous), joints()).legPhase(1), 0.0);
+  EXPECT_DOUBLE_EQ(Gait(params(GaitType::phase_offset), joints()).legPhase(1), -0.9);
+  // Per-leg phases of two legs set to alternate's give alternate's targets.
+  GaitParams two = params(GaitType::per_leg);
+  two.leg_phase_rad = {0.0, M_PI};
+  const Gait per(two, joints()), alt(params(GaitType::alternate), joints());
+  for (std::size_t j = 0; j < 4; ++j)
+    for (double t : {0.2, 1.9, 3.3}) EXPECT_NEAR(per.joint(j, t).q_rad, alt.joint(j, t).q_rad, 1e-12);
+}
+
+TEST(Gait, AJointOnALegTheGaitDoesNotHaveIsRejected) {
+  GaitParams p = params(GaitType::per_leg);
+  p.leg_phase_rad = {0.1, 0.2, 0.3};
+  EXPECT_THROW(Gait(p, {{0.0, 0.3, 0.0, 3}}), std::invalid_argument);
+  EXPECT_NO_THROW(Gait(p, {{0.0, 0.3, 0.0, 2}}));
+  EXPECT_THROW(Gait(params(GaitType::alternate), {{0.0, 0.3, 0.0, 2}}), std::invalid_argument);
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 using namespace castor;
 using namespace castor::control;
@@ -162,4 +163,37 @@ TEST(GaitModulation, FrequencyChangesThePhaseRate) {
   for (int i = 0; i < 10000; ++i) f.step(1e-3);
   EXPECT_NEAR(f.state().frequency_hz.v, 1.25, 1e-9);
   EXPECT_NEAR(f.state().extra_phase_rad.d, 2 * M_PI * 0.25, 1e-9);
+}
+
+TEST(GaitModulation, EveryLegOfAFourLegGaitHasItsOwnChannels) {
+  gait::GaitParams p;
+  p.type = gait::GaitType::per_leg;
+  p.frequency_hz = 1.1;
+  p.power_stroke_fraction = 0.47;
+  p.ramp_cycles = 0.0;
+  p.leg_phase_rad = {0.3, 2.1, -1.2, 3.9};
+  const gait::Gait g(p, {{0.1, 0.5, 0.0, 0}, {0.2, 0.4, 0.0, 1}, {-0.1, 0.45, 0.0, 2}, {0.05, 0.35, 0.0, 3}});
+  const std::vector<char> hip = {1, 1, 1, 1};
+  ModulationFilter f(ModulationLimits{}, p.frequency_hz, 4);
+  // The identity of four legs is the gait bit for bit.
+  EXPECT_TRUE(f.state().isIdentity(p.frequency_hz));
+  // A command for two legs does not fit four.
+  EXPECT_THROW(f.command(GaitModulation{}), std::invalid_argument);
+  // Leg 2 alone is scaled and biased: only its joint moves off the gait.
+  GaitModulation m = GaitModulation::identity(4);
+  m.amplitude_scale[2] = 1.3;
+  m.hip_bias_rad[2] = 0.2;
+  f.command(m);
+  for (int i = 0; i < 3000; ++i) f.step(1e-3);
+  const double t = 2.37;
+  for (std::size_t j = 0; j < 4; ++j) {
+    const gait::JointTarget a = modulatedJoint(g, j, t, f.state(), hip[j]), b = g.joint(j, t);
+    if (j == 2) {
+      const double w = (b.q_rad - g.motion(j).offset_rad) / g.motion(j).amplitude_rad;  // the stroke's shape now
+      EXPECT_NEAR(a.q_rad, g.motion(j).offset_rad + 0.2 + 1.3 * g.motion(j).amplitude_rad * w, 2e-3);
+    } else {
+      EXPECT_NEAR(a.q_rad, b.q_rad, 1e-12) << j;
+    }
+  }
+  EXPECT_EQ(f.commanded().amplitude_scale.size(), 4u);
 }

@@ -181,3 +181,92 @@ TEST(SceneLoader, ARobotWithoutJointsOrFeetNeedsNoEmptyTables) {
     }
   }
 }
+
+namespace {
+
+const std::string kCorpusScenes = std::string(CASTOR_SOURCE_DIR) + "/tests/corpus/scenes/";
+
+std::string sceneError(const std::string& text, const std::string& base_dir, const std::vector<Override>& o = {}) {
+  try {
+    parseScene(text, "inline.toml", base_dir, o);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(SceneLoader, ScenesWithoutLegsHaveTheLegsLeftAndRight) {
+  for (const char* file : {"alternate.toml", "synchronous.toml", "phase_offset.toml"}) {
+    const Scene sc = loadScene(kScenes + file);
+    EXPECT_EQ(sc.leg_names, (std::vector<std::string>{"left", "right"})) << file;
+    EXPECT_TRUE(sc.gait.leg_phase_rad.empty()) << file;
+    EXPECT_EQ(sc.makeGait().numLegs(), 2u) << file;
+    EXPECT_EQ(sc.joint_motions[static_cast<std::size_t>(sc.robot.jointIndex("left_hip"))].leg, 0) << file;
+    EXPECT_EQ(sc.joint_motions[static_cast<std::size_t>(sc.robot.jointIndex("right_ankle"))].leg, 1) << file;
+    EXPECT_EQ(sc.joint_motions[static_cast<std::size_t>(sc.robot.jointIndex("left_fore_hip"))].leg, -1) << file;
+    for (const FootSpec& f : sc.feet)
+      EXPECT_EQ(f.leg, sc.robot.links[static_cast<std::size_t>(f.link)].name == "left_foot" ? 0 : 1) << file;
+    EXPECT_EQ(sc.control.leg_names, sc.leg_names) << file;
+  }
+  EXPECT_DOUBLE_EQ(loadScene(kScenes + "alternate.toml").makeGait().legPhase(1), M_PI);
+  EXPECT_DOUBLE_EQ(loadScene(kScenes + "synchronous.toml").makeGait().legPhase(1), 0.0);
+}
+
+TEST(SceneLoader, NamedLegsAreNumberedInFileOrderWithTheirPhases) {
+  // The beaver's legs named in the other order and phased by the scene: joints and feet follow
+  // the names, not left = 0.
+  const std::string text =
+      "extends = \"beaver.toml\"\n[gait]\ntype = \"per_leg\"\n"
+      "[gait.legs.right]\nphase_deg = 40.0\n[gait.legs.left]\nphase_deg = -75.0\n";
+  const Scene sc = parseScene(text, "inline.toml", kScenes);
+  EXPECT_EQ(sc.leg_names, (std::vector<std::string>{"right", "left"}));
+  EXPECT_EQ(sc.gait.type, gait::GaitType::per_leg);
+  const gait::Gait g = sc.makeGait();
+  EXPECT_NEAR(g.legPhase(0), 40.0 * M_PI / 180.0, 1e-12);
+  EXPECT_NEAR(g.legPhase(1), -75.0 * M_PI / 180.0, 1e-12);
+  EXPECT_EQ(sc.joint_motions[static_cast<std::size_t>(sc.robot.jointIndex("left_knee"))].leg, 1);
+  EXPECT_EQ(sc.joint_motions[static_cast<std::size_t>(sc.robot.jointIndex("right_hip"))].leg, 0);
+  for (const FootSpec& f : sc.feet)
+    EXPECT_EQ(sc.leg_names[static_cast<std::size_t>(f.leg)] + "_foot", sc.robot.links[static_cast<std::size_t>(f.link)].name);
+
+  // Four flippers: gait.type left out is per_leg.
+  const Scene turtle = loadScene(kCorpusScenes + "turtle.toml");
+  EXPECT_EQ(turtle.gait.type, gait::GaitType::per_leg);
+  EXPECT_EQ(turtle.leg_names.size(), 4u);
+  EXPECT_EQ(turtle.gait.leg_phase_rad.size(), 4u);
+  EXPECT_EQ(turtle.control.leg_names, turtle.leg_names);
+}
+
+TEST(SceneLoader, LegErrorsNameTheKeyAndTheScenesLegs) {
+  // A joint's leg that is not a leg of the scene: the file, the key, the legs and the nearest one.
+  std::string e = sceneError("extends = \"turtle.toml\"\n[gait.joints.rear_left_hip]\nleg = \"rear_lfet\"\n", kCorpusScenes);
+  EXPECT_NE(e.find("inline.toml: gait.joints.rear_left_hip.leg (line 3)"), std::string::npos) << e;
+  EXPECT_NE(e.find("\"front_left\", \"front_right\", \"rear_left\", \"rear_right\""), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean \"rear_left\"?"), std::string::npos) << e;
+  // A foot's too; the two-leg names are not legs of a scene that names its own.
+  e = sceneError("extends = \"turtle.toml\"\n[feet.rear_left_flipper]\nleg = \"left\"\n", kCorpusScenes);
+  EXPECT_NE(e.find("feet.rear_left_flipper.leg (line 3)"), std::string::npos) << e;
+  // Without [gait.legs] the legs are left and right.
+  e = errorOf({parseOverride("gait.joints.left_hip.leg=\"front_left\"")});
+  EXPECT_NE(e.find("expected one of the scene's legs \"left\", \"right\""), std::string::npos) << e;
+  // A moving joint without a leg is told the scene's legs.
+  e = sceneError("extends = \"turtle.toml\"\n", kCorpusScenes,
+                 {parseOverride("gait.joints={front_left_hip={offset_deg=0,amplitude_deg=10}}")});
+  EXPECT_NE(e.find("add leg = \"front_left\", \"front_right\", \"rear_left\" or \"rear_right\""), std::string::npos) << e;
+  // Two-leg types and named legs conflict; per_leg needs the legs.
+  e = sceneError("extends = \"turtle.toml\"\n[gait]\ntype = \"synchronous\"\n", kCorpusScenes);
+  EXPECT_NE(e.find("gait.type (line 3): is \"synchronous\""), std::string::npos) << e;
+  EXPECT_NE(e.find("expected \"per_leg\""), std::string::npos) << e;
+  e = errorOf({parseOverride("gait.type=\"per_leg\"")});
+  EXPECT_NE(e.find("the scene has no [gait.legs]"), std::string::npos) << e;
+  // A leg table needs its phase, and nothing else.
+  e = sceneError("extends = \"turtle.toml\"\n[gait.legs.extra]\nphase = 10.0\n", kCorpusScenes);
+  EXPECT_NE(e.find("gait.legs.extra.phase_deg: missing"), std::string::npos) << e;
+  // Heading hold needs a left and a right leg; the hip-bias controllers take any legs.
+  e = sceneError("extends = \"turtle.toml\"\n[control]\ntype = \"heading_hold\"\nideal_sensors = true\n", kCorpusScenes);
+  EXPECT_NE(e.find("control.type (line 3): is \"heading_hold\""), std::string::npos) << e;
+  EXPECT_NE(e.find("the scene's legs are \"front_left\""), std::string::npos) << e;
+  EXPECT_EQ(sceneError("extends = \"turtle.toml\"\n[control]\ntype = \"pitch_hold\"\nideal_sensors = true\n", kCorpusScenes), "");
+}

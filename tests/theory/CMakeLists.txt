@@ -9,4 +9,5 @@ castor_add_test(theory_tests
     test_theory_vs_reference.cpp
     test_comparison.cpp
     test_run_comparison.cpp
+    test_four_flipper_robot.cpp
   LIBS castor::bullet castor::core nlohmann_json::nlohmann_json)

@@ -100,9 +100,11 @@ void ModulationFilter::step(double dt) {
   slewed_.frequency_hz = slew(slewed_.frequency_hz, cmd_.frequency_hz, l.frequency_rate_hzps * dt);
   // At rest on the identity nothing moves: the state stays exactly the identity (bitwise).
   const bool was_identity = state_.isIdentity(f0_hz_);
-  const auto all = [](const std::vector<double>& v, double x) { return std::all_of(v.begin(), v.end(), [x](double e) { return e == x; }); };
-  const bool at_identity = all(slewed_.amplitude_scale, 1.0) && all(slewed_.hip_bias_rad, 0.0) && slewed_.phase_offset_rad == 0.0 &&
-                           slewed_.frequency_hz == f0_hz_;
+  const auto all = [](const std::vector<double>& v, double x) {
+    return std::all_of(v.begin(), v.end(), [x](double e) { return e == x; });
+  };
+  const bool at_identity = all(slewed_.amplitude_scale, 1.0) && all(slewed_.hip_bias_rad, 0.0) &&
+                           slewed_.phase_offset_rad == 0.0 && slewed_.frequency_hz == f0_hz_;
   state_.t0_s += dt;
   if (was_identity && at_identity) return;
   for (std::size_t k = 0; k < legs; ++k) {

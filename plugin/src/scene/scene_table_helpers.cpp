@@ -36,8 +36,15 @@ std::string resolveKeyPath(Section& s, const std::string& k, const std::string& 
 }
 
 int legIndex(Section& s, const std::string& k, const std::vector<std::string>& leg_names) {
-  const std::string name = s.string(k, leg_names);
-  return static_cast<int>(std::find(leg_names.begin(), leg_names.end(), name) - leg_names.begin());
+  const std::string name = s.string(k);
+  const auto it = std::find(leg_names.begin(), leg_names.end(), name);
+  if (it != leg_names.end()) return static_cast<int>(it - leg_names.begin());
+  std::string legs;
+  for (const std::string& n : leg_names) legs += (legs.empty() ? "\"" : ", \"") + n + "\"";
+  const auto best = nearestName(name, leg_names, kMaxNameTypos);
+  s.fail(k, "found \"" + name + "\", expected one of the scene's legs " + legs +
+                " (the tables of [gait.legs]; without it, \"left\" and \"right\")" +
+                (best ? " (did you mean \"" + *best + "\"?)" : ""));
 }
 
 Vec3 unitVector(Section& s, const std::string& k) {
