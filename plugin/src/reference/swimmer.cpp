@@ -43,7 +43,7 @@ Swimmer::Swimmer(btMultiBodyDynamicsWorld& world, scene::Scene sc)
     std::vector<int> parents;
     for (const auto& j : scene_.robot.joints) parents.push_back(j.parent_link);
     modulation_ = std::make_shared<control::ModulationSource>(control::hipJoints(gait_, parents), scene_.gait.frequency_hz,
-                                                            gait_.numLegs());
+                                                              gait_.numLegs());
     gait_.attach(modulation_);
   }
   robot::Pose T_W_root = robot::Pose::Identity();

@@ -53,9 +53,10 @@ gait::GaitParams parseGaitTiming(Section& ga, double dt_s, std::vector<std::stri
            : type == "per_leg"      ? GaitType::per_leg
                                     : GaitType::none;
   if (g.type == GaitType::per_leg && !named_legs)
-    ga.fail("type", "is \"per_leg\", which gives each leg the phase_deg of its [gait.legs.NAME] table, but the scene has "
-                    "no [gait.legs]; add one table per leg, or use \"alternate\" or \"synchronous\" for the legs "
-                    "\"left\" and \"right\"");
+    ga.fail("type",
+            "is \"per_leg\", which gives each leg the phase_deg of its [gait.legs.NAME] table, but the scene has "
+            "no [gait.legs]; add one table per leg, or use \"alternate\" or \"synchronous\" for the legs "
+            "\"left\" and \"right\"");
   if (named_legs && g.type != GaitType::per_leg && g.type != GaitType::none)
     ga.fail("type", "is \"" + type +
                         "\", which phases the two legs \"left\" and \"right\", but [gait.legs] names the legs and gives "

@@ -140,8 +140,8 @@ control::ControlSpec parseControl(Section& top, const Scene& sc) {
     for (const std::string& n : sc.leg_names) legs += (legs.empty() ? "\"" : ", \"") + n + "\"";
     co->fail("type",
              "is \"heading_hold\", which steers by the difference between the amplitudes of a leg \"left\" and a leg "
-             "\"right\", but the scene's legs are " + legs +
-                 "; expected exactly two legs named \"left\" and \"right\", or another control.type");
+             "\"right\", but the scene's legs are " +
+                 legs + "; expected exactly two legs named \"left\" and \"right\", or another control.type");
   }
   // An external controller reads whichever sensors the scene mounts (absent ones are empty).
   if (c.enabled() && c.type != ControllerType::external && !c.ideal_sensors) {

@@ -28,9 +28,10 @@ TheorySimulation::TheorySimulation(const scene::Scene& sc) : TheorySimulation(sc
 TheorySimulation::TheorySimulation(const scene::Scene& sc, const scene::TheorySpec& spec, Evaluation evaluation)
     : scene_(sc),
       gait_(sc.makeGait()),
-      modulation_(sc.control.enabled() ? std::make_shared<control::ModulationSource>(
-                                             control::hipJoints(gait_, parentLinks(sc.robot)), sc.gait.frequency_hz, gait_.numLegs())
-                                       : nullptr),
+      modulation_(sc.control.enabled()
+                      ? std::make_shared<control::ModulationSource>(control::hipJoints(gait_, parentLinks(sc.robot)),
+                                                                    sc.gait.frequency_hz, gait_.numLegs())
+                      : nullptr),
       dynamics_(sc, spec, gait_),
       evaluation_(evaluation),
       leg_motion_(dynamics_),

@@ -44,8 +44,8 @@ struct GaitParams {
   // Leg k's phase at t = 0, one entry per leg, for a scene that names its legs: per_leg uses it,
   // none holds the joints anyway. Empty: the two legs of the other types.
   std::vector<double> leg_phase_rad;
-  double web_switch_fraction = 0.05;   // width of each web extend/contract switch, fraction of cycle
-  double web_phase_lag_rad = 0.0;      // web schedule lag behind the leg's phase
+  double web_switch_fraction = 0.05;  // width of each web extend/contract switch, fraction of cycle
+  double web_phase_lag_rad = 0.0;     // web schedule lag behind the leg's phase
 };
 
 struct JointTarget {
