@@ -165,7 +165,8 @@ def wrap_deg(x):
 
 
 def gait_title(summary):
-    gait = summary.get("scene", {}).get("gait", {}).get("type", "unknown")
+    table = summary.get("scene", {}).get("gait", {})
+    gait = table.get("type", "per_leg" if "legs" in table else "unknown")  # per_leg: the default with named legs
     return gait, {"alternate": "Alternate swimming", "synchronous": "Synchronous swimming"}.get(gait, f"Gait: {gait}")
 
 
@@ -288,11 +289,22 @@ def plot_torques(run_dir, ref, th, summary, cycles=3):
     frequency = summary.get("scene", {}).get("gait", {}).get("frequency", 1.0)
     t_end = float(ref["t"][-1])
     t_start = max(0.0, t_end - cycles / frequency)
-    fig, axes = plt.subplots(3, 2, sharex=True, figsize=(12, 8.5))
-    for r, (joint, jlabel) in enumerate(HIND_JOINTS):
-        for c, (side, slabel) in enumerate(SIDES):
+    # The beaver's hind legs, hip to ankle down and left and right across; another robot's joints
+    # (any legs) two to a row in the record's order.
+    panels = [[(f"tau_{side}_{joint}_Nm", f"{slabel}: {jlabel.lower()}", f"{jlabel} torque (N m)") for side, slabel in SIDES]
+              for joint, jlabel in HIND_JOINTS]
+    which = "hind-leg joint"
+    if not any(col in ref for row in panels for col, _, _ in row):
+        which = "joint"
+        joints = [c[len("tau_"):-len("_Nm")] for c in ref if c.startswith("tau_") and c.endswith("_Nm")]
+        joints += [""] * (len(joints) % 2)
+        panels = [[(f"tau_{j}_Nm", j, "torque (N m)") for j in joints[i:i + 2]] for i in range(0, len(joints), 2)]
+        if not panels:
+            panels = [[("", "no joints", "torque (N m)")] * 2]
+    fig, axes = plt.subplots(len(panels), 2, sharex=True, figsize=(12, 8.5 * max(1, len(panels)) / 3), squeeze=False)
+    for r, row in enumerate(panels):
+        for c, (col, ptitle, ylabel) in enumerate(row):
             ax = axes[r][c]
-            col = f"tau_{side}_{joint}_Nm"
             # The reference's first row precedes any applied torque; leave it out.
             keep = (ref["t"] >= t_start) & (np.arange(len(ref["t"])) > 0)
             if col in ref:
@@ -300,12 +312,12 @@ def plot_torques(run_dir, ref, th, summary, cycles=3):
             if th is not None and col in th:
                 keep_th = th["t"] >= t_start
                 ax.plot(th["t"][keep_th], th[col][keep_th], **TH_STYLE)
-            ax.set_title(f"{slabel}: {jlabel.lower()}", fontsize=10)
-            ax.set_ylabel(f"{jlabel} torque (N m)")
+            ax.set_title(ptitle, fontsize=10)
+            ax.set_ylabel(ylabel)
             ax.grid(True, alpha=0.3)
     for c in range(2):
         axes[-1][c].set_xlabel("Time (s)")
-    fig.suptitle(f"{title}: hind-leg joint torques, last {cycles} gait cycles "
+    fig.suptitle(f"{title}: {which} torques, last {cycles} gait cycles "
                  f"(t = {t_start:.4g} to {t_end:.4g} s)")
     figure_legend(fig, axes[0][0])
     return write_figure(fig, run_dir, "joint_torques.png")
@@ -354,13 +366,24 @@ def plot_sensors(run_dir, ref, th, summary):
 
 
 COMMAND_PANELS = [
-    # (columns, label, unit, scale): what each channel of the gait modulation asked for.
-    (("cmd_amplitude_left", "cmd_amplitude_right"), "amplitude scale", "\u2013", 1.0),
-    (("cmd_hip_bias_left_rad", "cmd_hip_bias_right_rad"), "hip offset bias", "deg", 180.0 / np.pi),
+    # (columns, label, unit, scale): what each channel of the gait modulation asked for; "{leg}"
+    # stands for each leg of the run (the scene's leg names, left and right by default).
+    (("cmd_amplitude_{leg}",), "amplitude scale", "\u2013", 1.0),
+    (("cmd_hip_bias_{leg}_rad",), "hip offset bias", "deg", 180.0 / np.pi),
     (("cmd_phase_offset_rad",), "legs' phase offset", "deg", 180.0 / np.pi),
     (("cmd_frequency_hz",), "stroke frequency", "Hz", 1.0),
 ]
 LEG_COLOURS = {"left": "#1a9641", "right": "#d7191c"}
+OTHER_LEG_COLOURS = ("#1a9641", "#d7191c", "#fdae61", "#2b83ba", "#abdda4", "#5e3c99")
+
+
+def command_legs(ref):
+    """The legs the run's command columns name, in column order."""
+    return [c[len("cmd_amplitude_"):] for c in ref if c.startswith("cmd_amplitude_")]
+
+
+def leg_colour(legs, leg):
+    return LEG_COLOURS[leg] if set(legs) <= set(LEG_COLOURS) else OTHER_LEG_COLOURS[legs.index(leg) % len(OTHER_LEG_COLOURS)]
 POSTURE_COLOURS = ("#7b3294", "#e66101", "#2c7bb6")  # roll, pitch, yaw: apart from the legs' colours
 
 
@@ -377,10 +400,12 @@ def plot_commands(run_dir, ref, th, summary):
     kind = control.get("type", "controller") if isinstance(control, dict) else "controller"
     fig, axes = plt.subplots(len(COMMAND_PANELS) + 1, 1, sharex=True, figsize=(10, 2.0 * len(COMMAND_PANELS) + 3.2))
     settle_s = summary.get("settle_time_s", 10.0)
-    for ax, (cols, label, unit, scale) in zip(axes, COMMAND_PANELS):
-        for col in cols:
-            side = "left" if "_left" in col else "right" if "_right" in col else None
-            colour = LEG_COLOURS.get(side, "#1f5fa8")
+    legs = command_legs(ref)
+    for ax, (patterns, label, unit, scale) in zip(axes, COMMAND_PANELS):
+        cols = [(p.format(leg=leg), leg) for p in patterns for leg in legs] if "{leg}" in patterns[0] else \
+            [(p, None) for p in patterns]
+        for col, leg in cols:
+            colour = leg_colour(legs, leg) if leg else "#1f5fa8"
             ax.step(ref["t"], ref[col] * scale, where="post", color=colour, linewidth=1.1)
             if th is not None and col in th:
                 ax.step(th["t"], th[col] * scale, where="post", color=colour, linewidth=1.1, linestyle="--", alpha=0.8)
@@ -403,7 +428,7 @@ def plot_commands(run_dir, ref, th, summary):
     ax.grid(True, alpha=0.3)
     axes[-1].set_xlabel("Time (s)")
     handles = simulator_handles(th)
-    handles += [Line2D([], [], color=LEG_COLOURS[s], linewidth=2, label=f"{s} leg") for s in ("left", "right")]
+    handles += [Line2D([], [], color=leg_colour(legs, s), linewidth=2, label=f"{s} leg") for s in legs]
     handles += [Line2D([], [], color=c, linewidth=2, label=n) for (_, n), c in zip(ANGLES, POSTURE_COLOURS)]
     fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8)
     fig.suptitle(f"{title}: {kind} commands (bounded; the gait follows them slew-limited and filtered)")
