@@ -225,3 +225,72 @@ TEST(ControlRun, AnExternalControllerNeedsTheProgramsFactoryAndTheSceneType) {
     EXPECT_NE(std::string(e.what()).find("RunOptions::controller"), std::string::npos) << e.what();
   }
 }
+
+namespace {
+
+// A program's controller for a robot of any legs: from t = 2 s it scales one leg's amplitude and
+// biases another leg's hip, leaving the rest at the identity.
+class OneLegScript : public control::Controller {
+ public:
+  OneLegScript(std::size_t legs, std::size_t scaled, std::size_t biased) : legs_(legs), scaled_(scaled), biased_(biased) {}
+  control::GaitModulation update(double t_s, const control::SensorReadings&) override {
+    control::GaitModulation m = control::GaitModulation::identity(legs_);
+    if (t_s >= 2.0) {
+      m.amplitude_scale[scaled_] = 1.3;
+      m.hip_bias_rad[biased_] = 0.1;
+    }
+    return m;
+  }
+
+ private:
+  std::size_t legs_, scaled_, biased_;
+};
+
+}  // namespace
+
+// The four-flipper robot (tests/corpus/scenes/turtle.toml) under a controller that modulates one
+// leg at a time: the record has each leg's command columns, the modulated legs' hips follow their
+// own channel (over the last two cycles, long after the channels settle: the scaled hip's swing
+// 1.3 times the others', the biased hip's mean at the bias) and the others are untouched.
+TEST(ControlRun, EachLegOfAFourLegRobotFollowsItsOwnChannel) {
+  const scene::Scene sc =
+      test::sceneWith({"simulation.duration=6", "analysis.settle_time=1", "control.type=external", "control.ideal_sensors=true"},
+                      "../tests/corpus/scenes/turtle.toml");
+  ASSERT_EQ(sc.leg_names.size(), 4u);
+  const std::size_t scaled = 2, biased = 1;  // rear_left, front_right
+  app::RunSession s(sc, true, "", [&](const scene::Scene& scene) {
+    return std::make_unique<OneLegScript>(scene.leg_names.size(), scaled, biased);
+  });
+  while (!s.finished()) s.advance(100000);
+  ASSERT_EQ(s.finish().status, app::RunStatus::completed) << s.message();
+  const app::RowTable ref = s.referenceRows(), th = *s.theoryRows();
+  EXPECT_EQ(column(ref, "cmd_amplitude_rear_left").back(), 1.3);
+  EXPECT_EQ(column(th, "cmd_hip_bias_front_right_rad").back(), 0.1);
+  EXPECT_EQ(column(ref, "cmd_amplitude_front_left").back(), 1.0);
+  EXPECT_EQ(column(ref, "cmd_hip_bias_rear_right_rad").back(), 0.0);
+
+  const std::vector<double> t = column(ref, "t");
+  const double amplitude = sc.joint_motions[0].amplitude_rad;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const std::vector<double> q = column(ref, "q_" + sc.leg_names[k] + "_hip_rad");
+    double lo = 1e9, hi = -1e9, sum = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (t[i] > 4.0 + 1e-9) {
+        lo = std::min(lo, q[i]);
+        hi = std::max(hi, q[i]);
+        sum += q[i];
+        ++n;
+      }
+    // The reference tracks its targets to about 1 mrad here; the mean of whole cycles is the offset.
+    const double swing = (k == scaled ? 1.3 : 1.0) * 2.0 * amplitude, mean = k == biased ? 0.1 : 0.0;
+    EXPECT_NEAR(hi - lo, swing, 0.01 * swing) << sc.leg_names[k];
+    EXPECT_NEAR(sum / n, mean, 0.005) << sc.leg_names[k];
+  }
+  // Both simulators, same commands: the same posture to 2 % of its swing.
+  for (const char* angle : {"roll", "pitch", "yaw"}) {
+    const std::vector<double> a = column(ref, angle);
+    const double pp = *std::max_element(a.begin(), a.end()) - *std::min_element(a.begin(), a.end());
+    EXPECT_LT(maxAbsDifference(a, column(th, angle)), 0.02 * pp) << angle;
+  }
+}
