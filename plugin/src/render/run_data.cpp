@@ -91,10 +91,13 @@ RunData RunData::load(const std::string& run_dir) {
   if (scene.contains("gait") && scene["gait"].is_object()) {
     const json& g = scene["gait"];
     std::ostringstream label;
-    if (g.contains("type") && g["type"].is_string()) label << g["type"].get<std::string>() << " gait";
+    if (g.contains("type") && g["type"].is_string())
+      label << g["type"].get<std::string>() << " gait";
+    else if (g.contains("legs"))
+      label << "per_leg gait";  // the type a scene that names its legs defaults to
     if (g.contains("frequency") && g["frequency"].is_number()) {
       label.precision(2);
-      label << std::fixed << ", " << g["frequency"].get<double>() << " Hz";
+      label << std::fixed << (label.tellp() > 0 ? ", " : "") << g["frequency"].get<double>() << " Hz";
     }
     d.gait_label_ = label.str();
   }
