@@ -11,6 +11,7 @@ castor_add_test(castor_core_tests
     test_nearest_name.cpp
     test_gait.cpp
     test_gait_modulation.cpp
+    test_controllers.cpp
     test_kinematics.cpp
     test_urdf_loader.cpp
     test_triangle_mesh.cpp
