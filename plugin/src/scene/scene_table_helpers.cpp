@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <filesystem>
 
 #include "castor/core/nearest_name.hpp"
@@ -34,7 +35,17 @@ std::string resolveKeyPath(Section& s, const std::string& k, const std::string& 
   return resolvePath(dir.empty() ? "." : dir, value);
 }
 
-int legIndex(Section& s, const std::string& k) { return s.string(k, {"left", "right"}) == "left" ? 0 : 1; }
+int legIndex(Section& s, const std::string& k, const std::vector<std::string>& leg_names) {
+  const std::string name = s.string(k);
+  const auto it = std::find(leg_names.begin(), leg_names.end(), name);
+  if (it != leg_names.end()) return static_cast<int>(it - leg_names.begin());
+  std::string legs;
+  for (const std::string& n : leg_names) legs += (legs.empty() ? "\"" : ", \"") + n + "\"";
+  const auto best = nearestName(name, leg_names, kMaxNameTypos);
+  s.fail(k, "found \"" + name + "\", expected one of the scene's legs " + legs +
+                " (the tables of [gait.legs]; without it, \"left\" and \"right\")" +
+                (best ? " (did you mean \"" + *best + "\"?)" : ""));
+}
 
 Vec3 unitVector(Section& s, const std::string& k) {
   const Vec3 v = s.vec3(k);

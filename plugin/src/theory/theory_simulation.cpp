@@ -30,9 +30,10 @@ TheorySimulation::TheorySimulation(const scene::Scene& sc, const scene::TheorySp
     : scene_(sc),
       h_s_(step_s > 0.0 ? step_s : sc.dt_s),
       gait_(sc.makeGait()),
-      modulation_(sc.control.enabled() ? std::make_shared<control::ModulationSource>(
-                                             control::hipJoints(gait_, parentLinks(sc.robot)), sc.gait.frequency_hz)
-                                       : nullptr),
+      modulation_(sc.control.enabled()
+                      ? std::make_shared<control::ModulationSource>(control::hipJoints(gait_, parentLinks(sc.robot)),
+                                                                    sc.gait.frequency_hz, gait_.numLegs())
+                      : nullptr),
       dynamics_(sc, spec, gait_),
       evaluation_(evaluation),
       leg_motion_(dynamics_),
