@@ -349,8 +349,7 @@ struct TheoryTrack {
     if (!legs_or_null) return;
     const theory::LegOutputs& legs = *legs_or_null;
     // The theory prescribes the joints: their rates are the gait's.
-    Eigen::VectorXd qd(legs.torque_Nm.size());
-    for (Eigen::Index j = 0; j < qd.size(); ++j) qd[j] = sim.gait().joint(static_cast<std::size_t>(j), s.t_s).qd_radps;
+    const Eigen::VectorXd& qd = legs.qd_radps;
     const Eigen::VectorXd power = analysis::jointPower_W(legs.torque_Nm, qd);
     power_stats.add(s.t_s, power);
     if (!csv) return;

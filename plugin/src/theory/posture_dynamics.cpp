@@ -150,6 +150,7 @@ Rates PostureDynamics::evaluate(double t_s, const BodyState& x, LegOutputs* legs
 
 void PostureDynamics::fillLegOutputs(const Mat3& R_WB, LegOutputs& legs) const {
   legs.torque_Nm = ne_.torques();
+  legs.qd_radps = qd_;
   legs.root_joints.clear();
   legs.hip_on_body_B.clear();
   legs.hips_on_body_B = Wrench{};

@@ -56,6 +56,7 @@ namespace castor::theory {
 /// What the legs do at one instant.
 struct LegOutputs {
   Eigen::VectorXd torque_Nm;          // every joint, robot model order (the actuator torques)
+  Eigen::VectorXd qd_radps;           // the joints' rates at the same instant (the gait's)
   std::vector<int> root_joints;       // joints whose parent is the body (the hips), model order
   std::vector<Wrench> hip_on_body_B;  // per root joint: the leg's wrench on the body, body axes,
                                       // moment about the body's centre of mass (3-35, one leg)
