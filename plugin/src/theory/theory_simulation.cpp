@@ -75,7 +75,8 @@ void TheorySimulation::step() {
   const double h = h_s_, t = t_s_;
   const std::int64_t j = 2 * steps_;  // half-step index of t (leg_terms_table.hpp)
   const StateVector x0 = x_.pack();
-  const StateVector k1 = rates(j, t, x0);
+  // The rates at the step's start, if a sample between the last two steps needed them (stateAt).
+  const StateVector k1 = rates_end_valid_ && !gait_.modulated() ? rates_end_ : rates(j, t, x0);
   const StateVector k2 = rates(j + 1, t + 0.5 * h, x0 + 0.5 * h * k1);
   const StateVector k3 = rates(j + 1, t + 0.5 * h, x0 + 0.5 * h * k2);
   const StateVector k4 = rates(j + 2, t + h, x0 + h * k3);
