@@ -131,6 +131,7 @@ int runCommand(const std::string& scene_path, const std::string& out_dir, const 
   castor::reference::checkStepStability(sc);
   for (const auto& w : sc.robot.warnings) std::cerr << "castor: warning: " << w << "\n";
   castor::app::checkControllerSource(sc, {});
+  castor::app::checkTheoryStep(sc, with_reference && with_theory);
   // A SIGINT that was ignored when castor started (a background job of a script, nohup) stays
   // ignored, as the shell meant; SIGTERM always stops the run cleanly.
   if (std::signal(SIGINT, onSignal) == SIG_IGN) std::signal(SIGINT, SIG_IGN);

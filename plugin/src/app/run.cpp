@@ -779,13 +779,14 @@ void checkControllerSource(const scene::Scene& sc, const ControllerFactory& cont
 }
 
 void checkTheoryStep(const scene::Scene& sc, bool with_reference) {
-  if (with_reference && sc.theory.max_dt_s > 0.0)
-    throw InputError(
-        sc.path, "theory.max_dt",
-        "is " + numberText(sc.theory.max_dt_s) +
-            " s, but the theory runs beside the reference, in step with it at simulation.dt = " + numberText(sc.dt_s) +
-            " s; expected theory.max_dt only for the theory alone (castor run --no-reference, a sweep with simulators = "
-            "\"theory\")");
+  if (!with_reference || !(sc.theory.max_dt_s > 0.0)) return;
+  const scene::KeyOrigin o = sc.origin("theory.max_dt");  // the file and line, or the --set
+  throw InputError(
+      o.file, o.where,
+      "is " + numberText(sc.theory.max_dt_s) +
+          " s, but the theory runs beside the reference, in step with it at simulation.dt = " + numberText(sc.dt_s) +
+          " s; expected theory.max_dt only for the theory alone (castor run --no-reference, a sweep with simulators = "
+          "\"theory\")");
 }
 
 RunResult runScene(const scene::Scene& sc, const RunOptions& opt) {
