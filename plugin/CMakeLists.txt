@@ -35,6 +35,7 @@ add_library(castor_core
   src/hydro/foot_coefficients.cpp
   src/hydro/body_cfd_fit.cpp
   src/hydro/body_load.cpp
+  src/hydro/link_loads.cpp
   src/hydro/hull_damping.cpp
   src/hydro/current.cpp
   src/hydro/added_mass.cpp

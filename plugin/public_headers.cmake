@@ -26,6 +26,8 @@ set(CASTOR_PUBLIC_HEADERS
   castor/hydro/foot_force.hpp
   castor/hydro/hull_damping.hpp
   castor/hydro/limb_drag.hpp
+  castor/hydro/link_flow.hpp
+  castor/hydro/link_loads.hpp
   castor/hydro/munk_moment.hpp
   castor/hydro/web_counter_inertia.hpp
   castor/io/csv_reader.hpp

@@ -14,23 +14,28 @@ HydroPlugin::HydroPlugin(BulletRobot& robot, HydroConfig config)
   const std::size_t n = robot_.model().links.size();
   wrench_W_.resize(n);
   foot_report_.resize(cfg_.feet.size());
-  // Express the link-frame geometry relative to each link's centre of mass on its principal
-  // axes once, so the per-step work is rotations and force laws only.
+  // The feet and limbs in their links' principal frames (Bullet's, where the link states are),
+  // once, so the per-step work is one rotation per link and the force laws (hydro/link_loads.hpp).
+  std::vector<hydro::LinkLoads::Foot> feet_P;
   for (const HydroConfig::Foot& f : cfg_.feet) {
     const robot::Pose T_PL = robot_.T_LP(f.link).inverse();
     hydro::FootGeometry g = f.geometry_L;
     g.centre_L = T_PL * f.geometry_L.centre_L;
     g.axis_L = T_PL.linear() * f.geometry_L.axis_L;
     g.normal_L = T_PL.linear() * f.geometry_L.normal_L;
-    foot_geometry_P_.push_back(g);
+    feet_P.push_back({f.link, g, f.law});
   }
+  std::vector<hydro::LinkLoads::Limb> limbs_P;
   for (const HydroConfig::Limb& l : cfg_.limbs) {
     const robot::Pose T_PL = robot_.T_LP(l.link).inverse();
     hydro::LimbSegment g = l.segment_L;
     g.start_L = T_PL * l.segment_L.start_L;
     g.axis_L = T_PL.linear() * l.segment_L.axis_L;
-    limb_segment_P_.push_back(g);
+    limbs_P.push_back({l.link, g});
   }
+  limb_loads_ = hydro::LinkLoads(std::move(feet_P), std::move(limbs_P), cfg_.density_kgm3);
+  foot_area_m2_.resize(cfg_.feet.size());
+  foot_loads_.resize(cfg_.feet.size());
   for (const HydroConfig::Foot& f : cfg_.foot_masses) {
     const robot::Pose T_PL = robot_.T_LP(f.link).inverse();
     hydro::FootGeometry g = f.geometry_L;
@@ -74,31 +79,24 @@ void HydroPlugin::compute(double t_s, double dt_s) {
   for (Wrench& w : wrench_W_) w = Wrench{};
   const Vec3 v_c_W = steady_current_ ? cfg_.current.mean_W : cfg_.current.velocity_W(t_s);
 
-  // Webbed feet (3-20), textbook quasi-steady form.
-  for (std::size_t k = 0; k < cfg_.feet.size(); ++k) {
-    const HydroConfig::Foot& f = cfg_.feet[k];
-    const LinkState& s = states[static_cast<std::size_t>(f.link)];
-    RigidState rs;
-    rs.p_W = s.p_W;
-    rs.R_WL = s.R_WP;
-    rs.v_W = s.v_W;
-    rs.omega_W = s.omega_W;
-    const double area = f.area_m2(t_s);
-    const hydro::FootLoad load = hydro::footLoad(foot_geometry_P_[k], rs, v_c_W, area, cfg_.density_kgm3, f.law);
-    wrench_W_[static_cast<std::size_t>(f.link)] += load.wrench_W;
-    foot_report_[k] = {load.drag_N, load.lift_N, load.sin_alpha_centre, area};
-  }
-
-  // Limb segments' cross-flow drag, strip by strip.
-  for (std::size_t k = 0; k < cfg_.limbs.size(); ++k) {
-    const std::size_t li = static_cast<std::size_t>(cfg_.limbs[k].link);
-    const LinkState& s = states[li];
-    RigidState rs;
-    rs.p_W = s.p_W;
-    rs.R_WL = s.R_WP;
-    rs.v_W = s.v_W;
-    rs.omega_W = s.omega_W;
-    wrench_W_[li] += hydro::limbDrag(limb_segment_P_[k], rs, v_c_W, cfg_.density_kgm3);
+  // Webbed feet (3-20) and the limb segments' cross-flow drag (docs/physics.md §4.6), each link in
+  // its principal frame.
+  if (!limb_loads_.empty()) {
+    for (std::size_t k = 0; k < cfg_.feet.size(); ++k) foot_area_m2_[k] = cfg_.feet[k].area_m2(t_s);
+    const auto principal_frame = [&states](std::size_t i) {
+      const LinkState& s = states[i];
+      RigidState rs;
+      rs.p_W = s.p_W;
+      rs.R_WL = s.R_WP;
+      rs.v_W = s.v_W;
+      rs.omega_W = s.omega_W;
+      return rs;
+    };
+    limb_loads_.addWrenches_W(principal_frame, v_c_W, foot_area_m2_, wrench_W_, &foot_loads_);
+    for (std::size_t k = 0; k < cfg_.feet.size(); ++k) {
+      const hydro::FootLoad& l = foot_loads_[k];
+      foot_report_[k] = {l.drag_N, l.lift_N, l.sin_alpha_centre, foot_area_m2_[k]};
+    }
   }
 
   // The webs' added mass: the body's acceleration over the last step carried out to each web

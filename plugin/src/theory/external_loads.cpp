@@ -4,6 +4,7 @@
 #include "castor/hydro/buoyancy.hpp"
 #include "castor/hydro/foot_added_mass.hpp"
 #include "castor/hydro/foot_force.hpp"
+#include "castor/hydro/link_loads.hpp"
 #include "castor/hydro/munk_moment.hpp"
 #include "spatial.hpp"
 
@@ -39,6 +40,14 @@ ExternalLoads::ExternalLoads(const scene::Scene& sc, const scene::TheorySpec& sp
         buoyancy_.push_back({b.link, sc.density_kgm3 * b.volume_m3,
                              hydro::buoyancyForce_W(sc.density_kgm3, b.volume_m3, sc.gravity_W), b.centre_L});
     }
+  // The feet and limbs in their URDF link frames, grouped by link (hydro/link_loads.hpp).
+  std::vector<hydro::LinkLoads::Foot> feet_L;
+  for (const Foot& f : feet_) feet_L.push_back({f.link, f.geometry_L, f.law});
+  std::vector<hydro::LinkLoads::Limb> limbs_L;
+  for (const Limb& l : limbs_) limbs_L.push_back({l.link, l.segment_L});
+  limb_loads_ = hydro::LinkLoads(std::move(feet_L), std::move(limbs_L), density_kgm3_);
+  wet_links_ = limb_loads_.links();
+  foot_area_m2_.resize(feet_.size());
   body_params_.cfd = sc.body.cfd;
   body_params_.damping = sc.body.damping;
   body_params_.r_cop_B = sc.body.centre_of_pressure_L - model.links[0].inertial.com_L;
@@ -48,30 +57,26 @@ ExternalLoads::ExternalLoads(const scene::Scene& sc, const scene::TheorySpec& sp
 void ExternalLoads::limbLoads(double t_s, const std::vector<dynamics::LinkKinematics>& links, std::vector<Wrench>& ext_W) const {
   ext_W.assign(links.size(), Wrench{});
   const Vec3 v_c_W = current_.velocity_W(t_s);
-  for (const Foot& f : feet_) {
-    const dynamics::LinkKinematics& k = links[static_cast<std::size_t>(f.link)];
-    RigidState s;  // the link frame: footLoad returns its moment about the link origin
-    s.p_W = k.T_W.translation();
-    s.R_WL = k.T_W.linear();
-    s.omega_W = k.omega_W;
-    s.v_W = k.v_com_W + k.omega_W.cross(s.p_W - k.p_com_W);
-    const double area = gait::webArea(f.area_contracted_m2, f.area_extended_m2, gait_.webExtension(f.leg, t_s));
-    const hydro::FootLoad load = hydro::footLoad(f.geometry_L, s, v_c_W, area, density_kgm3_, f.law);
-    Wrench& w = ext_W[static_cast<std::size_t>(f.link)];
-    w.force_N += load.wrench_W.force_N;
-    w.moment_Nm += load.wrench_W.moment_Nm + (s.p_W - k.p_com_W).cross(load.wrench_W.force_N);
+  // Feet and limb segments, each link in its URDF frame; their moments are about the link
+  // origin, moved to the centre of mass after.
+  for (std::size_t k = 0; k < feet_.size(); ++k) {
+    const Foot& f = feet_[k];
+    foot_area_m2_[k] = gait::webArea(f.area_contracted_m2, f.area_extended_m2, gait_.webExtension(f.leg, t_s));
   }
-  for (const Limb& l : limbs_) {
-    const dynamics::LinkKinematics& k = links[static_cast<std::size_t>(l.link)];
-    RigidState s;  // the link frame: limbDrag returns its moment about the link origin
+  const auto link_frame = [&links](std::size_t i) {
+    const dynamics::LinkKinematics& k = links[i];
+    RigidState s;
     s.p_W = k.T_W.translation();
     s.R_WL = k.T_W.linear();
     s.omega_W = k.omega_W;
     s.v_W = k.v_com_W + k.omega_W.cross(s.p_W - k.p_com_W);
-    const Wrench d = hydro::limbDrag(l.segment_L, s, v_c_W, density_kgm3_);
-    Wrench& w = ext_W[static_cast<std::size_t>(l.link)];
-    w.force_N += d.force_N;
-    w.moment_Nm += d.moment_Nm + (s.p_W - k.p_com_W).cross(d.force_N);
+    return s;
+  };
+  limb_loads_.addWrenches_W(link_frame, v_c_W, foot_area_m2_, ext_W);
+  for (int i : wet_links_) {
+    const dynamics::LinkKinematics& k = links[static_cast<std::size_t>(i)];
+    Wrench& w = ext_W[static_cast<std::size_t>(i)];
+    w.moment_Nm += (k.T_W.translation() - k.p_com_W).cross(w.force_N);
   }
   if (!foot_masses_.empty()) {
     const Vec3 a_c_W = current_.acceleration_W(t_s);

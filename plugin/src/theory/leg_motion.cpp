@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "castor/gait/gait.hpp"
+#include "castor/hydro/foot_force.hpp"
 #include "castor/hydro/limb_drag.hpp"
 #include "spatial.hpp"
 
@@ -92,7 +93,7 @@ void LegMotion::compute(double t_s, LegTerms& out, FootElementTerms* elements, L
   }
   out.A_from_W_B = M_B.inverse();
 
-  // Limb strips as hydro::limbDrag lays them out.
+  // Limb strips as hydro::limbDrag_L lays them out.
   std::size_t st = 0;
   for (const ExternalLoads::Limb& l : loads.limbs()) {
     const dynamics::LinkKinematics& k = links[static_cast<std::size_t>(l.link)];
@@ -100,17 +101,17 @@ void LegMotion::compute(double t_s, LegTerms& out, FootElementTerms* elements, L
     const int n = std::max(1, g.strips);
     const Mat3 R = k.T_W.linear();
     const Vec3 e = R * g.axis_L;
-    const double half_rho_cd_d_ds = 0.5 * loads.density_kgm3() * g.drag_coefficient * g.diameter_m * g.length_m / n;
+    const double half_rho_cd_d_ds = hydro::stripDragFactor(g, loads.density_kgm3());
     for (int i = 0; i < n; ++i, ++st) {
       LimbStripTerms& sp = strips[st];
-      sp.p_B = k.T_W * Vec3(g.start_L + hydro::stripCentre(i, n, g.length_m) * g.axis_L);
+      sp.p_B = k.T_W * hydro::stripCentre_L(g, i, n);
       sp.e_B = e;
       sp.u_B = k.v_com_W + k.omega_W.cross(sp.p_B - k.p_com_W);
       sp.half_rho_cd_d_ds = half_rho_cd_d_ds;
     }
   }
 
-  // Blade elements as hydro::footLoad lays them out: N strips of equal area along the foot axis.
+  // Blade elements as hydro::footLoad_L lays them out: N strips of equal area along the foot axis.
   std::size_t e = 0;
   for (std::size_t f = 0; f < loads.feet().size(); ++f) {
     const ExternalLoads::Foot& foot = loads.feet()[f];
@@ -120,9 +121,8 @@ void LegMotion::compute(double t_s, LegTerms& out, FootElementTerms* elements, L
     const double area = gait::webArea(foot.area_contracted_m2, foot.area_extended_m2, gait.webExtension(foot.leg, t_s));
     const Mat3 R = k.T_W.linear();
     for (int i = 0; i < n; ++i, ++e) {
-      const double s = ((i + 0.5) / n - 0.5) * g.length_m;
       FootElementTerms& el = elements[e];
-      el.p_B = k.T_W * Vec3(g.centre_L + s * g.axis_L);
+      el.p_B = k.T_W * hydro::bladeElementCentre_L(g, i, n);
       el.n_B = R * g.normal_L;
       el.u_B = k.v_com_W + k.omega_W.cross(el.p_B - k.p_com_W);
       el.area_m2 = area / n;

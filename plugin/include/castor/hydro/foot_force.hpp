@@ -11,6 +11,7 @@
 
 #include "castor/core/types.hpp"
 #include "castor/hydro/foot_coefficients.hpp"
+#include "castor/hydro/link_flow.hpp"
 
 namespace castor::hydro {
 
@@ -22,10 +23,8 @@ struct PlateForce {
   double alpha_rad() const { return std::asin(sin_alpha); }
 };
 
-/// Geometry of a webbed foot in the frame L of the RigidState passed to footLoad (origin at that
-/// state's reference point). The web is a plate of `length_m` along `axis_L` centred at `centre_L`,
-/// split into `blade_elements` strips of equal area along the axis (N = 1: the paper's force at
-/// the centre only).
+/// Geometry of a webbed foot in a link frame L (footLoad_L, footLoad). The web is a plate of `length_m` along `axis_L` centred at
+/// `centre_L`, split into `blade_elements` strips of equal area along the axis (N = 1: the paper's force at the centre only).
 struct FootGeometry {
   Vec3 centre_L = Vec3::Zero();   // m
   Vec3 axis_L = -Vec3::UnitZ();   // unit, along the foot's length
@@ -41,7 +40,7 @@ struct FootLoad {
   double sin_alpha_centre = 0.0;  // sine of the angle of attack at the foot centre, [0, 1]
 };
 
-// Both are defined in line, and forced to be (GCC otherwise calls them): they run every step,
+// plateForce and footLoad_L are defined in line, and forced to be (GCC otherwise calls them): they run every step,
 // and called out of line they hand their results back through memory (measured with the link
 // pass's product also in line: 4,310 -> 4,115 instructions a plugin call, 334 -> 326 ns).
 
@@ -69,36 +68,56 @@ struct FootLoad {
   return out;
 }
 
-/// Sums plateForce over the blade elements, each with its own point velocity and area A/N.
-[[gnu::always_inline]] inline FootLoad footLoad(const FootGeometry& foot, const RigidState& state, const Vec3& v_current_W,
-                                                double area_m2, double rho_kgm3, const CoefficientLaw& law) {
-  FootLoad out;
+/// Centre of blade element i of n: n strips of equal area along the foot's axis, centred on the
+/// foot centre (the centre itself for n = 1), frame L.
+inline Vec3 bladeElementCentre_L(const FootGeometry& foot, int i, int n) {
+  const double s = (i + 0.5 - 0.5 * n) * (foot.length_m / n);  // along the axis from the centre, m
+  return foot.centre_L + s * foot.axis_L;
+}
+
+/// FootLoad in the link frame L: moment about L's origin.
+struct FootLoad_L {
+  Wrench wrench_L;
+  Vec3 drag_L = Vec3::Zero();     // summed over elements, N
+  Vec3 lift_L = Vec3::Zero();     // N
+  double sin_alpha_centre = 0.0;  // sine of the angle of attack at the foot centre, [0, 1]
+};
+
+/// footLoad in the link frame: every blade element's plateForce at its own local velocity.
+[[gnu::always_inline]] inline FootLoad_L footLoad_L(const FootGeometry& foot, const LinkFlow& flow, double area_m2,
+                                                    double rho_kgm3, const CoefficientLaw& law) {
+  FootLoad_L out;
   const int n = std::max(1, foot.blade_elements);
-  const Vec3 n_W = state.R_WL * foot.normal_L;
-  const Vec3 centre_W = state.R_WL * foot.centre_L;                           // reference point -> foot centre
-  const Vec3 axis_W = n > 1 ? Vec3(state.R_WL * foot.axis_L) : Vec3::Zero();  // a single element needs no axis
-  const Vec3 v_ref_rel_W = state.v_W - v_current_W;                           // reference point, relative to the water
   const double dA = area_m2 / n;
-  const double ds = foot.length_m / n;  // element length, m
   for (int i = 0; i < n; ++i) {
-    // Element centres spread evenly over the length, centred on the foot centre (s = 0 for n = 1).
-    const double s = (i + 0.5 - 0.5 * n) * ds;
-    const Vec3 r_W = centre_W + s * axis_W;
-    const Vec3 v_rel = v_ref_rel_W + state.omega_W.cross(r_W);  // v = v_ref + omega x r
-    const PlateForce f = plateForce(v_rel, n_W, dA, rho_kgm3, law);
-    // The single element sits at the centre (s = 0): its angle of attack is the centre's.
+    const Vec3 r_L = bladeElementCentre_L(foot, i, n);
+    const PlateForce f = plateForce(pointFlow_L(flow, r_L), foot.normal_L, dA, rho_kgm3, law);
+    // The single element sits at the centre: its angle of attack is the centre's.
     if (n == 1) out.sin_alpha_centre = f.sin_alpha;
-    const Vec3 force = f.drag_N + f.lift_N;
-    out.wrench_W.force_N += force;
-    out.wrench_W.moment_Nm += r_W.cross(force);
-    out.drag_N += f.drag_N;
-    out.lift_N += f.lift_N;
+    const Vec3 force_L = f.drag_N + f.lift_N;
+    out.wrench_L.force_N += force_L;
+    out.wrench_L.moment_Nm += r_L.cross(force_L);
+    out.drag_L += f.drag_N;
+    out.lift_L += f.lift_N;
   }
   if (n > 1) {
-    const Vec3 v_rel_c = v_ref_rel_W + state.omega_W.cross(centre_W);
+    const Vec3 v_rel_c = pointFlow_L(flow, foot.centre_L);
     const double speed = v_rel_c.norm();
-    out.sin_alpha_centre = speed > 0.0 ? std::min(1.0, std::abs(n_W.dot(v_rel_c)) / speed) : 0.0;
+    out.sin_alpha_centre = speed > 0.0 ? std::min(1.0, std::abs(foot.normal_L.dot(v_rel_c)) / speed) : 0.0;
   }
+  return out;
+}
+
+/// The foot's load on a link at `state` (the frame its geometry is in), world frame, moment about
+/// the state's reference point: footLoad_L turned into W.
+[[gnu::always_inline]] inline FootLoad footLoad(const FootGeometry& foot, const RigidState& state, const Vec3& v_current_W,
+                                                double area_m2, double rho_kgm3, const CoefficientLaw& law) {
+  const FootLoad_L l = footLoad_L(foot, linkFlow(state, v_current_W), area_m2, rho_kgm3, law);
+  FootLoad out;
+  out.wrench_W = rotateWrench(state.R_WL, l.wrench_L);
+  out.drag_N = state.R_WL * l.drag_L;
+  out.lift_N = state.R_WL * l.lift_L;
+  out.sin_alpha_centre = l.sin_alpha_centre;
   return out;
 }
 

@@ -11,11 +11,11 @@
 #include <cmath>
 
 #include "castor/core/types.hpp"
+#include "castor/hydro/link_flow.hpp"
 
 namespace castor::hydro {
 
-/// A limb segment in the frame L of the RigidState passed to limbDrag (origin at that state's
-/// reference point): a cylinder from start_L along axis_L.
+/// A limb segment in a link frame L (limbDrag_L, limbDrag): a cylinder from start_L along axis_L.
 struct LimbSegment {
   Vec3 start_L = Vec3::Zero();   // m
   Vec3 axis_L = -Vec3::UnitZ();  // unit
@@ -34,21 +34,34 @@ inline Vec3 crossFlowStripForce(const Vec3& v_rel, const Vec3& e, double half_rh
 /// Centre of strip i of n along a segment of length L from its start, m.
 inline double stripCentre(int i, int n, double length_m) { return (i + 0.5) * length_m / n; }
 
-/// Sums the strips: force and moment about the state's reference point, world frame.
-inline Wrench limbDrag(const LimbSegment& seg, const RigidState& state, const Vec3& v_current_W, double rho_kgm3) {
+/// Centre of strip i of n of a limb segment, frame L.
+inline Vec3 stripCentre_L(const LimbSegment& seg, int i, int n) {
+  return seg.start_L + stripCentre(i, n, seg.length_m) * seg.axis_L;
+}
+
+/// 1/2 rho C_D d ds of one of the segment's strips, kg/m (crossFlowStripForce's factor).
+inline double stripDragFactor(const LimbSegment& seg, double rho_kgm3) {
+  return 0.5 * rho_kgm3 * seg.drag_coefficient * seg.diameter_m * seg.length_m / std::max(1, seg.strips);
+}
+
+/// limbDrag in the link frame: force and moment about L's origin, frame L.
+inline Wrench limbDrag_L(const LimbSegment& seg, const LinkFlow& flow, double rho_kgm3) {
   Wrench out;
   const int n = std::max(1, seg.strips);
-  const Vec3 e_W = state.R_WL * seg.axis_L;
-  const Vec3 start_W = state.R_WL * seg.start_L;
-  const Vec3 v_ref_rel_W = state.v_W - v_current_W;
-  const double k = 0.5 * rho_kgm3 * seg.drag_coefficient * seg.diameter_m * seg.length_m / n;
+  const double k = stripDragFactor(seg, rho_kgm3);
   for (int i = 0; i < n; ++i) {
-    const Vec3 r_W = start_W + stripCentre(i, n, seg.length_m) * e_W;
-    const Vec3 f = crossFlowStripForce(v_ref_rel_W + state.omega_W.cross(r_W), e_W, k);
+    const Vec3 r_L = stripCentre_L(seg, i, n);
+    const Vec3 f = crossFlowStripForce(pointFlow_L(flow, r_L), seg.axis_L, k);
     out.force_N += f;
-    out.moment_Nm += r_W.cross(f);
+    out.moment_Nm += r_L.cross(f);
   }
   return out;
+}
+
+/// The segment's cross-flow drag on a link at `state`, world frame, moment about the state's
+/// reference point: limbDrag_L turned into W.
+inline Wrench limbDrag(const LimbSegment& seg, const RigidState& state, const Vec3& v_current_W, double rho_kgm3) {
+  return rotateWrench(state.R_WL, limbDrag_L(seg, linkFlow(state, v_current_W), rho_kgm3));
 }
 
 }  // namespace castor::hydro

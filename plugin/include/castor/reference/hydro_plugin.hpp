@@ -17,6 +17,7 @@
 #include "castor/hydro/current.hpp"
 #include "castor/hydro/foot_force.hpp"
 #include "castor/hydro/limb_drag.hpp"
+#include "castor/hydro/link_loads.hpp"
 #include "castor/dynamics/newton_euler.hpp"
 #include "castor/gait/gait.hpp"
 #include "castor/reference/bullet_robot.hpp"
@@ -114,9 +115,10 @@ class HydroPlugin {
  private:
   BulletRobot& robot_;
   HydroConfig cfg_;
-  hydro::BodyHydroParams body_params_;                // centre of pressure relative to the centre of mass
-  std::vector<hydro::FootGeometry> foot_geometry_P_;  // feet in their principal frames
-  std::vector<hydro::LimbSegment> limb_segment_P_;    // limbs in their principal frames
+  hydro::BodyHydroParams body_params_;       // centre of pressure relative to the centre of mass
+  hydro::LinkLoads limb_loads_;              // feet and limbs in their principal frames
+  std::vector<double> foot_area_m2_;         // per foot, this step's web area
+  std::vector<hydro::FootLoad> foot_loads_;  // per foot, this step's drag and lift
   std::vector<hydro::FootGeometry> foot_mass_geometry_P_;
   // The webs' acceleration: an outward acceleration pass over the link states.
   dynamics::NewtonEuler accel_pass_;

@@ -21,6 +21,7 @@
 #include "castor/gait/gait.hpp"
 #include "castor/hydro/body_load.hpp"
 #include "castor/hydro/limb_drag.hpp"
+#include "castor/hydro/link_loads.hpp"
 #include "castor/scene/scene.hpp"
 
 namespace castor::theory {
@@ -104,6 +105,11 @@ class ExternalLoads {
   Vec3 tow_force_B_;
   double body_volume_m3_ = 0.0;  // root link's displaced volume (Froude-Krylov force)
   Vec3 added_mass_trans_kg_ = Vec3::Zero();
+  hydro::LinkLoads limb_loads_;  // feet_ and limbs_, URDF link frames
+  std::vector<int> wet_links_;   // limb_loads_.links()
+  // limbLoads' web areas, per foot; limbLoads is const but runs at every stage, so it reuses
+  // this instead of allocating.
+  mutable std::vector<double> foot_area_m2_;
 };
 
 }  // namespace castor::theory
