@@ -18,6 +18,8 @@ castor_add_test(castor_core_tests
     test_scene_loader.cpp
     test_munk_moment.cpp
     test_limb_drag.cpp
+    test_link_loads.cpp
+    test_body_load.cpp
     test_foot_added_mass.cpp
     test_web_counter_inertia.cpp
     test_posture_stats.cpp

@@ -4,7 +4,6 @@
 
 #include "castor/hydro/buoyancy.hpp"
 #include "castor/hydro/foot_added_mass.hpp"
-#include "castor/hydro/munk_moment.hpp"
 
 namespace castor::reference {
 
@@ -50,13 +49,14 @@ HydroPlugin::HydroPlugin(BulletRobot& robot, HydroConfig config)
     qd_.setZero(static_cast<Eigen::Index>(robot_.model().numJoints()));
     qdd_.setZero(qd_.size());
   }
+  double body_volume_m3 = 0.0;  // the root link's displaced volume (the current's push)
   for (const HydroConfig::Buoyancy& b : cfg_.buoyancy) {
     BuoyancyTerm term;
     term.link = static_cast<std::size_t>(b.link);
     term.r_P = robot_.T_LP(b.link).inverse() * b.centre_L;
     term.F_W = hydro::buoyancyForce_W(cfg_.density_kgm3, b.volume_m3, cfg_.gravity_W);
     buoyancy_.push_back(term);
-    if (b.link == 0) body_volume_m3_ += b.volume_m3;
+    if (b.link == 0) body_volume_m3 += b.volume_m3;
   }
   has_counter_inertia_ = !cfg_.web_counter_inertia_kgm2.isZero(0.0);
   if (has_counter_inertia_ && cfg_.foot_masses.empty())
@@ -67,10 +67,17 @@ HydroPlugin::HydroPlugin(BulletRobot& robot, HydroConfig config)
   vertical_buoyancy_ = cfg_.gravity_W.x() == 0.0 && cfg_.gravity_W.y() == 0.0;
   R_PB_ = robot_.T_LP(0).linear().transpose();
   body_axes_principal_ = R_PB_ == Mat3::Identity();
-  body_params_.cfd = cfg_.cfd;
-  body_params_.damping = cfg_.damping;
+  hull_.cfd_and_damping = cfg_.body_enabled;
+  hull_.body.cfd = cfg_.cfd;
+  hull_.body.damping = cfg_.damping;
   // Centre of pressure relative to the centre of mass, body axes.
-  body_params_.r_cop_B = cfg_.centre_of_pressure_L - robot_.model().links[0].inertial.com_L;
+  hull_.body.r_cop_B = cfg_.centre_of_pressure_L - robot_.model().links[0].inertial.com_L;
+  hull_.munk_moment = cfg_.munk_moment;
+  hull_.added_mass_trans_kg = cfg_.added_mass_trans_kg;
+  hull_.tow_force_B = cfg_.tow_force_B;
+  hull_.accelerating_current = !steady_current_;
+  hull_.rho_kgm3 = cfg_.density_kgm3;
+  hull_.volume_m3 = body_volume_m3;
 }
 
 void HydroPlugin::compute(double t_s, double dt_s) {
@@ -147,32 +154,24 @@ void HydroPlugin::compute(double t_s, double dt_s) {
     }
   }
 
-  // Body: CFD fit, hull damping, tow force, added mass.
+  // Body: CFD fit, hull damping, Munk wrench, tow force, the current's push (hydro::hullLoad_B),
+  // added mass.
   {
     const LinkState& s = states[0];
     // Multiplying by an identity changes nothing, so it is skipped when the axes coincide.
     Mat3 R_WB_rotated;  // only when the body axes are not the principal axes
     const Mat3& R_WB = body_axes_principal_ ? s.R_WP : (R_WB_rotated = s.R_WP * R_PB_);
-    Wrench body_B;
-    if (cfg_.munk_moment)
-      body_B += hydro::munkWrench_B(cfg_.added_mass_trans_kg, R_WB.transpose() * (s.v_W - v_c_W), R_WB.transpose() * s.omega_W);
-    if (cfg_.body_enabled) {
-      Vec6 nu_rel;
-      nu_rel << R_WB.transpose() * (s.v_W - v_c_W), R_WB.transpose() * s.omega_W;
-      const hydro::BodyHydroLoad load = hydro::bodyHydroLoad(body_params_, nu_rel);
-      body_B += load.wrench_B;
-      cfd_extrapolated_ = cfd_extrapolated_ || load.extrapolated;
-    }
-    body_B.force_N += cfg_.tow_force_B;
-    // Added mass: the folded part is in Bullet's inertia; its weight is cancelled here, the
-    // anisotropic remainder uses the last step's acceleration, and an accelerating current
-    // pushes with (rho V + M_A) a_c (zero in a steady current, so skipped there).
+    const Vec3 a_c_B = steady_current_ ? Vec3::Zero() : Vec3(R_WB.transpose() * cfg_.current.acceleration_W(t_s));
+    const hydro::BodyHydroLoad hull_load =
+        hydro::hullLoad_B(hull_, R_WB.transpose() * (s.v_W - v_c_W), R_WB.transpose() * s.omega_W, a_c_B);
+    cfd_extrapolated_ = cfd_extrapolated_ || hull_load.extrapolated;
+    Wrench body_B = hull_load.wrench_B;
+    // Added mass: the folded part is in Bullet's inertia; its weight is cancelled here, and the
+    // anisotropic remainder uses the last step's acceleration (an accelerating current's push,
+    // (rho V + M_A) a_c, is in hull_load).
     if (added_mass_active_) {
       const Vec3 a_W = has_previous_ && dt_s > 0.0 ? Vec3((s.v_W - previous_v_com_W_) * (1.0 / dt_s)) : Vec3::Zero();
       body_B.force_N += hydro::residualAddedMassForce_B(cfg_.added_mass, R_WB.transpose() * a_W);
-      if (!steady_current_)
-        body_B.force_N += hydro::fluidAccelerationForce_B(cfg_.density_kgm3, body_volume_m3_, cfg_.added_mass_trans_kg,
-                                                          R_WB.transpose() * cfg_.current.acceleration_W(t_s));
       wrench_W_[0].force_N += folded_weight_cancel_W_;
     }
     previous_v_com_W_ = s.v_W;

@@ -2,11 +2,9 @@
 
 #include <cmath>
 
-#include "castor/hydro/added_mass.hpp"
 #include "castor/hydro/foot_added_mass.hpp"
 #include "castor/hydro/foot_force.hpp"
 #include "castor/hydro/limb_drag.hpp"
-#include "castor/hydro/munk_moment.hpp"
 
 namespace castor::theory {
 
@@ -65,7 +63,8 @@ Rates BodyFrameDynamics::evaluate(const LegInstant& terms, double t_s, const Bod
   }
   const Vec3 v_c_B = still_water_ ? Vec3::Zero() : Vec3(R_WB.transpose() * loads.current().velocity_W(t_s));
 
-  // Feet, element by element (hydro::footLoad's layout).
+  // Feet, element by element: the per-element law hydro::LinkLoads applies in each link frame,
+  // here at the elements laid out by hydro::bladeElementCentre_L and moved into B (leg_motion.cpp).
   const double rho = loads.density_kgm3();
   for (std::size_t e = 0; e < num_elements_; ++e) {
     const FootElementTerms& el = elements[e];
@@ -77,7 +76,7 @@ Rates BodyFrameDynamics::evaluate(const LegInstant& terms, double t_s, const Bod
     M += el.p_B.cross(f);
   }
 
-  // Limb segments, strip by strip (hydro::limbDrag's layout).
+  // Limb segments, strip by strip (hydro::stripCentre_L, hydro::stripDragFactor).
   for (std::size_t i = 0; i < num_strips_; ++i) {
     const LimbStripTerms& st = terms.strips[i];
     const Vec3 v_pt_B = feedback_ ? Vec3(v + w.cross(st.p_B) + st.u_B) : Vec3(st.u_B + Vec3(v_com_B.x(), 0.0, 0.0));
@@ -85,37 +84,23 @@ Rates BodyFrameDynamics::evaluate(const LegInstant& terms, double t_s, const Bod
     F += f;
     M += st.p_B.cross(f);
   }
+  // The current's acceleration: the webs' added mass and the hull feel it.
+  const Vec3 a_c_B = steady_current_ ? Vec3::Zero() : Vec3(R_WB.transpose() * loads.current().acceleration_W(t_s));
+
   // The webs' added mass at A_B = 0 (the rest is in the mass matrix).
-  if (num_foot_masses_ > 0) {
-    const Vec3 a_c_B = steady_current_ ? Vec3::Zero() : Vec3(R_WB.transpose() * loads.current().acceleration_W(t_s));
-    for (std::size_t i = 0; i < num_foot_masses_; ++i) {
-      const FootMassTerms& fm = terms.masses[i];
-      const Vec3 a_B = feedback_ ? Vec3(w.cross(w.cross(fm.p_B)) + 2.0 * w.cross(fm.u_B) + fm.a_rel_B) : fm.a_rel_B;
-      const Vec3 f = hydro::plateAddedMassForce(fm.mass_kg, fm.n_B, a_B - a_c_B);
-      F += f;
-      M += fm.p_B.cross(f);
-    }
+  for (std::size_t i = 0; i < num_foot_masses_; ++i) {
+    const FootMassTerms& fm = terms.masses[i];
+    const Vec3 a_B = feedback_ ? Vec3(w.cross(w.cross(fm.p_B)) + 2.0 * w.cross(fm.u_B) + fm.a_rel_B) : fm.a_rel_B;
+    const Vec3 f = hydro::plateAddedMassForce(fm.mass_kg, fm.n_B, a_B - a_c_B);
+    F += f;
+    M += fm.p_B.cross(f);
   }
 
-  // Body: CFD fit and hull damping, tow force, the current's acceleration; at the centre of mass.
-  Vec3 F_body = Vec3::Zero(), M_body = Vec3::Zero();
-  if (loads.bodyForces()) {
-    Vec6 nu_rel_B;
-    nu_rel_B << v_com_B - v_c_B, w;
-    const hydro::BodyHydroLoad load = hydro::bodyHydroLoad(loads.bodyParams(), nu_rel_B);
-    F_body = load.wrench_B.force_N;
-    M_body = load.wrench_B.moment_Nm;
-    rates.cfd_extrapolated = load.extrapolated;
-  }
-  if (loads.munkMoment()) {
-    const Wrench munk = hydro::munkWrench_B(loads.addedMassTranslational_kg(), v_com_B - v_c_B, w);
-    F_body += munk.force_N;
-    M_body += munk.moment_Nm;
-  }
-  F_body += loads.towForce_B();
-  if (!steady_current_)
-    F_body += hydro::fluidAccelerationForce_B(rho, loads.bodyVolume_m3(), loads.addedMassTranslational_kg(),
-                                              R_WB.transpose() * loads.current().acceleration_W(t_s));
+  // Body: CFD fit and hull damping, Munk wrench, tow force, the current's acceleration; at the
+  // centre of mass (hydro::hullLoad_B, as the plugin and ExternalLoads::bodyLoad).
+  const hydro::BodyHydroLoad hull_load = hydro::hullLoad_B(loads.hull(), v_com_B - v_c_B, w, a_c_B);
+  rates.cfd_extrapolated = hull_load.extrapolated;
+  Vec3 F_body = hull_load.wrench_B.force_N, M_body = hull_load.wrench_B.moment_Nm;
   // Velocity-product terms of the body and its added mass, rigid at the centre of mass.
   const Vec3 f_bias = K_t_kg_.cwiseProduct(w.cross(w.cross(c_B_)));
   F_body -= f_bias;

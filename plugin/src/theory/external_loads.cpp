@@ -1,11 +1,9 @@
 #include "castor/theory/external_loads.hpp"
 
-#include "castor/hydro/added_mass.hpp"
 #include "castor/hydro/buoyancy.hpp"
 #include "castor/hydro/foot_added_mass.hpp"
 #include "castor/hydro/foot_force.hpp"
 #include "castor/hydro/link_loads.hpp"
-#include "castor/hydro/munk_moment.hpp"
 #include "spatial.hpp"
 
 namespace castor::theory {
@@ -16,9 +14,7 @@ ExternalLoads::ExternalLoads(const scene::Scene& sc, const scene::TheorySpec& sp
       model_(model),
       density_kgm3_(sc.density_kgm3),
       current_(sc.current),
-      gravity_W_(spec.hydrostatics ? sc.gravity_W : Vec3::Zero()),
-      body_forces_(sc.body_forces),
-      tow_force_B_(sc.body.tow_force_B) {
+      gravity_W_(spec.hydrostatics ? sc.gravity_W : Vec3::Zero()) {
   if (sc.feet_forces)
     for (const scene::FootSpec& f : sc.feet) {
       Foot foot{f.link, f.leg, f.area_contracted_m2, f.area_extended_m2, f.geometry, f.coefficients};
@@ -30,12 +26,12 @@ ExternalLoads::ExternalLoads(const scene::Scene& sc, const scene::TheorySpec& sp
   if (sc.foot_added_mass && spec.foot_added_mass)
     for (const scene::FootSpec& f : sc.feet)
       foot_masses_.push_back({f.link, f.leg, f.area_contracted_m2, f.area_extended_m2, f.geometry, f.coefficients});
-  munk_moment_ = sc.munk_moment && sc.added_mass && spec.munk_moment;
+  double body_volume_m3 = 0.0;  // the root link's displaced volume (the current's push)
   if (sc.buoyancy)
     for (const scene::LinkBuoyancy& b : sc.link_buoyancy) {
       if (b.volume_m3 <= 0.0) continue;
       // The fluid-acceleration force acts whenever buoyancy is modelled, as in the reference.
-      if (b.link == 0) body_volume_m3_ += b.volume_m3;
+      if (b.link == 0) body_volume_m3 += b.volume_m3;
       if (spec.hydrostatics)
         buoyancy_.push_back({b.link, sc.density_kgm3 * b.volume_m3,
                              hydro::buoyancyForce_W(sc.density_kgm3, b.volume_m3, sc.gravity_W), b.centre_L});
@@ -48,10 +44,16 @@ ExternalLoads::ExternalLoads(const scene::Scene& sc, const scene::TheorySpec& sp
   limb_loads_ = hydro::LinkLoads(std::move(feet_L), std::move(limbs_L), density_kgm3_);
   wet_links_ = limb_loads_.links();
   foot_area_m2_.resize(feet_.size());
-  body_params_.cfd = sc.body.cfd;
-  body_params_.damping = sc.body.damping;
-  body_params_.r_cop_B = sc.body.centre_of_pressure_L - model.links[0].inertial.com_L;
-  if (sc.added_mass) added_mass_trans_kg_ = sc.body.added_mass.head<3>();
+  hull_.cfd_and_damping = sc.body_forces;
+  hull_.body.cfd = sc.body.cfd;
+  hull_.body.damping = sc.body.damping;
+  hull_.body.r_cop_B = sc.body.centre_of_pressure_L - model.links[0].inertial.com_L;
+  hull_.munk_moment = sc.munk_moment && sc.added_mass && spec.munk_moment;
+  if (sc.added_mass) hull_.added_mass_trans_kg = sc.body.added_mass.head<3>();
+  hull_.tow_force_B = sc.body.tow_force_B;
+  hull_.accelerating_current = !sc.current.isSteady();
+  hull_.rho_kgm3 = sc.density_kgm3;
+  hull_.volume_m3 = body_volume_m3;
 }
 
 void ExternalLoads::limbLoads(double t_s, const std::vector<dynamics::LinkKinematics>& links, std::vector<Wrench>& ext_W) const {
@@ -120,23 +122,11 @@ Mat6 ExternalLoads::footAddedMassMatrix_W(double t_s, const std::vector<dynamics
 ExternalLoads::BodyLoad ExternalLoads::bodyLoad(double t_s, const Mat3& R_WB, const Vec3& p_com_W, const Vec3& v_com_W,
                                                 const Vec3& omega_W) const {
   BodyLoad out;
-  Wrench body_B;
-  if (body_forces_) {
-    Vec6 nu_rel_B;
-    nu_rel_B << R_WB.transpose() * (v_com_W - current_.velocity_W(t_s)), R_WB.transpose() * omega_W;
-    const hydro::BodyHydroLoad load = hydro::bodyHydroLoad(body_params_, nu_rel_B);
-    body_B += load.wrench_B;
-    out.cfd_extrapolated = load.extrapolated;
-  }
-  if (munk_moment_) {
-    const Wrench munk = hydro::munkWrench_B(added_mass_trans_kg_, R_WB.transpose() * (v_com_W - current_.velocity_W(t_s)),
-                                            R_WB.transpose() * omega_W);
-    body_B += munk;
-  }
-  body_B.force_N += tow_force_B_;
-  if (!current_.isSteady())
-    body_B.force_N += hydro::fluidAccelerationForce_B(density_kgm3_, body_volume_m3_, added_mass_trans_kg_,
-                                                      R_WB.transpose() * current_.acceleration_W(t_s));
+  const Vec3 a_c_B = hull_.accelerating_current ? Vec3(R_WB.transpose() * current_.acceleration_W(t_s)) : Vec3::Zero();
+  const hydro::BodyHydroLoad load =
+      hydro::hullLoad_B(hull_, R_WB.transpose() * (v_com_W - current_.velocity_W(t_s)), R_WB.transpose() * omega_W, a_c_B);
+  out.cfd_extrapolated = load.extrapolated;
+  const Wrench& body_B = load.wrench_B;
   out.wrench_W.force_N = R_WB * body_B.force_N + model_.links[0].inertial.mass_kg * gravity_W_;
   out.wrench_W.moment_Nm = R_WB * body_B.moment_Nm;
   const Vec3 p_root_W = p_com_W - R_WB * model_.links[0].inertial.com_L;

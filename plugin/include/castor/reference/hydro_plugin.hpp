@@ -115,7 +115,7 @@ class HydroPlugin {
  private:
   BulletRobot& robot_;
   HydroConfig cfg_;
-  hydro::BodyHydroParams body_params_;       // centre of pressure relative to the centre of mass
+  hydro::HullLoadParams hull_;               // centre of pressure relative to the centre of mass
   hydro::LinkLoads limb_loads_;              // feet and limbs in their principal frames
   std::vector<double> foot_area_m2_;         // per foot, this step's web area
   std::vector<hydro::FootLoad> foot_loads_;  // per foot, this step's drag and lift
@@ -138,7 +138,6 @@ class HydroPlugin {
   bool vertical_buoyancy_ = true;               // gravity along world z, so every buoyancy force is too
   bool body_axes_principal_ = false;            // R_PB_ is the identity
   Mat3 R_PB_;                                   // body axes in the base principal frame
-  double body_volume_m3_ = 0.0;                 // displaced volume of the root link
   std::vector<Wrench> wrench_W_;
   std::vector<FootReport> foot_report_;
   bool cfd_extrapolated_ = false;

@@ -78,16 +78,13 @@ class ExternalLoads {
   const std::vector<Foot>& footMasses() const { return foot_masses_; }
   /// The web's added mass of foot f at time t_s, kg.
   double footAddedMass_kg(const Foot& f, double t_s) const;
-  bool munkMoment() const { return munk_moment_; }
   /// Every link's buoyancy (empty without hydrostatics), the body's included.
   const std::vector<Buoyancy>& buoyancy() const { return buoyancy_; }
   double density_kgm3() const { return density_kgm3_; }
   const hydro::Current& current() const { return current_; }
-  bool bodyForces() const { return body_forces_; }
-  const hydro::BodyHydroParams& bodyParams() const { return body_params_; }
-  const Vec3& towForce_B() const { return tow_force_B_; }
-  double bodyVolume_m3() const { return body_volume_m3_; }
-  const Vec3& addedMassTranslational_kg() const { return added_mass_trans_kg_; }
+  /// The hull's loads bodyLoad applies (hydro::hullLoad_B), centre of pressure relative to the
+  /// body's centre of mass.
+  const hydro::HullLoadParams& hull() const { return hull_; }
 
  private:
   const gait::Gait& gait_;
@@ -98,13 +95,8 @@ class ExternalLoads {
   std::vector<Foot> feet_;
   std::vector<Limb> limbs_;
   std::vector<Foot> foot_masses_;
-  bool munk_moment_ = false;
   std::vector<Buoyancy> buoyancy_;
-  bool body_forces_;
-  hydro::BodyHydroParams body_params_;  // centre of pressure relative to the body's centre of mass
-  Vec3 tow_force_B_;
-  double body_volume_m3_ = 0.0;  // root link's displaced volume (Froude-Krylov force)
-  Vec3 added_mass_trans_kg_ = Vec3::Zero();
+  hydro::HullLoadParams hull_;   // centre of pressure relative to the body's centre of mass
   hydro::LinkLoads limb_loads_;  // feet_ and limbs_, URDF link frames
   std::vector<int> wet_links_;   // limb_loads_.links()
   // limbLoads' web areas, per foot; limbLoads is const but runs at every stage, so it reuses
