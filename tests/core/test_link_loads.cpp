@@ -216,7 +216,7 @@ TEST(LinkLoads, ElementLayout) {
   Vec3 mean = Vec3::Zero();
   for (int i = 0; i < 4; ++i) mean += bladeElementCentre_L(g, i, 4) / 4.0;
   expectNear(mean, g.centre_L, 1e-16);
-  expectNear(bladeElementCentre_L(g, 0, 1), g.centre_L, 0.0);
+  EXPECT_EQ(bladeElementCentre_L(g, 0, 1), g.centre_L);  // exactly the centre
   expectNear(bladeElementCentre_L(g, 3, 4) - bladeElementCentre_L(g, 0, 4), 0.75 * g.length_m * g.axis_L, 1e-16);
   const LimbSegment s = limb();
   expectNear(stripCentre_L(s, 0, 5), s.start_L + 0.1 * s.length_m * s.axis_L, 1e-16);

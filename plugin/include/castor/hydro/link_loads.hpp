@@ -28,13 +28,13 @@ namespace castor::hydro {
 class LinkLoads {
  public:
   struct Foot {
-    int link = -1;            // index into the states and wrenches
-    FootGeometry geometry_L;  // in the frame of states[link]
+    int link = -1;            // the link index addWrenches_W passes to state_of and writes
+    FootGeometry geometry_L;  // in the frame of the link's state
     CoefficientLaw law;
   };
   struct Limb {
     int link = -1;
-    LimbSegment segment_L;  // in the frame of states[link]
+    LimbSegment segment_L;  // in the frame of the link's state
   };
 
   LinkLoads() = default;
