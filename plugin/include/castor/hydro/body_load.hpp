@@ -47,8 +47,10 @@ struct HullLoadParams {
 /// fit and hull damping, Munk wrench, tow force, the accelerating current's force. v_rel_B: the
 /// centre of mass's velocity relative to the water; omega_B: angular velocity; a_current_B: the
 /// current's acceleration (read only with accelerating_current), all body axes.
-/// In line: the theory's body-frame evaluation calls it at every stage.
-inline BodyHydroLoad hullLoad_B(const HullLoadParams& params, const Vec3& v_rel_B, const Vec3& omega_B, const Vec3& a_current_B) {
+/// In line, and forced to be (GCC otherwise calls it): the theory's body-frame evaluation calls
+/// it at every stage.
+[[gnu::always_inline]] inline BodyHydroLoad hullLoad_B(const HullLoadParams& params, const Vec3& v_rel_B, const Vec3& omega_B,
+                                                       const Vec3& a_current_B) {
   BodyHydroLoad out;
   if (params.cfd_and_damping) {
     Vec6 nu_rel_B;

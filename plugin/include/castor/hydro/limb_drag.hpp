@@ -45,7 +45,7 @@ inline double stripDragFactor(const LimbSegment& seg, double rho_kgm3) {
 }
 
 /// limbDrag in the link frame: force and moment about L's origin, frame L.
-inline Wrench limbDrag_L(const LimbSegment& seg, const LinkFlow& flow, double rho_kgm3) {
+[[gnu::always_inline]] inline Wrench limbDrag_L(const LimbSegment& seg, const LinkFlow& flow, double rho_kgm3) {
   Wrench out;
   const int n = std::max(1, seg.strips);
   const double k = stripDragFactor(seg, rho_kgm3);

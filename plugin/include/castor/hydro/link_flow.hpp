@@ -5,6 +5,8 @@
 
 #include "castor/core/types.hpp"
 
+// Forced in line, like plateForce (foot_force.hpp): every step calls them for every link.
+
 namespace castor::hydro {
 
 /// A link's motion relative to the water, in its own frame L.
@@ -15,14 +17,18 @@ struct LinkFlow {
 
 /// The flow of the link whose frame L is at `state` (origin at its reference point), in a uniform
 /// current of velocity v_current_W: the one rotation into L.
-inline LinkFlow linkFlow(const RigidState& state, const Vec3& v_current_W) {
+[[gnu::always_inline]] inline LinkFlow linkFlow(const RigidState& state, const Vec3& v_current_W) {
   return {state.R_WL.transpose() * (state.v_W - v_current_W), state.R_WL.transpose() * state.omega_W};
 }
 
 /// Velocity relative to the water of the link's point r_L: v + omega x r, frame L.
-inline Vec3 pointFlow_L(const LinkFlow& flow, const Vec3& r_L) { return flow.v_rel_L + flow.omega_L.cross(r_L); }
+[[gnu::always_inline]] inline Vec3 pointFlow_L(const LinkFlow& flow, const Vec3& r_L) {
+  return flow.v_rel_L + flow.omega_L.cross(r_L);
+}
 
 /// Rotates a wrench from frame L into W (the moment stays about the same point).
-inline Wrench rotateWrench(const Mat3& R_WL, const Wrench& w_L) { return {R_WL * w_L.force_N, R_WL * w_L.moment_Nm}; }
+[[gnu::always_inline]] inline Wrench rotateWrench(const Mat3& R_WL, const Wrench& w_L) {
+  return {R_WL * w_L.force_N, R_WL * w_L.moment_Nm};
+}
 
 }  // namespace castor::hydro
