@@ -302,7 +302,7 @@ TEST(TheorySimulation, TabulatedRunStaysWithinTheTimesRoundOffOfTheDirectRun) {
   EXPECT_TRUE(th.legTerms().complete());
 }
 
-TEST(TheorySimulation, LegOutputsComeFromTheNewtonEulerRecursionAtTheStepsStart) {
+TEST(TheorySimulation, LegOutputsComeFromTheNewtonEulerRecursion) {
   const scene::Scene sc = generalScene("alternate.toml");
   theory::TheorySimulation th(sc);
   for (int k = 0; k < 137; ++k) th.step();
@@ -313,10 +313,19 @@ TEST(TheorySimulation, LegOutputsComeFromTheNewtonEulerRecursionAtTheStepsStart)
   theory::PostureDynamics dyn(sc, sc.theory, gait);
   theory::LegOutputs expected_start, expected_now;
   dyn.evaluate(t_before, x_before, &expected_start);
-  dyn.evaluate(th.time(), th.state(), &expected_now);
+  const theory::Rates rates_now = dyn.evaluate(th.time(), th.state(), &expected_now);
+  // At the step's start: the recursion itself.
   EXPECT_EQ(th.legsAtStepStart().torque_Nm, expected_start.torque_Nm);
-  EXPECT_EQ(th.legsNow().torque_Nm, expected_now.torque_Nm);
-  EXPECT_EQ(th.legsNow().hips_on_body_B.force_N, expected_now.hips_on_body_B.force_N);
+  // At its end: the recursion at the body-frame acceleration the next step starts from, which is
+  // the recursion's own to round-off.
+  const theory::LegOutputs& now = th.legsNow();
+  const double torque_scale = expected_now.torque_Nm.cwiseAbs().maxCoeff();
+  EXPECT_GT(torque_scale, 1e-3);
+  EXPECT_LT((now.torque_Nm - expected_now.torque_Nm).cwiseAbs().maxCoeff(), 1e-12 * torque_scale);
+  EXPECT_LT((now.hips_on_body_B.force_N - expected_now.hips_on_body_B.force_N).norm(),
+            1e-12 * expected_now.hips_on_body_B.force_N.norm());
+  EXPECT_LT((th.ratesNow().accel_W - rates_now.accel_W).norm(), 1e-12 * rates_now.accel_W.norm());
+  EXPECT_EQ(now.qd_radps, expected_now.qd_radps);
 }
 
 }  // namespace

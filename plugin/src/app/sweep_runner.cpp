@@ -19,7 +19,6 @@
 #include "castor/app/run.hpp"
 #include "castor/app/sweep_results.hpp"
 #include "castor/core/errors.hpp"
-#include "castor/reference/step_stability.hpp"
 #include "castor/scene/scene_loader.hpp"
 
 namespace castor::app {
@@ -62,8 +61,9 @@ constexpr int kExitInput = 2;
                 spec.simulators == SweepSimulators::reference ? " --no-theory"
                 : spec.simulators == SweepSimulators::theory  ? " --no-reference"
                                                               : "");
+    // The scene with these overrides passed validateRuns (step stability included) before any
+    // run started; loading it again is what the run needs.
     const scene::Scene sc = scene::loadScene(spec.scene_path, overrides);
-    reference::checkStepStability(sc);
     RunOptions o;
     o.out_dir = dir;
     o.progress = false;

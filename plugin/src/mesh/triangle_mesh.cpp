@@ -91,20 +91,25 @@ TriangleMesh loadMesh(const std::string& path, const Vec3& scale) {
   return out;
 }
 
-namespace {
-
-// Identifies a mesh file's contents for the caches below: its path, the scale, its size and
-// modification time; "" when the file cannot be examined (nothing is cached then).
-std::string fileKey(const std::string& path, const Vec3& scale) {
+std::string fileStamp(const std::string& path) {
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) return "";
   const auto mtime = std::filesystem::last_write_time(path, ec);
   if (ec) return "";
+  return std::to_string(size) + '|' + std::to_string(mtime.time_since_epoch().count());
+}
+
+namespace {
+
+// Identifies a mesh file's contents for the caches below: its path, the scale and fileStamp; ""
+// when the file cannot be examined (nothing is cached then).
+std::string fileKey(const std::string& path, const Vec3& scale) {
+  const std::string stamp = fileStamp(path);
+  if (stamp.empty()) return "";
   std::ostringstream key;
   key.precision(17);
-  key << path << '|' << scale.x() << ',' << scale.y() << ',' << scale.z() << '|' << size << '|'
-      << mtime.time_since_epoch().count();
+  key << path << '|' << scale.x() << ',' << scale.y() << ',' << scale.z() << '|' << stamp;
   return key.str();
 }
 

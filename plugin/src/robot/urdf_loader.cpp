@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <map>
+#include <mutex>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -446,9 +447,7 @@ class CycleBreaker {
   const urdf::ModelInterfaceSharedPtr& model_;
 };
 
-}  // namespace
-
-RobotModel parseUrdf(const std::string& xml, const std::string& source_name, const std::string& base_dir) {
+RobotModel parseUrdfText(const std::string& xml, const std::string& source_name, const std::string& base_dir) {
   Loader L;
   L.file = source_name;
   L.base_dir = base_dir;
@@ -488,6 +487,50 @@ RobotModel parseUrdf(const std::string& xml, const std::string& source_name, con
   for (const Link& link : L.model.links)
     for (const std::string& w : inertiaRealizabilityWarnings(link)) L.model.warnings.push_back(source_name + ": " + w);
   return L.model;
+}
+
+// A robot parsed before from the same text, names and package paths, with the meshes it read
+// unchanged (fileStamp).
+struct ParsedUrdf {
+  std::string key;
+  RobotModel model;
+  std::vector<std::pair<std::string, std::string>> mesh_stamps;  // path, fileStamp
+};
+
+std::string envOrEmpty(const char* name) {
+  const char* v = std::getenv(name);
+  return v ? v : "";
+}
+
+}  // namespace
+
+RobotModel parseUrdf(const std::string& xml, const std::string& source_name, const std::string& base_dir) {
+  // A sweep loads the same robot once per run (to validate it, then to run it); parsing it and
+  // reading its meshes was about half of loading a scene. The last few robots are kept.
+  constexpr std::size_t kKept = 4;
+  static std::mutex mutex;
+  static std::vector<ParsedUrdf> kept;
+  std::string key = source_name;
+  for (const std::string& part : {base_dir, envOrEmpty("ROS_PACKAGE_PATH"), envOrEmpty("AMENT_PREFIX_PATH"), xml})
+    key += std::string(1, '\0') + part;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (const ParsedUrdf& p : kept) {
+      if (p.key != key) continue;
+      bool unchanged = true;
+      for (const auto& [path, stamp] : p.mesh_stamps) unchanged = unchanged && mesh::fileStamp(path) == stamp;
+      if (unchanged) return p.model;
+    }
+  }
+  ParsedUrdf p{key, parseUrdfText(xml, source_name, base_dir), {}};
+  for (const Link& link : p.model.links)
+    for (const Visual& v : link.visuals)
+      if (v.shape == Visual::Shape::mesh) p.mesh_stamps.emplace_back(v.mesh_path, mesh::fileStamp(v.mesh_path));
+  std::lock_guard<std::mutex> lock(mutex);
+  kept.erase(std::remove_if(kept.begin(), kept.end(), [&](const ParsedUrdf& k) { return k.key == key; }), kept.end());
+  if (kept.size() >= kKept) kept.erase(kept.begin());
+  kept.push_back(p);
+  return p.model;
 }
 
 RobotModel loadUrdf(const std::string& path) {

@@ -57,6 +57,12 @@ ExternalLoads::ExternalLoads(const scene::Scene& sc, const scene::TheorySpec& sp
 }
 
 void ExternalLoads::limbLoads(double t_s, const std::vector<dynamics::LinkKinematics>& links, std::vector<Wrench>& ext_W) const {
+  velocityLoads(t_s, links, ext_W);
+  addAccelerationLoads(t_s, links, ext_W);
+}
+
+void ExternalLoads::velocityLoads(double t_s, const std::vector<dynamics::LinkKinematics>& links,
+                                  std::vector<Wrench>& ext_W) const {
   ext_W.assign(links.size(), Wrench{});
   const Vec3 v_c_W = current_.velocity_W(t_s);
   // Feet and limb segments, each link in its URDF frame; their moments are about the link
@@ -80,6 +86,10 @@ void ExternalLoads::limbLoads(double t_s, const std::vector<dynamics::LinkKinema
     Wrench& w = ext_W[static_cast<std::size_t>(i)];
     w.moment_Nm += (k.T_W.translation() - k.p_com_W).cross(w.force_N);
   }
+}
+
+void ExternalLoads::addAccelerationLoads(double t_s, const std::vector<dynamics::LinkKinematics>& links,
+                                         std::vector<Wrench>& ext_W) const {
   if (!foot_masses_.empty()) {
     const Vec3 a_c_W = current_.acceleration_W(t_s);
     for (const Foot& f : foot_masses_) {

@@ -41,19 +41,56 @@ PostureDynamics::PostureDynamics(const scene::Scene& sc, const scene::TheorySpec
   qdd_.setZero(n);
 }
 
-void PostureDynamics::jointTargets(double t_s) {
+void PostureDynamics::jointTargets(double t_s, bool with_mass_matrix) {
   // Everything here depends on time only; RK4 evaluates stages 2 and 3 at the same time, and
   // stage 4 at the next step's stage 1 time.
-  if (t_s == targets_t_s_ && !gait_.modulated()) return;  // a modulated gait moves between steps
-  targets_t_s_ = t_s;
-  for (Eigen::Index j = 0; j < q_.size(); ++j) {
-    const gait::JointTarget d = gait_.joint(static_cast<std::size_t>(j), t_s);
-    q_[j] = d.q_rad;
-    qd_[j] = d.qd_radps;
-    qdd_[j] = d.qdd_radps2;
+  const bool modulated = gait_.modulated();  // a modulated gait moves between steps
+  if (t_s != targets_t_s_ || modulated) {
+    targets_t_s_ = t_s;
+    crb_valid_ = false;
+    for (Eigen::Index j = 0; j < q_.size(); ++j) {
+      const gait::JointTarget d = gait_.joint(static_cast<std::size_t>(j), t_s);
+      q_[j] = d.q_rad;
+      qd_[j] = d.qd_radps;
+      qdd_[j] = d.qdd_radps2;
+    }
   }
-  if (spec_.mass_matrix == scene::TheorySpec::MassMatrix::urdf)
+  if (with_mass_matrix && !crb_valid_ && spec_.mass_matrix == scene::TheorySpec::MassMatrix::urdf) {
     crb_root_ = robot::compositeRigidBodyMatrix(model_, q_, Vec3::Zero());
+    crb_valid_ = true;
+  }
+}
+
+dynamics::BaseMotion PostureDynamics::legsBase(const BodyState& x, const Mat3& R_WB) const {
+  dynamics::BaseMotion base;
+  base.T_W_root.linear() = R_WB;
+  base.T_W_root.translation() = x.p_W;
+  if (fixed_base_) return base;  // the body is held: the legs see a still base
+  const Vec3 omega_W = R_WB * x.omega_B;
+  if (spec_.body_motion_feedback) {
+    base.v_W = R_WB * x.v_B;
+    base.omega_W = omega_W;
+  } else {
+    // (3-1)...(3-3): omega_0 = 0, omega_0' = 0, v_0 = [v_c0 0 0] with v_c0 the centre of
+    // mass's forward speed; the legs then see neither the body's rotation nor its sway.
+    const Vec3 v_com_W = R_WB * x.v_B + omega_W.cross(R_WB * model_.links[0].inertial.com_L);
+    base.v_W = R_WB.col(0) * R_WB.col(0).dot(v_com_W);
+  }
+  return base;
+}
+
+void PostureDynamics::legOutputs(double t_s, const BodyState& x, const Vec6& accel_W, LegOutputs& legs) {
+  const Mat3 R = rotationFromEuler({x.rpy_rad.x(), x.rpy_rad.y(), x.rpy_rad.z()});
+  jointTargets(t_s, false);
+  dynamics::BaseMotion base = legsBase(x, R);
+  if (!fixed_base_ && spec_.body_motion_feedback) {
+    base.a_W = accel_W.head<3>();
+    base.alpha_W = accel_W.tail<3>();
+  }
+  ne_.kinematics(base, q_, qd_, qdd_);
+  loads_.limbLoads(t_s, ne_.links(), ext_W_);
+  ne_.forces(ext_W_, loads_.gravity_W());
+  fillLegOutputs(R, legs);
 }
 
 Mat6 PostureDynamics::massMatrix_W(const Mat3& R_WB, const Eigen::VectorXd& q) const {
@@ -89,24 +126,14 @@ Rates PostureDynamics::evaluate(double t_s, const BodyState& x, LegOutputs* legs
   const Vec3 omega_W = R * x.omega_B;
   const Vec3 v_com_W = R * x.v_B + omega_W.cross(c_W);
 
-  jointTargets(t_s);
-  dynamics::BaseMotion base;
-  base.T_W_root.linear() = R;
-  base.T_W_root.translation() = x.p_W;
-  if (fixed_base_) {
-    // The body is held: the legs see a still base.
-  } else if (spec_.body_motion_feedback) {
-    base.v_W = R * x.v_B;
-    base.omega_W = omega_W;
-  } else {
-    // (3-1)...(3-3): omega_0 = 0, omega_0' = 0, v_0 = [v_c0 0 0] with v_c0 the centre of
-    // mass's forward speed; the legs then see neither the body's rotation nor its sway.
-    base.v_W = R.col(0) * R.col(0).dot(v_com_W);
-  }
+  jointTargets(t_s, true);
+  dynamics::BaseMotion base = legsBase(x, R);
   // Outward pass for the link velocities the force laws need, then the full recursion with the
   // base acceleration set to zero: W_hip(0).
   ne_.kinematics(base, q_, qd_, qdd_);
-  loads_.limbLoads(t_s, ne_.links(), ext_W_);
+  loads_.velocityLoads(t_s, ne_.links(), ext_flow_W_);
+  ext_W_ = ext_flow_W_;
+  loads_.addAccelerationLoads(t_s, ne_.links(), ext_W_);
   ne_.forces(ext_W_, loads_.gravity_W());
 
   if (!fixed_base_) {
@@ -140,7 +167,10 @@ Rates PostureDynamics::evaluate(double t_s, const BodyState& x, LegOutputs* legs
       base.alpha_W = rates.accel_W.tail<3>();
       ne_.reaccelerate(base, qd_, qdd_);
       // The webs' added-mass force follows the feet's acceleration, now with the body's.
-      if (!loads_.footMasses().empty()) loads_.limbLoads(t_s, ne_.links(), ext_W_);
+      if (!loads_.footMasses().empty()) {
+        ext_W_ = ext_flow_W_;
+        loads_.addAccelerationLoads(t_s, ne_.links(), ext_W_);
+      }
       ne_.forces(ext_W_, loads_.gravity_W());
     }
     fillLegOutputs(R, *legs);

@@ -56,7 +56,7 @@ double TheorySimulation::aloneStep(const scene::Scene& sc) {
   return period_s / n;
 }
 
-StateVector TheorySimulation::rates(std::int64_t half_step, double t_s, const StateVector& xv) {
+Rates TheorySimulation::evaluateRates(std::int64_t half_step, double t_s, const StateVector& xv) {
   Rates r;
   if (evaluation_ == Evaluation::newton_euler) {
     r = dynamics_.evaluate(t_s, BodyState::unpack(xv), nullptr);
@@ -66,9 +66,23 @@ StateVector TheorySimulation::rates(std::int64_t half_step, double t_s, const St
     r = body_frame_.evaluate(v, t_s, BodyState::unpack(xv));
   }
   cfd_extrapolated_ = cfd_extrapolated_ || r.cfd_extrapolated;
+  return r;
+}
+
+StateVector TheorySimulation::rates(std::int64_t half_step, double t_s, const StateVector& xv) {
+  const Rates r = evaluateRates(half_step, t_s, xv);
   StateVector d;
   d << r.eta_dot, r.nu_dot_B;
   return d;
+}
+
+const Rates& TheorySimulation::ratesAtEnd() {
+  if (!rates_end_valid_) {
+    rates_end_full_ = evaluateRates(2 * steps_, t_s_, x_.pack());
+    rates_end_ << rates_end_full_.eta_dot, rates_end_full_.nu_dot_B;
+    rates_end_valid_ = true;
+  }
+  return rates_end_full_;
 }
 
 void TheorySimulation::step() {
@@ -97,10 +111,7 @@ BodyState TheorySimulation::stateAt(double t_s) {
   const double h = t_s_ - t_start_s_;
   if (steps_ == 0 || t_s >= t_s_) return x_;
   if (t_s <= t_start_s_) return x_start_;
-  if (!rates_end_valid_) {
-    rates_end_ = rates(2 * steps_, t_s_, x_.pack());
-    rates_end_valid_ = true;
-  }
+  ratesAtEnd();
   // Cubic Hermite basis on s in [0, 1].
   const double s = (t_s - t_start_s_) / h, s2 = s * s, s3 = s2 * s;
   const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
@@ -108,7 +119,14 @@ BodyState TheorySimulation::stateAt(double t_s) {
 }
 
 Rates TheorySimulation::evaluateLegs(double t_s, const BodyState& x, LegOutputs& legs) {
-  return dynamics_.evaluate(t_s, x, &legs);
+  // At the end of the last step the rates are the next step's first stage (step reuses them), so
+  // the legs need only the recursion at that acceleration. The body-frame rates agree with the
+  // recursion's to round-off; a modulated gait changes between steps, so it is evaluated afresh.
+  const bool step_end = t_s == t_s_ && evaluation_ != Evaluation::newton_euler && !gait_.modulated() && x.pack() == x_.pack();
+  if (!step_end) return dynamics_.evaluate(t_s, x, &legs);
+  const Rates& r = ratesAtEnd();
+  dynamics_.legOutputs(t_s, x, r.accel_W, legs);
+  return r;
 }
 
 io::PostureSample TheorySimulation::posture(double t_s, const BodyState& x, const io::PostureSample* previous) const {
@@ -128,7 +146,7 @@ const LegOutputs& TheorySimulation::legsAtStepStart() {
 
 const LegOutputs& TheorySimulation::legsNow() {
   if (!legs_now_valid_) {
-    rates_now_ = dynamics_.evaluate(t_s_, x_, &legs_now_);
+    rates_now_ = evaluateLegs(t_s_, x_, legs_now_);
     legs_now_valid_ = true;
   }
   return legs_now_;

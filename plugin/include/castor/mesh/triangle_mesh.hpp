@@ -32,6 +32,10 @@ std::string closednessProblem(const TriangleMesh& mesh);
 /// Throws InputError naming the file if it is missing, unreadable or empty.
 TriangleMesh loadMesh(const std::string& path, const Vec3& scale = Vec3::Ones());
 
+/// What identifies a file's contents for caches: its size and modification time ("" if the file
+/// cannot be examined).
+std::string fileStamp(const std::string& path);
+
 /// The vertices of loadMesh(path, scale), kept while the file is unchanged (same size and
 /// modification time), so a sweep's runs do not read the same mesh again; InputError as loadMesh.
 std::vector<Vec3> meshVertices(const std::string& path, const Vec3& scale = Vec3::Ones());

@@ -38,6 +38,11 @@ class ExternalLoads {
   /// Loads on every link except the root, from the outward pass's link kinematics; ext_W is
   /// resized to the number of links and ext_W[0] is left zero.
   void limbLoads(double t_s, const std::vector<dynamics::LinkKinematics>& links, std::vector<Wrench>& ext_W) const;
+  /// limbLoads in two parts: the feet's and limbs' flow loads, which depend on the links'
+  /// velocities (ext_W resized and overwritten), then the webs' added mass, which follows their
+  /// acceleration, and the buoyancy, added to ext_W. A new acceleration needs only the second.
+  void velocityLoads(double t_s, const std::vector<dynamics::LinkKinematics>& links, std::vector<Wrench>& ext_W) const;
+  void addAccelerationLoads(double t_s, const std::vector<dynamics::LinkKinematics>& links, std::vector<Wrench>& ext_W) const;
 
   struct BodyLoad {
     Wrench wrench_W;                // at the body's centre of mass

@@ -90,6 +90,10 @@ class PostureDynamics {
   /// acceleration (one more Newton-Euler pass).
   Rates evaluate(double t_s, const BodyState& x, LegOutputs* legs);
 
+  /// The leg outputs at (t_s, x) when the body's acceleration accel_W (Rates::accel_W) is already
+  /// known, from another evaluation of the same rates: one Newton-Euler pass out and one in.
+  void legOutputs(double t_s, const BodyState& x, const Vec6& accel_W, LegOutputs& legs);
+
   /// The 6x6 matrix multiplying A, world axes about the body frame origin, at joint angles q
   /// (public for tests: the loop closure is checked against Newton-Euler with unit accelerations).
   Mat6 massMatrix_W(const Mat3& R_WB, const Eigen::VectorXd& q) const;
@@ -97,7 +101,10 @@ class PostureDynamics {
   Mat6 massMatrix_W(const Mat3& R_WB, const Eigen::VectorXd& q, double t_s) const;
 
  private:
-  void jointTargets(double t_s);
+  /// The gait's q, qd, qdd at t_s, and the legs' composite inertia if the mass matrix needs it.
+  void jointTargets(double t_s, bool with_mass_matrix);
+  /// The base motion the legs see: the body's velocity, or only its surge without feedback.
+  dynamics::BaseMotion legsBase(const BodyState& x, const Mat3& R_WB) const;
   Mat6 massMatrixFromComposite_W(const Mat3& R_WB, const Mat6& crb_root) const;
   void fillLegOutputs(const Mat3& R_WB, LegOutputs& legs) const;
 
@@ -111,8 +118,10 @@ class PostureDynamics {
   Mat6 M_added_B_ = Mat6::Zero();  // diagonal added mass at the centre of mass, body axes
   Eigen::VectorXd q_, qd_, qdd_;   // gait targets at targets_t_s_
   Mat6 crb_root_ = Mat6::Zero();   // whole-robot composite inertia at q_, root axes and origin
+  bool crb_valid_ = false;         // crb_root_ is that of q_
   double targets_t_s_ = std::numeric_limits<double>::quiet_NaN();
   std::vector<Wrench> ext_W_;
+  std::vector<Wrench> ext_flow_W_;  // ExternalLoads::velocityLoads of the last outward pass
 };
 
 }  // namespace castor::theory

@@ -25,7 +25,8 @@
 //   newton_euler PostureDynamics::evaluate, the straightforward recursion: the reference
 //                implementation the others are tested against.
 // Joint torques and hip wrenches (legsNow, legsAtStepStart) always come from the straightforward
-// recursion, on demand.
+// recursion, on demand; at a step's end it runs at the body acceleration of the rates the next
+// step starts from.
 //
 // Step. Beside the reference the theory steps with it, at simulation.dt. Alone it may take longer
 // steps (theory.max_dt, docs/physics.md §5): the largest not above max_dt that divides the gait's
@@ -71,7 +72,8 @@ class TheorySimulation {
   /// The state at t_s within the last step [time() - stepSize(), time()], from the step's cubic
   /// Hermite interpolant (at either end: that end's state exactly).
   BodyState stateAt(double t_s);
-  /// Joint torques, hip wrenches and the body's rates at (t_s, x), by the straightforward recursion.
+  /// Joint torques, hip wrenches and the body's rates at (t_s, x), by the straightforward recursion
+  /// (at the last step's end, at the body-frame rates the next step starts from).
   Rates evaluateLegs(double t_s, const BodyState& x, LegOutputs& legs);
   io::PostureSample posture(double t_s, const BodyState& x, const io::PostureSample* previous) const;
   const BodyState& state() const { return x_; }
@@ -104,7 +106,10 @@ class TheorySimulation {
   std::string divergence() const;
 
  private:
+  Rates evaluateRates(std::int64_t half_step, double t_s, const StateVector& x);
   StateVector rates(std::int64_t half_step, double t_s, const StateVector& x);
+  /// The rates at time() and state(), kept as the next step's first stage.
+  const Rates& ratesAtEnd();
 
   const scene::Scene& scene_;
   double h_s_;
@@ -121,7 +126,8 @@ class TheorySimulation {
   BodyState x_start_;  // state and time at the start of the last step
   double t_start_s_ = 0.0;
   StateVector rates_start_ = StateVector::Zero();  // k1 of the last step
-  StateVector rates_end_ = StateVector::Zero();    // the rates at time(), once stateAt needed them
+  StateVector rates_end_ = StateVector::Zero();    // the rates at time(), once a sample needed them
+  Rates rates_end_full_;
   bool rates_end_valid_ = false;
   LegOutputs legs_now_, legs_start_;
   Rates rates_now_;
