@@ -31,6 +31,7 @@ add_library(castor_core
   src/core/euler.cpp
   src/core/file_checks.cpp
   src/core/nearest_name.cpp
+  src/core/prefault.cpp
   src/core/number_text.cpp
   src/hydro/foot_coefficients.cpp
   src/hydro/body_cfd_fit.cpp

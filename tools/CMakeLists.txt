@@ -2,6 +2,9 @@ add_executable(castor castor_main.cpp)
 target_link_libraries(castor PRIVATE castor::app CLI11::CLI11)
 target_link_libraries(castor PRIVATE castor::validation)  # castor validate
 target_compile_options(castor PRIVATE -Wall -Wextra -Wpedantic)
+# Every symbol bound at start-up: a sweep forks one process per run, and lazily bound symbols were
+# bound again in each (benchmarks/README.md, "Sweeps").
+target_link_options(castor PRIVATE -Wl,-z,now)
 install(TARGETS castor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The example of adding the plugin to your own world, built here against the build tree so it

@@ -85,7 +85,8 @@ int sweepCommand(const SweepArgs& a) {
     runs = picked;
   }
   // Every combination through the scene loader before anything runs (a shard or --run checks its own).
-  if (!a.collect) validateRuns(spec, runs);
+  const unsigned jobs = a.jobs ? static_cast<unsigned>(a.jobs) : std::max(1u, std::thread::hardware_concurrency());
+  if (!a.collect) validateRuns(spec, runs, jobs);
   const std::vector<std::string> names = parameterNames(spec);
 
   if (a.plan) {
@@ -141,7 +142,7 @@ int sweepCommand(const SweepArgs& a) {
   installStopHandlers();
   SweepRunOptions o;
   o.out_dir = out;
-  o.jobs = a.jobs ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
+  o.jobs = jobs;
   o.stop = &g_sweep_stop;
   const SweepOutcome r = runSweepLocally(spec, runs, o);
   int status = r.stopped ? 130 : r.failed ? 1 : 0;

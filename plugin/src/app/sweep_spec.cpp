@@ -1,13 +1,16 @@
 #include "castor/app/sweep_spec.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <cmath>
+#include <exception>
 #include <filesystem>
 #include <map>
 #include <random>
 #include <set>
 #include <sstream>
+#include <thread>
 #include <toml++/toml.h>
 
 #include "castor/app/run.hpp"
@@ -384,17 +387,28 @@ std::vector<SweepRun> expandRuns(const SweepSpec& spec) {
   return runs;
 }
 
-void validateRuns(const SweepSpec& spec, const std::vector<SweepRun>& runs) {
+void validateRuns(const SweepSpec& spec, const std::vector<SweepRun>& runs, unsigned threads) {
   const std::vector<std::string> names = parameterNames(spec);
-  std::map<std::string, std::size_t> seen;
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    const SweepRun& r = runs[i];
+  auto parameters = [&](const SweepRun& r) {
     std::string params;
     for (std::size_t k = 0; k < names.size(); ++k) params += (k ? ", " : "") + names[k] + " = " + r.parameter_values[k];
-    if (!seen.emplace(r.id, i).second)
-      throw InputError(spec.path, "run " + r.id,
-                       "(" + params + ") sets the same scene keys as run " + std::to_string(seen[r.id] + 1) +
+    return params;
+  };
+  std::map<std::string, std::size_t> seen;
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    if (!seen.emplace(runs[i].id, i).second)
+      throw InputError(spec.path, "run " + runs[i].id,
+                       "(" + parameters(runs[i]) + ") sets the same scene keys as run " + std::to_string(seen[runs[i].id] + 1) +
                            "; expected distinct combinations");
+
+  // Each combination through the scene loader, the first failing one (in run order) reported.
+  // The runs are independent and the loader's caches are locked, so several threads share them;
+  // the first run goes alone, so that the robot and its meshes are read once.
+  std::vector<std::exception_ptr> errors(runs.size());
+  std::atomic<std::size_t> first_failed{runs.size()};
+  auto check = [&](std::size_t i) {
+    if (i > first_failed.load()) return;  // an earlier run already failed
+    const SweepRun& r = runs[i];
     std::vector<scene::Override> overrides;
     for (const auto& [k, v] : r.sets) overrides.push_back({k, v});
     try {
@@ -402,9 +416,31 @@ void validateRuns(const SweepSpec& spec, const std::vector<SweepRun>& runs) {
       reference::checkStepStability(sc);
       checkTheoryStep(sc, spec.simulators == SweepSimulators::both);
     } catch (const InputError& e) {
-      throw InputError(spec.path, "run " + r.id + " (" + params + ")", e.what());
+      errors[i] = std::make_exception_ptr(InputError(spec.path, "run " + r.id + " (" + parameters(r) + ")", e.what()));
+      std::size_t f = first_failed.load();
+      while (i < f && !first_failed.compare_exchange_weak(f, i)) {
+      }
+    } catch (...) {
+      errors[i] = std::current_exception();
+      std::size_t f = first_failed.load();
+      while (i < f && !first_failed.compare_exchange_weak(f, i)) {
+      }
     }
+  };
+  if (!runs.empty()) check(0);
+  const std::size_t workers = std::min<std::size_t>(std::max(1u, threads), runs.size() > 1 ? runs.size() - 1 : 1);
+  std::atomic<std::size_t> next{1};
+  auto work = [&] {
+    for (std::size_t i = next++; i < runs.size(); i = next++) check(i);
+  };
+  if (workers <= 1) {
+    work();
+  } else {
+    std::vector<std::thread> pool;
+    for (std::size_t w = 0; w < workers; ++w) pool.emplace_back(work);
+    for (std::thread& t : pool) t.join();
   }
+  if (first_failed.load() < runs.size()) std::rethrow_exception(errors[first_failed.load()]);
 }
 
 std::vector<SweepRun> shardOf(const std::vector<SweepRun>& runs, std::size_t index, std::size_t count) {

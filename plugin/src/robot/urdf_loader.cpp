@@ -136,10 +136,20 @@ std::string lineAndColumn(const std::string& text, std::size_t at) {
   return "line " + std::to_string(line) + ", byte " + std::to_string(column);
 }
 
+// console_bridge's output handler is one for the process: one parse at a time captures it.
 class ScopedHandler {
  public:
-  explicit ScopedHandler(console_bridge::OutputHandler* h) { console_bridge::useOutputHandler(h); }
+  explicit ScopedHandler(console_bridge::OutputHandler* h) : lock_(mutex()) { console_bridge::useOutputHandler(h); }
   ~ScopedHandler() { console_bridge::restorePreviousOutputHandler(); }
+  ScopedHandler(const ScopedHandler&) = delete;
+  ScopedHandler& operator=(const ScopedHandler&) = delete;
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock_;
 };
 
 Pose toPose(const urdf::Pose& p) {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "castor/core/prefault.hpp"
+
 namespace castor::theory {
 
 namespace {
@@ -32,10 +34,12 @@ LegTermsTable::LegTermsTable(LegMotion& motion, const gait::GaitParams& gait, do
   const double ramp_half_steps = gait.ramp_cycles > 0.0 ? 2.0 * gait.ramp_cycles / (gait.frequency_hz * dt_s) : 0.0;
   first_ = gait.ramp_cycles > 0.0 ? static_cast<std::int64_t>(std::ceil(ramp_half_steps)) + 1 : 0;
   const auto p = static_cast<std::size_t>(period_);
-  table_.resize(p);
-  table_elements_.resize(p * elements_per_instant_);
-  table_strips_.resize(p * strips_per_instant_);
-  table_masses_.resize(p * masses_per_instant_);
+  // Written over the first period; a sweep's run is a fresh process, where each new page would
+  // otherwise be a page fault (core/prefault.hpp).
+  resizePrefaulted(table_, p);
+  resizePrefaulted(table_elements_, p * elements_per_instant_);
+  resizePrefaulted(table_strips_, p * strips_per_instant_);
+  resizePrefaulted(table_masses_, p * masses_per_instant_);
 }
 
 LegTermsTable::View LegTermsTable::at(std::int64_t j, double t_s) {

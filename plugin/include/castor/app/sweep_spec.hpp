@@ -75,8 +75,8 @@ std::string runId(const std::vector<std::pair<std::string, std::string>>& sorted
 
 /// Loads the scene once per run with its overrides; the first that fails is an InputError naming
 /// the sweep file, the run's parameters and the scene's own message. Also refuses two runs with
-/// the same id (the same combination listed twice).
-void validateRuns(const SweepSpec& spec, const std::vector<SweepRun>& runs);
+/// the same id (the same combination listed twice). `threads` load scenes side by side.
+void validateRuns(const SweepSpec& spec, const std::vector<SweepRun>& runs, unsigned threads = 1);
 
 /// Shard `index` of `count` (0 <= index < count): every count-th run from index on, so the shards
 /// partition the runs and differ in size by at most one.

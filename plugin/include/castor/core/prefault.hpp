@@ -1,0 +1,25 @@
+#pragma once
+// Filling a fresh allocation's pages in one call instead of one page fault per page. On the
+// virtual machines castor's sweeps run on a fault costs about 8 us, against under 1 us a page
+// filled this way (benchmarks/README.md, "Sweeps"); a sweep's runs are fresh processes, so every
+// page a run writes first is a fault. Best effort: where the system cannot, nothing happens.
+
+#include <cstddef>
+#include <vector>
+
+namespace castor {
+
+/// Asks the kernel to map the whole pages inside [data, data + bytes) for writing now.
+void prefaultPages(void* data, std::size_t bytes);
+
+/// v.resize(n) with the new buffer's pages filled at once (for large tables written right after).
+template <class T>
+void resizePrefaulted(std::vector<T>& v, std::size_t n) {
+  if (n > v.capacity()) {
+    v.reserve(n);
+    prefaultPages(v.data(), v.capacity() * sizeof(T));
+  }
+  v.resize(n);
+}
+
+}  // namespace castor
