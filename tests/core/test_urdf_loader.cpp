@@ -3,7 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "castor/core/errors.hpp"
@@ -134,4 +138,34 @@ TEST(UrdfLoader, TheInertiaBoundUsesPrimitivesAndPrincipalAxes) {
   ASSERT_EQ(m.warnings.size(), 1u);
   EXPECT_NE(m.warnings[0].find("link 'b': principal inertia 0.006 kg m^2"), std::string::npos) << m.warnings[0];
   EXPECT_NE(m.warnings[0].find("exceeds 0.005 kg m^2"), std::string::npos) << m.warnings[0];
+}
+
+TEST(UrdfLoader, AKeptRobotIsParsedAgainWhenItsTextNameOrMeshChanges) {
+  // A 1 kg link whose inertia (I_xx = 0.004 kg m^2) fits a cube of half-width a only if
+  // m max(y^2 + z^2) = 2 a^2 >= 0.004: it fits a = 0.05 m, not a = 0.04 m.
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("castor_urdf_kept_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  auto writeCube = [&](double a) {
+    std::ofstream obj(dir / "cube.obj");
+    for (int i = 0; i < 8; ++i)
+      obj << "v " << ((i & 1) ? a : -a) << " " << ((i & 2) ? a : -a) << " " << ((i & 4) ? a : -a) << "\n";
+    obj << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+  };
+  const std::string xml =
+      "<robot name=\"r\"><link name=\"b\"><inertial><mass value=\"1\"/><inertia ixx=\"0.004\" ixy=\"0\" ixz=\"0\" "
+      "iyy=\"0.004\" iyz=\"0\" izz=\"0.004\"/></inertial><visual><geometry><mesh filename=\"cube.obj\"/></geometry></visual>"
+      "</link></robot>";
+  writeCube(0.05);
+  const RobotModel fits = parseUrdf(xml, (dir / "r.urdf").string(), dir.string());
+  EXPECT_TRUE(fits.warnings.empty());
+  EXPECT_TRUE(parseUrdf(xml, (dir / "r.urdf").string(), dir.string()).warnings.empty());  // kept
+  // The same text under another name is another robot (its messages name that file).
+  EXPECT_EQ(parseUrdf(xml, (dir / "other.urdf").string(), dir.string()).source_path, (dir / "other.urdf").string());
+  // The mesh shrinks (a new size): the kept robot is stale and the bound now fails.
+  writeCube(0.04123);
+  const RobotModel shrunk = parseUrdf(xml, (dir / "r.urdf").string(), dir.string());
+  ASSERT_EQ(shrunk.warnings.size(), 3u);
+  EXPECT_NE(shrunk.warnings[0].find("exceeds"), std::string::npos) << shrunk.warnings[0];
+  fs::remove_all(dir);
 }

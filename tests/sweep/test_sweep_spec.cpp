@@ -70,6 +70,28 @@ TEST_F(SweepSpecTest, SetKeysAreInEveryRunAndItsIdButAreNoParameter) {
   EXPECT_NO_THROW(validateRuns(spec, runs));
 }
 
+TEST_F(SweepSpecTest, ValidationOnSeveralThreadsReportsTheFirstBadRunInRunOrder) {
+  // Frequencies 0 are refused by the scene; runs 4 and 7 (of 9) have one.
+  const SweepSpec spec =
+      loadSweepSpec(write("t.toml",
+                          "scene = \"short.toml\"\nsimulators = \"theory\"\n[grid]\n\"gait.frequency\" = [0.8, 0.9, 1.0, 0.0, "
+                          "1.1, 1.2, -1.0, 1.3, 1.4]\n"));
+  const auto runs = expandRuns(spec);
+  ASSERT_EQ(runs.size(), 9u);
+  for (unsigned threads : {1u, 2u, 4u}) {
+    try {
+      validateRuns(spec, runs, threads);
+      FAIL() << "no error with " << threads << " threads";
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("run " + runs[3].id), std::string::npos) << threads << " threads: " << m;
+      EXPECT_NE(m.find("gait.frequency = 0"), std::string::npos) << m;
+    }
+  }
+  const auto good = std::vector<SweepRun>(runs.begin(), runs.begin() + 3);
+  EXPECT_NO_THROW(validateRuns(spec, good, 4));
+}
+
 TEST_F(SweepSpecTest, IdsDependOnTheSortedSetsOnlySoAddingValuesKeepsFinishedIds) {
   const auto small = expandRuns(loadSweepSpec(write("a.toml",
                                                     "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [0.8, 1.2]\n"
