@@ -4,7 +4,8 @@
 #      `castor sweep -j 1` and `-j 2` of the same runs (target: -j 2 >= 1.8x the one-after-another);
 #   2. overhead: the sweep's CPU time per run against the bare `castor run`s' (target <= 5 %);
 #   3. a theory-only sweep of M gaits (Latin hypercube over the default gait's ranges), whose time
-#      per run extrapolates to 10,000 gaits (target: under 3 minutes on 2 cores).
+#      per run extrapolates to 10,000 gaits (target: under 3 minutes on 2 cores), with the sweep file's
+#      [set] (theory.max_dt).
 # Usage: benchmarks/sweep_bench.sh [CASTOR] [N] [M]   (defaults build/default/tools/castor 8 200)
 # Prints the load (uptime) before and after: on a shared machine, wall times are only comparable
 # within one run of this script, and CPU times (user + sys, children included) are the robust figure.
