@@ -25,7 +25,10 @@ Vec3 centreOfMass_root(const RobotModel& model, const Eigen::VectorXd& q_rad) {
 }
 
 Mat6 compositeRigidBodyMatrix(const RobotModel& model, const Eigen::VectorXd& q_rad, const Vec3& point_root) {
-  const std::vector<Pose> T = linkPoses(model, Pose::Identity(), q_rad);
+  return compositeRigidBodyMatrix(model, linkPoses(model, Pose::Identity(), q_rad), point_root);
+}
+
+Mat6 compositeRigidBodyMatrix(const RobotModel& model, const std::vector<Pose>& T, const Vec3& point_root) {
   double m = 0.0;
   Vec3 first_moment = Vec3::Zero();  // sum m_i r_i, r_i from the point to the link's CoM
   Mat3 I_point = Mat3::Zero();

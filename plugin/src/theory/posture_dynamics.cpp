@@ -41,24 +41,28 @@ PostureDynamics::PostureDynamics(const scene::Scene& sc, const scene::TheorySpec
   qdd_.setZero(n);
 }
 
-void PostureDynamics::jointTargets(double t_s, bool with_mass_matrix) {
+void PostureDynamics::jointTargets(double t_s) {
   // Everything here depends on time only; RK4 evaluates stages 2 and 3 at the same time, and
   // stage 4 at the next step's stage 1 time.
-  const bool modulated = gait_.modulated();  // a modulated gait moves between steps
-  if (t_s != targets_t_s_ || modulated) {
-    targets_t_s_ = t_s;
-    crb_valid_ = false;
-    for (Eigen::Index j = 0; j < q_.size(); ++j) {
-      const gait::JointTarget d = gait_.joint(static_cast<std::size_t>(j), t_s);
-      q_[j] = d.q_rad;
-      qd_[j] = d.qd_radps;
-      qdd_[j] = d.qdd_radps2;
-    }
+  if (t_s == targets_t_s_ && !gait_.modulated()) return;  // a modulated gait moves between steps
+  targets_t_s_ = t_s;
+  crb_valid_ = false;
+  for (Eigen::Index j = 0; j < q_.size(); ++j) {
+    const gait::JointTarget d = gait_.joint(static_cast<std::size_t>(j), t_s);
+    q_[j] = d.q_rad;
+    qd_[j] = d.qd_radps;
+    qdd_[j] = d.qdd_radps2;
   }
-  if (with_mass_matrix && !crb_valid_ && spec_.mass_matrix == scene::TheorySpec::MassMatrix::urdf) {
-    crb_root_ = robot::compositeRigidBodyMatrix(model_, q_, Vec3::Zero());
-    crb_valid_ = true;
-  }
+}
+
+void PostureDynamics::compositeInertiaFromPass(const robot::Pose& T_W_root) {
+  // The legs' inertia at q_, from the link poses the outward pass just computed (in the root frame).
+  if (crb_valid_ || spec_.mass_matrix != scene::TheorySpec::MassMatrix::urdf) return;
+  const robot::Pose T_root_W = T_W_root.inverse(Eigen::Isometry);
+  poses_root_.resize(ne_.links().size());
+  for (std::size_t i = 0; i < poses_root_.size(); ++i) poses_root_[i] = T_root_W * ne_.links()[i].T_W;
+  crb_root_ = robot::compositeRigidBodyMatrix(model_, poses_root_, Vec3::Zero());
+  crb_valid_ = true;
 }
 
 dynamics::BaseMotion PostureDynamics::legsBase(const BodyState& x, const Mat3& R_WB) const {
@@ -81,7 +85,7 @@ dynamics::BaseMotion PostureDynamics::legsBase(const BodyState& x, const Mat3& R
 
 void PostureDynamics::legOutputs(double t_s, const BodyState& x, const Vec6& accel_W, LegOutputs& legs) {
   const Mat3 R = rotationFromEuler({x.rpy_rad.x(), x.rpy_rad.y(), x.rpy_rad.z()});
-  jointTargets(t_s, false);
+  jointTargets(t_s);
   dynamics::BaseMotion base = legsBase(x, R);
   if (!fixed_base_ && spec_.body_motion_feedback) {
     base.a_W = accel_W.head<3>();
@@ -126,11 +130,12 @@ Rates PostureDynamics::evaluate(double t_s, const BodyState& x, LegOutputs* legs
   const Vec3 omega_W = R * x.omega_B;
   const Vec3 v_com_W = R * x.v_B + omega_W.cross(c_W);
 
-  jointTargets(t_s, true);
+  jointTargets(t_s);
   dynamics::BaseMotion base = legsBase(x, R);
   // Outward pass for the link velocities the force laws need, then the full recursion with the
   // base acceleration set to zero: W_hip(0).
   ne_.kinematics(base, q_, qd_, qdd_);
+  compositeInertiaFromPass(base.T_W_root);
   loads_.velocityLoads(t_s, ne_.links(), ext_flow_W_);
   ext_W_ = ext_flow_W_;
   loads_.addAccelerationLoads(t_s, ne_.links(), ext_W_);

@@ -20,5 +20,8 @@ Vec3 centreOfMass_root(const RobotModel& model, const Eigen::VectorXd& q_rad);
 /// root axes, as the 6x6 rigid-body mass matrix of the robot frozen in that pose about that
 /// point (Fossen 2011 eq. 3.44), ordered [translation, rotation].
 Mat6 compositeRigidBodyMatrix(const RobotModel& model, const Eigen::VectorXd& q_rad, const Vec3& point_root);
+/// The same from the links' poses in the root frame (linkPoses with the root at identity, or any
+/// pass that computed them already), one per link.
+Mat6 compositeRigidBodyMatrix(const RobotModel& model, const std::vector<Pose>& T_root_link, const Vec3& point_root);
 
 }  // namespace castor::robot

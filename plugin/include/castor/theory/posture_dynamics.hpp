@@ -101,8 +101,10 @@ class PostureDynamics {
   Mat6 massMatrix_W(const Mat3& R_WB, const Eigen::VectorXd& q, double t_s) const;
 
  private:
-  /// The gait's q, qd, qdd at t_s, and the legs' composite inertia if the mass matrix needs it.
-  void jointTargets(double t_s, bool with_mass_matrix);
+  /// The gait's q, qd, qdd at t_s.
+  void jointTargets(double t_s);
+  /// crb_root_ at q_ (for mass_matrix = "urdf") from the outward pass's link poses.
+  void compositeInertiaFromPass(const robot::Pose& T_W_root);
   /// The base motion the legs see: the body's velocity, or only its surge without feedback.
   dynamics::BaseMotion legsBase(const BodyState& x, const Mat3& R_WB) const;
   Mat6 massMatrixFromComposite_W(const Mat3& R_WB, const Mat6& crb_root) const;
@@ -119,6 +121,7 @@ class PostureDynamics {
   Eigen::VectorXd q_, qd_, qdd_;   // gait targets at targets_t_s_
   Mat6 crb_root_ = Mat6::Zero();   // whole-robot composite inertia at q_, root axes and origin
   bool crb_valid_ = false;         // crb_root_ is that of q_
+  std::vector<robot::Pose> poses_root_;
   double targets_t_s_ = std::numeric_limits<double>::quiet_NaN();
   std::vector<Wrench> ext_W_;
   std::vector<Wrench> ext_flow_W_;  // ExternalLoads::velocityLoads of the last outward pass
