@@ -113,6 +113,54 @@ TEST(Water, TiltedFlatPlateFinPushesNormalToItself) {
   w.world.removeMultiBody(mb.get());
 }
 
+// A slender segment on the fin's link, broadside to the flow: cross-flow drag 1/2 rho C_D d L u^2
+// (docs/physics.md §4.6), at the segment's middle. Spinning the body adds to each strip the
+// velocity omega x r, and the strips' forces sum as the integral over the segment would to O(1/n^2).
+TEST(Water, LimbSegmentGetsItsCrossFlowDrag) {
+  UserWorld w;
+  w.world.setGravity(btVector3(0, 0, 0));
+  auto mb = boxWithFin();
+  mb->setBaseVel(btVector3(0.6, 0, 0));
+  w.world.addMultiBody(mb.get());
+  {
+    WaterSpecs specs;
+    LinkWater l;
+    l.link = 0;
+    l.name = "fin";
+    hydro::LimbSegment seg;
+    seg.start_L = Vec3(0.0, 0.0, 0.03);  // from 3 cm above the fin's centre of mass, upwards
+    seg.axis_L = Vec3::UnitZ();
+    seg.length_m = 0.12;
+    seg.diameter_m = 0.02;
+    seg.drag_coefficient = 1.1;
+    seg.strips = 6;
+    l.limbs.push_back(seg);
+    specs.links.push_back(l);
+    auto water = addWater(w.world, *mb, specs);
+    water->apply(0.0);
+    const double F = 0.5 * 1000.0 * 1.1 * 0.02 * 0.12 * 0.6 * 0.6;  // 0.4752 N
+    const Wrench& got = water->wrenches_W()[0];
+    EXPECT_NEAR(got.force_N.x(), -F, 1e-12);
+    EXPECT_NEAR(got.force_N.tail<2>().norm(), 0.0, 1e-12);
+    // About the fin's centre of mass, the force acts at the segment's middle, z = 0.09 m.
+    EXPECT_NEAR(got.moment_Nm.y(), -0.09 * F, 1e-12);
+    EXPECT_NEAR(got.moment_Nm.x(), 0.0, 1e-12);
+    EXPECT_NEAR(got.moment_Nm.z(), 0.0, 1e-12);
+
+    // Spinning about x at rest: the strip at height z moves at w z along -y (the fin sits on the
+    // box's axis), and the drag per length 1/2 rho C_D d (w z)^2 pushes it along +y. Over the
+    // segment it integrates to k (z2^3 - z1^3) / 3 with k = 1/2 rho C_D d w^2; the six strips are
+    // the midpoint rule, which for z^2 falls short by exactly k (z2 - z1) h^2 / 12.
+    mb->setBaseVel(btVector3(0, 0, 0));
+    mb->setBaseOmega(btVector3(2.0, 0, 0));
+    water->apply(0.0);
+    const double z1 = 0.03, z2 = 0.15, h = 0.02, k = 0.5 * 1000.0 * 1.1 * 0.02 * 4.0;
+    const double integral = k * (z2 * z2 * z2 - z1 * z1 * z1) / 3.0;
+    EXPECT_NEAR(water->wrenches_W()[0].force_N.y(), integral - k * (z2 - z1) * h * h / 12.0, 1e-12);
+  }
+  w.world.removeMultiBody(mb.get());
+}
+
 // Buoyancy equal to the weight holds the body still; a hull's CFD fit opposes its motion.
 TEST(Water, BuoyancyAndHullOnTheBase) {
   UserWorld w;
@@ -181,15 +229,25 @@ TEST(Water, SpecsAreCheckedAgainstTheMultibody) {
   s = ok;
   s.density_kgm3 = -1.0;
   expectError(s, "castor::addWater: specs.density_kgm3: is -1; expected a positive density in kg/m^3");
+  s = ok;
+  s.links[0].limbs.push_back(hydro::LimbSegment{});
+  s.links[0].limbs[0].axis_L = Vec3(0, 0, 2);
+  expectError(s, "castor::addWater: specs.links[0] ('fin').limbs[0].axis_L: has length 2; expected a unit vector");
+  s.links[0].limbs[0].axis_L = Vec3::UnitZ();
+  s.links[0].limbs[0].diameter_m = 0.0;
+  expectError(s, "castor::addWater: specs.links[0] ('fin').limbs[0].diameter_m: is 0; expected a positive diameter in m");
+  s.links[0].limbs[0].diameter_m = 0.02;
+  s.links[0].limbs[0].strips = 0;
+  expectError(s, "castor::addWater: specs.links[0] ('fin').limbs[0].strips: is 0; expected >= 1");
   w.world.removeMultiBody(mb.get());
 }
 
 // The beaver read from its scene by link name gets from addWater what HydroPlugin gives it
 // (added mass off: addWater leaves it to addToWorld), link by link, in a general state.
 TEST(Water, SceneSpecsByLinkNameMatchTheHydroPlugin) {
-  const scene::Scene sc = test::sceneWith(
-      {"hydro.added_mass=false", "hydro.foot_added_mass=false", "hydro.limb_drag=false", "fluid.current=[0.05, -0.02, 0.01]"},
-      "paper_inertia.toml");  // its body inertia is diagonal in the URDF frame
+  const scene::Scene sc =
+      test::sceneWith({"hydro.added_mass=false", "hydro.foot_added_mass=false", "fluid.current=[0.05, -0.02, 0.01]"},
+                      "paper_inertia.toml");  // its body inertia is diagonal in the URDF frame
   const gait::Gait gait = sc.makeGait();
   UserWorld w;
   w.world.setGravity(btVector3(0, 0, -9.81));
@@ -210,6 +268,10 @@ TEST(Water, SceneSpecsByLinkNameMatchTheHydroPlugin) {
     hydro.compute(t, 0.001);
     water->apply(t);
     ASSERT_EQ(water->specs().links.size(), sc.robot.links.size());
+    std::size_t segments = 0;
+    for (const LinkWater& l : water->specs().links) segments += l.limbs.size();
+    EXPECT_EQ(segments, sc.limb_drag_segments.size());
+    EXPECT_GT(segments, 0u);
     for (std::size_t k = 0; k < water->specs().links.size(); ++k) {
       const auto model_link = static_cast<std::size_t>(water->specs().links[k].link + 1);
       const Wrench& expected = hydro.linkWrenches_W()[model_link];

@@ -4,6 +4,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <LinearMath/btAlignedObjectArray.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <set>
@@ -64,6 +65,20 @@ void checkSpecs(const btMultiBodyDynamicsWorld& world, const btMultiBody& mb, co
         fail(at + ".foot.geometry", "with several blade elements needs a unit axis_L and a positive length_m");
       if (!f.geometry.centre_L.allFinite()) fail(at + ".foot.geometry.centre_L", "is not finite");
     }
+    for (std::size_t j = 0; j < l.limbs.size(); ++j) {
+      const hydro::LimbSegment& g = l.limbs[j];
+      const std::string seg = at + ".limbs[" + std::to_string(j) + "]";
+      if (!g.start_L.allFinite()) fail(seg + ".start_L", "is not finite");
+      if (!(std::abs(g.axis_L.norm() - 1.0) <= 1e-6))
+        fail(seg + ".axis_L", "has length " + numberText(g.axis_L.norm(), kDigits) + "; expected a unit vector");
+      if (!(std::isfinite(g.length_m) && g.length_m > 0.0))
+        fail(seg + ".length_m", "is " + numberText(g.length_m, kDigits) + "; expected a positive length in m");
+      if (!(std::isfinite(g.diameter_m) && g.diameter_m > 0.0))
+        fail(seg + ".diameter_m", "is " + numberText(g.diameter_m, kDigits) + "; expected a positive diameter in m");
+      if (!(std::isfinite(g.drag_coefficient) && g.drag_coefficient >= 0.0))
+        fail(seg + ".drag_coefficient", "is " + numberText(g.drag_coefficient, kDigits) + "; expected >= 0");
+      if (g.strips < 1) fail(seg + ".strips", "is " + std::to_string(g.strips) + "; expected >= 1");
+    }
     if (l.hull) {
       const HullWater& h = *l.hull;
       if (!((h.damping.linear.array() >= 0.0).all() && (h.damping.quadratic.array() >= 0.0).all()))
@@ -84,15 +99,29 @@ struct Water::Scratch {
 Water::Water(btMultiBodyDynamicsWorld& world, btMultiBody& multibody, WaterSpecs specs)
     : world_(world), mb_(multibody), specs_(std::move(specs)), scratch_(std::make_unique<Scratch>()) {
   checkSpecs(world_, mb_, specs_);
-  for (const LinkWater& l : specs_.links) {
-    hydro::BodyHydroParams p;
+  std::vector<hydro::LinkLoads::Foot> feet;
+  std::vector<hydro::LinkLoads::Limb> limbs;
+  for (std::size_t k = 0; k < specs_.links.size(); ++k) {
+    const LinkWater& l = specs_.links[k];
+    const int spec = static_cast<int>(k);  // LinkLoads' "link" is the spec's index here
+    if (l.foot) {
+      feet.push_back({spec, l.foot->geometry, l.foot->law});
+      foot_spec_.push_back(k);
+    }
+    for (const hydro::LimbSegment& g : l.limbs) limbs.push_back({spec, g});
+    hydro::HullLoadParams p;
     if (l.hull) {
-      p.cfd = l.hull->cfd;
-      p.damping = l.hull->damping;
-      p.r_cop_B = l.hull->centre_of_pressure;  // link frame origin is the centre of mass
+      p.cfd_and_damping = true;
+      p.body.cfd = l.hull->cfd;
+      p.body.damping = l.hull->damping;
+      p.body.r_cop_B = l.hull->centre_of_pressure;  // link frame origin is the centre of mass
+      p.tow_force_B = l.hull->tow_force_N;
     }
     hull_params_.push_back(p);
   }
+  link_loads_ = hydro::LinkLoads(std::move(feet), std::move(limbs), specs_.density_kgm3);
+  foot_area_m2_.resize(foot_spec_.size());
+  states_.resize(specs_.links.size());
   wrench_W_.resize(specs_.links.size());
   scratch_->omega.resize(mb_.getNumLinks() + 1);
   scratch_->vel.resize(mb_.getNumLinks() + 1);
@@ -109,10 +138,9 @@ void Water::apply(double t_s) {
   const Vec3 a_c_W = specs_.current.acceleration_W(t_s);
   const double rho = specs_.density_kgm3;
   for (std::size_t k = 0; k < specs_.links.size(); ++k) {
-    const LinkWater& l = specs_.links[k];
-    const int i = l.link;
+    const int i = specs_.links[k].link;
     // The link's Bullet frame in the world: its centre of mass, principal axes.
-    RigidState s;
+    RigidState& s = states_[k];
     s.p_W = reference::bt::toEigen(mb_.localPosToWorld(i, btVector3(0, 0, 0)));
     for (int c = 0; c < 3; ++c) {
       btVector3 e(0, 0, 0);
@@ -121,18 +149,24 @@ void Water::apply(double t_s) {
     }
     s.v_W = s.R_WL * reference::bt::toEigen(scratch_->vel[i + 1]);
     s.omega_W = s.R_WL * reference::bt::toEigen(scratch_->omega[i + 1]);
-
-    Wrench w;
-    if (l.foot) {
-      const FootWater& f = *l.foot;
-      const double area = f.area_schedule_m2 ? f.area_schedule_m2(t_s) : f.area_m2;
-      w += hydro::footLoad(f.geometry, s, v_c_W, area, rho, f.law).wrench_W;
-    }
+  }
+  for (std::size_t f = 0; f < foot_spec_.size(); ++f) {
+    const FootWater& foot = *specs_.links[foot_spec_[f]].foot;
+    foot_area_m2_[f] = foot.area_schedule_m2 ? foot.area_schedule_m2(t_s) : foot.area_m2;
+  }
+  std::fill(wrench_W_.begin(), wrench_W_.end(), Wrench{});
+  // Feet and limb segments, each link's in its frame (hydro::LinkLoads, as the plugin).
+  link_loads_.addWrenches_W([this](int k) -> const RigidState& { return states_[static_cast<std::size_t>(k)]; }, v_c_W,
+                            foot_area_m2_, wrench_W_);
+  for (std::size_t k = 0; k < specs_.links.size(); ++k) {
+    const LinkWater& l = specs_.links[k];
+    const int i = l.link;
+    const RigidState& s = states_[k];
+    Wrench& w = wrench_W_[k];
     if (l.hull) {
-      Vec6 nu_rel;
-      nu_rel << s.R_WL.transpose() * (s.v_W - v_c_W), s.R_WL.transpose() * s.omega_W;
-      Wrench hull_B = hydro::bodyHydroLoad(hull_params_[k], nu_rel).wrench_B;
-      hull_B.force_N += l.hull->tow_force_N;
+      const Wrench hull_B =
+          hydro::hullLoad_B(hull_params_[k], s.R_WL.transpose() * (s.v_W - v_c_W), s.R_WL.transpose() * s.omega_W, Vec3::Zero())
+              .wrench_B;
       w.force_N += s.R_WL * hull_B.force_N;
       w.moment_Nm += s.R_WL * hull_B.moment_Nm;
     }
@@ -143,7 +177,6 @@ void Water::apply(double t_s) {
       // An accelerating current pushes a displaced volume with rho V a_c (Froude-Krylov).
       w.force_N += hydro::fluidAccelerationForce_B(rho, l.volume_m3, Vec3::Zero(), a_c_W);
     }
-    wrench_W_[k] = w;
     if (i < 0) {
       mb_.addBaseForce(reference::bt::toBt(w.force_N));
       mb_.addBaseTorque(reference::bt::toBt(w.moment_Nm));
@@ -220,6 +253,12 @@ WaterSpecs waterSpecsFromScene(const scene::Scene& sc, const btMultiBody& mb, co
       foot.area_schedule_m2 = [gait, a_c, a_e, leg](double t) { return gait::webArea(a_c, a_e, gait->webExtension(leg, t)); };
       l.foot = foot;
     }
+  }
+  for (const scene::LimbDragSpec& d : sc.limb_drag_segments) {  // empty with hydro.limb_drag = false
+    LinkWater& l = specFor(d.link, "limb_drag." + sc.robot.links[static_cast<std::size_t>(d.link)].name);
+    hydro::LimbSegment seg = d.segment;
+    seg.start_L = toCom(d.link, d.segment.start_L);
+    l.limbs.push_back(seg);
   }
   if (sc.body_forces || !sc.body.tow_force_B.isZero(0.0)) {
     LinkWater& l = specFor(0, "body");

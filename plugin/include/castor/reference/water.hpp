@@ -1,6 +1,7 @@
 #pragma once
 // Water for a btMultiBody you built yourself: per-link hydrodynamic specs (a webbed foot or fin,
-// the hull's CFD fit and damping, buoyancy) applied before every internal step of your world.
+// slender limb segments' cross-flow drag, the hull's CFD fit and damping, buoyancy) applied before
+// every internal step of your world.
 //
 //   castor::WaterSpecs specs;
 //   castor::LinkWater fin;
@@ -12,7 +13,9 @@
 //
 // Frames: every position and direction in a spec is in the link's Bullet frame (origin at its
 // centre of mass, axes its principal axes: what btMultiBody integrates), world W z up
-// (docs/physics.md §3). The force laws are those of docs/physics.md §4.1-4.4. Not applied here:
+// (docs/physics.md §3). The force laws are those of docs/physics.md §4.1-4.4 and 4.6 (limb drag),
+// assembled per link by the same hydro::LinkLoads and hydro::hullLoad_B as castor's own plugin.
+// Not applied here:
 // added mass (it has to be folded into the multibody's inertia, so castor::addToWorld, which
 // builds the multibody, does it) and a joint drive.
 
@@ -28,6 +31,8 @@
 #include "castor/hydro/body_load.hpp"
 #include "castor/hydro/current.hpp"
 #include "castor/hydro/foot_force.hpp"
+#include "castor/hydro/limb_drag.hpp"
+#include "castor/hydro/link_loads.hpp"
 #include "castor/scene/scene.hpp"
 
 class btMultiBody;
@@ -66,6 +71,9 @@ struct LinkWater {
   Vec3 centre_of_buoyancy = Vec3::Zero();  // link frame, m
   std::optional<FootWater> foot;
   std::optional<HullWater> hull;
+  /// Slender segments on the link (a limb's thigh or calf): cross-flow drag, strip by strip
+  /// (docs/physics.md §4.6), link frame.
+  std::vector<hydro::LimbSegment> limbs;
 };
 
 struct WaterSpecs {
@@ -74,7 +82,7 @@ struct WaterSpecs {
   std::vector<LinkWater> links;  // at most one entry per link
 };
 
-/// Specs read from a scene's [feet], [body] and [links] tables, matched to `multibody`'s links by
+/// Specs read from a scene's [feet], [limb_drag], [body] and [links] tables, matched to `multibody`'s links by
 /// name: the names in `bullet_index` (URDF link name -> Bullet index, -1 the base) or, if it is
 /// empty, the multibody's own link names (btMultiBody::getBaseName, m_linkName, as Bullet's URDF
 /// importer sets them). Each link's mass is taken from the scene's URDF, so addWater checks it.
@@ -104,7 +112,11 @@ class Water {
   btMultiBodyDynamicsWorld& world_;
   btMultiBody& mb_;
   WaterSpecs specs_;
-  std::vector<hydro::BodyHydroParams> hull_params_;  // per spec with a hull
+  hydro::LinkLoads link_loads_;                     // the feet and limb segments, indexed by spec
+  std::vector<double> foot_area_m2_;                // per foot of link_loads_, now
+  std::vector<std::size_t> foot_spec_;              // the spec of each foot of link_loads_
+  std::vector<hydro::HullLoadParams> hull_params_;  // per spec (unused without a hull)
+  std::vector<RigidState> states_;                  // per spec: its link's frame now
   std::vector<Wrench> wrench_W_;
   struct Scratch;  // link velocities from Bullet, per step
   std::unique_ptr<Scratch> scratch_;
@@ -113,7 +125,7 @@ class Water {
 
 /// Adds `specs`' water to `multibody`, which must already be in `world`. Checks every spec
 /// against the multibody: link indices in range and not repeated, masses where given, volumes,
-/// areas, unit normals, non-negative damping.
+/// areas, unit normals and axes, positive segment sizes, non-negative damping and drag.
 std::unique_ptr<Water> addWater(btMultiBodyDynamicsWorld& world, btMultiBody& multibody, WaterSpecs specs);
 
 }  // namespace castor
