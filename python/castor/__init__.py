@@ -109,6 +109,12 @@ class Scene:
     settle_time = property(lambda self: self._native.settle_time, doc="Start-up time left out of the statistics, s.")
     joint_names = property(lambda self: list(self._native.joint_names), doc="Actuated joints, in the robot's order.")
     foot_names = property(lambda self: list(self._native.foot_names), doc="Webbed feet (URDF link names).")
+    leg_names = property(lambda self: list(self._native.leg_names),
+                         doc="The paddling legs: [gait.legs.NAME] in file order, else left and right.")
+    joint_legs = property(lambda self: list(self._native.joint_legs),
+                          doc="Per joint (joint_names order), the leg whose phase moves it; None if held.")
+    foot_legs = property(lambda self: list(self._native.foot_legs),
+                         doc="Per foot (foot_names order), the leg whose web schedule it follows.")
 
     def to_dict(self):
         """The scene table after overrides (summary.json's "scene"), as a new nested dict."""

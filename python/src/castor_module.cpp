@@ -72,6 +72,28 @@ py::list footNames(const castor::scene::Scene& sc) {
   return l;
 }
 
+py::list legNames(const castor::scene::Scene& sc) {
+  py::list l;
+  for (const auto& n : sc.leg_names) l.append(n);
+  return l;
+}
+// Per joint, the name of the leg whose phase moves it, None for a joint held at its offset.
+py::list jointLegs(const castor::scene::Scene& sc) {
+  py::list l;
+  for (const auto& m : sc.joint_motions)
+    if (m.leg >= 0 && static_cast<std::size_t>(m.leg) < sc.leg_names.size())
+      l.append(sc.leg_names[static_cast<std::size_t>(m.leg)]);
+    else
+      l.append(py::none());
+  return l;
+}
+// Per foot, the leg whose web schedule it follows.
+py::list footLegs(const castor::scene::Scene& sc) {
+  py::list l;
+  for (const auto& f : sc.feet) l.append(sc.leg_names.at(static_cast<std::size_t>(f.leg)));
+  return l;
+}
+
 py::dict posture(const castor::io::PostureSample& s, const char* prefix) {
   const std::string p(prefix);
   py::dict d;
@@ -348,7 +370,10 @@ PYBIND11_MODULE(_castor, m) {
       .def_property_readonly("sample_rate_hz", [](const PyScene& s) { return s.scene->sample_rate_hz; })
       .def_property_readonly("settle_time", [](const PyScene& s) { return s.scene->settle_time_s; })
       .def_property_readonly("joint_names", [](const PyScene& s) { return jointNames(*s.scene); })
-      .def_property_readonly("foot_names", [](const PyScene& s) { return footNames(*s.scene); });
+      .def_property_readonly("foot_names", [](const PyScene& s) { return footNames(*s.scene); })
+      .def_property_readonly("leg_names", [](const PyScene& s) { return legNames(*s.scene); })
+      .def_property_readonly("joint_legs", [](const PyScene& s) { return jointLegs(*s.scene); })
+      .def_property_readonly("foot_legs", [](const PyScene& s) { return footLegs(*s.scene); });
 
   m.def("_load_scene", &loadScene, py::arg("path"), py::arg("sets"),
         "Loads a scene with overrides 'key=value' (TOML values), as `castor run --set`.");

@@ -36,6 +36,20 @@ def test_scene_reads_like_a_dict_and_makes_variants(alternate):
     assert alternate.dt == 0.001 and alternate.joint_names[2] == "left_hip"
 
 
+def test_legs_are_named_and_joints_and_feet_assigned_to_them(alternate):
+    # The beaver: two paddling hind legs; the forelimbs are held (no leg).
+    assert alternate.leg_names == ["left", "right"]
+    legs = dict(zip(alternate.joint_names, alternate.joint_legs))
+    assert legs["left_hip"] == "left" and legs["right_ankle"] == "right"
+    assert legs["left_fore_hip"] is None
+    assert alternate.foot_legs == ["left", "right"]
+    # The four-flipper test robot names its own legs, each with its phase.
+    from conftest import SOURCE_DIR
+    turtle = castor.load_scene(SOURCE_DIR / "tests" / "corpus" / "scenes" / "turtle.toml", set=SHORT)
+    assert len(turtle.leg_names) == 4 and len(set(turtle.leg_names)) == 4
+    assert set(l for l in turtle.joint_legs if l is not None) == set(turtle.leg_names)
+
+
 def test_state_shapes_units_and_copies(alternate):
     sim = castor.Simulation(alternate)
     sim.step(137)
