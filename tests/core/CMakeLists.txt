@@ -8,6 +8,7 @@ castor_add_test(castor_core_tests
     test_current.cpp
     test_euler.cpp
     test_file_checks.cpp
+    test_prefault.cpp
     test_nearest_name.cpp
     test_gait.cpp
     test_gait_modulation.cpp
