@@ -71,7 +71,7 @@ TEST_F(SweepSpecTest, SetKeysAreInEveryRunAndItsIdButAreNoParameter) {
 }
 
 TEST_F(SweepSpecTest, ValidationOnSeveralThreadsReportsTheFirstBadRunInRunOrder) {
-  // Frequencies 0 are refused by the scene; runs 4 and 7 (of 9) have one.
+  // Frequencies of 0 and below are refused by the scene; runs 4 and 7 (of 9) have one.
   const SweepSpec spec =
       loadSweepSpec(write("t.toml",
                           "scene = \"short.toml\"\nsimulators = \"theory\"\n[grid]\n\"gait.frequency\" = [0.8, 0.9, 1.0, 0.0, "

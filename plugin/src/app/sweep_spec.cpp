@@ -406,6 +406,12 @@ void validateRuns(const SweepSpec& spec, const std::vector<SweepRun>& runs, unsi
   // the first run goes alone, so that the robot and its meshes are read once.
   std::vector<std::exception_ptr> errors(runs.size());
   std::atomic<std::size_t> first_failed{runs.size()};
+  auto failed = [&](std::size_t i, std::exception_ptr e) {
+    errors[i] = std::move(e);
+    std::size_t f = first_failed.load();
+    while (i < f && !first_failed.compare_exchange_weak(f, i)) {
+    }
+  };
   auto check = [&](std::size_t i) {
     if (i > first_failed.load()) return;  // an earlier run already failed
     const SweepRun& r = runs[i];
@@ -416,15 +422,9 @@ void validateRuns(const SweepSpec& spec, const std::vector<SweepRun>& runs, unsi
       reference::checkStepStability(sc);
       checkTheoryStep(sc, spec.simulators == SweepSimulators::both);
     } catch (const InputError& e) {
-      errors[i] = std::make_exception_ptr(InputError(spec.path, "run " + r.id + " (" + parameters(r) + ")", e.what()));
-      std::size_t f = first_failed.load();
-      while (i < f && !first_failed.compare_exchange_weak(f, i)) {
-      }
+      failed(i, std::make_exception_ptr(InputError(spec.path, "run " + r.id + " (" + parameters(r) + ")", e.what())));
     } catch (...) {
-      errors[i] = std::current_exception();
-      std::size_t f = first_failed.load();
-      while (i < f && !first_failed.compare_exchange_weak(f, i)) {
-      }
+      failed(i, std::current_exception());
     }
   };
   if (!runs.empty()) check(0);

@@ -136,8 +136,9 @@ Rates PostureDynamics::evaluate(double t_s, const BodyState& x, LegOutputs* legs
   // base acceleration set to zero: W_hip(0).
   ne_.kinematics(base, q_, qd_, qdd_);
   compositeInertiaFromPass(base.T_W_root);
-  loads_.velocityLoads(t_s, ne_.links(), ext_flow_W_);
-  ext_W_ = ext_flow_W_;
+  loads_.velocityLoads(t_s, ne_.links(), ext_W_);
+  const bool reaccelerate = legs && !fixed_base_ && spec_.body_motion_feedback;
+  if (reaccelerate && !loads_.footMasses().empty()) ext_flow_W_ = ext_W_;  // the webs' added mass is redone there
   loads_.addAccelerationLoads(t_s, ne_.links(), ext_W_);
   ne_.forces(ext_W_, loads_.gravity_W());
 
@@ -166,7 +167,7 @@ Rates PostureDynamics::evaluate(double t_s, const BodyState& x, LegOutputs* legs
   }
 
   if (legs) {
-    if (!fixed_base_ && spec_.body_motion_feedback) {
+    if (reaccelerate) {
       // The legs ride on the body's actual acceleration; their loads depend on velocities only.
       base.a_W = rates.accel_W.head<3>();
       base.alpha_W = rates.accel_W.tail<3>();

@@ -69,20 +69,26 @@ Rates TheorySimulation::evaluateRates(std::int64_t half_step, double t_s, const 
   return r;
 }
 
-StateVector TheorySimulation::rates(std::int64_t half_step, double t_s, const StateVector& xv) {
-  const Rates r = evaluateRates(half_step, t_s, xv);
+namespace {
+
+StateVector packed(const Rates& r) {
   StateVector d;
   d << r.eta_dot, r.nu_dot_B;
   return d;
 }
 
+}  // namespace
+
+StateVector TheorySimulation::rates(std::int64_t half_step, double t_s, const StateVector& xv) {
+  return packed(evaluateRates(half_step, t_s, xv));
+}
+
 const Rates& TheorySimulation::ratesAtEnd() {
   if (!rates_end_valid_) {
-    rates_end_full_ = evaluateRates(2 * steps_, t_s_, x_.pack());
-    rates_end_ << rates_end_full_.eta_dot, rates_end_full_.nu_dot_B;
+    rates_end_ = evaluateRates(2 * steps_, t_s_, x_.pack());
     rates_end_valid_ = true;
   }
-  return rates_end_full_;
+  return rates_end_;
 }
 
 void TheorySimulation::step() {
@@ -90,7 +96,7 @@ void TheorySimulation::step() {
   const std::int64_t j = 2 * steps_;  // half-step index of t (leg_terms_table.hpp)
   const StateVector x0 = x_.pack();
   // The rates at the step's start, if a sample between the last two steps needed them (stateAt).
-  const StateVector k1 = rates_end_valid_ && !gait_.modulated() ? rates_end_ : rates(j, t, x0);
+  const StateVector k1 = rates_end_valid_ && !gait_.modulated() ? packed(rates_end_) : rates(j, t, x0);
   const StateVector k2 = rates(j + 1, t + 0.5 * h, x0 + 0.5 * h * k1);
   const StateVector k3 = rates(j + 1, t + 0.5 * h, x0 + 0.5 * h * k2);
   const StateVector k4 = rates(j + 2, t + h, x0 + h * k3);
@@ -115,7 +121,7 @@ BodyState TheorySimulation::stateAt(double t_s) {
   // Cubic Hermite basis on s in [0, 1].
   const double s = (t_s - t_start_s_) / h, s2 = s * s, s3 = s2 * s;
   const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
-  return BodyState::unpack(h00 * x_start_.pack() + h10 * h * rates_start_ + h01 * x_.pack() + h11 * h * rates_end_);
+  return BodyState::unpack(h00 * x_start_.pack() + h10 * h * rates_start_ + h01 * x_.pack() + h11 * h * packed(rates_end_));
 }
 
 Rates TheorySimulation::evaluateLegs(double t_s, const BodyState& x, LegOutputs& legs) {

@@ -124,7 +124,7 @@ class PostureDynamics {
   std::vector<robot::Pose> poses_root_;
   double targets_t_s_ = std::numeric_limits<double>::quiet_NaN();
   std::vector<Wrench> ext_W_;
-  std::vector<Wrench> ext_flow_W_;  // ExternalLoads::velocityLoads of the last outward pass
+  std::vector<Wrench> ext_flow_W_;  // velocityLoads of the outward pass, kept for the re-acceleration
 };
 
 }  // namespace castor::theory

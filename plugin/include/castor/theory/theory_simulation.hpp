@@ -126,8 +126,7 @@ class TheorySimulation {
   BodyState x_start_;  // state and time at the start of the last step
   double t_start_s_ = 0.0;
   StateVector rates_start_ = StateVector::Zero();  // k1 of the last step
-  StateVector rates_end_ = StateVector::Zero();    // the rates at time(), once a sample needed them
-  Rates rates_end_full_;
+  Rates rates_end_;                                // the rates at time(), once a sample needed them
   bool rates_end_valid_ = false;
   LegOutputs legs_now_, legs_start_;
   Rates rates_now_;
