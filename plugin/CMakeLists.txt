@@ -177,6 +177,10 @@ endif()
 # --- castor::render --------------------------------------------------------------------------
 # Knows run data, the robot model and meshes; not the simulators. castor::app gains
 # renderRun() (app/render_run.hpp) and the definition CASTOR_HAS_RENDER=1 when it is built.
+# castor::app does not link the renderer: renderRun() loads it as a module, libcastor_render.so,
+# on the first render (docs/architecture.md §3). Linked in, OpenGL, LLVM and
+# FFmpeg made every castor process start in about 110 ms (10 ms without) and every forked sweep
+# run bind their symbols again.
 if(CASTOR_BUILD_RENDER)
   find_package(Freetype REQUIRED)
   # OpenGL contexts: EGL (Mesa's surfaceless platform) and OSMesa, at least one of the two.
@@ -187,8 +191,16 @@ if(CASTOR_BUILD_RENDER)
   endif()
   pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
   find_package(meshoptimizer REQUIRED)
-  add_library(castor_render
+
+  # What asking for a render takes (camera modes, OpenGL backends by name), without OpenGL.
+  add_library(castor_render_api
     src/render/camera.cpp
+    src/render/gl_backend.cpp
+  )
+  castor_library_target(castor_render_api render_api)
+  target_link_libraries(castor_render_api PUBLIC castor_core)
+
+  add_library(castor_render
     src/render/mesh_geometry.cpp
     src/render/glyph_atlas.cpp
     src/render/renderer.cpp
@@ -197,11 +209,12 @@ if(CASTOR_BUILD_RENDER)
     src/render/video_writer.cpp
     src/render/png_writer.cpp
     src/render/run_data.cpp
+    src/render/render_folder.cpp
   )
   castor_library_target(castor_render render)
   target_link_libraries(castor_render
-    PUBLIC castor_core
-    PRIVATE Freetype::Freetype PkgConfig::LIBAV meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json)
+    PUBLIC castor_render_api castor_core
+    PRIVATE castor_app Freetype::Freetype PkgConfig::LIBAV meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json)
   if(OSMESA_FOUND)
     target_link_libraries(castor_render PRIVATE PkgConfig::OSMESA)
     target_compile_definitions(castor_render PRIVATE CASTOR_HAVE_OSMESA=1)
@@ -211,10 +224,35 @@ if(CASTOR_BUILD_RENDER)
     target_compile_definitions(castor_render PRIVATE CASTOR_HAVE_EGL=1)
   endif()
 
+  # The module: the renderer and its own copy of what it uses of castor, every symbol hidden but
+  # the two of render_module_abi.hpp, so that it cannot clash with the castor that loads it.
+  add_library(castor_render_module MODULE src/render/render_module.cpp)
+  set_target_properties(castor_render_module PROPERTIES
+    OUTPUT_NAME castor_render
+    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/castor
+    CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON)
+  target_compile_options(castor_render_module PRIVATE ${CASTOR_WARNINGS} ${CASTOR_OPTIMIZE})
+  target_link_libraries(castor_render_module PRIVATE castor_render castor_app)
+  target_link_options(castor_render_module PRIVATE -Wl,--exclude-libs,ALL)
+  if(NOT CASTOR_SANITIZE)
+    target_link_options(castor_render_module PRIVATE -Wl,-z,defs)  # (the sanitizers' runtime is the program's)
+  endif()
+  install(TARGETS castor_render_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/castor)
+
+  # The loader (src/app/render_run.cpp): where to look, and the build both sides must come from.
+  set(castor_render_module_installed ${CMAKE_INSTALL_FULL_LIBDIR}/castor/libcastor_render.so)
+  file(RELATIVE_PATH castor_render_module_from_bindir ${CMAKE_INSTALL_FULL_BINDIR} ${castor_render_module_installed})
   target_sources(castor_app PRIVATE src/app/render_run.cpp)
-  target_link_libraries(castor_app PUBLIC castor_render)
+  target_include_directories(castor_app PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/render)
+  target_link_libraries(castor_app PUBLIC castor_render_api PRIVATE ${CMAKE_DL_LIBS})
   target_compile_definitions(castor_app PUBLIC CASTOR_HAS_RENDER=1)
-  list(APPEND CASTOR_EXPORTED_TARGETS castor_render)
+  set_source_files_properties(src/app/render_run.cpp PROPERTIES COMPILE_DEFINITIONS
+    "CASTOR_RENDER_MODULE_BUILD_PATH=\"$<TARGET_FILE:castor_render_module>\";CASTOR_RENDER_MODULE_INSTALL_PATH=\"${castor_render_module_installed}\";CASTOR_RENDER_MODULE_FROM_BINDIR=\"${castor_render_module_from_bindir}\"")
+  foreach(side castor_app castor_render_module)
+    target_compile_definitions(${side} PRIVATE CASTOR_RENDER_MODULE_BUILD="${PROJECT_BINARY_DIR}")
+  endforeach()
+  list(APPEND CASTOR_EXPORTED_TARGETS castor_render_api castor_render)
 endif()
 
 # Install and export: find_package(castor) then target_link_libraries(x castor::bullet).

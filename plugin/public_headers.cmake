@@ -64,5 +64,6 @@ set(CASTOR_PUBLIC_RENDER_HEADERS
   castor/render/frame.hpp
   castor/render/gl_backend.hpp
   castor/render/image.hpp
+  castor/render/render_folder.hpp
   castor/render/renderer.hpp
 )

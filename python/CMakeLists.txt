@@ -12,6 +12,9 @@ find_package(pybind11 2.6 CONFIG REQUIRED)
 set(CASTOR_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
 pybind11_add_module(castor_python MODULE src/castor_module.cpp)
 target_link_libraries(castor_python PRIVATE castor::app)
+if(TARGET castor_render_module)
+  add_dependencies(castor_python castor_render_module)  # loaded by Scene.render
+endif()
 target_compile_options(castor_python PRIVATE ${CASTOR_WARNINGS})
 set_target_properties(castor_python PROPERTIES
   OUTPUT_NAME _castor

@@ -6,6 +6,9 @@ target_compile_options(castor PRIVATE -Wall -Wextra -Wpedantic)
 # bound again in each (benchmarks/README.md, "Sweeps").
 target_link_options(castor PRIVATE -Wl,-z,now)
 install(TARGETS castor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(TARGET castor_render_module)
+  add_dependencies(castor castor_render_module)  # loaded by castor render and castor run --video
+endif()
 
 # The example of adding the plugin to your own world, built here against the build tree so it
 # cannot rot (tests/cli also builds it against an installed castor through find_package).

@@ -20,8 +20,9 @@ struct Result {
   std::string output;  // stdout and stderr
 };
 
-Result castor(const std::string& args) {
-  const std::string cmd = std::string(CASTOR_BINARY) + " " + args + " 2>&1";
+// `env`: assignments put before the command ("NAME=value ...").
+Result castor(const std::string& args, const std::string& env = "") {
+  const std::string cmd = env + (env.empty() ? "" : " ") + std::string(CASTOR_BINARY) + " " + args + " 2>&1";
   Result r;
   FILE* p = popen(cmd.c_str(), "r");
   std::array<char, 512> buf{};
@@ -135,6 +136,38 @@ TEST(Cli, VideoDoesNotChangeTheDataAndIsWritten) {
   EXPECT_GT(fs::file_size(with + "/video.mp4"), 1000u);
   EXPECT_TRUE(fs::exists(with + "/video_t1.50s.png"));
   EXPECT_EQ(castor("run " + kScene + " --out " + with + " --camera side").status, 2);
+}
+
+// The renderer is a module loaded on the first render: a castor that does not render starts
+// without OpenGL, LLVM and FFmpeg. glibc's LD_DEBUG=files lists every library a process loads.
+TEST(Cli, TheRendererIsLoadedOnlyToRender) {
+  const Result plain = castor("--version", "LD_DEBUG=files");
+  ASSERT_EQ(plain.status, 0) << plain.output;
+  ASSERT_NE(plain.output.find("libstdc++"), std::string::npos) << "LD_DEBUG listed nothing:\n" << plain.output;
+  for (const char* lib : {"libcastor_render", "libOSMesa", "libEGL", "libLLVM", "libavcodec", "libfreetype"})
+    EXPECT_EQ(plain.output.find(lib), std::string::npos) << lib << " loaded by castor --version";
+
+  const std::string run = tmp("castor_cli_render_module");
+  fs::remove_all(run);
+  ASSERT_EQ(castor("run " + kScene + " --out " + run + " --set simulation.duration=1 --set analysis.settle_time=0.5").status, 0);
+  const Result drawn = castor("render " + run + " --width 64 --height 48 --fps 5 --still 0.5", "LD_DEBUG=files");
+  EXPECT_EQ(drawn.status, 0) << drawn.output;
+  EXPECT_NE(drawn.output.find("libcastor_render.so"), std::string::npos) << drawn.output;
+  EXPECT_TRUE(fs::exists(run + "/video_t0.50s.png"));
+
+  // A module that is missing or is not castor's: exit 1, naming the path and what went wrong.
+  const Result missing = castor("render " + run + " --fps 5", "CASTOR_RENDER_MODULE=/nonexistent/libcastor_render.so");
+  EXPECT_EQ(missing.status, 1) << missing.output;
+  EXPECT_NE(missing.output.find("/nonexistent/libcastor_render.so: no such file"), std::string::npos) << missing.output;
+  EXPECT_NE(missing.output.find("CASTOR_RENDER_MODULE"), std::string::npos) << missing.output;
+  const Result foreign = castor("render " + run + " --fps 5", std::string("CASTOR_RENDER_MODULE=") + CASTOR_BINARY);
+  EXPECT_EQ(foreign.status, 1) << foreign.output;
+  EXPECT_NE(foreign.output.find(std::string(CASTOR_BINARY) + ": "), std::string::npos) << foreign.output;
+  // Bad input found inside the module is still bad input (exit 2), with its message.
+  const Result late = castor("render " + run + " --still 99");
+  EXPECT_EQ(late.status, 2) << late.output;
+  EXPECT_NE(late.output.find("t = 99 s is outside the run"), std::string::npos) << late.output;
+  fs::remove_all(run);
 }
 #endif
 

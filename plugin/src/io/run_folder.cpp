@@ -1,5 +1,6 @@
 #include "castor/io/run_folder.hpp"
 
+#include <sys/random.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -11,7 +12,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <random>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -40,9 +40,13 @@ std::string newRunId() {
   gmtime_r(&now, &utc);
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%SZ", &utc);
-  std::random_device rd;
+  // getrandom(2) directly: std::random_device's first use in a process resolves its symbols
+  // lazily through every loaded library, about a millisecond in each forked sweep run.
+  unsigned random = 0;
+  if (getrandom(&random, sizeof random, 0) != static_cast<ssize_t>(sizeof random))
+    random = static_cast<unsigned>(now) ^ (static_cast<unsigned>(::getpid()) << 16);
   char tail[16];
-  std::snprintf(tail, sizeof tail, "%08x", static_cast<unsigned>(rd()));
+  std::snprintf(tail, sizeof tail, "%08x", random);
   return std::string(stamp) + "-" + std::to_string(::getpid()) + "-" + tail;
 }
 

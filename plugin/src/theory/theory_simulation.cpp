@@ -165,18 +165,19 @@ const Rates& TheorySimulation::ratesNow() {
 
 std::string TheorySimulation::divergence() const {
   if (!x_.pack().allFinite()) return "the theory's body state is not finite (NaN or infinity)";
+  // Called every step: the message is formatted only when there is one.
+  const double speed_mps = x_.v_B.norm();
+  const double angular_speed_radps = x_.omega_B.norm();
+  if (speed_mps <= scene_.limits.max_speed_mps && angular_speed_radps <= scene_.limits.max_angular_speed_radps) return {};
   std::ostringstream msg;
-  if (x_.v_B.norm() > scene_.limits.max_speed_mps) {
-    msg << "the theory's body speed is " << x_.v_B.norm() << " m/s, above limits.max_speed = " << scene_.limits.max_speed_mps
+  if (speed_mps > scene_.limits.max_speed_mps) {
+    msg << "the theory's body speed is " << speed_mps << " m/s, above limits.max_speed = " << scene_.limits.max_speed_mps
         << " m/s";
     return msg.str();
   }
-  if (x_.omega_B.norm() > scene_.limits.max_angular_speed_radps) {
-    msg << "the theory's body angular speed is " << x_.omega_B.norm()
-        << " rad/s, above limits.max_angular_speed = " << scene_.limits.max_angular_speed_radps << " rad/s";
-    return msg.str();
-  }
-  return "";
+  msg << "the theory's body angular speed is " << angular_speed_radps
+      << " rad/s, above limits.max_angular_speed = " << scene_.limits.max_angular_speed_radps << " rad/s";
+  return msg.str();
 }
 
 }  // namespace castor::theory

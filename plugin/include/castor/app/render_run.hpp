@@ -11,8 +11,13 @@
 //   castor::app::renderRun("out/alternate", o);   // out/alternate/video.mp4, video_t12.50s.png
 //
 // Built when CASTOR_BUILD_RENDER is on; then CASTOR_HAS_RENDER is defined to 1 for users of castor::app.
+// The renderer itself is a module, libcastor_render.so, loaded on the first call (found next to
+// the program as installed, in the build tree, or at $CASTOR_RENDER_MODULE); a program linking
+// castor::render can call castor::render::renderRunFolder (render/render_folder.hpp) instead.
 
 #include <atomic>
+#include <cmath>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -68,11 +73,15 @@ struct RenderRunResult {
 /// Throws castor::InputError (the command line exits 2) for a missing or empty run folder, one
 /// whose files do not match its summary.json, one another process is writing, an output path
 /// that cannot be written or that is another run's folder, a still time outside the run, or a
-/// bad size or frame rate; castor::WriteError (exit 4) if the system refuses a write.
+/// bad size or frame rate; castor::WriteError (exit 4) if the system refuses a write;
+/// std::runtime_error if the renderer module cannot be loaded (naming the paths it tried).
 RenderRunResult renderRun(const std::string& run_dir, const RenderRunOptions& options);
 
 /// Number of video frames for a run of `duration_s` at `fps`: round(duration x fps), at least 1.
 /// Frame k shows t_begin + k / fps.
-std::size_t videoFrameCount(double duration_s, int fps);
+inline std::size_t videoFrameCount(double duration_s, int fps) {
+  const double n = std::round(duration_s * fps);
+  return n < 1.0 ? 1 : static_cast<std::size_t>(n);
+}
 
 }  // namespace castor::app

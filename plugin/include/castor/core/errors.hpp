@@ -39,12 +39,18 @@ class WriteError : public std::runtime_error {
   /// path: the file being written; what: what it holds ("the reference's samples"); reason: the
   /// system's words for the failure (strerror: "No space left on device", "File too large").
   WriteError(std::string path, const std::string& what, const std::string& reason)
-      : std::runtime_error("cannot write '" + path + "' (" + what + "): " + reason), path_(std::move(path)) {}
+      : std::runtime_error("cannot write '" + path + "' (" + what + "): " + reason),
+        path_(std::move(path)),
+        held_(what),
+        reason_(reason) {}
 
   const std::string& path() const { return path_; }
+  /// What the file holds, and the system's words (the constructor's `what` and `reason`).
+  const std::string& held() const { return held_; }
+  const std::string& reason() const { return reason_; }
 
  private:
-  std::string path_;
+  std::string path_, held_, reason_;
 };
 
 }  // namespace castor

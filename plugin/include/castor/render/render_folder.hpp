@@ -1,0 +1,20 @@
+#pragma once
+// castor::app::renderRun done in this process, for a program that links castor::render itself.
+// castor::app::renderRun (app/render_run.hpp) reaches the same code through the renderer module,
+// libcastor_render.so, loaded when a render is first asked for: a castor that does not render
+// then starts without OpenGL, LLVM and FFmpeg (docs/architecture.md §3).
+//
+//   castor::app::RenderRunOptions o;
+//   o.still_times_s = {12.5};
+//   castor::render::renderRunFolder("out/alternate", o);
+
+#include <string>
+
+#include "castor/app/render_run.hpp"
+
+namespace castor::render {
+
+/// The contract of castor::app::renderRun: the same errors, files and result.
+app::RenderRunResult renderRunFolder(const std::string& run_dir, const app::RenderRunOptions& options);
+
+}  // namespace castor::render
