@@ -11,6 +11,7 @@ add_executable(castor_bench
   bullet_world.cpp
   reference_benchmarks.cpp
   theory_benchmarks.cpp
+  scene_benchmarks.cpp
 )
 target_link_libraries(castor_bench PRIVATE castor::bullet benchmark::benchmark benchmark::benchmark_main)
 target_compile_options(castor_bench PRIVATE -Wall -Wextra -Wpedantic -Wshadow)

@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -269,4 +272,68 @@ TEST(SceneLoader, LegErrorsNameTheKeyAndTheScenesLegs) {
   EXPECT_NE(e.find("control.type (line 3): is \"heading_hold\""), std::string::npos) << e;
   EXPECT_NE(e.find("the scene's legs are \"front_left\""), std::string::npos) << e;
   EXPECT_EQ(sceneError("extends = \"turtle.toml\"\n[control]\ntype = \"pitch_hold\"\nideal_sensors = true\n", kCorpusScenes), "");
+}
+
+// A scene loaded again reuses its parsed text (kept per process, scene_loader.cpp): each load
+// must still see only its own overrides, and the files and lines of the text it was written in.
+TEST(SceneLoader, EachLoadOfAKeptSceneSeesOnlyItsOwnOverrides) {
+  const Scene plain = loadScene(kScenes + "alternate.toml");
+  // Replaces a value twice, adds a key to a table and adds a table the scene lacks.
+  const Scene changed =
+      loadScene(kScenes + "alternate.toml", {parseOverride("gait.frequency=0.875"), parseOverride("gait.frequency=0.9125"),
+                                             parseOverride("render.stills=[1.5]"), parseOverride("simulation.duration=12.5"),
+                                             parseOverride("control.type=\"none\"")});
+  EXPECT_DOUBLE_EQ(changed.gait.frequency_hz, 0.9125);
+  EXPECT_NE(changed.as_run_json.find("\"control\""), std::string::npos);
+  EXPECT_EQ(plain.as_run_json.find("\"control\""), std::string::npos);
+  EXPECT_DOUBLE_EQ(changed.duration_s, 12.5);
+  ASSERT_EQ(changed.render.still_times_s.size(), 1u);
+  EXPECT_EQ(changed.origin("gait.frequency").file, "--set gait.frequency=0.875");  // the first that names it
+  const Scene again = loadScene(kScenes + "alternate.toml");
+  EXPECT_EQ(again.as_run_json, plain.as_run_json);
+  EXPECT_DOUBLE_EQ(again.gait.frequency_hz, plain.gait.frequency_hz);
+  EXPECT_EQ(again.render.still_times_s, plain.render.still_times_s);
+  // Keys keep the file and line they are written on, in the scene or in the base it extends.
+  for (const char* key : {"gait.frequency", "simulation.duration", "fluid.density"}) {
+    EXPECT_EQ(again.origin(key).file, plain.origin(key).file) << key;
+    EXPECT_EQ(again.origin(key).where, plain.origin(key).where) << key;
+    EXPECT_NE(again.origin(key).where.find("(line "), std::string::npos) << key << ": " << again.origin(key).where;
+  }
+  EXPECT_NE(again.origin("fluid.density").file.find("beaver.toml"), std::string::npos) << again.origin("fluid.density").file;
+}
+
+TEST(SceneLoader, ALoadThatFailsLeavesTheNextOneAsTheFileSays) {
+  const Scene plain = loadScene(kScenes + "alternate.toml");
+  // Fails after the first override was applied, and after a key was created.
+  EXPECT_NE(errorOf({parseOverride("simulation.duration=30"), parseOverride("gait.frequency.x=1")}).find("is not a table"),
+            std::string::npos);
+  EXPECT_NE(errorOf({parseOverride("simulation.duration=30"), parseOverride("newtable.key=1")}).find("unknown"),
+            std::string::npos);
+  const Scene after = loadScene(kScenes + "alternate.toml");
+  EXPECT_EQ(after.as_run_json, plain.as_run_json);
+  EXPECT_DOUBLE_EQ(after.duration_s, plain.duration_s);
+}
+
+TEST(SceneLoader, ABaseSceneEditedOnDiskIsReadAgain) {
+  const std::string dir = ::testing::TempDir() + "castor_kept_base_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  std::ifstream beaver(kScenes + "beaver.toml");
+  std::stringstream base;
+  base << beaver.rdbuf();
+  const std::string root = "\"" + std::string(CASTOR_SOURCE_DIR) + "/";
+  std::string text = base.str();
+  // The copy's relative paths (meshes, tables) are made absolute against the shipped scene's folder.
+  for (std::size_t at = text.find("\"../"); at != std::string::npos; at = text.find("\"../", at)) text.replace(at, 4, root);
+  auto write = [&](const std::string& body) { std::ofstream(dir + "/base.toml") << body; };
+  write(text);
+  const std::string child = "extends = \"base.toml\"\n[gait]\ntype = \"alternate\"\n";
+  const Scene first = parseScene(child, dir + "/child.toml", dir);
+  const std::string::size_type at = text.find("frequency = ");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at, "frequency = 0.77\n#");  // a longer file, so its stamp changes whatever the clock
+  write(text);
+  const Scene second = parseScene(child, dir + "/child.toml", dir);
+  EXPECT_NE(first.gait.frequency_hz, 0.77);
+  EXPECT_DOUBLE_EQ(second.gait.frequency_hz, 0.77);
+  std::filesystem::remove_all(dir);
 }

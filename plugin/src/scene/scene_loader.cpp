@@ -5,10 +5,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <mutex>
 #include <sstream>
 
 #include "castor/core/errors.hpp"
 #include "castor/core/file_checks.hpp"
+#include "castor/mesh/triangle_mesh.hpp"
 #include "scene_tables.hpp"
 #include "toml_section.hpp"
 
@@ -84,7 +87,16 @@ void refuseOverlongDottedKeys(const std::string& text, const std::string& source
                      "a dotted key of more than " + std::to_string(kMaxKeyParts) + " parts; castor's keys have at most 4");
 }
 
-void applyOverride(toml::table& root, const Override& o, const std::string& file) {
+// What applying one override changed, to put the table back as it was (applyOverride).
+struct OverrideUndo {
+  toml::table* table = nullptr;           // where the last part of the key was set
+  std::string key;                        // that part
+  std::unique_ptr<toml::table> previous;  // the value it replaced, inside a table (moved, sources kept)
+  toml::table* created_in = nullptr;      // the first table this override created, erased on undo
+  std::string created_key;
+};
+
+void applyOverride(toml::table& root, const Override& o, const std::string& file, OverrideUndo* undo = nullptr) {
   toml::table* t = &root;
   std::string path;
   std::stringstream ss(o.key);
@@ -96,6 +108,10 @@ void applyOverride(toml::table& root, const Override& o, const std::string& file
     if (!n) {
       t->insert(parts[i], toml::table{});
       n = t->get(parts[i]);
+      if (undo && !undo->created_in) {
+        undo->created_in = t;
+        undo->created_key = parts[i];
+      }
     }
     if (!n->is_table())
       throw InputError("--set " + o.key + "=" + o.value, path,
@@ -113,7 +129,28 @@ void applyOverride(toml::table& root, const Override& o, const std::string& file
     parsed = toml::table{};
     parsed.insert("v", o.value);  // a bare word: take it as a string
   }
-  t->insert_or_assign(parts.back(), *parsed.get("v"));
+  if (undo && !undo->created_in) {
+    undo->table = t;
+    undo->key = parts.back();
+    if (toml::node* old = t->get(parts.back())) {
+      undo->previous = std::make_unique<toml::table>();
+      old->visit([&](auto&& n) { undo->previous->insert("v", std::move(n)); });
+    }
+  }
+  t->insert_or_assign(parts.back(), std::move(*parsed.get("v")));
+}
+
+// Puts back what applyOverride changed (in reverse order of application).
+void undoOverride(OverrideUndo& u) {
+  if (u.created_in) {
+    u.created_in->erase(u.created_key);
+    return;
+  }
+  if (!u.table) return;
+  if (u.previous)
+    u.previous->get("v")->visit([&](auto&& n) { u.table->insert_or_assign(u.key, std::move(n)); });
+  else
+    u.table->erase(u.key);
 }
 
 }  // namespace
@@ -187,7 +224,7 @@ std::string identity(const std::string& path) {
 }
 
 toml::table resolveExtends(toml::table root, const std::string& source_name, const std::string& base_dir,
-                           std::vector<std::string> chain) {
+                           std::vector<std::string> chain, std::vector<std::string>& bases_read) {
   toml::node* ext = root.get("extends");
   if (!ext) return root;
   const std::string where = "extends (line " + std::to_string(ext->source().begin.line) + ")";
@@ -201,26 +238,70 @@ toml::table resolveExtends(toml::table root, const std::string& source_name, con
                      "the base scene '" + base_path + "' extends this one, directly or through others: a cycle");
   if (chain.size() > 16) throw InputError(source_name, where, "scenes extend each other more than 16 deep");
   const std::string dir = fs::path(base_path).parent_path().string();
-  toml::table base =
-      resolveExtends(parseToml(readText(base_path, "base scene"), base_path), base_path, dir.empty() ? "." : dir, chain);
+  bases_read.push_back(base_path);
+  toml::table base = resolveExtends(parseToml(readText(base_path, "base scene"), base_path), base_path, dir.empty() ? "." : dir,
+                                    chain, bases_read);
   root.erase("extends");
   mergeInto(base, root);
   return base;
 }
 
-}  // namespace
+// A scene's text merged with the base scenes it extends (resolveExtends), kept for the next load
+// of the same text: a sweep loads one scene with other overrides for every run, twice (to
+// validate it, then to run it), and parsing was a quarter of a load. A kept tree is lent to one
+// load at a time (a sweep validates on several threads); its overrides are applied in place and
+// taken back after, because toml++'s copies drop the file and line each node came from, which the
+// error messages need. A base scene changed on disk (fileStamp) is parsed again.
+struct ResolvedTree {
+  std::string key;                                               // source name, base folder, text
+  std::vector<std::pair<std::string, std::string>> base_stamps;  // base scene, fileStamp
+  toml::table root;
+};
 
-Scene parseScene(const std::string& toml_text, const std::string& source_name, const std::string& base_dir,
-                 const std::vector<Override>& overrides) {
-  toml::table root = resolveExtends(parseToml(toml_text, source_name), source_name, base_dir, {});
+std::mutex g_trees_mutex;
+std::vector<std::unique_ptr<ResolvedTree>> g_kept_trees;  // those not lent out
+constexpr std::size_t kKeptTrees = 8;
+
+std::unique_ptr<ResolvedTree> borrowTree(const std::string& key) {
+  std::unique_ptr<ResolvedTree> t;
+  {
+    std::lock_guard<std::mutex> lock(g_trees_mutex);
+    const auto it = std::find_if(g_kept_trees.begin(), g_kept_trees.end(), [&](const auto& k) { return k->key == key; });
+    if (it == g_kept_trees.end()) return nullptr;
+    t = std::move(*it);
+    g_kept_trees.erase(it);
+  }
+  for (const auto& [path, stamp] : t->base_stamps)
+    if (mesh::fileStamp(path) != stamp) return nullptr;
+  return t;
+}
+
+void keepTree(std::unique_ptr<ResolvedTree> t) {
+  std::lock_guard<std::mutex> lock(g_trees_mutex);
+  if (g_kept_trees.size() >= kKeptTrees) g_kept_trees.erase(g_kept_trees.begin());
+  g_kept_trees.push_back(std::move(t));
+}
+
+std::unique_ptr<ResolvedTree> resolveTree(std::string key, const std::string& toml_text, const std::string& source_name,
+                                          const std::string& base_dir) {
+  auto t = std::make_unique<ResolvedTree>();
+  t->key = std::move(key);
+  std::vector<std::string> bases;
+  t->root = resolveExtends(parseToml(toml_text, source_name), source_name, base_dir, {}, bases);
+  for (const std::string& b : bases) t->base_stamps.emplace_back(b, mesh::fileStamp(b));
+  return t;
+}
+
+Scene parseResolved(toml::table& root, const std::string& source_name, const std::string& base_dir,
+                    const std::vector<Override>& overrides, std::vector<OverrideUndo>& undo) {
   detail::Source src;
   src.file = source_name;
   for (const Override& o : overrides) {
-    applyOverride(root, o, source_name);
+    undo.emplace_back();
+    applyOverride(root, o, source_name, &undo.back());
     src.overridden.insert(o.key);
     src.overrides.emplace_back(o.key, o.value);
   }
-
   Scene sc;
   sc.path = source_name;
   {
@@ -252,6 +333,30 @@ Scene parseScene(const std::string& toml_text, const std::string& source_name, c
   sc.theory = detail::parseTheory(top, sc.theory, sc.sample_rate_hz, sc.control.enabled());
   top.finish();
   sc.key_origins = std::move(src.origins);
+  return sc;
+}
+
+}  // namespace
+
+Scene parseScene(const std::string& toml_text, const std::string& source_name, const std::string& base_dir,
+                 const std::vector<Override>& overrides) {
+  std::string key = source_name + '\0' + base_dir + '\0' + toml_text;
+  std::unique_ptr<ResolvedTree> tree = borrowTree(key);
+  if (!tree) tree = resolveTree(std::move(key), toml_text, source_name, base_dir);
+  std::vector<OverrideUndo> undo;
+  undo.reserve(overrides.size());
+  struct TakeBack {  // the overrides, on the way out whatever happens
+    std::vector<OverrideUndo>& undo;
+    ~TakeBack() {
+      for (auto it = undo.rbegin(); it != undo.rend(); ++it) undoOverride(*it);
+    }
+  };
+  Scene sc;
+  {
+    TakeBack take_back{undo};
+    sc = parseResolved(tree->root, source_name, base_dir, overrides, undo);
+  }
+  keepTree(std::move(tree));  // (a load that threw drops its tree)
   return sc;
 }
 

@@ -18,9 +18,20 @@ constexpr std::size_t kMaxWordTypos = 3;
 
 }  // namespace
 
+namespace {
+
+// `inner` is `outer` or a key inside it ("gait.joints" holds "gait.joints.left_hip.offset_deg").
+bool sameOrInside(const std::string& inner, const std::string& outer) {
+  return inner.size() >= outer.size() && inner.compare(0, outer.size(), outer) == 0 &&
+         (inner.size() == outer.size() || inner[outer.size()] == '.');
+}
+
+}  // namespace
+
 std::string Source::overrideText(const std::string& key) const {
+  // Every key a scene reads passes here: no allocation unless an override matches.
   for (const auto& [k, v] : overrides)
-    if (k == key || key.rfind(k + ".", 0) == 0 || k.rfind(key + ".", 0) == 0) return "--set " + k + "=" + v;
+    if (sameOrInside(key, k) || sameOrInside(k, key)) return "--set " + k + "=" + v;
   return "";
 }
 
@@ -52,7 +63,18 @@ bool Section::has(const std::string& k) const { return table_ && table_->get(k) 
 const toml::node* Section::get(const std::string& k) {
   read_.insert(k);
   const toml::node* n = table_ ? table_->get(k) : nullptr;
-  if (n && !source_->origins.count(key(k))) source_->origins[key(k)] = KeyOrigin{fileFor(k), where(k, n)};
+  if (!n) return n;
+  // Recorded once per key, as fileFor(k) and where(k, n) would give it.
+  const auto [at, added] = source_->origins.try_emplace(key(k));
+  if (added) {
+    const std::string set_text = source_->overrideText(at->first);
+    at->second.file = !set_text.empty()                                ? set_text
+                      : n->source().path && !n->source().path->empty() ? *n->source().path
+                                                                       : source_->file;
+    at->second.where = at->first;
+    if (n->source().begin.line > 0 && set_text.empty())
+      at->second.where += " (line " + std::to_string(n->source().begin.line) + ")";
+  }
   return n;
 }
 
