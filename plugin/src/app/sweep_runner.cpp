@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
+#include <malloc.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -190,6 +191,11 @@ SweepOutcome runSweepLocally(const SweepSpec& spec, const std::vector<SweepRun>&
       fs::remove(fs::path(dir) / "failed.json", ec);
       std::fflush(stdout);
       std::fflush(stderr);
+      // Validating every combination leaves free chunks over many heap pages. Handing them back
+      // before the fork gives the run fewer pages to inherit: less page table to copy, fewer
+      // copy-on-write faults, a shorter consolidation of the free lists on the child's first
+      // large allocation (-5 % CPU per theory-only run, benchmarks/README.md "Sweeps").
+      malloc_trim(0);
       const pid_t pid = fork();
       if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
       if (pid == 0) runChild(spec, run, dir);

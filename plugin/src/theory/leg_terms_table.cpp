@@ -34,25 +34,31 @@ LegTermsTable::LegTermsTable(LegMotion& motion, const gait::GaitParams& gait, do
   const double ramp_half_steps = gait.ramp_cycles > 0.0 ? 2.0 * gait.ramp_cycles / (gait.frequency_hz * dt_s) : 0.0;
   first_ = gait.ramp_cycles > 0.0 ? static_cast<std::int64_t>(std::ceil(ramp_half_steps)) + 1 : 0;
   const auto p = static_cast<std::size_t>(period_);
-  // Written over the first period; a sweep's run is a fresh process, where each new page would
-  // otherwise be a page fault (core/prefault.hpp).
-  resizePrefaulted(table_, p);
-  resizePrefaulted(table_elements_, p * elements_per_instant_);
-  resizePrefaulted(table_strips_, p * strips_per_instant_);
-  resizePrefaulted(table_masses_, p * masses_per_instant_);
+  // Written over the first period, an instant at a time (at()); a sweep's run is a fresh process,
+  // where each new page would otherwise be a page fault (core/prefault.hpp). The capacity is
+  // reserved, so the views into it stay valid as the tables grow.
+  reservePrefaulted(table_, p);
+  reservePrefaulted(table_elements_, p * elements_per_instant_);
+  reservePrefaulted(table_strips_, p * strips_per_instant_);
+  reservePrefaulted(table_masses_, p * masses_per_instant_);
 }
 
 LegTermsTable::View LegTermsTable::at(std::int64_t j, double t_s) {
   if (period_ > 0 && j >= first_) {
     const std::int64_t since = j - first_;
     const auto k = static_cast<std::size_t>(since % period_);
+    if (since < period_ && static_cast<std::int64_t>(k) == filled_) {  // the next instant to store
+      table_.emplace_back();
+      table_elements_.resize(table_elements_.size() + elements_per_instant_);
+      table_strips_.resize(table_strips_.size() + strips_per_instant_);
+      table_masses_.resize(table_masses_.size() + masses_per_instant_);
+      motion_.compute(t_s, table_[k], block(table_elements_, k, elements_per_instant_),
+                      block(table_strips_, k, strips_per_instant_), block(table_masses_, k, masses_per_instant_));
+      ++filled_;
+    }
     FootElementTerms* el = block(table_elements_, k, elements_per_instant_);
     LimbStripTerms* st = block(table_strips_, k, strips_per_instant_);
     FootMassTerms* ma = block(table_masses_, k, masses_per_instant_);
-    if (since < period_ && static_cast<std::int64_t>(k) == filled_) {
-      motion_.compute(t_s, table_[k], el, st, ma);
-      ++filled_;
-    }
     if (static_cast<std::int64_t>(k) < filled_ && (since < period_ || complete())) return {&table_[k], el, st, ma};
   }
   const auto s = static_cast<std::size_t>(((j % kSlots) + kSlots) % kSlots);

@@ -12,13 +12,20 @@ namespace castor {
 /// Asks the kernel to map the whole pages inside [data, data + bytes) for writing now.
 void prefaultPages(void* data, std::size_t bytes);
 
-/// v.resize(n) with the new buffer's pages filled at once (for large tables written right after).
+/// v.reserve(n) with the new buffer's pages filled at once, for a table that grows to n elements
+/// next (its elements are constructed as it grows, each page written once).
 template <class T>
-void resizePrefaulted(std::vector<T>& v, std::size_t n) {
+void reservePrefaulted(std::vector<T>& v, std::size_t n) {
   if (n > v.capacity()) {
     v.reserve(n);
     prefaultPages(v.data(), v.capacity() * sizeof(T));
   }
+}
+
+/// v.resize(n) with the new buffer's pages filled at once (for large tables written right after).
+template <class T>
+void resizePrefaulted(std::vector<T>& v, std::size_t n) {
+  reservePrefaulted(v, n);
   v.resize(n);
 }
 
