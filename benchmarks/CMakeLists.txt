@@ -1,4 +1,4 @@
-# castor_bench: the Google Benchmark suite (issue 5). Results and how to read them: README.md.
+# castor_bench: the Google Benchmark suite. Results and how to read them: README.md.
 find_package(benchmark REQUIRED)
 # MuJoCo (Debian's libmujoco-dev 2.2.2). Found by header and library rather than its CMake package:
 # that package's imported target names /usr/include/libqhull_r/, which libmujoco-dev does not
@@ -37,7 +37,7 @@ if(CASTOR_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(castor_bench_tests test_robot_variants.cpp robot_variants.cpp bullet_world.cpp)
-  target_link_libraries(castor_bench_tests PRIVATE castor::bullet GTest::gtest GTest::gtest_main)
+  target_link_libraries(castor_bench_tests PRIVATE castor::bullet GTest::gtest castor_test_main)
   target_compile_definitions(castor_bench_tests PRIVATE CASTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
     target_sources(castor_bench_tests PRIVATE mujoco_swimmer.cpp test_mujoco_swimmer.cpp)

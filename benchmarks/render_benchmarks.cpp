@@ -1,4 +1,4 @@
-// BM_RenderFrame/W/H (issue 5): one frame of the off-screen renderer with readback, the robot,
+// BM_RenderFrame/W/H: one frame of the off-screen renderer with readback, the robot,
 // its theory ghost, foot-force arrows, floor, particles and overlay all drawn. Frames come from a
 // short run of the alternate scene written once per process. llvmpipe renders on its own threads,
 // so the rate is per second of wall time (UseRealTime), the time a video waits for.
@@ -14,6 +14,7 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -29,8 +30,12 @@ namespace {
 
 const std::string& runDir() {
   static const std::string dir = [] {
-    const std::string path =
+    static const std::string path =
         (std::filesystem::temp_directory_path() / ("castor_bench_render_run_" + std::to_string(::getpid()))).string();
+    std::atexit([] {  // the run folder is the benchmarks' input only
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    });
     const castor::scene::Scene sc = castor::scene::loadScene(
         std::string(CASTOR_SOURCE_DIR) + "/scenes/alternate.toml",
         {castor::scene::parseOverride("simulation.duration=4"), castor::scene::parseOverride("analysis.settle_time=1")});

@@ -254,7 +254,7 @@ def table(res, doc, runs, plots, ir):
                  "t = 0, start-up included (where it peaks, identically in both engines), and over one gait "
                  "cycle after the timed steps (swimming).")
     lines.append("")
-    lines.append("Targets of issue 5, from the same run:")
+    lines.append("Targets, from the same run:")
     lines.append("")
     if ref and mj:
         ok = ref["cpu_ns"] <= mj["cpu_ns"] and ref["tracking_rad"] <= 0.01

@@ -1,4 +1,4 @@
-// The theory side of castor_bench: one step of the analytic posture model (issue 5 target: at
+// The theory side of castor_bench: one step of the analytic posture model (target: at
 // least 1,000,000 steps/s), and the same step with the slower evaluations it is tested against.
 
 #include <benchmark/benchmark.h>

@@ -2,11 +2,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The tests' main (scratch_main.cpp): a scratch folder per test process, removed at its end.
+add_library(castor_test_main STATIC scratch_main.cpp)
+target_link_libraries(castor_test_main PUBLIC GTest::gtest)
+
 # castor_add_test(name SOURCES ... LIBS ...): one executable per area, tests discovered by CTest.
 function(castor_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest castor_test_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     CASTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

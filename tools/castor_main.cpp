@@ -198,7 +198,7 @@ int runCommand(const std::string& scene_path, const std::string& out_dir, const 
   return 0;
 }
 
-// ---- castor ablation (issue 3: theory) -------------------------------------------------------
+// ---- castor ablation -------------------------------------------------------------------------
 int ablationCommand(const std::vector<std::string>& scene_paths, const std::string& out_file,
                     const std::vector<std::string>& sets) {
   std::vector<castor::scene::Override> overrides;
@@ -378,7 +378,7 @@ int main(int argc, char** argv) {
   run->add_option("--camera", video.camera, "with --video: follow, side, top or fixed (default: the scene's [render] camera)");
   run->add_option("--gl", video.gl, "with --video: egl, osmesa or auto (default: the scene's [render] gl)");
 
-  // ---- castor ablation (issue 3: theory) ----
+  // ---- castor ablation ----
   std::vector<std::string> ablation_scenes, ablation_sets;
   std::string ablation_out;
   CLI::App* ablation = app.add_subcommand(
@@ -434,7 +434,7 @@ int main(int argc, char** argv) {
   sweep->add_option("--scheduler", sweep_args.scheduler, "dask: the scheduler's address, e.g. tcp://10.0.0.1:8786");
   // ---- end castor sweep ----
 #if CASTOR_HAS_RENDER
-  RenderArgs render_args;  // castor render (issue 4)
+  RenderArgs render_args;  // castor render
   render_args.addTo(app);
 #endif
 
@@ -450,13 +450,13 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run) return runCommand(scene_path, out_dir, sets, !no_theory, video, !no_reference, figures);
-    if (*ablation) return ablationCommand(ablation_scenes, ablation_out, ablation_sets);  // issue 3
+    if (*ablation) return ablationCommand(ablation_scenes, ablation_out, ablation_sets);
     if (*app.get_subcommand("trim")) return trim_args.run();
     if (*validate) return castor::validation::validateCommand(validate_options, std::cout, std::cerr);
     if (*check) return checkCommand(check_dir);
     if (*sweep) return castor::app::sweepCommand(sweep_args);
 #if CASTOR_HAS_RENDER
-    if (*app.get_subcommand("render")) return render_args.run();  // issue 4
+    if (*app.get_subcommand("render")) return render_args.run();
 #endif
   } catch (const castor::InputError& e) {
     std::cerr << "castor: " << e.what() << "\n";

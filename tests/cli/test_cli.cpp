@@ -118,7 +118,7 @@ TEST(Cli, ADivergingRunExitsWithStatusThreeAndKeepsItsData) {
 
 #if CASTOR_TEST_RENDER
 TEST(Cli, VideoDoesNotChangeTheDataAndIsWritten) {
-  // Determinism with and without video (issue 6): rendering reads the finished files only.
+  // Determinism with and without video: rendering reads the finished files only.
   const std::string plain = tmp("castor_cli_novideo"), with = tmp("castor_cli_video");
   const std::string sets =
       " --set simulation.duration=2 --set analysis.settle_time=1 --set render.width=160 --set render.height=120"

@@ -1,5 +1,5 @@
 // Tests plugin/src/reference/reference_simulation.cpp: whole-world checks against closed forms
-// and conservation laws (issue 2), and the paper's qualitative findings on the shipped scenes.
+// and conservation laws, and the paper's qualitative findings on the shipped scenes.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // Tests plugin/src/app/run.cpp: outputs of a run, determinism, divergence, and the paper's
-// qualitative findings on the shipped scenes (issue 2, "What the defaults must show").
+// qualitative findings on the shipped scenes (docs/physics.md).
 #include "castor/app/run.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-# Reliability (issue 6): bad input through the real binary, stability criteria, and how runs end
+# Reliability: bad input through the real binary, stability criteria, and how runs end
 # (determinism, divergence, signals, write-then-rename).
 castor_add_test(castor_reliability_tests
   SOURCES test_bad_input.cpp test_run_behaviour.cpp test_stability.cpp child_process.cpp

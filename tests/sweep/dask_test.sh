@@ -30,7 +30,7 @@ pids+=($!)
 for _ in $(seq 150); do grep -q "Scheduler at" "$S/scheduler.log" && break; sleep 0.2; done
 for w in 1 2; do
   dask worker "tcp://127.0.0.1:$port" --host 127.0.0.1 --nworkers 1 --nthreads 1 --no-nanny --no-dashboard \
-    --name "w$w" > "$S/worker$w.log" 2>&1 &
+    --name "w$w" --local-directory "$S/worker$w" > "$S/worker$w.log" 2>&1 &
   pids+=($!)
 done
 worker1=${pids[1]}

@@ -1,4 +1,4 @@
-# Theory model, its comparison with the reference, and the comparison numbers (issue 3).
+# Theory model, its comparison with the reference, and the comparison numbers.
 castor_add_test(theory_tests
   SOURCES
     test_newton_euler.cpp

@@ -112,7 +112,7 @@ void addProvenance(json& summary) {
       {"bullet_precision", p.bullet_precision}, {"compiler", p.compiler},     {"build_type", p.build_type}};
 }
 
-// ---- theory and comparison (issue 3) -------------------------------------------------------
+// ---- theory and comparison -------------------------------------------------------------------
 
 json theoryOptions(const scene::TheorySpec& t) {
   using TS = scene::TheorySpec;

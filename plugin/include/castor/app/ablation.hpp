@@ -1,5 +1,5 @@
 #pragma once
-// `castor ablation` as a library call (issue 3): what each of the paper's simplifications costs.
+// `castor ablation` as a library call: what each of the paper's simplifications costs.
 // For each scene the reference runs once and every theory variant steps beside it in lockstep,
 // compared online (constant memory), so an ablation over N variants costs one reference run and
 // N theory runs. Variants switch the theory's simplifications on one at a time from the theory at

@@ -72,7 +72,7 @@ struct DriveSpec {
   bool feedforward = true;  // inverse-dynamics feed-forward torque
 };
 
-/// [theory]: options of the analytic posture model (issue 3, physics.md 5). Defaults are the
+/// [theory]: options of the analytic posture model (physics.md 5). Defaults are the
 /// theory at full fidelity; the paper's simplifications are switched on one at a time.
 struct TheorySpec {
   enum class MassMatrix { urdf, paper_full, paper_diagonal };  // M_RB: from the URDF, (3-31), (3-32)

@@ -1,5 +1,5 @@
 #pragma once
-// The theory simulator (physics.md 2, issue 3): the posture model of posture_dynamics.hpp
+// The theory simulator (physics.md 2): the posture model of posture_dynamics.hpp
 // integrated on its own, without Bullet, at the scene's time step, so it can run in lockstep
 // with the reference and be compared sample by sample.
 //
