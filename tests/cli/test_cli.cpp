@@ -140,8 +140,10 @@ TEST(Cli, VideoDoesNotChangeTheDataAndIsWritten) {
 
 // The renderer is a module loaded on the first render: a castor that does not render starts
 // without OpenGL, LLVM and FFmpeg. glibc's LD_DEBUG=files lists every library a process loads.
+// The sanitize preset preloads Mesa's driver, and with it LLVM, into every test process
+// (CMakePresets.json, for LeakSanitizer): what castor itself loads is seen without that preload.
 TEST(Cli, TheRendererIsLoadedOnlyToRender) {
-  const Result plain = castor("--version", "LD_DEBUG=files");
+  const Result plain = castor("--version", "LD_PRELOAD= LD_DEBUG=files");
   ASSERT_EQ(plain.status, 0) << plain.output;
   ASSERT_NE(plain.output.find("libstdc++"), std::string::npos) << "LD_DEBUG listed nothing:\n" << plain.output;
   for (const char* lib : {"libcastor_render", "libOSMesa", "libEGL", "libLLVM", "libavcodec", "libfreetype"})

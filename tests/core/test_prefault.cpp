@@ -1,5 +1,5 @@
 // Tests plugin/src/core/prefault.cpp: filling pages ahead must never change what is in them, on
-// any alignment, and resizePrefaulted must behave as resize.
+// any alignment; reservePrefaulted must behave as reserve and resizePrefaulted as resize.
 #include "castor/core/prefault.hpp"
 
 #include <gtest/gtest.h>
@@ -40,6 +40,24 @@ TEST(Prefault, ResizePrefaultedIsResize) {
   resizePrefaulted(v, 300000);  // growing keeps them too
   EXPECT_EQ(v[123].a, 2.0);
   EXPECT_EQ(v[299999].b, -3);
+}
+
+TEST(Prefault, ReservePrefaultedIsReserve) {
+  // A table grown to the reserved size one element at a time keeps its buffer (views into it
+  // stay valid, leg_terms_table.cpp) and its contents.
+  std::vector<double> v = {0.25, -4.0};
+  reservePrefaulted(v, 300000);
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_GE(v.capacity(), 300000u);
+  EXPECT_EQ(v[0], 0.25);
+  EXPECT_EQ(v[1], -4.0);
+  const double* const buffer = v.data();
+  for (std::size_t i = 2; i < 300000; ++i) v.push_back(0.5 * static_cast<double>(i));
+  EXPECT_EQ(v.data(), buffer);
+  EXPECT_EQ(v[299999], 0.5 * 299999.0);
+  reservePrefaulted(v, 10);  // a smaller reserve changes nothing
+  EXPECT_EQ(v.size(), 300000u);
+  EXPECT_EQ(v.data(), buffer);
 }
 
 }  // namespace

@@ -1,9 +1,9 @@
 #include "castor/app/sweep_runner.hpp"
 
 #include <fcntl.h>
+#include <malloc.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
-#include <malloc.h>
 #include <unistd.h>
 
 #include <cerrno>
