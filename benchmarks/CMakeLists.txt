@@ -12,8 +12,9 @@ add_executable(castor_bench
   reference_benchmarks.cpp
   theory_benchmarks.cpp
   scene_benchmarks.cpp
+  sweep_run_benchmarks.cpp
 )
-target_link_libraries(castor_bench PRIVATE castor::bullet benchmark::benchmark benchmark::benchmark_main)
+target_link_libraries(castor_bench PRIVATE castor::bullet castor::app benchmark::benchmark benchmark::benchmark_main)
 target_compile_options(castor_bench PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
 target_compile_definitions(castor_bench PRIVATE CASTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

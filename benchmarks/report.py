@@ -289,6 +289,11 @@ def table(res, doc, runs, plots, ir):
         lines.append(f"- rendering at least 300 frames/s at 640x480: {r:.0f} frames/s: **{'met' if r >= 300 else 'not met'}**")
     else:
         lines.append("- rendering at least 300 frames/s at 640x480: not measured (`BM_RenderFrame` is not in this build)")
+    if "BM_SweepRun_TheoryOnly" in res:
+        t_ms = res["BM_SweepRun_TheoryOnly"]["cpu_ns"] / 1e6
+        lines.append(f"- a theory-only sweep run (`BM_SweepRun_TheoryOnly`, in this process, without the fork a sweep adds; "
+                     f"`benchmarks/sweep_bench.sh` times whole sweeps) at most 36 ms of CPU, 10,000 gaits in 3 minutes on "
+                     f"2 cores: {t_ms:.1f} ms, {360e3 / t_ms:,.0f} gaits in 3 minutes: **{'met' if t_ms <= 36 else 'not met'}**")
     for key, (title, fits) in plots.items():
         a, b, dev = fits[0]
         text = (f"- linear in {title}: t = {a / 1e3:.2f} us + {b / 1e3:.3f} us x N, largest deviation of a point "
