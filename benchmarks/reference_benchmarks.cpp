@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <string>
+#include <vector>
 
 #include "bench_util.hpp"
 #include "bullet_world.hpp"
@@ -69,8 +70,7 @@ BENCHMARK(BM_ReferenceStep_StepSimulation);
 // adds to a step is this; BM_ReferenceStep - BM_BareBulletStep measures the same thing from
 // outside. The wrenches pile up in Bullet's accumulators because no step clears them; that does
 // not change the work.
-void BM_PluginForces(benchmark::State& state) {
-  const scene::Scene sc = paperScene();
+void pluginForces(benchmark::State& state, const scene::Scene& sc) {
   SwimmerWorld world(sc, 1, /*fluid=*/true);
   for (int i = 0; i < kWarmupSteps; ++i) world.step();
   reference::HydroPlugin& hydro = *world.swimmer(0).hydro();
@@ -78,7 +78,20 @@ void BM_PluginForces(benchmark::State& state) {
   for (auto _ : state) hydro.apply(t, sc.dt_s);
   reportRate(state, "calls_per_s");
 }
+void BM_PluginForces(benchmark::State& state) { pluginForces(state, paperScene()); }
 BENCHMARK(BM_PluginForces);
+
+// The paper's forces alone (the feet's lift and drag, the CFD fit and hull damping, buoyancy, the
+// hull's added mass), without the three docs/physics.md §4.6 adds: the limbs' drag (24 strips),
+// the webs' added mass with its counter-inertia, and the Munk moment. The plugin's 5 % target was
+// set on this force set; the two benchmarks give its share of a step with it.
+std::vector<std::string> paperForcesOnly() {
+  return {"hydro.limb_drag=false", "hydro.foot_added_mass=false", "hydro.munk_moment=false"};
+}
+void BM_ReferenceStep_PaperForces(benchmark::State& state) { runReference(state, paperScene(paperForcesOnly())); }
+BENCHMARK(BM_ReferenceStep_PaperForces);
+void BM_PluginForces_PaperForces(benchmark::State& state) { pluginForces(state, paperScene(paperForcesOnly())); }
+BENCHMARK(BM_PluginForces_PaperForces);
 
 // The link-state pass the plugin and the drive share: every link's orientation, centre of mass
 // and velocities from Bullet's cached joint transforms, once a step.

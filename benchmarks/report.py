@@ -279,6 +279,13 @@ def table(res, doc, runs, plots, ir):
         if "BM_LinkStates" in res:
             lines.append(share_of_step("  - the link-state pass the plugin shares with the drive (`BM_LinkStates`, "
                                        "once a step, in both steps)", ["BM_LinkStates"])[1])
+        paper = ("BM_PluginForces_PaperForces", "BM_ReferenceStep_PaperForces")
+        if all(n in res for n in paper):
+            # The force set the target was set on: without the limb drag, the webs' added mass and the Munk moment.
+            lines.append(f"  - with the paper's forces alone (`{paper[0]}` over `{paper[1]}`): "
+                         f"{100 * res[paper[0]]['cpu_ns'] / res[paper[1]]['cpu_ns']:.1f} % of the CPU time; the limb drag, "
+                         f"the webs' added mass and the Munk moment (docs/physics.md §4.6) add "
+                         f"{(res['BM_PluginForces']['cpu_ns'] - res[paper[0]]['cpu_ns']):.0f} ns to the plugin")
     if "BM_TheoryStep" in res:
         r = res["BM_TheoryStep"].get("steps_per_s", 0)
         lines.append(f"- theory step at least 1,000,000 steps/s: {fmt_rate(r)}: **{'met' if r >= 1e6 else 'not met'}**")
