@@ -1,13 +1,12 @@
 // One theory-only run of a sweep (sweeps/default_gait.toml: the 40 s alternate scene, 10 ms
 // theory steps, the summary only), in this process: the scene loaded with the run's --set list,
 // then run as a sweep's run does (runScene, no reference, no theory.csv). The sweep's target,
-// 10,000 such gaits in 3 minutes on 2 cores, is 36 ms of CPU a gait; the counter gaits_per_3min
-// is 2 cores x 180 s over the CPU time of one. A sweep forks a fresh process per run, which this
-// leaves out (page faults of the new process, fork and exit: benchmarks/sweep_bench.sh times
-// whole sweeps); what it isolates is the run's own work, for changes to the theory and the run.
+// 10,000 such gaits in 3 minutes on 2 cores, is 36 ms of CPU a gait (report.py checks it). A
+// sweep forks a fresh process per run, which this leaves out (page faults of the new process,
+// fork and exit: benchmarks/sweep_bench.sh times whole sweeps); what it isolates is the run's own
+// work, for changes to the theory and the run.
 
 #include <benchmark/benchmark.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -31,8 +30,6 @@ void BM_SweepRun_TheoryOnly(benchmark::State& state) {
   o.reference = false;
   o.records = false;
   int k = 0;
-  timespec t0{}, t1{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
   for (auto _ : state) {
     o.out_dir = (out / std::to_string(k++)).string();  // a run folder of its own, as in a sweep
     const scene::Scene sc = scene::loadScene(path, sets);
@@ -41,9 +38,6 @@ void BM_SweepRun_TheoryOnly(benchmark::State& state) {
   }
   std::error_code ec;
   std::filesystem::remove_all(out, ec);
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t1);
-  const double cpu_s = static_cast<double>(t1.tv_sec - t0.tv_sec) + 1e-9 * static_cast<double>(t1.tv_nsec - t0.tv_nsec);
-  if (cpu_s > 0.0) state.counters["gaits_per_3min"] = 2.0 * 180.0 * static_cast<double>(state.iterations()) / cpu_s;
 }
 BENCHMARK(BM_SweepRun_TheoryOnly)->Unit(benchmark::kMillisecond);
 

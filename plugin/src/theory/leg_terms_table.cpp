@@ -56,10 +56,9 @@ LegTermsTable::View LegTermsTable::at(std::int64_t j, double t_s) {
                       block(table_strips_, k, strips_per_instant_), block(table_masses_, k, masses_per_instant_));
       ++filled_;
     }
-    FootElementTerms* el = block(table_elements_, k, elements_per_instant_);
-    LimbStripTerms* st = block(table_strips_, k, strips_per_instant_);
-    FootMassTerms* ma = block(table_masses_, k, masses_per_instant_);
-    if (static_cast<std::int64_t>(k) < filled_ && (since < period_ || complete())) return {&table_[k], el, st, ma};
+    if (static_cast<std::int64_t>(k) < filled_ && (since < period_ || complete()))
+      return {&table_[k], block(table_elements_, k, elements_per_instant_), block(table_strips_, k, strips_per_instant_),
+              block(table_masses_, k, masses_per_instant_)};
   }
   const auto s = static_cast<std::size_t>(((j % kSlots) + kSlots) % kSlots);
   FootElementTerms* el = block(slot_elements_, s, elements_per_instant_);
