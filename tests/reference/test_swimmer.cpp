@@ -9,9 +9,13 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "castor/core/errors.hpp"
+#include "castor/core/number_text.hpp"
+#include "castor/reference/step_stability.hpp"
 #include "world_fixture.hpp"
 
 namespace castor {
@@ -123,6 +127,92 @@ TEST(Swimmer, TwoInOneWorldBothGetWater) {
   w.run(0.5);
   EXPECT_LT(speed(*second), 1e-3);
   EXPECT_NEAR(second->posture().p_W.y(), 2.0, 1e-3);
+}
+
+// However the user steps the world, the robot follows castor run's trajectory (the reference
+// simulator's single steps of simulation.dt): each internal step gets the water's and the drive's
+// loads once. Compared after every call, over 3 s of the alternate gait (the ramp and a cycle and
+// a half of full strokes).
+struct Stepping {
+  double time_step_s;
+  int max_substeps;
+  double fixed_step_s;
+  const char* name;
+};
+
+class AddToWorldStepping : public testing::TestWithParam<Stepping> {};
+
+TEST_P(AddToWorldStepping, FollowsCastorRunsTrajectory) {
+  const Stepping st = GetParam();
+  const scene::Scene sc = test::sceneWith({});
+  reference::ReferenceSimulation sim(sc);
+  UserWorld w;
+  auto swimmer = addToWorld(w.world, sc);
+  double worst = 0.0;
+  long steps = 0;
+  for (int call = 0; swimmer->time() < 3.0; ++call) {
+    w.world.stepSimulation(st.time_step_s, st.max_substeps, st.fixed_step_s);
+    const long done = std::lround(swimmer->time() / sc.dt_s);
+    for (; steps < done; ++steps) sim.step();
+    const io::PostureSample a = sim.posture(nullptr), b = swimmer->posture();
+    double ra[13], rb[13];
+    a.toArray(ra);
+    b.toArray(rb);
+    for (int i = 0; i < 13; ++i) worst = std::max(worst, std::abs(ra[i] - rb[i]));
+  }
+  EXPECT_EQ(worst, 0.0) << st.name;                 // to the last bit: each internal step adds the same numbers
+  EXPECT_GT(sim.posture(nullptr).p_W.norm(), 0.1);  // it swam (0.27 m in 3 s)
+}
+
+INSTANTIATE_TEST_SUITE_P(UserCalls, AddToWorldStepping,
+                         testing::Values(Stepping{1e-3, 1, 1e-3, "OneMsOneSubstep"}, Stepping{1e-3, 0, 0.0, "OneMsVariable"},
+                                         Stepping{2e-3, 2, 1e-3, "TwoMsTwoSubsteps"},
+                                         Stepping{1.0 / 60, 20, 1e-3, "SixtiethWithOneMsSubsteps"}),
+                         [](const testing::TestParamInfo<Stepping>& i) { return std::string(i.param.name); });
+
+// A variable step of 1/60 s is past the joint drive's limit: refused, naming the limit, before
+// anything moved; the world then steps on within it.
+TEST(Swimmer, VariableStepPastTheLimitIsRefusedNamingIt) {
+  const scene::Scene sc = test::sceneWith({});
+  const reference::StepLimit limit = reference::stepLimit(sc);
+  EXPECT_GT(limit.max_step_s, sc.dt_s);
+  EXPECT_LT(limit.max_step_s, 1.0 / 60);
+  UserWorld w;
+  auto swimmer = addToWorld(w.world, sc);
+  const io::PostureSample before = swimmer->posture();
+  try {
+    w.world.stepSimulation(1.0 / 60, 0);
+    FAIL() << "a 16.7 ms step passed";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("stepSimulation: the world's internal step is 0.01666666667 s, longer than the " +
+                        numberText(limit.max_step_s, 3) +
+                        " s that the joint drive's PD (drive.bandwidth_hz = " + numberText(sc.drive.bandwidth_hz)),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("fixed_step <= " + numberText(limit.max_step_s, 3) + " s"), std::string::npos) << what;
+  }
+  EXPECT_EQ(swimmer->time(), 0.0);
+  EXPECT_EQ(swimmer->posture().p_W, before.p_W);
+  EXPECT_EQ(swimmer->multiBody()->getBaseForce().length(), 0.0);
+  w.world.stepSimulation(1.0 / 60, 20, 1e-3);
+  EXPECT_NEAR(swimmer->time(), 0.016, 1e-12);
+}
+
+// A world already stepped with Bullet's default fixed step, 1/60 s, is refused at attach.
+TEST(Swimmer, WorldSteppedPastTheLimitIsRefusedAtAttach) {
+  UserWorld w;
+  w.world.stepSimulation(1.0 / 60);
+  try {
+    addToWorld(w.world, test::sceneWith({}));
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "castor::addToWorld");
+    EXPECT_NE(std::string(e.what()).find("the world was last stepped with a fixed step of 0.01666666667 s, longer than"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(w.world.getNumMultibodies(), 0);
 }
 
 // What a program assembling the parts by hand could get wrong is now an error.

@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <memory>
+#include <tuple>
 
 #include "castor/core/errors.hpp"
 #include "castor/reference/hydro_plugin.hpp"
@@ -186,6 +187,102 @@ TEST(Water, BuoyancyAndHullOnTheBase) {
     mb->setBaseVel(btVector3(0.3, 0, 0));
     water->apply(0.0);
     EXPECT_NEAR(water->wrenches_W()[0].force_N.x(), -10.0 * 0.09, 1e-12);
+  }
+  w.world.removeMultiBody(mb.get());
+}
+
+// A neutrally buoyant box with a fin, its centre of buoyancy above its centre of mass, set off
+// tilted and moving at z = -0.5 m: buoyancy, a damped hull and the fin's drag. Stepped as a user
+// might, it follows the trajectory of single 1 ms steps (each internal step gets the water's
+// loads once) and keeps its depth; with the loads piled up over substeps it rose 7 m in 10 s.
+struct BoxRun {
+  btVector3 p, v, omega;
+  double t_s = 0.0;  // the water's time: the internal steps taken
+};
+
+// Calls stepSimulation(time_step_s, max_substeps, fixed_step_s) until the water has seen
+// duration_s of internal steps.
+BoxRun runNeutralBox(double time_step_s, int max_substeps, double fixed_step_s, double duration_s, bool towed = false) {
+  UserWorld w;
+  w.world.setGravity(btVector3(0, 0, -9.81));
+  auto mb = boxWithFin();
+  mb->setBasePos(btVector3(0, 0, -0.5));
+  mb->setWorldToBaseRot(btQuaternion(btVector3(1, 0, 0), 0.2));
+  mb->setBaseVel(btVector3(towed ? 0.0 : 0.3, 0.0, 0.0));
+  w.world.addMultiBody(mb.get());
+  BoxRun out;
+  {
+    WaterSpecs specs;
+    LinkWater base;
+    base.link = -1;
+    base.mass_kg = kBoxMass;
+    base.volume_m3 = (kBoxMass + kFinMass) / 1000.0;
+    base.centre_of_buoyancy = Vec3(-0.25 * kFinMass / (kBoxMass + kFinMass), 0, 0.02);
+    base.hull = HullWater{};
+    base.hull->damping.linear << 2.0, 4.0, 4.0, 0.05, 0.05, 0.05;
+    base.hull->damping.quadratic << 5.0, 10.0, 10.0, 0.0, 0.0, 0.0;
+    if (towed) base.hull->tow_force_N = Vec3(0.5, 0, 0);
+    specs.links.push_back(base);
+    if (!towed) specs.links.push_back(fin(1.2, Vec3::UnitX()));
+    auto water = addWater(w.world, *mb, specs);
+    while (water->time() < duration_s - 1e-9) w.world.stepSimulation(time_step_s, max_substeps, fixed_step_s);
+    out = {mb->getBasePos(), mb->getBaseVel(), mb->getBaseOmega(), water->time()};
+  }
+  w.world.removeMultiBody(mb.get());
+  return out;
+}
+
+TEST(Water, NeutralBoxFollowsSingleStepsHoweverTheWorldIsStepped) {
+  const BoxRun start = runNeutralBox(1e-3, 0, 1e-3, 1e-3);
+  for (const auto& [dt, n, h] : {std::tuple{1e-3, 1, 1e-3}, {2e-3, 2, 1e-3}, {1.0 / 60, 20, 1e-3}, {0.01, 10, 1e-3}}) {
+    const BoxRun r = runNeutralBox(dt, n, h, 3.0);
+    const BoxRun single = runNeutralBox(1e-3, 0, 1e-3, r.t_s);  // as many 1 ms steps
+    EXPECT_NEAR(single.t_s, r.t_s, 1e-12);
+    EXPECT_EQ(r.p, single.p) << dt << " " << n;  // to the last bit
+    EXPECT_EQ(r.v, single.v) << dt << " " << n;
+    EXPECT_EQ(r.omega, single.omega) << dt << " " << n;
+    EXPECT_GT(r.p.x() - start.p.x(), 0.1);  // it coasted forward
+    EXPECT_NEAR(r.p.z(), -0.5, 0.01);       // and kept its depth
+  }
+}
+
+// HullWater's default has no CFD fit (the beaver's lifts a hull moving forward): a neutral box
+// towed at 0.5 N for 10 s keeps its depth.
+TEST(Water, TowedBoxWithDefaultHullDoesNotLift) {
+  EXPECT_EQ(HullWater{}.cfd.z[2], 0.0);
+  const BoxRun r = runNeutralBox(1.0 / 60, 20, 1e-3, 10.0, /*towed=*/true);
+  EXPECT_GT(r.v.x(), 0.1);  // towed to 0.5 N = 2 u + 5 u^2: u = 0.14 m/s
+  EXPECT_NEAR(r.p.z(), -0.5, 1e-6);
+}
+
+// A hull whose damping is too stiff for the world's step: a variable 1/60 s step is refused,
+// naming the hull and the limit.
+TEST(Water, StepPastTheHullsLimitIsRefused) {
+  UserWorld w;
+  w.world.setGravity(btVector3(0, 0, -9.81));
+  auto mb = boxWithFin();
+  w.world.addMultiBody(mb.get());
+  {
+    WaterSpecs specs;
+    LinkWater base;
+    base.link = -1;
+    base.name = "box";
+    base.hull = HullWater{};
+    base.hull->damping.linear[2] = 300.0;  // heave: 2 m / c = 13 ms on the 2 kg box
+    specs.links.push_back(base);
+    EXPECT_NEAR(waterStepLimit(*mb, specs).max_step_s, 2.0 * kBoxMass / 300.0, 1e-15);
+    auto water = addWater(w.world, *mb, specs);
+    try {
+      w.world.stepSimulation(1.0 / 60, 0);
+      ADD_FAILURE() << "a 16.7 ms step passed";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "castor::addWater: stepSimulation: the world's internal step is 0.01666666667 s, longer than the 0.0133 s "
+                "that the heave damping of the hull of specs.links[0] ('box') (300 N s/m at specs.max_speed_mps = 20 m/s, "
+                "on the link's 2 kg, applied explicitly) is stable for; refused before anything moved. Step the world with "
+                "stepSimulation(dt, max_substeps, fixed_step) and fixed_step <= 0.0133 s, or lower specs.max_speed_mps");
+    }
+    EXPECT_NO_THROW(w.world.stepSimulation(1.0 / 60, 2, 1.0 / 120));
   }
   w.world.removeMultiBody(mb.get());
 }

@@ -106,14 +106,18 @@ void HydroPlugin::compute(double t_s, double dt_s) {
     }
   }
 
+  // The body's acceleration over the last step: its velocities' change since the last call, over
+  // that step's length (steps may differ in length when the user's world takes variable steps).
+  const bool lagged = has_previous_ && previous_dt_s_ > 0.0;
+
   // The webs' added mass: the body's acceleration over the last step carried out to each web
   // centre by the gait's joint accelerations and the links' present velocities.
   if (!cfg_.foot_masses.empty()) {
     const LinkState& b = states[0];
     Vec3 a_com_W = Vec3::Zero(), alpha_W = Vec3::Zero();
-    if (has_previous_ && dt_s > 0.0) {
-      a_com_W = (b.v_W - previous_v_com_W_) * (1.0 / dt_s);
-      alpha_W = (b.omega_W - previous_omega_W_) * (1.0 / dt_s);
+    if (lagged) {
+      a_com_W = (b.v_W - previous_v_com_W_) * (1.0 / previous_dt_s_);
+      alpha_W = (b.omega_W - previous_omega_W_) * (1.0 / previous_dt_s_);
     }
     for (std::size_t i = 0; i < motion_.size(); ++i) {
       const LinkState& s = states[i];
@@ -170,12 +174,13 @@ void HydroPlugin::compute(double t_s, double dt_s) {
     // anisotropic remainder uses the last step's acceleration (an accelerating current's push,
     // (rho V + M_A) a_c, is in hull_load).
     if (added_mass_active_) {
-      const Vec3 a_W = has_previous_ && dt_s > 0.0 ? Vec3((s.v_W - previous_v_com_W_) * (1.0 / dt_s)) : Vec3::Zero();
+      const Vec3 a_W = lagged ? Vec3((s.v_W - previous_v_com_W_) * (1.0 / previous_dt_s_)) : Vec3::Zero();
       body_B.force_N += hydro::residualAddedMassForce_B(cfg_.added_mass, R_WB.transpose() * a_W);
       wrench_W_[0].force_N += folded_weight_cancel_W_;
     }
     previous_v_com_W_ = s.v_W;
     previous_omega_W_ = s.omega_W;
+    previous_dt_s_ = dt_s;
     has_previous_ = true;
     wrench_W_[0].force_N += R_WB * body_B.force_N;
     wrench_W_[0].moment_Nm += R_WB * body_B.moment_Nm;

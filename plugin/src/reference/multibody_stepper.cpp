@@ -9,11 +9,10 @@ namespace castor::reference {
 
 namespace {
 
-// Actions and the post-tick callback are protected members with no getter; pointers to members
-// formed inside a derived class read them.
+// Actions are a protected member with no getter; a pointer to the member formed inside a derived
+// class reads it.
 struct WorldAccess : btMultiBodyDynamicsWorld {
   static int numActions(const btDiscreteDynamicsWorld& w) { return (w.*(&WorldAccess::m_actions)).size(); }
-  static bool hasPostTick(const btDynamicsWorld& w) { return (w.*(&WorldAccess::m_internalTickCallback)) != nullptr; }
 };
 
 }  // namespace
@@ -22,7 +21,7 @@ MultiBodyStepper::MultiBodyStepper(btMultiBodyDynamicsWorld& world, TickHooks& h
 
 bool MultiBodyStepper::lean() const {
   if (world_.getNumCollisionObjects() != 0 || world_.getNumConstraints() != 0 || world_.getNumMultiBodyConstraints() != 0 ||
-      WorldAccess::numActions(world_) != 0 || WorldAccess::hasPostTick(world_))
+      WorldAccess::numActions(world_) != 0 || !TickHooks::postTickIsOnlyOurs(world_))
     return false;
   for (int i = 0; i < world_.getNumMultibodies(); ++i) {
     const btMultiBody* mb = world_.getMultiBody(i);
@@ -38,6 +37,9 @@ void MultiBodyStepper::step(double dt_s) {
     world_.stepSimulation(dt_s, 0, dt_s);
     return;
   }
+  // TickHooks' post-tick puts back the forces its hooks found; here every applied force is cleared
+  // after the step, as stepSimulation's clearForces does, which leaves the same.
+  TickHooks::checkStepLength(world_, dt_s);
   hooks_.run(dt_s);
   const btVector3 g = world_.getGravity();
   const btContactSolverInfo& info = world_.getSolverInfo();

@@ -82,7 +82,7 @@ ReferenceSimulation::ReferenceSimulation(const scene::Scene& sc) : scene_(sc), p
   world_->setGravity(bt::toBt(sc.gravity_W));
   // Not addToWorld: whoever loaded the scene has run its step check, and a scene changed in code
   // (trim's ballast, the stability tests' steps past the limits) is simulated as it is.
-  swimmer_ = std::make_unique<Swimmer>(*world_, sc);
+  swimmer_ = std::make_unique<Swimmer>(*world_, sc, /*check_steps=*/false);
   stepper_ = std::make_unique<MultiBodyStepper>(*world_, swimmer_->hooks());
 }
 

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "castor/core/errors.hpp"
@@ -24,6 +25,20 @@ double dampingStepRatio(double c, double h, double lagged_mass, double mass) {
   // In (v, h a_prev): a = -(k v + r h a_prev) / h with k = c h / m, r = M_lag / m:
   // characteristic polynomial z^2 - (1 - k - r) z - r; Jury: r < 1 and k < 2 (1 - r).
   return std::max(lagged_mass / mass, (c * h + 2.0 * lagged_mass) / (2.0 * mass));
+}
+
+double dampingStepLimit_s(double c, double lagged_mass, double mass) {
+  if (!(lagged_mass < mass)) return 0.0;
+  return c > 0.0 ? (2.0 * mass - 2.0 * lagged_mass) / c : std::numeric_limits<double>::infinity();
+}
+
+double cfdSurgeSlope(const hydro::CfdFit& cfd, double speed) {
+  // The CFD fit's surge force -(c0 + c1 |u| + c2 u^2) sign(u) has slope c1 + 2 c2 |u|.
+  return std::max({0.0, cfd.x[1], cfd.x[1] + 2.0 * cfd.x[2] * speed});
+}
+
+double hullDampingSlope(const hydro::HullDamping& damping, const hydro::CfdFit& cfd, int axis, double speed) {
+  return damping.linear[axis] + 2.0 * damping.quadratic[axis] * speed + (axis == 0 ? cfdSurgeSlope(cfd, speed) : 0.0);
 }
 
 Vec3 webCounterInertia_L(const scene::Scene& sc) {
@@ -111,20 +126,29 @@ std::string derivedText(double v) { return numberText(v, 3); }
   throw InputError(o.file, o.where, what);
 }
 
+// The drive's PD: the largest w dt with lambda (w dt)(w dt + 4 zeta) / 4 <= kMaxDriveRatio, or
+// infinity for a robot without joints or without a drive.
+double driveStepLimit_wh(double lambda, double z) {
+  if (!(lambda > 0.0)) return std::numeric_limits<double>::infinity();
+  return -2.0 * z + std::sqrt(4.0 * z * z + 4.0 * kMaxDriveRatio / lambda);
+}
+
+std::string driveName(const scene::Scene& sc) {
+  return "the joint drive (drive.bandwidth_hz = " + numberText(sc.drive.bandwidth_hz) +
+         ", damping_ratio = " + numberText(sc.drive.damping_ratio) +
+         ", feedforward = " + (sc.drive.feedforward ? "true" : "false") + ")";
+}
+
 // The joint drive's PD (pdStepRatio) with a margin on the loop gain.
-void checkDriveStep(const scene::Scene& sc) {
+void checkDriveStep(const scene::Scene& sc, double lambda) {
   const double h = sc.dt_s;
   const double w = 2.0 * M_PI * sc.drive.bandwidth_hz, z = sc.drive.damping_ratio;
-  const double lambda = driveGainRatio(sc);
   const double ratio = pdStepRatio(lambda, w * h, z);
   if (ratio > kMaxDriveRatio) {
-    // Largest w h with lambda (w h)(w h + 4 z) / 4 <= kMaxDriveRatio.
-    const double wh_max = -2.0 * z + std::sqrt(4.0 * z * z + 4.0 * kMaxDriveRatio / lambda);
+    const double wh_max = driveStepLimit_wh(lambda, z);
     failAt(sc, "simulation.dt",
-           "is " + numberText(h) +
-               " s, too large for the joint drive (drive.bandwidth_hz = " + numberText(sc.drive.bandwidth_hz) +
-               ", damping_ratio = " + numberText(z) + ", feedforward = " + (sc.drive.feedforward ? "true" : "false") +
-               "): its PD, stepped explicitly, acts " + derivedText(lambda) +
+           "is " + numberText(h) + " s, too large for " + driveName(sc) + ": its PD, stepped explicitly, acts " +
+               derivedText(lambda) +
                " times stiffer on this robot than its gains assume and is stable for lambda (w dt)(w dt + 4 zeta) < 4; "
                "expected at most half that, dt <= " +
                derivedText(wh_max / w) + " s, or drive.bandwidth_hz <= " + derivedText(wh_max / (2.0 * M_PI * h)) +
@@ -132,31 +156,48 @@ void checkDriveStep(const scene::Scene& sc) {
   }
 }
 
-// Each axis of the hull's damping (with the CFD fit's surge drag) and lagged added mass
-// (dampingStepRatio).
-void checkHullStep(const scene::Scene& sc) {
-  const double h = sc.dt_s;
+// One axis of the hull's explicit loads (dampingStepRatio): its damping c, linearised at the
+// speeds up to [limits], its lagged added mass and the inertia they act on.
+struct HullAxis {
+  double lin = 0.0, quad = 0.0, cfd = 0.0;  // the parts of c
+  double c = 0.0, lag = 0.0, mass = 0.0;
+  double V = 0.0, W = 0.0, current = 0.0;  // the speeds it is linearised at, and the current's share
+  double maxStep_s() const { return dampingStepLimit_s(c, lag, mass); }
+};
+
+const char* const kAxis[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+
+HullAxis hullAxis(const scene::Scene& sc, int i) {
   // The body as the least inertia the hull's loads can act on: its own link, with the folded
   // added mass (the legs, free or driven, only add to it).
   const robot::Inertial& body = sc.robot.links[0].inertial;
   const hydro::AddedMassSplit split = sc.added_mass ? hydro::splitAddedMass(sc.body.added_mass) : hydro::AddedMassSplit{};
   const double m = body.mass_kg + split.folded_mass_kg;
   const Mat3 I_inv = (body.inertia_com_L + Mat3(split.folded_inertia_kgm2.asDiagonal())).inverse();
+  HullAxis a;
   // Speeds through the water up to the divergence limits (the run may legitimately reach them).
-  const double current = sc.current.mean_W.norm() + sc.current.amplitude_W.norm() + sc.current.pulse_W.norm();
-  const double V = sc.limits.max_speed_mps + current, W = sc.limits.max_angular_speed_radps;
-  static const char* kAxis[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  a.current = sc.current.mean_W.norm() + sc.current.amplitude_W.norm() + sc.current.pulse_W.norm();
+  a.V = sc.limits.max_speed_mps + a.current;
+  a.W = sc.limits.max_angular_speed_radps;
+  const bool rot = i >= 3;
+  const double speed = rot ? a.W : a.V;
+  a.mass = rot ? 1.0 / I_inv(i - 3, i - 3) : m;
+  a.lin = sc.body_forces ? sc.body.damping.linear[i] : 0.0;
+  a.quad = sc.body_forces ? 2.0 * sc.body.damping.quadratic[i] * speed : 0.0;
+  a.cfd = (sc.body_forces && i == 0) ? cfdSurgeSlope(sc.body.cfd, speed) : 0.0;
+  a.lag = rot ? 0.0 : split.residual_mass_kg[i];
+  a.c = a.lin + a.quad + a.cfd;
+  return a;
+}
+
+// Each axis of the hull's damping (with the CFD fit's surge drag) and lagged added mass
+// (dampingStepRatio).
+void checkHullStep(const scene::Scene& sc) {
+  const double h = sc.dt_s;
   for (int i = 0; i < 6; ++i) {
+    const HullAxis a = hullAxis(sc, i);
     const bool rot = i >= 3;
-    const double speed = rot ? W : V;
-    const double mass = rot ? 1.0 / I_inv(i - 3, i - 3) : m;
-    const double lin = sc.body_forces ? sc.body.damping.linear[i] : 0.0;
-    const double quad = sc.body_forces ? 2.0 * sc.body.damping.quadratic[i] * speed : 0.0;
-    // The CFD fit's surge force -(c0 + c1 |u| + c2 u^2) sign(u) has slope c1 + 2 c2 |u|.
-    const double cfd =
-        (sc.body_forces && i == 0) ? std::max({0.0, sc.body.cfd.x[1], sc.body.cfd.x[1] + 2.0 * sc.body.cfd.x[2] * speed}) : 0.0;
-    const double lag = rot ? 0.0 : split.residual_mass_kg[i];
-    const double c = lin + quad + cfd;
+    const double W = a.W, current = a.current, mass = a.mass, lin = a.lin, quad = a.quad, cfd = a.cfd, lag = a.lag, c = a.c;
     if (dampingStepRatio(c, h, lag, mass) < 1.0) continue;
     const std::string unit = rot ? " kg m^2" : " kg", speed_name = rot ? "limits.max_angular_speed" : "limits.max_speed";
     const std::string who = std::string(kAxis[i]) + " (item " + std::to_string(i + 1) + ")";
@@ -187,8 +228,33 @@ void checkHullStep(const scene::Scene& sc) {
 }  // namespace
 
 void checkStepStability(const scene::Scene& sc) {
-  checkDriveStep(sc);
+  checkDriveStep(sc, driveGainRatio(sc));
   checkHullStep(sc);
+}
+
+StepLimit stepLimit(const scene::Scene& sc) {
+  StepLimit limit;
+  const double lambda = driveGainRatio(sc);
+  const double w = 2.0 * M_PI * sc.drive.bandwidth_hz;
+  const double drive_s = driveStepLimit_wh(lambda, sc.drive.damping_ratio) / w;
+  if (drive_s < limit.max_step_s) {
+    limit.max_step_s = drive_s;
+    limit.binding = "the joint drive's PD (drive.bandwidth_hz = " + numberText(sc.drive.bandwidth_hz) +
+                    ", damping_ratio = " + numberText(sc.drive.damping_ratio) +
+                    ", feedforward = " + (sc.drive.feedforward ? "true" : "false") + ", stepped explicitly)";
+  }
+  for (int i = 0; i < 6; ++i) {
+    const HullAxis a = hullAxis(sc, i);
+    const double hull_s = a.maxStep_s();
+    if (hull_s < limit.max_step_s) {
+      limit.max_step_s = hull_s;
+      limit.binding =
+          std::string("the hull's ") + kAxis[i] + " damping" + (a.lag > 0.0 ? " and lagged added mass" : "") +
+          " (body.damping_*, cfd_fit_x, body.added_mass at limits.max_speed = " + numberText(sc.limits.max_speed_mps) +
+          " m/s and limits.max_angular_speed = " + numberText(sc.limits.max_angular_speed_radps) + " rad/s, applied explicitly)";
+    }
+  }
+  return limit;
 }
 
 }  // namespace castor::reference

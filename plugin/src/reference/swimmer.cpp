@@ -33,11 +33,34 @@ void checkGravity(const btMultiBodyDynamicsWorld& world, const scene::Scene& sc)
                          " m/s^2; set one to the other (world.setGravity, or --set simulation.gravity=[...])");
 }
 
+// What a refused step's message advises: a fixed step within the limit, the scene's own.
+std::string stepAdvice(const scene::Scene& sc, const reference::StepLimit& limit) {
+  return "Step the world with stepSimulation(dt, max_substeps, fixed_step) and fixed_step <= " + numberText(limit.max_step_s, 3) +
+         " s, such as the scene's simulation.dt = " + numberText(sc.dt_s) + " s: stepSimulation(1.0 / 60, 20, " +
+         numberText(sc.dt_s) + ")";
+}
+
+// The step limit addToWorld puts on the world's internal steps, checked against the world's last
+// fixed step now (a world already stepped one way is likely to go on so).
+reference::StepLimit attachStepLimit(const btMultiBodyDynamicsWorld& world, const scene::Scene& sc) {
+  reference::checkStepStability(sc);
+  const reference::StepLimit limit = reference::stepLimit(sc);
+  const double h = reference::TickHooks::lastFixedStep_s(world);
+  if (h > limit.max_step_s * (1.0 + 1e-9))
+    throw InputError(sc.path, "castor::addToWorld",
+                     "the world was last stepped with a fixed step of " + numberText(h, 10) + " s, longer than the " +
+                         numberText(limit.max_step_s, 3) + " s that " + limit.binding + " is stable for. " +
+                         stepAdvice(sc, limit));
+  return limit;
+}
+
 }  // namespace
 
-Swimmer::Swimmer(btMultiBodyDynamicsWorld& world, scene::Scene sc)
+Swimmer::Swimmer(btMultiBodyDynamicsWorld& world, scene::Scene sc, bool check_steps)
     : world_(world), scene_(std::move(sc)), gait_(scene_.makeGait()) {
   checkGravity(world_, scene_);
+  reference::StepLimit limit;
+  if (check_steps) limit = attachStepLimit(world_, scene_);
   if (scene_.control.enabled()) {
     // Attached before the water's configuration copies the gait, so the copies share it.
     std::vector<int> parents;
@@ -63,6 +86,10 @@ Swimmer::Swimmer(btMultiBodyDynamicsWorld& world, scene::Scene sc)
   world_.addMultiBody(robot_->multiBody());
 
   hooks_ = std::make_unique<reference::TickHooks>(world_);
+  // The water's and the drive's loads act for the internal step they were computed for.
+  hooks_->keepForcesPerStep(*robot_->multiBody());
+  if (check_steps && std::isfinite(limit.max_step_s))
+    hooks_->limitStep(limit.max_step_s, "castor::addToWorld (" + scene_.path + ")", limit.binding, stepAdvice(scene_, limit));
   hydro_ = std::make_unique<reference::HydroPlugin>(*robot_, std::move(cfg));
   reference::DriveConfig dc;
   dc.omega_radps = 2.0 * M_PI * scene_.drive.bandwidth_hz;
@@ -87,8 +114,7 @@ io::PostureSample Swimmer::posture(const io::PostureSample* previous) const {
 }
 
 std::unique_ptr<Swimmer> addToWorld(btMultiBodyDynamicsWorld& world, scene::Scene scene) {
-  reference::checkStepStability(scene);
-  return std::make_unique<Swimmer>(world, std::move(scene));
+  return std::make_unique<Swimmer>(world, std::move(scene), /*check_steps=*/true);
 }
 
 }  // namespace castor

@@ -92,6 +92,36 @@ void checkSpecs(const btMultiBodyDynamicsWorld& world, const btMultiBody& mb, co
 
 }  // namespace
 
+reference::StepLimit waterStepLimit(const btMultiBody& mb, const WaterSpecs& specs) {
+  static const char* const kAxis[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  reference::StepLimit limit;
+  for (std::size_t k = 0; k < specs.links.size(); ++k) {
+    const LinkWater& l = specs.links[k];
+    if (!l.hull || l.link < -1 || l.link >= mb.getNumLinks()) continue;
+    // The least inertia the hull's loads act on: the link's own (Bullet's frame is principal).
+    const double m = bulletMass(mb, l.link);
+    const btVector3 I = l.link < 0 ? mb.getBaseInertia() : mb.getLinkInertia(l.link);
+    for (int i = 0; i < 6; ++i) {
+      const bool rot = i >= 3;
+      const double speed = rot ? specs.max_angular_speed_radps
+                               : specs.max_speed_mps + specs.current.mean_W.norm() + specs.current.amplitude_W.norm() +
+                                     specs.current.pulse_W.norm();
+      const double c = reference::hullDampingSlope(l.hull->damping, l.hull->cfd, i, speed);
+      const double h = reference::dampingStepLimit_s(c, 0.0, rot ? I[i - 3] : m);
+      if (h < limit.max_step_s) {
+        limit.max_step_s = h;
+        limit.binding = std::string("the ") + kAxis[i] + " damping of the hull of specs.links[" + std::to_string(k) + "]" +
+                        (l.name.empty() ? "" : " ('" + l.name + "')") + " (" + numberText(c, 3) +
+                        (rot ? " N m s at specs.max_angular_speed_radps = " + numberText(specs.max_angular_speed_radps) + " rad/s"
+                             : " N s/m at specs.max_speed_mps = " + numberText(specs.max_speed_mps) + " m/s") +
+                        ", on the link's " + numberText(rot ? I[i - 3] : m, 3) + (rot ? " kg m^2" : " kg") +
+                        ", applied explicitly)";
+      }
+    }
+  }
+  return limit;
+}
+
 struct Water::Scratch {
   btAlignedObjectArray<btVector3> omega, vel;  // per link + 1, each in its own link frame
 };
@@ -99,6 +129,14 @@ struct Water::Scratch {
 Water::Water(btMultiBodyDynamicsWorld& world, btMultiBody& multibody, WaterSpecs specs)
     : world_(world), mb_(multibody), specs_(std::move(specs)), scratch_(std::make_unique<Scratch>()) {
   checkSpecs(world_, mb_, specs_);
+  const reference::StepLimit limit = waterStepLimit(mb_, specs_);
+  const std::string advice =
+      "Step the world with stepSimulation(dt, max_substeps, fixed_step) and fixed_step <= " + numberText(limit.max_step_s, 3) +
+      " s, or lower specs.max_speed_mps";
+  const double h = reference::TickHooks::lastFixedStep_s(world_);
+  if (h > limit.max_step_s * (1.0 + 1e-9))
+    fail("world", "was last stepped with a fixed step of " + numberText(h, 10) + " s, longer than the " +
+                      numberText(limit.max_step_s, 3) + " s that " + limit.binding + " is stable for. " + advice);
   std::vector<hydro::LinkLoads::Foot> feet;
   std::vector<hydro::LinkLoads::Limb> limbs;
   for (std::size_t k = 0; k < specs_.links.size(); ++k) {
@@ -126,10 +164,14 @@ Water::Water(btMultiBodyDynamicsWorld& world, btMultiBody& multibody, WaterSpecs
   scratch_->omega.resize(mb_.getNumLinks() + 1);
   scratch_->vel.resize(mb_.getNumLinks() + 1);
   hooks_ = std::make_unique<reference::TickHooks>(world_);
+  hooks_->keepForcesPerStep(mb_);  // the water's loads act for the internal step they were computed for
+  if (std::isfinite(limit.max_step_s)) hooks_->limitStep(limit.max_step_s, "castor::addWater", limit.binding, advice);
   hooks_->add([this](double t, double) { apply(t); });
 }
 
 Water::~Water() = default;
+
+double Water::time() const { return hooks_->time(); }
 
 void Water::apply(double t_s) {
   mb_.compTreeLinkVelocities(&scratch_->omega[0], &scratch_->vel[0]);
@@ -210,6 +252,8 @@ WaterSpecs waterSpecsFromScene(const scene::Scene& sc, const btMultiBody& mb, co
   WaterSpecs specs;
   specs.density_kgm3 = sc.density_kgm3;
   specs.current = sc.current;
+  specs.max_speed_mps = sc.limits.max_speed_mps;
+  specs.max_angular_speed_radps = sc.limits.max_angular_speed_radps;
   std::map<int, std::size_t> spec_of_model_link;
   // The spec of a scene link: found by name, its geometry moved from the URDF link frame to the
   // centre of mass (the Bullet frame, assumed to keep the URDF link's axes).
@@ -266,8 +310,6 @@ WaterSpecs waterSpecsFromScene(const scene::Scene& sc, const btMultiBody& mb, co
     if (sc.body_forces) {
       h.cfd = sc.body.cfd;
       h.damping = sc.body.damping;
-    } else {
-      h.cfd.x = h.cfd.y = h.cfd.z = {0.0, 0.0, 0.0};
     }
     h.centre_of_pressure = toCom(0, sc.body.centre_of_pressure_L);
     h.tow_force_N = sc.body.tow_force_B;

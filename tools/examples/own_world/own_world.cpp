@@ -1,8 +1,9 @@
 // castor's robot, water and joint drive in a Bullet program of your own.
 //
 // You build the btMultiBodyDynamicsWorld; castor::addToWorld adds a scene's robot to it with its
-// water and drive, each a hook that runs before every internal step, and takes them out again
-// when the returned object goes. This program checks two things a user would: the paper's robot,
+// water and drive, each a hook that runs before every internal step (its loads act for that step
+// alone, however many substeps a stepSimulation call takes), and takes them out again when the
+// returned object goes. This program checks two things a user would: the paper's robot,
 // legs held and without the scene's trim ballast, stays at rest in still water (it is neutrally
 // buoyant), and towed at 0.5 N with only the hull's forces it reaches the speed the paper's CFD
 // fit predicts. Exit status 0 if both hold, 1 if not, 2 for
@@ -39,8 +40,10 @@ castor::Vec3 swim(const std::string& scene_file, const std::vector<std::string>&
   std::vector<castor::scene::Override> overrides;
   for (const std::string& s : sets) overrides.push_back(castor::scene::parseOverride(s));
   auto swimmer = castor::addToWorld(world, castor::scene::loadScene(scene_file, overrides));
-  const double dt = 0.001;
-  for (long i = 0; i < std::lround(seconds / dt); ++i) world.stepSimulation(dt, 0, dt);
+  // Bullet's usual pattern: one call per 60 Hz frame, run as 1 ms internal steps (the scene's
+  // simulation.dt); each gets the water's and the drive's loads once. A step past the scene's
+  // stability limit (stepSimulation(1.0 / 60, 0), one step of 16.7 ms) would throw InputError.
+  for (long frame = 0; frame < std::lround(seconds * 60); ++frame) world.stepSimulation(1.0 / 60, 20, 0.001);
   return swimmer->posture().v_B;
 }  // the swimmer leaves the world here, before the world goes
 

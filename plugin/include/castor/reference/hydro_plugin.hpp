@@ -142,6 +142,7 @@ class HydroPlugin {
   std::vector<FootReport> foot_report_;
   bool cfd_extrapolated_ = false;
   Vec3 previous_v_com_W_ = Vec3::Zero();
+  double previous_dt_s_ = 0.0;  // the last call's step, over which previous_v_com_W_ changed
   bool has_previous_ = false;
   bool has_counter_inertia_ = false;
 };

@@ -13,7 +13,8 @@
 // which are the same floating-point operations, so trajectories are identical to
 // stepSimulation(dt, 0, dt) (the reference tests and benchmarks/README.md check this).
 // A world that holds anything else (collision objects, constraints, actions, a post-tick
-// callback, sleeping or RK4 multibodies, joint feedback) is stepped with stepSimulation.
+// callback other than TickHooks', sleeping or RK4 multibodies, joint feedback) is stepped with
+// stepSimulation. Both refuse a step longer than a TickHooks' limit (TickHooks::limitStep).
 // Link world transforms cached for colliders (btMultibodyLink::m_cachedWorldTransform) are not
 // refreshed on the lean path; nothing without colliders reads them.
 

@@ -6,7 +6,7 @@
 //   btMultiBodyDynamicsWorld world(...);               // yours
 //   world.setGravity(btVector3(0, 0, -9.81));           // must equal the scene's gravity
 //   auto swimmer = castor::addToWorld(world, castor::scene::loadScene("scenes/alternate.toml"));
-//   for (int i = 0; i < 1000; ++i) world.stepSimulation(1e-3, 0, 1e-3);
+//   for (int i = 0; i < 60; ++i) world.stepSimulation(1.0 / 60, 20, 1e-3);  // 1 ms internal steps
 //   castor::io::PostureSample s = swimmer->posture();  // x, y, z, roll, pitch, yaw, u ... r
 //
 // What the call keeps true that a program assembling BulletRobot, HydroPlugin and JointDrive by
@@ -32,8 +32,12 @@ namespace castor {
 
 class Swimmer {
  public:
-  /// Prefer addToWorld. Throws InputError if the world's gravity differs from the scene's.
-  Swimmer(btMultiBodyDynamicsWorld& world, scene::Scene scene);
+  /// Prefer addToWorld. Throws InputError if the world's gravity differs from the scene's. With
+  /// check_steps (what addToWorld does), the scene must pass checkStepStability, the world's last
+  /// fixed step (if any) must be within stepLimit(scene), and every internal step longer than that
+  /// is refused (TickHooks::limitStep). Without, the scene is simulated at whatever step the world
+  /// takes (ReferenceSimulation: castor's own stability tests step past the limits on purpose).
+  Swimmer(btMultiBodyDynamicsWorld& world, scene::Scene scene, bool check_steps = true);
   /// Removes its hooks and its multibody from the world.
   ~Swimmer();
   Swimmer(const Swimmer&) = delete;
@@ -73,6 +77,12 @@ class Swimmer {
 /// `world`. The scene's time step must pass checkStepStability (step_stability.hpp) and the
 /// world's gravity must equal the scene's simulation.gravity (InputError naming the key, or both
 /// gravities, otherwise). Several swimmers may share a world; each owns what its hooks refer to.
+///
+/// However the world is stepped, each internal step gets the water's and the drive's loads once
+/// (TickHooks::keepForcesPerStep): stepSimulation(dt, n, h) with any n follows the trajectory of
+/// single steps of h. An internal step longer than stepLimit(scene) (2.03 ms for
+/// alternate.toml, set by the joint drive) is refused: stepSimulation throws InputError naming the limit
+/// (a variable step, stepSimulation(1.0 / 60, 0), is one such step of 16.7 ms).
 std::unique_ptr<Swimmer> addToWorld(btMultiBodyDynamicsWorld& world, scene::Scene scene);
 
 }  // namespace castor

@@ -18,6 +18,10 @@
 // Not applied here:
 // added mass (it has to be folded into the multibody's inertia, so castor::addToWorld, which
 // builds the multibody, does it) and a joint drive.
+//
+// However the world is stepped, each internal step gets the water's loads once (see
+// TickHooks::keepForcesPerStep); an internal step longer than the hulls' damping is stable for
+// (at specs.max_speed_mps) is refused with an InputError from stepSimulation.
 
 #include <functional>
 #include <limits>
@@ -33,6 +37,7 @@
 #include "castor/hydro/foot_force.hpp"
 #include "castor/hydro/limb_drag.hpp"
 #include "castor/hydro/link_loads.hpp"
+#include "castor/reference/step_stability.hpp"
 #include "castor/scene/scene.hpp"
 
 class btMultiBody;
@@ -44,6 +49,13 @@ namespace reference {
 class TickHooks;
 }
 
+/// A CFD fit with every coefficient zero: no force.
+inline hydro::CfdFit noCfdFit() {
+  hydro::CfdFit none;
+  none.x = none.y = none.z = {0.0, 0.0, 0.0};
+  return none;
+}
+
 /// A flat plate on a link: lift and drag of docs/physics.md §4.1.
 struct FootWater {
   hydro::FootGeometry geometry;                        // link frame (centre, axis, normal, length, blade elements)
@@ -53,9 +65,10 @@ struct FootWater {
 };
 
 /// The hull's CFD fit, damping and tow force (docs/physics.md §4.2), for the link's velocity
-/// relative to the water in the link's axes.
+/// relative to the water in the link's axes. None of them by default: a hull of your own gets the
+/// beaver's CFD fit only if you give it (cfd = hydro::CfdFit{}), or its own.
 struct HullWater {
-  hydro::CfdFit cfd;
+  hydro::CfdFit cfd = noCfdFit();
   hydro::HullDamping damping;
   Vec3 centre_of_pressure = Vec3::Zero();  // link frame, m
   Vec3 tow_force_N = Vec3::Zero();         // link axes, at the centre of mass
@@ -80,6 +93,11 @@ struct WaterSpecs {
   double density_kgm3 = 1000.0;
   hydro::Current current;        // world frame
   std::vector<LinkWater> links;  // at most one entry per link
+  /// The speeds through the water up to which the world's step is kept stable: the hull's
+  /// quadratic damping and CFD drag, applied explicitly, stiffen with speed (step_stability.hpp).
+  /// A scene's are its limits.max_speed and limits.max_angular_speed.
+  double max_speed_mps = 20.0;
+  double max_angular_speed_radps = 200.0;
 };
 
 /// Specs read from a scene's [feet], [limb_drag], [body] and [links] tables, matched to `multibody`'s links by
@@ -91,6 +109,12 @@ struct WaterSpecs {
 /// found, an inertia is not diagonal, or the scene asks for added mass.
 WaterSpecs waterSpecsFromScene(const scene::Scene& scene, const btMultiBody& multibody,
                                const std::map<std::string, int>& bullet_index = {});
+
+/// The longest internal step `specs`' explicit hull loads are stable for on `multibody` (each
+/// hull axis's damping and CFD drag at the specs' speed limits on its link's own mass or principal
+/// inertia, reference::dampingStepLimit_s), with what sets it; infinity without such loads. The
+/// feet's and limb segments' drag are not in it: the inertia they act on depends on the joints.
+reference::StepLimit waterStepLimit(const btMultiBody& multibody, const WaterSpecs& specs);
 
 class Water {
  public:
@@ -107,6 +131,8 @@ class Water {
   /// mass and moment about it, world frame.
   const std::vector<Wrench>& wrenches_W() const { return wrench_W_; }
   const WaterSpecs& specs() const { return specs_; }
+  /// Simulated time since the water was added, s (the world's internal steps it has seen).
+  double time() const;
 
  private:
   btMultiBodyDynamicsWorld& world_;
@@ -125,7 +151,8 @@ class Water {
 
 /// Adds `specs`' water to `multibody`, which must already be in `world`. Checks every spec
 /// against the multibody: link indices in range and not repeated, masses where given, volumes,
-/// areas, unit normals and axes, positive segment sizes, non-negative damping and drag.
+/// areas, unit normals and axes, positive segment sizes, non-negative damping and drag; and the
+/// world's last fixed step, if it has taken one, against waterStepLimit.
 std::unique_ptr<Water> addWater(btMultiBodyDynamicsWorld& world, btMultiBody& multibody, WaterSpecs specs);
 
 }  // namespace castor
