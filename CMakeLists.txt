@@ -58,3 +58,4 @@ endif()
 if(CASTOR_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+include(cmake/packaging.cmake)  # the data's install rules and the Debian package

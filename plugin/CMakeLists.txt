@@ -28,6 +28,7 @@ function(castor_library_target target export_name)
 endfunction()
 
 add_library(castor_core
+  src/core/data_paths.cpp
   src/core/euler.cpp
   src/core/file_checks.cpp
   src/core/nearest_name.cpp
@@ -81,6 +82,10 @@ add_library(castor_core
   src/theory/theory_simulation.cpp
 )
 castor_library_target(castor_core core)
+# castor's data (core/data_paths.hpp): a build tree reads the source tree's scenes/, meshes/, data/.
+set_source_files_properties(src/core/data_paths.cpp PROPERTIES COMPILE_DEFINITIONS
+  "CASTOR_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";CASTOR_BUILD_DIR=\"${PROJECT_BINARY_DIR}\"")
+target_link_libraries(castor_core PRIVATE ${CMAKE_DL_LIBS})  # dladdr: where the code was loaded from
 target_link_libraries(castor_core
   PUBLIC Eigen3::Eigen
   PRIVATE urdfdom::urdfdom_model tomlplusplus::tomlplusplus assimp::assimp)
@@ -141,9 +146,7 @@ set_source_files_properties(src/app/provenance.cpp PROPERTIES COMPILE_DEFINITION
   "CASTOR_VERSION=\"${PROJECT_VERSION}\";CASTOR_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\";CASTOR_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\"")
 target_link_libraries(castor_app PRIVATE tomlplusplus::tomlplusplus)  # sweep files
 # castor run --figures (app/figures.hpp): the plotting script, installed beside castor's data.
-set_source_files_properties(src/app/figures.cpp PROPERTIES COMPILE_DEFINITIONS
-  "CASTOR_PLOT_SCRIPT_SOURCE=\"${PROJECT_SOURCE_DIR}/tools/plot_run.py\";CASTOR_PLOT_SCRIPT_INSTALLED=\"${CMAKE_INSTALL_FULL_DATADIR}/castor/plot_run.py\"")
-install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot_run.py DESTINATION ${CMAKE_INSTALL_DATADIR}/castor)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot_run.py DESTINATION ${CMAKE_INSTALL_DATADIR}/castor COMPONENT runtime)
 set_source_files_properties(src/app/sweep_command.cpp PROPERTIES
   COMPILE_DEFINITIONS CASTOR_SWEEP_DASK_HELPER="${PROJECT_SOURCE_DIR}/tools/sweep_dask.py")
 
@@ -195,6 +198,7 @@ if(CASTOR_BUILD_RENDER)
   # What asking for a render takes (camera modes, OpenGL backends by name), without OpenGL.
   add_library(castor_render_api
     src/render/camera.cpp
+    src/render/orbit_camera.cpp
     src/render/gl_backend.cpp
   )
   castor_library_target(castor_render_api render_api)
@@ -238,7 +242,7 @@ if(CASTOR_BUILD_RENDER)
   if(NOT CASTOR_SANITIZE)
     target_link_options(castor_render_module PRIVATE -Wl,-z,defs)  # (the sanitizers' runtime is the program's)
   endif()
-  install(TARGETS castor_render_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/castor)
+  install(TARGETS castor_render_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/castor COMPONENT runtime)
 
   # The loader (src/app/render_run.cpp): where to look, and the build both sides must come from.
   set(castor_render_module_installed ${CMAKE_INSTALL_FULL_LIBDIR}/castor/libcastor_render.so)
@@ -248,18 +252,89 @@ if(CASTOR_BUILD_RENDER)
   target_link_libraries(castor_app PUBLIC castor_render_api PRIVATE ${CMAKE_DL_LIBS})
   target_compile_definitions(castor_app PUBLIC CASTOR_HAS_RENDER=1)
   set_source_files_properties(src/app/render_run.cpp PROPERTIES COMPILE_DEFINITIONS
-    "CASTOR_RENDER_MODULE_BUILD_PATH=\"$<TARGET_FILE:castor_render_module>\";CASTOR_RENDER_MODULE_INSTALL_PATH=\"${castor_render_module_installed}\";CASTOR_RENDER_MODULE_FROM_BINDIR=\"${castor_render_module_from_bindir}\"")
-  foreach(side castor_app castor_render_module)
+    "CASTOR_RENDER_MODULE_BUILD_PATH=\"$<TARGET_FILE:castor_render_module>\";CASTOR_RENDER_MODULE_INSTALL_PATH=\"${castor_render_module_installed}\";CASTOR_RENDER_MODULE_FROM_BINDIR=\"${castor_render_module_from_bindir}\";CASTOR_RENDER_MODULE_FROM_PREFIX=\"${CMAKE_INSTALL_LIBDIR}/castor/libcastor_render.so\"")
+
+  # The live module: castor.Renderer's off-screen frames of a running simulation and castor view's
+  # window (GLFW), on the same renderer, with its own hidden copy of it like the module above;
+  # castor::app loads it on first use (src/app/live_view.cpp).
+  find_package(glfw3 3.3 REQUIRED)  # Debian: libglfw3-dev
+  add_library(castor_live_module MODULE src/render/live_module.cpp src/render/viewer_window.cpp)
+  set_target_properties(castor_live_module PROPERTIES
+    OUTPUT_NAME castor_live
+    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/castor
+    CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON)
+  target_compile_options(castor_live_module PRIVATE ${CASTOR_WARNINGS} ${CASTOR_OPTIMIZE})
+  target_link_libraries(castor_live_module PRIVATE castor_render glfw)
+  if(EGL_FOUND)  # the window lets the renderer's EGL context go before it draws (viewer_window.cpp)
+    target_link_libraries(castor_live_module PRIVATE PkgConfig::EGL)
+    target_compile_definitions(castor_live_module PRIVATE CASTOR_HAVE_EGL=1)
+  endif()
+  target_link_options(castor_live_module PRIVATE -Wl,--exclude-libs,ALL)
+  if(NOT CASTOR_SANITIZE)
+    target_link_options(castor_live_module PRIVATE -Wl,-z,defs)
+  endif()
+  install(TARGETS castor_live_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/castor COMPONENT runtime)
+  set(castor_live_module_installed ${CMAKE_INSTALL_FULL_LIBDIR}/castor/libcastor_live.so)
+  file(RELATIVE_PATH castor_live_module_from_bindir ${CMAKE_INSTALL_FULL_BINDIR} ${castor_live_module_installed})
+  target_sources(castor_app PRIVATE src/app/live_view.cpp)
+  set_source_files_properties(src/app/live_view.cpp PROPERTIES COMPILE_DEFINITIONS
+    "CASTOR_LIVE_MODULE_BUILD_PATH=\"$<TARGET_FILE:castor_live_module>\";CASTOR_LIVE_MODULE_INSTALL_PATH=\"${castor_live_module_installed}\";CASTOR_LIVE_MODULE_FROM_BINDIR=\"${castor_live_module_from_bindir}\";CASTOR_LIVE_MODULE_FROM_PREFIX=\"${CMAKE_INSTALL_LIBDIR}/castor/libcastor_live.so\"")
+  foreach(side castor_app castor_render_module castor_live_module)
     target_compile_definitions(${side} PRIVATE CASTOR_RENDER_MODULE_BUILD="${PROJECT_BINARY_DIR}")
   endforeach()
   list(APPEND CASTOR_EXPORTED_TARGETS castor_render_api castor_render)
 endif()
 
-# Install and export: find_package(castor) then target_link_libraries(x castor::bullet).
+# --- Install and export: find_package(castor) then target_link_libraries(x castor::bullet) -----
+# castor, the Python extension and the renderer's module link castor's libraries statically (a
+# castor process starts in 11 ms, and a forked sweep run binds nothing again). A user's program
+# gets shared libraries: each castor library has a shared twin built from the same object files
+# (compiled once, position-independent), which is what is installed and exported as castor::<name>;
+# no static library is installed. Components: runtime (castor, the renderer's module, the data),
+# python (the module), development (the shared libraries, the public headers, the CMake package).
+set(castor_shared_targets "")
+foreach(target ${CASTOR_EXPORTED_TARGETS})
+  add_library(${target}_shared SHARED $<TARGET_OBJECTS:${target}>)
+  get_target_property(export_name ${target} EXPORT_NAME)
+  set_target_properties(${target}_shared PROPERTIES
+    OUTPUT_NAME ${target} EXPORT_NAME ${export_name}
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+    INSTALL_RPATH "$ORIGIN")  # the libraries find each other in any prefix
+  foreach(property INTERFACE_INCLUDE_DIRECTORIES INTERFACE_COMPILE_DEFINITIONS INTERFACE_COMPILE_OPTIONS INTERFACE_LINK_OPTIONS)
+    get_target_property(value ${target} ${property})
+    if(value)
+      set_target_properties(${target}_shared PROPERTIES ${property} "${value}")
+    endif()
+  endforeach()
+  # What the static library links (public and private alike) the twin links privately, castor's own
+  # libraries replaced by their twins; what it exports publicly (not $<LINK_ONLY:...>), publicly.
+  get_target_property(links ${target} LINK_LIBRARIES)
+  get_target_property(interface ${target} INTERFACE_LINK_LIBRARIES)
+  set(private_links "")
+  set(public_links "")
+  foreach(item IN LISTS links)
+    if(item MATCHES "^castor_[a-z_]+$" AND item IN_LIST CASTOR_EXPORTED_TARGETS)
+      set(item ${item}_shared)
+    endif()
+    list(APPEND private_links "${item}")
+  endforeach()
+  foreach(item IN LISTS interface)
+    if(item MATCHES "^\\$<LINK_ONLY:")
+      continue()
+    endif()
+    if(item MATCHES "^castor_[a-z_]+$" AND item IN_LIST CASTOR_EXPORTED_TARGETS)
+      set(item ${item}_shared)
+    endif()
+    list(APPEND public_links "${item}")
+  endforeach()
+  target_link_libraries(${target}_shared PUBLIC ${public_links} PRIVATE ${private_links})
+  list(APPEND castor_shared_targets ${target}_shared)
+endforeach()
+
 include(CMakePackageConfigHelpers)
-install(TARGETS ${CASTOR_EXPORTED_TARGETS} EXPORT castorTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS ${castor_shared_targets} EXPORT castorTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
 include(public_headers.cmake)
 set(castor_installed_headers ${CASTOR_PUBLIC_HEADERS})
 if(CASTOR_BUILD_RENDER)
@@ -267,11 +342,11 @@ if(CASTOR_BUILD_RENDER)
 endif()
 foreach(header ${castor_installed_headers})
   get_filename_component(header_dir ${header} DIRECTORY)
-  install(FILES include/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${header_dir})
+  install(FILES include/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${header_dir} COMPONENT development)
 endforeach()
-install(EXPORT castorTargets NAMESPACE castor:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/castor)
+install(EXPORT castorTargets NAMESPACE castor:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/castor COMPONENT development)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/castorConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/castorConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/castor)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/castorConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/castorConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/castorConfigVersion.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/castor)
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/castor COMPONENT development)

@@ -13,7 +13,7 @@ set(CASTOR_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
 pybind11_add_module(castor_python MODULE src/castor_module.cpp)
 target_link_libraries(castor_python PRIVATE castor::app)
 if(TARGET castor_render_module)
-  add_dependencies(castor_python castor_render_module)  # loaded by Scene.render
+  add_dependencies(castor_python castor_render_module castor_live_module)  # loaded by castor.run(video=True), Renderer, view
 endif()
 target_compile_options(castor_python PRIVATE ${CASTOR_WARNINGS})
 set_target_properties(castor_python PROPERTIES
@@ -34,8 +34,8 @@ add_dependencies(castor_python castor_python_package)
 set(CASTOR_PYTHON_INSTALL_DIR
   "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
   CACHE STRING "Where `cmake --install` puts the castor package, relative to the prefix (Debian: on sys.path for /usr/local and /usr)")
-install(TARGETS castor_python LIBRARY DESTINATION ${CASTOR_PYTHON_INSTALL_DIR}/castor)
-install(FILES ${CASTOR_PYTHON_SOURCES} DESTINATION ${CASTOR_PYTHON_INSTALL_DIR}/castor)
+install(TARGETS castor_python LIBRARY DESTINATION ${CASTOR_PYTHON_INSTALL_DIR}/castor COMPONENT python)
+install(FILES ${CASTOR_PYTHON_SOURCES} DESTINATION ${CASTOR_PYTHON_INSTALL_DIR}/castor COMPONENT python)
 
 if(CASTOR_BUILD_TESTS)
   # pytest with Debian's interpreter on the build tree's package, one CTest test per file (so

@@ -5,9 +5,9 @@ target_compile_options(castor PRIVATE -Wall -Wextra -Wpedantic)
 # Every symbol bound at start-up: a sweep forks one process per run, and lazily bound symbols were
 # bound again in each (benchmarks/README.md, "Sweeps").
 target_link_options(castor PRIVATE -Wl,-z,now)
-install(TARGETS castor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS castor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 if(TARGET castor_render_module)
-  add_dependencies(castor castor_render_module)  # loaded by castor render and castor run --video
+  add_dependencies(castor castor_render_module castor_live_module)  # loaded by castor render, run --video, view
 endif()
 
 # The example of adding the plugin to your own world, built here against the build tree so it

@@ -1,13 +1,18 @@
 // castor: the command line. Thin on purpose: it parses, calls the library, and reports.
-//   castor run SCENE [--out DIR] [--set KEY=VALUE]... [--no-theory] [--video [--camera MODE]] [--figures]
+//   castor run SCENE [--out DIR] [--set KEY=VALUE]... [--no-theory | --no-reference] [--figures]
+//              [--video [--camera MODE] [--gl BACKEND] [--still T]...]
+//   castor view SCENE [--set KEY=VALUE]... [--no-theory] [--camera MODE] [--speed S] [--pause-at T [--screenshot FILE]]
+//   castor scenes
 //   castor ablation SCENE... [--out FILE.md] [--set KEY=VALUE]...
 //   castor trim SCENE [--set KEY=VALUE]... [--write FILE]
 //   castor sweep SPEC [--out DIR] [-j N] [--plan] [--shard I/N] [--collect] [--engine local|slurm|dask ...]
 //   castor render RUN_DIR [--width W --height H --fps F --camera MODE --out FILE] [--still T]...
+//   castor validate [--out DIR] [--only CASE]... [--list] [--sensitivity]
 //   castor check RUN_DIR
-// Exit status: 0 done, 2 bad input (or the output folder is in use by another run), 3 the run
-// diverged (trim: no ballast levels it), 4 a write failed (the system's reason is given), 5 --figures failed (the run is
-// published), 130 interrupted (data kept in all cases but 4).
+// The README's "Using castor" gives every option; python/tests/test_readme_synopsis.py holds
+// the two together. Exit status: 0 done, 2 bad input (or the output folder is in use by another
+// run), 3 the run diverged (trim: no ballast levels it), 4 a write failed (the system's reason is
+// given), 5 --figures failed (the run is published), 130 interrupted (data kept in all cases but 4).
 
 #include <CLI/CLI.hpp>
 #include <atomic>
@@ -26,14 +31,19 @@
 #include "castor/app/run.hpp"
 #include "castor/app/trim.hpp"
 #include "castor/app/sweep_command.hpp"
+#include "castor/core/data_paths.hpp"
 #include "castor/core/errors.hpp"
+#include "castor/core/number_text.hpp"
 #include "castor/io/csv_writer.hpp"
 #include "castor/io/run_folder.hpp"
+#include "castor/reference/reference_simulation.hpp"
 #include "castor/reference/step_stability.hpp"
 #include "castor/scene/scene_loader.hpp"
 #include "castor/validation/command.hpp"  // castor validate
 #if CASTOR_HAS_RENDER
+#include "castor/app/live_view.hpp"
 #include "castor/app/render_run.hpp"
+#include "castor/app/run_session.hpp"
 #endif
 
 namespace {
@@ -57,9 +67,23 @@ constexpr int kExitInterrupted = 130;
 
 struct VideoRequest {
   bool enabled = false;
-  std::string camera;  // "" = the scene's [render] camera
-  std::string gl;      // "" = the scene's [render] gl
+  std::string camera;          // "" = the scene's [render] camera
+  std::string gl;              // "" = the scene's [render] gl
+  std::vector<double> stills;  // empty = the scene's [render] stills, else one at the settle time
 };
+
+// The stills a --video run writes: --still, else the scene's, else one at the settle time (the
+// first instant the statistics count), checked against the run before it starts.
+std::vector<double> videoStills(const castor::scene::Scene& sc, const VideoRequest& video) {
+  std::vector<double> t = !video.stills.empty() ? video.stills : sc.render.still_times_s;
+  if (t.empty()) t.push_back(sc.settle_time_s);
+  for (double s : t)
+    if (!(s >= 0.0 && s <= sc.duration_s))
+      throw castor::InputError(sc.path, video.stills.empty() ? "render.stills" : "--still",
+                               "t = " + castor::numberText(s) + " s is outside the run (0 to simulation.duration = " +
+                                   castor::numberText(sc.duration_s) + " s)");
+  return t;
+}
 
 #if CASTOR_HAS_RENDER
 // What a render wrote, and its exit status; `interrupted_message` if a signal stopped it.
@@ -91,7 +115,7 @@ castor::app::RenderRunResult renderStaged(const castor::scene::Scene& sc, const 
   o.width = sc.render.width;
   o.height = sc.render.height;
   o.fps = sc.render.fps;
-  o.still_times_s = sc.render.still_times_s;
+  o.still_times_s = videoStills(sc, video);
   o.gl = castor::render::parseGlBackend(video.gl.empty() ? sc.render.gl : video.gl, "--gl");
   o.stop = &g_stop;
   castor::app::RenderRunResult r = castor::app::renderRun(stage.stagingDir(), o);
@@ -123,6 +147,7 @@ int runCommand(const std::string& scene_path, const std::string& out_dir, const 
   }
 #endif
   if (!video.gl.empty() && !video.enabled) throw castor::InputError("", "--gl", "is only used with --video");
+  if (!video.stills.empty() && !video.enabled) throw castor::InputError("", "--still", "is only used with --video");
   std::vector<castor::scene::Override> overrides;
   for (const auto& s : sets) overrides.push_back(castor::scene::parseOverride(s));
   const castor::scene::Scene sc = castor::scene::loadScene(scene_path, overrides);
@@ -132,6 +157,7 @@ int runCommand(const std::string& scene_path, const std::string& out_dir, const 
   for (const auto& w : sc.robot.warnings) std::cerr << "castor: warning: " << w << "\n";
   castor::app::checkControllerSource(sc, {});
   castor::app::checkTheoryStep(sc, with_reference && with_theory);
+  if (video.enabled) videoStills(sc, video);  // a still outside the run is refused before it runs
   // A SIGINT that was ignored when castor started (a background job of a script, nohup) stays
   // ignored, as the shell meant; SIGTERM always stops the run cleanly.
   if (std::signal(SIGINT, onSignal) == SIG_IGN) std::signal(SIGINT, SIG_IGN);
@@ -152,12 +178,15 @@ int runCommand(const std::string& scene_path, const std::string& out_dir, const 
 #endif
   try {
     r = castor::app::runScene(sc, opt);
+    // The figures go into the staged run like the video, and are published with it; first, since
+    // the plotting script reads only a folder whose files are all in its summary, which the
+    // video joins when the run is published.
+    if (figures && r.status != castor::app::RunStatus::interrupted)
+      figures_error = castor::app::writeFigures(stage.stagingDir(), stage.dir());
 #if CASTOR_HAS_RENDER
     // The data up to a divergence is worth seeing too.
     if (video.enabled && r.status != castor::app::RunStatus::interrupted) rendered = renderStaged(sc, stage, video);
 #endif
-    // The figures go into the staged run like the video, and are published with it.
-    if (figures && r.status != castor::app::RunStatus::interrupted) figures_error = castor::app::writeFigures(stage.stagingDir());
     stage.publish();
     std::cout << r.posture_table;
   } catch (const castor::WriteError& e) {
@@ -237,12 +266,13 @@ struct TrimArgs {
     CLI::App* t = app.add_subcommand("trim",
                                      "find the ballast (mass and x) that makes the robot swim level: zero mean vertical speed "
                                      "and pitch after the settle time");
-    t->add_option("scene", scene_path, "scene file (TOML)")->required();
+    t->add_option("scene", scene_path, "scene file (TOML) or a shipped scene's name (castor scenes)")->required();
     t->add_option("--set", sets, "override a scene key, e.g. --set fluid.density=1020 (repeatable)");
     t->add_option("--write", write_file, "also write a scene that extends SCENE with the ballast");
   }
 
   int run() {
+    scene_path = castor::resolveSceneArgument(scene_path);
     std::vector<castor::scene::Override> overrides;
     for (const auto& s : sets) overrides.push_back(castor::scene::parseOverride(s));
     const castor::scene::Scene sc = castor::scene::loadScene(scene_path, overrides);
@@ -284,6 +314,21 @@ struct TrimArgs {
   }
 };
 // ---- end castor trim -------------------------------------------------------------------------
+// ---- castor scenes ---------------------------------------------------------------------------
+// The shipped scenes, from castor's data folder (installed or the source tree): name, first line.
+int scenesCommand() {
+  const std::vector<castor::ShippedScene> scenes = castor::shippedScenes();
+  std::cout << "castor's shipped scenes, in " << (std::filesystem::path(castor::dataDir()) / "scenes").string() << ":\n";
+  std::size_t width = 0;
+  for (const auto& s : scenes) width = std::max(width, s.name.size());
+  for (const auto& s : scenes)
+    std::cout << "  " << s.name << std::string(width + 2 - s.name.size(), ' ') << s.description << "\n";
+  std::cout << "Give one by name or path: castor run alternate, castor run " << (scenes.empty() ? "SCENE" : scenes.front().path)
+            << "\n";
+  return 0;
+}
+// ---- end castor scenes -----------------------------------------------------------------------
+
 // ---- castor check (run folders) -------------------------------------------------------------
 // Exit 0 the folder is one run, whole; 1 it is not (the files listed); 2 not a run folder.
 int checkCommand(const std::string& dir) { return castor::app::checkRunFolder(dir, std::cout); }
@@ -327,11 +372,80 @@ struct RenderArgs {
     options.hud = !no_hud;
     options.foot_forces = !no_forces;
     options.stop = &g_stop;
+    if (!options.out_path.empty()) {  // as castor run --out does, the folder is made
+      const std::filesystem::path dir = std::filesystem::absolute(options.out_path).parent_path();
+      std::error_code ec;
+      std::filesystem::create_directories(dir, ec);
+      if (ec) throw castor::WriteError(dir.string(), "the folder for --out", ec.message());
+    }
     return reportRender(castor::app::renderRun(run_dir, options), "interrupted; no video written");
   }
 };
 #endif
 // ---- end castor render --------------------------------------------------------------------
+
+// ---- castor view ----------------------------------------------------------------------------
+#if CASTOR_HAS_RENDER
+// A live window on a scene's run: the reference drawn as it steps, the theory as its ghost.
+struct ViewArgs {
+  std::string scene_path;
+  std::vector<std::string> sets;
+  bool no_theory = false;
+  std::string camera, gl = "auto";
+  double distance_m = 1.3;
+  castor::app::ViewRequest request;
+
+  void addTo(CLI::App& app) {
+    CLI::App* v = app.add_subcommand(
+        "view", "watch a scene run in a window: the reference robot with the theory's ghost, orbit/pan/zoom, pause, step, speed");
+    v->add_option("scene", scene_path, "scene file (TOML) or a shipped scene's name (castor scenes)")->required();
+    v->add_option("--set", sets, "override a scene key, e.g. --set gait.frequency=1.2 (repeatable)");
+    v->add_flag("--no-theory", no_theory, "the reference alone: no ghost");
+    v->add_option("--width", request.picture.width, "window width, pixels")->capture_default_str();
+    v->add_option("--height", request.picture.height, "window height, pixels")->capture_default_str();
+    v->add_option("--camera", camera, "follow, side, top or fixed (default: the scene's [render] camera); drag to orbit");
+    v->add_option("--distance", distance_m, "camera to body, m")->capture_default_str();
+    v->add_option("--gl", gl, "the renderer's OpenGL context: egl, osmesa or auto")->capture_default_str();
+    v->add_option("--speed", request.speed, "simulated seconds per second, 0.25 to 4 (+ and - in the window)")
+        ->capture_default_str();
+    v->add_flag("--paused", request.start_paused, "start paused (space runs, the right arrow steps)");
+    v->add_option("--pause-at", request.pause_at_s, "run to this time, s, then pause");
+    v->add_option("--screenshot", request.screenshot_path, "with --pause-at: write the window's picture there to this PNG");
+    v->add_flag("--close", request.close_after_screenshot, "with --screenshot: close the window after writing it");
+  }
+
+  int run() {
+    if (request.close_after_screenshot && request.screenshot_path.empty())
+      throw castor::InputError("", "--close", "is only used with --screenshot");
+    scene_path = castor::resolveSceneArgument(scene_path);
+    std::vector<castor::scene::Override> overrides;
+    for (const auto& s : sets) overrides.push_back(castor::scene::parseOverride(s));
+    const castor::scene::Scene sc = castor::scene::loadScene(scene_path, overrides);
+    castor::reference::checkStepStability(sc);
+    for (const auto& w : sc.robot.warnings) std::cerr << "castor: warning: " << w << "\n";
+    castor::app::checkControllerSource(sc, {});
+    if (request.pause_at_s >= 0.0 && request.pause_at_s > sc.duration_s)
+      throw castor::InputError("", "--pause-at",
+                               "is after the scene's end (simulation.duration = " + std::to_string(sc.duration_s) + " s)");
+    request.picture.camera = castor::app::liveCameraRig(
+        sc, castor::render::parseCameraMode(camera.empty() ? sc.render.camera : camera, "--camera"), distance_m);
+    request.picture.gl = castor::render::parseGlBackend(gl, "--gl");
+    if (std::signal(SIGINT, onSignal) == SIG_IGN) std::signal(SIGINT, SIG_IGN);
+    std::signal(SIGTERM, onSignal);
+    castor::app::RunSession session(sc, !no_theory, "");
+    castor::app::viewSession(session, request, [&session](std::size_t n) {
+      session.advance(n, &g_stop);
+      return !g_stop.load();
+    });
+    if (g_stop.load()) {
+      std::cerr << "castor: view: interrupted at t = " << session.reference().time() << " s\n";
+      return kExitInterrupted;
+    }
+    return 0;
+  }
+};
+#endif
+// ---- end castor view ------------------------------------------------------------------------
 
 }  // namespace
 
@@ -363,7 +477,7 @@ int main(int argc, char** argv) {
   bool no_theory = false;
   CLI::App* run =
       app.add_subcommand("run", "run a scene (reference and theory) and write reference.csv, theory.csv and summary.json");
-  run->add_option("scene", scene_path, "scene file (TOML)")->required();
+  run->add_option("scene", scene_path, "scene file (TOML) or a shipped scene's name (castor scenes)")->required();
   run->add_option("--out", out_dir, "output folder")->capture_default_str();
   run->add_option("--set", sets, "override a scene key, e.g. --set gait.frequency=1.2 (repeatable)");
   run->add_flag("--no-theory", no_theory, "run the reference only: no theory.csv, no comparison");
@@ -377,6 +491,10 @@ int main(int argc, char** argv) {
   run->add_flag("--video", video.enabled, "render the run to RUN_DIR/video.mp4 when it is done ([render] in the scene)");
   run->add_option("--camera", video.camera, "with --video: follow, side, top or fixed (default: the scene's [render] camera)");
   run->add_option("--gl", video.gl, "with --video: egl, osmesa or auto (default: the scene's [render] gl)");
+  run->add_option("--still", video.stills,
+                  "with --video: a PNG still at this time, s (repeatable; default: the scene's [render] stills, else one at "
+                  "the settle time)")
+      ->allow_extra_args(false);
 
   // ---- castor ablation ----
   std::vector<std::string> ablation_scenes, ablation_sets;
@@ -399,11 +517,13 @@ int main(int argc, char** argv) {
   validate->add_option("--out", validate_options.out_dir, "folder for validation.json, validation.md and the cases' scenes")
       ->capture_default_str();
   validate->add_option("--only", validate_options.only, "run only this case (repeatable; --list names them)");
-  validate->add_option("--root", validate_options.root, "the castor repository (scenes/, data/)")->capture_default_str();
+  validate->add_option("--root", validate_options.root,
+                       "the folder holding scenes/ and data/ (default: castor's own, installed or the source tree)");
   validate->add_flag("--list", validate_options.list, "list the cases and exit");
   validate->add_flag("--sensitivity", validate_options.sensitivity,
                      "instead: scale each uncertain input by 0.5 and 1.5 and print how the shipped scenes' amplitudes move");
   // ---- end castor validate ----
+  CLI::App* scenes = app.add_subcommand("scenes", "list the shipped scenes (castor run takes their names) and where they are");
   // ---- castor check (run folders) ----
   std::string check_dir;
   CLI::App* check =
@@ -421,7 +541,8 @@ int main(int argc, char** argv) {
   sweep->add_option("-j,--jobs", sweep_args.jobs, "runs at once (default: the number of cores)");
   sweep->add_flag("--plan", sweep_args.plan, "print the runs (id and command line) after validating them all; run nothing");
   sweep->add_option("--shard", sweep_args.shard,
-                    "run only shard I of N (0 <= I < N), e.g. $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT");
+                    "run only shard I of N (0 <= I < N), e.g. 3/8; in a Slurm array, $SLURM_ARRAY_TASK_ID/N with N written out "
+                    "(--engine slurm does this)");
   sweep->add_flag("--collect", sweep_args.collect, "rebuild DIR/results.csv from the run folders");
   sweep->add_option("--run", sweep_args.only_runs,
                     "run only this run id (repeatable; no results table: the Dask helper's tasks)");
@@ -436,8 +557,24 @@ int main(int argc, char** argv) {
 #if CASTOR_HAS_RENDER
   RenderArgs render_args;  // castor render
   render_args.addTo(app);
+  ViewArgs view_args;  // castor view
+  view_args.addTo(app);
 #endif
 
+  // Each subcommand's help ends with its own exit statuses, not the whole list again.
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    const std::string name = sub->get_name();
+    if (name == "check")
+      sub->footer("Exit status: 0 consistent, 1 files that do not match (each listed), 2 not a run folder.");
+    else if (name == "validate")
+      sub->footer("Exit status: 0 every case passes, 1 a case failed, 2 bad input.");
+    else if (name == "scenes")
+      sub->footer("Exit status: 0, or 2 if castor's data folder is not found (set CASTOR_DATA_DIR).");
+    else
+      sub->footer(
+          "Exit status: 0 done, 2 bad input, 3 diverged, 4 a write failed, 5 --figures failed, 130 interrupted; "
+          "castor --help says more.");
+  }
   if (argc == 1) {  // bare `castor`: the help, as --help prints it
     std::cout << app.help();
     return 0;
@@ -449,14 +586,20 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : kExitInput;
   }
   try {
-    if (*run) return runCommand(scene_path, out_dir, sets, !no_theory, video, !no_reference, figures);
-    if (*ablation) return ablationCommand(ablation_scenes, ablation_out, ablation_sets);
+    if (*run)
+      return runCommand(castor::resolveSceneArgument(scene_path), out_dir, sets, !no_theory, video, !no_reference, figures);
+    if (*ablation) {
+      for (auto& p : ablation_scenes) p = castor::resolveSceneArgument(p);
+      return ablationCommand(ablation_scenes, ablation_out, ablation_sets);
+    }
+    if (*scenes) return scenesCommand();
     if (*app.get_subcommand("trim")) return trim_args.run();
     if (*validate) return castor::validation::validateCommand(validate_options, std::cout, std::cerr);
     if (*check) return checkCommand(check_dir);
     if (*sweep) return castor::app::sweepCommand(sweep_args);
 #if CASTOR_HAS_RENDER
     if (*app.get_subcommand("render")) return render_args.run();
+    if (*app.get_subcommand("view")) return view_args.run();
 #endif
   } catch (const castor::InputError& e) {
     std::cerr << "castor: " << e.what() << "\n";

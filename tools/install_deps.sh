@@ -27,6 +27,8 @@ packages=(
   slurm-wlm munge                         # castor sweep --engine slurm (and its test: a one-node Slurm on 127.0.0.1)
   python3-distributed python3-dask        # castor sweep --engine dask (tools/sweep_dask.py, and its test)
   pybind11-dev python3-pybind11 python3-dev python3-pytest   # the Python module (python/) and its tests
+  python3-venv python3-pip python3-setuptools python3-wheel dpkg-dev   # pip install . and the Debian package (cpack, dpkg-shlibdeps)
+  libglfw3-dev xvfb xauth                 # castor view's window (GLFW), tested under Xvfb
 )
 
 missing=()

@@ -479,12 +479,16 @@ def plot_run(run_dir):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("run_dirs", nargs="+", help="output folders of castor run")
+    parser.add_argument("--shown-as", metavar="DIR",
+                        help="name the figures as in DIR (castor run --figures: the run's folder, not its staging folder)")
     args = parser.parse_args()
+    if args.shown_as and len(args.run_dirs) != 1:
+        parser.error("--shown-as takes one run folder")
     status = 0
     for d in args.run_dirs:
         try:
             for path in plot_run(d):
-                print(f"wrote {path}")
+                print(f"wrote {os.path.join(args.shown_as, os.path.basename(path)) if args.shown_as else path}")
         except OSError as e:
             # The system refused a write (or a read): the file and its reason.
             where = f"'{e.filename}'" if e.filename else d

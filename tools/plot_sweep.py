@@ -27,6 +27,17 @@ LABELS = {
 }
 
 
+def label_colour(rgba):
+    """Black on light cells, white on dark ones: the cell's relative luminance (WCAG 2, sRGB) against
+    the contrast either colour gives, so viridis's yellow end gets black labels."""
+    def linear(c):
+        return c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4
+
+    r, g, b = (linear(c) for c in rgba[:3])
+    lum = 0.2126 * r + 0.7152 * g + 0.0722 * b
+    return "black" if (lum + 0.05) / 0.05 > 1.05 / (lum + 0.05) else "white"
+
+
 def fail(msg):
     print(f"plot_sweep.py: {msg}", file=sys.stderr)
     sys.exit(2)
@@ -117,7 +128,8 @@ def main():
             for yi, row in enumerate(grid):
                 for xi, v in enumerate(row):
                     if not math.isnan(v):
-                        ax.text(xi, yi, "0" if abs(v) < 1e-9 else f"{v:.2g}", ha="center", va="center", fontsize=7, color="w")
+                        ax.text(xi, yi, "0" if abs(v) < 1e-9 else f"{v:.2g}", ha="center", va="center", fontsize=7,
+                                color=label_colour(im.cmap(im.norm(v))))
             fig.colorbar(im, ax=ax)
         else:
             groups = sorted({g for (_, g) in cells}, key=key)

@@ -11,9 +11,8 @@ cmake --preset default >/dev/null
 cmake --build --preset default -j "$(nproc)" --target castor
 for scene in alternate synchronous; do
   echo "== scenes/${scene}.toml -> ${out}/${scene}"
-  build/default/tools/castor run "scenes/${scene}.toml" --out "${out}/${scene}" --video
-  # A still of the periodic state beside the video (video_t20.00s.png).
-  build/default/tools/castor render "${out}/${scene}" --no-video --still 20
+  # The video and a still of the periodic state beside it (video_t20.00s.png).
+  build/default/tools/castor run "scenes/${scene}.toml" --out "${out}/${scene}" --video --still 20
   /usr/bin/python3 tools/plot_run.py "${out}/${scene}"
   # Every file in the folder is this run's, whole (sizes and SHA-256 in summary.json).
   build/default/tools/castor check "${out}/${scene}"

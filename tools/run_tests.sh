@@ -2,6 +2,8 @@
 # Sets up a fresh Debian 12 machine (apt packages) and runs the tests, as CI does (.ci/run):
 #   0. the C++ sources' format (.clang-format, tools/check_format.sh: a second or so);
 #   1. the whole suite in the `default` build (RelWithDebInfo), benchmarks' smoke run included;
+#      then castor as users install it, from that build tree (tools/test_packages.sh): the Debian
+#      package and a pip install into a venv, each used from another folder;
 #   2. the whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer (`sanitize`);
 #   3. each libFuzzer target (scene parser, URDF loader) for FUZZ_SECONDS (default 60).
 # Usage: tools/run_tests.sh [--quick]     --quick: stage 1 only (a developer's edit-test loop)
@@ -26,6 +28,8 @@ stage "default build and tests"
 cmake --preset default >/dev/null
 cmake --build --preset default -j "$jobs"
 ctest --preset default -j "$jobs"
+stage "packages: the Debian package and pip, installed and used from another folder"
+tools/test_packages.sh build/default
 [ "$quick" -eq 1 ] && exit 0
 
 stage "sanitize build (ASan + UBSan) and tests"

@@ -23,9 +23,15 @@ import math as _math
 import os as _os
 
 from . import _castor
-from ._castor import InputError, has_render
+from ._castor import InputError, data_dir, has_render, scene_path
 
-__all__ = ["InputError", "Scene", "load_scene", "Simulation", "Record", "run", "has_render"]
+__all__ = ["InputError", "Scene", "load_scene", "Simulation", "State", "Record", "Renderer", "view", "run", "has_render",
+           "data_dir", "scene_path", "scenes"]
+
+
+def scenes():
+    """The shipped scenes as {name: path} (``castor scenes`` on the command line), from data_dir()."""
+    return {name: path for name, path, _ in _castor._shipped_scenes()}
 
 
 def _toml_value(key, value):
@@ -170,12 +176,15 @@ class Scene:
 def load_scene(path, set=None):  # noqa: A002 (the command line's word)
     """Loads and validates a scene file (TOML), with overrides as ``castor run --set`` takes them.
 
+    ``path``: a scene file, or the name of a shipped scene ("alternate", see ``scenes()``) where
+    no such file exists, as the command line takes it.
+
     ``set``: {dotted key: value}, e.g. ``{"gait.frequency": 1.2, "fluid.current": [0.1, 0, 0]}``,
     or the command line's strings, ``["gait.frequency=1.2", "gait.type=synchronous"]`` (TOML
     values; a bare word is a string). Later overrides of the same key win.
     Raises InputError naming the file, the key and its line, what was found and what was expected.
     """
-    return _load(_os.fspath(path), _override_texts(set))
+    return _load(_castor._resolve_scene(_os.fspath(path)), _override_texts(set))
 
 
 def _load(path, texts):
@@ -204,6 +213,26 @@ class Record(dict):
         return pd.DataFrame(dict(self))
 
 
+class State:
+    """A Simulation's state at one instant (``Simulation.get_state``), for ``Simulation.set_state``.
+
+    ``t`` (s), ``steps_done``, ``seed`` (the ``reset`` seed, None for the scene's), ``inputs``
+    (offsets and wrenches given since the reset) and ``arrays``: ``state()``'s dict at that
+    instant (copies).
+    """
+
+    def __init__(self, native, arrays):
+        self._native = native
+        self.arrays = arrays
+        self.t = float(arrays["t"])
+        self.steps_done = native.steps_done
+        self.seed = native.seed
+        self.inputs = native.inputs
+
+    def __repr__(self):
+        return f"<castor.State t={self.t:g} s, step {self.steps_done}, {self.inputs} inputs>"
+
+
 class Simulation(_castor._Simulation):
     """A scene's run that Python steps: the reference (Bullet) and, unless theory=False, the theory.
 
@@ -211,6 +240,9 @@ class Simulation(_castor._Simulation):
                observer_rate_hz=100, offset_filter_hz=5)
 
     - ``step(n=1)``: n internal steps of scene.dt (fewer at the end of the scene).
+    - ``reset(seed=None)``: the scene again from t = 0 (seed: the sensors' noise, see its help).
+    - ``get_state()`` / ``set_state(state)``: come back to an instant, bit for bit.
+    - ``apply_wrench(link, force_W, point_W=None)``: push a link during the next step.
     - ``run(until=None)``: on to ``until`` seconds (default the scene's end); returns ``record()``.
     - ``t``, ``steps_done``, ``total_steps``, ``finished``, ``status`` ("running", "completed",
       "diverged", "interrupted"), ``message`` (why it stopped early).
@@ -252,6 +284,31 @@ class Simulation(_castor._Simulation):
                          offset_filter_hz)
         self.scene = scene
 
+    def get_state(self):
+        """This instant, to come back to with ``set_state``: a ``castor.State``.
+
+        With ``set_state`` it round-trips bit for bit: whatever ran after ``get_state`` runs the
+        same again after ``set_state``, to the last bit of every state, record and summary value.
+        """
+        return State(self._get_state(), self.state())
+
+    def set_state(self, state):
+        """Back to a ``State`` that ``get_state`` returned, on this Simulation or another of the
+        same scene (the same file and overrides, the same ``theory``).
+
+        The simulators are deterministic, so the state is reproduced by running the scene again
+        from t = 0 with the same inputs (``reset``'s seed, every offset and wrench, at the same
+        steps) to the same step, without calling the callbacks; forward along this simulation's
+        own history it only steps on. It therefore costs the simulated time up to the state
+        (about as long as ``run`` to that time) and checks afterwards that every position,
+        velocity, torque and force it reproduced equals the saved one. The callbacks' own
+        Python state is theirs to keep. A state taken after ``summary()`` or ``write()`` ended
+        the run cannot be set.
+        """
+        if not isinstance(state, State):
+            raise TypeError("set_state: expected a castor.State from get_state()")
+        self._set_state(state._native)
+
     def run(self, until=None):
         """Steps on to `until` seconds (default: the scene's end) and returns ``record()``."""
         self._run(until)
@@ -285,6 +342,56 @@ class Simulation(_castor._Simulation):
         return f"<castor.Simulation {self.scene!r} t={self.t:g} s {self.status}>"
 
 
+class Renderer:
+    """Pictures of a Simulation as it is now, drawn off-screen (no display, no GPU needed) by the
+    renderer ``castor render`` uses: the reference robot, the theory's posture as a translucent
+    ghost, the feet's force arrows, the heads-up overlay.
+
+        r = castor.Renderer(sim, 640, 480)
+        sim.step(500)
+        rgb = r.render()          # numpy uint8 array, (480, 640, 3), top row first
+
+    ``camera``: "follow", "side", "top" or "fixed" (default: the scene's [render] camera),
+    ``distance`` (m, the tracking cameras), ``hud``, ``forces``, ``gl`` ("egl", "osmesa", "auto").
+    width and height: even, 16 to 8192. The first Renderer loads castor's live module.
+    """
+
+    def __init__(self, sim, width=640, height=480, camera="", distance=1.3, hud=True, forces=True, gl="auto"):
+        if not isinstance(sim, Simulation):
+            raise TypeError("Renderer: sim must be a castor.Simulation")
+        if not has_render:
+            raise InputError("Renderer: this build has no renderer (CASTOR_BUILD_RENDER=OFF)")
+        self.sim = sim
+        self._native = _castor._Renderer(sim, int(width), int(height), camera, float(distance), bool(hud), bool(forces), gl)
+
+    width = property(lambda self: self._native.width)
+    height = property(lambda self: self._native.height)
+
+    def render(self):
+        """The simulation now, as a new (height, width, 3) uint8 RGB array."""
+        return self._native.render()
+
+
+def view(sim, width=960, height=540, camera="", distance=1.3, speed=1.0, paused=False, pause_at=None, screenshot="",
+         close=False, gl="auto"):
+    """A live window on ``sim`` (``castor view`` on the command line): steps it in real time times
+    ``speed`` (0.25 to 4) and draws it as it goes, the reference robot with the theory's ghost and
+    the heads-up overlay; the callbacks run as in ``step``. Returns when the window is closed.
+
+    In the window: space pauses, the right arrow steps once, + and - change the speed, a left drag
+    orbits about the body, a right drag pans, the wheel zooms, r restores the scene's camera, s
+    writes a screenshot, q closes. ``pause_at`` (s) runs to that time and pauses; with
+    ``screenshot`` the window's picture there is written to that PNG (and ``close`` then closes).
+    A machine without a display raises InputError saying so.
+    """
+    if not isinstance(sim, Simulation):
+        raise TypeError("view: sim must be a castor.Simulation")
+    if not has_render:
+        raise InputError("view: this build has no renderer (CASTOR_BUILD_RENDER=OFF)")
+    _castor._view(sim, int(width), int(height), camera, float(distance), float(speed), bool(paused), pause_at,
+                  _os.fspath(screenshot), bool(close), gl)
+
+
 def run(scene_path, out="out", set=None, video=False, theory=True, camera=""):  # noqa: A002
     """The command line's ``castor run SCENE --out OUT [--set ...] [--no-theory] [--video]`` as a
     call: writes the same files into ``out`` and returns summary.json's dict.
@@ -308,3 +415,17 @@ def run(scene_path, out="out", set=None, video=False, theory=True, camera=""):  
         _castor._render(_os.fspath(out), sim.scene._native, camera)  # adds the video to summary.json
     with open(summary_path) as f:
         return _json.load(f)
+
+
+def _register_with_gymnasium():
+    """castor/Swim-v0 for gymnasium.make, when gymnasium is importable (Debian 12 has none)."""
+    try:
+        import gymnasium
+    except ImportError:
+        return False
+    if "castor/Swim-v0" not in gymnasium.registry:
+        gymnasium.register(id="castor/Swim-v0", entry_point="castor.env:SwimEnv")
+    return True
+
+
+_register_with_gymnasium()

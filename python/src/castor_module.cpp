@@ -16,19 +16,23 @@
 #include <atomic>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "castor/app/run.hpp"
 #include "castor/app/run_session.hpp"
+#include "castor/core/data_paths.hpp"
 #include "castor/core/errors.hpp"
+#include "castor/reference/bullet_robot.hpp"
 #include "castor/reference/reference_simulation.hpp"
 #include "castor/reference/step_stability.hpp"
 #include "castor/scene/scene_loader.hpp"
 #include "castor/sensors/sensor_set.hpp"
 #include "castor/theory/theory_simulation.hpp"
 #if CASTOR_HAS_RENDER
+#include "castor/app/live_view.hpp"
 #include "castor/app/render_run.hpp"
 #endif
 
@@ -105,11 +109,45 @@ py::dict posture(const castor::io::PostureSample& s, const char* prefix) {
   return d;
 }
 
+// An input to the reference between two steps: what get_state records and set_state replays.
+struct InputEvent {
+  enum class Kind { offsets, wrench };
+  Kind kind = Kind::offsets;
+  std::size_t step = 0;  // given when this many steps were done (before the next one)
+  Eigen::VectorXd offsets_rad;
+  double filter_hz = 0.0;
+  int link = 0;
+  castor::Vec3 force_W_N = castor::Vec3::Zero(), point_W_m = castor::Vec3::Zero();
+  bool at_com = false;
+  bool operator==(const InputEvent& o) const {
+    return kind == o.kind && step == o.step && link == o.link && at_com == o.at_com && filter_hz == o.filter_hz &&
+           offsets_rad.size() == o.offsets_rad.size() && offsets_rad == o.offsets_rad && force_W_N == o.force_W_N &&
+           point_W_m == o.point_W_m;
+  }
+};
+
+// A Simulation's state at one instant, as the inputs that led there from t = 0 (the simulators
+// are deterministic) and, to check the replay, the state itself.
+struct SavedState {
+  std::string scene_json;
+  bool theory = true;
+  std::optional<std::uint64_t> seed;
+  std::size_t steps = 0;
+  std::vector<InputEvent> events;
+  std::size_t next_controller = 0, next_observer = 0;
+  bool ended = false;
+  std::vector<double> fingerprint;
+};
+
 class Simulation {
  public:
   Simulation(const PyScene& scene, bool theory, py::object controller, double controller_rate_hz, py::object observer,
              double observer_rate_hz, double offset_filter_hz)
-      : scene_(scene.scene), controller_(std::move(controller)), observer_(std::move(observer)), filter_hz_(offset_filter_hz) {
+      : base_scene_(scene.scene),
+        scene_(scene.scene),
+        controller_(std::move(controller)),
+        observer_(std::move(observer)),
+        filter_hz_(offset_filter_hz) {
     if (!scene_) throw std::invalid_argument("Simulation: no scene");
     if (!controller_.is_none() && theory)
       throw std::invalid_argument(
@@ -161,6 +199,85 @@ class Simulation {
       }
       if (PyErr_CheckSignals() != 0) throw py::error_already_set();
     }
+  }
+
+  /// A new run of the scene from t = 0, the callbacks' schedule from its start. seed: None keeps
+  /// the scene's sensor seeds (the same run again); an integer seeds the IMU's noise with it and
+  /// the depth sensor's with seed + 1.
+  void reset(py::object seed) {
+    Busy busy(busy_);
+    std::optional<std::uint64_t> s;
+    if (!seed.is_none()) {
+      const long long v = seed.cast<long long>();
+      if (v < 0) throw std::invalid_argument("reset: seed must be an integer >= 0 or None");
+      s = static_cast<std::uint64_t>(v);
+    }
+    restart(s);
+  }
+
+  /// Everything a later set_state needs to come back to this instant exactly (see SavedState).
+  std::shared_ptr<const SavedState> getState() const {
+    auto st = std::make_shared<SavedState>();
+    st->scene_json = base_scene_->as_run_json;
+    st->theory = theory_wanted_;
+    st->seed = seed_;
+    st->steps = session_->stepsDone();
+    st->events = events_;
+    st->next_controller = next_controller_;
+    st->next_observer = next_observer_;
+    st->ended = session_->finished() && session_->status() == castor::app::RunStatus::interrupted;
+    st->fingerprint = fingerprint();
+    return st;
+  }
+
+  /// Back to a state get_state returned, bit for bit: the run is replayed from t = 0 with the
+  /// same inputs (offsets, wrenches, seed) to the same step, callbacks not called; going forward
+  /// along this simulation's own history it only steps on. Then checks the reproduced state.
+  void setState(const std::shared_ptr<const SavedState>& st) {
+    Busy busy(busy_);
+    if (!st) throw std::invalid_argument("set_state: no state");
+    if (st->scene_json != base_scene_->as_run_json)
+      throw std::invalid_argument("set_state: the state is of another scene (or other overrides) than this Simulation's");
+    if (st->theory != theory_wanted_)
+      throw std::invalid_argument(std::string("set_state: the state was taken with theory=") + (st->theory ? "True" : "False") +
+                                  ", this Simulation has theory=" + (theory_wanted_ ? "True" : "False"));
+    if (st->ended)
+      throw std::invalid_argument("set_state: the state was taken after summary() or write() ended that run; take it before");
+    const bool same_history = st->seed == seed_ && !session_->finished() && st->steps >= session_->stepsDone() &&
+                              st->events.size() >= events_.size() &&
+                              std::equal(events_.begin(), events_.end(), st->events.begin());
+    if (!same_history) restart(st->seed);
+    std::size_t next = events_.size();
+    for (; next < st->events.size(); ++next) {
+      const InputEvent& e = st->events[next];
+      replayTo(e.step);
+      applyEvent(e);
+      events_.push_back(e);
+    }
+    replayTo(st->steps);
+    next_controller_ = st->next_controller;
+    next_observer_ = st->next_observer;
+    if (fingerprint() != st->fingerprint)
+      throw std::runtime_error("set_state: replaying the run did not reproduce the saved state at t = " + std::to_string(t()) +
+                               " s (a nondeterministic input?)");
+  }
+
+  /// A force on a link for the next internal step only, at a point (world frame; default the
+  /// link's centre of mass), as a moment about its centre of mass.
+  void applyWrench(py::object link, py::object force_W, py::object point_W) {
+    requireRunning("apply_wrench");
+    InputEvent e;
+    e.kind = InputEvent::Kind::wrench;
+    e.step = session_->stepsDone();
+    e.link = linkIndex(link);
+    e.force_W_N = vec3In(force_W, "apply_wrench: force_W");
+    if (point_W.is_none()) {
+      e.at_com = true;
+    } else {
+      e.point_W_m = vec3In(point_W, "apply_wrench: point_W");
+    }
+    applyEvent(e);
+    events_.push_back(e);
   }
 
   void step(long long n) {
@@ -258,6 +375,8 @@ class Simulation {
     return session_->write(out_dir);
   }
 
+  RunSession& session() { return *session_; }
+  const std::shared_ptr<const castor::scene::Scene>& scenePtr() const { return scene_; }
   std::string message() const { return session_->message(); }
   const std::string& theoryUnsupported() const { return session_->theoryUnsupported(); }
   py::list joints() const { return jointNames(*scene_); }
@@ -302,6 +421,106 @@ class Simulation {
     if (!out.is_none()) applyOffsets(out, "controller");
   }
 
+  // The session again from t = 0 (with the sensors' seeds when given) and no inputs yet.
+  void restart(std::optional<std::uint64_t> seed) {
+    if (seed) {
+      auto sc = std::make_shared<castor::scene::Scene>(*base_scene_);
+      if (sc->sensors.imu) sc->sensors.imu->seed = *seed;
+      if (sc->sensors.depth) sc->sensors.depth->seed = *seed + 1;
+      scene_ = sc;
+    } else {
+      scene_ = base_scene_;
+    }
+    session_.reset();  // the old session references the old scene
+    session_ = std::make_unique<RunSession>(*scene_, theory_wanted_, "");
+    seed_ = seed;
+    events_.clear();
+    next_controller_ = next_observer_ = 0;
+  }
+
+  void replayTo(std::size_t steps) {
+    while (session_->stepsDone() < steps && !session_->finished()) {
+      const std::size_t before = session_->stepsDone();
+      {
+        py::gil_scoped_release release;
+        session_->advance(std::min(steps - before, kChunkSteps));
+      }
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    }
+  }
+
+  void applyEvent(const InputEvent& e) {
+    castor::reference::ReferenceSimulation& r = session_->reference();
+    if (e.kind == InputEvent::Kind::offsets) {
+      r.setJointTargetOffsets(e.offsets_rad, e.filter_hz);
+      return;
+    }
+    const std::vector<castor::reference::LinkState>& links = r.robot().currentLinkStates();
+    const castor::Vec3 com_W = links.at(static_cast<std::size_t>(e.link)).p_W;
+    std::vector<castor::Wrench> w(links.size());
+    w[static_cast<std::size_t>(e.link)].force_N = e.force_W_N;
+    if (!e.at_com) w[static_cast<std::size_t>(e.link)].moment_Nm = (e.point_W_m - com_W).cross(e.force_W_N);
+    r.robot().addLinkWrenches(w);  // Bullet adds them to the next step's forces, then clears them
+  }
+
+  int linkIndex(const py::object& link) const {
+    const auto& links = scene_->robot.links;
+    if (py::isinstance<py::str>(link)) {
+      const std::string name = link.cast<std::string>();
+      const int i = scene_->robot.linkIndex(name);
+      if (i < 0) {
+        std::string names;
+        for (const auto& l : links) names += (names.empty() ? "" : ", ") + l.name;
+        throw std::invalid_argument("apply_wrench: no link '" + name + "'; the robot's links are " + names);
+      }
+      return i;
+    }
+    const long long i = link.cast<long long>();
+    if (i < 0 || i >= static_cast<long long>(links.size()))
+      throw std::invalid_argument("apply_wrench: link index " + std::to_string(i) + " is not in 0.." +
+                                  std::to_string(links.size() - 1));
+    return static_cast<int>(i);
+  }
+
+  static castor::Vec3 vec3In(const py::object& o, const char* what) {
+    auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(o);
+    if (!a || a.ndim() != 1 || a.shape(0) != 3) throw std::invalid_argument(std::string(what) + ": expected 3 numbers (x, y, z)");
+    const castor::Vec3 v(a.at(0), a.at(1), a.at(2));
+    if (!v.allFinite()) throw std::invalid_argument(std::string(what) + ": must be finite");
+    return v;
+  }
+
+  // The state that decides every later step, as bits: time, the multibody's pose and rates, the
+  // joints', the drive's offsets and torques, the feet's loads, the theory's posture.
+  std::vector<double> fingerprint() const {
+    const castor::reference::ReferenceSimulation& r = session_->reference();
+    std::vector<double> f{r.time(), static_cast<double>(session_->stepsDone())};
+    const auto body = r.bodyFrameState();
+    auto add = [&f](const auto& m) { f.insert(f.end(), m.data(), m.data() + m.size()); };
+    add(body.R_WB);
+    add(body.p_W);
+    add(body.v_W);
+    add(body.omega_W);
+    add(r.jointPositions());
+    add(r.jointVelocities());
+    add(r.jointTorques());
+    add(r.jointTargetOffsets());
+    for (const auto& ft : r.feet()) {
+      add(ft.drag_N);
+      add(ft.lift_N);
+    }
+    if (const_cast<RunSession&>(*session_).theory()) {
+      const castor::io::PostureSample p = session_->theoryPosture();
+      add(p.p_W);
+      add(p.v_B);
+      add(p.omega_B);
+      f.push_back(p.euler.roll_rad);
+      f.push_back(p.euler.pitch_rad);
+      f.push_back(p.euler.yaw_rad);
+    }
+    return f;
+  }
+
   void applyOffsets(const py::object& offsets, const char* who) {
     const auto n = static_cast<py::ssize_t>(scene_->robot.numJoints());
     py::array_t<double, py::array::c_style | py::array::forcecast> a =
@@ -312,10 +531,19 @@ class Simulation {
     Eigen::VectorXd o(n);
     for (py::ssize_t j = 0; j < n; ++j) o[j] = a.at(j);
     if (!o.allFinite()) throw std::invalid_argument(std::string(who) + ": target offsets must be finite");
-    session_->reference().setJointTargetOffsets(o, filter_hz_);
+    InputEvent e;
+    e.kind = InputEvent::Kind::offsets;
+    e.step = session_->stepsDone();
+    e.offsets_rad = o;
+    e.filter_hz = filter_hz_;
+    applyEvent(e);
+    events_.push_back(e);
   }
 
-  std::shared_ptr<const castor::scene::Scene> scene_;
+  std::shared_ptr<const castor::scene::Scene> base_scene_;  // as loaded
+  std::shared_ptr<const castor::scene::Scene> scene_;       // what the session runs: base_scene_ or a reseeded copy
+  std::optional<std::uint64_t> seed_;
+  std::vector<InputEvent> events_;  // every input since the last reset, in order
   py::object controller_, observer_;
   double filter_hz_;
   std::size_t controller_every_ = 0, observer_every_ = 0, next_controller_ = 0, next_observer_ = 0;
@@ -325,6 +553,74 @@ class Simulation {
 };
 
 #if CASTOR_HAS_RENDER
+castor::app::LivePictureOptions pictureOptions(const castor::scene::Scene& sc, int width, int height, const std::string& camera,
+                                               double distance_m, bool hud, bool forces, const std::string& gl) {
+  castor::app::LivePictureOptions o;
+  o.width = width;
+  o.height = height;
+  o.camera = castor::app::liveCameraRig(sc, castor::render::parseCameraMode(camera.empty() ? sc.render.camera : camera, "camera"),
+                                        distance_m);
+  o.hud = hud;
+  o.foot_forces = forces;
+  o.gl = castor::render::parseGlBackend(gl, "gl");
+  return o;
+}
+
+// castor.Renderer: off-screen pictures of a Simulation as it is now, by the renderer castor
+// render uses (the live module).
+class PyRenderer {
+ public:
+  PyRenderer(py::object sim, int width, int height, const std::string& camera, double distance_m, bool hud, bool forces,
+             const std::string& gl)
+      : owner_(std::move(sim)), sim_(owner_.cast<Simulation*>()), scene_(sim_->scenePtr()) {
+    renderer_ = std::make_unique<castor::app::LiveRenderer>(
+        *scene_, pictureOptions(*scene_, width, height, camera, distance_m, hud, forces, gl));
+  }
+  py::array_t<std::uint8_t> render() {
+    const castor::render::Frame f = castor::app::liveFrame(sim_->session());
+    py::array_t<std::uint8_t> a(
+        {static_cast<py::ssize_t>(renderer_->height()), static_cast<py::ssize_t>(renderer_->width()), py::ssize_t(3)});
+    std::uint8_t* out = a.mutable_data();
+    {
+      py::gil_scoped_release release;
+      renderer_->render(f, out);
+    }
+    return a;
+  }
+  int width() const { return renderer_->width(); }
+  int height() const { return renderer_->height(); }
+
+ private:
+  py::object owner_;  // keeps the Simulation alive
+  Simulation* sim_;
+  std::shared_ptr<const castor::scene::Scene> scene_;  // the robot the renderer drew its meshes from
+  std::unique_ptr<castor::app::LiveRenderer> renderer_;
+};
+
+void view(py::object sim_object, int width, int height, const std::string& camera, double distance_m, double speed, bool paused,
+          py::object pause_at, const std::string& screenshot, bool close, const std::string& gl) {
+  Simulation& sim = *sim_object.cast<Simulation*>();
+  castor::app::ViewRequest r;
+  const castor::scene::Scene& sc = *sim.scenePtr();
+  r.picture = pictureOptions(sc, width, height, camera, distance_m, true, true, gl);
+  r.speed = speed;
+  r.start_paused = paused;
+  r.pause_at_s = pause_at.is_none() ? -1.0 : pause_at.cast<double>();
+  r.screenshot_path = screenshot;
+  r.close_after_screenshot = close;
+  std::exception_ptr failure;
+  castor::app::viewSession(sim.session(), r, [&](std::size_t n) {
+    try {
+      sim.step(static_cast<long long>(n));  // the callbacks run as in step(); Ctrl-C raises between steps
+      return true;
+    } catch (...) {
+      failure = std::current_exception();
+      return false;
+    }
+  });
+  if (failure) std::rethrow_exception(failure);
+}
+
 std::string render(const std::string& out_dir, const PyScene& scene, const std::string& camera) {
   castor::app::RenderRunOptions o;
   const castor::scene::Scene& sc = *scene.scene;
@@ -332,7 +628,8 @@ std::string render(const std::string& out_dir, const PyScene& scene, const std::
   o.width = sc.render.width;
   o.height = sc.render.height;
   o.fps = sc.render.fps;
-  o.still_times_s = sc.render.still_times_s;
+  o.still_times_s = sc.render.still_times_s;  // as castor run --video: else one at the settle time
+  if (o.still_times_s.empty()) o.still_times_s.push_back(sc.settle_time_s);
   o.gl = castor::render::parseGlBackend(sc.render.gl, "render.gl");
   o.progress = false;
   castor::app::RenderRunResult r;
@@ -375,13 +672,42 @@ PYBIND11_MODULE(_castor, m) {
       .def_property_readonly("joint_legs", [](const PyScene& s) { return jointLegs(*s.scene); })
       .def_property_readonly("foot_legs", [](const PyScene& s) { return footLegs(*s.scene); });
 
+  m.def("data_dir", &castor::dataDir,
+        "castor's data folder (scenes/, meshes/, data/): share/castor of this installation, or the source tree of a build "
+        "tree; $CASTOR_DATA_DIR overrides it.");
+  m.def("scene_path", &castor::shippedScenePath, py::arg("name"),
+        "The path of a shipped scene by name, e.g. scene_path('alternate'); InputError naming the shipped ones otherwise.");
+  m.def(
+      "_shipped_scenes",
+      [] {
+        py::list l;
+        for (const castor::ShippedScene& s : castor::shippedScenes()) l.append(py::make_tuple(s.name, s.path, s.description));
+        return l;
+      },
+      "(name, path, first comment line) of each shipped scene.");
+  m.def("_resolve_scene", &castor::resolveSceneArgument, py::arg("argument"));
   m.def("_load_scene", &loadScene, py::arg("path"), py::arg("sets"),
         "Loads a scene with overrides 'key=value' (TOML values), as `castor run --set`.");
+
+  py::class_<SavedState, std::shared_ptr<SavedState>>(m, "_SavedState")
+      .def_property_readonly("steps_done", [](const SavedState& st) { return st.steps; })
+      .def_property_readonly("seed", [](const SavedState& st) { return st.seed; })
+      .def_property_readonly("inputs", [](const SavedState& st) { return st.events.size(); });
 
   py::class_<Simulation>(m, "_Simulation", py::dynamic_attr())
       .def(py::init<const PyScene&, bool, py::object, double, py::object, double, double>(), py::arg("scene"),
            py::arg("theory") = true, py::arg("controller") = py::none(), py::arg("controller_rate_hz") = 100.0,
            py::arg("observer") = py::none(), py::arg("observer_rate_hz") = 100.0, py::arg("offset_filter_hz") = 5.0)
+      .def("reset", &Simulation::reset, py::arg("seed") = py::none(),
+           "A new run of the scene from t = 0 (the record starts again, the callbacks' schedule too). seed=None keeps the "
+           "scene's sensor seeds, so the run is the same again; an integer seeds the IMU's noise with it and the depth "
+           "sensor's with seed + 1 (the simulators have no other randomness).")
+      .def("_get_state", &Simulation::getState)
+      .def("_set_state", &Simulation::setState, py::arg("state"))
+      .def("apply_wrench", &Simulation::applyWrench, py::arg("link"), py::arg("force_W"), py::arg("point_W") = py::none(),
+           "Pushes a link (URDF name or index) with force_W (N, world frame) at point_W (m, world frame; default the "
+           "link's centre of mass) during the next internal step only; call it before each step it should act in. The "
+           "joint drive does not know of it (a disturbance).")
       .def("step", &Simulation::step, py::arg("n") = 1,
            "Advances n internal steps of scene.dt (fewer at the scene's end or a divergence), running the callbacks "
            "that fall due. The GIL is released while stepping; Ctrl-C raises KeyboardInterrupt between two steps.")
@@ -410,6 +736,15 @@ PYBIND11_MODULE(_castor, m) {
 
 #if CASTOR_HAS_RENDER
   m.def("_render", &render, py::arg("out_dir"), py::arg("scene"), py::arg("camera") = "");
+  py::class_<PyRenderer>(m, "_Renderer")
+      .def(py::init<py::object, int, int, const std::string&, double, bool, bool, const std::string&>(), py::arg("sim"),
+           py::arg("width"), py::arg("height"), py::arg("camera"), py::arg("distance"), py::arg("hud"), py::arg("forces"),
+           py::arg("gl"))
+      .def("render", &PyRenderer::render)
+      .def_property_readonly("width", &PyRenderer::width)
+      .def_property_readonly("height", &PyRenderer::height);
+  m.def("_view", &view, py::arg("sim"), py::arg("width"), py::arg("height"), py::arg("camera"), py::arg("distance"),
+        py::arg("speed"), py::arg("paused"), py::arg("pause_at"), py::arg("screenshot"), py::arg("close"), py::arg("gl"));
   m.attr("has_render") = true;
 #else
   m.attr("has_render") = false;

@@ -6,6 +6,7 @@ pkg_check_modules(TEST_LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat lib
 castor_add_test(castor_render_tests
   SOURCES
     test_camera.cpp
+    test_orbit_camera.cpp
     test_csv_reader.cpp
     test_renderer.cpp
     test_video_writer.cpp

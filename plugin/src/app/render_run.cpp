@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "castor/core/data_paths.hpp"
 #include "castor/core/errors.hpp"
 #include "render_module_abi.hpp"
 
@@ -42,6 +43,10 @@ std::vector<std::string> candidates() {
   std::vector<std::string> c;
   if (const fs::path dir = ownBinaryDir(); !dir.empty())
     c.push_back((dir / CASTOR_RENDER_MODULE_FROM_BINDIR).lexically_normal().string());
+  // The prefix an installed castor was loaded from (core/data_paths.hpp): the Python module in
+  // lib/python3*/.../castor/ is no bin/ away from it.
+  if (const std::string prefix = installPrefix(); !prefix.empty())
+    c.push_back((fs::path(prefix) / CASTOR_RENDER_MODULE_FROM_PREFIX).string());
   c.push_back(CASTOR_RENDER_MODULE_BUILD_PATH);
   c.push_back(CASTOR_RENDER_MODULE_INSTALL_PATH);
   return c;

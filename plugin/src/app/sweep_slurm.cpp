@@ -3,11 +3,13 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
 
 #include "castor/app/sweep_results.hpp"
+#include "castor/core/errors.hpp"
 #include "castor/io/csv_writer.hpp"
 
 namespace castor::app {
@@ -43,8 +45,21 @@ std::string sbatch(const std::vector<std::string>& args, const std::string& scri
   while (std::fgets(buf, sizeof buf, p)) text += buf;
   const int status = pclose(p);
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
-  if (status != 0 || text.empty() || text.find_first_not_of("0123456789;_-abcdefghijklmnopqrstuvwxyz") != std::string::npos)
-    throw std::runtime_error("sbatch failed (" + cmd + "): " + text);
+  if (status != 0 || text.empty() || text.find_first_not_of("0123456789;_-abcdefghijklmnopqrstuvwxyz") != std::string::npos) {
+    // Most often this machine is no Slurm client: say so, with sbatch's own words after it.
+    std::string why;
+    const char* conf = std::getenv("SLURM_CONF");
+    std::error_code ec;
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+      why = "sbatch is not installed here (Debian: slurm-wlm, or slurm-client on a submit host)";
+    else if (!(conf && fs::exists(conf, ec)) && !fs::exists("/etc/slurm/slurm.conf", ec))
+      why = std::string("this machine has no Slurm configuration (no ") + (conf ? conf : "$SLURM_CONF") +
+            ", no /etc/slurm/slurm.conf, and no configless DNS record answered); run the sweep on a submit host of the cluster";
+    else
+      why = "sbatch refused the job";
+    std::string first = text.substr(0, text.find('\n'));
+    throw InputError("", "--engine slurm", why + " (" + cmd.substr(0, cmd.size() - 5) + ": " + first + ")");
+  }
   return text.substr(0, text.find(';'));
 }
 

@@ -429,6 +429,7 @@ Renderer::Renderer(const robot::RobotModel& model, std::vector<WebFoot> webs, co
 Renderer::~Renderer() = default;
 
 const RenderOptions& Renderer::options() const { return impl_->opt; }
+void Renderer::setCamera(const CameraRig& camera) { impl_->opt.camera = camera; }
 std::string Renderer::glDescription() const { return impl_->description; }
 std::size_t Renderer::robotTriangles() const { return impl_->robot_triangles; }
 GlBackend Renderer::backend() const { return impl_->context->backend(); }

@@ -12,8 +12,9 @@ namespace castor::app {
 std::string plotScriptPath();
 
 /// Runs the plotting script on `run_dir` (which must hold a consistent run: its summary.json and
-/// the files it records); the script's output goes to castor's. Returns "" on success, otherwise
-/// what went wrong (the script missing, the interpreter missing, the script's exit status).
-std::string writeFigures(const std::string& run_dir);
+/// the files it records); the script's output goes to castor's, naming the figures as they will
+/// be in `shown_dir` when it is given (a staged run's published folder). Returns "" on success,
+/// otherwise what went wrong (the script missing, the interpreter missing, its exit status).
+std::string writeFigures(const std::string& run_dir, const std::string& shown_dir = "");
 
 }  // namespace castor::app

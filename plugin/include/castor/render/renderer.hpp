@@ -93,6 +93,8 @@ class Renderer {
   GlBackend backend() const;
 
   const RenderOptions& options() const;
+  /// The camera from the next frame on (the live viewer's orbit, render/orbit_camera.hpp).
+  void setCamera(const CameraRig& camera);
   /// e.g. "egl: 4.5 (Core Profile) Mesa 22.3.6, llvmpipe (LLVM 15.0.6, 256 bits)".
   std::string glDescription() const;
   /// Number of triangles drawn for one robot (all visuals).

@@ -12,7 +12,7 @@ namespace castor::validation {
 struct ValidateOptions {
   std::string out_dir = "out/validation";
   std::vector<std::string> only;  // case names; empty: all
-  std::string root = ".";         // the repository: scenes/, meshes/, data/
+  std::string root;               // scenes/, meshes/, data/; "" castor's data folder (core/data_paths.hpp)
   bool list = false;              // print the case names and descriptions only
   bool sensitivity = false;       // instead of the cases: the sensitivity table of the shipped scenes
 };
