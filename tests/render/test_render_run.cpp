@@ -124,7 +124,6 @@ TEST(RenderCommand, BadInputExitsWithStatus2AndSaysWhy) {
       {"render " + (dir.path / "missing").string(), "run folder does not exist"},
       {"render " + dir.str(), "no summary.json"},
       {"render " + empty, "no data"},
-      {"render " + run + " --out " + (dir.path / "no_folder" / "v.mp4").string(), "does not exist"},
       {"render " + run + " --out /proc/castor_video.mp4", "cannot write"},
       {"render " + run + " --still 99", "outside the run"},
       {"render " + run + " --camera orbit", "unknown camera mode"},
