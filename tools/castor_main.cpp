@@ -433,10 +433,13 @@ struct ViewArgs {
     if (std::signal(SIGINT, onSignal) == SIG_IGN) std::signal(SIGINT, SIG_IGN);
     std::signal(SIGTERM, onSignal);
     castor::app::RunSession session(sc, !no_theory, "");
-    castor::app::viewSession(session, request, [&session](std::size_t n) {
-      session.advance(n, &g_stop);
-      return !g_stop.load();
-    });
+    castor::app::viewSession(
+        session, request,
+        [&session](std::size_t n) {
+          session.advance(n, &g_stop);
+          return !g_stop.load();
+        },
+        [] { return !g_stop.load(); });
     if (g_stop.load()) {
       std::cerr << "castor: view: interrupted at t = " << session.reference().time() << " s\n";
       return kExitInterrupted;

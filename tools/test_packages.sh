@@ -92,14 +92,16 @@ took "the unpacked package"
 # ---- 2. pip into a venv -----------------------------------------------------------------------
 step "pip install --no-build-isolation . into a venv (--system-site-packages), reusing $build"
 /usr/bin/python3 -m venv --system-site-packages "$scratch/venv"
-CASTOR_CMAKE_BUILD_DIR="$build" "$scratch/venv/bin/pip" install --no-build-isolation --no-input --quiet "$source_dir" \
+# --no-index: numpy comes from Debian through --system-site-packages, and nothing is downloaded.
+CASTOR_CMAKE_BUILD_DIR="$build" PIP_DISABLE_PIP_VERSION_CHECK=1 "$scratch/venv/bin/pip" install --no-build-isolation --no-index \
+  --no-input --quiet "$source_dir" \
   >"$scratch/pip.log" 2>&1 || { cat "$scratch/pip.log" >&2; fail "pip install failed"; }
 took "pip install"
 venv="$(cd "$scratch/venv" && pwd)"
 [ -x "$venv/bin/castor" ] || fail "the venv has no bin/castor"
 check_castor "$venv" "$venv/bin/castor"
 (cd "$elsewhere" && env -u PYTHONPATH "$venv/bin/python" -c "$python_check" "$venv") || fail "the venv's Python module failed"
-"$scratch/venv/bin/pip" uninstall --yes --quiet castor >/dev/null 2>&1 || fail "pip uninstall failed"
+PIP_DISABLE_PIP_VERSION_CHECK=1 "$scratch/venv/bin/pip" uninstall --yes --quiet castor >/dev/null 2>&1 || fail "pip uninstall failed"
 [ ! -e "$venv/bin/castor" ] && [ -z "$(find "$venv/share/castor" "$venv/lib/castor" -type f 2>/dev/null)" ] ||
   fail "pip uninstall left castor's files in the venv"
 took "the venv"

@@ -162,7 +162,12 @@ class Scene:
         return len(self._dict)
 
     def with_(self, overrides=None, **kw):
-        """A variant of this scene: the file reloaded with these overrides on top of this one's."""
+        """A variant of this scene: the file reloaded with these overrides on top of this one's.
+
+        A shorter run needs a shorter settle time as well: the statistics leave out the first
+        ``analysis.settle_time`` seconds (10 s in the shipped scenes) and a duration not longer
+        than it is refused, so ``scene.with_(simulation__duration=5, analysis__settle_time=2)``.
+        """
         merged = dict(self._overrides)
         merged.update(_override_texts(overrides))
         merged.update(_override_texts({k.replace("__", "."): v for k, v in kw.items()}))

@@ -609,15 +609,27 @@ void view(py::object sim_object, int width, int height, const std::string& camer
   r.screenshot_path = screenshot;
   r.close_after_screenshot = close;
   std::exception_ptr failure;
-  castor::app::viewSession(sim.session(), r, [&](std::size_t n) {
-    try {
-      sim.step(static_cast<long long>(n));  // the callbacks run as in step(); Ctrl-C raises between steps
-      return true;
-    } catch (...) {
-      failure = std::current_exception();
-      return false;
-    }
-  });
+  castor::app::viewSession(
+      sim.session(), r,
+      [&](std::size_t n) {
+        if (sim.finished()) return true;  // the window stays open on a finished run
+        try {
+          sim.step(static_cast<long long>(n));  // the callbacks run as in step(); Ctrl-C raises between steps
+          return true;
+        } catch (...) {
+          failure = std::current_exception();
+          return false;
+        }
+      },
+      [&] {  // paused, nothing steps: Ctrl-C still closes the window
+        if (PyErr_CheckSignals() == 0) return true;
+        try {
+          throw py::error_already_set();
+        } catch (...) {
+          failure = std::current_exception();
+        }
+        return false;
+      });
   if (failure) std::rethrow_exception(failure);
 }
 

@@ -124,3 +124,16 @@ def test_registration_with_gymnasium(monkeypatch):
     assert registered == {"castor/Swim-v0": "castor.env:SwimEnv"}
     module, name = registered["castor/Swim-v0"].split(":")
     assert getattr(__import__(module, fromlist=[name]), name) is SwimEnv
+
+
+def test_rgb_array_rendering(env_scene):
+    env = SwimEnv(env_scene, episode_s=0.2, render_mode="rgb_array", render_width=160, render_height=120)
+    assert env.metadata["render_modes"] == ["rgb_array"] and env.render_mode == "rgb_array"
+    env.reset(seed=5)
+    first = env.render()
+    assert isinstance(first, np.ndarray) and first.shape == (120, 160, 3) and first.dtype == np.uint8
+    env.step(np.zeros(len(env.joint_names)))
+    assert (env.render() != first).any()  # the picture follows the episode
+    expected = castor.Renderer(env.sim, 160, 120).render()
+    assert np.array_equal(env.render(), expected)
+    env.close()

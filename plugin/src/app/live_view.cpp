@@ -254,7 +254,8 @@ namespace {
 
 class SessionSource final : public render::live::Source {
  public:
-  SessionSource(RunSession& s, const std::function<bool(std::size_t)>& advance) : s_(s), advance_(advance) {}
+  SessionSource(RunSession& s, const std::function<bool(std::size_t)>& advance, const std::function<bool()>& alive)
+      : s_(s), advance_(advance), alive_(alive) {}
   double time() const override { return s_.reference().time(); }
   double dt() const override { return s_.scene().dt_s; }
   bool finished() const override { return s_.finished(); }
@@ -268,16 +269,19 @@ class SessionSource final : public render::live::Source {
     return "?";
   }
   bool advance(std::size_t n) override { return advance_(n); }
+  bool alive() override { return alive_(); }
   render::Frame frame() const override { return liveFrame(s_); }
 
  private:
   RunSession& s_;
   const std::function<bool(std::size_t)>& advance_;
+  const std::function<bool()>& alive_;
 };
 
 }  // namespace
 
-void viewSession(RunSession& session, const ViewRequest& r, const std::function<bool(std::size_t)>& advance) {
+void viewSession(RunSession& session, const ViewRequest& r, const std::function<bool(std::size_t)>& advance,
+                 const std::function<bool()>& alive) {
   const render::live::Scenery s = scenery(session.scene(), r.picture);
   render::live::ViewOptions vo;
   vo.window_title = fs::path(session.scene().path).filename().string();
@@ -289,7 +293,7 @@ void viewSession(RunSession& session, const ViewRequest& r, const std::function<
   if (!r.screenshot_path.empty() && r.pause_at_s < 0.0)
     throw InputError("", "--screenshot", "needs --pause-at: the time whose picture it writes");
   const LiveModule& m = module();
-  SessionSource source(session, advance);
+  SessionSource source(session, advance, alive);
   render::module::Error e;
   m.view(s, vo, source, e);
   rethrow(e);

@@ -44,6 +44,8 @@ class Source {
   virtual std::string status() const = 0;
   /// Up to n internal steps (fewer at the end). False: stop now (the host keeps why).
   virtual bool advance(std::size_t n) = 0;
+  /// Asked every frame, paused or not: false closes the window (an interrupt the host saw).
+  virtual bool alive() = 0;
   virtual Frame frame() const = 0;
 };
 

@@ -202,7 +202,7 @@ void runViewer(const Scenery& scenery, const ViewOptions& o, Source& source) {
   auto last = std::chrono::steady_clock::now();
   std::string last_title;
 
-  while (!glfwWindowShouldClose(window)) {
+  while (!glfwWindowShouldClose(window) && source.alive()) {
     const auto now = std::chrono::steady_clock::now();
     const double wall_dt = std::chrono::duration<double>(now - last).count();
     last = now;

@@ -65,9 +65,10 @@ struct ViewRequest {
 };
 
 /// castor view's window on the session: steps it in real time by calling `advance(n)` (which
-/// runs n steps and returns false to stop the window, keeping its own reason) and draws
-/// liveFrame. Returns when the window is closed. InputError (exit status 2) where no window can
-/// be opened: no display.
-void viewSession(RunSession& session, const ViewRequest& request, const std::function<bool(std::size_t)>& advance);
+/// runs n steps and returns false to stop the window, keeping its own reason), asks `alive()`
+/// every frame, paused or not (false closes it: an interrupt), and draws liveFrame. Returns when
+/// the window is closed. InputError (exit status 2) where no window can be opened: no display.
+void viewSession(RunSession& session, const ViewRequest& request, const std::function<bool(std::size_t)>& advance,
+                 const std::function<bool()>& alive);
 
 }  // namespace castor::app
