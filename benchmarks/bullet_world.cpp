@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "castor/reference/reference_simulation.hpp"
+#include "castor/reference/step_stability.hpp"
+#include "castor/scene/water_loads.hpp"
 #include "castor/scene/scene_loader.hpp"
 
 namespace castor::bench {
@@ -30,10 +32,13 @@ Swimmer::Swimmer(const scene::Scene& sc, btMultiBodyDynamicsWorld& world, refere
   robot::Pose T_W_root = robot::Pose::Identity();
   T_W_root.linear() = rotationFromEuler(sc.initial_attitude);
   T_W_root.translation() = sc.initial_position_W + offset_W;
-  reference::HydroConfig cfg = reference::hydroConfigFromScene(sc, gait_);
+  const hydro::WaterLoads loads = scene::waterLoads(sc);
+  const hydro::AddedMassSplit split = hydro::splitAddedMass(loads.hull.added_mass);
+  const Vec3 counter_inertia = reference::webCounterInertia_L(sc);
   if (fluid) {
-    robot_ = std::make_unique<reference::BulletRobot>(sc.robot, sc.fixed_base, T_W_root, cfg.added_mass.folded_mass_kg,
-                                                      cfg.foldedBodyInertia_L());
+    robot_ = std::make_unique<reference::BulletRobot>(
+        sc.robot, sc.fixed_base, T_W_root, split.folded_mass_kg,
+        Mat3(split.folded_inertia_kgm2.asDiagonal()) + Mat3(counter_inertia.asDiagonal()));
   } else {
     robot_ = std::make_unique<reference::BulletRobot>(sc.robot, sc.fixed_base, T_W_root);
   }
@@ -43,15 +48,15 @@ Swimmer::Swimmer(const scene::Scene& sc, btMultiBodyDynamicsWorld& world, refere
   }
   robot_->multiBody()->setBaseVel(btVector3(sc.initial_velocity_W.x(), sc.initial_velocity_W.y(), sc.initial_velocity_W.z()));
   world.addMultiBody(robot_->multiBody());
-  if (fluid) hydro_ = std::make_unique<reference::HydroPlugin>(*robot_, std::move(cfg));
+  if (fluid) water_ = std::make_unique<Water>(world, *robot_, loads, gait_, counter_inertia);
   reference::DriveConfig dc;
   dc.omega_radps = 2.0 * M_PI * sc.drive.bandwidth_hz;
   dc.damping_ratio = sc.drive.damping_ratio;
   dc.feedforward = sc.drive.feedforward;
   dc.gravity_W = worldGravity(sc, fluid);
-  drive_ = std::make_unique<reference::JointDrive>(*robot_, gait_, dc, hydro_.get());
-  // The plugin first: the drive's feed-forward uses the wrenches it has just computed.
-  if (hydro_) hooks.add([h = hydro_.get()](double t, double dt) { h->apply(t, dt); });
+  drive_ = std::make_unique<reference::JointDrive>(*robot_, gait_, dc, water_.get());
+  // The water first: the drive's feed-forward uses the wrenches it has just computed.
+  if (water_) hooks.add([h = water_.get()](double t, double dt) { h->apply(t, dt); });
   if (sc.drive.enabled) hooks.add([d = drive_.get()](double t, double dt) { d->apply(t, dt); });
 }
 

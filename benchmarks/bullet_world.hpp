@@ -1,7 +1,7 @@
 #pragma once
 // Bullet worlds for the benchmarks, built from the library's public parts the way a user's
-// program would (hydro_plugin.hpp): a btMultiBodyDynamicsWorld, one TickHooks, and per robot a
-// BulletRobot with its own HydroPlugin and JointDrive on the hooks. ReferenceSimulation builds
+// program would (water.hpp): a btMultiBodyDynamicsWorld, one TickHooks, and per robot a
+// BulletRobot with its own Water and JointDrive on the hooks. ReferenceSimulation builds
 // the same parts for one robot; here a world can hold several, or run without the fluid.
 
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
@@ -15,10 +15,10 @@
 
 #include "castor/gait/gait.hpp"
 #include "castor/reference/bullet_robot.hpp"
-#include "castor/reference/hydro_plugin.hpp"
 #include "castor/reference/joint_drive.hpp"
 #include "castor/reference/multibody_stepper.hpp"
 #include "castor/reference/tick_hooks.hpp"
+#include "castor/reference/water.hpp"
 #include "castor/scene/scene.hpp"
 
 namespace castor::bench {
@@ -39,14 +39,14 @@ class Swimmer {
   Swimmer& operator=(const Swimmer&) = delete;
 
   reference::BulletRobot& robot() { return *robot_; }
-  reference::HydroPlugin* hydro() { return hydro_.get(); }
+  Water* water() { return water_.get(); }
   const reference::JointDrive& drive() const { return *drive_; }
 
  private:
   btMultiBodyDynamicsWorld& world_;
   gait::Gait gait_;
   std::unique_ptr<reference::BulletRobot> robot_;
-  std::unique_ptr<reference::HydroPlugin> hydro_;
+  std::unique_ptr<Water> water_;
   std::unique_ptr<reference::JointDrive> drive_;
 };
 

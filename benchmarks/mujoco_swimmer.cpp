@@ -15,6 +15,8 @@
 
 #include "castor/hydro/buoyancy.hpp"
 #include "castor/reference/reference_simulation.hpp"
+#include "castor/reference/step_stability.hpp"
+#include "castor/scene/water_loads.hpp"
 
 namespace castor::bench {
 
@@ -94,14 +96,14 @@ MuJoCoSwimmer::MuJoCoSwimmer(const scene::Scene& sc)
   if (sc.fixed_base) throw std::invalid_argument("MuJoCoSwimmer: floating-base scenes only");
   if (!sc.drive.enabled || !sc.drive.feedforward)
     throw std::invalid_argument("MuJoCoSwimmer: the paper scenes' drive (enabled, with feed-forward) only");
-  const reference::HydroConfig cfg = reference::hydroConfigFromScene(sc, gait_);
-  added_mass_ = cfg.added_mass;
-  added_mass_trans_kg_ = cfg.added_mass_trans_kg;
+  const hydro::WaterLoads loads = scene::waterLoads(sc);
+  added_mass_ = hydro::splitAddedMass(loads.hull.added_mass);
+  added_mass_trans_kg_ = loads.hull.added_mass.head<3>();
 
   // Model from MJCF text through MuJoCo's virtual file system.
   // The webs' counter-inertia, as the reference folds it (hydro/web_counter_inertia.hpp): the
   // lagged web added mass needs it here as much as in Bullet.
-  web_counter_inertia_L_ = cfg.web_counter_inertia_kgm2;
+  web_counter_inertia_L_ = reference::webCounterInertia_L(sc);
   const std::string xml = robotMjcf(sc, added_mass_.folded_mass_kg, added_mass_.folded_inertia_kgm2 + web_counter_inertia_L_);
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
@@ -125,28 +127,26 @@ MuJoCoSwimmer::MuJoCoSwimmer(const scene::Scene& sc)
   }
 
   // Fluid parameters, relative to each link's centre of mass (MuJoCo gives the state there).
-  if (sc.feet_forces)
-    for (const scene::FootSpec& f : sc.feet) {
-      Foot foot{f.link, f.leg, f.area_contracted_m2, f.area_extended_m2, f.geometry, f.coefficients};
-      foot.geometry_C.centre_L -= model_.links[static_cast<std::size_t>(f.link)].inertial.com_L;
-      feet_.push_back(foot);
-    }
-  for (const reference::HydroConfig::Limb& l : cfg.limbs) {
+  for (const hydro::WaterLoads::Foot& f : loads.feet) {
+    Foot foot{f.link, f.geometry_L, f.law, f.web};
+    foot.geometry_C.centre_L -= model_.links[static_cast<std::size_t>(f.link)].inertial.com_L;
+    feet_.push_back(foot);
+  }
+  for (const hydro::WaterLoads::Limb& l : loads.limbs) {
     Limb limb{l.link, l.segment_L};
     limb.segment_C.start_L -= model_.links[static_cast<std::size_t>(l.link)].inertial.com_L;
     limbs_.push_back(limb);
   }
-  if (sc.foot_added_mass)
-    for (const scene::FootSpec& f : sc.feet) {
-      Foot foot{f.link, f.leg, f.area_contracted_m2, f.area_extended_m2, f.geometry, f.coefficients};
-      foot.geometry_C.centre_L -= model_.links[static_cast<std::size_t>(f.link)].inertial.com_L;
-      foot_masses_.push_back(foot);
-    }
-  munk_moment_ = cfg.munk_moment;
-  body_params_.cfd = cfg.cfd;
-  body_params_.damping = cfg.damping;
-  body_params_.r_cop_B = cfg.centre_of_pressure_L - model_.links[0].inertial.com_L;
-  for (const reference::HydroConfig::Buoyancy& b : cfg.buoyancy) {
+  for (const hydro::WaterLoads::Foot& f : loads.webs) {
+    Foot foot{f.link, f.geometry_L, f.law, f.web};
+    foot.geometry_C.centre_L -= model_.links[static_cast<std::size_t>(f.link)].inertial.com_L;
+    foot_masses_.push_back(foot);
+  }
+  munk_moment_ = loads.hull.munk_moment;
+  body_params_.cfd = loads.hull.cfd;
+  body_params_.damping = loads.hull.damping;
+  body_params_.r_cop_B = loads.hull.centre_of_pressure_L - model_.links[0].inertial.com_L;
+  for (const hydro::WaterLoads::Buoyancy& b : loads.buoyancy) {
     buoyancy_.push_back({b.link, b.volume_m3, b.centre_L - model_.links[static_cast<std::size_t>(b.link)].inertial.com_L});
     if (b.link == 0) body_volume_m3_ += b.volume_m3;
   }
@@ -226,7 +226,7 @@ void MuJoCoSwimmer::fluidForces() {
     rs.R_WL = s.R_WL;
     rs.v_W = s.v_com_W;
     rs.omega_W = s.omega_W;
-    const double area = gait::webArea(f.area_contracted_m2, f.area_extended_m2, gait_.webExtension(f.leg, t));
+    const double area = f.web.area_m2(gait_, t);
     wrench_W_[static_cast<std::size_t>(f.link)] += hydro::footLoad(f.geometry_C, rs, v_c_W, area, rho, f.law).wrench_W;
   }
   for (const Limb& l : limbs_) {
@@ -259,7 +259,7 @@ void MuJoCoSwimmer::fluidForces() {
       const dynamics::LinkKinematics& k = accel_pass_.links()[li];
       const Vec3 r = s.R_WL * f.geometry_C.centre_L;
       const Vec3 a_p = k.a_com_W + k.alpha_W.cross(r) + s.omega_W.cross(s.omega_W.cross(r));
-      const double area = gait::webArea(f.area_contracted_m2, f.area_extended_m2, gait_.webExtension(f.leg, t));
+      const double area = f.web.area_m2(gait_, t);
       const Vec3 F = hydro::plateAddedMassForce(hydro::plateAddedMass_kg(rho, area), s.R_WL * f.geometry_C.normal_L, a_p - a_c_W);
       wrench_W_[li].force_N += F;
       wrench_W_[li].moment_Nm += r.cross(F);

@@ -5,7 +5,7 @@
 //           at the root), the folded added mass on the root as in BulletRobot; no geoms, so no
 //           collision work, as the Bullet world has no colliders.
 //   forces  castor's pure force laws (hydro::footLoad, hydro::bodyHydroLoad, buoyancy, added
-//           mass) composed as HydroPlugin composes them, evaluated in MuJoCo's passive-force
+//           mass) composed as castor::Water composes them, evaluated in MuJoCo's passive-force
 //           callback mjcb_passive and applied with mj_applyFT.
 //   drive   the reference drive's computed torque (castor's Newton-Euler feed-forward with the
 //           fluid wrenches, plus PD) in the control callback mjcb_control, into motor actuators.
@@ -21,6 +21,7 @@
 #include "castor/hydro/body_load.hpp"
 #include "castor/hydro/foot_force.hpp"
 #include "castor/hydro/limb_drag.hpp"
+#include "castor/hydro/water_loads.hpp"
 #include "castor/scene/scene.hpp"
 
 struct mjModel_;
@@ -68,13 +69,12 @@ class MuJoCoSwimmer {
   std::vector<int> body_;                           // MuJoCo body id per model link
   std::vector<int> qpos_adr_, dof_adr_, actuator_;  // per model joint
 
-  // Fluid, as HydroPlugin composes it.
+  // Fluid, as castor::Water composes it.
   struct Foot {
     int link;
-    int leg;
-    double area_contracted_m2, area_extended_m2;
     hydro::FootGeometry geometry_C;  // relative to the link's centre of mass, link axes
     hydro::CoefficientLaw law;
+    hydro::WebSchedule web;
   };
   std::vector<Foot> feet_;
   bool body_enabled_ = false;
@@ -99,7 +99,7 @@ class MuJoCoSwimmer {
   std::vector<Limb> limbs_;
   std::vector<Foot> foot_masses_;  // webs with added mass (geometry_C as the feet's)
   bool munk_moment_ = false;
-  dynamics::NewtonEuler accel_pass_;  // the webs' acceleration, as HydroPlugin finds it
+  dynamics::NewtonEuler accel_pass_;  // the webs' acceleration, as LaggedWebAddedMass finds it
   std::vector<dynamics::LinkMotion> motion_;
   Eigen::VectorXd qd_fluid_, qdd_gait_;
 

@@ -73,7 +73,7 @@ BENCHMARK(BM_ReferenceStep_StepSimulation);
 void pluginForces(benchmark::State& state, const scene::Scene& sc) {
   SwimmerWorld world(sc, 1, /*fluid=*/true);
   for (int i = 0; i < kWarmupSteps; ++i) world.step();
-  reference::HydroPlugin& hydro = *world.swimmer(0).hydro();
+  Water& hydro = *world.swimmer(0).water();
   const double t = kWarmupSteps * sc.dt_s;
   for (auto _ : state) hydro.apply(t, sc.dt_s);
   reportRate(state, "calls_per_s");

@@ -42,6 +42,7 @@ add_library(castor_core
   src/hydro/current.cpp
   src/hydro/added_mass.cpp
   src/hydro/web_counter_inertia.cpp
+  src/hydro/water_loads.cpp
   src/sensors/noise.cpp
   src/sensors/imu.cpp
   src/sensors/sensor_set.cpp
@@ -62,6 +63,7 @@ add_library(castor_core
   src/scene/scene_tables_water.cpp
   src/scene/scene_tables_sensing.cpp
   src/scene/ballast.cpp
+  src/scene/water_loads.cpp
   src/dynamics/newton_euler.cpp
   src/io/csv_writer.cpp
   src/io/csv_reader.cpp
@@ -105,12 +107,11 @@ add_library(castor_bullet
   src/reference/bullet_robot.cpp
   src/reference/tick_hooks.cpp
   src/reference/multibody_stepper.cpp
-  src/reference/hydro_plugin.cpp
+  src/reference/lagged_web_added_mass.cpp
   src/reference/joint_drive.cpp
   src/reference/reference_simulation.cpp
   src/reference/swimmer.cpp
   src/reference/water.cpp
-  src/reference/hydro_config_check.cpp
   src/reference/step_stability.cpp
 )
 castor_library_target(castor_bullet bullet)

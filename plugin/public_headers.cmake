@@ -29,6 +29,7 @@ set(CASTOR_PUBLIC_HEADERS
   castor/hydro/link_flow.hpp
   castor/hydro/link_loads.hpp
   castor/hydro/munk_moment.hpp
+  castor/hydro/water_loads.hpp
   castor/hydro/web_counter_inertia.hpp
   castor/io/csv_reader.hpp
   castor/io/folder_lock.hpp
@@ -36,7 +37,7 @@ set(CASTOR_PUBLIC_HEADERS
   castor/io/record_columns.hpp
   castor/io/run_folder.hpp
   castor/reference/bullet_robot.hpp
-  castor/reference/hydro_plugin.hpp
+  castor/reference/lagged_web_added_mass.hpp
   castor/reference/joint_drive.hpp
   castor/reference/reference_simulation.hpp
   castor/reference/step_stability.hpp
@@ -47,6 +48,7 @@ set(CASTOR_PUBLIC_HEADERS
   castor/robot/urdf_loader.hpp
   castor/scene/scene.hpp
   castor/scene/scene_loader.hpp
+  castor/scene/water_loads.hpp
   castor/sensors/imu.hpp
   castor/sensors/noise.hpp
   castor/sensors/sensor_set.hpp

@@ -17,7 +17,8 @@ const std::string kScenes = std::string(CASTOR_SOURCE_DIR) + "/scenes/";
 
 std::vector<hydro::WebSpec> websOf(const scene::Scene& sc) {
   std::vector<hydro::WebSpec> w;
-  for (const scene::FootSpec& f : sc.feet) w.push_back({f.link, f.leg, f.geometry, f.area_contracted_m2, f.area_extended_m2});
+  for (const scene::FootSpec& f : sc.feet)
+    w.push_back({f.link, f.geometry, f.coefficients, {f.leg, f.area_contracted_m2, f.area_extended_m2}});
   return w;
 }
 

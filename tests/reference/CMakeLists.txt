@@ -1,7 +1,7 @@
 castor_add_test(castor_reference_tests
   SOURCES
     test_reference_world.cpp
-    test_hydro_plugin.cpp
+    test_robot_water.cpp
     test_run.cpp
     test_trim.cpp
     test_swimmer.cpp

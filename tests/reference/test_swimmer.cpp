@@ -11,11 +11,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <memory>
 #include <string>
 
 #include "castor/core/errors.hpp"
 #include "castor/core/number_text.hpp"
 #include "castor/reference/step_stability.hpp"
+#include "castor/scene/water_loads.hpp"
 #include "world_fixture.hpp"
 
 namespace castor {
@@ -216,47 +219,62 @@ TEST(Swimmer, WorldSteppedPastTheLimitIsRefusedAtAttach) {
 }
 
 // What a program assembling the parts by hand could get wrong is now an error.
-TEST(HydroPlugin, RobotWithoutTheFoldedAddedMassIsAnError) {
+TEST(RobotWater, RobotWithoutTheFoldedAddedMassIsAnError) {
   const scene::Scene sc = test::sceneWith({});
   const gait::Gait gait = sc.makeGait();
+  UserWorld w;
   reference::BulletRobot robot(sc.robot, false, robot::Pose::Identity());  // folded mass forgotten
+  w.world.addMultiBody(robot.multiBody());
   try {
-    reference::HydroPlugin hydro(robot, reference::hydroConfigFromScene(sc, gait));
-    FAIL() << "expected an InputError";
+    Water water(w.world, robot, scene::waterLoads(sc), gait, reference::webCounterInertia_L(sc));
+    ADD_FAILURE() << "expected an InputError";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.where(), "HydroPlugin: config.added_mass");
+    EXPECT_EQ(e.where(), "castor::Water: the robot's folded added mass");
     EXPECT_NE(std::string(e.what()).find("folds 0.89 kg of added mass into the body, but the BulletRobot was built with 0 kg"),
               std::string::npos)
         << e.what();
   }
+  w.world.removeMultiBody(robot.multiBody());
 }
 
-TEST(HydroPlugin, LinkIndexOutOfRangeIsAnError) {
-  const scene::Scene sc = test::sceneWith({"hydro.added_mass=false"});
+TEST(RobotWater, LinkIndexOutOfRangeIsAnError) {
+  const scene::Scene sc = test::sceneWith({"hydro.added_mass=false", "hydro.foot_added_mass=false"});
   const gait::Gait gait = sc.makeGait();
+  UserWorld w;
   reference::BulletRobot robot(sc.robot, false, robot::Pose::Identity());
-  reference::HydroConfig cfg = reference::hydroConfigFromScene(sc, gait);
-  cfg.feet[1].link = 11;
+  w.world.addMultiBody(robot.multiBody());
+  hydro::WaterLoads loads = scene::waterLoads(sc);
+  loads.feet[1].link = 11;
   try {
-    reference::HydroPlugin hydro(robot, cfg);
-    FAIL() << "expected an InputError";
+    Water water(w.world, robot, loads, gait, Vec3::Zero());
+    ADD_FAILURE() << "expected an InputError";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "HydroPlugin: config.feet[1].link: is 11; the robot's model links are 0 (the body) to 10");
+    EXPECT_EQ(std::string(e.what()), "castor::Water: loads.feet[1].link: is 11; the robot's model links are 0 (the body) to 10");
   }
+  w.world.removeMultiBody(robot.multiBody());
 }
 
-// The web schedule of a configuration no longer refers to the caller's gait.
-TEST(HydroPlugin, ConfigurationOutlivesTheGaitItWasMadeFrom) {
-  const scene::Scene sc = test::sceneWith({});
-  reference::HydroConfig cfg;
+// The specs' web schedules hold their own copy of the gait, and give the one web-area function's
+// areas (hydro::WebSchedule::area_m2).
+TEST(RobotWater, WebSchedulesAreTheWebAreaFunctionsOnTheirOwnGait) {
+  const scene::Scene sc = test::sceneWith({"hydro.foot_added_mass=false"}, "paper_inertia.toml");
+  WaterSpecs specs;
   {
-    const gait::Gait gait = sc.makeGait();
-    cfg = reference::hydroConfigFromScene(sc, gait);
+    auto mb = std::make_unique<reference::BulletRobot>(sc.robot, false, robot::Pose::Identity());
+    std::map<std::string, int> index;
+    for (std::size_t i = 0; i < sc.robot.links.size(); ++i)
+      index[sc.robot.links[i].name] = reference::BulletRobot::bulletIndex(static_cast<int>(i));
+    specs = waterSpecsFromScene(sc, *mb->multiBody(), index);
   }
   const gait::Gait fresh = sc.makeGait();
   const scene::FootSpec& f = sc.feet[0];
+  const LinkWater* foot = nullptr;
+  for (const LinkWater& l : specs.links)
+    if (l.foot && l.name == sc.robot.links[static_cast<std::size_t>(f.link)].name) foot = &l;
+  ASSERT_NE(foot, nullptr);
   for (double t : {0.1, 0.37, 0.8, 1.45})
-    EXPECT_EQ(cfg.feet[0].area_m2(t), gait::webArea(f.area_contracted_m2, f.area_extended_m2, fresh.webExtension(f.leg, t)));
+    EXPECT_EQ(foot->foot->area_schedule_m2(t),
+              gait::webArea(f.area_contracted_m2, f.area_extended_m2, fresh.webExtension(f.leg, t)));
 }
 
 }  // namespace castor

@@ -15,7 +15,8 @@
 #include <tuple>
 
 #include "castor/core/errors.hpp"
-#include "castor/reference/hydro_plugin.hpp"
+#include "castor/reference/bullet_robot.hpp"
+#include "castor/scene/water_loads.hpp"
 #include "world_fixture.hpp"
 
 namespace castor {
@@ -39,6 +40,15 @@ std::unique_ptr<btMultiBody> boxWithFin() {
   auto mb = std::make_unique<btMultiBody>(1, kBoxMass, box(kBoxMass, 0.4, 0.2, 0.1), /*fixedBase=*/false, /*canSleep=*/false);
   mb->setupFixed(0, kFinMass, box(kFinMass, 0.004, 0.1, 0.1), -1, btQuaternion::getIdentity(), btVector3(-0.2, 0, 0),
                  btVector3(-0.05, 0, 0));
+  mb->finalizeMultiDof();
+  mb->setLinearDamping(0.0);
+  mb->setAngularDamping(0.0);
+  return mb;
+}
+
+// The same box alone: a multibody without links.
+std::unique_ptr<btMultiBody> bareBox() {
+  auto mb = std::make_unique<btMultiBody>(0, kBoxMass, boxWithFin()->getBaseInertia(), /*fixedBase=*/false, /*canSleep=*/false);
   mb->finalizeMultiDof();
   mb->setLinearDamping(0.0);
   mb->setAngularDamping(0.0);
@@ -339,28 +349,40 @@ TEST(Water, SpecsAreCheckedAgainstTheMultibody) {
   w.world.removeMultiBody(mb.get());
 }
 
-// The beaver read from its scene by link name gets from addWater what HydroPlugin gives it
-// (added mass off: addWater leaves it to addToWorld), link by link, in a general state.
-TEST(Water, SceneSpecsByLinkNameMatchTheHydroPlugin) {
-  const scene::Scene sc =
-      test::sceneWith({"hydro.added_mass=false", "hydro.foot_added_mass=false", "fluid.current=[0.05, -0.02, 0.01]"},
-                      "paper_inertia.toml");  // its body inertia is diagonal in the URDF frame
+// The beaver read from its scene by link name gets from addWater what castor's own robot gets
+// from its water (the same loads moved into Bullet's frames by BulletRobot's principal frames,
+// read from Bullet link by link instead of from the robot's shared pass), link by link, in a
+// general state; with the hull's added mass on, the user's copy of the robot folds it itself.
+class SceneSpecsByLinkName : public testing::TestWithParam<bool> {};
+
+TEST_P(SceneSpecsByLinkName, MatchCastorsOwnRobot) {
+  const bool added_mass = GetParam();
+  const scene::Scene sc = test::sceneWith({std::string("hydro.added_mass=") + (added_mass ? "true" : "false"),
+                                           "hydro.foot_added_mass=false", "fluid.current=[0.05, -0.02, 0.01]"},
+                                          "paper_inertia.toml");  // its body inertia is diagonal in the URDF frame
   const gait::Gait gait = sc.makeGait();
+  const hydro::WaterLoads loads = scene::waterLoads(sc);
+  const hydro::AddedMassSplit split = hydro::splitAddedMass(loads.hull.added_mass);
   UserWorld w;
   w.world.setGravity(btVector3(0, 0, -9.81));
   robot::Pose T = robot::Pose::Identity();
   T.linear() = rotationFromEuler({0.1, -0.2, 0.3});
-  reference::BulletRobot robot(sc.robot, false, T);
-  for (int j = 0; j < static_cast<int>(sc.robot.numJoints()); ++j) robot.setJointState(j, 0.1 * j - 0.4, 0.7 - 0.2 * j);
-  robot.multiBody()->setBaseVel(btVector3(0.3, 0.05, -0.1));
-  robot.multiBody()->setBaseOmega(btVector3(0.2, -0.3, 0.1));
-  w.world.addMultiBody(robot.multiBody());
+  // castor's (built with the folded added mass) and the user's (without: addWater folds it).
+  reference::BulletRobot own(sc.robot, false, T, split.folded_mass_kg, Mat3(split.folded_inertia_kgm2.asDiagonal()));
+  reference::BulletRobot users(sc.robot, false, T);
+  for (reference::BulletRobot* r : {&own, &users}) {
+    for (int j = 0; j < static_cast<int>(sc.robot.numJoints()); ++j) r->setJointState(j, 0.1 * j - 0.4, 0.7 - 0.2 * j);
+    r->multiBody()->setBaseVel(btVector3(0.3, 0.05, -0.1));
+    r->multiBody()->setBaseOmega(btVector3(0.2, -0.3, 0.1));
+    w.world.addMultiBody(r->multiBody());
+  }
   std::map<std::string, int> index;
   for (std::size_t i = 0; i < sc.robot.links.size(); ++i)
     index[sc.robot.links[i].name] = reference::BulletRobot::bulletIndex(static_cast<int>(i));
   {
-    reference::HydroPlugin hydro(robot, reference::hydroConfigFromScene(sc, gait));
-    auto water = addWater(w.world, *robot.multiBody(), waterSpecsFromScene(sc, *robot.multiBody(), index));
+    Water hydro(w.world, own, loads, gait, Vec3::Zero());
+    auto water = addWater(w.world, *users.multiBody(), waterSpecsFromScene(sc, *users.multiBody(), index));
+    EXPECT_EQ(users.multiBody()->getBaseMass(), own.multiBody()->getBaseMass());
     const double t = 0.3;
     hydro.compute(t, 0.001);
     water->apply(t);
@@ -371,7 +393,7 @@ TEST(Water, SceneSpecsByLinkNameMatchTheHydroPlugin) {
     EXPECT_GT(segments, 0u);
     for (std::size_t k = 0; k < water->specs().links.size(); ++k) {
       const auto model_link = static_cast<std::size_t>(water->specs().links[k].link + 1);
-      const Wrench& expected = hydro.linkWrenches_W()[model_link];
+      const Wrench& expected = hydro.wrenches_W()[model_link];
       const Wrench& got = water->wrenches_W()[k];
       const double scale = std::max(1e-3, expected.force_N.norm());
       EXPECT_LT((got.force_N - expected.force_N).norm(), 1e-10 * scale) << water->specs().links[k].name;
@@ -379,26 +401,24 @@ TEST(Water, SceneSpecsByLinkNameMatchTheHydroPlugin) {
           << water->specs().links[k].name;
     }
   }
-  w.world.removeMultiBody(robot.multiBody());
+  EXPECT_EQ(users.multiBody()->getBaseMass(), sc.robot.links[0].inertial.mass_kg);  // unfolded when the water went
+  w.world.removeMultiBody(own.multiBody());
+  w.world.removeMultiBody(users.multiBody());
 }
 
-TEST(Water, SceneWithAddedMassWebAddedMassOrUnknownLinkIsAnError) {
-  const scene::Scene sc = test::sceneWith({});
+INSTANTIATE_TEST_SUITE_P(AddedMass, SceneSpecsByLinkName, testing::Bool(),
+                         [](const testing::TestParamInfo<bool>& i) { return std::string(i.param ? "On" : "Off"); });
+
+TEST(Water, SceneWithWebAddedMassOrUnknownLinkIsAnError) {
   auto mb = boxWithFin();
   try {
-    waterSpecsFromScene(sc, *mb);
-    ADD_FAILURE() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.where(), "hydro.added_mass");
-  }
-  try {
-    waterSpecsFromScene(test::sceneWith({"hydro.added_mass=false"}), *mb);
+    waterSpecsFromScene(test::sceneWith({}), *mb);
     ADD_FAILURE() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_EQ(e.where(), "hydro.foot_added_mass");
   }
   try {
-    waterSpecsFromScene(test::sceneWith({"hydro.added_mass=false", "hydro.foot_added_mass=false"}), *mb, {{"body", -1}});
+    waterSpecsFromScene(test::sceneWith({"hydro.foot_added_mass=false"}), *mb, {{"body", -1}});
     ADD_FAILURE() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_EQ(e.where(), "feet.left_foot");
@@ -406,6 +426,67 @@ TEST(Water, SceneWithAddedMassWebAddedMassOrUnknownLinkIsAnError) {
               std::string::npos)
         << e.what();
   }
+}
+
+// The hull's added mass on a box of your own: the isotropic part folded into the box (and taken
+// out again), the remainder lagged. Towed from rest along sway, with added masses 0.5, 1.2 and
+// 0.8 kg, the 2 kg box accelerates at F / (m + M_y) once the lag's transient has died: the first
+// step takes F / (m + 0.5), each next one's excess is -0.7 / (m + 0.5) times the last's, which
+// leaves v ahead by dt F (1 / (m + 0.5) - 1 / (m + 1.2)) / (1 + 0.7 / (m + 0.5)) = 4.1e-5 m/s.
+// Neutrally buoyant, the folded mass's weight cancelled, it does not sink.
+TEST(Water, HullAddedMassIsFoldedAndLagged) {
+  UserWorld w;
+  w.world.setGravity(btVector3(0, 0, -9.81));
+  auto mb = bareBox();
+  w.world.addMultiBody(mb.get());
+  const double m = kBoxMass, F = 0.6;
+  {
+    WaterSpecs specs;
+    LinkWater base;
+    base.link = -1;
+    base.volume_m3 = m / 1000.0;
+    base.hull = HullWater{};
+    base.hull->added_mass << 0.5, 1.2, 0.8, 0.003, 0.002, 0.004;
+    base.hull->tow_force_N = Vec3(0, F, 0);
+    specs.links.push_back(base);
+    auto water = addWater(w.world, *mb, specs);
+    EXPECT_EQ(mb->getBaseMass(), kBoxMass + 0.5);
+    for (int i = 0; i < 120; ++i) w.world.stepSimulation(1.0 / 60, 20, 1e-3);
+    const double t = water->time();
+    const double ahead = 1e-3 * F * (1.0 / (m + 0.5) - 1.0 / (m + 1.2)) / (1.0 + 0.7 / (m + 0.5));
+    EXPECT_NEAR(mb->getBaseVel().y(), F * t / (m + 1.2) + ahead, 1e-12);
+    EXPECT_NEAR(mb->getBaseVel().x(), 0.0, 1e-12);
+    EXPECT_NEAR(mb->getBasePos().z(), 0.0, 1e-9);
+  }
+  EXPECT_EQ(mb->getBaseMass(), kBoxMass);
+  EXPECT_EQ(mb->getBaseInertia(), bareBox()->getBaseInertia());
+  w.world.removeMultiBody(mb.get());
+}
+
+// A remainder at least the link's mass cannot be made stable at any step: refused, naming it.
+TEST(Water, HullAddedMassThatCannotBeStableIsRefused) {
+  UserWorld w;
+  auto mb = boxWithFin();
+  w.world.addMultiBody(mb.get());
+  WaterSpecs specs;
+  LinkWater base;
+  base.link = -1;
+  base.name = "box";
+  base.hull = HullWater{};
+  base.hull->added_mass << 0.5, 3.0, 0.8, 0.0, 0.0, 0.0;
+  specs.links.push_back(base);
+  try {
+    addWater(w.world, *mb, specs);
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "castor::addWater: specs.links[0] ('box').hull.added_mass: sway: the part above the folded isotropic added "
+              "mass, 2.5 kg, is applied from the last step's acceleration and is not below the link's 2.5 kg with the "
+              "folded part: each step would amplify the last, at any step; fold it into the multibody (build the link with "
+              "it) and give the rest here");
+  }
+  EXPECT_EQ(mb->getBaseMass(), kBoxMass);  // untouched
+  w.world.removeMultiBody(mb.get());
 }
 
 }  // namespace castor

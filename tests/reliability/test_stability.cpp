@@ -114,7 +114,7 @@ TEST(WebCounterInertiaOfAScene, IsTheHydroOneForItsFeet) {
   const castor::scene::Scene sc = beaver({});
   std::vector<castor::hydro::WebSpec> webs;
   for (const castor::scene::FootSpec& f : sc.feet)
-    webs.push_back({f.link, f.leg, f.geometry, f.area_contracted_m2, f.area_extended_m2});
+    webs.push_back({f.link, f.geometry, f.coefficients, {f.leg, f.area_contracted_m2, f.area_extended_m2}});
   EXPECT_TRUE(castor::hydro::webCounterInertia_L(sc.robot, sc.makeGait(), webs, sc.density_kgm3)
                   .isApprox(castor::reference::webCounterInertia_L(sc), 1e-15));
   EXPECT_TRUE(castor::reference::webCounterInertia_L(beaver({{"hydro.foot_added_mass", "false"}})).isZero(0.0));

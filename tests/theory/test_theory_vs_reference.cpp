@@ -24,7 +24,7 @@
 
 #include <gtest/gtest.h>
 
-#include "castor/reference/hydro_plugin.hpp"
+#include "castor/reference/water.hpp"
 #include "castor/reference/reference_simulation.hpp"
 #include "castor/theory/external_loads.hpp"
 #include "castor/theory/theory_simulation.hpp"
@@ -117,7 +117,7 @@ Agreement runFixedBase(const scene::Scene& sc) {
 
     const Vec3 O = s0[0].p_W;
     const Momentum m0 = limbMomentum(sc, ref.robot(), s0, O), m1 = limbMomentum(sc, ref.robot(), s1, O);
-    const std::vector<Wrench>& applied = ref.hydro().linkWrenches_W();  // computed at the step's start
+    const std::vector<Wrench>& applied = ref.water().wrenches_W();  // computed at the step's start
     Wrench on_body;
     for (std::size_t i = 1; i < s0.size(); ++i) {
       const Vec3 f = applied[i].force_N + sc.robot.links[i].inertial.mass_kg * sc.gravity_W;

@@ -564,7 +564,7 @@ struct RunSession::Impl {
         {"steps", done},
         {"steps_per_second", wall_s > 0.0 ? static_cast<double>(done) / wall_s : 0.0},
         {"real_time_factor", wall_s > 0.0 ? sim.time() / wall_s : 0.0},
-        {"cfd_fit_extrapolated", sim.hydro().cfdExtrapolated()},
+        {"cfd_fit_extrapolated", sim.water().cfdExtrapolated()},
         {"samples_after_settle", stats.count()},
     };
     addPostureStats(ref, stats);

@@ -22,7 +22,7 @@ Vec3 webCounterInertia_L(const robot::RobotModel& model, const gait::Gait& gait,
       const robot::Pose& T = T_root[static_cast<std::size_t>(w.link)];
       const Vec3 r = T * w.geometry_L.centre_L - com_body_L;
       const Vec3 n = T.linear() * w.geometry_L.normal_L;
-      const double area = gait::webArea(w.area_contracted_m2, w.area_extended_m2, gait.webExtension(w.leg, t_s));
+      const double area = w.web.area_m2(gait, t_s);
       I += plateAddedInertiaAbout(plateAddedMass_kg(rho_kgm3, area), r, n);
     }
     c = c.cwiseMax(I.diagonal());

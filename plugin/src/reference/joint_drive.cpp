@@ -3,12 +3,12 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "castor/reference/hydro_plugin.hpp"
+#include "castor/reference/water.hpp"
 
 namespace castor::reference {
 
-JointDrive::JointDrive(BulletRobot& robot, const gait::Gait& gait, DriveConfig config, const HydroPlugin* hydro)
-    : robot_(robot), gait_(gait), cfg_(config), hydro_(hydro), rnea_(robot.model()) {
+JointDrive::JointDrive(BulletRobot& robot, const gait::Gait& gait, DriveConfig config, const Water* water)
+    : robot_(robot), gait_(gait), cfg_(config), water_(water), rnea_(robot.model()) {
   const auto n = static_cast<Eigen::Index>(robot.model().numJoints());
   q_.setZero(n);
   qd_.setZero(n);
@@ -84,7 +84,7 @@ void JointDrive::apply(double t_s, double dt_s) {
     // back from the previous step it closes a loop through the legs' reaction on the body that is
     // unstable for legs swept back (measured: divergence within 0.1 s at a hip offset of 30 deg);
     // without it the PD absorbs the difference and tracking stays below 1e-3 rad.
-    if (hydro_) ext_ = hydro_->linkWrenches_W();
+    if (water_) ext_ = water_->wrenches_W();
     rnea_.inverseDynamics(motion_, qd_, qdd_cmd_, Vec3::Zero(), Vec3::Zero(), ext_, cfg_.gravity_W);
     for (Eigen::Index j = 0; j < n; ++j) tau_[j] = rnea_.joints()[static_cast<std::size_t>(j)].torque_Nm;
   } else {

@@ -11,7 +11,6 @@
 #include <sstream>
 
 #include "bullet_convert.hpp"
-#include "castor/hydro/added_mass.hpp"
 #include "castor/reference/joint_drive.hpp"
 #include "castor/reference/multibody_stepper.hpp"
 #include "castor/reference/swimmer.hpp"
@@ -27,55 +26,6 @@ struct ReferenceSimulation::BulletParts {
   btMultiBodyConstraintSolver solver;
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
 };
-
-HydroConfig hydroConfigFromScene(const scene::Scene& sc, const gait::Gait& gait) {
-  HydroConfig cfg;
-  cfg.density_kgm3 = sc.density_kgm3;
-  cfg.gravity_W = sc.gravity_W;
-  cfg.current = sc.current;
-  if (sc.feet_forces) {
-    // The web schedule holds its own copy of the gait: the configuration may outlive `gait`.
-    const auto schedule = std::make_shared<const gait::Gait>(gait);
-    for (const scene::FootSpec& f : sc.feet) {
-      HydroConfig::Foot foot;
-      foot.link = f.link;
-      foot.geometry_L = f.geometry;
-      foot.law = f.coefficients;
-      const double a_c = f.area_contracted_m2, a_e = f.area_extended_m2;
-      const int leg = f.leg;
-      foot.area_m2 = [schedule, a_c, a_e, leg](double t) { return gait::webArea(a_c, a_e, schedule->webExtension(leg, t)); };
-      cfg.feet.push_back(foot);
-    }
-  }
-  for (const scene::LimbDragSpec& l : sc.limb_drag_segments) cfg.limbs.push_back({l.link, l.segment});
-  if (sc.foot_added_mass) {
-    for (const scene::FootSpec& f : sc.feet) {
-      HydroConfig::Foot foot;
-      foot.link = f.link;
-      foot.geometry_L = f.geometry;
-      const double a_c = f.area_contracted_m2, a_e = f.area_extended_m2;
-      const int leg = f.leg;
-      foot.area_m2 = [&gait, a_c, a_e, leg](double t) { return gait::webArea(a_c, a_e, gait.webExtension(leg, t)); };
-      cfg.foot_masses.push_back(foot);
-    }
-    cfg.gait = &gait;
-    cfg.web_counter_inertia_kgm2 = webCounterInertia_L(sc);
-  }
-  cfg.munk_moment = sc.munk_moment && sc.added_mass;
-  cfg.body_enabled = sc.body_forces;
-  cfg.cfd = sc.body.cfd;
-  cfg.damping = sc.body.damping;
-  cfg.centre_of_pressure_L = sc.body.centre_of_pressure_L;
-  cfg.tow_force_B = sc.body.tow_force_B;
-  if (sc.added_mass) {
-    cfg.added_mass = hydro::splitAddedMass(sc.body.added_mass);
-    cfg.added_mass_trans_kg = sc.body.added_mass.head<3>();
-  }
-  if (sc.buoyancy)
-    for (const scene::LinkBuoyancy& b : sc.link_buoyancy)
-      if (b.volume_m3 > 0.0) cfg.buoyancy.push_back({b.link, b.volume_m3, b.centre_L});
-  return cfg;
-}
 
 ReferenceSimulation::ReferenceSimulation(const scene::Scene& sc) : scene_(sc), parts_(std::make_unique<BulletParts>()) {
   world_ = &parts_->world;
@@ -111,7 +61,7 @@ Eigen::VectorXd ReferenceSimulation::jointPositions() const {
 }
 
 const std::vector<FootReport>& ReferenceSimulation::feet() const { return swimmer_->water().feet(); }
-const HydroPlugin& ReferenceSimulation::hydro() const { return swimmer_->water(); }
+const Water& ReferenceSimulation::water() const { return swimmer_->water(); }
 const gait::Gait& ReferenceSimulation::gait() const { return swimmer_->gait(); }
 const std::shared_ptr<control::ModulationSource>& ReferenceSimulation::modulation() const { return swimmer_->modulation(); }
 BulletRobot& ReferenceSimulation::robot() { return swimmer_->robot(); }

@@ -12,6 +12,7 @@
 #include "castor/hydro/added_mass.hpp"
 #include "castor/hydro/web_counter_inertia.hpp"
 #include "castor/robot/kinematics.hpp"
+#include "castor/scene/water_loads.hpp"
 
 namespace castor::reference {
 
@@ -43,9 +44,7 @@ double hullDampingSlope(const hydro::HullDamping& damping, const hydro::CfdFit& 
 
 Vec3 webCounterInertia_L(const scene::Scene& sc) {
   if (!sc.foot_added_mass) return Vec3::Zero();
-  std::vector<hydro::WebSpec> webs;
-  for (const scene::FootSpec& f : sc.feet) webs.push_back({f.link, f.leg, f.geometry, f.area_contracted_m2, f.area_extended_m2});
-  return hydro::webCounterInertia_L(sc.robot, sc.makeGait(), webs, sc.density_kgm3);
+  return hydro::webCounterInertia_L(sc.robot, sc.makeGait(), scene::waterLoads(sc).webs, sc.density_kgm3);
 }
 
 double driveGainRatio(const scene::Scene& sc) {

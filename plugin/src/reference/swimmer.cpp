@@ -11,6 +11,7 @@
 #include "castor/core/number_text.hpp"
 #include "castor/reference/reference_simulation.hpp"
 #include "castor/reference/step_stability.hpp"
+#include "castor/scene/water_loads.hpp"
 
 namespace castor {
 
@@ -72,10 +73,14 @@ Swimmer::Swimmer(btMultiBodyDynamicsWorld& world, scene::Scene sc, bool check_st
   robot::Pose T_W_root = robot::Pose::Identity();
   T_W_root.linear() = rotationFromEuler(scene_.initial_attitude);
   T_W_root.translation() = scene_.initial_position_W;
-  // The water's configuration reads gait_ (the web schedule), which this object owns.
-  reference::HydroConfig cfg = reference::hydroConfigFromScene(scene_, gait_);
-  robot_ = std::make_unique<reference::BulletRobot>(scene_.robot, scene_.fixed_base, T_W_root, cfg.added_mass.folded_mass_kg,
-                                                    cfg.foldedBodyInertia_L());
+  // The robot carries the part of the hull's added mass the water folds into its inertia, and the
+  // counter-inertia of the webs' lagged added mass (reference/lagged_web_added_mass.hpp).
+  const hydro::WaterLoads loads = scene::waterLoads(scene_);
+  const hydro::AddedMassSplit split = hydro::splitAddedMass(loads.hull.added_mass);
+  const Vec3 counter_inertia = reference::webCounterInertia_L(scene_);
+  robot_ =
+      std::make_unique<reference::BulletRobot>(scene_.robot, scene_.fixed_base, T_W_root, split.folded_mass_kg,
+                                               Mat3(split.folded_inertia_kgm2.asDiagonal()) + Mat3(counter_inertia.asDiagonal()));
   for (std::size_t j = 0; j < scene_.robot.numJoints(); ++j) {
     const gait::JointTarget d = gait_.joint(j, 0.0);
     robot_->setJointState(static_cast<int>(j), d.q_rad, d.qd_radps);
@@ -90,15 +95,16 @@ Swimmer::Swimmer(btMultiBodyDynamicsWorld& world, scene::Scene sc, bool check_st
   hooks_->keepForcesPerStep(*robot_->multiBody());
   if (check_steps && std::isfinite(limit.max_step_s))
     hooks_->limitStep(limit.max_step_s, "castor::addToWorld (" + scene_.path + ")", limit.binding, stepAdvice(scene_, limit));
-  hydro_ = std::make_unique<reference::HydroPlugin>(*robot_, std::move(cfg));
+  // The web schedule and the webs' added mass read gait_, which this object owns.
+  water_ = std::make_unique<Water>(world_, *robot_, loads, gait_, counter_inertia);
   reference::DriveConfig dc;
   dc.omega_radps = 2.0 * M_PI * scene_.drive.bandwidth_hz;
   dc.damping_ratio = scene_.drive.damping_ratio;
   dc.feedforward = scene_.drive.feedforward;
   dc.gravity_W = scene_.gravity_W;
-  drive_ = std::make_unique<reference::JointDrive>(*robot_, gait_, dc, hydro_.get());
+  drive_ = std::make_unique<reference::JointDrive>(*robot_, gait_, dc, water_.get());
   // Order matters: the drive's feed-forward uses the wrenches the water has just computed.
-  hooks_->add([this](double t, double dt) { hydro_->apply(t, dt); });
+  hooks_->add([this](double t, double dt) { water_->apply(t, dt); });
   if (scene_.drive.enabled) hooks_->add([this](double t, double dt) { drive_->apply(t, dt); });
 }
 

@@ -4,38 +4,34 @@
 #include "castor/hydro/foot_added_mass.hpp"
 #include "castor/hydro/foot_force.hpp"
 #include "castor/hydro/link_loads.hpp"
+#include "castor/scene/water_loads.hpp"
 #include "spatial.hpp"
 
 namespace castor::theory {
 
 ExternalLoads::ExternalLoads(const scene::Scene& sc, const scene::TheorySpec& spec, const gait::Gait& gait,
                              const robot::RobotModel& model)
+    : ExternalLoads(scene::waterLoads(sc), spec, gait, model) {}
+
+ExternalLoads::ExternalLoads(const hydro::WaterLoads& water, const scene::TheorySpec& spec, const gait::Gait& gait,
+                             const robot::RobotModel& model)
     : gait_(gait),
       model_(model),
-      density_kgm3_(sc.density_kgm3),
-      current_(sc.current),
-      gravity_W_(spec.hydrostatics ? sc.gravity_W : Vec3::Zero()) {
-  if (sc.feet_forces)
-    for (const scene::FootSpec& f : sc.feet) {
-      Foot foot{f.link, f.leg, f.area_contracted_m2, f.area_extended_m2, f.geometry, f.coefficients};
-      if (spec.foot_force_at_centre) foot.geometry_L.blade_elements = 1;  // the paper's single point (3-20)
-      feet_.push_back(foot);
-    }
-  if (spec.limb_drag)
-    for (const scene::LimbDragSpec& l : sc.limb_drag_segments) limbs_.push_back({l.link, l.segment});
-  if (sc.foot_added_mass && spec.foot_added_mass)
-    for (const scene::FootSpec& f : sc.feet)
-      foot_masses_.push_back({f.link, f.leg, f.area_contracted_m2, f.area_extended_m2, f.geometry, f.coefficients});
-  double body_volume_m3 = 0.0;  // the root link's displaced volume (the current's push)
-  if (sc.buoyancy)
-    for (const scene::LinkBuoyancy& b : sc.link_buoyancy) {
-      if (b.volume_m3 <= 0.0) continue;
-      // The fluid-acceleration force acts whenever buoyancy is modelled, as in the reference.
-      if (b.link == 0) body_volume_m3 += b.volume_m3;
-      if (spec.hydrostatics)
-        buoyancy_.push_back({b.link, sc.density_kgm3 * b.volume_m3,
-                             hydro::buoyancyForce_W(sc.density_kgm3, b.volume_m3, sc.gravity_W), b.centre_L});
-    }
+      density_kgm3_(water.density_kgm3),
+      current_(water.current),
+      gravity_W_(spec.hydrostatics ? water.gravity_W : Vec3::Zero()) {
+  for (Foot foot : water.feet) {
+    if (spec.foot_force_at_centre) foot.geometry_L.blade_elements = 1;  // the paper's single point (3-20)
+    feet_.push_back(foot);
+  }
+  if (spec.limb_drag) limbs_ = water.limbs;
+  if (spec.foot_added_mass) foot_masses_ = water.webs;
+  // The fluid-acceleration force acts on the hull whenever buoyancy is modelled, as in the
+  // reference; the weights and buoyancies only with the theory's hydrostatics.
+  if (spec.hydrostatics)
+    for (const hydro::WaterLoads::Buoyancy& b : water.buoyancy)
+      buoyancy_.push_back({b.link, water.density_kgm3 * b.volume_m3,
+                           hydro::buoyancyForce_W(water.density_kgm3, b.volume_m3, water.gravity_W), b.centre_L});
   // The feet and limbs in their URDF link frames, grouped by link (hydro/link_loads.hpp).
   std::vector<hydro::LinkLoads::Foot> feet_L;
   for (const Foot& f : feet_) feet_L.push_back({f.link, f.geometry_L, f.law});
@@ -44,16 +40,8 @@ ExternalLoads::ExternalLoads(const scene::Scene& sc, const scene::TheorySpec& sp
   limb_loads_ = hydro::LinkLoads(std::move(feet_L), std::move(limbs_L), density_kgm3_);
   wet_links_ = limb_loads_.links();
   foot_area_m2_.resize(feet_.size());
-  hull_.cfd_and_damping = sc.body_forces;
-  hull_.body.cfd = sc.body.cfd;
-  hull_.body.damping = sc.body.damping;
-  hull_.body.r_cop_B = sc.body.centre_of_pressure_L - model.links[0].inertial.com_L;
-  hull_.munk_moment = sc.munk_moment && sc.added_mass && spec.munk_moment;
-  if (sc.added_mass) hull_.added_mass_trans_kg = sc.body.added_mass.head<3>();
-  hull_.tow_force_B = sc.body.tow_force_B;
-  hull_.accelerating_current = !sc.current.isSteady();
-  hull_.rho_kgm3 = sc.density_kgm3;
-  hull_.volume_m3 = body_volume_m3;
+  hull_ = water.hullParams(model.links[0].inertial.com_L);
+  hull_.munk_moment = hull_.munk_moment && spec.munk_moment;
 }
 
 void ExternalLoads::limbLoads(double t_s, const std::vector<dynamics::LinkKinematics>& links, std::vector<Wrench>& ext_W) const {
@@ -67,10 +55,7 @@ void ExternalLoads::velocityLoads(double t_s, const std::vector<dynamics::LinkKi
   const Vec3 v_c_W = current_.velocity_W(t_s);
   // Feet and limb segments, each link in its URDF frame; their moments are about the link
   // origin, moved to the centre of mass after.
-  for (std::size_t k = 0; k < feet_.size(); ++k) {
-    const Foot& f = feet_[k];
-    foot_area_m2_[k] = gait::webArea(f.area_contracted_m2, f.area_extended_m2, gait_.webExtension(f.leg, t_s));
-  }
+  for (std::size_t k = 0; k < feet_.size(); ++k) foot_area_m2_[k] = feet_[k].web.area_m2(gait_, t_s);
   const auto link_frame = [&links](std::size_t i) {
     const dynamics::LinkKinematics& k = links[i];
     RigidState s;
@@ -113,8 +98,7 @@ void ExternalLoads::addAccelerationLoads(double t_s, const std::vector<dynamics:
 }
 
 double ExternalLoads::footAddedMass_kg(const Foot& f, double t_s) const {
-  return hydro::plateAddedMass_kg(density_kgm3_,
-                                  gait::webArea(f.area_contracted_m2, f.area_extended_m2, gait_.webExtension(f.leg, t_s)));
+  return hydro::plateAddedMass_kg(density_kgm3_, f.web.area_m2(gait_, t_s));
 }
 
 Mat6 ExternalLoads::footAddedMassMatrix_W(double t_s, const std::vector<dynamics::LinkKinematics>& links,

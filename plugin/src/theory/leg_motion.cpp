@@ -118,7 +118,7 @@ void LegMotion::compute(double t_s, LegTerms& out, FootElementTerms* elements, L
     const dynamics::LinkKinematics& k = links[static_cast<std::size_t>(foot.link)];
     const hydro::FootGeometry& g = foot.geometry_L;
     const int n = std::max(1, g.blade_elements);
-    const double area = gait::webArea(foot.area_contracted_m2, foot.area_extended_m2, gait.webExtension(foot.leg, t_s));
+    const double area = foot.web.area_m2(gait, t_s);
     const Mat3 R = k.T_W.linear();
     for (int i = 0; i < n; ++i, ++e) {
       FootElementTerms& el = elements[e];

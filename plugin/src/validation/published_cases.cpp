@@ -113,7 +113,7 @@ double plateNormalCoefficient(const CaseContext& ctx, double alpha_deg, std::str
   reference::checkStepStability(sc);
   reference::ReferenceSimulation sim(sc);
   for (std::size_t i = 0; i < sc.numSteps(); ++i) sim.step();
-  const reference::FootReport& f = sim.feet().at(0);
+  const FootReport& f = sim.feet().at(0);
   const double theta = (90.0 - alpha_deg) * kPi / 180.0;
   const Vec3 n_W(std::cos(theta), std::sin(theta), 0.0);
   return std::abs((f.drag_N + f.lift_N).dot(n_W)) / (0.5 * rho * A * U * U);

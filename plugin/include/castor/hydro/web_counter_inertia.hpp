@@ -21,16 +21,13 @@
 #include "castor/core/types.hpp"
 #include "castor/gait/gait.hpp"
 #include "castor/hydro/foot_force.hpp"
+#include "castor/hydro/water_loads.hpp"
 #include "castor/robot/robot_model.hpp"
 
 namespace castor::hydro {
 
-struct WebSpec {
-  int link = -1;            // robot model link index
-  int leg = 0;              // whose web schedule it follows
-  FootGeometry geometry_L;  // URDF link frame
-  double area_contracted_m2 = 0.0, area_extended_m2 = 0.0;
-};
+/// A web with added mass: its link, geometry (URDF link frame) and area schedule.
+using WebSpec = WaterLoads::Foot;
 
 /// Diagonal of the counter-inertia C (kg m^2, the body link's axes, about the body's centre of
 /// mass) for these webs on this robot under this gait, sampled at `samples` instants of one cycle

@@ -5,7 +5,7 @@
 //   tau     = RNEA(q, qd, qdd_cmd; base motion, external wrenches, gravity)
 // using the same Newton-Euler recursion as the theory (dynamics/newton_euler.hpp), with the
 // base's actual pose and velocity (not its acceleration, see joint_drive.cpp) and the
-// hydrodynamic wrenches the plugin has just computed. The links' poses and velocities are the
+// hydrodynamic wrenches the water has just computed. The links' poses and velocities are the
 // robot's current link states (BulletRobot::currentLinkStates, shared with the plugin), so the
 // recursion only propagates accelerations. The feed-forward carries almost all of the torque, so modest gains track to well
 // under 0.01 rad. Without feed-forward it is a PD with gains scaled by each joint's inertia.
@@ -16,9 +16,11 @@
 #include "castor/gait/gait.hpp"
 #include "castor/reference/bullet_robot.hpp"
 
-namespace castor::reference {
+namespace castor {
+class Water;
+}
 
-class HydroPlugin;
+namespace castor::reference {
 
 struct DriveConfig {
   double omega_radps = 2.0 * 3.141592653589793 * 40.0;  // closed-loop natural frequency
@@ -29,8 +31,8 @@ struct DriveConfig {
 
 class JointDrive {
  public:
-  /// hydro may be null (no fluid); its link wrenches enter the feed-forward.
-  JointDrive(BulletRobot& robot, const gait::Gait& gait, DriveConfig config, const HydroPlugin* hydro);
+  /// water may be null (no fluid); its link wrenches (one per model link) enter the feed-forward.
+  JointDrive(BulletRobot& robot, const gait::Gait& gait, DriveConfig config, const Water* water);
 
   void apply(double t_s, double dt_s);
 
@@ -52,7 +54,7 @@ class JointDrive {
   BulletRobot& robot_;
   const gait::Gait& gait_;
   DriveConfig cfg_;
-  const HydroPlugin* hydro_;
+  const Water* water_;
   dynamics::NewtonEuler rnea_;
   Eigen::VectorXd q_, qd_, qdd_cmd_, pd_, tau_, error_, inertia_;
   std::vector<Wrench> ext_;

@@ -1,6 +1,7 @@
 #pragma once
 // The reference simulator (physics.md 2): the robot as a btMultiBody in a btMultiBodyDynamicsWorld,
-// the hydrodynamics plugin and the joint drive on the world's pre-tick hook, built from a scene.
+// its water (castor/reference/water.hpp) and the joint drive on the world's pre-tick hook, built
+// from a scene.
 
 #include <memory>
 #include <string>
@@ -8,7 +9,8 @@
 
 #include "castor/gait/gait.hpp"
 #include "castor/io/posture.hpp"
-#include "castor/reference/hydro_plugin.hpp"
+#include "castor/reference/bullet_robot.hpp"
+#include "castor/reference/water.hpp"
 #include "castor/scene/scene.hpp"
 
 class btMultiBodyDynamicsWorld;
@@ -22,9 +24,6 @@ namespace castor::reference {
 class JointDrive;
 class MultiBodyStepper;
 class TickHooks;
-
-/// The plugin configuration a scene asks for (feet, body, buoyancy, added mass as switched on).
-HydroConfig hydroConfigFromScene(const scene::Scene& scene, const gait::Gait& gait);
 
 class ReferenceSimulation {
  public:
@@ -48,7 +47,7 @@ class ReferenceSimulation {
   const Eigen::VectorXd& jointTorques() const;
   double maxTrackingError() const;
   const std::vector<FootReport>& feet() const;
-  const HydroPlugin& hydro() const;
+  const Water& water() const;
   const gait::Gait& gait() const;
   /// The gait's modulation under a [control] controller, else null (Swimmer::modulation).
   const std::shared_ptr<control::ModulationSource>& modulation() const;

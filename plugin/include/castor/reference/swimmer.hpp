@@ -9,7 +9,7 @@
 //   for (int i = 0; i < 60; ++i) world.stepSimulation(1.0 / 60, 20, 1e-3);  // 1 ms internal steps
 //   castor::io::PostureSample s = swimmer->posture();  // s.p_W, s.euler (roll, pitch, yaw), s.v_B, s.omega_B
 //
-// What the call keeps true that a program assembling BulletRobot, HydroPlugin and JointDrive by
+// What the call keeps true that a program assembling BulletRobot, Water and JointDrive by
 // hand has to keep itself (docs/physics.md §4.3, §4.5): the multibody carries the folded part of
 // the body's added mass that the water assumes; gravity is the world's and the scene's alike
 // (checked, not copied); the water's hook runs before the drive's, which reads the water's
@@ -21,9 +21,9 @@
 #include "castor/gait/gait.hpp"
 #include "castor/io/posture.hpp"
 #include "castor/reference/bullet_robot.hpp"
-#include "castor/reference/hydro_plugin.hpp"
 #include "castor/reference/joint_drive.hpp"
 #include "castor/reference/tick_hooks.hpp"
+#include "castor/reference/water.hpp"
 #include "castor/scene/scene.hpp"
 
 class btMultiBodyDynamicsWorld;
@@ -51,7 +51,7 @@ class Swimmer {
   reference::BulletRobot& robot() { return *robot_; }
   const reference::BulletRobot& robot() const { return *robot_; }
   btMultiBody* multiBody() const { return robot_->multiBody(); }
-  const reference::HydroPlugin& water() const { return *hydro_; }
+  const Water& water() const { return *water_; }
   const reference::JointDrive& drive() const { return *drive_; }
   reference::JointDrive& drive() { return *drive_; }
   /// The world's pre-tick hooks this swimmer installed (MultiBodyStepper steps through them).
@@ -69,7 +69,7 @@ class Swimmer {
   std::shared_ptr<control::ModulationSource> modulation_;
   std::unique_ptr<reference::BulletRobot> robot_;
   std::unique_ptr<reference::TickHooks> hooks_;
-  std::unique_ptr<reference::HydroPlugin> hydro_;
+  std::unique_ptr<Water> water_;
   std::unique_ptr<reference::JointDrive> drive_;
 };
 

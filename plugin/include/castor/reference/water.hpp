@@ -1,7 +1,9 @@
 #pragma once
-// Water for a btMultiBody you built yourself: per-link hydrodynamic specs (a webbed foot or fin,
-// slender limb segments' cross-flow drag, the hull's CFD fit and damping, buoyancy) applied before
-// every internal step of your world.
+// The water on a btMultiBody: per-link hydrodynamic specs (a webbed foot or fin, slender limb
+// segments' cross-flow drag, the hull's CFD fit, damping, tow force and added mass, buoyancy)
+// whose loads are applied before every internal step of the world. The one Bullet-side water:
+// castor's own robot gets it from castor::addToWorld (castor/reference/swimmer.hpp), a multibody
+// you built yourself from castor::addWater.
 //
 //   castor::WaterSpecs specs;
 //   castor::LinkWater fin;
@@ -12,16 +14,20 @@
 //   auto water = castor::addWater(world, *multibody, specs);   // checked against the multibody
 //
 // Frames: every position and direction in a spec is in the link's Bullet frame (origin at its
-// centre of mass, axes its principal axes: what btMultiBody integrates), world W z up
-// (docs/physics.md §3). The force laws are those of docs/physics.md §4.1-4.4 and 4.6 (limb drag),
-// assembled per link by the same hydro::LinkLoads and hydro::hullLoad_B as castor's own plugin.
-// Not applied here:
-// added mass (it has to be folded into the multibody's inertia, so castor::addToWorld, which
-// builds the multibody, does it) and a joint drive.
+// centre of mass, axes its principal axes: what btMultiBody integrates), except a hull's, which
+// are in the hull's own axes (HullWater::R_LH), world W z up (docs/physics.md §3). The force laws
+// are those of docs/physics.md §4.1-4.4 and 4.6, assembled per link by hydro::LinkLoads (feet,
+// limbs) and hydro::hullLoad_B (hull), as the theory assembles them.
 //
 // However the world is stepped, each internal step gets the water's loads once (see
-// TickHooks::keepForcesPerStep); an internal step longer than the hulls' damping is stable for
-// (at specs.max_speed_mps) is refused with an InputError from stepSimulation.
+// TickHooks::keepForcesPerStep); an internal step longer than the hulls' explicit loads are
+// stable for (waterStepLimit) is refused with an InputError from stepSimulation.
+//
+// Not applied to a multibody of yours: the webs' added mass (its lagged form needs a
+// counter-inertia computed from the robot model and the gait, which castor::addToWorld folds into
+// the robot it builds) and a joint drive. An accelerating current pushes a hull with
+// (rho V + M_A) a_c; the other links' share of that push, rho V a_c on their own volumes, is left
+// out here as in castor's theory (docs/physics.md §4.3).
 
 #include <functional>
 #include <limits>
@@ -32,11 +38,13 @@
 #include <vector>
 
 #include "castor/core/types.hpp"
+#include "castor/hydro/added_mass.hpp"
 #include "castor/hydro/body_load.hpp"
 #include "castor/hydro/current.hpp"
 #include "castor/hydro/foot_force.hpp"
 #include "castor/hydro/limb_drag.hpp"
 #include "castor/hydro/link_loads.hpp"
+#include "castor/hydro/water_loads.hpp"
 #include "castor/reference/step_stability.hpp"
 #include "castor/scene/scene.hpp"
 
@@ -46,8 +54,10 @@ class btMultiBodyDynamicsWorld;
 namespace castor {
 
 namespace reference {
+class BulletRobot;
+class LaggedWebAddedMass;
 class TickHooks;
-}
+}  // namespace reference
 
 /// A CFD fit with every coefficient zero: no force.
 inline hydro::CfdFit noCfdFit() {
@@ -64,14 +74,24 @@ struct FootWater {
   std::function<double(double t_s)> area_schedule_m2;  // plate area at time t (a web that opens)
 };
 
-/// The hull's CFD fit, damping and tow force (docs/physics.md §4.2), for the link's velocity
-/// relative to the water in the link's axes. None of them by default: a hull of your own gets the
-/// beaver's CFD fit only if you give it (cfd = hydro::CfdFit{}), or its own.
+/// The hull's CFD fit, damping, tow force and added mass (docs/physics.md §4.2, §4.3), for the
+/// link's velocity relative to the water in the hull's axes. None of them by default: a hull of
+/// your own gets the beaver's CFD fit only if you give it (cfd = hydro::CfdFit{}), or its own.
 struct HullWater {
   hydro::CfdFit cfd = noCfdFit();
   hydro::HullDamping damping;
-  Vec3 centre_of_pressure = Vec3::Zero();  // link frame, m
-  Vec3 tow_force_N = Vec3::Zero();         // link axes, at the centre of mass
+  Vec3 centre_of_pressure = Vec3::Zero();  // from the link's centre of mass, hull axes, m
+  Vec3 tow_force_N = Vec3::Zero();         // hull axes, at the centre of mass
+  /// Added mass, diag [X_udot Y_vdot Z_wdot (kg), K_pdot M_qdot N_rdot (kg m^2)], hull axes, as
+  /// castor applies it (hydro/added_mass.hpp): its rotational part and its smallest translational
+  /// term are folded into the link's Bullet mass and inertia (addWater does it, and undoes it when
+  /// the water goes), their weight is cancelled, and the anisotropic remainder is applied from the
+  /// last step's acceleration. A remainder that is not below the link's mass with the folded part
+  /// cannot be made stable and is refused. The rotational part needs the hull's axes to be the
+  /// link's (R_LH the identity) to be folded.
+  Vec6 added_mass = Vec6::Zero();
+  bool munk_moment = false;      // the added mass's Munk wrench (docs/physics.md §4.6)
+  Mat3 R_LH = Mat3::Identity();  // the hull's axes in the link's Bullet frame
 };
 
 struct LinkWater {
@@ -100,59 +120,130 @@ struct WaterSpecs {
   double max_angular_speed_radps = 200.0;
 };
 
-/// Specs read from a scene's [feet], [limb_drag], [body] and [links] tables, matched to `multibody`'s links by
-/// name: the names in `bullet_index` (URDF link name -> Bullet index, -1 the base) or, if it is
-/// empty, the multibody's own link names (btMultiBody::getBaseName, m_linkName, as Bullet's URDF
-/// importer sets them). Each link's mass is taken from the scene's URDF, so addWater checks it.
-/// The scene's geometry is in URDF link frames; it is moved to the centre of mass, which needs
-/// each such link's URDF inertia to be diagonal in its link frame. InputError if a link is not
-/// found, an inertia is not diagonal, or the scene asks for added mass.
+/// What the water computed for a foot in its last call, for recording.
+struct FootReport {
+  Vec3 drag_N = Vec3::Zero();  // world frame
+  Vec3 lift_N = Vec3::Zero();
+  double sin_alpha = 0.0;  // sine of the angle of attack at the foot centre
+  double area_m2 = 0.0;
+  /// Angle of attack at the foot centre, [0, pi/2]; taken from the sine only when recorded.
+  double alpha_rad() const;
+};
+
+/// The scene's water (scene::waterLoads) in Bullet's frames: one LinkWater per link that carries
+/// a load (every link with every_link, in model order), its link index bullet_index(model link),
+/// its geometry moved by T_PL(model link) (the URDF link frame in the link's Bullet frame), the
+/// hull's axes the root's URDF axes. The feet's web areas follow `gait`, which the specs share.
+/// The webs' added mass is not among them (it is castor's own robot's, LaggedWebAddedMass).
+WaterSpecs waterSpecsFromLoads(const hydro::WaterLoads& loads, const robot::RobotModel& model,
+                               const std::function<robot::Pose(int model_link)>& T_PL,
+                               const std::function<int(int model_link)>& bullet_index,
+                               const std::shared_ptr<const gait::Gait>& gait, bool every_link);
+
+/// Specs read from a scene's [feet], [limb_drag], [body] and [links] tables, matched to
+/// `multibody`'s links by name: the names in `bullet_index` (URDF link name -> Bullet index, -1
+/// the base) or, if it is empty, the multibody's own link names (btMultiBody::getBaseName,
+/// m_linkName, as Bullet's URDF importer sets them). Each link's mass is taken from the scene's
+/// URDF, so addWater checks it. The scene's geometry is in URDF link frames; it is moved to the
+/// centre of mass, which needs each such link's URDF inertia to be diagonal in its link frame.
+/// InputError if a link is not found, an inertia is not diagonal, or the scene asks for the webs'
+/// added mass.
 WaterSpecs waterSpecsFromScene(const scene::Scene& scene, const btMultiBody& multibody,
                                const std::map<std::string, int>& bullet_index = {});
 
 /// The longest internal step `specs`' explicit hull loads are stable for on `multibody` (each
-/// hull axis's damping and CFD drag at the specs' speed limits on its link's own mass or principal
-/// inertia, reference::dampingStepLimit_s), with what sets it; infinity without such loads. The
-/// feet's and limb segments' drag are not in it: the inertia they act on depends on the joints.
+/// hull axis's damping and CFD drag at the specs' speed limits, with its lagged added mass, on its
+/// link's own mass or principal inertia with the folded added mass, reference::dampingStepLimit_s),
+/// with what sets it; infinity without such loads. The feet's and limb segments' drag are not in
+/// it: the inertia they act on depends on the joints.
 reference::StepLimit waterStepLimit(const btMultiBody& multibody, const WaterSpecs& specs);
 
 class Water {
  public:
-  /// Prefer addWater. Throws InputError naming the argument at fault.
+  /// Prefer addWater: `specs`' water on a multibody of yours in `world`, on a hook of its own.
+  /// Throws InputError naming the argument at fault.
   Water(btMultiBodyDynamicsWorld& world, btMultiBody& multibody, WaterSpecs specs);
-  /// Removes its hook from the world; the multibody stays yours.
+  /// castor's own robot (castor::Swimmer): the water `loads` on `robot`, which must have been built
+  /// with the hull's folded added mass and the webs' counter-inertia web_counter_inertia_kgm2
+  /// (BulletRobot's extra body mass and inertia); the web areas and the webs' added mass follow
+  /// `gait`, which must outlive this. No hook of its own: the caller calls apply() before its
+  /// joint drive, which reads wrenches_W(). Its specs have one entry per model link, in order.
+  Water(btMultiBodyDynamicsWorld& world, reference::BulletRobot& robot, const hydro::WaterLoads& loads, const gait::Gait& gait,
+        const Vec3& web_counter_inertia_kgm2);
+  /// Removes its hook from the world and the added mass it folded into the multibody; the
+  /// multibody stays yours.
   ~Water();
   Water(const Water&) = delete;
   Water& operator=(const Water&) = delete;
 
-  /// Computes and applies the water's wrenches for a step starting at t_s (the hook calls it).
-  void apply(double t_s);
-  /// Last applied wrench per spec (same order as specs.links), force at the link's centre of
-  /// mass and moment about it, world frame.
+  /// Computes and applies the water's wrenches for a step of dt_s starting at t_s (the hook calls
+  /// it). dt_s is the step the lagged added mass's acceleration will be taken over (0: none).
+  void apply(double t_s, double dt_s = 0.0);
+  /// The same computation without applying (benchmarks and tests).
+  void compute(double t_s, double dt_s = 0.0);
+  /// Last computed wrench per spec (same order as specs().links; for castor's own robot, per
+  /// model link), force at the link's centre of mass and moment about it, world frame.
   const std::vector<Wrench>& wrenches_W() const { return wrench_W_; }
+  /// Per foot (the specs' feet in order), what its last call computed.
+  const std::vector<FootReport>& feet() const { return foot_report_; }
+  /// True once a hull's CFD fit has been used beyond its fitted speed.
+  bool cfdExtrapolated() const { return cfd_extrapolated_; }
   const WaterSpecs& specs() const { return specs_; }
-  /// Simulated time since the water was added, s (the world's internal steps it has seen).
+  /// Simulated time since the water was added, s (the world's internal steps it has seen; 0 for
+  /// castor's own robot's, which the swimmer's hooks count).
   double time() const;
 
  private:
+  void build();  // everything but the checks, from specs_
   btMultiBodyDynamicsWorld& world_;
   btMultiBody& mb_;
+  reference::BulletRobot* robot_ = nullptr;  // castor's own robot, whose link states it reads
   WaterSpecs specs_;
-  hydro::LinkLoads link_loads_;                     // the feet and limb segments, indexed by spec
-  std::vector<double> foot_area_m2_;                // per foot of link_loads_, now
-  std::vector<std::size_t> foot_spec_;              // the spec of each foot of link_loads_
-  std::vector<hydro::HullLoadParams> hull_params_;  // per spec (unused without a hull)
-  std::vector<RigidState> states_;                  // per spec: its link's frame now
+  hydro::LinkLoads link_loads_;         // the feet and limb segments, indexed by spec
+  std::vector<double> foot_area_m2_;    // per foot of link_loads_, now
+  std::vector<std::size_t> foot_spec_;  // the spec of each foot of link_loads_
+  std::vector<hydro::FootLoad> foot_loads_;
+  std::vector<FootReport> foot_report_;
+  struct Hull {
+    std::size_t spec = 0;
+    hydro::HullLoadParams params;
+    hydro::AddedMassSplit added_mass;
+    bool added_mass_active = false;              // a folded or residual part, or an accelerating current
+    Vec3 folded_weight_cancel_W = Vec3::Zero();  // -(folded added mass) g: that mass has no weight
+    bool axes_are_link_axes = true;              // R_LH is the identity (the product is skipped)
+    Vec3 previous_v_W = Vec3::Zero();            // the link's centre of mass's velocity at the last call
+  };
+  std::vector<Hull> hulls_;
+  struct BuoyancyTerm {
+    std::size_t spec = 0;
+    Vec3 r_L = Vec3::Zero();  // centre of buoyancy from the centre of mass, link frame
+    Vec3 F_W = Vec3::Zero();  // buoyancy force (constant)
+  };
+  std::vector<BuoyancyTerm> buoyancy_;
+  bool vertical_buoyancy_ = true;                        // gravity along world z, so every buoyancy force is too
+  bool steady_current_ = true;                           // specs_.current.isSteady()
+  std::unique_ptr<reference::LaggedWebAddedMass> webs_;  // castor's own robot's webs
+  Vec3 previous_root_v_W_ = Vec3::Zero(), previous_root_omega_W_ = Vec3::Zero();  // for the webs' lag
+  double previous_dt_s_ = 0.0;  // the last call's step, over which the previous velocities changed
+  bool has_previous_ = false;
+  bool cfd_extrapolated_ = false;
+  std::vector<RigidState> states_;  // per spec: its link's Bullet frame now
   std::vector<Wrench> wrench_W_;
   struct Scratch;  // link velocities from Bullet, per step
   std::unique_ptr<Scratch> scratch_;
-  std::unique_ptr<reference::TickHooks> hooks_;
+  struct Folded {  // a link of the user's multibody that addWater folded added mass into
+    int link = -2;
+    double mass_kg = 0.0;              // its mass before
+    Vec3 inertia_kgm2 = Vec3::Zero();  // its principal inertia before
+  };
+  std::vector<Folded> folded_;
+  std::unique_ptr<reference::TickHooks> hooks_;  // a multibody of yours: its own hook
 };
 
 /// Adds `specs`' water to `multibody`, which must already be in `world`. Checks every spec
 /// against the multibody: link indices in range and not repeated, masses where given, volumes,
-/// areas, unit normals and axes, positive segment sizes, non-negative damping and drag; and the
-/// world's last fixed step, if it has taken one, against waterStepLimit.
+/// areas, unit normals and axes, positive segment sizes, non-negative damping, drag and added
+/// mass; and the world's last fixed step, if it has taken one, against waterStepLimit.
 std::unique_ptr<Water> addWater(btMultiBodyDynamicsWorld& world, btMultiBody& multibody, WaterSpecs specs);
 
 }  // namespace castor

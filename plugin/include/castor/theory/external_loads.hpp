@@ -12,7 +12,9 @@
 //          weight and buoyancy, the force of an accelerating current (Froude-Krylov plus
 //          added mass), and the added mass's Munk wrench (hydro/munk_moment.hpp). The body's added-mass inertia is not here: the
 //          posture dynamics treat it implicitly, as inertia (posture_dynamics.hpp).
-// Every wrench is world frame, force at the link's centre of mass and moment about it.
+// Every wrench is world frame, force at the link's centre of mass and moment about it. The loads
+// are the scene's water (castor/hydro/water_loads.hpp, as the reference's water takes it), with
+// the theory's own simplifications of scene::TheorySpec applied on top.
 
 #include <vector>
 
@@ -22,6 +24,7 @@
 #include "castor/hydro/body_load.hpp"
 #include "castor/hydro/limb_drag.hpp"
 #include "castor/hydro/link_loads.hpp"
+#include "castor/hydro/water_loads.hpp"
 #include "castor/scene/scene.hpp"
 
 namespace castor::theory {
@@ -31,6 +34,9 @@ class ExternalLoads {
   /// model: the theory's copy of the robot (same links as scene.robot). Hydrostatics off means
   /// neither weight nor buoyancy anywhere (the paper's neutrally buoyant body).
   ExternalLoads(const scene::Scene& scene, const scene::TheorySpec& spec, const gait::Gait& gait, const robot::RobotModel& model);
+  /// The same from the water's loads (scene::waterLoads).
+  ExternalLoads(const hydro::WaterLoads& water, const scene::TheorySpec& spec, const gait::Gait& gait,
+                const robot::RobotModel& model);
 
   /// Gravity the Newton-Euler recursion applies to every limb's mass (zero without hydrostatics).
   const Vec3& gravity_W() const { return gravity_W_; }
@@ -60,13 +66,7 @@ class ExternalLoads {
  public:
   // The composition above, as data, for the body-frame evaluation (body_frame_dynamics.hpp)
   // that applies the same laws without the Newton-Euler recursion.
-  struct Foot {
-    int link = -1;
-    int leg = 0;
-    double area_contracted_m2 = 0.0, area_extended_m2 = 0.0;
-    hydro::FootGeometry geometry_L;  // URDF link frame
-    hydro::CoefficientLaw law;
-  };
+  using Foot = hydro::WaterLoads::Foot;  // URDF link frame
   struct Buoyancy {
     int link = -1;
     double displaced_mass_kg = 0.0;  // rho V
@@ -74,10 +74,7 @@ class ExternalLoads {
     Vec3 centre_L = Vec3::Zero();    // link frame
   };
   const std::vector<Foot>& feet() const { return feet_; }
-  struct Limb {
-    int link = -1;
-    hydro::LimbSegment segment_L;  // URDF link frame
-  };
+  using Limb = hydro::WaterLoads::Limb;  // URDF link frame
   const std::vector<Limb>& limbs() const { return limbs_; }
   /// Webs with added mass (the [feet.*] webs when hydro.foot_added_mass is on, whatever hydro.feet).
   const std::vector<Foot>& footMasses() const { return foot_masses_; }

@@ -1,6 +1,6 @@
-// Tests plugin/src/reference/hydro_plugin.cpp, bullet_robot.cpp and tick_hooks.cpp: the plugin
-// in a user's own Bullet world, its hook running every internal step, and the link velocities it
-// reads agreeing with an independent Newton-Euler outward pass.
+// Tests plugin/src/reference/water.cpp on castor's own robot, bullet_robot.cpp and tick_hooks.cpp:
+// the water in a user's own Bullet world, its hook running every internal step, and the link
+// velocities it reads agreeing with an independent Newton-Euler outward pass.
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "castor/dynamics/newton_euler.hpp"
-#include "castor/reference/hydro_plugin.hpp"
+#include "castor/reference/water.hpp"
 #include "castor/reference/tick_hooks.hpp"
 #include "world_fixture.hpp"
 
@@ -32,8 +32,9 @@ void userCallback(btDynamicsWorld*, btScalar) { ++g_user_callback_calls; }
 
 }  // namespace
 
-TEST(HydroPlugin, RunsBeforeEveryInternalStepAndKeepsTheUsersCallback) {
+TEST(RobotWater, RunsBeforeEveryInternalStepAndKeepsTheUsersCallback) {
   const scene::Scene sc = test::sceneWith({});
+  const gait::Gait gait = sc.makeGait();
   UserWorld w;
   int user_data = 42;
   w.world.setInternalTickCallback(&userCallback, &user_data, /*isPreTick=*/true);
@@ -41,7 +42,7 @@ TEST(HydroPlugin, RunsBeforeEveryInternalStepAndKeepsTheUsersCallback) {
   w.world.addMultiBody(robot.multiBody());
   {
     TickHooks hooks(w.world);
-    HydroPlugin hydro(robot, HydroConfig{});
+    Water hydro(w.world, robot, hydro::WaterLoads{}, gait, Vec3::Zero());
     int calls = 0;
     hooks.add([&](double t, double dt) {
       hydro.apply(t, dt);
@@ -185,22 +186,25 @@ TEST(BulletRobot, NewtonEulerOnBulletsLinkStatesGivesTheTorquesOfTheJointPositio
   }
 }
 
-TEST(HydroPlugin, FootWrenchIsTheForceLawAtTheFootsVelocity) {
+TEST(RobotWater, FootWrenchIsTheForceLawAtTheFootsVelocity) {
   const scene::Scene sc = test::sceneWith({});
+  const gait::Gait gait = sc.makeGait();
+  UserWorld w;
   BulletRobot robot(sc.robot, true, robot::Pose::Identity());
+  w.world.addMultiBody(robot.multiBody());
   const int ankle = sc.robot.jointIndex("left_ankle");
   robot.setJointState(ankle, 0.3, 2.1);
-  HydroConfig cfg;
+  hydro::WaterLoads cfg;
   cfg.density_kgm3 = 1003.0;
   cfg.current.mean_W = Vec3(0.05, 0.02, 0.0);
-  HydroConfig::Foot foot;
+  hydro::WaterLoads::Foot foot;
   foot.link = sc.robot.linkIndex("left_foot");
   foot.geometry_L = sc.feet[0].geometry;
   foot.geometry_L.centre_L = Vec3(0.004, 0.002, -0.05);  // off the centre of mass, so moments differ
   foot.geometry_L.blade_elements = 3;
-  foot.area_m2 = [](double) { return 0.0041; };
+  foot.web = {0, 0.0041, 0.0041};  // the same area whatever the web's extension
   cfg.feet.push_back(foot);
-  HydroPlugin plugin(robot, cfg);
+  Water plugin(w.world, robot, cfg, gait, Vec3::Zero());
   plugin.compute(0.0, 0.001);
 
   // Independent: the foot rotates about the ankle at 2.1 rad/s; evaluate the force law there.
@@ -216,7 +220,7 @@ TEST(HydroPlugin, FootWrenchIsTheForceLawAtTheFootsVelocity) {
   s.omega_W = k.omega_W;
   s.v_W = k.v_com_W + k.omega_W.cross(k.T_W.translation() - k.p_com_W);  // velocity of the link origin
   const hydro::FootLoad expected = hydro::footLoad(foot.geometry_L, s, cfg.current.mean_W, 0.0041, 1003.0, foot.law);
-  const Wrench& got = plugin.linkWrenches_W()[static_cast<std::size_t>(foot.link)];
+  const Wrench& got = plugin.wrenches_W()[static_cast<std::size_t>(foot.link)];
   ASSERT_GT(expected.wrench_W.force_N.norm(), 0.01);
   EXPECT_TRUE(got.force_N.isApprox(expected.wrench_W.force_N, 1e-12));
   // Moments: the plugin's is about the centre of mass, the law's about the link origin.
@@ -224,13 +228,15 @@ TEST(HydroPlugin, FootWrenchIsTheForceLawAtTheFootsVelocity) {
   const Vec3 expected_moment = expected.wrench_W.moment_Nm - r_origin_com.cross(expected.wrench_W.force_N);
   ASSERT_GT(expected_moment.norm(), 1e-4);
   EXPECT_TRUE(got.moment_Nm.isApprox(expected_moment, 1e-12));
+  w.world.removeMultiBody(robot.multiBody());
 }
 
 // Buoyancy per link: -rho V g at the centre of buoyancy, as a force at the centre of mass and a
 // moment about it, checked against the link poses of an independent Newton-Euler pass. Gravity
 // along z (the plugin's two-row shortcut) and tilted (the general cross product).
-TEST(HydroPlugin, BuoyancyIsTheDisplacedWeightAtEachCentreOfBuoyancy) {
+TEST(RobotWater, BuoyancyIsTheDisplacedWeightAtEachCentreOfBuoyancy) {
   const scene::Scene sc = test::sceneWith({});
+  const gait::Gait gait = sc.makeGait();
   robot::Pose T = robot::Pose::Identity();
   T.linear() = rotationFromEuler({0.3, -0.2, 0.5});
   T.translation() = Vec3(0.1, -0.3, 0.2);
@@ -238,33 +244,36 @@ TEST(HydroPlugin, BuoyancyIsTheDisplacedWeightAtEachCentreOfBuoyancy) {
   Eigen::VectorXd q(n);
   for (Eigen::Index j = 0; j < n; ++j) q[j] = 0.15 * static_cast<double>(j) - 0.6;
   for (const Vec3& g_W : {Vec3(0.0, 0.0, -9.81), Vec3(1.2, -0.7, -9.7)}) {
+    UserWorld w;
+    w.world.setGravity(btVector3(g_W.x(), g_W.y(), g_W.z()));  // what the water's buoyancy opposes
     BulletRobot robot(sc.robot, false, T);
+    w.world.addMultiBody(robot.multiBody());
     for (Eigen::Index j = 0; j < n; ++j) robot.setJointState(static_cast<int>(j), q[j], 0.0);
-    HydroConfig cfg;
+    hydro::WaterLoads cfg;
     cfg.density_kgm3 = 1012.0;
-    cfg.gravity_W = g_W;
     for (std::size_t i = 0; i < sc.robot.links.size(); ++i) {
       // General centres: off every principal axis, different per link.
       const double s = static_cast<double>(i);
       cfg.buoyancy.push_back(
           {static_cast<int>(i), 1e-5 * (2.0 + s), Vec3(0.01 - 0.002 * s, 0.004 + 0.001 * s, -0.03 + 0.005 * s)});
     }
-    HydroPlugin plugin(robot, cfg);
+    Water plugin(w.world, robot, cfg, gait, Vec3::Zero());
     plugin.compute(0.0, 0.001);
 
     dynamics::BaseMotion base;
     base.T_W_root = robot.rootPose_W();
     dynamics::NewtonEuler ne(sc.robot);
     ne.kinematics(base, q, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n));
-    for (const HydroConfig::Buoyancy& b : cfg.buoyancy) {
+    for (const hydro::WaterLoads::Buoyancy& b : cfg.buoyancy) {
       const dynamics::LinkKinematics& k = ne.links()[static_cast<std::size_t>(b.link)];
       const Vec3 F_W = -cfg.density_kgm3 * b.volume_m3 * g_W;
       const Vec3 M_W = (k.T_W * b.centre_L - k.p_com_W).cross(F_W);
-      const Wrench& got = plugin.linkWrenches_W()[static_cast<std::size_t>(b.link)];
+      const Wrench& got = plugin.wrenches_W()[static_cast<std::size_t>(b.link)];
       const std::string& name = sc.robot.links[static_cast<std::size_t>(b.link)].name;
       EXPECT_TRUE(got.force_N.isApprox(F_W, 1e-14)) << name;
       ASSERT_GT(M_W.norm(), 1e-5) << name;
       EXPECT_LT((got.moment_Nm - M_W).norm(), 1e-12 * M_W.norm()) << name << " g = " << g_W.transpose();
     }
+    w.world.removeMultiBody(robot.multiBody());
   }
 }
