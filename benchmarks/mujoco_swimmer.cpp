@@ -101,7 +101,7 @@ MuJoCoSwimmer::MuJoCoSwimmer(const scene::Scene& sc)
   added_mass_trans_kg_ = loads.hull.added_mass.head<3>();
 
   // Model from MJCF text through MuJoCo's virtual file system.
-  // The webs' counter-inertia, as the reference folds it (hydro/web_counter_inertia.hpp): the
+  // The webs' counter-inertia, as the reference folds it (reference/web_counter_inertia.hpp): the
   // lagged web added mass needs it here as much as in Bullet.
   web_counter_inertia_L_ = reference::webCounterInertia_L(sc);
   const std::string xml = robotMjcf(sc, added_mass_.folded_mass_kg, added_mass_.folded_inertia_kgm2 + web_counter_inertia_L_);

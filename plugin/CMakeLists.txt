@@ -41,7 +41,6 @@ add_library(castor_core
   src/hydro/hull_damping.cpp
   src/hydro/current.cpp
   src/hydro/added_mass.cpp
-  src/hydro/web_counter_inertia.cpp
   src/hydro/water_loads.cpp
   src/sensors/noise.cpp
   src/sensors/imu.cpp
@@ -113,6 +112,7 @@ add_library(castor_bullet
   src/reference/swimmer.cpp
   src/reference/water.cpp
   src/reference/step_stability.cpp
+  src/reference/web_counter_inertia.cpp
 )
 castor_library_target(castor_bullet bullet)
 # Bullet is public: a user's program includes Bullet to build its own world, and must see the

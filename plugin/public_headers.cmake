@@ -30,7 +30,6 @@ set(CASTOR_PUBLIC_HEADERS
   castor/hydro/link_loads.hpp
   castor/hydro/munk_moment.hpp
   castor/hydro/water_loads.hpp
-  castor/hydro/web_counter_inertia.hpp
   castor/io/csv_reader.hpp
   castor/io/folder_lock.hpp
   castor/io/posture.hpp
@@ -44,6 +43,7 @@ set(CASTOR_PUBLIC_HEADERS
   castor/reference/swimmer.hpp
   castor/reference/tick_hooks.hpp
   castor/reference/water.hpp
+  castor/reference/web_counter_inertia.hpp
   castor/robot/robot_model.hpp
   castor/robot/urdf_loader.hpp
   castor/scene/scene.hpp

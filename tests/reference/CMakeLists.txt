@@ -13,6 +13,7 @@ castor_add_test(castor_reference_tests
     test_joint_drive.cpp
     test_control_run.cpp
     test_multibody_stepper.cpp
+    test_web_counter_inertia.cpp
     # The worlds of several robots, with and without the fluid, that the benchmarks step too.
     ${PROJECT_SOURCE_DIR}/benchmarks/bullet_world.cpp
   LIBS castor::app)

@@ -164,7 +164,7 @@ TEST(ReferenceWorld, HalvingTheTimeStepChangesThePostureMuchLessThanItsAmplitude
 
 TEST(ReferenceWorld, FeetAddedMassOnTheRealizableBodyIsStableThroughTheCounterInertia) {
   // On the shipped body the webs' rotational added inertia, carried out on the legs, exceeds the
-  // hull's (hydro/web_counter_inertia.hpp): the bare lagged force diverged within 40 ms. With
+  // hull's (reference/web_counter_inertia.hpp): the bare lagged force diverged within 40 ms. With
   // the counter-inertia folded in, the run stays bounded, agrees with dt / 2 to a small fraction
   // of the swing, and the webs' added mass still moves the posture by much more than that.
   auto with = [](std::vector<std::string> extra) {

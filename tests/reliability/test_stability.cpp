@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "castor/core/errors.hpp"
-#include "castor/hydro/web_counter_inertia.hpp"
+#include "castor/reference/web_counter_inertia.hpp"
 #include "castor/reference/reference_simulation.hpp"
 #include "castor/reference/step_stability.hpp"
 #include "castor/scene/scene_loader.hpp"
@@ -112,10 +112,10 @@ TEST(CheckStepStability, NamesTheKeyWhereTheSceneWroteIt) {
 // The scene's web counter-inertia is the hydro one for its feet; zero with the webs' added mass off.
 TEST(WebCounterInertiaOfAScene, IsTheHydroOneForItsFeet) {
   const castor::scene::Scene sc = beaver({});
-  std::vector<castor::hydro::WebSpec> webs;
+  std::vector<castor::reference::WebSpec> webs;
   for (const castor::scene::FootSpec& f : sc.feet)
     webs.push_back({f.link, f.geometry, f.coefficients, {f.leg, f.area_contracted_m2, f.area_extended_m2}});
-  EXPECT_TRUE(castor::hydro::webCounterInertia_L(sc.robot, sc.makeGait(), webs, sc.density_kgm3)
+  EXPECT_TRUE(castor::reference::webCounterInertia_L(sc.robot, sc.makeGait(), webs, sc.density_kgm3)
                   .isApprox(castor::reference::webCounterInertia_L(sc), 1e-15));
   EXPECT_TRUE(castor::reference::webCounterInertia_L(beaver({{"hydro.foot_added_mass", "false"}})).isZero(0.0));
 }

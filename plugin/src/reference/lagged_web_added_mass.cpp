@@ -62,7 +62,7 @@ void LaggedWebAddedMass::addLoads(double t_s, const std::vector<LinkState>& stat
     wrench_W[li].force_N += F;
     wrench_W[li].moment_Nm += r.cross(F);
   }
-  // The counter-inertia C folded into the body (hydro/web_counter_inertia.hpp) taken out
+  // The counter-inertia C folded into the body (reference/web_counter_inertia.hpp) taken out
   // again with the same lagged angular acceleration: Bullet's (I + C) alpha + omega x (I + C) omega
   // then stands for I alpha + omega x I omega, up to C (alpha_k - alpha_k-1).
   if (has_counter_inertia_) {

@@ -10,7 +10,7 @@
 #include "castor/core/number_text.hpp"
 #include "castor/dynamics/newton_euler.hpp"
 #include "castor/hydro/added_mass.hpp"
-#include "castor/hydro/web_counter_inertia.hpp"
+#include "castor/reference/web_counter_inertia.hpp"
 #include "castor/robot/kinematics.hpp"
 #include "castor/scene/water_loads.hpp"
 
@@ -44,7 +44,7 @@ double hullDampingSlope(const hydro::HullDamping& damping, const hydro::CfdFit& 
 
 Vec3 webCounterInertia_L(const scene::Scene& sc) {
   if (!sc.foot_added_mass) return Vec3::Zero();
-  return hydro::webCounterInertia_L(sc.robot, sc.makeGait(), scene::waterLoads(sc).webs, sc.density_kgm3);
+  return webCounterInertia_L(sc.robot, sc.makeGait(), scene::waterLoads(sc).webs, sc.density_kgm3);
 }
 
 double driveGainRatio(const scene::Scene& sc) {

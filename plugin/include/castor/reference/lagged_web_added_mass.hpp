@@ -4,7 +4,7 @@
 // the body's acceleration over the last step carried out to each web by the gait's joint
 // accelerations and the links' present velocities (the light foot's own acceleration never feeds
 // back); and the counter-inertia that keeps this lagged force stable
-// (hydro/web_counter_inertia.hpp), folded into the body's Bullet inertia and taken out again here
+// (reference/web_counter_inertia.hpp), folded into the body's Bullet inertia and taken out again here
 // with the body's last angular acceleration. Only for castor's own robot: it needs the robot
 // model and the gait. The Bullet water (castor/reference/water.hpp) calls it each step.
 

@@ -51,7 +51,7 @@ double hullDampingSlope(const hydro::HullDamping& damping, const hydro::CfdFit& 
 double driveGainRatio(const scene::Scene& scene);
 
 /// The counter-inertia that stabilises the webs' lagged added mass in the reference
-/// (hydro/web_counter_inertia.hpp) for this scene's feet, robot and gait; zero when
+/// (reference/web_counter_inertia.hpp) for this scene's feet, robot and gait; zero when
 /// hydro.foot_added_mass is off. Body link axes, about its centre of mass, kg m^2.
 Vec3 webCounterInertia_L(const scene::Scene& scene);
 

@@ -1,7 +1,7 @@
-// Tests plugin/src/hydro/web_counter_inertia.cpp: the counter-inertia that keeps the webs' lagged
+// Tests plugin/src/reference/web_counter_inertia.cpp: the counter-inertia that keeps the webs' lagged
 // added mass stable covers the webs' rotational added inertia over the whole steady cycle, is an
 // inertia a rigid body can have, and is zero without webs.
-#include "castor/hydro/web_counter_inertia.hpp"
+#include "castor/reference/web_counter_inertia.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,8 +15,8 @@ namespace {
 
 const std::string kScenes = std::string(CASTOR_SOURCE_DIR) + "/scenes/";
 
-std::vector<hydro::WebSpec> websOf(const scene::Scene& sc) {
-  std::vector<hydro::WebSpec> w;
+std::vector<reference::WebSpec> websOf(const scene::Scene& sc) {
+  std::vector<reference::WebSpec> w;
   for (const scene::FootSpec& f : sc.feet)
     w.push_back({f.link, f.geometry, f.coefficients, {f.leg, f.area_contracted_m2, f.area_extended_m2}});
   return w;
@@ -28,7 +28,7 @@ TEST(WebCounterInertia, CoversTheWebsInertiaAtEveryInstantOfTheCycleAndIsARigidB
   for (const char* name : {"alternate.toml", "synchronous.toml"}) {
     const scene::Scene sc = scene::loadScene(kScenes + name);
     const gait::Gait gait = sc.makeGait();
-    const Vec3 C = hydro::webCounterInertia_L(sc.robot, gait, websOf(sc), sc.density_kgm3);
+    const Vec3 C = reference::webCounterInertia_L(sc.robot, gait, websOf(sc), sc.density_kgm3);
     // At instants the sampling did not see (an irrational fraction of the period apart), the
     // webs' inertia about the body's centre of mass, summed by this test from the poses, stays
     // within C on the diagonal (to the sampling's resolution: 200 samples a cycle).
@@ -59,5 +59,5 @@ TEST(WebCounterInertia, CoversTheWebsInertiaAtEveryInstantOfTheCycleAndIsARigidB
 
 TEST(WebCounterInertia, ZeroWithoutWebsOrWithTheirAddedMassOff) {
   const scene::Scene sc = scene::loadScene(kScenes + "alternate.toml", {{"hydro.foot_added_mass", "false"}});
-  EXPECT_TRUE(hydro::webCounterInertia_L(sc.robot, sc.makeGait(), {}, sc.density_kgm3).isZero(0.0));
+  EXPECT_TRUE(reference::webCounterInertia_L(sc.robot, sc.makeGait(), {}, sc.density_kgm3).isZero(0.0));
 }

@@ -1,9 +1,9 @@
-#include "castor/hydro/web_counter_inertia.hpp"
+#include "castor/reference/web_counter_inertia.hpp"
 
 #include "castor/hydro/foot_added_mass.hpp"
 #include "castor/robot/kinematics.hpp"
 
-namespace castor::hydro {
+namespace castor::reference {
 
 Vec3 webCounterInertia_L(const robot::RobotModel& model, const gait::Gait& gait, const std::vector<WebSpec>& webs,
                          double rho_kgm3, int samples) {
@@ -23,7 +23,7 @@ Vec3 webCounterInertia_L(const robot::RobotModel& model, const gait::Gait& gait,
       const Vec3 r = T * w.geometry_L.centre_L - com_body_L;
       const Vec3 n = T.linear() * w.geometry_L.normal_L;
       const double area = w.web.area_m2(gait, t_s);
-      I += plateAddedInertiaAbout(plateAddedMass_kg(rho_kgm3, area), r, n);
+      I += hydro::plateAddedInertiaAbout(hydro::plateAddedMass_kg(rho_kgm3, area), r, n);
     }
     c = c.cwiseMax(I.diagonal());
   }
@@ -42,4 +42,4 @@ Vec3 webCounterInertia_L(const robot::RobotModel& model, const gait::Gait& gait,
   return c;
 }
 
-}  // namespace castor::hydro
+}  // namespace castor::reference

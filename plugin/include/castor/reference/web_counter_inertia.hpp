@@ -24,10 +24,10 @@
 #include "castor/hydro/water_loads.hpp"
 #include "castor/robot/robot_model.hpp"
 
-namespace castor::hydro {
+namespace castor::reference {
 
 /// A web with added mass: its link, geometry (URDF link frame) and area schedule.
-using WebSpec = WaterLoads::Foot;
+using WebSpec = hydro::WaterLoads::Foot;
 
 /// Diagonal of the counter-inertia C (kg m^2, the body link's axes, about the body's centre of
 /// mass) for these webs on this robot under this gait, sampled at `samples` instants of one cycle
@@ -35,4 +35,4 @@ using WebSpec = WaterLoads::Foot;
 Vec3 webCounterInertia_L(const robot::RobotModel& model, const gait::Gait& gait, const std::vector<WebSpec>& webs,
                          double rho_kgm3, int samples = 200);
 
-}  // namespace castor::hydro
+}  // namespace castor::reference
