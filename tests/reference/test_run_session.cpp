@@ -12,6 +12,7 @@
 
 #include <unistd.h>
 
+#include "castor/core/errors.hpp"
 #include "castor/reference/reference_simulation.hpp"
 #include "world_fixture.hpp"
 
@@ -92,4 +93,52 @@ TEST(RunSession, FinishBeforeTheEndIsAnInterruptedRun) {
   EXPECT_DOUBLE_EQ(r.simulated_s, 0.5);
   EXPECT_FALSE(r.comparison_table.empty());
   EXPECT_EQ(s.referenceRows().rows(), 51u);  // on the grid: no extra row
+}
+
+// The theory alone is a session too: stepped in pieces and kept in memory, with steps longer than
+// simulation.dt (theory.max_dt), it writes the bytes runScene streams with --no-reference.
+TEST(RunSession, TheTheoryAloneSteppedInMemoryWritesWhatRunSceneStreams) {
+  const scene::Scene sc =
+      test::sceneWith({"simulation.duration=3", "analysis.settle_time=1", "theory.max_dt=0.004"}, "synchronous.toml");
+  app::RunOptions opt;
+  opt.out_dir = tmpDir("castor_session_alone_stream").string();
+  opt.progress = false;
+  opt.reference = false;
+  app::runScene(sc, opt);
+
+  app::RunSession s(sc, app::SessionOptions{false, true, true});
+  EXPECT_FALSE(s.hasReference());
+  EXPECT_THROW(s.reference(), std::logic_error);
+  for (std::size_t n : {1u, 9u, 333u, 5000u}) s.advance(n);
+  EXPECT_TRUE(s.finished());
+  EXPECT_EQ(s.totalSteps(), 750u);  // 3 s in 4 ms steps
+  ASSERT_NE(s.theoryRows(), nullptr);
+  EXPECT_EQ(s.theoryRows()->rows(), 301u);  // the samples at 100 Hz, between the steps
+  EXPECT_EQ(s.finish().status, app::RunStatus::completed);
+  EXPECT_NEAR(s.time(), 3.0, 1e-12);  // a sum of 4 ms steps
+  const fs::path dir = tmpDir("castor_session_alone_memory");
+  s.write(dir.string());
+  EXPECT_FALSE(fs::exists(dir / "reference.csv"));
+  EXPECT_EQ(readAll(dir / "theory.csv"), readAll(fs::path(opt.out_dir) / "theory.csv"));
+  EXPECT_EQ(withoutWallTimes(nlohmann::json::parse(readAll(dir / "summary.json"))),
+            withoutWallTimes(nlohmann::json::parse(readAll(fs::path(opt.out_dir) / "summary.json"))));
+  fs::remove_all(dir);
+  fs::remove_all(opt.out_dir);
+}
+
+// runScene checks the scene before it touches the folder: a step the reference cannot take is
+// refused and no folder is made.
+TEST(RunSession, RunSceneChecksTheStepBeforeTheFolder) {
+  const scene::Scene sc = test::sceneWith({"simulation.dt=0.01"});
+  app::RunOptions opt;
+  opt.out_dir = tmpDir("castor_session_refused").string();
+  opt.progress = false;
+  try {
+    app::runScene(sc, opt);
+    FAIL() << "a 10 ms step passed";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "simulation.dt");
+  }
+  EXPECT_FALSE(fs::exists(opt.out_dir));
+  EXPECT_THROW(app::RunSession(sc, true, ""), InputError);
 }

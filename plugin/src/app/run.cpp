@@ -24,6 +24,7 @@
 #include "castor/io/record_columns.hpp"
 #include "castor/io/run_folder.hpp"
 #include "castor/reference/reference_simulation.hpp"
+#include "castor/reference/step_stability.hpp"
 #include "castor/sensors/sensor_set.hpp"
 #include "castor/theory/theory_simulation.hpp"
 
@@ -427,53 +428,88 @@ std::vector<std::string> theoryExtraColumns(const scene::Scene& sc) {
 }
 
 struct RunSession::Impl {
-  Impl(const scene::Scene& scene, bool with_theory, const std::string& stream_dir, const ControllerFactory& controller)
+  Impl(const scene::Scene& scene, const SessionOptions& o, const std::string& stream_dir, const ControllerFactory& controller)
       : sc(scene),
-        sim(scene),
         stats(scene.settle_time_s, 1.0 / scene.gait.frequency_hz),
         power_stats(scene.settle_time_s),
-        steps(scene.numSteps()),
         every(scene.sampleEvery()) {
+    if (!o.reference) {
+      startTheoryAlone(o, stream_dir, controller);
+      return;
+    }
+    sim = std::make_unique<reference::ReferenceSimulation>(scene);
+    steps = scene.numSteps();
     std::vector<std::string> columns(io::kPostureColumns.begin(), io::kPostureColumns.end());
     const std::vector<std::string> extra = referenceExtraColumns(sc);
     columns.insert(columns.end(), extra.begin(), extra.end());
     csv = std::make_unique<RowSink>(columns, stream_dir, "reference.csv", "the reference's samples");
     row.resize(columns.size());
-    theory_unsupported = with_theory ? theory::theoryUnsupported(sc) : "";
-    if (with_theory && theory_unsupported.empty()) theory = std::make_unique<TheoryTrack>(sc, stream_dir, controller);
-    last = sim.posture(nullptr);
+    theory_unsupported = o.theory ? theory::theoryUnsupported(sc) : "";
+    if (o.theory && theory_unsupported.empty()) theory = std::make_unique<TheoryTrack>(sc, stream_dir, controller);
+    last = sim->posture(nullptr);
     if (sc.sensors.any()) {
       // At t = 0 no step has run, so no acceleration is known yet: the first reading takes the
       // body as unaccelerated (the scenes start from rest), as the torques are zero there.
       sensors.emplace(sc.sensors, sc.gravity_W);
-      body = sim.bodyFrameState();
-      sensors->sample(sim.time(), body.p_W,
+      body = sim->bodyFrameState();
+      sensors->sample(sim->time(), body.p_W,
                       sensors::motionOverStep(body.R_WB, body.v_W, body.v_W, body.omega_W, body.omega_W, sc.dt_s));
     }
-    control = makeControlLoop(sc, sim.modulation(), controller);
+    control = makeControlLoop(sc, sim->modulation(), controller);
     const auto t0 = std::chrono::steady_clock::now();
     record();  // t = 0 (joint torques are zero until the first step has run)
     loop_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
+  // The theory alone (castor run --no-reference): theory.csv (unless records is off) and a
+  // summary without the reference and the comparison; its steps may be longer than
+  // simulation.dt (theory.max_dt), the samples then falling between them. A diverged theory is
+  // the run's divergence.
+  void startTheoryAlone(const SessionOptions& o, const std::string& stream_dir, const ControllerFactory& controller) {
+    const std::string unsupported = theory::theoryUnsupported(sc);
+    if (!unsupported.empty())
+      throw InputError(sc.path, "--no-reference", "the theory cannot run this scene alone: " + unsupported);
+    theory = std::make_unique<TheoryTrack>(sc, stream_dir, controller, o.records, theory::TheorySimulation::aloneStep(sc));
+    theory->compare = false;
+    alone_step_s = theory->sim.stepSize();
+    steps = theory->interpolated ? static_cast<std::size_t>(std::ceil(sc.duration_s / alone_step_s - 1e-9)) : sc.numSteps();
+    theory->record(io::PostureSample{}, Eigen::VectorXd{}, true);
+  }
+  bool alone() const { return !sim; }
+
+  // The theory alone: the rows due after steps_done steps (every sample_every-th step, or with
+  // longer steps every sample time the last step passed).
+  void recordAloneDue(std::size_t steps_done) {
+    if (!theory->interpolated) {
+      if (steps_done % every == 0) theory->record(io::PostureSample{}, Eigen::VectorXd{}, false);
+      return;
+    }
+    const double sample_s = 1.0 / sc.sample_rate_hz;
+    for (;; ++next_sample) {
+      const double t_s = static_cast<double>(next_sample) * sample_s;
+      if (t_s > sc.duration_s + 1e-9 * sample_s || t_s > theory->sim.time() + 1e-9 * alone_step_s) break;
+      theory->recordAt(std::min(t_s, theory->sim.time()));
+    }
+  }
+
   void record() {
-    const io::PostureSample s = sim.posture(&last);
+    const io::PostureSample s = sim->posture(&last);
     last = s;
     stats.add(s);
     s.toArray(row.data());
     std::size_t c = io::kPostureColumns.size();
-    const Eigen::VectorXd q = sim.jointPositions();
+    const Eigen::VectorXd q = sim->jointPositions();
     for (Eigen::Index j = 0; j < q.size(); ++j) row[c++] = q[j];
-    const Eigen::VectorXd& tau = sim.jointTorques();
+    const Eigen::VectorXd& tau = sim->jointTorques();
     for (Eigen::Index j = 0; j < tau.size(); ++j) row[c++] = tau[j];
     if (sc.feet_forces)
-      for (const auto& f : sim.feet()) {
+      for (const auto& f : sim->feet()) {
         for (int k = 0; k < 3; ++k) row[c++] = f.drag_N[k];
         for (int k = 0; k < 3; ++k) row[c++] = f.lift_N[k];
         row[c++] = f.alpha_rad();
         row[c++] = f.area_m2;
       }
-    const Eigen::VectorXd qd = sim.jointVelocities();
+    const Eigen::VectorXd qd = sim->jointVelocities();
     const Eigen::VectorXd power = analysis::jointPower_W(tau, qd);  // the torque held over the last step, the rate now
     appendRatesSensorsCommands(row, c, qd, power, sensors, control);
     power_stats.add(s.t_s, power);
@@ -488,19 +524,27 @@ struct RunSession::Impl {
   // one step (dt) older than the sample's velocities and attitude (physics.md 4.8). Reading the
   // state does not touch the simulation, so sensors cannot perturb the physics.
   void sampleSensors() {
-    const reference::ReferenceSimulation::BodyFrameState now = sim.bodyFrameState();
-    if (sensors->due(sim.time()))
-      sensors->sample(sim.time(), now.p_W,
+    const reference::ReferenceSimulation::BodyFrameState now = sim->bodyFrameState();
+    if (sensors->due(sim->time()))
+      sensors->sample(sim->time(), now.p_W,
                       sensors::motionOverStep(now.R_WB, body.v_W, now.v_W, body.omega_W, now.omega_W, sc.dt_s));
     body = now;
   }
 
+  double time() const { return alone() ? theory->sim.time() : sim->time(); }
+
   void interrupt() {
     if (finished) return;
-    if (done % every != 0) record();  // keep the last state computed
+    if (alone()) {
+      // Keep the last state computed, unless it is the last row already.
+      if (theory->interpolated ? theory->last.t_s < theory->sim.time() - 1e-9 * alone_step_s : done % every != 0)
+        theory->record(io::PostureSample{}, Eigen::VectorXd{}, false);
+    } else if (done % every != 0) {
+      record();  // keep the last state computed
+    }
     result.status = RunStatus::interrupted;
     std::ostringstream m;
-    m << "interrupted at t = " << sim.time() << " s";
+    m << "interrupted at t = " << time() << " s";
     result.message = m.str();
     finished = true;
   }
@@ -517,33 +561,11 @@ struct RunSession::Impl {
         interrupt();
         break;
       }
-      sim.step();
-      if (sensors) sampleSensors();
-      if (control) {
-        const reference::ReferenceSimulation::BodyFrameState b = sim.bodyFrameState();
-        control->advance(
-            sim.time(), sc.dt_s,
-            controlReadings(sc, sim.time(), sensors ? &*sensors : nullptr, b.R_WB, b.p_W, b.R_WB.transpose() * b.omega_W));
-      }
-      if (theory) theory->step();
-      const std::string div = sim.divergence();
-      if (!div.empty()) {
-        record();
-        result.status = RunStatus::diverged;
-        std::ostringstream m;
-        m << "diverged at t = " << sim.time() << " s: " << div;
-        result.message = m.str();
+      if (alone() ? !stepAlone() : !stepWithReference()) {
         ++done;
         finished = true;
         ++taken;
         break;
-      }
-      if ((done + 1) % every == 0) {
-        record();
-      } else if (theory && !theory->running && !theory->recorded_final) {
-        // The theory stopped between samples: its last row, compared with the reference at that
-        // instant, without adding an off-grid row to reference.csv.
-        theory->record(sim.posture(&last), sim.jointTorques(), false);
       }
       ++done;
     }
@@ -552,31 +574,86 @@ struct RunSession::Impl {
     return taken;
   }
 
+  // One step of the reference (and the theory beside it) and the row due after it; false if the
+  // reference diverged (its last row recorded).
+  bool stepWithReference() {
+    sim->step();
+    if (sensors) sampleSensors();
+    if (control) {
+      const reference::ReferenceSimulation::BodyFrameState b = sim->bodyFrameState();
+      control->advance(
+          sim->time(), sc.dt_s,
+          controlReadings(sc, sim->time(), sensors ? &*sensors : nullptr, b.R_WB, b.p_W, b.R_WB.transpose() * b.omega_W));
+    }
+    if (theory) theory->step();
+    const std::string div = sim->divergence();
+    if (!div.empty()) {
+      record();
+      result.status = RunStatus::diverged;
+      std::ostringstream m;
+      m << "diverged at t = " << sim->time() << " s: " << div;
+      result.message = m.str();
+      return false;
+    }
+    if ((done + 1) % every == 0) {
+      record();
+    } else if (theory && !theory->running && !theory->recorded_final) {
+      // The theory stopped between samples: its last row, compared with the reference at that
+      // instant, without adding an off-grid row to reference.csv.
+      theory->record(sim->posture(&last), sim->jointTorques(), false);
+    }
+    return true;
+  }
+
+  // One step of the theory alone and the rows due after it; false if it diverged.
+  bool stepAlone() {
+    theory->step();
+    if (!theory->running) {
+      theory->record(io::PostureSample{}, Eigen::VectorXd{}, false);
+      result.status = RunStatus::diverged;
+      std::ostringstream m;
+      m << "the theory diverged at t = " << theory->sim.time() << " s: " << theory->sim.divergence();
+      result.message = m.str();
+      return false;
+    }
+    recordAloneDue(done + 1);
+    return true;
+  }
+
+  // What every summary holds, around the simulators' own parts.
+  json summaryFrame() const {
+    return {
+        {"status", statusName(result.status)},
+        {"message", result.message},
+        {"scene_file", fs::absolute(sc.path).lexically_normal().string()},
+        {"simulated_time_s", time()},
+        {"settle_time_s", sc.settle_time_s},
+    };
+  }
+
   void buildSummary() {
+    if (alone()) {
+      buildTheoryAloneSummary();
+      return;
+    }
     csv->close();
-    result.simulated_s = sim.time();
+    result.simulated_s = sim->time();
     const double wall_s = loop_s - (theory ? theory->wall_s : 0.0);  // the reference's share
 
     result.posture_table = postureTable(stats, sc.settle_time_s);
     json ref = {
-        {"max_tracking_error_rad", sim.maxTrackingError()},
+        {"max_tracking_error_rad", sim->maxTrackingError()},
         {"wall_time_s", wall_s},
         {"steps", done},
         {"steps_per_second", wall_s > 0.0 ? static_cast<double>(done) / wall_s : 0.0},
-        {"real_time_factor", wall_s > 0.0 ? sim.time() / wall_s : 0.0},
-        {"cfd_fit_extrapolated", sim.water().cfdExtrapolated()},
+        {"real_time_factor", wall_s > 0.0 ? sim->time() / wall_s : 0.0},
+        {"cfd_fit_extrapolated", sim->water().cfdExtrapolated()},
         {"samples_after_settle", stats.count()},
     };
     addPostureStats(ref, stats);
     addPower(ref, sc, power_stats, stats.meanForwardSpeed());
-    json summary = {
-        {"status", statusName(result.status)},
-        {"message", result.message},
-        {"scene_file", fs::absolute(sc.path).lexically_normal().string()},
-        {"simulated_time_s", sim.time()},
-        {"settle_time_s", sc.settle_time_s},
-        {"reference", ref},
-    };
+    json summary = summaryFrame();
+    summary["reference"] = ref;
     if (theory) {
       theory->csv->close();
       const theory::TheorySimulation& th = theory->sim;
@@ -608,8 +685,31 @@ struct RunSession::Impl {
     summary_text = summary.dump(2) + "\n";
   }
 
+  void buildTheoryAloneSummary() {
+    if (theory->csv) theory->csv->close();
+    result.simulated_s = theory->sim.time();
+    json th = {
+        {"status", theory->running ? "completed" : "diverged"},
+        {"message", theory->running ? std::string() : result.message},
+        {"simulated_time_s", theory->sim.time()},
+        {"options", theoryOptions(theory->sim.spec())},
+        {"step_s", alone_step_s},
+        {"wall_time_s", theory->wall_s},
+        {"steps", done},
+        {"cfd_fit_extrapolated", theory->sim.cfdExtrapolated()},
+        {"samples_after_settle", theory->stats.count()},
+    };
+    addPostureStats(th, theory->stats);
+    addPower(th, sc, theory->power_stats, theory->stats.meanForwardSpeed());
+    json summary = summaryFrame();
+    summary["theory"] = th;
+    summary["scene"] = json::parse(sc.as_run_json);
+    addProvenance(summary);
+    summary_text = summary.dump(2) + "\n";
+  }
+
   const scene::Scene& sc;
-  reference::ReferenceSimulation sim;
+  std::unique_ptr<reference::ReferenceSimulation> sim;  // null: the theory alone
   std::unique_ptr<RowSink> csv;
   std::vector<double> row;
   std::unique_ptr<TheoryTrack> theory;
@@ -621,7 +721,10 @@ struct RunSession::Impl {
   reference::ReferenceSimulation::BodyFrameState body;  // at the end of the last step (sampleSensors)
   io::PostureSample last;
   bool first = true;
-  const std::size_t steps, every;
+  std::size_t steps = 0;
+  const std::size_t every;
+  double alone_step_s = 0.0;    // the theory alone: its step
+  std::size_t next_sample = 1;  // the theory alone with longer steps: the next sample's index
   std::size_t done = 0;
   bool finished = false, summarised = false;
   double loop_s = 0.0;
@@ -629,8 +732,36 @@ struct RunSession::Impl {
   std::string summary_text;
 };
 
+void checkRun(const scene::Scene& sc, const RunOptions& opt) {
+  checkControllerSource(sc, opt.controller);
+  checkTheoryStep(sc, opt.reference && opt.theory);
+  if (opt.reference) reference::checkStepStability(sc);
+}
+
+namespace {
+
+RunOptions optionsOf(const SessionOptions& o, const ControllerFactory& controller) {
+  RunOptions r;
+  r.reference = o.reference;
+  r.theory = o.theory;
+  r.records = o.records;
+  r.controller = controller;
+  return r;
+}
+
+}  // namespace
+
 RunSession::RunSession(const scene::Scene& scene, bool theory, const std::string& stream_dir, const ControllerFactory& controller)
-    : impl_((checkTheoryStep(scene, theory), std::make_unique<Impl>(scene, theory, stream_dir, controller))) {}
+    : RunSession(scene, SessionOptions{true, theory, true}, stream_dir, controller) {}
+
+RunSession::RunSession(const scene::Scene& scene, const SessionOptions& options, const std::string& stream_dir,
+                       const ControllerFactory& controller)
+    : impl_((checkRun(scene, optionsOf(options, controller)), std::make_unique<Impl>(scene, options, stream_dir, controller))) {}
+
+RunSession::RunSession(const scene::Scene& scene, const SessionOptions& options, const std::string& stream_dir,
+                       const ControllerFactory& controller, Checked)
+    : impl_(std::make_unique<Impl>(scene, options, stream_dir, controller)) {}
+
 RunSession::~RunSession() = default;
 
 std::size_t RunSession::totalSteps() const { return impl_->steps; }
@@ -640,6 +771,7 @@ RunStatus RunSession::status() const { return impl_->result.status; }
 const std::string& RunSession::message() const { return impl_->result.message; }
 std::size_t RunSession::advance(std::size_t n, const std::atomic<bool>* stop) { return impl_->advance(n, stop); }
 void RunSession::interrupt() { impl_->interrupt(); }
+double RunSession::time() const { return impl_->time(); }
 
 const RunResult& RunSession::finish() {
   if (!impl_->summarised) {
@@ -655,115 +787,48 @@ const std::string& RunSession::summaryJson() const { return impl_->summary_text;
 std::string RunSession::write(const std::string& out_dir) const {
   if (!impl_->summarised) throw std::logic_error("RunSession::write before finish()");
   io::StagedRun stage(out_dir, "castor (Python) Simulation.write");
-  impl_->csv->writeTo(stage.stagingDir(), "reference.csv");
-  if (impl_->theory) impl_->theory->csv->writeTo(stage.stagingDir(), "theory.csv");
+  if (impl_->csv) impl_->csv->writeTo(stage.stagingDir(), "reference.csv");
+  if (impl_->theory && impl_->theory->csv) impl_->theory->csv->writeTo(stage.stagingDir(), "theory.csv");
   stage.writeSummary(impl_->summary_text);
   stage.publish();
   return (fs::path(stage.dir()) / "summary.json").string();
 }
 
+namespace {
+[[noreturn]] void noReference(const char* what) {
+  throw std::logic_error(std::string("RunSession::") + what + " of a session of the theory alone");
+}
+}  // namespace
+
 const scene::Scene& RunSession::scene() const { return impl_->sc; }
-reference::ReferenceSimulation& RunSession::reference() { return impl_->sim; }
-const reference::ReferenceSimulation& RunSession::reference() const { return impl_->sim; }
+bool RunSession::hasReference() const { return !impl_->alone(); }
+reference::ReferenceSimulation& RunSession::reference() {
+  if (impl_->alone()) noReference("reference()");
+  return *impl_->sim;
+}
+const reference::ReferenceSimulation& RunSession::reference() const {
+  if (impl_->alone()) noReference("reference()");
+  return *impl_->sim;
+}
 theory::TheorySimulation* RunSession::theory() { return impl_->theory ? &impl_->theory->sim : nullptr; }
 const std::string& RunSession::theoryUnsupported() const { return impl_->theory_unsupported; }
 bool RunSession::theoryRunning() const { return impl_->theory && impl_->theory->running; }
-io::PostureSample RunSession::referencePosture() const { return impl_->sim.posture(&impl_->last); }
+io::PostureSample RunSession::referencePosture() const {
+  if (impl_->alone()) noReference("referencePosture()");
+  return impl_->sim->posture(&impl_->last);
+}
 io::PostureSample RunSession::theoryPosture() const {
   if (!impl_->theory) throw std::logic_error("RunSession::theoryPosture without the theory");
   return impl_->theory->sim.posture(&impl_->theory->last);
 }
 const sensors::SensorSet* RunSession::referenceSensors() const { return impl_->sensors ? &*impl_->sensors : nullptr; }
-const RowTable& RunSession::referenceRows() const { return impl_->csv->table; }
-const RowTable* RunSession::theoryRows() const { return impl_->theory ? &impl_->theory->csv->table : nullptr; }
-
-namespace {
-
-// The theory alone (castor run --no-reference): theory.csv and a summary without the reference
-// and the comparison. A diverged theory is the run's divergence here.
-RunResult runTheoryAlone(const scene::Scene& sc, const RunOptions& opt, io::StagedRun& stage) {
-  const std::string unsupported = theory::theoryUnsupported(sc);
-  if (!unsupported.empty()) throw InputError(sc.path, "--no-reference", "the theory cannot run this scene alone: " + unsupported);
-  TheoryTrack theory(sc, stage.stagingDir(), opt.controller, opt.records, theory::TheorySimulation::aloneStep(sc));
-  theory.compare = false;
-  const io::PostureSample none;
-  const Eigen::VectorXd no_tau;
-  RunResult result;
-  const double h_s = theory.sim.stepSize();
-  // Steps longer than simulation.dt cover the duration and the samples fall between them.
-  const bool interpolated = theory.interpolated;
-  const std::size_t steps = interpolated ? static_cast<std::size_t>(std::ceil(sc.duration_s / h_s - 1e-9)) : sc.numSteps();
-  const std::size_t every = sc.sampleEvery();
-  const double sample_s = 1.0 / sc.sample_rate_hz;
-  std::size_t next_sample = 1;
-  auto recordDue = [&](std::size_t steps_done) {
-    if (!interpolated) {
-      if (steps_done % every == 0) theory.record(none, no_tau, false);
-      return;
-    }
-    for (;; ++next_sample) {
-      const double t_s = static_cast<double>(next_sample) * sample_s;
-      if (t_s > sc.duration_s + 1e-9 * sample_s || t_s > theory.sim.time() + 1e-9 * h_s) break;
-      theory.recordAt(std::min(t_s, theory.sim.time()));
-    }
-  };
-  Progress progress("castor run", opt.progress);
-  std::size_t done = 0;
-  theory.record(none, no_tau, true);
-  for (; done < steps; ++done) {
-    if (opt.stop && opt.stop->load(std::memory_order_relaxed)) {
-      if (interpolated ? theory.last.t_s < theory.sim.time() - 1e-9 * h_s : done % every != 0) theory.record(none, no_tau, false);
-      result.status = RunStatus::interrupted;
-      std::ostringstream m;
-      m << "interrupted at t = " << theory.sim.time() << " s";
-      result.message = m.str();
-      break;
-    }
-    theory.step();
-    if (!theory.running) {
-      theory.record(none, no_tau, false);
-      result.status = RunStatus::diverged;
-      std::ostringstream m;
-      m << "the theory diverged at t = " << theory.sim.time() << " s: " << theory.sim.divergence();
-      result.message = m.str();
-      ++done;
-      break;
-    }
-    recordDue(done + 1);
-    if ((done & 1023) == 0) progress.update(static_cast<double>(done) / static_cast<double>(steps), "theory only");
-  }
-  progress.finish();
-  if (theory.csv) theory.csv->close();
-  result.simulated_s = theory.sim.time();
-  json th = {
-      {"status", theory.running ? "completed" : "diverged"},
-      {"message", theory.running ? std::string() : result.message},
-      {"simulated_time_s", theory.sim.time()},
-      {"options", theoryOptions(theory.sim.spec())},
-      {"step_s", h_s},
-      {"wall_time_s", theory.wall_s},
-      {"steps", done},
-      {"cfd_fit_extrapolated", theory.sim.cfdExtrapolated()},
-      {"samples_after_settle", theory.stats.count()},
-  };
-  addPostureStats(th, theory.stats);
-  addPower(th, sc, theory.power_stats, theory.stats.meanForwardSpeed());
-  json summary = {
-      {"status", statusName(result.status)},
-      {"message", result.message},
-      {"scene_file", fs::absolute(sc.path).lexically_normal().string()},
-      {"simulated_time_s", theory.sim.time()},
-      {"settle_time_s", sc.settle_time_s},
-      {"theory", th},
-  };
-  summary["scene"] = json::parse(sc.as_run_json);
-  addProvenance(summary);
-  result.summary_path = (fs::path(stage.dir()) / "summary.json").string();
-  stage.writeSummary(summary.dump(2) + "\n");
-  return result;
+const RowTable& RunSession::referenceRows() const {
+  if (impl_->alone()) noReference("referenceRows()");
+  return impl_->csv->table;
 }
-
-}  // namespace
+const RowTable* RunSession::theoryRows() const {
+  return impl_->theory && impl_->theory->csv ? &impl_->theory->csv->table : nullptr;
+}
 
 void checkControllerSource(const scene::Scene& sc, const ControllerFactory& controller) {
   const bool external = sc.control.type == control::ControllerType::external;
@@ -790,8 +855,7 @@ void checkTheoryStep(const scene::Scene& sc, bool with_reference) {
 }
 
 RunResult runScene(const scene::Scene& sc, const RunOptions& opt) {
-  checkControllerSource(sc, opt.controller);  // before the folder is touched
-  checkTheoryStep(sc, opt.reference && opt.theory);
+  checkRun(sc, opt);  // before the folder is touched
   // The files go to a staging folder inside the output folder and are published together at the
   // end, so the folder never shows half of this run beside half of the previous one.
   std::unique_ptr<io::StagedRun> own_stage;
@@ -800,18 +864,18 @@ RunResult runScene(const scene::Scene& sc, const RunOptions& opt) {
     own_stage = std::make_unique<io::StagedRun>(opt.out_dir, "castor run " + sc.path);
     stage = own_stage.get();
   }
-  if (!opt.reference) {
-    RunResult r = runTheoryAlone(sc, opt, *stage);
-    if (own_stage) own_stage->publish();
-    return r;
-  }
-  RunSession session(sc, opt.theory, stage->stagingDir(), opt.controller);
+  RunSession session(sc, SessionOptions{opt.reference, opt.theory, opt.records}, stage->stagingDir(), opt.controller,
+                     RunSession::Checked{});
   Progress progress("castor run", opt.progress);
   while (!session.finished()) {
     session.advance(1024, opt.stop);
     std::ostringstream d;
-    d.precision(1);
-    d << std::fixed << "t = " << session.reference().time() << " / " << sc.duration_s << " s";
+    if (opt.reference) {
+      d.precision(1);
+      d << std::fixed << "t = " << session.time() << " / " << sc.duration_s << " s";
+    } else {
+      d << "theory only";
+    }
     progress.update(static_cast<double>(session.stepsDone()) / static_cast<double>(session.totalSteps()), d.str());
   }
   progress.finish();

@@ -32,7 +32,6 @@
 #include "castor/control/controllers.hpp"
 #include "castor/core/errors.hpp"
 #include "castor/io/csv_reader.hpp"
-#include "castor/reference/step_stability.hpp"
 #include "castor/scene/scene_loader.hpp"
 
 namespace {
@@ -141,8 +140,9 @@ int main(int argc, char** argv) {
       else
         throw castor::InputError("command line", a, "expected --out, --turn-deg, --turn-at, --cadence or --set");
     }
+    // runScene checks the scene before it runs (app::checkRun): the time step the drive and the
+    // hull can take, the controller's source.
     const castor::scene::Scene scene = castor::scene::loadScene(argv[1], sets);
-    castor::reference::checkStepStability(scene);  // as castor run does: refuse a step the drive or hull cannot take
 
     castor::app::RunOptions options;
     options.out_dir = out;

@@ -58,12 +58,16 @@ struct RunResult {
   std::string theory_message;    // why the theory stopped early, if it did
 };
 
+/// Everything a run checks before it touches anything, InputError naming the key otherwise:
+/// checkControllerSource, checkTheoryStep (with the reference and the theory) and, when the
+/// reference runs, its time step (reference::checkStepStability). runScene and RunSession call
+/// it first; a caller that prepares the run folder itself calls it before.
+void checkRun(const scene::Scene& scene, const RunOptions& options);
 /// InputError naming control.type unless the scene's [control] type is "external" exactly when the
-/// program supplies a controller. runScene and RunSession check it; a caller that prepares the
-/// run folder first checks it before.
+/// program supplies a controller (part of checkRun).
 void checkControllerSource(const scene::Scene& scene, const ControllerFactory& controller);
 /// InputError naming theory.max_dt when the scene sets it and the theory runs beside the
-/// reference (in step with it). runScene and RunSession check it.
+/// reference (in step with it) (part of checkRun).
 void checkTheoryStep(const scene::Scene& scene, bool with_reference);
 
 /// Throws InputError if the output folder cannot be created (std::runtime_error if writing fails).
