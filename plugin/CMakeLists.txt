@@ -122,6 +122,7 @@ target_link_libraries(castor_bullet PUBLIC castor_core PkgConfig::BULLET)
 add_library(castor_app
   src/app/progress.cpp
   src/app/run.cpp
+  src/app/record_table.cpp
   src/app/trim.cpp
   src/app/ablation.cpp
   src/app/check_run.cpp

@@ -27,6 +27,7 @@
 #include "castor/reference/step_stability.hpp"
 #include "castor/sensors/sensor_set.hpp"
 #include "castor/theory/theory_simulation.hpp"
+#include "record_table.hpp"
 
 namespace castor::app {
 
@@ -199,20 +200,16 @@ std::optional<control::ControlLoop> makeControlLoop(const scene::Scene& sc, cons
                                              src);
 }
 
-// The columns both records end with, from column c on: the joint rates and powers, the sensors'
-// held readings and the controller's commands (when they run).
-void appendRatesSensorsCommands(std::vector<double>& row, std::size_t& c, const Eigen::VectorXd& qd, const Eigen::VectorXd& power,
-                                const std::optional<sensors::SensorSet>& sensors,
-                                const std::optional<control::ControlLoop>& control) {
-  for (Eigen::Index j = 0; j < qd.size(); ++j) row[c++] = qd[j];
-  for (Eigen::Index j = 0; j < qd.size(); ++j) row[c++] = power[j];
+// The sensors' and the controller's held values, for a row (SampleValues).
+void heldValues(const std::optional<sensors::SensorSet>& sensors, const std::optional<control::ControlLoop>& control,
+                SampleValues& sample) {
   if (sensors) {
-    sensors->write(row.data() + c);
-    c += sensors->size();
+    sample.sensors.resize(sensors->size());
+    sensors->write(sample.sensors.data());
   }
   if (control) {
-    control->write(row.data() + c);
-    c += control->size();
+    sample.commands.resize(control->size());
+    control->write(sample.commands.data());
   }
 }
 
@@ -254,12 +251,9 @@ struct TheoryTrack {
         stats(sc.settle_time_s, 1.0 / sc.gait.frequency_hz),
         comparison(sc.settle_time_s, jointNames(sc)),
         power_stats(sc.settle_time_s),
+        columns(theoryRecord(sc)),
         interpolated(sim.stepSize() != sc.dt_s) {
-    std::vector<std::string> columns(io::kPostureColumns.begin(), io::kPostureColumns.end());
-    const std::vector<std::string> extra = theoryExtraColumns(sc);
-    columns.insert(columns.end(), extra.begin(), extra.end());
-    row.resize(columns.size());
-    if (records) csv = std::make_unique<RowSink>(columns, out_dir, "theory.csv", "the theory's samples");
+    if (records) csv = std::make_unique<RowSink>(columnNames(columns), out_dir, "theory.csv", "the theory's samples");
     last = sim.posture(nullptr);
     // The sensors feed the CSV and the controller; a run keeping neither does not need them.
     if (sc.sensors.any() && (records || sc.control.enabled())) {
@@ -354,16 +348,12 @@ struct TheoryTrack {
     const Eigen::VectorXd power = analysis::jointPower_W(legs.torque_Nm, qd);
     power_stats.add(s.t_s, power);
     if (!csv) return;
-    s.toArray(row.data());
-    std::size_t c = io::kPostureColumns.size();
-    for (Eigen::Index j = 0; j < legs.torque_Nm.size(); ++j) row[c++] = legs.torque_Nm[j];
-    auto put = [&](const Wrench& w) {
-      for (int k = 0; k < 3; ++k) row[c++] = w.force_N[k];
-      for (int k = 0; k < 3; ++k) row[c++] = w.moment_Nm[k];
-    };
-    for (const Wrench& w : legs.hip_on_body_B) put(w);
-    put(legs.hips_on_body_B);
-    appendRatesSensorsCommands(row, c, qd, power, sensors, control);
+    sample.posture = s;
+    sample.legs = &legs;
+    sample.qd_radps = &qd;
+    sample.power_W = &power;
+    heldValues(sensors, control, sample);
+    fillRow(columns, sample, row);
     csv->row(row);
   }
 
@@ -375,7 +365,9 @@ struct TheoryTrack {
   analysis::PostureComparison comparison;
   analysis::JointPowerStats power_stats;
   std::optional<sensors::SensorSet> sensors;
+  std::vector<RecordColumn> columns;  // theory.csv's
   std::unique_ptr<RowSink> csv;
+  SampleValues sample;
   std::vector<double> row;
   io::PostureSample last;
   bool compare = true;  // false: the theory runs alone (castor run --no-reference)
@@ -390,41 +382,13 @@ struct TheoryTrack {
 }  // namespace
 
 std::vector<std::string> referenceExtraColumns(const scene::Scene& sc) {
-  std::vector<std::string> cols;
-  for (const auto& j : sc.robot.joints) cols.push_back(io::jointAngleColumn(j.name));
-  for (const auto& j : sc.robot.joints) cols.push_back(io::jointTorqueColumn(j.name));
-  if (sc.feet_forces)
-    for (const auto& f : sc.feet) {
-      const std::string n = sc.robot.links[static_cast<std::size_t>(f.link)].name;
-      for (const char* kind : {"drag", "lift"})
-        for (const char* axis : {"x", "y", "z"}) cols.push_back(n + "_" + kind + "_" + axis + "_W_N");
-      cols.push_back(n + "_alpha_rad");
-      cols.push_back(io::webAreaColumn(n));
-    }
-  for (const auto& j : sc.robot.joints) cols.push_back(io::jointRateColumn(j.name));
-  for (const auto& j : sc.robot.joints) cols.push_back(io::jointPowerColumn(j.name));
-  for (const std::string& c : sensors::SensorSet::columns(sc.sensors)) cols.push_back(c);
-  if (sc.control.enabled())
-    for (const std::string& c : control::ControlLoop::columns(sc.control.leg_names)) cols.push_back(c);
-  return cols;
+  const std::vector<std::string> all = columnNames(referenceRecord(sc));
+  return {all.begin() + static_cast<std::ptrdiff_t>(io::kPostureColumns.size()), all.end()};
 }
 
 std::vector<std::string> theoryExtraColumns(const scene::Scene& sc) {
-  std::vector<std::string> cols;
-  for (const auto& j : sc.robot.joints) cols.push_back(io::jointTorqueColumn(j.name));
-  auto wrench = [&](const std::string& who) {
-    for (const char* a : {"Fx", "Fy", "Fz"}) cols.push_back("hip_wrench_on_body_" + who + "_" + a + "_B_N");
-    for (const char* a : {"Mx", "My", "Mz"}) cols.push_back("hip_wrench_on_body_" + who + "_" + a + "_B_Nm");
-  };
-  for (const auto& j : sc.robot.joints)
-    if (j.parent_link == 0) wrench(j.name);
-  wrench("total");
-  for (const auto& j : sc.robot.joints) cols.push_back(io::jointRateColumn(j.name));
-  for (const auto& j : sc.robot.joints) cols.push_back(io::jointPowerColumn(j.name));
-  for (const std::string& c : sensors::SensorSet::columns(sc.sensors)) cols.push_back(c);
-  if (sc.control.enabled())
-    for (const std::string& c : control::ControlLoop::columns(sc.control.leg_names)) cols.push_back(c);
-  return cols;
+  const std::vector<std::string> all = columnNames(theoryRecord(sc));
+  return {all.begin() + static_cast<std::ptrdiff_t>(io::kPostureColumns.size()), all.end()};
 }
 
 struct RunSession::Impl {
@@ -439,11 +403,8 @@ struct RunSession::Impl {
     }
     sim = std::make_unique<reference::ReferenceSimulation>(scene);
     steps = scene.numSteps();
-    std::vector<std::string> columns(io::kPostureColumns.begin(), io::kPostureColumns.end());
-    const std::vector<std::string> extra = referenceExtraColumns(sc);
-    columns.insert(columns.end(), extra.begin(), extra.end());
-    csv = std::make_unique<RowSink>(columns, stream_dir, "reference.csv", "the reference's samples");
-    row.resize(columns.size());
+    columns = referenceRecord(sc);
+    csv = std::make_unique<RowSink>(columnNames(columns), stream_dir, "reference.csv", "the reference's samples");
     theory_unsupported = o.theory ? theory::theoryUnsupported(sc) : "";
     if (o.theory && theory_unsupported.empty()) theory = std::make_unique<TheoryTrack>(sc, stream_dir, controller);
     last = sim->posture(nullptr);
@@ -496,22 +457,18 @@ struct RunSession::Impl {
     const io::PostureSample s = sim->posture(&last);
     last = s;
     stats.add(s);
-    s.toArray(row.data());
-    std::size_t c = io::kPostureColumns.size();
     const Eigen::VectorXd q = sim->jointPositions();
-    for (Eigen::Index j = 0; j < q.size(); ++j) row[c++] = q[j];
     const Eigen::VectorXd& tau = sim->jointTorques();
-    for (Eigen::Index j = 0; j < tau.size(); ++j) row[c++] = tau[j];
-    if (sc.feet_forces)
-      for (const auto& f : sim->feet()) {
-        for (int k = 0; k < 3; ++k) row[c++] = f.drag_N[k];
-        for (int k = 0; k < 3; ++k) row[c++] = f.lift_N[k];
-        row[c++] = f.alpha_rad();
-        row[c++] = f.area_m2;
-      }
     const Eigen::VectorXd qd = sim->jointVelocities();
     const Eigen::VectorXd power = analysis::jointPower_W(tau, qd);  // the torque held over the last step, the rate now
-    appendRatesSensorsCommands(row, c, qd, power, sensors, control);
+    sample.posture = s;
+    sample.q_rad = &q;
+    sample.torque_Nm = &tau;
+    sample.feet = &sim->feet();
+    sample.qd_radps = &qd;
+    sample.power_W = &power;
+    heldValues(sensors, control, sample);
+    fillRow(columns, sample, row);
     power_stats.add(s.t_s, power);
     csv->row(row);
     if (theory) theory->record(s, tau, first);
@@ -710,7 +667,9 @@ struct RunSession::Impl {
 
   const scene::Scene& sc;
   std::unique_ptr<reference::ReferenceSimulation> sim;  // null: the theory alone
+  std::vector<RecordColumn> columns;                    // reference.csv's
   std::unique_ptr<RowSink> csv;
+  SampleValues sample;
   std::vector<double> row;
   std::unique_ptr<TheoryTrack> theory;
   std::string theory_unsupported;

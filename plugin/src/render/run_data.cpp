@@ -157,9 +157,8 @@ RunData RunData::load(const std::string& run_dir) {
     fc.web = static_cast<int>(wi);
     bool all = true;
     for (int k = 0; k < 3; ++k) {
-      const char* axis = k == 0 ? "x" : k == 1 ? "y" : "z";
-      const int drag = d.reference_.columnIndex(n + "_drag_" + axis + "_W_N");
-      const int lift = d.reference_.columnIndex(n + "_lift_" + axis + "_W_N");
+      const int drag = d.reference_.columnIndex(io::footDragColumn(n, k));
+      const int lift = d.reference_.columnIndex(io::footLiftColumn(n, k));
       all = all && drag >= 0 && lift >= 0;
       fc.drag[k] = static_cast<std::size_t>(std::max(drag, 0));
       fc.lift[k] = static_cast<std::size_t>(std::max(lift, 0));

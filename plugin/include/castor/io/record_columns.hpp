@@ -1,7 +1,8 @@
 #pragma once
-// The names of the per-joint and per-foot columns of reference.csv and theory.csv, defined once
-// for the run that writes them (app/run.cpp) and the readers that look them up (the renderer's
-// run data). The first 13 columns are io::kPostureColumns (posture.hpp).
+// The names of the per-joint, per-foot and per-hip columns of reference.csv and theory.csv,
+// defined once for the run that writes them (app/record_table.cpp, whose table pairs each name
+// with its value) and the readers that look them up (the renderer's run data). The first 13
+// columns are io::kPostureColumns (posture.hpp).
 
 #include <string>
 
@@ -13,5 +14,15 @@ inline std::string jointRateColumn(const std::string& joint) { return "qd_" + jo
 inline std::string jointPowerColumn(const std::string& joint) { return "power_" + joint + "_W"; }
 /// A foot's web area normal to the flow, m^2 (its link's name).
 inline std::string webAreaColumn(const std::string& foot_link) { return foot_link + "_area_m2"; }
+/// A foot's drag and lift along world axis 0-2 (x, y, z), N; its angle of attack, rad.
+inline std::string footDragColumn(const std::string& foot_link, int axis) { return foot_link + "_drag_" + "xyz"[axis] + "_W_N"; }
+inline std::string footLiftColumn(const std::string& foot_link, int axis) { return foot_link + "_lift_" + "xyz"[axis] + "_W_N"; }
+inline std::string footAlphaColumn(const std::string& foot_link) { return foot_link + "_alpha_rad"; }
+/// The theory's wrench of a hip (its joint's name, or "total") on the body, body axes: component
+/// 0-2 the force (N), 3-5 the moment about the body's centre of mass (N m).
+inline std::string hipWrenchColumn(const std::string& hip, int component) {
+  static const char* const kPart[6] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+  return "hip_wrench_on_body_" + hip + "_" + kPart[component] + (component < 3 ? "_B_N" : "_B_Nm");
+}
 
 }  // namespace castor::io
