@@ -28,7 +28,7 @@ packages=(
   python3-distributed python3-dask        # castor sweep --engine dask (tools/sweep_dask.py, and its test)
   pybind11-dev python3-pybind11 python3-dev python3-pytest   # the Python module (python/) and its tests
   python3-venv python3-pip python3-setuptools python3-wheel dpkg-dev   # pip install . and the Debian package (cpack, dpkg-shlibdeps)
-  libglfw3-dev xvfb xauth                 # castor view's window (GLFW), tested under Xvfb
+  libglfw3-dev xvfb xauth xdotool         # castor view's window (GLFW), tested under Xvfb (xdotool: keys and mouse)
 )
 
 missing=()

@@ -1,7 +1,9 @@
 # Tests castor.Renderer and castor view / castor.view (plugin/src/app/live_view.cpp, the live
 # module's window): under a real X server (Xvfb, started here on a display it picks and stopped
 # by its pid), a screenshot of the window equals the off-screen renderer's frame of the same
-# instant, pixel for pixel; without a display the viewer says so and exits 2.
+# instant, pixel for pixel; keys and mouse (sent with xdotool) pause, step, change the speed,
+# orbit and reset the camera, take screenshots and close; without a display the viewer says so
+# and exits 2.
 import os
 import subprocess
 import time
@@ -113,3 +115,78 @@ def test_without_a_display_the_viewer_says_so(castor_exe, tmp_path, monkeypatch)
         castor.view(castor.Simulation(scene()))
     r = subprocess.run([str(castor_exe), "view", "alternate", "--screenshot", "x.png"], env=env, capture_output=True, text=True)
     assert r.returncode == 2 and "--pause-at" in r.stderr
+
+
+def window_title(env, wid):
+    return subprocess.run(["xdotool", "getwindowname", wid], env=env, capture_output=True, text=True).stdout.strip()
+
+
+def wait_for(predicate, what, timeout=20.0):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        value = predicate()
+        if value:
+            return value
+        time.sleep(0.05)
+    pytest.fail("timed out waiting for " + what)
+
+
+def test_keys_and_mouse_drive_the_window(xvfb, castor_exe, tmp_path):
+    env = dict(os.environ, DISPLAY=xvfb)
+    proc = subprocess.Popen([str(castor_exe), "view", "alternate", "--paused", "--width", "320", "--height", "240", *sum(
+        (["--set", f"{k}={v}"] for k, v in SETS.items()), [])], env=env, cwd=tmp_path, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    try:
+        def find():
+            r = subprocess.run(["xdotool", "search", "--onlyvisible", "--name", "castor view"], env=env, capture_output=True,
+                               text=True)
+            return r.stdout.split()[0] if r.stdout.split() else None
+
+        wid = wait_for(lambda: find() or (proc.poll() is not None and pytest.fail("castor view ended: " + proc.stderr.read())),
+                       "the window")
+        xdo = lambda *a: subprocess.run(["xdotool", *a], env=env, check=True)  # noqa: E731
+        title = lambda: window_title(env, wid)  # noqa: E731
+        wait_for(lambda: subprocess.run(["xdotool", "windowfocus", "--sync", wid], env=env, capture_output=True).returncode == 0,
+                 "the window's focus")
+        wait_for(lambda: "t = 0.000 s" in title() and "paused" in title() and "x1 " in title(), "the first frame")
+
+        xdo("key", "Right", "Right", "Right")  # three internal steps
+        wait_for(lambda: "t = 0.003 s" in title(), "three single steps")
+        xdo("key", "minus", "minus", "minus")
+        wait_for(lambda: "x0.25 " in title(), "the slowest speed")
+        xdo("key", "plus", "plus", "plus", "plus", "plus")
+        wait_for(lambda: "x4 " in title(), "the fastest speed")
+
+        shot = tmp_path / "castor_view_t0.003s.png"
+        xdo("key", "s")
+        wait_for(shot.exists, "the screenshot")
+        time.sleep(0.2)
+        sim = castor.Simulation(scene())
+        sim.step(3)
+        follow = castor.Renderer(sim, 320, 240).render()
+        assert np.array_equal(png_rgb(shot), follow)
+
+        shot.unlink()
+        xdo("mousemove", "--window", wid, "160", "120", "mousedown", "1", "mousemove", "--window", wid, "230", "150",
+            "mouseup", "1")  # orbit
+        time.sleep(0.3)
+        xdo("key", "s")
+        wait_for(shot.exists, "the orbited screenshot")
+        time.sleep(0.2)
+        assert (png_rgb(shot) != follow).any(axis=2).mean() > 0.2 and "t = 0.003 s" in title()  # paused all along
+
+        shot.unlink()
+        xdo("key", "r", "s")  # the scene's camera again
+        wait_for(shot.exists, "the reset screenshot")
+        time.sleep(0.2)
+        assert np.array_equal(png_rgb(shot), follow)
+
+        xdo("key", "space")
+        wait_for(lambda: "running" in title() and "t = 0.003 s" not in title(), "running")
+        xdo("key", "q")
+        out, err = proc.communicate(timeout=30)
+        assert proc.returncode == 0, err
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()

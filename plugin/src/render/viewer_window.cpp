@@ -73,7 +73,7 @@ struct Glfw {
 // What the keys and the mouse asked for since the last frame.
 struct Controls {
   bool paused = false;
-  bool step_once = false;
+  int steps_asked = 0;  // single steps pressed since the last frame (key repeat can give several)
   bool screenshot = false;
   bool camera_reset = false;
   double speed = 1.0;
@@ -107,7 +107,7 @@ extern "C" void onKey(GLFWwindow* w, int key, int, int action, int) {
     case GLFW_KEY_RIGHT:
     case GLFW_KEY_PERIOD:
       c.paused = true;
-      c.step_once = true;
+      ++c.steps_asked;
       break;
     case GLFW_KEY_EQUAL:
     case GLFW_KEY_KP_ADD:
@@ -123,12 +123,17 @@ extern "C" void onKey(GLFWwindow* w, int key, int, int action, int) {
   }
 }
 
+extern "C" void onCursorEnter(GLFWwindow* w, int entered) {
+  if (entered) glfwGetCursorPos(w, &controls(w).last_x, &controls(w).last_y);
+}
+
 extern "C" void onMouseButton(GLFWwindow* w, int button, int action, int) {
   Controls& c = controls(w);
   const bool down = action == GLFW_PRESS;
   if (button == GLFW_MOUSE_BUTTON_LEFT) c.orbiting = down;
   if (button == GLFW_MOUSE_BUTTON_RIGHT || button == GLFW_MOUSE_BUTTON_MIDDLE) c.panning = down;
-  glfwGetCursorPos(w, &c.last_x, &c.last_y);
+  // The drag starts where the last motion event put the pointer (not where the pointer is now:
+  // the events of a fast drag may all be waiting already).
 }
 
 extern "C" void onCursor(GLFWwindow* w, double x, double y) {
@@ -190,6 +195,8 @@ void runViewer(const Scenery& scenery, const ViewOptions& o, Source& source) {
   glfwSetWindowUserPointer(window, &c);
   glfwSetKeyCallback(window, onKey);
   glfwSetMouseButtonCallback(window, onMouseButton);
+  glfwSetCursorEnterCallback(window, onCursorEnter);
+  glfwGetCursorPos(window, &c.last_x, &c.last_y);
   glfwSetCursorPosCallback(window, onCursor);
   glfwSetScrollCallback(window, onScroll);
   glfwSetWindowRefreshCallback(window, onRefresh);
@@ -210,9 +217,9 @@ void runViewer(const Scenery& scenery, const ViewOptions& o, Source& source) {
     // Step the simulation: real time times the speed, or one step, or to the pause time.
     const double dt = source.dt();
     std::size_t steps = 0;
-    if (c.step_once) {
-      steps = 1;
-      c.step_once = false;
+    if (c.steps_asked > 0) {
+      steps = static_cast<std::size_t>(c.steps_asked);
+      c.steps_asked = 0;
       sim_debt_s = 0.0;
     } else if (!c.paused && !source.finished()) {
       sim_debt_s = std::min(sim_debt_s + wall_dt * c.speed, kMaxSimPerFrame_s);
