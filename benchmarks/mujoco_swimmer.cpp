@@ -1,6 +1,7 @@
 #include "mujoco_swimmer.hpp"
 
 #include "castor/hydro/foot_added_mass.hpp"
+#include "castor/hydro/web_added_mass.hpp"
 #include "castor/hydro/munk_moment.hpp"
 
 #include <mujoco/mujoco.h>
@@ -259,10 +260,22 @@ void MuJoCoSwimmer::fluidForces() {
       const dynamics::LinkKinematics& k = accel_pass_.links()[li];
       const Vec3 r = s.R_WL * f.geometry_C.centre_L;
       const Vec3 a_p = k.a_com_W + k.alpha_W.cross(r) + s.omega_W.cross(s.omega_W.cross(r));
+      // The whole law (hydro/web_added_mass.hpp), as castor's Bullet water applies it.
       const double area = f.web.area_m2(gait_, t);
-      const Vec3 F = hydro::plateAddedMassForce(hydro::plateAddedMass_kg(rho, area), s.R_WL * f.geometry_C.normal_L, a_p - a_c_W);
+      hydro::WebMotion m;
+      m.added_mass_kg = hydro::plateAddedMass_kg(rho, area);
+      m.n = s.R_WL * f.geometry_C.normal_L;
+      hydro::WebAddedMassLoad load;
+      if (scene_.foot_added_mass_whole_law) {
+        m.added_mass_rate_kgps = hydro::plateAddedMassRate_kgps(rho, area, f.web.areaRate_m2ps(gait_, t));
+        m.omega_radps = s.omega_W;
+        m.v_rel_mps = s.v_com_W + s.omega_W.cross(r) - v_c_W;
+        load = hydro::webAddedMassVelocityLoad(m);
+      }
+      load.inertial_N = hydro::plateAddedMassForce(m.added_mass_kg, m.n, a_p - a_c_W);
+      const Vec3 F = load.force_N();
       wrench_W_[li].force_N += F;
-      wrench_W_[li].moment_Nm += r.cross(F);
+      wrench_W_[li].moment_Nm += r.cross(F) + load.moment_Nm;
     }
     const Mat3 C_W = b.R_WL * web_counter_inertia_L_.asDiagonal() * b.R_WL.transpose();
     wrench_W_[0].moment_Nm += C_W * alpha_W + b.omega_W.cross(C_W * b.omega_W);

@@ -77,7 +77,9 @@ TEST(RobotVariants, ALongLegRobotSwimsWithoutDiverging) {
   reference::ReferenceSimulation sim(sc);
   for (int k = 0; k < 2000; ++k) sim.step();
   EXPECT_EQ(sim.divergence(), "");
-  EXPECT_LT(sim.maxTrackingError(), 0.02);  // the shipped drive is 15 Hz (the light body), tracking ~1e-2 on 40 links
+  // The shipped drive is 15 Hz (the light body): tracking 0.023 rad on 40 links (0.019 before the
+  // webs' added-mass rate terms, which the drive meets through the plugin's lagged acceleration).
+  EXPECT_LT(sim.maxTrackingError(), 0.03);
 }
 
 TEST(RobotVariants, RejectsFewerThanThreeLinks) { EXPECT_THROW(withLinksPerHindLeg(paperScene(), 2), std::invalid_argument); }

@@ -124,6 +124,7 @@ add_library(castor_app
   src/app/run.cpp
   src/app/record_table.cpp
   src/app/trim.cpp
+  src/app/modes.cpp
   src/app/ablation.cpp
   src/app/check_run.cpp
   src/app/provenance.cpp
@@ -163,6 +164,7 @@ add_library(castor_validation
   src/validation/signals.cpp
   src/validation/hull_scene.cpp
   src/validation/closed_form_cases.cpp
+  src/validation/web_added_mass_cases.cpp
   src/validation/mujoco_cases.cpp
   src/validation/published_cases.cpp
   src/validation/sensitivity.cpp

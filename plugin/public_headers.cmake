@@ -22,6 +22,7 @@ set(CASTOR_PUBLIC_HEADERS
   castor/hydro/buoyancy.hpp
   castor/hydro/current.hpp
   castor/hydro/foot_added_mass.hpp
+  castor/hydro/web_added_mass.hpp
   castor/hydro/foot_coefficients.hpp
   castor/hydro/foot_force.hpp
   castor/hydro/hull_damping.hpp

@@ -5,6 +5,7 @@
 //   castor scenes
 //   castor ablation SCENE... [--out FILE.md] [--set KEY=VALUE]...
 //   castor trim SCENE [--set KEY=VALUE]... [--write FILE]
+//   castor modes SCENE [--set KEY=VALUE]... [--out DIR] [--angle DEG] [--duration S]
 //   castor sweep SPEC [--out DIR] [-j N] [--plan] [--shard I/N] [--collect] [--engine local|slurm|dask ...]
 //   castor render RUN_DIR [--width W --height H --fps F --camera MODE --out FILE] [--still T]...
 //   castor validate [--out DIR] [--only CASE]... [--list] [--sensitivity]
@@ -29,6 +30,7 @@
 #include "castor/app/figures.hpp"
 #include "castor/app/provenance.hpp"
 #include "castor/app/run.hpp"
+#include "castor/app/modes.hpp"
 #include "castor/app/trim.hpp"
 #include "castor/app/sweep_command.hpp"
 #include "castor/core/data_paths.hpp"
@@ -329,6 +331,46 @@ int scenesCommand() {
 }
 // ---- end castor scenes -----------------------------------------------------------------------
 
+// ---- castor modes ----------------------------------------------------------------------------
+struct ModesArgs {
+  std::string scene_path, out_dir;
+  std::vector<std::string> sets;
+  castor::app::ModesOptions options;
+
+  void addTo(CLI::App& app) {
+    CLI::App* m = app.add_subcommand("modes",
+                                     "the robot's roll, pitch and yaw modes from free decays with the gait stopped at its mean "
+                                     "joint angles, in both simulators; prints a markdown table");
+    m->add_option("scene", scene_path, "scene file (TOML) or a shipped scene's name (castor scenes)")->required();
+    m->add_option("--set", sets, "override a scene key, e.g. --set body.damping_linear=[0,1,1,0.05,0.14,0.16] (repeatable)");
+    m->add_option("--out", out_dir, "also write DIR/modes.md and DIR/modes.json");
+    m->add_option("--angle", options.angle_deg, "initial roll and pitch, degrees")
+        ->capture_default_str()
+        ->check(CLI::Range(0.1, 30.0));
+    m->add_option("--duration", options.duration_s, "length of each decay, s")
+        ->capture_default_str()
+        ->check(CLI::Range(1.0, 600.0));
+  }
+
+  int run() {
+    scene_path = castor::resolveSceneArgument(scene_path);
+    std::vector<castor::scene::Override> overrides;
+    for (const auto& s : sets) overrides.push_back(castor::scene::parseOverride(s));
+    const castor::scene::Scene sc = castor::scene::loadScene(scene_path, overrides);
+    castor::reference::checkStepStability(sc);
+    if (!out_dir.empty()) std::filesystem::create_directories(out_dir);
+    const castor::app::ModesReport r = castor::app::measureModes(sc, options);
+    const std::string md = castor::app::modesMarkdown(r);
+    std::cout << md;
+    if (!out_dir.empty()) {
+      castor::io::writeFileAtomically(out_dir + "/modes.md", md);
+      castor::io::writeFileAtomically(out_dir + "/modes.json", castor::app::modesJson(r));
+      std::cout << "wrote " << out_dir << "/modes.md and " << out_dir << "/modes.json\n";
+    }
+    return 0;
+  }
+};
+// ---- end castor modes ------------------------------------------------------------------------
 // ---- castor check (run folders) -------------------------------------------------------------
 // Exit 0 the folder is one run, whole; 1 it is not (the files listed); 2 not a run folder.
 int checkCommand(const std::string& dir) { return castor::app::checkRunFolder(dir, std::cout); }
@@ -512,6 +554,8 @@ int main(int argc, char** argv) {
   // ---- end castor ablation ----
   TrimArgs trim_args;  // castor trim
   trim_args.addTo(app);
+  ModesArgs modes_args;  // castor modes
+  modes_args.addTo(app);
   for (int i = 0; i < argc; ++i) trim_args.command += (i ? " " : "") + std::string(i ? argv[i] : "castor");
   // ---- castor validate: the reference against closed forms, MuJoCo and published data ----
   castor::validation::ValidateOptions validate_options;
@@ -597,6 +641,7 @@ int main(int argc, char** argv) {
     }
     if (*scenes) return scenesCommand();
     if (*app.get_subcommand("trim")) return trim_args.run();
+    if (*app.get_subcommand("modes")) return modes_args.run();
     if (*validate) return castor::validation::validateCommand(validate_options, std::cout, std::cerr);
     if (*check) return checkCommand(check_dir);
     if (*sweep) return castor::app::sweepCommand(sweep_args);

@@ -22,6 +22,7 @@ castor_add_test(castor_core_tests
     test_link_loads.cpp
     test_body_load.cpp
     test_foot_added_mass.cpp
+    test_web_added_mass.cpp
     test_posture_stats.cpp
     test_ballast.cpp
     test_package_uri.cpp

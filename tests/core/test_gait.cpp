@@ -105,6 +105,35 @@ TEST(Gait, WebExtendsInThePowerStrokeAndSwitchesSmoothly) {
   EXPECT_DOUBLE_EQ(webArea(0.0016, 0.0048, 0.5), 0.0032);
 }
 
+TEST(Gait, WebRateIsTheDerivativeOfTheExtensionAndAreaRateFollows) {
+  const Gait g(params(GaitType::alternate, 0.45), joints());
+  const double T = 1.0 / 1.17, h = 1e-7;
+  double largest = 0.0, area_error = 0.0;
+  for (int leg : {0, 1})
+    for (double t = 0.0; t < 2 * T; t += 1e-3 * T) {
+      const WebExtension e = g.web(leg, t);
+      EXPECT_EQ(e.value, g.webExtension(leg, t));
+      const double fd = (g.webExtension(leg, t + h) - g.webExtension(leg, t - h)) / (2.0 * h);
+      EXPECT_NEAR(e.rate_ps, fd, 1e-5 * std::max(1.0, std::abs(fd))) << "leg " << leg << ", t = " << t;
+      largest = std::max(largest, std::abs(e.rate_ps));
+      const double a_fd =
+          (webArea(0.0016, 0.0048, g.webExtension(leg, t + h)) - webArea(0.0016, 0.0048, g.webExtension(leg, t - h))) / (2.0 * h);
+      area_error = std::max(area_error, std::abs(webAreaRate(0.0016, 0.0048, e.rate_ps) - a_fd));
+    }
+  // The quintic smootherstep's steepest slope, 15/8 over the switch's width of 0.05 cycles.
+  EXPECT_NEAR(largest, 1.875 / (0.05 * T), 0.01 / (0.05 * T));
+  EXPECT_LT(area_error, 1e-8);
+  // A phase shift that changes at a rate changes the web's rate with it.
+  const WebExtension shifted = g.web(0, 0.43 * T, 0.2, 0.9);  // inside the contraction
+  const WebExtension plain = g.web(0, 0.43 * T, 0.2, 0.0);
+  EXPECT_LT(plain.rate_ps, -1.0);
+  EXPECT_NEAR(shifted.rate_ps, plain.rate_ps * (2.0 * M_PI * 1.17 + 0.9) / (2.0 * M_PI * 1.17),
+              1e-12 * std::max(1.0, std::abs(plain.rate_ps)));
+  const Gait none(params(GaitType::none), joints());
+  EXPECT_EQ(none.web(0, 0.4).value, 1.0);
+  EXPECT_EQ(none.web(0, 0.4).rate_ps, 0.0);
+}
+
 TEST(Gait, PowerStrokeFractionRangeIsWhereTheWarpIsMonotone) {
   EXPECT_GT(minPowerStrokeFraction(), 0.25);
   EXPECT_LT(minPowerStrokeFraction(), 0.35);

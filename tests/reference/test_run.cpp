@@ -84,7 +84,8 @@ TEST(Run, ADivergingRunStopsAndKeepsItsData) {
 
 TEST(Run, ShippedScenesSwimLevelForwardAndTracked) {
   // The shipped scenes carry their trim ballast: level after the settle time (physics.md 4.7),
-  // forward at a few hundredths to tenths of a metre per second, the joints on their gait.
+  // forward at a few hundredths to tenths of a metre per second (synchronous 0.04 m/s), the
+  // joints on their gait.
   // Synchronous swims most in pitch (roll and yaw cancel by symmetry). Whether alternate swims
   // most in yaw on the realizable body depends on the gait (README, "What the shipped scenes
   // show"); the paper's inertia gives the paper's findings (next test).
@@ -103,7 +104,7 @@ TEST(Run, ShippedScenesSwimLevelForwardAndTracked) {
     EXPECT_LE(std::abs((*r)["mean_vertical_speed_mps"].get<double>()), 0.01);
     EXPECT_LE(std::abs((*r)["mean_deg"]["pitch"].get<double>()), 1.0);
     EXPECT_EQ((*r)["whole_cycles"].get<int>(), 29);  // from the first sample after t = 10 s
-    EXPECT_GT((*r)["mean_speed_mps"].get<double>(), 0.05);
+    EXPECT_GT((*r)["mean_speed_mps"].get<double>(), 0.03);
     EXPECT_LT((*r)["mean_speed_mps"].get<double>(), 0.8);
     EXPECT_LT((*r)["max_tracking_error_rad"].get<double>(), 0.01);
   }

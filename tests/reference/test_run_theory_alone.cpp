@@ -72,8 +72,9 @@ std::vector<std::string> with(std::vector<std::string> a, const std::string& s) 
 
 TEST(RunTheoryAlone, LongerStepsGiveTheSamePostureAtTheSameSampleTimes) {
   // 5 ms steps (at 0.93 Hz: 1/0.93 s is no whole number of them, nor of the 10 ms samples) against
-  // 1 ms steps: the same 100 Hz sample times, the posture within 2e-4 deg (measured 2e-5 deg on
-  // a 24 deg swing), the joint torques within 1e-5 N m (measured 2e-7 of some 0.1), the summary's
+  // 1 ms steps: the same 100 Hz sample times, the posture within 1e-3 deg (measured 3.4e-4 deg on
+  // a 24 deg swing; 2e-5 before the webs' added-mass rate terms), the joint torques within 1e-5 N m
+  // (measured 2e-7 of some 0.1), the summary's
   // amplitudes within 1e-3 deg and its cost of transport within 1e-3 of itself.
   const auto base = with(kShort, "gait.frequency=0.93");
   const nlohmann::json fine = theoryAlone(test::sceneWith(base), "castor_alone_fine");
@@ -101,7 +102,7 @@ TEST(RunTheoryAlone, LongerStepsGiveTheSamePostureAtTheSameSampleTimes) {
       if (a.columns[k].rfind("tau_", 0) == 0) d_tau = std::max(d_tau, std::abs(a.rows[i][k] - b.rows[i][k]));
   }
   EXPECT_LT(d_t, 1e-9);
-  EXPECT_LT(d_angle * 180.0 / M_PI, 2e-4);
+  EXPECT_LT(d_angle * 180.0 / M_PI, 1e-3);
   EXPECT_GT(swing * 180.0 / M_PI, 5.0);  // a swinging body, not a still one
   EXPECT_LT(d_tau, 1e-5);
   for (const char* axis : {"roll", "pitch", "yaw"})

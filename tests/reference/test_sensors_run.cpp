@@ -241,10 +241,11 @@ TEST(SensorsRun, AccelerometerIsTheSensorPointsAccelerationLessGravityLeverArmIn
       ++m;
     }
     const Vec3 err = (err2 / m).cwiseSqrt(), signal = (signal2 / m).cwiseSqrt(), lever_part = (lever2 / m).cwiseSqrt();
-    // Measured: reference 4-5 mm/s^2 (its acceleration is one step older, and the difference of
-    // 10 ms samples has its own error), theory 1 mm/s^2, of 0.5 m/s^2 of signal on each axis.
+    // Measured: 16-30 mm/s^2 (the reference's acceleration is one step older, and the difference
+    // of 10 ms samples has its own error; the webs' added-mass rate, which switches within 50 ms,
+    // makes the acceleration change fast), of 0.55-0.7 m/s^2 of signal per axis.
     for (int k = 0; k < 3; ++k) {
-      EXPECT_LT(err[k], 0.03 * signal[k]) << "axis " << k << ": " << err.transpose() << " vs " << signal.transpose();
+      EXPECT_LT(err[k], 0.06 * signal[k]) << "axis " << k << ": " << err.transpose() << " vs " << signal.transpose();
       EXPECT_GT(lever_part[k], 20.0 * err[k]) << "axis " << k;  // the lever arm is resolved, not lost in the error
     }
   }

@@ -72,6 +72,8 @@ TEST(TheorySimulation, ConstantTowForceReachesTheCfdFitsTerminalSpeed) {
   const scene::Scene sc = test::paperScene("alternate.toml", {{"gait.type", "none"},
                                                               {"ballast.mass", "0"},  // centre of mass at the body origin
                                                               {"hydro.feet", "false"},
+                                                              // the webs' own Munk moment would pitch the body
+                                                              {"hydro.foot_added_mass", "false"},
                                                               {"hydro.limb_drag", "false"},
                                                               {"hydro.munk_moment", "false"},
                                                               {"simulation.gravity", "[0.0, 0.0, 0.0]"},
@@ -172,9 +174,10 @@ TEST(TheorySimulation, AloneStepDividesTheGaitPeriodSoOnePeriodIsStillTabulated)
 
 TEST(TheorySimulation, StateBetweenStepsFollowsTheFineRunToTheIntegratorsOrder) {
   // The cubic Hermite interpolant of a 5 ms step against a 0.5 ms run at the same instants, in the
-  // stroke (t around 1.5 s, the body turning at about 1 rad/s): within 1e-6 (m, rad, m/s, rad/s;
-  // measured 5e-7, mostly the angular velocity, against 9e-8 for the step's own error at its end),
-  // a millionth of the swing; at the step's ends it is the step's state.
+  // stroke (t around 1.5 s, the body turning at about 1 rad/s, the webs switching): within 1e-5
+  // (m, rad, m/s, rad/s; measured 4.9e-6, mostly the angular velocity, 5e-7 before the webs'
+  // added-mass rate terms), a hundred-thousandth of the swing; at the step's ends it is the step's
+  // state.
   const scene::Scene sc = test::paperScene("alternate.toml", {{"simulation.duration", "2.0"}, {"analysis.settle_time", "1.0"}});
   theory::TheorySimulation coarse(sc, sc.theory, theory::TheorySimulation::Evaluation::tabulated, 0.005);
   theory::TheorySimulation fine(sc, sc.theory, theory::TheorySimulation::Evaluation::tabulated, 0.0005);
@@ -187,7 +190,7 @@ TEST(TheorySimulation, StateBetweenStepsFollowsTheFineRunToTheIntegratorsOrder) 
     while (fine.time() < t - 1e-9) fine.step();
     worst = std::max(worst, stateDistance(coarse.stateAt(t), fine.state()));
   }
-  EXPECT_LT(worst, 1e-6);
+  EXPECT_LT(worst, 1e-5);
   EXPECT_GT(worst, 0.0);  // the instants are really between the coarse steps
 }
 

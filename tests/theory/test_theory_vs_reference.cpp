@@ -157,9 +157,14 @@ TEST(TheoryVsReference, FixedBaseFluidOffTorquesAndHipWrenchAgree) {
 
 TEST(TheoryVsReference, FixedBaseFluidOnTorquesAndHipWrenchAgree) {
   // Without the trim ballast: its tolerances scale with components that are exactly zero then.
-  const scene::Scene sc = test::paperScene(
-      "alternate.toml",
-      {{"robot.fixed_base", "true"}, {"simulation.duration", "2.0"}, {"analysis.settle_time", "1.0"}, {"ballast.mass", "0"}});
+  // At a quarter of the shipped step: the reference's first-order lag (tolerance terms (2) and (3))
+  // grows with the webs' added-mass rate, which switches on within 50 ms, and at 1 ms it would be
+  // 4 % of the hip wrench, too loose for the test to mean anything.
+  const scene::Scene sc = test::paperScene("alternate.toml", {{"robot.fixed_base", "true"},
+                                                              {"simulation.dt", "0.00025"},
+                                                              {"simulation.duration", "2.0"},
+                                                              {"analysis.settle_time", "1.0"},
+                                                              {"ballast.mass", "0"}});
   expectAgreement(sc, runFixedBase(sc));
 }
 

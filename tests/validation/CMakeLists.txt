@@ -5,4 +5,6 @@ castor_add_test(castor_validation_tests
     test_signals.cpp
     test_sensitivity.cpp
     test_command.cpp
-  LIBS castor::validation nlohmann_json::nlohmann_json)
+    test_modes.cpp
+  LIBS castor::validation castor::app nlohmann_json::nlohmann_json)
+target_include_directories(castor_validation_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugin/src/validation)

@@ -149,6 +149,10 @@ gait::JointShift jointShift(const ModulationState& m, int leg, bool is_hip) {
 
 double legPhaseShift(const ModulationState& m, int leg) { return m.extra_phase_rad.v - (leg == 1 ? m.phase_offset_rad.v : 0.0); }
 
+double legPhaseShiftRate(const ModulationState& m, int leg) {
+  return m.extra_phase_rad.d - (leg == 1 ? m.phase_offset_rad.d : 0.0);
+}
+
 gait::JointTarget modulatedJoint(const gait::Gait& gait, std::size_t j, double t_s, const ModulationState& m, bool is_hip) {
   const int leg = gait.motion(j).leg;
   if (leg < 0 || leg >= static_cast<int>(m.amplitude_scale.size())) return gait.joint(j, t_s, gait::JointShift{});

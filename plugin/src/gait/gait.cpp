@@ -51,12 +51,20 @@ void startRamp(double t_s, double ramp_cycles, double frequency_hz, double& r, d
   ddr /= T * T;
 }
 
-// C1 step from 0 to 1 as x goes from -1/2 to 1/2.
+// C2 step from 0 to 1 as x goes from -1/2 to 1/2 (the quintic smootherstep). The webs' added-mass
+// law applies the web area's rate as a force, so the area must be C2 for that force to be C1.
 double smoothStep(double x) {
   if (x <= -0.5) return 0.0;
   if (x >= 0.5) return 1.0;
   const double y = x + 0.5;
-  return y * y * (3.0 - 2.0 * y);
+  return y * y * y * (10.0 - 15.0 * y + 6.0 * y * y);
+}
+
+// Its derivative in x (C1, zero outside the step).
+double smoothStepSlope(double x) {
+  if (x <= -0.5 || x >= 0.5) return 0.0;
+  const double y = x + 0.5, u = y * (1.0 - y);
+  return 30.0 * u * u;
 }
 
 // phi modulo 2 pi in [0, 2 pi). A floor instead of fmod: half the instructions (callgrind) and
@@ -162,16 +170,28 @@ double Gait::webExtension(int leg, double t_s) const {
   return webExtension(leg, t_s, source_ && source_->active() ? source_->phase(leg, t_s) : 0.0);
 }
 
-double Gait::webExtension(int leg, double t_s, double phase_rad) const {
-  if (params_.type == GaitType::none) return 1.0;
+double Gait::webExtension(int leg, double t_s, double phase_rad) const { return web(leg, t_s, phase_rad, 0.0).value; }
+
+WebExtension Gait::web(int leg, double t_s) const {
+  if (source_ && source_->active()) return web(leg, t_s, source_->phase(leg, t_s), source_->phaseRate(leg, t_s));
+  return web(leg, t_s, 0.0, 0.0);
+}
+
+WebExtension Gait::web(int leg, double t_s, double phase_rad, double phase_rate_radps) const {
+  if (params_.type == GaitType::none) return {1.0, 0.0};
   const double phi = wrapToCycle(kTwoPi * params_.frequency_hz * t_s + legPhase(leg) - params_.web_phase_lag_rad + phase_rad);
   const double per_width = 1.0 / (kTwoPi * params_.web_switch_fraction);  // one division, not three
   const double end_power = kTwoPi * params_.power_stroke_fraction;
   // Extend centred on phi = 0 (start of the power stroke, also phi = 2 pi), contract centred on
   // the end of the power stroke. Distances are measured within one cycle.
-  const double rise = smoothStep(phi * per_width) + smoothStep((phi - kTwoPi) * per_width);
-  const double fall = smoothStep((phi - end_power) * per_width);
-  return std::clamp(rise - fall, 0.0, 1.0);
+  const double x_rise0 = phi * per_width, x_rise1 = (phi - kTwoPi) * per_width, x_fall = (phi - end_power) * per_width;
+  const double s = smoothStep(x_rise0) + smoothStep(x_rise1) - smoothStep(x_fall);
+  if (s <= 0.0) return {0.0, 0.0};
+  if (s >= 1.0) return {1.0, 0.0};
+  // d/dt through phi: dphi/dt = 2 pi f + the phase shift's rate.
+  const double dphi_dt = kTwoPi * params_.frequency_hz + phase_rate_radps;
+  const double ds_dphi = (smoothStepSlope(x_rise0) + smoothStepSlope(x_rise1) - smoothStepSlope(x_fall)) * per_width;
+  return {s, ds_dphi * dphi_dt};
 }
 
 }  // namespace castor::gait

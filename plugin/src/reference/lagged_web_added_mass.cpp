@@ -8,7 +8,7 @@ namespace castor::reference {
 
 LaggedWebAddedMass::LaggedWebAddedMass(const BulletRobot& robot, const std::vector<hydro::WaterLoads::Foot>& webs,
                                        const gait::Gait& gait, double rho_kgm3, const hydro::Current& current,
-                                       const Vec3& counter_inertia_kgm2)
+                                       const Vec3& counter_inertia_kgm2, bool whole_law)
     : robot_(robot),
       gait_(gait),
       rho_kgm3_(rho_kgm3),
@@ -16,6 +16,7 @@ LaggedWebAddedMass::LaggedWebAddedMass(const BulletRobot& robot, const std::vect
       steady_current_(current.isSteady()),
       counter_inertia_kgm2_(counter_inertia_kgm2),
       has_counter_inertia_(!counter_inertia_kgm2.isZero(0.0)),
+      whole_law_(whole_law),
       accel_pass_(robot.model()) {
   for (const hydro::WaterLoads::Foot& f : webs) {
     const robot::Pose T_PL = robot_.T_LP(f.link).inverse();
@@ -23,6 +24,7 @@ LaggedWebAddedMass::LaggedWebAddedMass(const BulletRobot& robot, const std::vect
   }
   if (has_counter_inertia_ && webs_.empty())
     throw std::invalid_argument("LaggedWebAddedMass: a web counter-inertia without webs with added mass");
+  loads_W_.resize(webs_.size());
   const std::size_t n = robot_.model().links.size();
   motion_.resize(n);
   for (std::size_t i = 0; i < n; ++i) R_PL_.push_back(robot_.T_LP(static_cast<int>(i)).linear().transpose());
@@ -51,16 +53,30 @@ void LaggedWebAddedMass::addLoads(double t_s, const std::vector<LinkState>& stat
   const Vec3 a_root_W = a_com_W - alpha_W.cross(c) - b.omega_W.cross(b.omega_W.cross(c));
   accel_pass_.accelerations(motion_, qd_, qdd_, a_root_W, alpha_W);
   const Vec3 a_c_W = steady_current_ ? Vec3::Zero() : Vec3(current_.acceleration_W(t_s));
-  for (const Web& w : webs_) {
+  const Vec3 v_c_W = steady_current_ ? current_.mean_W : Vec3(current_.velocity_W(t_s));
+  for (std::size_t k = 0; k < webs_.size(); ++k) {
+    const Web& w = webs_[k];
     const std::size_t li = static_cast<std::size_t>(w.link);
     const LinkState& s = states[li];
     const dynamics::LinkKinematics& lk = accel_pass_.links()[li];
-    const Vec3 r = s.R_WP * w.centre_P;
+    const Vec3 r = s.R_WP * w.centre_P;  // centre of mass -> web centre
     const Vec3 a_p = lk.a_com_W + lk.alpha_W.cross(r) + s.omega_W.cross(s.omega_W.cross(r));
-    const Vec3 F = hydro::plateAddedMassForce(hydro::plateAddedMass_kg(rho_kgm3_, w.area.area_m2(gait_, t_s)),
-                                              s.R_WP * w.normal_P, a_p - a_c_W);
+    const double area_m2 = w.area.area_m2(gait_, t_s);
+    hydro::WebMotion m;
+    m.added_mass_kg = hydro::plateAddedMass_kg(rho_kgm3_, area_m2);
+    m.n = s.R_WP * w.normal_P;
+    hydro::WebAddedMassLoad& load = loads_W_[k];
+    load = hydro::WebAddedMassLoad{};
+    if (whole_law_) {
+      m.added_mass_rate_kgps = hydro::plateAddedMassRate_kgps(rho_kgm3_, area_m2, w.area.areaRate_m2ps(gait_, t_s));
+      m.omega_radps = s.omega_W;
+      m.v_rel_mps = s.v_W + s.omega_W.cross(r) - v_c_W;
+      load = hydro::webAddedMassVelocityLoad(m);
+    }
+    load.inertial_N = hydro::plateAddedMassForce(m.added_mass_kg, m.n, a_p - a_c_W);
+    const Vec3 F = load.force_N();
     wrench_W[li].force_N += F;
-    wrench_W[li].moment_Nm += r.cross(F);
+    wrench_W[li].moment_Nm += r.cross(F) + load.moment_Nm;
   }
   // The counter-inertia C folded into the body (reference/web_counter_inertia.hpp) taken out
   // again with the same lagged angular acceleration: Bullet's (I + C) alpha + omega x (I + C) omega

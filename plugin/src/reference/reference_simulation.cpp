@@ -87,9 +87,12 @@ std::string ReferenceSimulation::divergence() const {
   const Vec3 p = bt::toEigen(mb->getBasePos()), v = bt::toEigen(mb->getBaseVel()), w = bt::toEigen(mb->getBaseOmega());
   if (!p.allFinite() || !v.allFinite() || !w.allFinite())
     return "the body's position or velocity is not finite (NaN or infinity)";
-  if (v.norm() > scene_.limits.max_speed_mps) {
+  // The speed of the body frame origin, which the records' u, v, w give (Bullet's base is the
+  // centre of mass).
+  const double speed = swimmer_->robot().rootOriginVelocity_W().norm();
+  if (speed > scene_.limits.max_speed_mps) {
     std::ostringstream msg;
-    msg << "the body's speed is " << v.norm() << " m/s, above limits.max_speed = " << scene_.limits.max_speed_mps << " m/s";
+    msg << "the body's speed is " << speed << " m/s, above limits.max_speed = " << scene_.limits.max_speed_mps << " m/s";
     return msg.str();
   }
   if (w.norm() > scene_.limits.max_angular_speed_radps) {

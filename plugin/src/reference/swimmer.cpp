@@ -86,8 +86,11 @@ Swimmer::Swimmer(btMultiBodyDynamicsWorld& world, scene::Scene sc, bool check_st
     robot_->setJointState(static_cast<int>(j), d.q_rad, d.qd_radps);
   }
   // The scene's initial velocity is the body frame origin's; Bullet's base velocity is its
-  // centre of mass's, the same while the body is not rotating.
-  robot_->multiBody()->setBaseVel(reference::bt::toBt(scene_.initial_velocity_W));
+  // centre of mass's: v_com = v_origin + omega x (R c).
+  const Vec3 omega0_W = T_W_root.linear() * scene_.initial_angular_velocity_B;
+  const Vec3 c0_W = T_W_root.linear() * scene_.robot.links[0].inertial.com_L;
+  robot_->multiBody()->setBaseVel(reference::bt::toBt(Vec3(scene_.initial_velocity_W + omega0_W.cross(c0_W))));
+  robot_->multiBody()->setBaseOmega(reference::bt::toBt(omega0_W));
   world_.addMultiBody(robot_->multiBody());
 
   hooks_ = std::make_unique<reference::TickHooks>(world_);

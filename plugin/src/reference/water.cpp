@@ -380,7 +380,12 @@ Water::Water(btMultiBodyDynamicsWorld& world, reference::BulletRobot& robot, con
   foot_spec_ = foot_order;
   build();
   webs_ = std::make_unique<reference::LaggedWebAddedMass>(robot, loads.webs, gait, loads.density_kgm3, loads.current,
-                                                          web_counter_inertia_kgm2);
+                                                          web_counter_inertia_kgm2, loads.web_added_mass_whole_law);
+}
+
+const std::vector<hydro::WebAddedMassLoad>& Water::webAddedMass_W() const {
+  static const std::vector<hydro::WebAddedMassLoad> none;
+  return webs_ ? webs_->loads_W() : none;
 }
 
 void Water::build() {

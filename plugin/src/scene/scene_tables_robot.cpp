@@ -142,6 +142,7 @@ void parseRobot(Section& top, Scene& sc, const ScenePaths& paths) {
   sc.initial_attitude = {rpy.x() * kDeg, rpy.y() * kDeg, rpy.z() * kDeg};
   if (std::abs(rpy.y()) >= 89.0) rob.fail("initial_rpy_deg", "pitch must be within (-89, 89) degrees (Z-Y-X Euler singularity)");
   sc.initial_velocity_W = rob.vec3("initial_velocity", Vec3::Zero(), Range::any());
+  sc.initial_angular_velocity_B = rob.vec3("initial_angular_velocity", Vec3::Zero(), Range::closed(-100.0, 100.0));
   rob.finish();
 }
 

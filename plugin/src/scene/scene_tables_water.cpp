@@ -139,6 +139,7 @@ void parseHydro(Section& top, Scene& sc) {
   sc.added_mass = hy.boolean("added_mass");
   sc.limb_drag = hy.boolean("limb_drag");
   sc.foot_added_mass = hy.boolean("foot_added_mass");
+  sc.foot_added_mass_whole_law = hy.string("foot_added_mass_law", "whole", {"whole", "acceleration_only"}) == "whole";
   sc.munk_moment = hy.boolean("munk_moment");
   hy.finish();
 }

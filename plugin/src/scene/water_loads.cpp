@@ -12,6 +12,7 @@ hydro::WaterLoads waterLoads(const Scene& sc) {
     if (sc.feet_forces) w.feet.push_back(foot);
     if (sc.foot_added_mass) w.webs.push_back(foot);
   }
+  w.web_added_mass_whole_law = sc.foot_added_mass_whole_law;
   for (const LimbDragSpec& l : sc.limb_drag_segments) w.limbs.push_back({l.link, l.segment});  // empty without hydro.limb_drag
   if (sc.buoyancy)
     for (const LinkBuoyancy& b : sc.link_buoyancy)

@@ -5,6 +5,7 @@
 #include "castor/hydro/foot_added_mass.hpp"
 #include "castor/hydro/foot_force.hpp"
 #include "castor/hydro/limb_drag.hpp"
+#include "castor/hydro/web_added_mass.hpp"
 
 namespace castor::theory {
 
@@ -33,6 +34,7 @@ BodyFrameDynamics::BodyFrameDynamics(const PostureDynamics& dyn) : dyn_(dyn) {
     num_elements_ += static_cast<std::size_t>(std::max(1, f.geometry_L.blade_elements));
   for (const ExternalLoads::Limb& l : loads.limbs()) num_strips_ += static_cast<std::size_t>(std::max(1, l.segment_L.strips));
   num_foot_masses_ = loads.footMasses().size();
+  whole_web_law_ = loads.footAddedMassWholeLaw();
 }
 
 Rates BodyFrameDynamics::evaluate(const LegInstant& terms, double t_s, const BodyState& x) const {
@@ -87,11 +89,24 @@ Rates BodyFrameDynamics::evaluate(const LegInstant& terms, double t_s, const Bod
   // The current's acceleration: the webs' added mass and the hull feel it.
   const Vec3 a_c_B = steady_current_ ? Vec3::Zero() : Vec3(R_WB.transpose() * loads.current().acceleration_W(t_s));
 
-  // The webs' added mass at A_B = 0 (the rest is in the mass matrix).
+  // The webs' added mass: -M_A a_r at A_B = 0 (the rest is in the mass matrix) and, with the
+  // whole law, its velocity parts and the web's moment (hydro/web_added_mass.hpp), from the web's
+  // absolute velocity and angular velocity in B axes.
   for (std::size_t i = 0; i < num_foot_masses_; ++i) {
     const FootMassTerms& fm = terms.masses[i];
     const Vec3 a_B = feedback_ ? Vec3(w.cross(w.cross(fm.p_B)) + 2.0 * w.cross(fm.u_B) + fm.a_rel_B) : fm.a_rel_B;
-    const Vec3 f = hydro::plateAddedMassForce(fm.mass_kg, fm.n_B, a_B - a_c_B);
+    Vec3 f = hydro::plateAddedMassForce(fm.mass_kg, fm.n_B, a_B - a_c_B);
+    if (whole_web_law_) {
+      hydro::WebMotion wm;
+      wm.added_mass_kg = fm.mass_kg;
+      wm.added_mass_rate_kgps = fm.mass_rate_kgps;
+      wm.n = fm.n_B;
+      wm.omega_radps = feedback_ ? Vec3(w + fm.omega_rel_B) : fm.omega_rel_B;
+      wm.v_rel_mps = (feedback_ ? Vec3(v + w.cross(fm.p_B) + fm.u_B) : Vec3(fm.u_B + Vec3(v_com_B.x(), 0.0, 0.0))) - v_c_B;
+      const hydro::WebAddedMassLoad load = hydro::webAddedMassVelocityLoad(wm);
+      f += load.velocityForce_N();
+      M += load.moment_Nm;
+    }
     F += f;
     M += fm.p_B.cross(f);
   }

@@ -5,6 +5,7 @@
 #include "castor/hydro/foot_force.hpp"
 #include "castor/hydro/link_loads.hpp"
 #include "castor/scene/water_loads.hpp"
+#include "castor/hydro/web_added_mass.hpp"
 #include "spatial.hpp"
 
 namespace castor::theory {
@@ -32,6 +33,7 @@ ExternalLoads::ExternalLoads(const hydro::WaterLoads& water, const scene::Theory
     for (const hydro::WaterLoads::Buoyancy& b : water.buoyancy)
       buoyancy_.push_back({b.link, water.density_kgm3 * b.volume_m3,
                            hydro::buoyancyForce_W(water.density_kgm3, b.volume_m3, water.gravity_W), b.centre_L});
+  foot_added_mass_whole_law_ = water.web_added_mass_whole_law;
   // The feet and limbs in their URDF link frames, grouped by link (hydro/link_loads.hpp).
   std::vector<hydro::LinkLoads::Foot> feet_L;
   for (const Foot& f : feet_) feet_L.push_back({f.link, f.geometry_L, f.law});
@@ -71,6 +73,24 @@ void ExternalLoads::velocityLoads(double t_s, const std::vector<dynamics::LinkKi
     Wrench& w = ext_W[static_cast<std::size_t>(i)];
     w.moment_Nm += (k.T_W.translation() - k.p_com_W).cross(w.force_N);
   }
+  // The webs' added mass, its parts that follow the present velocities (hydro/web_added_mass.hpp).
+  if (!foot_added_mass_whole_law_) return;
+  for (const Foot& f : foot_masses_) {
+    const dynamics::LinkKinematics& k = links[static_cast<std::size_t>(f.link)];
+    const Vec3 r = k.T_W * f.geometry_L.centre_L - k.p_com_W;  // centre of mass -> web centre
+    const WebMass wm = footAddedMassAndRate(f, t_s);
+    hydro::WebMotion m;
+    m.added_mass_kg = wm.mass_kg;
+    m.added_mass_rate_kgps = wm.rate_kgps;
+    m.n = k.T_W.linear() * f.geometry_L.normal_L;
+    m.omega_radps = k.omega_W;
+    m.v_rel_mps = k.v_com_W + k.omega_W.cross(r) - v_c_W;
+    const hydro::WebAddedMassLoad load = hydro::webAddedMassVelocityLoad(m);
+    Wrench& w = ext_W[static_cast<std::size_t>(f.link)];
+    const Vec3 F = load.velocityForce_N();
+    w.force_N += F;
+    w.moment_Nm += r.cross(F) + load.moment_Nm;
+  }
 }
 
 void ExternalLoads::addAccelerationLoads(double t_s, const std::vector<dynamics::LinkKinematics>& links,
@@ -99,6 +119,15 @@ void ExternalLoads::addAccelerationLoads(double t_s, const std::vector<dynamics:
 
 double ExternalLoads::footAddedMass_kg(const Foot& f, double t_s) const {
   return hydro::plateAddedMass_kg(density_kgm3_, f.web.area_m2(gait_, t_s));
+}
+
+ExternalLoads::WebMass ExternalLoads::footAddedMassAndRate(const Foot& f, double t_s) const {
+  const double area_m2 = f.web.area_m2(gait_, t_s);
+  WebMass out;
+  out.mass_kg = hydro::plateAddedMass_kg(density_kgm3_, area_m2);
+  if (foot_added_mass_whole_law_)
+    out.rate_kgps = hydro::plateAddedMassRate_kgps(density_kgm3_, area_m2, f.web.areaRate_m2ps(gait_, t_s));
+  return out;
 }
 
 Mat6 ExternalLoads::footAddedMassMatrix_W(double t_s, const std::vector<dynamics::LinkKinematics>& links,

@@ -88,7 +88,10 @@ void LegMotion::compute(double t_s, LegTerms& out, FootElementTerms* elements, L
     const Vec3 r = fm.p_B - k.p_com_W;
     fm.u_B = k.v_com_W + k.omega_W.cross(r);
     fm.a_rel_B = k.a_com_W + k.alpha_W.cross(r) + k.omega_W.cross(k.omega_W.cross(r));
-    fm.mass_kg = loads.footAddedMass_kg(foot, t_s);
+    fm.omega_rel_B = k.omega_W;
+    const ExternalLoads::WebMass wm = loads.footAddedMassAndRate(foot, t_s);
+    fm.mass_kg = wm.mass_kg;
+    fm.mass_rate_kgps = wm.rate_kgps;
     M_B += spatial::directedPointInertia(fm.mass_kg, fm.n_B, fm.p_B);
   }
   out.A_from_W_B = M_B.inverse();

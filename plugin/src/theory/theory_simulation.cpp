@@ -42,7 +42,10 @@ TheorySimulation::TheorySimulation(const scene::Scene& sc, const scene::TheorySp
   if (modulation_) gait_.attach(modulation_);
   x_.p_W = sc.initial_position_W;
   x_.rpy_rad = Vec3(sc.initial_attitude.roll_rad, sc.initial_attitude.pitch_rad, sc.initial_attitude.yaw_rad);
-  if (!sc.fixed_base) x_.v_B = rotationFromEuler(sc.initial_attitude).transpose() * sc.initial_velocity_W;
+  if (!sc.fixed_base) {
+    x_.v_B = rotationFromEuler(sc.initial_attitude).transpose() * sc.initial_velocity_W;
+    x_.omega_B = sc.initial_angular_velocity_B;
+  }
   x_start_ = x_;
 }
 

@@ -7,8 +7,9 @@
 
 namespace castor::validation {
 
-std::vector<Case> closedFormCases();  // closed_form_cases.cpp
-std::vector<Case> mujocoCases();      // mujoco_cases.cpp (fails with a message when built without MuJoCo)
-std::vector<Case> publishedCases();   // published_cases.cpp
+std::vector<Case> closedFormCases();    // closed_form_cases.cpp
+std::vector<Case> mujocoCases();        // mujoco_cases.cpp (fails with a message when built without MuJoCo)
+std::vector<Case> publishedCases();     // published_cases.cpp
+std::vector<Case> webAddedMassCases();  // web_added_mass_cases.cpp
 
 }  // namespace castor::validation

@@ -105,8 +105,9 @@ std::vector<char> hipJoints(const gait::Gait& gait, const std::vector<int>& pare
 /// The shift of one joint of leg `leg` under a state (evaluated at the state's own time); a leg
 /// the state has no channel for is not shifted.
 gait::JointShift jointShift(const ModulationState& m, int leg, bool is_hip);
-/// Leg k's cycle phase advance under a state, rad.
+/// Leg k's cycle phase advance under a state, rad, and its rate, rad/s.
 double legPhaseShift(const ModulationState& m, int leg);
+double legPhaseShiftRate(const ModulationState& m, int leg);
 
 /// The smoothed modulation as a gait's shift source (gait::Gait::attach): set() after each
 /// simulation step; between sets the state is extrapolated to the time asked.
@@ -123,6 +124,7 @@ class ModulationSource : public gait::ShiftSource {
     return jointShift(state_.at(t_s - state_.t0_s), leg, joint < hip_.size() && hip_[joint]);
   }
   double phase(int leg, double t_s) const override { return legPhaseShift(state_.at(t_s - state_.t0_s), leg); }
+  double phaseRate(int leg, double t_s) const override { return legPhaseShiftRate(state_.at(t_s - state_.t0_s), leg); }
 
  private:
   std::vector<char> hip_;

@@ -72,6 +72,14 @@ class ShiftSource {
   virtual JointShift shift(std::size_t joint, int leg, double t_s) const = 0;
   /// Leg k's cycle phase advance (for the web schedule), rad.
   virtual double phase(int leg, double t_s) const = 0;
+  /// Its time derivative, rad/s (the web's opening rate follows it).
+  virtual double phaseRate(int leg, double t_s) const = 0;
+};
+
+/// A web's extension and its time derivative.
+struct WebExtension {
+  double value = 1.0;    // 1 fully extended, 0 contracted
+  double rate_ps = 0.0;  // d(value)/dt, 1/s
 };
 
 /// Range of power-stroke fractions the warp can produce while staying monotone (|beta| < 0.95).
@@ -94,10 +102,15 @@ class Gait {
   /// The same under a shift: q = offset + bias + A r(t) scale w(psi(phi + phase)).
   JointTarget joint(std::size_t j, double t_s, const JointShift& shift) const;
   /// Web extension of a leg's foot: 1 fully extended (power stroke), 0 contracted (recovery),
-  /// C1-smooth in between.
+  /// C2-smooth in between (a quintic smootherstep over web_switch_fraction of the cycle).
   double webExtension(int leg, double t_s) const;
   /// The same with the leg's cycle phase advanced by phase_rad.
   double webExtension(int leg, double t_s, double phase_rad) const;
+  /// The web extension and its analytic time derivative (the webs' added-mass rate needs it,
+  /// docs/physics.md §4.6); the value equals webExtension's.
+  WebExtension web(int leg, double t_s) const;
+  /// The same with the leg's cycle phase advanced by phase_rad, which changes at phase_rate_radps.
+  WebExtension web(int leg, double t_s, double phase_rad, double phase_rate_radps) const;
   /// Phase of leg k at t = 0, rad.
   double legPhase(int leg) const;
 
@@ -117,6 +130,10 @@ class Gait {
 /// Web area between contracted and extended by the extension s in [0, 1].
 inline double webArea(double area_contracted_m2, double area_extended_m2, double extension) {
   return area_contracted_m2 + (area_extended_m2 - area_contracted_m2) * extension;
+}
+/// Its time derivative for an extension changing at extension_rate_ps, m^2/s.
+inline double webAreaRate(double area_contracted_m2, double area_extended_m2, double extension_rate_ps) {
+  return (area_extended_m2 - area_contracted_m2) * extension_rate_ps;
 }
 
 }  // namespace castor::gait

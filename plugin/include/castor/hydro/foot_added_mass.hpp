@@ -5,10 +5,10 @@
 // A review of added mass and fluid inertial forces, the circular disk), a = sqrt(A/pi). For the
 // 80 x 60 mm extended web that is 0.159 kg, against 0.06 kg of foot. The rule is applied to the web
 // area of the moment, so m_a scales with A^(3/2) as the web opens and closes. The plate has no
-// added mass in its own plane (zero thickness), so the force is along the normal n only:
-//   F = -m_a n n^T (a_p - a_c)
-// a_p the absolute acceleration of the web centre, a_c the current's. The force from the rate of
-// change of m_a itself (-m_a' n n^T v_rel while the web switches) is left out.
+// added mass in its own plane (zero thickness): M_A = m_a n n^T.
+// This file holds the added mass itself, its rate and the acceleration part of the law,
+// -M_A (a_p - a_c), which both simulators treat as inertia; the whole law, with the parts that
+// follow the web's velocity, is hydro/web_added_mass.hpp.
 
 #include <cmath>
 
@@ -20,6 +20,12 @@ namespace castor::hydro {
 inline double plateAddedMass_kg(double rho_kgm3, double area_m2) {
   const double a = std::sqrt(area_m2 / 3.141592653589793);
   return (8.0 / 3.0) * rho_kgm3 * a * a * a;
+}
+
+/// Its rate of change as the web's area changes at area_rate_m2ps (m^2/s):
+/// dm_a/dt = (3/2) m_a A'/A = (4 rho / pi) sqrt(A/pi) A', kg/s (finite at A = 0).
+inline double plateAddedMassRate_kgps(double rho_kgm3, double area_m2, double area_rate_m2ps) {
+  return 4.0 * rho_kgm3 / 3.141592653589793 * std::sqrt(area_m2 / 3.141592653589793) * area_rate_m2ps;
 }
 
 /// Force on the plate of added mass m_a (kg) and unit normal n whose centre accelerates at a_rel

@@ -30,6 +30,10 @@ struct WebSchedule {
   double area_m2(const gait::Gait& gait, double t_s) const {
     return gait::webArea(area_contracted_m2, area_extended_m2, gait.webExtension(leg, t_s));
   }
+  /// Its analytic rate, m^2/s (the webs' added-mass rate, hydro/web_added_mass.hpp).
+  double areaRate_m2ps(const gait::Gait& gait, double t_s) const {
+    return gait::webAreaRate(area_contracted_m2, area_extended_m2, gait.web(leg, t_s).rate_ps);
+  }
 };
 
 struct WaterLoads {
@@ -48,6 +52,10 @@ struct WaterLoads {
   /// Webs with added mass normal to the web (hydro/foot_added_mass.hpp): the same webs as feet,
   /// present on their own switch (their law is not used).
   std::vector<Foot> webs;
+  /// The webs' added mass as the whole law -d/dt(M_A v_r) with the web's moment
+  /// (hydro/web_added_mass.hpp); false: its acceleration part -M_A a_r alone (scene
+  /// hydro.foot_added_mass_law = "acceleration_only").
+  bool web_added_mass_whole_law = true;
   struct Limb {
     int link = -1;
     LimbSegment segment_L;  // URDF link frame

@@ -1,9 +1,11 @@
 #pragma once
-// The webs' added mass in Bullet (docs/physics.md §4.6): each web's law (hydro/foot_added_mass.hpp)
-// at the web centre's acceleration, which Bullet's step cannot give (it solves for it), so it is
-// the body's acceleration over the last step carried out to each web by the gait's joint
-// accelerations and the links' present velocities (the light foot's own acceleration never feeds
-// back); and the counter-inertia that keeps this lagged force stable
+// The webs' added mass in Bullet (docs/physics.md §4.6): each web's whole law
+// (hydro/web_added_mass.hpp). Its velocity parts (the web opening and turning, and its moment)
+// come from the present link states; its acceleration part -M_A a_r needs the web centre's
+// acceleration, which Bullet's step cannot give (it solves for it), so it is the body's
+// acceleration over the last step carried out to each web by the gait's joint accelerations and
+// the links' present velocities (the light foot's own acceleration never feeds back); and the
+// counter-inertia that keeps this lagged force stable
 // (reference/web_counter_inertia.hpp), folded into the body's Bullet inertia and taken out again here
 // with the body's last angular acceleration. Only for castor's own robot: it needs the robot
 // model and the gait. The Bullet water (castor/reference/water.hpp) calls it each step.
@@ -15,6 +17,7 @@
 #include "castor/gait/gait.hpp"
 #include "castor/hydro/current.hpp"
 #include "castor/hydro/water_loads.hpp"
+#include "castor/hydro/web_added_mass.hpp"
 #include "castor/reference/bullet_robot.hpp"
 
 namespace castor::reference {
@@ -24,8 +27,9 @@ class LaggedWebAddedMass {
   /// webs: geometry in the URDF link frames (moved here into the robot's principal frames);
   /// counter_inertia_kgm2: the diagonal of the counter-inertia folded into the robot's body (body
   /// link axes, about its centre of mass; zero: none). `gait` must outlive this.
+  /// whole_law false: -M_A a_r alone (hydro::WaterLoads::web_added_mass_whole_law).
   LaggedWebAddedMass(const BulletRobot& robot, const std::vector<hydro::WaterLoads::Foot>& webs, const gait::Gait& gait,
-                     double rho_kgm3, const hydro::Current& current, const Vec3& counter_inertia_kgm2);
+                     double rho_kgm3, const hydro::Current& current, const Vec3& counter_inertia_kgm2, bool whole_law = true);
 
   bool empty() const { return webs_.empty(); }
 
@@ -35,6 +39,8 @@ class LaggedWebAddedMass {
   /// over the last step (zero on the first).
   void addLoads(double t_s, const std::vector<LinkState>& states, const Vec3& a_com_W, const Vec3& alpha_W,
                 std::vector<Wrench>& wrench_W);
+  /// Each web's load in the last addLoads (webs order), world frame, moment about the web centre.
+  const std::vector<hydro::WebAddedMassLoad>& loads_W() const { return loads_W_; }
 
  private:
   const BulletRobot& robot_;
@@ -50,6 +56,8 @@ class LaggedWebAddedMass {
   std::vector<Web> webs_;
   Vec3 counter_inertia_kgm2_ = Vec3::Zero();
   bool has_counter_inertia_ = false;
+  bool whole_law_ = true;
+  std::vector<hydro::WebAddedMassLoad> loads_W_;
   // The webs' acceleration: an outward acceleration pass over the link states.
   dynamics::NewtonEuler accel_pass_;
   std::vector<dynamics::LinkMotion> motion_;

@@ -45,6 +45,7 @@
 #include "castor/hydro/limb_drag.hpp"
 #include "castor/hydro/link_loads.hpp"
 #include "castor/hydro/water_loads.hpp"
+#include "castor/hydro/web_added_mass.hpp"
 #include "castor/reference/step_stability.hpp"
 #include "castor/scene/scene.hpp"
 
@@ -186,6 +187,9 @@ class Water {
   const std::vector<Wrench>& wrenches_W() const { return wrench_W_; }
   /// Per foot (the specs' feet in order), what its last call computed.
   const std::vector<FootReport>& feet() const { return foot_report_; }
+  /// castor's own robot: each web's added-mass load in the last call (the loads' webs in order),
+  /// world frame, its moment about the web centre; empty for a multibody of yours.
+  const std::vector<hydro::WebAddedMassLoad>& webAddedMass_W() const;
   /// True once a hull's CFD fit has been used beyond its fitted speed.
   bool cfdExtrapolated() const { return cfd_extrapolated_; }
   const WaterSpecs& specs() const { return specs_; }

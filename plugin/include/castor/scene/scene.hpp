@@ -139,7 +139,8 @@ struct Scene {
   bool fixed_base = false;
   Vec3 initial_position_W = Vec3::Zero();
   EulerZYX initial_attitude;
-  Vec3 initial_velocity_W = Vec3::Zero();  // of the body frame origin, m/s
+  Vec3 initial_velocity_W = Vec3::Zero();          // of the body frame origin, m/s
+  Vec3 initial_angular_velocity_B = Vec3::Zero();  // the body's, body axes, rad/s (robot.initial_angular_velocity)
 
   // [fluid]
   double density_kgm3 = 1000.0;
@@ -152,7 +153,11 @@ struct Scene {
   bool added_mass = true;
   bool limb_drag = true;        // cross-flow drag of the [limb_drag.*] segments
   bool foot_added_mass = true;  // the webs' added mass normal to the web
-  bool munk_moment = true;      // the hull's added-mass Coriolis wrench (Munk moment)
+  // The webs' added-mass law (hydro/web_added_mass.hpp): true, the whole law -d/dt(M_A v_r) and
+  // the web's moment; false, only its acceleration part -M_A a_r (castor's earlier law, which
+  // makes a mean thrust that the whole law cancels: kept for the ablation and validation).
+  bool foot_added_mass_whole_law = true;
+  bool munk_moment = true;  // the hull's added-mass Coriolis wrench (Munk moment)
 
   // [gait]
   gait::GaitParams gait;

@@ -22,7 +22,8 @@
 // Limb strips likewise, hydro::crossFlowStripForce at v + w x p + u. The webs' added mass: the web
 // centre's acceleration at A_B = 0 is w x (w x p) + 2 w x u + a_rel (a_rel alone without
 // feedback), its force -m_a n n^T (that - a_c) enters W_ext and the rest, m_a j j^T, the mass
-// matrix (LegMotion).
+// matrix (LegMotion); the law's velocity parts and the web's moment (hydro/web_added_mass.hpp)
+// enter W_ext at the web's absolute velocity v + w x p + u and angular velocity w + w_rel.
 // Body hydrodynamics, the Munk wrench, tow force and the current's acceleration as
 // ExternalLoads::bodyLoad.
 // Then A_B = M_B^-1 (W_ext - b), M_B^-1 from the terms (constant for the paper's matrices).
@@ -46,6 +47,7 @@ class BodyFrameDynamics {
   std::size_t num_elements_ = 0;
   std::size_t num_strips_ = 0;
   std::size_t num_foot_masses_ = 0;
+  bool whole_web_law_ = true;  // the webs' added mass with its velocity parts
   bool fixed_base_ = false;
   bool feedback_ = true;
   bool small_angle_ = false;

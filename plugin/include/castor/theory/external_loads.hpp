@@ -4,10 +4,12 @@
 // link motion the theory computes instead of the motion Bullet integrates.
 //   limbs  webbed-foot lift and drag (3-20) with the web area of the gait, net weight (weight
 //          and buoyancy at the centre of buoyancy, physics.md 5 on 3-4), the limb segments'
-//          cross-flow drag (hydro/limb_drag.hpp), and the webs' added-mass force from the web
-//          centre's acceleration in the link kinematics given (hydro/foot_added_mass.hpp; with
-//          the body's acceleration left out, that is the part footAddedMassMatrix_W does not
-//          carry: the posture dynamics treat the rest implicitly, as inertia)
+//          cross-flow drag (hydro/limb_drag.hpp), and the webs' whole added-mass law
+//          (hydro/web_added_mass.hpp): its velocity parts (the web opening and turning, and the
+//          web's moment) from the link velocities, and -M_A a_r from the web centre's
+//          acceleration in the link kinematics given (with the body's acceleration left out, that
+//          is the part footAddedMassMatrix_W does not carry: the posture dynamics treat the rest
+//          implicitly, as inertia)
 //   body   CFD fit (3-29, 3-30, 3-36) at the centre of pressure and hull damping, tow force,
 //          weight and buoyancy, the force of an accelerating current (Froude-Krylov plus
 //          added mass), and the added mass's Munk wrench (hydro/munk_moment.hpp). The body's added-mass inertia is not here: the
@@ -44,9 +46,10 @@ class ExternalLoads {
   /// Loads on every link except the root, from the outward pass's link kinematics; ext_W is
   /// resized to the number of links and ext_W[0] is left zero.
   void limbLoads(double t_s, const std::vector<dynamics::LinkKinematics>& links, std::vector<Wrench>& ext_W) const;
-  /// limbLoads in two parts: the feet's and limbs' flow loads, which depend on the links'
-  /// velocities (ext_W resized and overwritten), then the webs' added mass, which follows their
-  /// acceleration, and the buoyancy, added to ext_W. A new acceleration needs only the second.
+  /// limbLoads in two parts: the feet's and limbs' flow loads and the velocity parts of the webs'
+  /// added mass, which depend on the links' velocities (ext_W resized and overwritten), then the
+  /// webs' -M_A a_r, which follows their acceleration, and the buoyancy, added to ext_W. A new
+  /// acceleration needs only the second.
   void velocityLoads(double t_s, const std::vector<dynamics::LinkKinematics>& links, std::vector<Wrench>& ext_W) const;
   void addAccelerationLoads(double t_s, const std::vector<dynamics::LinkKinematics>& links, std::vector<Wrench>& ext_W) const;
 
@@ -80,6 +83,14 @@ class ExternalLoads {
   const std::vector<Foot>& footMasses() const { return foot_masses_; }
   /// The web's added mass of foot f at time t_s, kg.
   double footAddedMass_kg(const Foot& f, double t_s) const;
+  /// The web's added mass and its rate (kg/s) at time t_s, from the gait's analytic area rate;
+  /// the rate is zero with the acceleration-only law (scene hydro.foot_added_mass_law).
+  struct WebMass {
+    double mass_kg = 0.0, rate_kgps = 0.0;
+  };
+  WebMass footAddedMassAndRate(const Foot& f, double t_s) const;
+  /// True when the webs' added mass is the whole law (its velocity parts applied).
+  bool footAddedMassWholeLaw() const { return foot_added_mass_whole_law_; }
   /// Every link's buoyancy (empty without hydrostatics), the body's included.
   const std::vector<Buoyancy>& buoyancy() const { return buoyancy_; }
   double density_kgm3() const { return density_kgm3_; }
@@ -97,6 +108,7 @@ class ExternalLoads {
   std::vector<Foot> feet_;
   std::vector<Limb> limbs_;
   std::vector<Foot> foot_masses_;
+  bool foot_added_mass_whole_law_ = true;
   std::vector<Buoyancy> buoyancy_;
   hydro::HullLoadParams hull_;   // centre of pressure relative to the body's centre of mass
   hydro::LinkLoads limb_loads_;  // feet_ and limbs_, URDF link frames

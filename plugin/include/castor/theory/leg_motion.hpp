@@ -45,11 +45,13 @@ struct LimbStripTerms {
 
 /// One web's added mass at one instant, body axes, positions relative to O.
 struct FootMassTerms {
-  Vec3 p_B = Vec3::Zero();      // web centre, m
-  Vec3 n_B = Vec3::Zero();      // web normal (unit)
-  Vec3 u_B = Vec3::Zero();      // velocity of the web centre relative to the body, m/s
-  Vec3 a_rel_B = Vec3::Zero();  // its acceleration relative to the body, m/s^2
-  double mass_kg = 0.0;         // the web's added mass now (hydro::plateAddedMass_kg)
+  Vec3 p_B = Vec3::Zero();          // web centre, m
+  Vec3 n_B = Vec3::Zero();          // web normal (unit)
+  Vec3 u_B = Vec3::Zero();          // velocity of the web centre relative to the body, m/s
+  Vec3 a_rel_B = Vec3::Zero();      // its acceleration relative to the body, m/s^2
+  Vec3 omega_rel_B = Vec3::Zero();  // the web's angular velocity relative to the body, rad/s
+  double mass_kg = 0.0;             // the web's added mass now (hydro::plateAddedMass_kg)
+  double mass_rate_kgps = 0.0;      // its rate (zero with the acceleration-only law)
 };
 
 struct LegTerms;
