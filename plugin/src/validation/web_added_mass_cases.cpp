@@ -190,8 +190,9 @@ std::vector<Row> webTurning(const CaseContext& ctx) {
   const double rho = 1000.0, A = 0.0048, Omega = 4.1;  // rad/s about e, in the plate's plane at t = 0
   const Vec3 n0 = Vec3(1.0, 0.0, 0.0), e = Vec3(0.0, 0.6, 0.8), V = Vec3(0.21, -0.13, 0.34);
   const double m_a = diskAddedMass(rho, A);
-  PlateWorld pw(
-      0.3, Vec3::UnitX(), [=](double) { return A; }, [](double) { return 0.0; }, rho, !ctx.corrupt);
+  Schedule sch;
+  sch.area_c = sch.area_e = A;  // the web held at one area
+  PlateWorld pw(0.3, Vec3::UnitX(), sch.gait(), sch, rho, !ctx.corrupt);
   double worst_F = 0.0, scale_F = 0.0, worst_M = 0.0, scale_M = 0.0;
   const double dt = 1e-3;
   for (int k = 0; k <= 1500; ++k) {
