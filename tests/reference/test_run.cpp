@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -107,6 +108,23 @@ TEST(Run, ShippedScenesSwimLevelForwardAndTracked) {
     EXPECT_GT((*r)["mean_speed_mps"].get<double>(), 0.03);
     EXPECT_LT((*r)["mean_speed_mps"].get<double>(), 0.8);
     EXPECT_LT((*r)["max_tracking_error_rad"].get<double>(), 0.01);
+  }
+}
+
+TEST(Run, ShippedScenesAgreeWithTheTheoryAndWithHalfTheTimeStep) {
+  // Reference against theory within 0.1 deg after the settle time, and the reference's
+  // peak-to-peak swings at dt = 0.5 ms within 0.05 deg of those at 1 ms (docs/physics.md 4.6:
+  // the webs' lagged added mass converges at first order in dt). Measured: 0.065 deg and
+  // 0.024 deg at most.
+  for (const char* file : {"alternate.toml", "synchronous.toml"}) {
+    const nlohmann::json s = runAndSummarise(test::sceneWith({}, file), std::string("castor_run_dt1_") + file);
+    const nlohmann::json fine =
+        runAndSummarise(test::sceneWith({"simulation.dt=0.0005"}, file), std::string("castor_run_dt05_") + file);
+    for (const char* k : {"roll", "pitch", "yaw"}) {
+      EXPECT_LT(s["comparison"]["max_abs_error_deg"][k].get<double>(), 0.1) << file << " " << k;
+      const double pp_1ms = s["reference"]["amplitude_deg"][k], pp_05ms = fine["reference"]["amplitude_deg"][k];
+      EXPECT_LT(std::abs(pp_1ms - pp_05ms), 0.05) << file << " " << k << ": " << pp_1ms << " vs " << pp_05ms;
+    }
   }
 }
 
