@@ -110,5 +110,27 @@ TEST(RunComparison, AblationPrintsARowPerVariant) {
   fs::remove_all(out);
 }
 
+TEST(RunComparison, AblationListsEachDivergedVariantOnALineOfItsOwn) {
+  // The paper's model term for term pitches the synchronous robot over; its speed passes 20 m/s
+  // at about 24 s. Each diverged variant's message is a whole line of the report.
+  const fs::path out = freshDir("ablation_diverged");
+  fs::create_directories(out);
+  const Output r = shell(std::string(CASTOR_BINARY) + " ablation " + CASTOR_SOURCE_DIR + "/scenes/synchronous.toml --out " +
+                         (out / "ablation.md").string() + " --set simulation.duration=26 --set analysis.settle_time=2");
+  ASSERT_EQ(r.status, 0) << r.text;
+  std::ifstream in(out / "ablation.md");
+  std::stringstream md;
+  md << in.rdbuf();
+  const std::string text = md.str();
+  const std::string line = "\n- synchronous, paper's model term for term (3-36...3-41): diverged at t = ";
+  const std::size_t at = text.find(line);
+  ASSERT_NE(at, std::string::npos) << text;
+  const std::size_t end = text.find('\n', at + 1);
+  ASSERT_NE(end, std::string::npos) << "the divergence line is not ended";
+  EXPECT_NE(text.substr(at, end - at).find("m/s"), std::string::npos) << text.substr(at);
+  EXPECT_EQ(text.back(), '\n');
+  fs::remove_all(out);
+}
+
 }  // namespace
 }  // namespace castor

@@ -267,9 +267,14 @@ std::string ablationMarkdown(const std::vector<AblationResult>& results) {
     if (!r.reference_message.empty()) md << " [" << r.reference_message << "]";
   }
   md << ".\n";
+  bool first_divergence = true;
   for (const AblationResult& r : results)
     for (const AblationRow& row : r.rows)
-      if (!row.message.empty()) md << "\n- " << gaitName(r.gait) << ", " << row.variant.name << ": " << row.message;
+      if (!row.message.empty()) {
+        if (first_divergence) md << "\n";
+        first_divergence = false;
+        md << "- " << gaitName(r.gait) << ", " << row.variant.name << ": " << row.message << "\n";
+      }
   return md.str();
 }
 
