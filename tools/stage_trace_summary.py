@@ -12,11 +12,10 @@ import sys
 from collections import defaultdict
 
 STRETCHES = [
-    ("draw_begin", "read_begin", "draw (OpenGL calls, llvmpipe's vertex work and binning)"),
-    ("read_begin", "read_end", "glReadPixels into the pixel-buffer object"),
-    ("read_end", "submitted", "fence and flush"),
-    ("fence_wait_begin", "fence_wait_end", "collect: fence wait"),
-    ("fence_wait_end", "collected", "collect: map and copy"),
+    ("draw_begin", "draw_end", "draw (OpenGL calls, llvmpipe's vertex work and binning)"),
+    ("draw_end", "submitted", "queue the read-back (a GPU's), fence and flush"),
+    ("fence_wait_begin", "fence_wait_end", "collect: wait for the frame's fence"),
+    ("read_begin", "collected", "collect: read-back (llvmpipe: glReadPixels copies)"),
     ("slot_wait_begin", "slot_wait_end", "wait for a free frame slot of the writer"),
     ("convert_begin", "convert_end", "swscale"),
     ("encode_begin", "encode_end", "avcodec_send_frame and the packets out"),

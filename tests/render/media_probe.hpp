@@ -8,6 +8,7 @@ extern "C" {
 #include <libavutil/pixdesc.h>
 }
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,48 @@ inline MediaInfo probeMedia(const std::string& path) {
   avcodec_free_context(&ctx);
   avformat_close_input(&fmt);
   return info;
+}
+
+/// An RGB picture file's first frame, rgb24 rows top first (empty if it cannot be read).
+struct RgbPicture {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgb;  // width * height * 3
+};
+
+inline RgbPicture readRgbPicture(const std::string& path) {
+  RgbPicture pic;
+  AVFormatContext* fmt = nullptr;
+  if (avformat_open_input(&fmt, path.c_str(), nullptr, nullptr) < 0) return pic;
+  const int s =
+      avformat_find_stream_info(fmt, nullptr) < 0 ? -1 : av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+  if (s < 0) {
+    avformat_close_input(&fmt);
+    return pic;
+  }
+  const AVCodec* dec = avcodec_find_decoder(fmt->streams[s]->codecpar->codec_id);
+  AVCodecContext* ctx = avcodec_alloc_context3(dec);
+  avcodec_parameters_to_context(ctx, fmt->streams[s]->codecpar);
+  avcodec_open2(ctx, dec, nullptr);
+  AVPacket* pkt = av_packet_alloc();
+  AVFrame* frame = av_frame_alloc();
+  bool got = false;
+  while (!got && av_read_frame(fmt, pkt) >= 0) {
+    if (pkt->stream_index == s && avcodec_send_packet(ctx, pkt) == 0 && avcodec_receive_frame(ctx, frame) == 0 &&
+        frame->format == AV_PIX_FMT_RGB24) {
+      pic.width = frame->width;
+      pic.height = frame->height;
+      for (int y = 0; y < frame->height; ++y)
+        pic.rgb.insert(pic.rgb.end(), frame->data[0] + y * frame->linesize[0],
+                       frame->data[0] + y * frame->linesize[0] + 3 * frame->width);
+      got = true;
+    }
+    av_packet_unref(pkt);
+  }
+  av_frame_free(&frame);
+  av_packet_free(&pkt);
+  avcodec_free_context(&ctx);
+  avformat_close_input(&fmt);
+  return pic;
 }
 
 }  // namespace castor::test

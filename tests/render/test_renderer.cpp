@@ -9,9 +9,11 @@
 #include <cstdlib>
 
 #include "castor/core/errors.hpp"
+#include "castor/io/sha256.hpp"
 #include "castor/mesh/triangle_mesh.hpp"
 #include "castor/robot/kinematics.hpp"
 #include "castor/robot/urdf_loader.hpp"
+#include "media_probe.hpp"
 
 using namespace castor;
 using namespace castor::render;
@@ -179,6 +181,8 @@ TEST(Renderer, GhostAppearsWhereTheTheoryDiffersAndNowhereWhenItAgrees) {
   EXPECT_GT(differing(Image(r.render(f)).view(), alone.view()).area, 0);
 }
 
+// Frames alternate between a renderer's two screens where llvmpipe has two (renderer.cpp): the
+// same frame comes out the same on either, and from another renderer.
 TEST(Renderer, SameFrameSamePixels) {
   const robot::RobotModel model = beaver();
   RenderOptions o = plainSide();
@@ -191,9 +195,11 @@ TEST(Renderer, SameFrameSamePixels) {
   f.arrows.push_back({ForceArrow::Kind::drag, Vec3(0.8, -0.3, -0.6), Vec3(-2.0, 0.5, 1.0)});
   Renderer a(model, {}, o), b(model, {}, o);
   const Image first(a.render(f));
+  const Image next(a.render(f));
   a.render(knownFrame(model));  // something else in between
   const Image again(a.render(f));
   const Image other(b.render(f));
+  EXPECT_EQ(first.rgba, next.rgba);
   EXPECT_EQ(first.rgba, again.rgba);
   EXPECT_EQ(first.rgba, other.rgba);
 }
@@ -316,6 +322,49 @@ TEST(Renderer, SubmittedFramesAreCollectedInOrderWithRendersPixels) {
   EXPECT_EQ(got, expected[0].rgba);
   piped.collect(got.data());
   EXPECT_EQ(got, expected[1].rgba);
+}
+
+// Frames are drawn into framebuffer objects since 24 December 2026; before, into the context's
+// own (window-system) framebuffer. The frames of then (reference_frames/, written by the renderer
+// of 6322f56 with EGL) bound today's, with both backends: no channel more than 2 levels off, a
+// PSNR of 50 dB or more. Today's frames are the determinism reference, by their SHA-256 on the
+// llvmpipe they were recorded with (kRecordedOn; another rasteriser may differ within the bound).
+// With Mesa's GL_MESA_framebuffer_flip_y (renderer.cpp) those digests are the frames of then.
+TEST(Renderer, FramesStayWithinTwoLevelsOfTheStoredReferenceFramesAndReproduceTheirDigests) {
+  const robot::RobotModel model = beaver();
+  constexpr const char* kRecordedOn = "llvmpipe (LLVM 15.0.6, 256 bits)";
+  const std::pair<double, const char*> frames[] = {
+      {0.00, "c50e62eaa92a60a6bba7b3a31a69abff5c13d2627e97aa064425d02ff940cc32"},
+      {0.07, "64b05034c55b043258e989cad6bd235247bd60dbe6f991229e93ab7ab442b52f"},
+      {0.21, "8f41840c3f8de2a2f9ef67bddac36494fd6869f28707cf4206e177f9d56ab068"},
+  };
+  for (GlBackend gl : {GlBackend::egl, GlBackend::osmesa}) {
+    Renderer r(model, {}, everything(gl));
+    const bool recorded_here = r.glDescription().find(kRecordedOn) != std::string::npos;
+    for (const auto& [shift, sha] : frames) {
+      char name[64];
+      std::snprintf(name, sizeof name, "/tests/render/reference_frames/full_%.2f.png", shift);
+      const test::RgbPicture ref = test::readRgbPicture(std::string(CASTOR_SOURCE_DIR) + name);
+      ASSERT_EQ(ref.width, kW) << name;
+      ASSERT_EQ(ref.height, kH) << name;
+      const Image img(r.render(fullFrame(model, shift)));
+      int worst = 0;
+      double squares = 0.0;
+      for (std::size_t i = 0; i < static_cast<std::size_t>(kW * kH); ++i)
+        for (std::size_t c = 0; c < 3; ++c) {
+          const int d = int(img.rgba[4 * i + c]) - int(ref.rgb[3 * i + c]);
+          worst = std::max(worst, std::abs(d));
+          squares += d * d;
+        }
+      const double mse = squares / (3.0 * kW * kH);
+      const double psnr_db = mse > 0.0 ? 10.0 * std::log10(255.0 * 255.0 / mse) : INFINITY;
+      EXPECT_LE(worst, 2) << glBackendName(gl) << " " << name;
+      EXPECT_GE(psnr_db, 50.0) << glBackendName(gl) << " " << name;
+      RecordProperty(std::string(glBackendName(gl)) + name, std::to_string(psnr_db) + " dB, worst " + std::to_string(worst));
+      if (recorded_here)
+        EXPECT_EQ(io::sha256Hex(std::string(img.rgba.begin(), img.rgba.end())), sha) << glBackendName(gl) << " " << name;
+    }
+  }
 }
 
 // Both contexts drive the same llvmpipe here, so the same frame is the same picture.

@@ -16,7 +16,7 @@ namespace castor::render::detail {
 // The list by hand: clang-format would indent it deeper on every line.
 // clang-format off
 #define CASTOR_GL_FUNCTIONS(X)                                                                        \
-  X(GetString) X(GetError) X(GetIntegerv) X(Viewport) X(ClearColor) X(ClearDepth) X(Clear) X(Enable) \
+  X(GetString) X(GetStringi) X(GetError) X(GetIntegerv) X(Viewport) X(ClearColor) X(ClearDepth) X(Clear) X(Enable) \
   X(Disable) X(DepthFunc) X(DepthMask) X(ColorMask) X(BlendFuncSeparate) X(PolygonOffset)           \
   X(CullFace) X(Finish) X(PixelStorei) X(ReadPixels) X(CreateShader) X(ShaderSource)               \
   X(CompileShader) X(GetShaderiv) X(GetShaderInfoLog) X(DeleteShader) X(CreateProgram)             \
@@ -27,14 +27,17 @@ namespace castor::render::detail {
   X(DeleteBuffers) X(VertexAttribPointer) X(EnableVertexAttribArray) X(DrawArrays) X(DrawElements) X(GenTextures)   \
   X(BindTexture) X(TexImage2D) X(TexParameteri) X(DeleteTextures) X(ActiveTexture)                  \
   X(GenFramebuffers) X(BindFramebuffer) X(FramebufferRenderbuffer) X(GenRenderbuffers)              \
-  X(BindRenderbuffer) X(RenderbufferStorageMultisample) X(CheckFramebufferStatus)                   \
+  X(BindRenderbuffer) X(RenderbufferStorageMultisample) X(RenderbufferStorage) X(CheckFramebufferStatus)                   \
   X(BlitFramebuffer) X(DeleteFramebuffers) X(DeleteRenderbuffers) X(MapBufferRange)     \
   X(UnmapBuffer) X(FenceSync) X(ClientWaitSync) X(DeleteSync) X(Flush)
+// OpenGL 4.3's, looked up only where GL_MESA_framebuffer_flip_y is offered (renderer.cpp).
+#define CASTOR_GL_OPTIONAL_FUNCTIONS(X) X(FramebufferParameteri)
 // clang-format on
 
 struct GlApi {
 #define CASTOR_GL_MEMBER(name) decltype(&::gl##name) name = nullptr;
   CASTOR_GL_FUNCTIONS(CASTOR_GL_MEMBER)
+  CASTOR_GL_OPTIONAL_FUNCTIONS(CASTOR_GL_MEMBER)
 #undef CASTOR_GL_MEMBER
 
   /// Needs a current context; `proc` looks an entry point up by name.
@@ -45,6 +48,9 @@ struct GlApi {
   if (!name) throw std::runtime_error(std::string(library) + " does not provide gl" #name);
     CASTOR_GL_FUNCTIONS(CASTOR_GL_LOAD)
 #undef CASTOR_GL_LOAD
+#define CASTOR_GL_LOAD_OPTIONAL(name) name = reinterpret_cast<decltype(name)>(proc("gl" #name));
+    CASTOR_GL_OPTIONAL_FUNCTIONS(CASTOR_GL_LOAD_OPTIONAL)
+#undef CASTOR_GL_LOAD_OPTIONAL
   }
 };
 

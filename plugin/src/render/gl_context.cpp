@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <mutex>
 #include <stdexcept>
 #include <vector>
@@ -20,6 +21,18 @@
 namespace castor::render::detail {
 
 namespace {
+
+// The context this thread made current last through either backend. EGL and OSMesa each keep
+// their own idea of the current context, but both dispatch through Mesa's one glapi table: after
+// eglMakeCurrent, OSMesaGetCurrentContext still names the OSMesa context while OpenGL calls go to
+// the EGL one, and eglMakeCurrent of the context EGL thinks current changes nothing. So a context
+// taking over from the other backend's releases that one first.
+thread_local GlContext* tl_current = nullptr;
+
+void releaseOther(const GlContext* self) {
+  if (tl_current && tl_current != self) tl_current->release();
+  tl_current = nullptr;
+}
 
 #if CASTOR_HAVE_OSMESA
 class OsMesaContext final : public GlContext {
@@ -45,14 +58,19 @@ class OsMesaContext final : public GlContext {
   }
   ~OsMesaContext() override {
     if (OSMesaGetCurrentContext() == ctx_) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+    if (tl_current == this) tl_current = nullptr;
     OSMesaDestroyContext(ctx_);
   }
   void makeCurrent() override {
-    if (OSMesaGetCurrentContext() == ctx_) return;
-    // OSMesa also copies each finished picture into buffer_; the renderer reads it with
-    // glReadPixels like EGL's.
+    if (tl_current == this && OSMesaGetCurrentContext() == ctx_) return;
+    releaseOther(this);
+    // buffer_ is the window-system framebuffer's memory.
     if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
       throw std::runtime_error("OSMesaMakeCurrent failed");
+    tl_current = this;
+  }
+  void release() override {
+    if (OSMesaGetCurrentContext()) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
   }
   void* proc(const char* name) const override { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); }
   GlBackend backend() const override { return GlBackend::osmesa; }
@@ -65,16 +83,17 @@ class OsMesaContext final : public GlContext {
 #endif
 
 #if CASTOR_HAVE_EGL
-// eglTerminate ends a display for every context on it: the display is shared by all renderers
-// of the process and terminated when the last one goes.
+// eglTerminate ends a display for every context on it: each display is shared by all renderers
+// of the process and terminated when the last one goes. Two of them: the primary, and the
+// secondary on another EGL platform (openDisplay), which Mesa gives a screen of its own.
 struct SharedDisplay {
   std::mutex mutex;
   EGLDisplay display = EGL_NO_DISPLAY;
   int users = 0;
 };
-SharedDisplay& sharedDisplay() {
-  static SharedDisplay d;
-  return d;
+SharedDisplay& sharedDisplay(bool secondary) {
+  static SharedDisplay d[2];
+  return d[secondary ? 1 : 0];
 }
 
 std::string eglErrorText() {
@@ -83,14 +102,47 @@ std::string eglErrorText() {
   return std::string("EGL error ") + hex;
 }
 
+// The first device of EGL_EXT_device_enumeration that is Mesa's software renderer
+// (EGL_MESA_device_software), or -1.
+long softwareDevice(const std::vector<EGLDeviceEXT>& devices) {
+  auto queryString = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
+  if (!queryString) return -1;
+  for (std::size_t i = 0; i < devices.size(); ++i) {
+    const char* ext = queryString(devices[i], EGL_EXTENSIONS);
+    if (ext && std::strstr(ext, "EGL_MESA_device_software")) return static_cast<long>(i);
+  }
+  return -1;
+}
+
 // CASTOR_EGL_DEVICE=N: the N-th device of EGL_EXT_device_enumeration on EGL_PLATFORM_DEVICE_EXT
 // (a GPU among several); unset: Mesa's surfaceless platform, which takes the first render node
-// with a hardware driver and falls back to llvmpipe.
-EGLDisplay openDisplay() {
+// with a hardware driver and falls back to llvmpipe. `secondary`: a display on the other of the
+// two platforms, Mesa's software device on the device platform if the primary is surfaceless,
+// the surfaceless platform if it is a device: a second screen with rasteriser threads of its own.
+EGLDisplay openDisplay(bool secondary) {
   auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (!getPlatformDisplay) throw std::runtime_error("EGL has no eglGetPlatformDisplayEXT");
   const char* device = std::getenv("CASTOR_EGL_DEVICE");
-  if (!device || !*device) {
+  const bool surfaceless = !device || !*device;
+  if (secondary) {
+    if (!surfaceless) {
+      EGLDisplay d = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+      if (d == EGL_NO_DISPLAY) throw std::runtime_error("EGL has no surfaceless platform (EGL_MESA_platform_surfaceless)");
+      return d;
+    }
+    auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+    if (!queryDevices) throw std::runtime_error("EGL has no eglQueryDevicesEXT (EGL_EXT_device_enumeration)");
+    EGLint count = 0;
+    if (!queryDevices(0, nullptr, &count)) throw std::runtime_error("eglQueryDevicesEXT failed: " + eglErrorText());
+    std::vector<EGLDeviceEXT> devices(static_cast<std::size_t>(count));
+    queryDevices(count, devices.data(), &count);
+    const long software = softwareDevice(devices);
+    if (software < 0) throw std::runtime_error("EGL lists no software device (EGL_MESA_device_software)");
+    EGLDisplay d = getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[static_cast<std::size_t>(software)], nullptr);
+    if (d == EGL_NO_DISPLAY) throw std::runtime_error("EGL cannot open its software device: " + eglErrorText());
+    return d;
+  }
+  if (surfaceless) {
     EGLDisplay d = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (d == EGL_NO_DISPLAY) throw std::runtime_error("EGL has no surfaceless platform (EGL_MESA_platform_surfaceless)");
     return d;
@@ -115,11 +167,11 @@ EGLDisplay openDisplay() {
 
 class EglContext final : public GlContext {
  public:
-  EglContext(int width, int height) {
-    SharedDisplay& s = sharedDisplay();
+  EglContext(int width, int height, bool secondary) : secondary_(secondary) {
+    SharedDisplay& s = sharedDisplay(secondary);
     std::lock_guard<std::mutex> lock(s.mutex);
     if (s.users == 0) {
-      EGLDisplay d = openDisplay();
+      EGLDisplay d = openDisplay(secondary);
       EGLint major = 0, minor = 0;
       if (!eglInitialize(d, &major, &minor)) throw std::runtime_error("eglInitialize failed: " + eglErrorText());
       s.display = d;
@@ -188,9 +240,10 @@ class EglContext final : public GlContext {
   }
   ~EglContext() override {
     if (eglGetCurrentContext() == ctx_) eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (tl_current == this) tl_current = nullptr;
     eglDestroySurface(display_, surface_);
     eglDestroyContext(display_, ctx_);
-    SharedDisplay& s = sharedDisplay();
+    SharedDisplay& s = sharedDisplay(secondary_);
     std::lock_guard<std::mutex> lock(s.mutex);
     if (--s.users == 0) {
       eglTerminate(s.display);
@@ -198,13 +251,19 @@ class EglContext final : public GlContext {
     }
   }
   void makeCurrent() override {
-    if (eglGetCurrentContext() == ctx_) return;
+    if (tl_current == this && eglGetCurrentContext() == ctx_) return;
+    releaseOther(this);
     if (!eglMakeCurrent(display_, surface_, surface_, ctx_)) throw std::runtime_error("eglMakeCurrent failed: " + eglErrorText());
+    tl_current = this;
+  }
+  void release() override {
+    if (eglGetCurrentContext() != EGL_NO_CONTEXT) eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   }
   void* proc(const char* name) const override { return reinterpret_cast<void*>(eglGetProcAddress(name)); }
   GlBackend backend() const override { return GlBackend::egl; }
 
  private:
+  bool secondary_ = false;
   EGLDisplay display_ = EGL_NO_DISPLAY;
   EGLContext ctx_ = EGL_NO_CONTEXT;
   EGLSurface surface_ = EGL_NO_SURFACE;
@@ -214,7 +273,7 @@ class EglContext final : public GlContext {
 std::unique_ptr<GlContext> create(GlBackend b, int width, int height) {
   if (b == GlBackend::egl) {
 #if CASTOR_HAVE_EGL
-    return std::make_unique<EglContext>(width, height);
+    return std::make_unique<EglContext>(width, height, false);
 #else
     throw std::runtime_error("this build has no EGL (libegl-dev was not found)");
 #endif
@@ -227,6 +286,22 @@ std::unique_ptr<GlContext> create(GlBackend b, int width, int height) {
 }
 
 }  // namespace
+
+std::unique_ptr<GlContext> createSecondaryGlContext(const GlContext& primary, int width, int height) {
+#if CASTOR_HAVE_EGL
+  if (primary.backend() == GlBackend::egl) {
+    try {
+      return std::make_unique<EglContext>(width, height, true);
+    } catch (const std::exception&) {
+      return nullptr;
+    }
+  }
+#endif
+  (void)primary;
+  (void)width;
+  (void)height;
+  return nullptr;
+}
 
 std::unique_ptr<GlContext> createGlContext(GlBackend requested, int width, int height) {
   if (requested != GlBackend::automatic) {

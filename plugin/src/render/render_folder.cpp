@@ -106,9 +106,8 @@ app::RenderRunResult renderRunFolder(const std::string& run_dir, const app::Rend
     const auto w0 = std::chrono::steady_clock::now();
     const double draw0 = threadCpuSeconds();
     const std::map<std::string, double> threads0 = threadCpuByName();
-    // Frame k is collected after frame k+1 is submitted, so that where the read-back is
-    // asynchronous it overlaps the next drawing; on llvmpipe submit() itself waits for
-    // the frame (renderer.hpp). The writer's queue takes it from there.
+    // Frame k is collected after frame k+1 is submitted, so that its rasterising and read-back
+    // overlap the next drawing (renderer.hpp). The writer's queue takes it from there.
     auto collectOne = [&] {
       renderer.collect(video->frameBuffer());
       video->commitFrame();

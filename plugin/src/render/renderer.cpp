@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <map>
 #include <random>
 #include <stdexcept>
@@ -65,22 +67,40 @@ struct DrawItem {
   float rgba[4] = {0.7f, 0.7f, 0.7f, 1.0f};
 };
 
-}  // namespace
+// The robot's visuals and the arrows' shapes as one vertex and index buffer, built once and
+// uploaded to every device.
+struct Geometry {
+  std::vector<GpuVertex> vertices;
+  std::vector<unsigned> indices;
+  std::vector<DrawItem> items;
+  std::size_t robot_triangles = 0;
+  GLint arrow_shaft_first = 0, arrow_head_first = 0;
+  GLsizei arrow_shaft_count = 0, arrow_head_count = 0;
+};
 
-struct Renderer::Impl {
+// One OpenGL context with everything a picture needs in it, drawing into framebuffer objects of
+// its own (frame_fbo[j], through msaa_fbo when multisampling).
+struct Device {
   detail::GlApi gl;
   RenderOptions opt;
   robot::RobotModel model;
   std::vector<WebFoot> webs;
   std::unique_ptr<detail::GlContext> context;
-  std::vector<std::uint8_t> colour_buffer;  // render() reads back into this, top row first
-  std::string description;
-  // The picture is drawn into the context's framebuffer (through msaa_fbo when multisampling)
-  // and read back into pbo[k % kInFlight] for the k-th submitted frame, fenced.
-  static constexpr GLuint target_fbo = 0;
+  std::string renderer;  // GL_RENDERER
+  // Software rasterisers (llvmpipe) read a frame back by copying it on the calling thread, after
+  // waiting for everything queued on the context's screen (finishReadBack()); a GPU's driver
+  // copies into a pixel-buffer object asynchronously (startReadBack()).
+  bool software = false;
+  bool pack_invert = false;  // GL_MESA_pack_invert: glReadPixels writes the top row first
+  // GL_MESA_framebuffer_flip_y: the framebuffer objects are laid out top row first, as a
+  // window-system framebuffer is. Mesa then rasterises into them exactly as into the window's, so
+  // the pictures stay those castor drew into the window-system framebuffer before (without it,
+  // edge pixels of coinciding surfaces change: up to 32 levels in 19 of 76,800 pixels).
+  bool flip_y = false;
+  GLuint frame_fbo[Renderer::kInFlight] = {}, frame_colour[Renderer::kInFlight] = {};
+  GLuint frame_depth = 0;  // shared by the frames: a context draws them in order
   GLuint pbo[Renderer::kInFlight] = {};
   GLsync fence[Renderer::kInFlight] = {};
-  std::size_t submitted = 0, collected = 0;
 
   Program mesh, floor, background, particles, hud;
   GLint mesh_model = -1, mesh_normal = -1, mesh_colour = -1, mesh_rim = -1;
@@ -97,32 +117,42 @@ struct Renderer::Impl {
   std::vector<char> covered;          // per background grid corner: its ray meets the floor
   GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0;
   std::size_t hud_capacity = 0;
+  std::vector<std::uint8_t> flipped;  // a frame bottom row first, where GL_MESA_pack_invert is missing
 
   std::vector<DrawItem> items;
-  std::size_t robot_triangles = 0;
   GLint arrow_shaft_first = 0, arrow_head_first = 0;
   GLsizei arrow_shaft_count = 0, arrow_head_count = 0;
 
-  std::unique_ptr<detail::GlyphAtlas> font;
+  const detail::GlyphAtlas* font = nullptr;
   std::vector<HudVertex> hud_vertices;  // reused every frame
   std::vector<robot::Pose> poses;
   std::vector<Eigen::Affine3d> item_model;  // per draw item, reused every frame
   std::vector<std::size_t> order;
   std::vector<double> distance;
 
-  ~Impl();
+  Device(const robot::RobotModel& model, const std::vector<WebFoot>& webs, const RenderOptions& options,
+         std::unique_ptr<detail::GlContext> context, const Geometry& geometry, const detail::GlyphAtlas& font);
+  ~Device();
   void makeCurrent();
   GLuint compile(GLenum type, const char* prelude, const char* body);
   Program link(const char* vertex_prelude, const char* vertex, const char* fragment_prelude, const char* fragment);
   void createPrograms();
-  void uploadGeometry();
+  void uploadGeometry(const Geometry& geometry);
   void createHud();
   /// A new vertex array, left bound, whose attribute 0 is `components` floats a vertex from a new
   /// buffer of `floats` floats (`data` nullptr: contents uploaded later).
   void floatVertexArray(GLuint& vao, GLuint& vbo, int components, const float* data, std::size_t floats, GLenum usage);
   void createMsaa();
-  void createReadBack();
-  void draw(const Frame& f);
+  void createFrameBuffers();
+  void createReadBack(std::size_t bytes);
+  /// Draws the frame into frame_fbo[slot].
+  void draw(const Frame& f, std::size_t slot);
+  /// After draw(): a GPU's asynchronous copy of frame_fbo[slot] into pbo[slot]; nothing on a
+  /// software rasteriser.
+  void startReadBack(std::size_t slot);
+  /// The frame's pixels, top row first, into rgba (width * height * 4 bytes), once its fence has
+  /// been waited for.
+  void finishReadBack(std::size_t slot, std::uint8_t* rgba);
 
   void setFrameUniforms(const Program& p, const Mat4f& view_proj, const Vec3& eye, double t_s);
   /// rgba: one colour for every link (the ghost), or nullptr for the URDF's colours. eye_W:
@@ -134,14 +164,19 @@ struct Renderer::Impl {
   void buildHud(const Frame& f);
 };
 
+}  // namespace
+
 // --- set-up ------------------------------------------------------------------------------------
 
-Renderer::Impl::~Impl() {
+Device::~Device() {
   if (!context) return;
   makeCurrent();
   for (GLsync f : fence)
     if (f) gl.DeleteSync(f);
   gl.DeleteBuffers(static_cast<GLsizei>(Renderer::kInFlight), pbo);
+  gl.DeleteFramebuffers(static_cast<GLsizei>(Renderer::kInFlight), frame_fbo);
+  gl.DeleteRenderbuffers(static_cast<GLsizei>(Renderer::kInFlight), frame_colour);
+  if (frame_depth) gl.DeleteRenderbuffers(1, &frame_depth);
   for (GLuint vao : {mesh_vao, floor_vao, background_vao, particle_vao, hud_vao})
     if (vao) gl.DeleteVertexArrays(1, &vao);
   for (GLuint b : {mesh_vbo, mesh_ibo, floor_vbo, floor_ibo, background_vbo, particle_vbo, hud_vbo})
@@ -155,9 +190,9 @@ Renderer::Impl::~Impl() {
   context.reset();
 }
 
-void Renderer::Impl::makeCurrent() { context->makeCurrent(); }
+void Device::makeCurrent() { context->makeCurrent(); }
 
-GLuint Renderer::Impl::compile(GLenum type, const char* prelude, const char* body) {
+GLuint Device::compile(GLenum type, const char* prelude, const char* body) {
   const GLuint s = gl.CreateShader(type);
   const char* parts[3] = {detail::kVersion, prelude, body};
   gl.ShaderSource(s, 3, parts, nullptr);
@@ -172,7 +207,7 @@ GLuint Renderer::Impl::compile(GLenum type, const char* prelude, const char* bod
   return s;
 }
 
-Program Renderer::Impl::link(const char* vertex_prelude, const char* vertex, const char* fragment_prelude, const char* fragment) {
+Program Device::link(const char* vertex_prelude, const char* vertex, const char* fragment_prelude, const char* fragment) {
   Program p;
   p.id = gl.CreateProgram();
   const GLuint vs = compile(GL_VERTEX_SHADER, vertex_prelude, vertex);
@@ -196,7 +231,7 @@ Program Renderer::Impl::link(const char* vertex_prelude, const char* vertex, con
   return p;
 }
 
-void Renderer::Impl::createPrograms() {
+void Device::createPrograms() {
   using detail::kLight;
   using detail::kWater;
   mesh = link(kWater, detail::kMeshVertex, kLight, detail::kMeshFragment);
@@ -217,9 +252,12 @@ void Renderer::Impl::createPrograms() {
   hud_atlas = gl.GetUniformLocation(hud.id, "u_atlas");
 }
 
-void Renderer::Impl::uploadGeometry() {
-  std::vector<GpuVertex> vertices;
-  std::vector<unsigned> indices;
+namespace {
+
+Geometry buildGeometry(const robot::RobotModel& model, const std::vector<WebFoot>& webs, const RenderOptions& opt) {
+  Geometry g;
+  std::vector<GpuVertex>& vertices = g.vertices;
+  std::vector<unsigned>& indices = g.indices;
   const double pixel_m = 2.0 * opt.camera.distance_m * std::tan(0.5 * opt.camera.vertical_fov_rad) / opt.height;
   const double tol = opt.mesh_tolerance_m < 0.0 ? 0.5 * pixel_m : opt.mesh_tolerance_m;
   // Left and right limbs share their files: read each once (assimp's OBJ reader is slow).
@@ -254,17 +292,29 @@ void Renderer::Impl::uploadGeometry() {
       Vec3 centre = Vec3::Zero();
       for (const Vec3& p : shape.vertices) centre += p;
       item.centre_V = centre / static_cast<double>(std::max<std::size_t>(shape.vertices.size(), 1));
-      robot_triangles += static_cast<std::size_t>(item.count / 3);
-      items.push_back(item);
+      g.robot_triangles += static_cast<std::size_t>(item.count / 3);
+      g.items.push_back(item);
     }
   }
-  arrow_shaft_first = static_cast<GLint>(indices.size());
+  g.arrow_shaft_first = static_cast<GLint>(indices.size());
   detail::appendTriangles(mesh::cylinderMesh(1.0, 0.0, 1.0, 12), kCreaseAngle_rad, vertices, indices);
-  arrow_shaft_count = static_cast<GLsizei>(indices.size()) - arrow_shaft_first;
-  arrow_head_first = static_cast<GLint>(indices.size());
+  g.arrow_shaft_count = static_cast<GLsizei>(indices.size()) - g.arrow_shaft_first;
+  g.arrow_head_first = static_cast<GLint>(indices.size());
   detail::appendTriangles(mesh::coneMesh(1.0, 1.0, 12), kCreaseAngle_rad, vertices, indices);
-  arrow_head_count = static_cast<GLsizei>(indices.size()) - arrow_head_first;
+  g.arrow_head_count = static_cast<GLsizei>(indices.size()) - g.arrow_head_first;
+  return g;
+}
 
+}  // namespace
+
+void Device::uploadGeometry(const Geometry& g) {
+  const std::vector<GpuVertex>& vertices = g.vertices;
+  const std::vector<unsigned>& indices = g.indices;
+  items = g.items;
+  arrow_shaft_first = g.arrow_shaft_first;
+  arrow_shaft_count = g.arrow_shaft_count;
+  arrow_head_first = g.arrow_head_first;
+  arrow_head_count = g.arrow_head_count;
   gl.GenVertexArrays(1, &mesh_vao);
   gl.BindVertexArray(mesh_vao);
   gl.GenBuffers(1, &mesh_vbo);
@@ -318,8 +368,7 @@ void Renderer::Impl::uploadGeometry() {
   floatVertexArray(background_vao, background_vbo, 2, nullptr, background_ndc.capacity(), GL_DYNAMIC_DRAW);
 }
 
-void Renderer::Impl::floatVertexArray(GLuint& vao, GLuint& vbo, int components, const float* data, std::size_t floats,
-                                      GLenum usage) {
+void Device::floatVertexArray(GLuint& vao, GLuint& vbo, int components, const float* data, std::size_t floats, GLenum usage) {
   gl.GenVertexArrays(1, &vao);
   gl.BindVertexArray(vao);
   gl.GenBuffers(1, &vbo);
@@ -329,9 +378,7 @@ void Renderer::Impl::floatVertexArray(GLuint& vao, GLuint& vbo, int components, 
   gl.EnableVertexAttribArray(0);
 }
 
-void Renderer::Impl::createHud() {
-  const int px = std::max(11, static_cast<int>(std::lround(opt.height / 34.0)));
-  font = std::make_unique<detail::GlyphAtlas>(opt.font_path, px);
+void Device::createHud() {
   gl.GenTextures(1, &atlas_texture);
   gl.BindTexture(GL_TEXTURE_2D, atlas_texture);
   gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -357,7 +404,7 @@ void Renderer::Impl::createHud() {
   gl.EnableVertexAttribArray(2);
 }
 
-void Renderer::Impl::createMsaa() {
+void Device::createMsaa() {
   GLint max_samples = 0;
   gl.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
   if (opt.msaa_samples > max_samples)
@@ -377,28 +424,107 @@ void Renderer::Impl::createMsaa() {
   gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-void Renderer::Impl::createReadBack() {
+void Device::createFrameBuffers() {
+  gl.GenRenderbuffers(1, &frame_depth);
+  gl.BindRenderbuffer(GL_RENDERBUFFER, frame_depth);
+  gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, opt.width, opt.height);
+  gl.GenRenderbuffers(static_cast<GLsizei>(Renderer::kInFlight), frame_colour);
+  gl.GenFramebuffers(static_cast<GLsizei>(Renderer::kInFlight), frame_fbo);
+  for (std::size_t j = 0; j < Renderer::kInFlight; ++j) {
+    gl.BindRenderbuffer(GL_RENDERBUFFER, frame_colour[j]);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, opt.width, opt.height);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, frame_fbo[j]);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, frame_colour[j]);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, frame_depth);
+    if (flip_y) gl.FramebufferParameteri(GL_FRAMEBUFFER, GL_FRAMEBUFFER_FLIP_Y_MESA, GL_TRUE);
+    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("renderer: the frame's framebuffer object is incomplete");
+  }
+  gl.BindRenderbuffer(GL_RENDERBUFFER, 0);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void Device::createReadBack(std::size_t bytes) {
+  if (software) return;
   gl.GenBuffers(static_cast<GLsizei>(Renderer::kInFlight), pbo);
   for (GLuint b : pbo) {
     gl.BindBuffer(GL_PIXEL_PACK_BUFFER, b);
-    gl.BufferData(GL_PIXEL_PACK_BUFFER, static_cast<GLsizeiptr>(colour_buffer.size()), nullptr, GL_STREAM_READ);
+    gl.BufferData(GL_PIXEL_PACK_BUFFER, static_cast<GLsizeiptr>(bytes), nullptr, GL_STREAM_READ);
   }
   gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
 }
+
+namespace {
+
+bool hasExtension(const detail::GlApi& gl, const char* name) {
+  GLint n = 0;
+  gl.GetIntegerv(GL_NUM_EXTENSIONS, &n);
+  for (GLint i = 0; i < n; ++i)
+    if (const auto* e = reinterpret_cast<const char*>(gl.GetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
+        e && std::strcmp(e, name) == 0)
+      return true;
+  return false;
+}
+
+}  // namespace
+
+Device::Device(const robot::RobotModel& m, const std::vector<WebFoot>& w, const RenderOptions& options,
+               std::unique_ptr<detail::GlContext> ctx, const Geometry& geometry, const detail::GlyphAtlas& atlas)
+    : opt(options), model(m), webs(w), context(std::move(ctx)), font(&atlas) {
+  makeCurrent();
+  const char* backend = glBackendName(context->backend());
+  gl.load([&](const char* name) { return context->proc(name); }, backend);
+  renderer = reinterpret_cast<const char*>(gl.GetString(GL_RENDERER));
+  software = renderer.find("llvmpipe") != std::string::npos || renderer.find("softpipe") != std::string::npos;
+  pack_invert = hasExtension(gl, "GL_MESA_pack_invert");
+  flip_y = gl.FramebufferParameteri && hasExtension(gl, "GL_MESA_framebuffer_flip_y");
+  createFrameBuffers();
+  createReadBack(static_cast<std::size_t>(opt.width) * static_cast<std::size_t>(opt.height) * 4);
+  createPrograms();
+  uploadGeometry(geometry);
+  createHud();
+  if (opt.msaa_samples > 0) createMsaa();
+  poses.reserve(model.links.size());
+  item_model.resize(items.size());
+  order.resize(items.size());
+  distance.resize(items.size());
+}
+
+// The devices, and which frame is where. Frame k is drawn by devices[k % n] into its framebuffer
+// j = (k / n) % (kInFlight / n). On llvmpipe there are two devices, each an EGL display of its own
+// (gl_context.hpp): Mesa then gives each a screen with its own rasteriser, so that while one
+// rasterises frame k, the calling thread draws frame k + 1 on the other, and the read-back of
+// frame k (which on llvmpipe copies on the calling thread after waiting for everything queued on
+// that screen) waits for frame k alone. With one screen the read-back would wait for frame k + 1
+// too, whatever the framebuffer or pixel-buffer object it reads: llvmpipe's map of a resource a
+// scene may still name waits for the rasteriser's last fence (benchmarks/README.md).
+struct Renderer::Impl {
+  RenderOptions opt;
+  std::unique_ptr<detail::GlyphAtlas> font;
+  std::vector<std::unique_ptr<Device>> devices;
+  std::vector<std::uint8_t> colour_buffer;  // render() reads back into this, top row first
+  std::string description;
+  std::size_t robot_triangles = 0;
+  std::size_t submitted = 0, collected = 0;
+
+  Device& deviceOf(std::size_t frame) { return *devices[frame % devices.size()]; }
+  std::size_t slotOf(std::size_t frame) const {
+    const std::size_t n = devices.size();
+    return (frame / n) % (Renderer::kInFlight / n);
+  }
+};
 
 Renderer::Renderer(const robot::RobotModel& model, std::vector<WebFoot> webs, const RenderOptions& options)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.opt = options;
-  m.model = model;
-  m.webs = std::move(webs);
   if (options.width < 16 || options.height < 16 || options.width > 8192 || options.height > 8192)
     throw InputError("", "size",
                      "width and height must be 16 to 8192 pixels, not " + std::to_string(options.width) + " x " +
                          std::to_string(options.height));
   if (options.msaa_samples < 0 || options.msaa_samples == 1)
     throw InputError("", "msaa", "samples must be 0 (off) or 2 or more, not " + std::to_string(options.msaa_samples));
-  for (const WebFoot& w : m.webs)
+  for (const WebFoot& w : webs)
     if (w.link < 0 || w.link >= static_cast<int>(model.links.size()) || !(w.area_extended_m2 > 0.0))
       throw std::invalid_argument("renderer: a web foot needs a valid link and a positive extended area");
 
@@ -409,21 +535,25 @@ Renderer::Renderer(const robot::RobotModel& model, std::vector<WebFoot> webs, co
   mallopt(M_MMAP_THRESHOLD, 16 << 20);
 
   m.colour_buffer.assign(static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height) * 4, 0);
-  m.context = detail::createGlContext(options.gl, options.width, options.height);
-  m.makeCurrent();
-  const char* backend = glBackendName(m.context->backend());
-  m.gl.load([&](const char* name) { return m.context->proc(name); }, backend);
-  m.description = std::string(backend) + ": " + reinterpret_cast<const char*>(m.gl.GetString(GL_VERSION)) + ", " +
-                  reinterpret_cast<const char*>(m.gl.GetString(GL_RENDERER));
-  m.createReadBack();
-  m.createPrograms();
-  m.uploadGeometry();
-  m.createHud();
-  if (options.msaa_samples > 0) m.createMsaa();
-  m.poses.reserve(model.links.size());
-  m.item_model.resize(m.items.size());
-  m.order.resize(m.items.size());
-  m.distance.resize(m.items.size());
+  const Geometry geometry = buildGeometry(model, webs, options);
+  m.robot_triangles = geometry.robot_triangles;
+  m.font =
+      std::make_unique<detail::GlyphAtlas>(options.font_path, std::max(11, static_cast<int>(std::lround(options.height / 34.0))));
+  constexpr int kContextFramebuffer = 16;  // pixels square: the contexts' own framebuffers are not drawn into
+  m.devices.push_back(std::make_unique<Device>(
+      model, webs, options, detail::createGlContext(options.gl, kContextFramebuffer, kContextFramebuffer), geometry, *m.font));
+  const Device& first = *m.devices[0];
+  m.description = std::string(glBackendName(first.context->backend())) + ": " +
+                  reinterpret_cast<const char*>(first.gl.GetString(GL_VERSION)) + ", " + first.renderer;
+  if (first.software)
+    if (auto second = detail::createSecondaryGlContext(*first.context, kContextFramebuffer, kContextFramebuffer)) {
+      auto device = std::make_unique<Device>(model, webs, options, std::move(second), geometry, *m.font);
+      // The same rasteriser, or the pictures could differ.
+      if (device->renderer == first.renderer) {
+        m.devices.push_back(std::move(device));
+        m.description += ", two screens";
+      }
+    }
 }
 
 Renderer::~Renderer() = default;
@@ -432,7 +562,7 @@ const RenderOptions& Renderer::options() const { return impl_->opt; }
 void Renderer::setCamera(const CameraRig& camera) { impl_->opt.camera = camera; }
 std::string Renderer::glDescription() const { return impl_->description; }
 std::size_t Renderer::robotTriangles() const { return impl_->robot_triangles; }
-GlBackend Renderer::backend() const { return impl_->context->backend(); }
+GlBackend Renderer::backend() const { return impl_->devices[0]->context->backend(); }
 std::size_t Renderer::pending() const { return impl_->submitted - impl_->collected; }
 
 // --- per frame ---------------------------------------------------------------------------------
@@ -443,7 +573,7 @@ Mat4f toFloat(const Eigen::Matrix4d& m) { return m.cast<float>(); }
 
 }  // namespace
 
-void Renderer::Impl::setFrameUniforms(const Program& p, const Mat4f& view_proj, const Vec3& eye, double t_s) {
+void Device::setFrameUniforms(const Program& p, const Mat4f& view_proj, const Vec3& eye, double t_s) {
   gl.UseProgram(p.id);
   if (p.view_proj >= 0) gl.UniformMatrix4fv(p.view_proj, 1, GL_FALSE, view_proj.data());
   if (p.eye >= 0) gl.Uniform3f(p.eye, float(eye.x()), float(eye.y()), float(eye.z()));
@@ -451,7 +581,7 @@ void Renderer::Impl::setFrameUniforms(const Program& p, const Mat4f& view_proj, 
   if (p.time >= 0) gl.Uniform1f(p.time, float(t_s));
 }
 
-void Renderer::Impl::drawRobot(const RobotPose& pose, const float* rgba, const Vec3* eye_W) {
+void Device::drawRobot(const RobotPose& pose, const float* rgba, const Vec3* eye_W) {
   if (pose.q_rad.size() != static_cast<Eigen::Index>(model.numJoints()))
     throw std::invalid_argument("renderer: the pose has " + std::to_string(pose.q_rad.size()) + " joint angles, the robot " +
                                 std::to_string(model.numJoints()) + " joints");
@@ -491,7 +621,7 @@ void Renderer::Impl::drawRobot(const RobotPose& pose, const float* rgba, const V
   }
 }
 
-void Renderer::Impl::backgroundQuads(const Eigen::Matrix4d& inv_vp, const Vec3& eye_W, bool with_floor) {
+void Device::backgroundQuads(const Eigen::Matrix4d& inv_vp, const Vec3& eye_W, bool with_floor) {
   // The floor square's picture is convex, so a quad whose four corner rays all meet the floor is
   // covered by it entirely: the background there would fail the depth test pixel by pixel.
   const int nx = kBackgroundColumns, ny = kBackgroundRows;
@@ -520,7 +650,7 @@ void Renderer::Impl::backgroundQuads(const Eigen::Matrix4d& inv_vp, const Vec3& 
     }
 }
 
-void Renderer::Impl::drawArrow(const ForceArrow& a) {
+void Device::drawArrow(const ForceArrow& a) {
   const double length = a.force_W_N.norm() * opt.force_scale_m_per_N;
   if (!(length >= kArrowMinLength_m) || !std::isfinite(length)) return;
   const Vec3 dir = a.force_W_N.normalized();
@@ -554,7 +684,7 @@ void formatAngles(char* out, std::size_t n, const char* label, const EulerZYX& e
 
 }  // namespace
 
-void Renderer::Impl::buildHud(const Frame& f) {
+void Device::buildHud(const Frame& f) {
   hud_vertices.clear();
   const detail::GlyphAtlas& a = *font;
   const float lh = static_cast<float>(a.lineHeight());
@@ -619,22 +749,15 @@ void Renderer::submit(const Frame& f) {
   Impl& m = *impl_;
   if (pending() >= kInFlight)
     throw std::logic_error("Renderer::submit: " + std::to_string(kInFlight) + " frames already wait for collect()");
-  m.makeCurrent();
+  Device& d = m.deviceOf(m.submitted);
+  const std::size_t slot = m.slotOf(m.submitted);
+  d.makeCurrent();
   detail::trace("draw_begin", m.submitted);
-  m.draw(f);
-  detail::GlApi& gl = m.gl;
-  const std::size_t slot = m.submitted % kInFlight;
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, m.target_fbo);
-  gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
-  gl.BindBuffer(GL_PIXEL_PACK_BUFFER, m.pbo[slot]);
-  detail::trace("read_begin", m.submitted);
-  // On llvmpipe this copies on this thread through a map of the framebuffer, which first waits
-  // for every scene queued so far, this frame's included: the read-back is not asynchronous.
-  gl.ReadPixels(0, 0, m.opt.width, m.opt.height, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);  // into the buffer object
-  detail::trace("read_end", m.submitted);
-  gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-  m.fence[slot] = gl.FenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
-  gl.Flush();  // start drawing now; collect() waits for it
+  d.draw(f, slot);
+  detail::trace("draw_end", m.submitted);
+  d.startReadBack(slot);
+  d.fence[slot] = d.gl.FenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+  d.gl.Flush();  // start rasterising now; collect() waits for it
   detail::trace("submitted", m.submitted);
   ++m.submitted;
 }
@@ -642,42 +765,73 @@ void Renderer::submit(const Frame& f) {
 void Renderer::collect(std::uint8_t* rgba) {
   Impl& m = *impl_;
   if (pending() == 0) throw std::logic_error("Renderer::collect: no frame submitted");
-  m.makeCurrent();
-  detail::GlApi& gl = m.gl;
-  const std::size_t slot = m.collected % kInFlight;
+  Device& d = m.deviceOf(m.collected);
+  const std::size_t slot = m.slotOf(m.collected);
+  d.makeCurrent();
   detail::trace("fence_wait_begin", m.collected);
-  while (gl.ClientWaitSync(m.fence[slot], GL_SYNC_FLUSH_COMMANDS_BIT, 1000000000ull) == GL_TIMEOUT_EXPIRED) {
+  while (d.gl.ClientWaitSync(d.fence[slot], GL_SYNC_FLUSH_COMMANDS_BIT, 1000000000ull) == GL_TIMEOUT_EXPIRED) {
   }
   detail::trace("fence_wait_end", m.collected);
-  gl.DeleteSync(m.fence[slot]);
-  m.fence[slot] = nullptr;
+  d.gl.DeleteSync(d.fence[slot]);
+  d.fence[slot] = nullptr;
+  detail::trace("read_begin", m.collected);
+  d.finishReadBack(slot, rgba);
+  detail::trace("collected", m.collected);
   ++m.collected;
-  gl.BindBuffer(GL_PIXEL_PACK_BUFFER, m.pbo[slot]);
+}
+
+void Device::startReadBack(std::size_t slot) {
+  if (software) return;
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, frame_fbo[slot]);
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
+  gl.BindBuffer(GL_PIXEL_PACK_BUFFER, pbo[slot]);
+  gl.ReadPixels(0, 0, opt.width, opt.height, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);  // into the buffer object
+  gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+}
+
+void Device::finishReadBack(std::size_t slot, std::uint8_t* rgba) {
+  const std::size_t row = static_cast<std::size_t>(opt.width) * 4;
+  const auto h = static_cast<std::size_t>(opt.height);
+  if (software) {
+    // A copy on this thread (llvmpipe maps the framebuffer): frame_fbo[slot] is finished, and
+    // nothing else queued on this device's screen remains to wait for.
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, frame_fbo[slot]);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
+    if (pack_invert) {
+      gl.PixelStorei(GL_PACK_INVERT_MESA, GL_TRUE);  // top row first
+      gl.ReadPixels(0, 0, opt.width, opt.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+      gl.PixelStorei(GL_PACK_INVERT_MESA, GL_FALSE);
+    } else {
+      flipped.resize(row * h);
+      gl.ReadPixels(0, 0, opt.width, opt.height, GL_RGBA, GL_UNSIGNED_BYTE, flipped.data());
+      for (std::size_t y = 0; y < h; ++y) std::copy_n(flipped.data() + (h - 1 - y) * row, row, rgba + y * row);
+    }
+    return;
+  }
+  gl.BindBuffer(GL_PIXEL_PACK_BUFFER, pbo[slot]);
   const auto* pixels = static_cast<const std::uint8_t*>(
-      gl.MapBufferRange(GL_PIXEL_PACK_BUFFER, 0, static_cast<GLsizeiptr>(m.colour_buffer.size()), GL_MAP_READ_BIT));
+      gl.MapBufferRange(GL_PIXEL_PACK_BUFFER, 0, static_cast<GLsizeiptr>(row * h), GL_MAP_READ_BIT));
   if (!pixels) {
     gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
     throw std::runtime_error("renderer: cannot map the read-back buffer");
   }
   // OpenGL's rows run bottom to top; the picture's top to bottom.
-  const std::size_t row = static_cast<std::size_t>(m.opt.width) * 4;
-  const auto h = static_cast<std::size_t>(m.opt.height);
   for (std::size_t y = 0; y < h; ++y) std::copy_n(pixels + (h - 1 - y) * row, row, rgba + y * row);
   gl.UnmapBuffer(GL_PIXEL_PACK_BUFFER);
   gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-  detail::trace("collected", m.collected - 1);
 }
 
-void Renderer::Impl::draw(const Frame& f) {
-  Impl& m = *this;
+void Device::draw(const Frame& f, std::size_t slot) {
+  Device& m = *this;
   const RenderOptions& o = m.opt;
+  const GLuint target_fbo = frame_fbo[slot];
 
   const Vec3 body_W = f.reference.T_W_root.translation();
   const Camera cam = placeCamera(o.camera, body_W, f.camera_heading_rad);
   const Eigen::Matrix4d VP = projectionMatrix(cam, static_cast<double>(o.width) / o.height) * viewMatrix(cam);
   const Mat4f vp = toFloat(VP);
 
-  gl.BindFramebuffer(GL_FRAMEBUFFER, m.msaa_fbo ? m.msaa_fbo : m.target_fbo);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, m.msaa_fbo ? m.msaa_fbo : target_fbo);
   gl.Viewport(0, 0, o.width, o.height);
   gl.ClearDepth(1.0);
   // Depth only: the background and the floor between them write every pixel.
@@ -748,9 +902,9 @@ void Renderer::Impl::draw(const Frame& f) {
 
   if (m.msaa_fbo) {
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, m.msaa_fbo);
-    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, m.target_fbo);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target_fbo);
     gl.BlitFramebuffer(0, 0, o.width, o.height, 0, 0, o.width, o.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, m.target_fbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, target_fbo);
   }
 
   if (o.hud) {

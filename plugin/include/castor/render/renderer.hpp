@@ -2,10 +2,11 @@
 // Off-screen renderer: OpenGL 3.3 core through EGL on Mesa's surfaceless platform or OSMesa
 // (GlBackend), so it runs on machines with no display and no GPU (llvmpipe) and, with EGL, on a
 // GPU where Mesa has a driver. Meshes are the URDF's
-// visuals, loaded once with assimp and kept in GL buffers; each render() draws one Frame and
-// reads it back into memory; submit() and collect() are meant to overlap the read-back of one
-// frame with the drawing of the next (pixel-buffer objects); on llvmpipe they do not: its
-// glReadPixels waits in submit() until the frame is rasterised.
+// visuals, loaded once with assimp and kept in GL buffers; each render() draws one Frame into a
+// framebuffer object and reads it back into memory; submit() and collect() overlap the
+// rasterising and read-back of one frame with the drawing of the next: on a GPU through
+// pixel-buffer objects, on llvmpipe by drawing frame k + 1 on a second screen (its own rasteriser
+// threads) while the first rasterises frame k (renderer.cpp).
 //
 // The picture: the reference robot shaded and lit, the theory's posture as a translucent ghost
 // (only where it differs from the solid robot), optional foot-force arrows, a sand floor with a
@@ -78,10 +79,9 @@ class Renderer {
   /// the next render() or the renderer's destruction. Same frame in, same pixels out.
   ImageView render(const Frame& frame);
 
-  /// Draws the frame and starts reading it back into a pixel-buffer object; returns without
-  /// waiting for either where the driver reads back asynchronously, on llvmpipe once the frame
-  /// is rasterised and copied. At most kInFlight frames may wait for collect()
-  /// (std::logic_error).
+  /// Draws the frame and queues it for rasterising (and, on a GPU, the read-back into a
+  /// pixel-buffer object); returns without waiting for either. At most kInFlight frames may wait
+  /// for collect() (std::logic_error).
   void submit(const Frame& frame);
   /// Waits for the oldest submitted frame and copies its pixels to `rgba` (width * height * 4
   /// bytes, top row first). The same pixels render() gives for that frame. std::logic_error if
