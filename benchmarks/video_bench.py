@@ -3,7 +3,7 @@
 
     benchmarks/video_bench.py --bench build/default/benchmarks/castor_bench --castor build/default/tools/castor
 
-Runs, in turn, N times each (default 3): `castor_bench --benchmark_filter=^BM_RenderFrame/640/480$`
+Runs, in turn, N times each (default 3): `castor_bench --benchmark_filter=^BM_RenderFrame/640/480/`
 (one frame at a time: draw, rasterise, read back) and `castor run scenes/alternate.toml --video` at
 640x480, 30 frames/s (40 s simulated, 1,200 frames, whole pipeline: drawing, read-back, colour
 conversion, x264, the MP4), whose frames per second are the frames over the rendering's wall time
@@ -30,7 +30,7 @@ def load():
 
 
 def render_frame(bench, min_time):
-    out = subprocess.run([bench, "--benchmark_filter=^BM_RenderFrame/640/480$", f"--benchmark_min_time={min_time}",
+    out = subprocess.run([bench, "--benchmark_filter=^BM_RenderFrame/640/480/", f"--benchmark_min_time={min_time}",
                           "--benchmark_format=json"], check=True, capture_output=True, text=True).stdout
     return json.loads(out)["benchmarks"][0]["frames_per_s"]
 
