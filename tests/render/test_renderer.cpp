@@ -204,6 +204,22 @@ TEST(Renderer, SameFrameSamePixels) {
   EXPECT_EQ(first.rgba, other.rgba);
 }
 
+// A camera set between frames is the camera of the next frame, on either screen.
+TEST(Renderer, SetCameraMovesTheNextFramesViewOnEveryScreen) {
+  const robot::RobotModel model = beaver();
+  const Frame f = knownFrame(model);
+  RenderOptions o = plainSide();
+  Renderer moved(model, {}, o);
+  const Image side(moved.render(f));
+  RenderOptions top = o;
+  top.camera.mode = CameraMode::top;
+  Renderer from_top(model, {}, top);
+  const Image expected(from_top.render(f));
+  ASSERT_NE(side.rgba, expected.rgba);
+  moved.setCamera(top.camera);
+  for (int k = 0; k < 2; ++k) EXPECT_EQ(Image(moved.render(f)).rgba, expected.rgba) << "frame " << k;
+}
+
 TEST(Renderer, OverlayTextFollowsTheFrame) {
   const robot::RobotModel model = beaver();
   RenderOptions o = plainSide();

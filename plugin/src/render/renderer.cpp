@@ -82,7 +82,7 @@ struct Geometry {
 // its own (frame_fbo[j], through msaa_fbo when multisampling).
 struct Device {
   detail::GlApi gl;
-  RenderOptions opt;
+  const RenderOptions& opt;  // the renderer's (Renderer::setCamera changes them)
   robot::RobotModel model;
   std::vector<WebFoot> webs;
   std::unique_ptr<detail::GlContext> context;
@@ -130,6 +130,7 @@ struct Device {
   std::vector<std::size_t> order;
   std::vector<double> distance;
 
+  /// `options` must outlive the device.
   Device(const robot::RobotModel& model, const std::vector<WebFoot>& webs, const RenderOptions& options,
          std::unique_ptr<detail::GlContext> context, const Geometry& geometry, const detail::GlyphAtlas& font);
   ~Device();
@@ -541,13 +542,13 @@ Renderer::Renderer(const robot::RobotModel& model, std::vector<WebFoot> webs, co
       std::make_unique<detail::GlyphAtlas>(options.font_path, std::max(11, static_cast<int>(std::lround(options.height / 34.0))));
   constexpr int kContextFramebuffer = 16;  // pixels square: the contexts' own framebuffers are not drawn into
   m.devices.push_back(std::make_unique<Device>(
-      model, webs, options, detail::createGlContext(options.gl, kContextFramebuffer, kContextFramebuffer), geometry, *m.font));
+      model, webs, m.opt, detail::createGlContext(options.gl, kContextFramebuffer, kContextFramebuffer), geometry, *m.font));
   const Device& first = *m.devices[0];
   m.description = std::string(glBackendName(first.context->backend())) + ": " +
                   reinterpret_cast<const char*>(first.gl.GetString(GL_VERSION)) + ", " + first.renderer;
   if (first.software)
     if (auto second = detail::createSecondaryGlContext(*first.context, kContextFramebuffer, kContextFramebuffer)) {
-      auto device = std::make_unique<Device>(model, webs, options, std::move(second), geometry, *m.font);
+      auto device = std::make_unique<Device>(model, webs, m.opt, std::move(second), geometry, *m.font);
       // The same rasteriser, or the pictures could differ.
       if (device->renderer == first.renderer) {
         m.devices.push_back(std::move(device));
