@@ -34,6 +34,7 @@ add_library(castor_core
   src/core/nearest_name.cpp
   src/core/prefault.cpp
   src/core/number_text.cpp
+  src/core/progress.cpp
   src/hydro/foot_coefficients.cpp
   src/hydro/body_cfd_fit.cpp
   src/hydro/body_load.cpp
@@ -120,7 +121,6 @@ castor_library_target(castor_bullet bullet)
 target_link_libraries(castor_bullet PUBLIC castor_core PkgConfig::BULLET)
 
 add_library(castor_app
-  src/app/progress.cpp
   src/app/run.cpp
   src/app/record_table.cpp
   src/app/trim.cpp
@@ -182,8 +182,9 @@ else()
 endif()
 
 # --- castor::render --------------------------------------------------------------------------
-# Knows run data, the robot model and meshes; not the simulators. castor::app gains
-# renderRun() (app/render_run.hpp) and the definition CASTOR_HAS_RENDER=1 when it is built.
+# Knows run data, the robot model and meshes; not the simulators, nor castor::app, which it
+# neither includes nor links (plugin/layers.cmake). castor::app gains renderRun()
+# (app/render_run.hpp) and the definition CASTOR_HAS_RENDER=1 when it is built.
 # castor::app does not link the renderer: renderRun() loads it as a module, libcastor_render.so,
 # on the first render (docs/architecture.md §3). Linked in, OpenGL, LLVM and
 # FFmpeg made every castor process start in about 110 ms (10 ms without) and every forked sweep
@@ -222,7 +223,7 @@ if(CASTOR_BUILD_RENDER)
   castor_library_target(castor_render render)
   target_link_libraries(castor_render
     PUBLIC castor_render_api castor_core
-    PRIVATE castor_app Freetype::Freetype PkgConfig::LIBAV meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json)
+    PRIVATE Freetype::Freetype PkgConfig::LIBAV meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json)
   if(OSMESA_FOUND)
     target_link_libraries(castor_render PRIVATE PkgConfig::OSMESA)
     target_compile_definitions(castor_render PRIVATE CASTOR_HAVE_OSMESA=1)
@@ -241,7 +242,7 @@ if(CASTOR_BUILD_RENDER)
     CXX_VISIBILITY_PRESET hidden
     VISIBILITY_INLINES_HIDDEN ON)
   target_compile_options(castor_render_module PRIVATE ${CASTOR_WARNINGS} ${CASTOR_OPTIMIZE})
-  target_link_libraries(castor_render_module PRIVATE castor_render castor_app)
+  target_link_libraries(castor_render_module PRIVATE castor_render)
   target_link_options(castor_render_module PRIVATE -Wl,--exclude-libs,ALL)
   if(NOT CASTOR_SANITIZE)
     target_link_options(castor_render_module PRIVATE -Wl,-z,defs)  # (the sanitizers' runtime is the program's)

@@ -68,5 +68,6 @@ set(CASTOR_PUBLIC_RENDER_HEADERS
   castor/render/gl_backend.hpp
   castor/render/image.hpp
   castor/render/render_folder.hpp
+  castor/render/render_request.hpp
   castor/render/renderer.hpp
 )

@@ -26,4 +26,5 @@ foreach(area core reference cli theory render reliability)
 endforeach()
 add_subdirectory(validation)  # castor validate
 add_subdirectory(docs)  # citations of docs/ resolve
+add_subdirectory(layers)  # includes follow plugin/layers.cmake
 add_subdirectory(sweep)  # castor sweep, and the Slurm and Dask engines (label cluster)

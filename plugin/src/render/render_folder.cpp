@@ -9,7 +9,7 @@
 #include <optional>
 #include <sstream>
 
-#include "castor/app/progress.hpp"
+#include "castor/core/progress.hpp"
 #include "castor/core/errors.hpp"
 #include "castor/core/file_checks.hpp"
 #include "castor/io/folder_lock.hpp"
@@ -34,7 +34,7 @@ std::string stillPath(const fs::path& video, double t_s) {
 
 }  // namespace
 
-app::RenderRunResult renderRunFolder(const std::string& run_dir, const app::RenderRunOptions& opt) {
+RenderRunResult renderRunFolder(const std::string& run_dir, const RenderRunOptions& opt) {
   if (const std::string why = whyNotDirectory(run_dir); !why.empty()) throw InputError(run_dir, "", "run folder " + why);
   const fs::path out = opt.out_path.empty() ? fs::path(run_dir) / "video.mp4" : fs::path(opt.out_path);
   const fs::path out_dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
@@ -83,7 +83,7 @@ app::RenderRunResult renderRunFolder(const std::string& run_dir, const app::Rend
   if (opt.camera == CameraMode::fixed) ro.camera = run.fixedRig(ro.camera.vertical_fov_rad);
 
   const auto t0 = std::chrono::steady_clock::now();
-  app::RenderRunResult result;
+  RenderRunResult result;
   // The writer opens the output before any frame is drawn: an unwritable path fails at once.
   std::unique_ptr<VideoWriter> video;
   if (opt.video) {
@@ -101,8 +101,8 @@ app::RenderRunResult renderRunFolder(const std::string& run_dir, const app::Rend
   }
 
   if (video) {
-    const std::size_t n = app::videoFrameCount(run.endTime() - run.beginTime(), opt.fps);
-    app::Progress progress("castor render", opt.progress);
+    const std::size_t n = videoFrameCount(run.endTime() - run.beginTime(), opt.fps);
+    Progress progress("castor render", opt.progress);
     const auto w0 = std::chrono::steady_clock::now();
     const double draw0 = threadCpuSeconds();
     const std::map<std::string, double> threads0 = threadCpuByName();

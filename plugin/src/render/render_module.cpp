@@ -14,8 +14,9 @@ CASTOR_MODULE_EXPORT const char* castor_render_module_tag() {
   return tag.c_str();
 }
 
-CASTOR_MODULE_EXPORT void castor_render_module_run(const std::string& run_dir, const castor::app::RenderRunOptions& options,
-                                                   castor::app::RenderRunResult& result, castor::render::module::Error& error) {
+CASTOR_MODULE_EXPORT void castor_render_module_run(const std::string& run_dir, const castor::render::RenderRunOptions& options,
+                                                   castor::render::RenderRunResult& result,
+                                                   castor::render::module::Error& error) {
   using Kind = castor::render::module::Error::Kind;
   try {
     result = castor::render::renderRunFolder(run_dir, options);

@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "castor/app/render_run.hpp"
+#include "castor/render/render_request.hpp"
 
 namespace castor::render::module {
 
@@ -23,14 +23,13 @@ struct Error {
 };
 
 using TagFunction = const char* (*)();
-using RunFunction = void (*)(const std::string& run_dir, const app::RenderRunOptions& options, app::RenderRunResult& result,
-                             Error& error);
+using RunFunction = void (*)(const std::string& run_dir, const RenderRunOptions& options, RenderRunResult& result, Error& error);
 
 /// The build (CASTOR_RENDER_MODULE_BUILD, the build tree's path), the compiler and the layouts
 /// of the types that cross.
 inline std::string tag() {
   return std::string("castor render module 1; build ") + CASTOR_RENDER_MODULE_BUILD + "; " + __VERSION__ + "; sizes " +
-         std::to_string(sizeof(app::RenderRunOptions)) + " " + std::to_string(sizeof(app::RenderRunResult)) + " " +
+         std::to_string(sizeof(RenderRunOptions)) + " " + std::to_string(sizeof(RenderRunResult)) + " " +
          std::to_string(sizeof(Error)) + " " + std::to_string(sizeof(std::string));
 }
 

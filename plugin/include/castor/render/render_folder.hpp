@@ -4,17 +4,17 @@
 // libcastor_render.so, loaded when a render is first asked for: a castor that does not render
 // then starts without OpenGL, LLVM and FFmpeg (docs/architecture.md §3).
 //
-//   castor::app::RenderRunOptions o;
+//   castor::render::RenderRunOptions o;
 //   o.still_times_s = {12.5};
 //   castor::render::renderRunFolder("out/alternate", o);
 
 #include <string>
 
-#include "castor/app/render_run.hpp"
+#include "castor/render/render_request.hpp"
 
 namespace castor::render {
 
 /// The contract of castor::app::renderRun: the same errors, files and result.
-app::RenderRunResult renderRunFolder(const std::string& run_dir, const app::RenderRunOptions& options);
+RenderRunResult renderRunFolder(const std::string& run_dir, const RenderRunOptions& options);
 
 }  // namespace castor::render

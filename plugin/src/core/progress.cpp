@@ -1,10 +1,10 @@
-#include "castor/app/progress.hpp"
+#include "castor/core/progress.hpp"
 
 #include <unistd.h>
 
 #include <cstdio>
 
-namespace castor::app {
+namespace castor {
 
 namespace {
 constexpr double kShowAfter_s = 2.0;
@@ -43,4 +43,4 @@ void Progress::finish() {
   }
 }
 
-}  // namespace castor::app
+}  // namespace castor

@@ -5,7 +5,7 @@
 #include <chrono>
 #include <string>
 
-namespace castor::app {
+namespace castor {
 
 class Progress {
  public:
@@ -22,4 +22,4 @@ class Progress {
   std::chrono::steady_clock::time_point start_, last_;
 };
 
-}  // namespace castor::app
+}  // namespace castor
