@@ -67,6 +67,7 @@ add_library(castor_core
   src/dynamics/newton_euler.cpp
   src/io/csv_writer.cpp
   src/io/csv_reader.cpp
+  src/io/paper_results.cpp
   src/io/posture.cpp
   src/io/sha256.cpp
   src/io/folder_lock.cpp
@@ -122,6 +123,7 @@ target_link_libraries(castor_bullet PUBLIC castor_core PkgConfig::BULLET)
 
 add_library(castor_app
   src/app/run.cpp
+  src/app/paper_figures.cpp
   src/app/record_table.cpp
   src/app/trim.cpp
   src/app/modes.cpp

@@ -16,7 +16,7 @@ set(CASTOR_AREA_USES_sensors core)
 set(CASTOR_AREA_USES_hydro core gait)  # force laws: no Bullet, no files of the run, no simulator
 set(CASTOR_AREA_USES_control core gait)
 set(CASTOR_AREA_USES_robot core mesh)
-set(CASTOR_AREA_USES_analysis core gait io)
+set(CASTOR_AREA_USES_analysis core io)
 set(CASTOR_AREA_USES_dynamics core robot)
 set(CASTOR_AREA_USES_render core io mesh robot)  # run folders, the robot and its meshes; no simulator, no app
 set(CASTOR_AREA_USES_scene core gait mesh sensors hydro control robot)

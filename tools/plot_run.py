@@ -38,11 +38,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 ANGLES = (("roll", "Roll"), ("pitch", "Pitch"), ("yaw", "Yaw"))
-# Chen et al., sec. 6, conclusion 1 (physics.md 7): max |ADAMS - MATLAB| after the transient, deg.
-PAPER_MAX_ERROR_DEG = {
-    "alternate": {"roll": 1.59, "pitch": 1.50, "yaw": 4.46},
-    "synchronous": {"roll": 0.54, "pitch": 3.15, "yaw": 0.54},
-}
+PAPER_RESULTS = os.path.join("data", "paper", "published_results.json")
 HIND_JOINTS = (("hip", "Hip"), ("knee", "Knee"), ("ankle", "Ankle"))
 SIDES = (("left", "Left hind leg"), ("right", "Right hind leg"))
 REF_STYLE = dict(color="#1f5fa8", linewidth=1.1, label="reference (Bullet multibody)")
@@ -237,10 +233,28 @@ def plot_posture(run_dir, ref, th, summary):
     return write_figure(fig, run_dir, "posture.png")
 
 
+def paper_max_error_deg():
+    """The paper's max |ADAMS - MATLAB| posture error after the transient per gait, deg (Chen et
+    al., sec. 6, conclusion 1; physics.md 7), from castor's data, which castor run reads too:
+    $CASTOR_DATA_DIR, else beside this script (installed: share/castor), else above it (tools/)."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    places = [os.environ["CASTOR_DATA_DIR"]] if os.environ.get("CASTOR_DATA_DIR") else [here, os.path.dirname(here)]
+    for folder in places:
+        path = os.path.join(folder, PAPER_RESULTS)
+        if os.path.isfile(path):
+            with open(path) as f:
+                table = json.load(f).get("max_posture_error_after_transient_deg")
+            if not isinstance(table, dict):
+                raise ValueError(f"{path}: max_posture_error_after_transient_deg: missing, expected a table of gaits")
+            return table
+    raise ValueError(f"the paper's published figures are not at {' or '.join(os.path.join(d, PAPER_RESULTS) for d in places)}")
+
+
 def plot_error(run_dir, ref, th, summary):
     gait, title = gait_title(summary)
     settle_s = summary.get("settle_time_s", 10.0)
     comparison = summary.get("comparison", {})
+    paper_figures = paper_max_error_deg().get(gait, {})
     n = min(len(ref["t"]), len(th["t"]))
     t = ref["t"][:n]
     fig, axes = plt.subplots(3, 1, sharex=True, figsize=(10, 8.5))
@@ -249,7 +263,7 @@ def plot_error(run_dir, ref, th, summary):
         ax.plot(t, err, color="#7b3294", linewidth=1.0, label="reference - theory")
         settle_line(ax, settle_s)
         ours = comparison.get("max_abs_error_deg", {}).get(key)
-        paper = PAPER_MAX_ERROR_DEG.get(gait, {}).get(key)
+        paper = paper_figures.get(key)
         # Scale to our error so its shape shows; the paper's bound is drawn when it is on scale.
         span = max(float(np.max(np.abs(err))) if n else 0.0, MIN_ERROR_SPAN_DEG) * 1.3
         note = []

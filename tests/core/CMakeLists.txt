@@ -18,6 +18,7 @@ castor_add_test(castor_core_tests
     test_triangle_mesh.cpp
     test_scene_loader.cpp
     test_munk_moment.cpp
+    test_paper_results.cpp
     test_limb_drag.cpp
     test_link_loads.cpp
     test_body_load.cpp

@@ -88,24 +88,16 @@ TEST(Comparison, MisalignedInputsAreRefused) {
   EXPECT_THROW(c.addTorques(0.0, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2)), std::invalid_argument);
 }
 
-TEST(Comparison, PaperFiguresAreTheConclusions) {
-  std::array<double, 3> e{};
-  ASSERT_TRUE(analysis::paperMaxErrorDeg(gait::GaitType::alternate, e));
-  EXPECT_EQ(e, (std::array<double, 3>{1.59, 1.50, 4.46}));  // roll, pitch, yaw
-  ASSERT_TRUE(analysis::paperMaxErrorDeg(gait::GaitType::synchronous, e));
-  EXPECT_EQ(e, (std::array<double, 3>{0.54, 3.15, 0.54}));
-  EXPECT_FALSE(analysis::paperMaxErrorDeg(gait::GaitType::none, e));
-}
-
-TEST(Comparison, ThePapersFiguresAreNotedOnlyBesideThePapersScenes) {
+TEST(Comparison, ThePapersFiguresAreNotedWhenGiven) {
   const Synthetic s = synthetic();
   const analysis::ComparisonResult r = analysis::compareTrajectories(s.ref, s.th, 2.0);
   const std::array<double, 3> amp{0.2, 0.1, 0.3};
-  const std::string paper = analysis::comparisonTable(r, amp, amp, gait::GaitType::alternate, true);
-  EXPECT_NE(paper.find("the paper's ADAMS-vs-MATLAB maxima, roll 1.59, pitch 1.50, yaw 4.46, alternate"), std::string::npos)
+  const io::PaperMaxError figures{"synchronous", {0.54, 3.15, 0.54}};
+  const std::string paper = analysis::comparisonTable(r, amp, amp, figures);
+  EXPECT_NE(paper.find("the paper's ADAMS-vs-MATLAB maxima, roll 0.54, pitch 3.15, yaw 0.54, synchronous"), std::string::npos)
       << paper;
-  // Another robot on an alternate gait is not the paper's scene: no figures of the paper's.
-  const std::string other = analysis::comparisonTable(r, amp, amp, gait::GaitType::alternate, false);
+  // Another robot on the same gait is not the paper's scene: its caller gives no figures.
+  const std::string other = analysis::comparisonTable(r, amp, amp, std::nullopt);
   EXPECT_EQ(other.find("ADAMS"), std::string::npos) << other;
   EXPECT_EQ(other, paper.substr(0, other.size()));  // the same table otherwise
 }

@@ -73,8 +73,24 @@ TEST(RunComparison, WritesTheoryCsvSummaryAndTable) {
   EXPECT_EQ(s["comparison"]["settle_s"].get<double>(), 1.0);
   EXPECT_TRUE(s["comparison"]["joint_torque_error_Nm"]["max_abs"]["left_hip"].is_number());
   EXPECT_EQ(s["theory"]["status"], "completed");
+  // The paper's figures for its own scene, from data/paper/published_results.json.
+  EXPECT_EQ(s["comparison"]["paper_max_error_deg"]["yaw"].get<double>(), 4.46);
   // Full fidelity over a short run: the two simulators agree far inside the paper's errors.
   EXPECT_LT(s["comparison"]["whole_run"]["max_abs_error_deg"]["yaw"].get<double>(), 0.5);
+  fs::remove_all(out);
+}
+
+TEST(RunComparison, AnotherSceneOnThePapersGaitGetsNoneOfThePapersFigures) {
+  const fs::path out = freshDir("notpaper");
+  const Output r = shell(std::string(CASTOR_BINARY) + " run " + CASTOR_SOURCE_DIR + "/scenes/alternate.toml --out " +
+                         out.string() + kShort + " --set analysis.paper_scene=false");
+  ASSERT_EQ(r.status, 0) << r.text;
+  EXPECT_NE(r.text.find("Verification"), std::string::npos) << r.text;
+  EXPECT_EQ(r.text.find("ADAMS"), std::string::npos) << r.text;
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_TRUE(s["comparison"].contains("max_abs_error_deg"));
+  EXPECT_FALSE(s["comparison"].contains("paper_max_error_deg"));
   fs::remove_all(out);
 }
 

@@ -68,18 +68,8 @@ ComparisonResult compareTrajectories(const std::vector<io::PostureSample>& ref, 
   return c.result();
 }
 
-bool paperMaxErrorDeg(gait::GaitType type, std::array<double, 3>& e) {
-  switch (type) {
-    case gait::GaitType::alternate: e = {1.59, 1.50, 4.46}; return true;
-    case gait::GaitType::synchronous: e = {0.54, 3.15, 0.54}; return true;
-    default: return false;
-  }
-}
-
 std::string comparisonTable(const ComparisonResult& r, const std::array<double, 3>& ref_amp, const std::array<double, 3>& th_amp,
-                            gait::GaitType type, bool paper_scene) {
-  std::array<double, 3> paper{};
-  const bool has_paper = paper_scene && paperMaxErrorDeg(type, paper);
+                            const std::optional<io::PaperMaxError>& paper) {
   const char* names[3] = {"roll", "pitch", "yaw"};
   std::string out;
   char line[256];
@@ -99,11 +89,11 @@ std::string comparisonTable(const ComparisonResult& r, const std::array<double, 
     out += line;
   }
   out += "(shared force laws: the error is the two integrators'; `castor validate` checks the physics)\n";
-  if (has_paper) {
+  if (paper) {
     std::snprintf(line, sizeof line,
                   "(the paper's ADAMS-vs-MATLAB maxima, roll %.2f, pitch %.2f, yaw %.2f, %s: compare them with `castor "
                   "ablation`'s \"paper's 5 simplifications\" row)\n",
-                  paper[0], paper[1], paper[2], type == gait::GaitType::alternate ? "alternate" : "synchronous");
+                  paper->roll_pitch_yaw_deg[0], paper->roll_pitch_yaw_deg[1], paper->roll_pitch_yaw_deg[2], paper->gait.c_str());
     out += line;
   }
   return out;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "castor/analysis/posture_stats.hpp"
+#include "castor/app/paper_figures.hpp"
 #include "castor/core/errors.hpp"
 #include "castor/reference/reference_simulation.hpp"
 #include "castor/theory/theory_simulation.hpp"
@@ -133,6 +134,7 @@ AblationResult runAblation(const scene::Scene& sc, const std::vector<AblationVar
   res.scene_path = sc.path;
   res.gait = sc.gait.type;
   res.paper_scene = sc.paper_scene;
+  res.paper = paperFigures(sc.gait.type, sc.paper_scene);
   res.settle_s = sc.settle_time_s;
   reference::ReferenceSimulation ref(sc);
   std::vector<std::unique_ptr<Track>> tracks;
@@ -200,11 +202,9 @@ std::string ablationMarkdown(const std::vector<AblationResult>& results) {
   auto paperRow = [&]() {
     md << "| *paper, ADAMS vs MATLAB (compare with the row above)* |";
     for (const AblationResult& r : results) {
-      std::array<double, 3> p{};
-      const bool has = r.paper_scene && analysis::paperMaxErrorDeg(r.gait, p);
       for (std::size_t a = 0; a < 3; ++a) {
-        if (has)
-          std::snprintf(cell, sizeof cell, " *%.2f* |", p[a]);
+        if (r.paper)
+          std::snprintf(cell, sizeof cell, " *%.2f* |", r.paper->roll_pitch_yaw_deg[a]);
         else
           std::snprintf(cell, sizeof cell, " |");
         md << cell;

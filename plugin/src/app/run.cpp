@@ -13,6 +13,7 @@
 #include "castor/analysis/comparison.hpp"
 #include "castor/analysis/joint_power.hpp"
 #include "castor/analysis/posture_stats.hpp"
+#include "castor/app/paper_figures.hpp"
 #include "castor/app/provenance.hpp"
 #include "castor/app/run_session.hpp"
 #include "castor/control/controllers.hpp"
@@ -143,7 +144,7 @@ json torqueJson(const analysis::ComparisonResult& r, const std::vector<analysis:
   return {{"max_abs", max_abs}, {"rms", rms}};
 }
 
-json comparisonJson(const analysis::ComparisonResult& r, gait::GaitType type, bool paper_scene) {
+json comparisonJson(const analysis::ComparisonResult& r, const std::optional<io::PaperMaxError>& paper) {
   json c = {
       {"settle_s", r.settle_s},
       {"max_abs_error_deg", angleJson(r.after_settle, false)},
@@ -156,9 +157,10 @@ json comparisonJson(const analysis::ComparisonResult& r, gait::GaitType type, bo
        "errors are reference - theory at the same sample times; joint torques pair the reference drive's torque "
        "over each step with the theory's inverse dynamics at that step's start"},
   };
-  std::array<double, 3> paper{};
-  if (paper_scene && analysis::paperMaxErrorDeg(type, paper))
-    c["paper_max_error_deg"] = {{"roll", paper[0]}, {"pitch", paper[1]}, {"yaw", paper[2]}};
+  if (paper) {
+    const std::array<double, 3>& e = paper->roll_pitch_yaw_deg;
+    c["paper_max_error_deg"] = {{"roll", e[0]}, {"pitch", e[1]}, {"yaw", e[2]}};
+  }
   return c;
 }
 
@@ -401,6 +403,7 @@ struct RunSession::Impl {
       startTheoryAlone(o, stream_dir, controller);
       return;
     }
+    if (o.theory) paper = paperFigures(sc.gait.type, sc.paper_scene);  // read before the run, not after it
     sim = std::make_unique<reference::ReferenceSimulation>(scene);
     steps = scene.numSteps();
     columns = referenceRecord(sc);
@@ -626,11 +629,10 @@ struct RunSession::Impl {
       addPostureStats(summary["theory"], theory->stats);
       addPower(summary["theory"], sc, theory->power_stats, theory->stats.meanForwardSpeed());
       const analysis::ComparisonResult& cr = theory->comparison.result();
-      summary["comparison"] = comparisonJson(cr, sc.gait.type, sc.paper_scene);
-      result.comparison_table =
-          analysis::comparisonTable(cr, {stats.rollAmplitude(), stats.pitchAmplitude(), stats.yawAmplitude()},
-                                    {theory->stats.rollAmplitude(), theory->stats.pitchAmplitude(), theory->stats.yawAmplitude()},
-                                    sc.gait.type, sc.paper_scene);
+      summary["comparison"] = comparisonJson(cr, paper);
+      result.comparison_table = analysis::comparisonTable(
+          cr, {stats.rollAmplitude(), stats.pitchAmplitude(), stats.yawAmplitude()},
+          {theory->stats.rollAmplitude(), theory->stats.pitchAmplitude(), theory->stats.yawAmplitude()}, paper);
       result.theory_message = theory->message;
     }
     if (!theory_unsupported.empty()) {
@@ -672,6 +674,7 @@ struct RunSession::Impl {
   SampleValues sample;
   std::vector<double> row;
   std::unique_ptr<TheoryTrack> theory;
+  std::optional<io::PaperMaxError> paper;  // the paper's figures beside the comparison, for its own scenes
   std::string theory_unsupported;
   analysis::PostureStats stats;
   analysis::JointPowerStats power_stats;

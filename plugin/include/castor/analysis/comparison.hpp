@@ -7,11 +7,12 @@
 // wrapped to (-pi, pi], so a yaw that went once round in both does not count as an error.
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "castor/core/types.hpp"
-#include "castor/gait/gait.hpp"
+#include "castor/io/paper_results.hpp"
 #include "castor/io/posture.hpp"
 
 namespace castor::analysis {
@@ -59,14 +60,10 @@ class PostureComparison {
 ComparisonResult compareTrajectories(const std::vector<io::PostureSample>& reference,
                                      const std::vector<io::PostureSample>& theory, double settle_s);
 
-/// The paper's ADAMS-against-MATLAB maximum posture errors after the transient, degrees
-/// (sec. 6, conclusion 1; physics.md 7), roll, pitch, yaw; false if the paper has none for the gait.
-bool paperMaxErrorDeg(gait::GaitType type, std::array<double, 3>& roll_pitch_yaw_deg);
-
 /// Text table: per angle the reference and theory amplitudes, our maximum and RMS errors after the
-/// settle time and over the whole run, and, for one of the paper's scenes (paper_scene), the
-/// paper's maxima in a note beside them.
+/// settle time and over the whole run, and, given the paper's maxima (io/paper_results.hpp: for
+/// one of the paper's scenes), a note with them beside it.
 std::string comparisonTable(const ComparisonResult& r, const std::array<double, 3>& reference_amplitude_rad,
-                            const std::array<double, 3>& theory_amplitude_rad, gait::GaitType type, bool paper_scene);
+                            const std::array<double, 3>& theory_amplitude_rad, const std::optional<io::PaperMaxError>& paper);
 
 }  // namespace castor::analysis

@@ -8,10 +8,12 @@
 #include <array>
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "castor/analysis/comparison.hpp"
+#include "castor/io/paper_results.hpp"
 #include "castor/scene/scene.hpp"
 
 namespace castor::app {
@@ -48,7 +50,8 @@ struct AblationRow {
 struct AblationResult {
   std::string scene_path;
   gait::GaitType gait = gait::GaitType::alternate;
-  bool paper_scene = false;  // the scene's [analysis] paper_scene: the paper's figures are printed beside it
+  bool paper_scene = false;                // the scene's [analysis] paper_scene: the paper's figures are printed beside it
+  std::optional<io::PaperMaxError> paper;  // those figures, when the paper gives them for the gait
   double settle_s = 0.0;
   std::array<double, 3> reference_amplitude_rad{};
   std::string reference_message;  // non-empty if the reference diverged (the rows stop there too)
