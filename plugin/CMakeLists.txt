@@ -136,6 +136,7 @@ add_library(castor_app
   src/app/sweep_slurm.cpp
   src/app/sweep_command.cpp
   src/app/figures.cpp
+  src/app/shipped_tool.cpp
 )
 castor_library_target(castor_app app)
 target_link_libraries(castor_app PUBLIC castor_bullet PRIVATE nlohmann_json::nlohmann_json)
@@ -150,10 +151,10 @@ target_include_directories(castor_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/genera
 set_source_files_properties(src/app/provenance.cpp PROPERTIES COMPILE_DEFINITIONS
   "CASTOR_VERSION=\"${PROJECT_VERSION}\";CASTOR_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\";CASTOR_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\"")
 target_link_libraries(castor_app PRIVATE tomlplusplus::tomlplusplus)  # sweep files
-# castor run --figures (app/figures.hpp): the plotting script, installed beside castor's data.
-install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot_run.py DESTINATION ${CMAKE_INSTALL_DATADIR}/castor COMPONENT runtime)
-set_source_files_properties(src/app/sweep_command.cpp PROPERTIES
-  COMPILE_DEFINITIONS CASTOR_SWEEP_DASK_HELPER="${PROJECT_SOURCE_DIR}/tools/sweep_dask.py")
+# castor's helper scripts (app/shipped_tool.hpp), installed beside castor's data: the plotting
+# script of castor run --figures and the Dask engine of castor sweep --engine dask.
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot_run.py ${PROJECT_SOURCE_DIR}/tools/sweep_dask.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/castor COMPONENT runtime)
 
 set(CASTOR_EXPORTED_TARGETS castor_core castor_bullet castor_app)
 

@@ -244,3 +244,27 @@ TEST(Cli, SummaryCarriesProvenance) {
   for (const std::string& s : expected) EXPECT_NE(summary.find(s), std::string::npos) << s;
   fs::remove_all(out);
 }
+
+// castor sweep --engine dask runs castor's sweep_dask.py, found beside castor's data (installed:
+// share/castor/; the build tree: the source tree's tools/; tests/sweep/dask_test.sh and
+// tools/test_packages.sh run it for real), or where CASTOR_SWEEP_DASK_HELPER says. Neither there:
+// exit 2 before anything is submitted, naming where it looked.
+TEST(Cli, DaskEngineWithoutItsHelperSaysWhereItLookedAndExitsTwo) {
+  const std::string dir = tmp("castor_cli_dask_helper");
+  fs::remove_all(dir);
+  fs::create_directories(dir + "/data/scenes");  // a data folder without the helper
+  std::ofstream(dir + "/sweep.toml") << "scene = \"" << kScene << "\"\n[grid]\n\"gait.frequency\" = [0.9, 1.1]\n";
+  const std::string sweep = "sweep " + dir + "/sweep.toml --out " + dir + "/out --engine dask --scheduler tcp://127.0.0.1:1";
+
+  const Result missing = castor(sweep, "CASTOR_SWEEP_DASK_HELPER=" + dir + "/no_such_helper.py");
+  EXPECT_EQ(missing.status, 2) << missing.output;
+  EXPECT_NE(missing.output.find("CASTOR_SWEEP_DASK_HELPER"), std::string::npos) << missing.output;
+  EXPECT_NE(missing.output.find(dir + "/no_such_helper.py"), std::string::npos) << missing.output;
+
+  const Result not_beside_data = castor(sweep, "env -u CASTOR_SWEEP_DASK_HELPER CASTOR_DATA_DIR=" + dir + "/data");
+  EXPECT_EQ(not_beside_data.status, 2) << not_beside_data.output;
+  EXPECT_NE(not_beside_data.output.find(dir + "/data/sweep_dask.py or " + dir + "/data/tools/sweep_dask.py"), std::string::npos)
+      << not_beside_data.output;
+  EXPECT_FALSE(fs::exists(dir + "/out/runs")) << "nothing is run without the helper";
+  fs::remove_all(dir);
+}

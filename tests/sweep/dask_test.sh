@@ -53,8 +53,8 @@ scene = "short.toml"
 SPEC
 
 t0=$(date +%s.%N)
-CASTOR_SWEEP_DASK_HELPER="$src/tools/sweep_dask.py" \
-  "$castor" sweep "$S/sweep.toml" --out "$S/out" --engine dask --scheduler "tcp://127.0.0.1:$port" > "$S/sweep.log" 2>&1 &
+# The helper is found as castor finds its data (here: the source tree it was built from).
+env -u CASTOR_SWEEP_DASK_HELPER "$castor" sweep "$S/sweep.toml" --out "$S/out" --engine dask --scheduler "tcp://127.0.0.1:$port" > "$S/sweep.log" 2>&1 &
 sweep_pid=$!
 # Kill worker 1 while it is running a task (its castor has a run folder without a summary).
 for _ in $(seq 600); do

@@ -8,8 +8,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "castor/core/data_paths.hpp"
-#include "castor/core/errors.hpp"
+#include "shipped_tool.hpp"
 
 extern char** environ;
 
@@ -21,34 +20,11 @@ namespace {
 constexpr const char* kPython = "/usr/bin/python3";  // Debian's, where python3-matplotlib installs
 }
 
-namespace {
-// An installed castor uses its own copy beside its data (share/castor/plot_run.py); a build tree
-// uses the source tree's, so an edit to the script shows at once.
-std::vector<std::string> plotScriptPlaces() {
-  try {
-    const fs::path data = dataDir();
-    return {(data / "plot_run.py").string(), (data / "tools" / "plot_run.py").string()};
-  } catch (const InputError&) {
-    return {};
-  }
-}
-}  // namespace
-
-std::string plotScriptPath() {
-  for (const std::string& p : plotScriptPlaces()) {
-    std::error_code ec;
-    if (fs::is_regular_file(p, ec)) return p;
-  }
-  return "";
-}
+std::string plotScriptPath() { return shippedToolPath("plot_run.py"); }
 
 std::string writeFigures(const std::string& run_dir, const std::string& shown_dir) {
   const std::string script = plotScriptPath();
-  if (script.empty()) {
-    std::string places;
-    for (const std::string& p : plotScriptPlaces()) places += (places.empty() ? "" : " or ") + p;
-    return "the plotting script is not at " + (places.empty() ? std::string("castor's data folder (none found)") : places);
-  }
+  if (script.empty()) return "the plotting script is not at " + shippedToolPlacesText("plot_run.py");
   std::string python = kPython, dir = run_dir, script_arg = script, shown_flag = "--shown-as", shown = shown_dir;
   char* argv[] = {python.data(), script_arg.data(), dir.data(), shown.empty() ? nullptr : shown_flag.data(), shown.data(),
                   nullptr};

@@ -16,10 +16,7 @@
 #include "castor/app/sweep_slurm.hpp"
 #include "castor/app/sweep_spec.hpp"
 #include "castor/core/errors.hpp"
-
-#ifndef CASTOR_SWEEP_DASK_HELPER
-#define CASTOR_SWEEP_DASK_HELPER ""
-#endif
+#include "shipped_tool.hpp"
 
 namespace castor::app {
 
@@ -126,11 +123,21 @@ int sweepCommand(const SweepArgs& a) {
     return 0;
   }
   if (a.engine == "dask") {
+    // The helper beside castor's data (shipped_tool.hpp), or where CASTOR_SWEEP_DASK_HELPER says.
     const char* env = std::getenv("CASTOR_SWEEP_DASK_HELPER");
-    const std::string helper = env && *env ? env : CASTOR_SWEEP_DASK_HELPER;
-    if (helper.empty() || !fs::is_regular_file(helper))
-      throw InputError(helper, "--engine dask",
-                       "the Dask helper (tools/sweep_dask.py) is not there; set CASTOR_SWEEP_DASK_HELPER to its path");
+    std::string helper;
+    if (env && *env) {
+      helper = env;
+      std::error_code ec;
+      if (!fs::is_regular_file(helper, ec))
+        throw InputError(helper, "CASTOR_SWEEP_DASK_HELPER", "no such file; expected the path of castor's sweep_dask.py");
+    } else {
+      helper = shippedToolPath("sweep_dask.py");
+      if (helper.empty())
+        throw InputError("", "--engine dask",
+                         "the Dask helper sweep_dask.py is not at " + shippedToolPlacesText("sweep_dask.py") +
+                             "; set CASTOR_SWEEP_DASK_HELPER to its path");
+    }
     const std::string exe = selfExe(), spec_abs = absolute(a.spec_path), out_abs = absolute(out);
     std::vector<const char*> argv = {"/usr/bin/python3", helper.c_str(),      spec_abs.c_str(), "--out",     out_abs.c_str(),
                                      "--scheduler",      a.scheduler.c_str(), "--castor",       exe.c_str(), nullptr};
