@@ -125,6 +125,7 @@ add_library(castor_app
   src/app/run.cpp
   src/app/paper_figures.cpp
   src/app/record_table.cpp
+  src/app/run_length.cpp
   src/app/trim.cpp
   src/app/modes.cpp
   src/app/ablation.cpp

@@ -19,7 +19,7 @@ function(castor_add_test name)
 endfunction()
 
 # One folder per area; each has its own CMakeLists.txt calling castor_add_test.
-foreach(area core reference cli theory render reliability)
+foreach(area core scene reference cli theory render reliability)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

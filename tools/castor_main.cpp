@@ -31,6 +31,7 @@
 #include "castor/app/provenance.hpp"
 #include "castor/app/run.hpp"
 #include "castor/app/modes.hpp"
+#include "castor/app/run_length.hpp"
 #include "castor/app/trim.hpp"
 #include "castor/app/sweep_command.hpp"
 #include "castor/core/data_paths.hpp"
@@ -129,7 +130,7 @@ castor::app::RenderRunResult renderStaged(const castor::scene::Scene& sc, const 
 #endif
 
 int runCommand(const std::string& scene_path, const std::string& out_dir, const std::vector<std::string>& sets, bool with_theory,
-               const VideoRequest& video, bool with_reference = true, bool figures = false) {
+               const VideoRequest& video, bool with_reference = true, bool figures = false, bool allow_long = false) {
   if (figures && !with_reference)
     throw castor::InputError("", "--figures", "with --no-reference: the figures draw the reference run");
   if (figures && castor::app::plotScriptPath().empty())
@@ -157,8 +158,10 @@ int runCommand(const std::string& scene_path, const std::string& out_dir, const 
   // cannot step is bad input for every run of it.
   castor::reference::checkStepStability(sc);
   for (const auto& w : sc.robot.warnings) std::cerr << "castor: warning: " << w << "\n";
+  if (const std::string note = castor::scene::defaultsNote(sc); !note.empty()) std::cerr << "castor: " << note << "\n";
   castor::app::checkControllerSource(sc, {});
   castor::app::checkTheoryStep(sc, with_reference && with_theory);
+  castor::app::checkRunLength(sc, !with_reference, allow_long);
   if (video.enabled) videoStills(sc, video);  // a still outside the run is refused before it runs
   // A SIGINT that was ignored when castor started (a background job of a script, nohup) stays
   // ignored, as the shell meant; SIGTERM always stops the run cleanly.
@@ -173,6 +176,7 @@ int runCommand(const std::string& scene_path, const std::string& out_dir, const 
   opt.theory = with_theory;
   opt.reference = with_reference;
   opt.staged = &stage;
+  opt.allow_long = allow_long;
   castor::app::RunResult r;
   std::string figures_error;
 #if CASTOR_HAS_RENDER
@@ -540,6 +544,8 @@ int main(int argc, char** argv) {
                   "with --video: a PNG still at this time, s (repeatable; default: the scene's [render] stills, else one at "
                   "the settle time)")
       ->allow_extra_args(false);
+  bool allow_long = false;
+  run->add_flag("--allow-long", allow_long, "allow a run of more than 10^8 steps (refused otherwise: it could run for hours)");
 
   // ---- castor ablation ----
   std::vector<std::string> ablation_scenes, ablation_sets;
@@ -593,6 +599,8 @@ int main(int argc, char** argv) {
   sweep->add_flag("--collect", sweep_args.collect, "rebuild DIR/results.csv from the run folders");
   sweep->add_option("--run", sweep_args.only_runs,
                     "run only this run id (repeatable; no results table: the Dask helper's tasks)");
+  sweep->add_option("--run-index", sweep_args.run_index,
+                    "with one --run: its place in --plan's list (from 0), so that only its scene is loaded");
   sweep->add_option("--engine", sweep_args.engine, "local (default), slurm (a job array of shards) or dask")
       ->capture_default_str();
   sweep->add_option("--shards", sweep_args.shards, "slurm: number of shards (default: one per 100 runs)");
@@ -600,6 +608,7 @@ int main(int argc, char** argv) {
   sweep->add_option("--sbatch-arg", sweep_args.sbatch_args, "slurm: pass this argument to sbatch (repeatable)")
       ->allow_extra_args(false);
   sweep->add_option("--scheduler", sweep_args.scheduler, "dask: the scheduler's address, e.g. tcp://10.0.0.1:8786");
+  sweep->add_flag("--allow-long", sweep_args.allow_long, "allow runs of more than 10^8 steps each");
   // ---- end castor sweep ----
 #if CASTOR_HAS_RENDER
   RenderArgs render_args;  // castor render
@@ -634,7 +643,8 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run)
-      return runCommand(castor::resolveSceneArgument(scene_path), out_dir, sets, !no_theory, video, !no_reference, figures);
+      return runCommand(castor::resolveSceneArgument(scene_path), out_dir, sets, !no_theory, video, !no_reference, figures,
+                        allow_long);
     if (*ablation) {
       for (auto& p : ablation_scenes) p = castor::resolveSceneArgument(p);
       return ablationCommand(ablation_scenes, ablation_out, ablation_sets);

@@ -25,7 +25,7 @@ def fail(msg, code=2):
     sys.exit(code)
 
 
-def run_one(castor, spec, out, run_id):
+def run_one(castor, spec, out, run_id, index):
     """One run on a worker. Returns (id, exit status, summary.json text or None, last log line)."""
     import ctypes
     import signal
@@ -34,7 +34,7 @@ def run_one(castor, spec, out, run_id):
         # A worker killed mid-run takes its castor with it, so a rescheduled task never races it.
         ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
 
-    p = subprocess.run([castor, "sweep", spec, "--out", out, "--run", run_id, "-j", "1"],
+    p = subprocess.run([castor, "sweep", spec, "--out", out, "--run", run_id, "--run-index", str(index), "-j", "1"],
                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, preexec_fn=die_with_worker)
     if p.returncode < 0 or p.returncode == 130:
         raise RuntimeError(f"run {run_id}: castor stopped by a signal ({p.returncode}); retry it")
@@ -71,7 +71,8 @@ def main():
     if plan.returncode != 0:
         sys.exit(plan.returncode)
     ids = [line.split("\t", 1)[0] for line in plan.stdout.splitlines() if line.strip()]
-    todo = [i for i in ids if not finished(out, i)]
+    # Each task is given its run's place in the plan too, so it loads only its own scene.
+    todo = [(i, index) for index, i in enumerate(ids) if not finished(out, i)]
 
     try:
         from distributed import Client, as_completed
@@ -83,8 +84,8 @@ def main():
         fail(f"--scheduler {a.scheduler}: cannot connect ({e})")
     print(f"sweep_dask.py: {len(ids)} runs, {len(ids) - len(todo)} already done, {len(todo)} submitted to {a.scheduler}"
           f" ({len(client.scheduler_info()['workers'])} workers)", file=sys.stderr)
-    futures = [client.submit(run_one, a.castor, spec, out, i, key=f"castor-run-{i}", pure=False, retries=a.retries)
-               for i in todo]
+    futures = [client.submit(run_one, a.castor, spec, out, i, index, key=f"castor-run-{i}", pure=False, retries=a.retries)
+               for i, index in todo]
     done = failed = 0
     start = time.monotonic()
     try:
@@ -96,7 +97,7 @@ def main():
                 print(f"sweep_dask.py: {e}", file=sys.stderr)
                 continue
             done += 1
-            if code not in (0,):
+            if code not in (0, 3):  # 3: the run diverged, which is a result
                 failed += 1
                 print(f"sweep_dask.py: run {run_id}: exit {code}: {last}", file=sys.stderr)
             if summary is not None and not finished(out, run_id):  # no shared folder: keep what came back
@@ -113,7 +114,7 @@ def main():
         sys.exit(130)
     client.close()
     c = subprocess.run([a.castor, "sweep", spec, "--out", out, "--collect"])
-    sys.exit(c.returncode or (1 if failed else 0))
+    sys.exit(c.returncode or (6 if failed else 0))  # 6: some runs failed, as castor sweep says
 
 
 if __name__ == "__main__":

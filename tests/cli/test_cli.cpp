@@ -84,7 +84,7 @@ TEST(Cli, BadInputExitsWithStatusTwoAndOneMessage) {
       {"run " + kScene + out + " --set simulation.dt=true", "simulation.dt"},
       {"run " + kScene + out + " --set simulation.dt=0", "simulation.dt"},
       {"run " + kScene + out + " --set simulation.dt=-0.001", "simulation.dt"},
-      {"run " + kScene + out + " --set simulation.dt=100", "larger than simulation.duration"},
+      {"run " + kScene + out + " --set simulation.dt=100", "expected a number in [1e-06, 0.1] s"},
       {"run " + kScene + out + " --set fluid.density=0", "fluid.density"},
       {"run " + kScene + out + " --set feet.left_foot.area_extended=0", "feet.left_foot.area_extended"},
       {"run " + kScene + out + " --set novalue", "KEY=VALUE"},

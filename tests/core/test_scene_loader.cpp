@@ -62,7 +62,7 @@ TEST(SceneLoader, OverridesReplaceValuesOfAnyType) {
 TEST(SceneLoader, ErrorsNameTheFileTheKeyAndWhatWasExpected) {
   std::string e = errorOf({parseOverride("gait.frequency=-1")});
   EXPECT_NE(e.find("--set gait.frequency=-1"), std::string::npos) << e;
-  EXPECT_NE(e.find("> 0"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected a number in (0, 20] Hz (paddling swimmers"), std::string::npos) << e;  // the bound and why
   e = errorOf({parseOverride("gait.frequncy=1")});
   EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
   EXPECT_NE(e.find("did you mean 'gait.frequency'"), std::string::npos) << e;
@@ -70,7 +70,8 @@ TEST(SceneLoader, ErrorsNameTheFileTheKeyAndWhatWasExpected) {
   EXPECT_NE(e.find("found a string"), std::string::npos) << e;
   e = errorOf({parseOverride("simulation.dt=nan")});
   EXPECT_NE(e.find("simulation.dt"), std::string::npos) << e;
-  e = errorOf({parseOverride("simulation.dt=50")});
+  e = errorOf(
+      {parseOverride("simulation.dt=0.08"), parseOverride("simulation.duration=0.05"), parseOverride("analysis.settle_time=0")});
   EXPECT_NE(e.find("larger than simulation.duration"), std::string::npos) << e;
   // Whether the reference can step it is the reference's check (reference/step_stability.hpp).
   EXPECT_EQ(errorOf({parseOverride("simulation.dt=0.01")}), "");
@@ -144,7 +145,7 @@ TEST(SceneLoader, SensorsAreReadFromTheirTablesAndOffWithout) {
 TEST(SceneLoader, BadSensorKeysAreErrorsNamingTheKey) {
   std::string e = errorOf({parseOverride("sensors.imu.rate_hz=-100")});
   EXPECT_NE(e.find("sensors.imu.rate_hz"), std::string::npos) << e;
-  EXPECT_NE(e.find("> 0"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected a number in (0, 1e+06] Hz"), std::string::npos) << e;
   e = errorOf({parseOverride("sensors.imu.rate_hz=2000")});  // dt = 1 ms
   EXPECT_NE(e.find("faster than the time step"), std::string::npos) << e;
   e = errorOf({parseOverride("sensors.imu.gyro_noise_densty=1e-4")});

@@ -166,7 +166,9 @@ TEST(Divergence, SpeedLimitStopsAtTheFirstStepAboveIt) {
 
 INSTANTIATE_TEST_SUITE_P(
     Runs, Divergence,
-    testing::Values(DivergenceCase{"absurd_tow_force", {"body.tow_force=[1.0e5, 0.0, 0.0]"}, "the body's speed"},
+    testing::Values(DivergenceCase{"absurd_tow_force",
+                                   {"body.tow_force=[10000.0, 0.0, 0.0]", "limits.max_tracking_error=3.0"},
+                                   "the body's speed"},
                     DivergenceCase{"tiny_speed_limit", {"limits.max_speed=0.05"}, "limits.max_speed"},
                     DivergenceCase{"tiny_tracking_limit", {"limits.max_tracking_error=1.0e-6"}, "tracking error"},
                     DivergenceCase{"tiny_angular_limit", {"limits.max_angular_speed=0.01"}, "angular speed"}),

@@ -3,6 +3,8 @@
 // --collect and --plan.
 #include "castor/app/sweep_runner.hpp"
 
+#include "castor/app/sweep_command.hpp"
+
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/stat.h>
@@ -112,7 +114,7 @@ TEST_F(SweepRunnerTest, ResumeAfterKill9RedoesOnlyTheUnfinishedRuns) {
   const auto plan = sweep({"s.toml", "--out", "out", "--plan"});
   std::vector<std::string> ids;
   std::stringstream ps(plan.out);
-  for (std::string line; std::getline(ps, line);) ids.push_back(line.substr(0, 12));
+  for (std::string line; std::getline(ps, line);) ids.push_back(line.substr(0, 32));
   ASSERT_EQ(ids.size(), 8u);
   auto finished = [&] {
     std::vector<std::string> f;
@@ -204,7 +206,10 @@ TEST_F(SweepRunnerTest, AKilledRunIsRetriedOnceThenFailedWithItsMessage) {
       30));
   kill(second, SIGKILL);
   const auto r = c.wait(30);
-  EXPECT_EQ(r.exit_status, 1);
+  EXPECT_EQ(r.exit_status, kExitSweepRunsFailed);  // "some runs failed", not an internal error
+  EXPECT_NE(readFile(path("e")).find("1 run failed (runs/<id>/failed.json and results.csv say why); exit status 6"),
+            std::string::npos)
+      << readFile(path("e"));
   const std::string out = readFile(path("o"));
   EXPECT_NE(out.find("1 failed, 0 interrupted; 1 retried"), std::string::npos) << out;
   const auto rows = results();
@@ -265,7 +270,7 @@ TEST_F(SweepRunnerTest, PlanValidatesAndPrintsEveryRunWithoutRunningAny) {
   std::vector<std::string> lines;
   for (std::string l; std::getline(ps, l);) lines.push_back(l);
   ASSERT_EQ(lines.size(), 2u);
-  EXPECT_NE(lines[0].find("\tcastor run short.toml --out out/runs/" + lines[0].substr(0, 12) +
+  EXPECT_NE(lines[0].find("\tcastor run short.toml --out out/runs/" + lines[0].substr(0, 32) +
                           " --set 'fluid.current=[0.1,0.0,0.0]' --set gait.frequency=0.8 --no-theory"),
             std::string::npos)
       << lines[0];
@@ -282,6 +287,124 @@ TEST_F(SweepRunnerTest, ABadSweepFileExits2NamingFileAndKeyBeforeAnythingRuns) {
   const auto shard = sweep({"s.toml", "--shard", "2/2"});
   EXPECT_EQ(shard.exit_status, 2);
   EXPECT_NE(shard.err.find("--shard 2/2"), std::string::npos) << shard.err;
+}
+
+// A resume redoes the runs whose result no longer answers the sweep, says how many and why, and
+// keeps the others.
+class SweepResumeTest : public SweepRunnerTest {
+ protected:
+  std::map<std::string, std::string> speeds(const char* column) {
+    std::map<std::string, std::string> s;
+    for (const auto& row : results()) s[row.at("gait.frequency")] = row.at(column);
+    return s;
+  }
+};
+
+TEST_F(SweepResumeTest, AfterTheSceneChangesEveryRunIsRedone) {
+  write("s.toml", "scene = \"short.toml\"\nsimulators = \"theory\"\n[grid]\n\"gait.frequency\" = [0.8, 1.0, 1.2]\n");
+  ASSERT_EQ(sweep({"s.toml", "--out", "out"}).exit_status, 0);
+  const auto still = speeds("theory_mean_speed_mps");
+  write("short.toml", readFile(path("short.toml")) + "[fluid]\ncurrent = [0.3, 0.0, 0.0]\n");
+  const auto r = sweep({"s.toml", "--out", "out"});
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_NE(r.out.find("(0 already done, 3 completed"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("castor sweep: redid 3 runs whose folder were not a result any more: changed since it ran: short.toml"),
+            std::string::npos)
+      << r.err;
+  // The same as a fresh folder gives.
+  ASSERT_EQ(sweep({"s.toml", "--out", "fresh"}).exit_status, 0);
+  const auto now = speeds("theory_mean_speed_mps");
+  for (const auto& [f, v] : now) EXPECT_NE(v, still.at(f)) << f;
+  std::map<std::string, std::string> fresh;
+  {
+    const auto rows = results("fresh/results.csv");
+    for (const auto& row : rows) fresh[row.at("gait.frequency")] = row.at("theory_mean_speed_mps");
+  }
+  EXPECT_EQ(now, fresh);
+  // And again: nothing to redo.
+  EXPECT_NE(sweep({"s.toml", "--out", "out"}).out.find("(3 already done, 0 completed"), std::string::npos);
+}
+
+TEST_F(SweepResumeTest, AfterTheSimulatorsChangeEveryRunIsRedoneWithTheReference) {
+  write("s.toml", "scene = \"short.toml\"\nsimulators = \"theory\"\n[grid]\n\"gait.frequency\" = [0.8, 1.0, 1.2]\n");
+  ASSERT_EQ(sweep({"s.toml", "--out", "out"}).exit_status, 0);
+  write("s.toml", "scene = \"short.toml\"\nsimulators = \"both\"\n[grid]\n\"gait.frequency\" = [0.8, 1.0, 1.2]\n");
+  const auto r = sweep({"s.toml", "--out", "out"});
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_NE(r.out.find("(0 already done, 3 completed"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("changed since it ran: simulators (theory -> both)"), std::string::npos) << r.err;
+  for (const auto& [f, v] : speeds("ref_mean_speed_mps")) EXPECT_NE(v, "") << f;
+}
+
+TEST_F(SweepResumeTest, ARunWhoseFileWasTruncatedIsRedoneAndTheOthersAreNot) {
+  write("s.toml", "scene = \"short.toml\"\nkeep = \"all\"\n[grid]\n\"gait.frequency\" = [0.8, 1.0, 1.2]\n");
+  ASSERT_EQ(sweep({"s.toml", "--out", "out", "-j", "2"}).exit_status, 0);
+  const auto rows = results();
+  ASSERT_EQ(rows.size(), 3u);
+  const std::string cut = path(rows[1].at("run_dir") + "/reference.csv");
+  const std::string text = readFile(cut);
+  std::ofstream(cut, std::ios::trunc) << text.substr(0, text.size() / 2);
+  std::map<std::string, fs::file_time_type> stamp;
+  for (const auto& row : rows) stamp[row.at("id")] = fs::last_write_time(path(row.at("run_dir") + "/summary.json"));
+  const auto r = sweep({"s.toml", "--out", "out"});
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_NE(r.out.find("(2 already done, 1 completed"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("redid 1 run whose folder was not a result any more: its files no longer match its summary (castor "
+                       "check: reference.csv: "),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("(truncated?))"), std::string::npos) << r.err;
+  for (const auto& row : rows)
+    if (row.at("id") == rows[1].at("id"))
+      EXPECT_NE(fs::last_write_time(path(row.at("run_dir") + "/summary.json")), stamp[row.at("id")]);
+    else
+      EXPECT_EQ(fs::last_write_time(path(row.at("run_dir") + "/summary.json")), stamp[row.at("id")]) << row.at("id");
+  EXPECT_EQ(readFile(cut), text);  // the same run again: the same data, whole
+  const auto check = runChild({CASTOR_BINARY, "check", rows[1].at("run_dir")}, dir_.string(), 30);
+  EXPECT_EQ(check.exit_status, 0) << check.out;
+}
+
+TEST_F(SweepResumeTest, KeepSummaryLeavesFoldersThatCastorCheckFindsWhole) {
+  write("s.toml", "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [1.0]\n");
+  ASSERT_EQ(sweep({"s.toml", "--out", "out"}).exit_status, 0);
+  const auto rows = results();
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_FALSE(fs::exists(path(rows[0].at("run_dir") + "/reference.csv")));
+  const auto check = runChild({CASTOR_BINARY, "check", rows[0].at("run_dir")}, dir_.string(), 30);
+  EXPECT_EQ(check.exit_status, 0) << check.out;
+  EXPECT_TRUE(fs::exists(path(rows[0].at("run_dir") + "/identity.json")));
+}
+
+// A second sweep into a folder a sweep is using is refused naming it, and touches no run.
+TEST_F(SweepRunnerTest, ASecondSweepIntoTheSameFolderIsRefused) {
+  duration_ = "300.0";
+  SetUp();
+  write("s.toml", "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [0.8, 1.0]\n");
+  fs::create_directories(path("out"));
+  BackgroundChild c({CASTOR_BINARY, "sweep", "s.toml", "--out", "out", "-j", "1"}, dir_.string(), path("o"), path("e"));
+  ASSERT_TRUE(waitFor([&] { return childrenOf(c.pid()).size() == 1; }, 60)) << readFile(path("e"));
+  const auto second = sweep({"s.toml", "--out", "out", "-j", "1"});
+  EXPECT_EQ(second.exit_status, 2);
+  EXPECT_NE(second.err.find("castor: out: --out: the folder is in use by process " + std::to_string(c.pid()) +
+                            " (castor sweep s.toml); wait for it to finish or choose another folder"),
+            std::string::npos)
+      << second.err;
+  c.signal(SIGTERM);
+  const auto r = c.wait(30);
+  EXPECT_EQ(r.exit_status, 130);
+  for (const auto& e : fs::directory_iterator(path("out/runs"))) EXPECT_FALSE(fs::exists(e.path() / "failed.json")) << e.path();
+}
+
+TEST_F(SweepRunnerTest, JobsOutsideTheirBoundsAreRefused) {
+  write("s.toml", "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [1.0]\n");
+  for (const char* j : {"-1", "100000"}) {
+    const auto r = sweep({"s.toml", "--out", "out", "-j", j});
+    EXPECT_EQ(r.exit_status, 2) << j;
+    EXPECT_NE(r.err.find(std::string("castor: -j ") + j + ": expected 1 to " + std::to_string(maxSweepJobs()) + " runs at once"),
+              std::string::npos)
+        << r.err;
+  }
+  EXPECT_FALSE(fs::exists(path("out")));
 }
 
 }  // namespace

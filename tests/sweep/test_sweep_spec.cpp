@@ -9,6 +9,8 @@
 #include <set>
 
 #include "castor/core/errors.hpp"
+#include "castor/io/sha256.hpp"
+#include "child_process.hpp"
 #include "sweep_fixture.hpp"
 
 namespace castor::app {
@@ -36,7 +38,8 @@ TEST_F(SweepSpecTest, GridExpandsToEveryCombinationLastParameterFastest) {
   const std::vector<std::pair<std::string, std::string>> want = {
       {"feet.left_foot.area_extended", "0.005"}, {"feet.right_foot.area_extended", "0.005"}, {"gait.frequency", "0.8"}};
   EXPECT_EQ(runs[1].sets, want);
-  EXPECT_NO_THROW(validateRuns(spec, runs));
+  auto identified = runs;
+  EXPECT_NO_THROW(validateRuns(spec, identified));
 }
 
 TEST_F(SweepSpecTest, NestedTablesAreDottedKeysAndValuesKeepTheirTomlType) {
@@ -60,14 +63,16 @@ TEST_F(SweepSpecTest, SetKeysAreInEveryRunAndItsIdButAreNoParameter) {
       loadSweepSpec(write("f.toml",
                           "scene = \"short.toml\"\nsimulators = \"theory\"\n[grid]\n\"gait.frequency\" = "
                           "[0.8, 1.2]\n[set]\n\"theory.max_dt\" = 0.005\n[set.gait]\npower_stroke_fraction = 0.4\n"));
-  const auto runs = expandRuns(spec);
+  auto runs = expandRuns(spec);
   ASSERT_EQ(runs.size(), 2u);
   EXPECT_EQ(parameterNames(spec), (std::vector<std::string>{"gait.frequency"}));
   const std::vector<std::pair<std::string, std::string>> want = {
       {"gait.frequency", "1.2"}, {"gait.power_stroke_fraction", "0.4"}, {"theory.max_dt", "0.005"}};
   EXPECT_EQ(runs[1].sets, want);
-  EXPECT_NE(runs[1].id, plain[1].id);  // a different run, so a different folder
   EXPECT_NO_THROW(validateRuns(spec, runs));
+  auto plain_runs = plain;
+  validateRuns(loadSweepSpec(path("p.toml")), plain_runs);
+  EXPECT_NE(runs[1].id, plain_runs[1].id);  // a different run, so a different folder
 }
 
 TEST_F(SweepSpecTest, ValidationOnSeveralThreadsReportsTheFirstBadRunInRunOrder) {
@@ -76,7 +81,7 @@ TEST_F(SweepSpecTest, ValidationOnSeveralThreadsReportsTheFirstBadRunInRunOrder)
       loadSweepSpec(write("t.toml",
                           "scene = \"short.toml\"\nsimulators = \"theory\"\n[grid]\n\"gait.frequency\" = [0.8, 0.9, 1.0, 0.0, "
                           "1.1, 1.2, -1.0, 1.3, 1.4]\n"));
-  const auto runs = expandRuns(spec);
+  auto runs = expandRuns(spec);
   ASSERT_EQ(runs.size(), 9u);
   for (unsigned threads : {1u, 2u, 4u}) {
     try {
@@ -84,33 +89,84 @@ TEST_F(SweepSpecTest, ValidationOnSeveralThreadsReportsTheFirstBadRunInRunOrder)
       FAIL() << "no error with " << threads << " threads";
     } catch (const InputError& e) {
       const std::string m = e.what();
-      EXPECT_NE(m.find("run " + runs[3].id), std::string::npos) << threads << " threads: " << m;
-      EXPECT_NE(m.find("gait.frequency = 0"), std::string::npos) << m;
+      EXPECT_NE(m.find("run 4 (gait.frequency = 0"), std::string::npos) << threads << " threads: " << m;
     }
   }
-  const auto good = std::vector<SweepRun>(runs.begin(), runs.begin() + 3);
+  auto good = std::vector<SweepRun>(runs.begin(), runs.begin() + 3);
   EXPECT_NO_THROW(validateRuns(spec, good, 4));
 }
 
-TEST_F(SweepSpecTest, IdsDependOnTheSortedSetsOnlySoAddingValuesKeepsFinishedIds) {
-  const auto small = expandRuns(loadSweepSpec(write("a.toml",
-                                                    "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [0.8, 1.2]\n"
-                                                    "\"gait.power_stroke_fraction\" = [0.4]\n")));
-  const auto big = expandRuns(loadSweepSpec(write("b.toml",
-                                                  "scene = \"short.toml\"\n[grid]\n\"gait.power_stroke_fraction\" = [0.5, 0.4]\n"
-                                                  "\"gait.frequency\" = [1.0, 1.2, 0.8]\n")));
+TEST_F(SweepSpecTest, IdsDependOnTheRunAloneSoAddingValuesKeepsFinishedIds) {
+  auto small = expandRuns(loadSweepSpec(write("a.toml",
+                                              "scene = \"short.toml\"\n[grid]\n\"gait.frequency\" = [0.8, 1.2]\n"
+                                              "\"gait.power_stroke_fraction\" = [0.4]\n")));
+  auto big = expandRuns(loadSweepSpec(write("b.toml",
+                                            "scene = \"short.toml\"\n[grid]\n\"gait.power_stroke_fraction\" = [0.5, 0.4]\n"
+                                            "\"gait.frequency\" = [1.0, 1.2, 0.8]\n")));
+  validateRuns(loadSweepSpec(path("a.toml")), small);
+  validateRuns(loadSweepSpec(path("b.toml")), big);
   std::set<std::string> big_ids;
   for (const auto& r : big) big_ids.insert(r.id);
   EXPECT_EQ(big_ids.size(), big.size());
   for (const auto& r : small) {
-    EXPECT_EQ(r.id.size(), 12u);
+    EXPECT_EQ(r.id.size(), 32u);  // 128 bits
     EXPECT_EQ(r.id.find_first_not_of("0123456789abcdef"), std::string::npos);
     EXPECT_TRUE(big_ids.count(r.id)) << r.setList();
   }
-  // FNV-1a 64 of "a=1\n", computed apart from castor, in Python:
-  //   h = 0xcbf29ce484222325; for c in b'a=1\n': h = ((h ^ c) * 0x100000001b3) % 2**64
-  EXPECT_EQ(runId({{"a", "1"}}), "ed9ed282c45f");
-  EXPECT_NE(runId({{"a", "1.0"}}), runId({{"a", "1"}}));
+}
+
+// Two values that collided in the 48-bit ids of an earlier castor are two runs.
+TEST_F(SweepSpecTest, CloseValuesAreDistinctRuns) {
+  const SweepSpec spec = loadSweepSpec(write(
+      "c.toml",
+      "scene = \"short.toml\"\nsimulators = \"theory\"\n[grid]\n\"gait.frequency\" = [1.22320096081273, 1.46793675675141]\n"));
+  auto runs = expandRuns(spec);
+  ASSERT_NO_THROW(validateRuns(spec, runs));
+  EXPECT_NE(runs[0].id, runs[1].id);
+}
+
+// The id is SHA-256 of the identity record (sorted keys), cut to 128 bits; the record names the
+// version, simulators, keep policy, sets, the scene JSON's digest and each file's digest.
+TEST_F(SweepSpecTest, TheIdIsTheDigestOfWhatTheResultDependsOn) {
+  const SweepSpec spec =
+      loadSweepSpec(write("d.toml", "scene = \"short.toml\"\nsimulators = \"theory\"\n[grid]\n\"gait.frequency\" = [1.0]\n"));
+  SweepRun run = expandRuns(spec)[0];
+  const RunIdentity a = runIdentity(spec, run, {path("short.toml")}, "{\"x\": 1}");
+  EXPECT_EQ(a.id, io::sha256Hex(a.record).substr(0, 32));
+  EXPECT_NE(a.record.find("\"short.toml\""), std::string::npos) << a.record;  // named relative to the scene's folder
+  EXPECT_NE(a.record.find(io::sha256Hex("{\"x\": 1}")), std::string::npos);
+  EXPECT_NE(a.record.find("\"gait.frequency=1.0\""), std::string::npos);
+  EXPECT_NE(runIdentity(spec, run, {path("short.toml")}, "{\"x\": 2}").id, a.id);  // another scene
+  SweepSpec both = spec;
+  both.simulators = SweepSimulators::both;
+  EXPECT_NE(runIdentity(both, run, {path("short.toml")}, "{\"x\": 1}").id, a.id);
+  SweepSpec all = spec;
+  all.keep_all = true;
+  EXPECT_NE(runIdentity(all, run, {path("short.toml")}, "{\"x\": 1}").id, a.id);
+  write("short.toml", "# edited\n" + test::readFile(path("short.toml")));
+  EXPECT_NE(runIdentity(spec, run, {path("short.toml")}, "{\"x\": 1}").id, a.id);  // a file read changed
+}
+
+TEST_F(SweepSpecTest, TheRunCountIsRefusedPastTheLimitBeforeAnythingIsMade) {
+  std::string grid = "scene = \"short.toml\"\n[grid]\n";
+  for (int p = 0; p < 7; ++p) {  // 10^7 combinations
+    grid += "\"gait.joints.left_hip.p" + std::to_string(p) + "\" = [";
+    for (int v = 0; v < 10; ++v) grid += (v ? ", " : "") + std::to_string(v) + ".0";
+    grid += "]\n";
+  }
+  const SweepSpec spec = loadSweepSpec(write("big.toml", grid));
+  try {
+    SweepPlan plan(spec);
+    FAIL() << plan.size();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("gives 1e+07 runs (10 x 10 x 10 x 10 x 10 x 10 x 10); expected at most 1000000"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(loadSweepSpec(write("count.toml",
+                                   "scene = \"short.toml\"\n[sample]\nmethod = \"random\"\ncount = 9223372036854775807\n"
+                                   "seed = 1\n[sample.ranges]\n\"gait.frequency\" = [0.5, 1.5]\n")),
+               InputError);
 }
 
 TEST_F(SweepSpecTest, LatinHypercubePutsOnePointInEveryStratumOfEveryRange) {
@@ -174,10 +230,10 @@ TEST_F(SweepSpecTest, ShardsPartitionTheRunsExactly) {
     for (std::size_t i = 0; i < n; ++i) {
       const auto s = shardOf(runs, i, n);
       lo = std::min(lo, s.size()), hi = std::max(hi, s.size());
-      for (const auto& r : s) all.insert(r.id);
+      for (const auto& r : s) all.insert(std::to_string(r.index));
     }
     EXPECT_EQ(all.size(), runs.size()) << n;
-    for (const auto& r : runs) EXPECT_EQ(all.count(r.id), 1u) << n;
+    for (const auto& r : runs) EXPECT_EQ(all.count(std::to_string(r.index)), 1u) << n;
     EXPECT_LE(hi - lo, 1u) << n;
   }
   EXPECT_EQ(parseShard("3/8"), std::make_pair(std::size_t{3}, std::size_t{8}));
@@ -206,7 +262,8 @@ TEST_P(BadSweepFile, IsAnInputErrorNamingTheFileAndKey) {
   const auto p = write("bad.toml", c.text);
   try {
     const SweepSpec spec = loadSweepSpec(p);
-    validateRuns(spec, expandRuns(spec));
+    auto runs = expandRuns(spec);
+    validateRuns(spec, runs);
     FAIL() << "no error for " << c.name;
   } catch (const InputError& e) {
     const std::string m = e.what();

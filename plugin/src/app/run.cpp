@@ -15,6 +15,7 @@
 #include "castor/analysis/posture_stats.hpp"
 #include "castor/app/paper_figures.hpp"
 #include "castor/app/provenance.hpp"
+#include "castor/app/run_length.hpp"
 #include "castor/app/run_session.hpp"
 #include "castor/control/controllers.hpp"
 #include "castor/core/errors.hpp"
@@ -38,6 +39,7 @@ using nlohmann::json;
 namespace {
 
 constexpr double kRad2Deg = 180.0 / M_PI;
+constexpr double kMaxCountedSteps = 9007199254740992.0;  // 2^53: t = n h exact in a double
 
 const char* statusName(RunStatus s) {
   switch (s) {
@@ -223,7 +225,19 @@ struct RowSink {
     if (!stream_dir.empty())
       csv = std::make_unique<io::CsvWriter>((fs::path(stream_dir) / file_name).string(), table.columns, what);
   }
+  /// Writes the row unless a value in it is not finite: then nothing more is written, and
+  /// `nonfinite` names the first such column and the row's time (the caller's divergence).
   void row(const std::vector<double>& r) {
+    if (!nonfinite.empty()) return;
+    for (std::size_t i = 0; i < r.size(); ++i)
+      if (!std::isfinite(r[i])) {
+        nonfinite = table.columns[i] + " is " +
+                    (std::isnan(r[i]) ? "nan"
+                     : r[i] > 0       ? "inf"
+                                      : "-inf") +
+                    " at t = " + numberText(r[0]) + " s, which no record may hold";
+        return;
+      }
     if (csv)
       csv->row(r);
     else
@@ -239,7 +253,8 @@ struct RowSink {
   }
   RowTable table;
   std::unique_ptr<io::CsvWriter> csv;
-  const char* what;  // what the file holds, for write errors ("the reference's samples")
+  const char* what;       // what the file holds, for write errors ("the reference's samples")
+  std::string nonfinite;  // the first value that was not finite, if one was (row())
 };
 
 /// The theory stepping beside the reference: its own CSV, statistics and the online comparison.
@@ -357,6 +372,10 @@ struct TheoryTrack {
     heldValues(sensors, control, sample);
     fillRow(columns, sample, row);
     csv->row(row);
+    if (!csv->nonfinite.empty() && running) {
+      message = "the theory's " + csv->nonfinite;
+      running = false;
+    }
   }
 
   const scene::Scene& scene;
@@ -406,6 +425,12 @@ struct RunSession::Impl {
     if (o.theory) paper = paperFigures(sc.gait.type, sc.paper_scene);  // read before the run, not after it
     sim = std::make_unique<reference::ReferenceSimulation>(scene);
     steps = scene.numSteps();
+    if (steps == 0) {  // never "completed" having simulated nothing
+      const scene::KeyOrigin k = sc.origin("simulation.dt");
+      throw InputError(k.file, k.where,
+                       "is " + numberText(sc.dt_s) + " s, which gives simulation.duration = " + numberText(sc.duration_s) +
+                           " s no step; expected simulation.dt <= simulation.duration");
+    }
     columns = referenceRecord(sc);
     csv = std::make_unique<RowSink>(columnNames(columns), stream_dir, "reference.csv", "the reference's samples");
     theory_unsupported = o.theory ? theory::theoryUnsupported(sc) : "";
@@ -422,6 +447,7 @@ struct RunSession::Impl {
     control = makeControlLoop(sc, sim->modulation(), controller);
     const auto t0 = std::chrono::steady_clock::now();
     record();  // t = 0 (joint torques are zero until the first step has run)
+    stopIfNonFinite();
     loop_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
@@ -436,7 +462,17 @@ struct RunSession::Impl {
     theory = std::make_unique<TheoryTrack>(sc, stream_dir, controller, o.records, theory::TheorySimulation::aloneStep(sc));
     theory->compare = false;
     alone_step_s = theory->sim.stepSize();
-    steps = theory->interpolated ? static_cast<std::size_t>(std::ceil(sc.duration_s / alone_step_s - 1e-9)) : sc.numSteps();
+    const double steps_d =
+        theory->interpolated ? std::ceil(sc.duration_s / alone_step_s - 1e-9) : static_cast<double>(sc.numSteps());
+    // A run that would take no step, or more than can be counted, is refused: it must never end as
+    // "completed" having simulated nothing.
+    if (!(steps_d >= 1.0 && steps_d <= kMaxCountedSteps)) {
+      const scene::KeyOrigin k = sc.origin(sc.theory.max_dt_s > 0.0 ? "theory.max_dt" : "simulation.dt");
+      throw InputError(k.file, k.where,
+                       "gives the theory a step of " + numberText(alone_step_s) + " s, which covers simulation.duration = " +
+                           numberText(sc.duration_s) + " s in " + numberText(steps_d) + " steps; expected 1 to 2^53 steps");
+    }
+    steps = static_cast<std::size_t>(steps_d);
     theory->record(io::PostureSample{}, Eigen::VectorXd{}, true);
   }
   bool alone() const { return !sim; }
@@ -454,6 +490,15 @@ struct RunSession::Impl {
       if (t_s > sc.duration_s + 1e-9 * sample_s || t_s > theory->sim.time() + 1e-9 * alone_step_s) break;
       theory->recordAt(std::min(t_s, theory->sim.time()));
     }
+  }
+
+  // A value that no record may hold is a divergence: the run stops with what it wrote before it.
+  bool stopIfNonFinite() {
+    if (!csv || csv->nonfinite.empty() || finished) return false;
+    result.status = RunStatus::diverged;
+    result.message = "diverged: the reference's " + csv->nonfinite;
+    finished = true;
+    return true;
   }
 
   void record() {
@@ -557,6 +602,7 @@ struct RunSession::Impl {
     }
     if ((done + 1) % every == 0) {
       record();
+      if (stopIfNonFinite()) return false;
     } else if (theory && !theory->running && !theory->recorded_final) {
       // The theory stopped between samples: its last row, compared with the reference at that
       // instant, without adding an off-grid row to reference.csv.
@@ -573,10 +619,16 @@ struct RunSession::Impl {
       result.status = RunStatus::diverged;
       std::ostringstream m;
       m << "the theory diverged at t = " << theory->sim.time() << " s: " << theory->sim.divergence();
-      result.message = m.str();
+      // Stopped by a value no record may hold rather than by the simulation's own check.
+      result.message = theory->sim.divergence().empty() ? theory->message : m.str();
       return false;
     }
     recordAloneDue(done + 1);
+    if (!theory->running) {  // a value no record may hold
+      result.status = RunStatus::diverged;
+      result.message = theory->message;
+      return false;
+    }
     return true;
   }
 
@@ -618,7 +670,9 @@ struct RunSession::Impl {
       theory->csv->close();
       const theory::TheorySimulation& th = theory->sim;
       summary["theory"] = {
-          {"status", theory->running ? "completed" : "diverged"},
+          {"status", !theory->running                          ? "diverged"
+                     : result.status == RunStatus::interrupted ? "interrupted"
+                                                               : "completed"},
           {"message", theory->message},
           {"simulated_time_s", th.time()},
           {"options", theoryOptions(th.spec())},
@@ -648,8 +702,8 @@ struct RunSession::Impl {
     if (theory->csv) theory->csv->close();
     result.simulated_s = theory->sim.time();
     json th = {
-        {"status", theory->running ? "completed" : "diverged"},
-        {"message", theory->running ? std::string() : result.message},
+        {"status", statusName(result.status)},
+        {"message", result.message},
         {"simulated_time_s", theory->sim.time()},
         {"options", theoryOptions(theory->sim.spec())},
         {"step_s", alone_step_s},
@@ -818,6 +872,7 @@ void checkTheoryStep(const scene::Scene& sc, bool with_reference) {
 
 RunResult runScene(const scene::Scene& sc, const RunOptions& opt) {
   checkRun(sc, opt);  // before the folder is touched
+  checkRunLength(sc, !opt.reference, opt.allow_long);
   // The files go to a staging folder inside the output folder and are published together at the
   // end, so the folder never shows half of this run beside half of the previous one.
   std::unique_ptr<io::StagedRun> own_stage;

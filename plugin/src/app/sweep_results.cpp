@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "castor/io/csv_writer.hpp"
+#include "castor/io/run_folder.hpp"
 
 namespace castor::app {
 
@@ -81,7 +82,8 @@ std::string cell(const std::string& toml_value) {
 
 }  // namespace
 
-std::string runDir(const std::string& out_dir, const SweepRun& run) { return (fs::path(out_dir) / "runs" / run.id).string(); }
+std::string runDir(const std::string& out_dir, const std::string& id) { return (fs::path(out_dir) / "runs" / id).string(); }
+std::string runDir(const std::string& out_dir, const SweepRun& run) { return runDir(out_dir, run.id); }
 
 std::string runFolderStatus(const std::string& dir) {
   json j;
@@ -91,6 +93,56 @@ std::string runFolderStatus(const std::string& dir) {
   }
   if (readJson(fs::path(dir) / "failed.json", j)) return "failed";
   return "";
+}
+
+RunFolderVerdict inspectRunFolder(const std::string& dir) {
+  RunFolderVerdict v;
+  v.status = runFolderStatus(dir);
+  if (!isFinished(v.status)) return v;
+  const io::RunFolderCheck c = io::checkRunFolder(dir);
+  if (c.verdict == io::RunFolderCheck::Verdict::consistent) {
+    v.done = true;
+    return v;
+  }
+  v.problem = !c.mismatches.empty()   ? c.mismatches.front()
+              : !c.incomplete.empty() ? c.incomplete.front()
+                                      : c.not_run_folder_reason;
+  return v;
+}
+
+void writeIdentity(const std::string& dir, const std::string& record) {
+  io::writeFileAtomically((fs::path(dir) / "identity.json").string(), record + "\n", "the run's identity");
+}
+
+std::string identityChange(const std::string& old_text, const std::string& new_text) {
+  json a, b;
+  try {
+    a = json::parse(old_text);
+    b = json::parse(new_text);
+  } catch (const json::exception&) {
+    return "its identity.json is unreadable";
+  }
+  if (!a.is_object() || !b.is_object()) return "its identity.json is unreadable";
+  std::vector<std::string> what;
+  auto text = [](const json& j, const char* k) { return j.contains(k) && j[k].is_string() ? j[k].get<std::string>() : "?"; };
+  for (const char* k : {"castor_version", "simulators", "keep"})
+    if (text(a, k) != text(b, k))
+      what.push_back((std::string(k) == "castor_version" ? std::string("castor's version") : std::string(k)) + " (" + text(a, k) +
+                     " -> " + text(b, k) + ")");
+  const json none = json::object();
+  const json& fa = a.contains("files") && a["files"].is_object() ? a["files"] : none;
+  const json& fb = b.contains("files") && b["files"].is_object() ? b["files"] : none;
+  for (const auto& [name, d] : fb.items())
+    if (!fa.contains(name))
+      what.push_back(name + " (now read)");
+    else if (fa[name] != d)
+      what.push_back(name);
+  for (const auto& [name, d] : fa.items())
+    if (!fb.contains(name)) what.push_back(name + " (no longer read)");
+  if (what.empty() && text(a, "scene_sha256") != text(b, "scene_sha256")) what.push_back("the scene after extends and overrides");
+  std::string out;
+  for (std::size_t i = 0; i < what.size(); ++i) out += (i ? ", " : "") + what[i];
+  return out;
 }
 
 void writeFailed(const std::string& dir, const std::string& message) {
@@ -109,14 +161,14 @@ std::vector<std::string> resultColumns(const SweepSpec& spec) {
   return c;
 }
 
-ResultsTable writeResults(const SweepSpec& spec, const std::vector<SweepRun>& runs, const std::string& out_dir,
-                          const std::string& path) {
+ResultsTable writeResults(const SweepRunList& runs, const std::string& out_dir, const std::string& path) {
   std::ostringstream out;
-  const std::vector<std::string> cols = resultColumns(spec);
+  const std::vector<std::string> cols = resultColumns(runs.plan->spec());
   for (std::size_t i = 0; i < cols.size(); ++i) out << (i ? "," : "") << csvField(cols[i]);
   out << "\n";
   ResultsTable t;
-  for (const SweepRun& r : runs) {
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const SweepRun r = runs.at(k);
     const std::string dir = runDir(out_dir, r);
     const std::string status = runFolderStatus(dir);
     if (status.empty()) {

@@ -16,10 +16,17 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "castor/app/run.hpp"
 #include "castor/app/sweep_results.hpp"
 #include "castor/core/errors.hpp"
+#include "castor/io/run_folder.hpp"
 #include "castor/scene/scene_loader.hpp"
 
 namespace castor::app {
@@ -38,9 +45,10 @@ extern "C" void onChildSignal(int) { g_child_stop.store(true); }
 constexpr int kExitDiverged = 3;
 constexpr int kExitInterrupted = 130;
 constexpr int kExitInput = 2;
+constexpr int kExitBusy = 75;  // EX_TEMPFAIL: the run folder is locked by another process
 
 // The child: one `castor run` of the scene with the run's overrides. Never returns.
-[[noreturn]] void runChild(const SweepSpec& spec, const SweepRun& run, const std::string& dir) {
+[[noreturn]] void runChild(const SweepSpec& spec, const SweepRun& run, const std::string& dir, bool allow_long) {
   prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (getppid() == 1) _exit(kExitInterrupted);  // the sweep died before prctl took effect
   struct sigaction sa {};
@@ -48,6 +56,16 @@ constexpr int kExitInput = 2;
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
+  // The run folder is locked before anything in it is touched, its log included: a run folder
+  // another process holds is left as it is.
+  std::unique_ptr<io::StagedRun> stage;
+  try {
+    stage = std::make_unique<io::StagedRun>(dir, "castor sweep " + spec.path + " (run " + run.id + ")");
+  } catch (const InputError&) {
+    _exit(kExitBusy);
+  } catch (const std::exception&) {
+    _exit(1);
+  }
   const int log = ::open((fs::path(dir) / "run.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (log >= 0) {
     dup2(log, 1);
@@ -56,12 +74,15 @@ constexpr int kExitInput = 2;
   }
   int code = 0;
   try {
+    std::error_code ec;
+    fs::remove(fs::path(dir) / "failed.json", ec);  // an earlier attempt's
     std::vector<scene::Override> overrides;
     for (const auto& [k, v] : run.sets) overrides.push_back({k, v});
-    std::printf("castor run %s --out %s %s%s\n", spec.scene_path.c_str(), dir.c_str(), run.setList().c_str(),
+    std::printf("castor run %s --out %s %s%s%s\n", spec.scene_path.c_str(), dir.c_str(), run.setList().c_str(),
                 spec.simulators == SweepSimulators::reference ? " --no-theory"
                 : spec.simulators == SweepSimulators::theory  ? " --no-reference"
-                                                              : "");
+                                                              : "",
+                allow_long ? " --allow-long" : "");
     // The scene with these overrides passed validateRuns (step stability included) before any
     // run started; loading it again is what the run needs.
     const scene::Scene sc = scene::loadScene(spec.scene_path, overrides);
@@ -72,18 +93,25 @@ constexpr int kExitInput = 2;
     o.theory = spec.simulators != SweepSimulators::reference;
     o.reference = spec.simulators != SweepSimulators::theory;
     o.records = spec.keep_all;
+    o.allow_long = allow_long;
+    o.staged = stage.get();
     const RunResult r = runScene(sc, o);
     if (!r.message.empty()) std::printf("%s\n", r.message.c_str());
     if (!r.theory_message.empty()) std::printf("%s\n", r.theory_message.c_str());
     code = r.status == RunStatus::completed ? 0 : r.status == RunStatus::diverged ? kExitDiverged : kExitInterrupted;
+    // keep = "summary": the CSVs are dropped before the run is published, so its summary records
+    // only what the folder keeps and castor check finds it whole.
     if (!spec.keep_all && code != kExitInterrupted) {
-      std::error_code ec;
-      fs::remove(fs::path(dir) / "reference.csv", ec);
-      fs::remove(fs::path(dir) / "theory.csv", ec);
+      fs::remove(fs::path(stage->stagingDir()) / "reference.csv", ec);
+      fs::remove(fs::path(stage->stagingDir()) / "theory.csv", ec);
     }
+    stage->publish();
   } catch (const InputError& e) {
     std::fprintf(stderr, "castor: %s\n", e.what());
     code = kExitInput;
+  } catch (const WriteError& e) {
+    std::fprintf(stderr, "castor: %s\n", e.what());
+    code = 4;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "castor: %s\n", e.what());
     code = 1;
@@ -162,18 +190,78 @@ void stopRunsInFlight() {
     if (g_in_flight[i] > 0) kill(static_cast<pid_t>(g_in_flight[i]), SIGTERM);
 }
 
-SweepOutcome runSweepLocally(const SweepSpec& spec, const std::vector<SweepRun>& runs, const SweepRunOptions& opt) {
+namespace {
+
+// The --set list of an identity record, as one key: which run of the sweep it was.
+std::string setsKey(const nlohmann::json& record) {
+  std::string k;
+  if (record.contains("sets") && record["sets"].is_array())
+    for (const auto& s : record["sets"])
+      if (s.is_string()) k += s.get<std::string>() + "\n";
+  return k;
+}
+
+std::string setsKey(const SweepRun& r) {
+  std::string k;
+  for (const auto& [key, v] : r.sets) k += key + "=" + v + "\n";
+  return k;
+}
+
+// The identity records of the run folders that are not this sweep's runs now, by --set list:
+// earlier runs of the same combinations, whose scene or settings have changed since.
+std::unordered_map<std::string, std::string> earlierRuns(const std::string& out_dir, const std::unordered_set<std::string>& ids) {
+  std::unordered_map<std::string, std::string> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(fs::path(out_dir) / "runs", ec)) {
+    const std::string id = e.path().filename().string();
+    if (ids.count(id)) continue;
+    std::ifstream in(e.path() / "identity.json");
+    if (!in) continue;
+    std::stringstream text;
+    text << in.rdbuf();
+    try {
+      out[setsKey(nlohmann::json::parse(text.str()))] = text.str();
+    } catch (const nlohmann::json::exception&) {
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+SweepOutcome runSweepLocally(const SweepRunList& runs, const SweepRunOptions& opt) {
+  const SweepSpec& spec = runs.plan->spec();
   SweepOutcome out;
   out.total = runs.size();
-  std::deque<std::pair<std::size_t, int>> queue;  // run index, attempts so far
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    if (isFinished(runFolderStatus(runDir(opt.out_dir, runs[i]))))
+  std::deque<std::pair<std::size_t, int>> queue;  // run (in `runs`), attempts so far
+  std::map<std::string, std::size_t> redone;
+  std::optional<std::unordered_map<std::string, std::string>> earlier;  // read when first needed
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const std::string dir = runDir(opt.out_dir, runs.ids[k]);
+    const RunFolderVerdict v = inspectRunFolder(dir);
+    if (v.done) {
       ++out.skipped;
-    else
-      queue.emplace_back(i, 0);
+      continue;
+    }
+    queue.emplace_back(k, 0);
+    if (!v.problem.empty()) {
+      ++redone["its files no longer match its summary (castor check: " + v.problem + ")"];
+    } else if (v.status.empty() && !fs::exists(dir)) {
+      if (!earlier) {
+        std::unordered_set<std::string> ids(runs.ids.begin(), runs.ids.end());
+        earlier = earlierRuns(opt.out_dir, ids);
+      }
+      if (earlier->empty()) continue;
+      const auto it = earlier->find(setsKey(runs.plan->run(runs.indices[k])));
+      if (it != earlier->end()) {
+        const std::string what = identityChange(it->second, runs.identityRecord(k));
+        ++redone["changed since it ran: " + (what.empty() ? std::string("its identity") : what)];
+      }
+    }
   }
+  out.redone.assign(redone.begin(), redone.end());
   const std::size_t jobs = std::max<std::size_t>(1, std::min<std::size_t>(opt.jobs, kMaxInFlight));
-  std::map<pid_t, std::pair<std::size_t, int>> running;  // pid -> run index, attempts including this one
+  std::map<pid_t, std::pair<std::size_t, int>> running;  // pid -> run, attempts including this one
   auto stopping = [&] { return opt.stop && opt.stop->load(); };
   ProgressLine progress(opt.progress, out.total, out.skipped);
   std::size_t finished_now = 0;
@@ -181,14 +269,14 @@ SweepOutcome runSweepLocally(const SweepSpec& spec, const std::vector<SweepRun>&
 
   while (!running.empty() || (!queue.empty() && !stopping())) {
     while (!stopping() && !queue.empty() && running.size() < jobs) {
-      const auto [index, attempts] = queue.front();
+      const auto [k, attempts] = queue.front();
       queue.pop_front();
-      const SweepRun& run = runs[index];
+      const SweepRun run = runs.at(k);
       const std::string dir = runDir(opt.out_dir, run);
       std::error_code ec;
       fs::create_directories(dir, ec);
-      if (ec) throw InputError(opt.out_dir, "--out", "cannot create " + dir + ": " + ec.message());
-      fs::remove(fs::path(dir) / "failed.json", ec);
+      if (ec) throw WriteError(dir, "a run's folder", ec.message());
+      if (attempts == 0) writeIdentity(dir, runs.identityRecord(k));
       std::fflush(stdout);
       std::fflush(stderr);
       // Validating every combination leaves free chunks over many heap pages. Handing them back
@@ -198,8 +286,8 @@ SweepOutcome runSweepLocally(const SweepSpec& spec, const std::vector<SweepRun>&
       malloc_trim(0);
       const pid_t pid = fork();
       if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
-      if (pid == 0) runChild(spec, run, dir);
-      running[pid] = {index, attempts + 1};
+      if (pid == 0) runChild(spec, run, dir, opt.allow_long);
+      running[pid] = {k, attempts + 1};
       for (int s = 0; s < kMaxInFlight; ++s)
         if (g_in_flight[s] == 0) {
           g_in_flight[s] = pid;
@@ -218,19 +306,22 @@ SweepOutcome runSweepLocally(const SweepSpec& spec, const std::vector<SweepRun>&
     if (it == running.end()) continue;
     for (int s = 0; s < kMaxInFlight; ++s)
       if (g_in_flight[s] == pid) g_in_flight[s] = 0;
-    const auto [index, attempts] = it->second;
+    const auto [k, attempts] = it->second;
     running.erase(it);
-    const std::string dir = runDir(opt.out_dir, runs[index]);
+    const std::string dir = runDir(opt.out_dir, runs.ids[k]);
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     const std::string folder = runFolderStatus(dir);
     if ((code == 0 && folder == "completed") || (code == kExitDiverged && folder == "diverged")) {
       ++(code == 0 ? out.completed : out.diverged);
       ++finished_now;
+    } else if (code == kExitBusy) {
+      ++out.busy;  // another process has the folder: its run, not ours
+      ++finished_now;
     } else if (code == kExitInterrupted && stopping()) {
       ++out.interrupted;
     } else if (code != kExitInput && attempts < 2 && !stopping()) {
       ++out.retried;
-      queue.emplace_front(index, attempts);
+      queue.emplace_front(k, attempts);
     } else if (stopping() && code != kExitInput) {
       ++out.interrupted;  // killed on the way out: still to do
     } else {

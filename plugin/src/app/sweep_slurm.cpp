@@ -78,7 +78,8 @@ std::string slurmArrayScript(const SlurmOptions& o, std::size_t shard_count) {
     << "# the shards still to do, and $SLURM_ARRAY_TASK_COUNT would count those.\n"
     << "set -u\n"
     << "exec " << sq(o.castor_exe) << " sweep " << sq(o.spec_path) << " --out " << sq(o.out_dir)
-    << " --shard \"$SLURM_ARRAY_TASK_ID/" << shard_count << "\" -j \"${SLURM_CPUS_PER_TASK:-1}\"\n";
+    << " --shard \"$SLURM_ARRAY_TASK_ID/" << shard_count << "\" -j \"${SLURM_CPUS_PER_TASK:-1}\""
+    << (o.allow_long ? " --allow-long" : "") << "\n";
   return s.str();
 }
 
@@ -102,16 +103,15 @@ std::string slurmArraySpec(const std::vector<std::size_t>& shards, std::size_t m
   return s;
 }
 
-SlurmSubmission submitToSlurm(const SweepSpec& spec, const std::vector<SweepRun>& runs, const SlurmOptions& o) {
+SlurmSubmission submitToSlurm(const SweepRunList& runs, const SlurmOptions& o) {
   SlurmSubmission sub;
   const std::size_t n = slurmShardCount(o, runs.size());
   for (std::size_t i = 0; i < n; ++i)
-    for (const SweepRun& r : shardOf(runs, i, n))
-      if (!isFinished(runFolderStatus(runDir(o.out_dir, r)))) {
+    for (std::size_t k = i; k < runs.size(); k += n)
+      if (!inspectRunFolder(runDir(o.out_dir, runs.ids[k])).done) {
         sub.shards.push_back(i);
         break;
       }
-  (void)spec;
   const fs::path dir = fs::path(o.out_dir) / "slurm";
   fs::create_directories(dir);
   sub.array_script = (dir / "array.sbatch").string();

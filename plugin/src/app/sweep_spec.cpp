@@ -7,15 +7,23 @@
 #include <exception>
 #include <filesystem>
 #include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <unordered_map>
 #include <random>
 #include <set>
 #include <sstream>
 #include <thread>
 #include <toml++/toml.h>
+#include <unistd.h>
 
+#include "castor/app/provenance.hpp"
 #include "castor/app/run.hpp"
+#include "castor/app/run_length.hpp"
 #include "castor/core/errors.hpp"
 #include "castor/core/file_checks.hpp"
+#include "castor/io/sha256.hpp"
+#include "castor/mesh/triangle_mesh.hpp"
 #include "castor/reference/step_stability.hpp"
 #include "castor/scene/scene_loader.hpp"
 
@@ -202,13 +210,16 @@ std::string shellQuote(const std::string& s) {
 // is not specified exactly).
 double unit(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1.0p-53; }
 
-std::vector<std::vector<std::string>> samplePoints(const SweepSpec& spec) {
-  std::vector<std::vector<std::string>> points(spec.sample_count);
-  if (spec.sample.empty()) return {};
+// The sample's points, point i's parameter p at [i * parameters + p]. Seeded and sequential: the
+// same design on every platform (and the same as when the points were kept as text).
+std::vector<double> samplePoints(const SweepSpec& spec) {
+  const std::size_t n = spec.sample_count, np = spec.sample.size();
+  std::vector<double> points(n * np);
+  if (np == 0) return points;
   std::mt19937_64 g(spec.sample_seed);
-  const std::size_t n = spec.sample_count;
-  for (const SweepParameter& p : spec.sample) {
-    std::vector<std::size_t> stratum(n);
+  std::vector<std::size_t> stratum(n);
+  for (std::size_t p = 0; p < np; ++p) {
+    const SweepParameter& par = spec.sample[p];
     for (std::size_t i = 0; i < n; ++i) stratum[i] = i;
     if (spec.sample_method == "latin_hypercube")
       for (std::size_t i = n; i-- > 1;) std::swap(stratum[i], stratum[g() % (i + 1)]);
@@ -216,7 +227,7 @@ std::vector<std::vector<std::string>> samplePoints(const SweepSpec& spec) {
       const double u = spec.sample_method == "latin_hypercube"
                            ? (static_cast<double>(stratum[i]) + unit(g)) / static_cast<double>(n)
                            : unit(g);
-      points[i].push_back(tomlNumber(p.low + u * (p.high - p.low)));
+      points[i * np + p] = par.low + u * (par.high - par.low);
     }
   }
   return points;
@@ -307,6 +318,10 @@ SweepSpec loadSweepSpec(const std::string& path) {
       return n->as_integer()->get();
     };
     spec.sample_count = static_cast<std::size_t>(positiveInt("count", 1));
+    if (spec.sample_count > kMaxSweepRuns)
+      throw InputError(path, "sample.count",
+                       "is " + std::to_string(spec.sample_count) + lineOf(*s->get("count")) + "; expected at most " +
+                           std::to_string(kMaxSweepRuns) + " runs in one sweep (split a larger study into several sweeps)");
     spec.sample_seed = static_cast<std::uint64_t>(positiveInt("seed", 0));
     const toml::node* r = s->get("ranges");
     if (!r || !r->is_table() || r->as_table()->empty())
@@ -343,109 +358,272 @@ std::vector<std::string> parameterNames(const SweepSpec& spec) {
   return n;
 }
 
-std::string runId(const std::vector<std::pair<std::string, std::string>>& sorted_sets) {
-  std::uint64_t h = 14695981039346656037ull;
-  auto mix = [&](const std::string& s) {
-    for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  };
-  for (const auto& [k, v] : sorted_sets) mix(k + "=" + v + "\n");
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return std::string(buf, 12);
+SweepPlan::SweepPlan(const SweepSpec& spec) : spec_(&spec), sample_points_(samplePoints(spec)) {
+  // Counted before anything is made, so an oversized grid is refused at once.
+  std::string sizes;
+  for (const SweepParameter& p : spec.grid) {
+    sizes += (sizes.empty() ? "" : " x ") + std::to_string(p.values.size());
+    if (grid_size_ > kMaxSweepRuns / p.values.size())
+      grid_size_ = kMaxSweepRuns + 1;
+    else
+      grid_size_ *= p.values.size();
+  }
+  sample_size_ = spec.sample.empty() ? 1 : spec.sample_count;
+  if (!spec.sample.empty()) sizes += (sizes.empty() ? "" : " x ") + std::to_string(spec.sample_count) + " sampled points";
+  const bool over = grid_size_ > kMaxSweepRuns || sample_size_ > kMaxSweepRuns / grid_size_;
+  if (over) {
+    // The true count, as a double (it may not fit an integer).
+    double n = spec.sample.empty() ? 1.0 : static_cast<double>(spec.sample_count);
+    for (const SweepParameter& p : spec.grid) n *= static_cast<double>(p.values.size());
+    char count[32];
+    std::snprintf(count, sizeof count, "%.4g", n);
+    throw InputError(spec.path, spec.grid.empty() ? "sample" : "grid",
+                     "gives " + std::string(count) + " runs (" + sizes + "); expected at most " + std::to_string(kMaxSweepRuns) +
+                         " runs in one sweep: split the study into several sweeps (fix a parameter with [set]) or sample it "
+                         "([sample] with method = \"latin_hypercube\")");
+  }
+  size_ = grid_size_ * sample_size_;
+}
+
+SweepRun SweepPlan::run(std::size_t index) const {
+  const SweepSpec& spec = *spec_;
+  SweepRun r;
+  r.index = index;
+  // index = grid combination * sample size + point; the grid's last parameter turns fastest.
+  const std::size_t point = index % sample_size_;
+  std::size_t combination = index / sample_size_;
+  std::vector<std::size_t> at(spec.grid.size());
+  for (std::size_t i = spec.grid.size(); i-- > 0;) {
+    at[i] = combination % spec.grid[i].values.size();
+    combination /= spec.grid[i].values.size();
+  }
+  for (std::size_t i = 0; i < spec.grid.size(); ++i) {
+    const std::string& v = spec.grid[i].values[at[i]];
+    r.parameter_values.push_back(v);
+    for (const auto& k : spec.grid[i].keys) r.sets.emplace_back(k, v);
+  }
+  for (std::size_t i = 0; i < spec.sample.size(); ++i) {
+    const std::string v = tomlNumber(sample_points_[point * spec.sample.size() + i]);
+    r.parameter_values.push_back(v);
+    for (const auto& k : spec.sample[i].keys) r.sets.emplace_back(k, v);
+  }
+  r.sets.insert(r.sets.end(), spec.fixed.begin(), spec.fixed.end());
+  std::sort(r.sets.begin(), r.sets.end());
+  return r;
 }
 
 std::vector<SweepRun> expandRuns(const SweepSpec& spec) {
-  std::vector<std::vector<std::string>> samples = samplePoints(spec);
-  if (samples.empty()) samples.emplace_back();  // the grid alone
+  const SweepPlan plan(spec);
   std::vector<SweepRun> runs;
-  std::vector<std::size_t> at(spec.grid.size(), 0);
-  for (bool more = true; more;) {
-    for (const auto& point : samples) {
-      SweepRun r;
-      for (std::size_t i = 0; i < spec.grid.size(); ++i) {
-        r.parameter_values.push_back(spec.grid[i].values[at[i]]);
-        for (const auto& k : spec.grid[i].keys) r.sets.emplace_back(k, spec.grid[i].values[at[i]]);
-      }
-      for (std::size_t i = 0; i < spec.sample.size(); ++i) {
-        r.parameter_values.push_back(point[i]);
-        for (const auto& k : spec.sample[i].keys) r.sets.emplace_back(k, point[i]);
-      }
-      r.sets.insert(r.sets.end(), spec.fixed.begin(), spec.fixed.end());
-      std::sort(r.sets.begin(), r.sets.end());
-      r.id = runId(r.sets);
-      runs.push_back(std::move(r));
-    }
-    more = false;  // odometer over the grid, last parameter fastest
-    for (std::size_t i = spec.grid.size(); i-- > 0;) {
-      if (++at[i] < spec.grid[i].values.size()) {
-        more = true;
-        break;
-      }
-      at[i] = 0;
-    }
-  }
+  runs.reserve(plan.size());
+  for (std::size_t i = 0; i < plan.size(); ++i) runs.push_back(plan.run(i));
   return runs;
 }
 
-void validateRuns(const SweepSpec& spec, const std::vector<SweepRun>& runs, unsigned threads) {
+std::vector<std::size_t> allIndices(std::size_t n) {
+  std::vector<std::size_t> v(n);
+  for (std::size_t i = 0; i < n; ++i) v[i] = i;
+  return v;
+}
+
+namespace {
+
+const char* simulatorsName(SweepSimulators s) {
+  return s == SweepSimulators::reference ? "reference" : s == SweepSimulators::theory ? "theory" : "both";
+}
+
+// SHA-256 of each file, kept while the file is unchanged (the same size and modification time):
+// a sweep's runs read the same robot and meshes.
+class FileDigests {
+ public:
+  std::string of(const std::string& path) {
+    const std::string stamp = mesh::fileStamp(path);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const auto it = digests_.find(path);
+      if (it != digests_.end() && !stamp.empty() && it->second.first == stamp) return it->second.second;
+    }
+    const std::string d = io::digestFile(path).sha256;
+    std::lock_guard<std::mutex> lock(mutex_);
+    digests_[path] = {stamp, d};
+    return d;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, std::pair<std::string, std::string>> digests_;  // path -> stamp, SHA-256
+};
+
+// The files' digests as a JSON object, each named relative to the scene file's folder.
+std::string filesJson(const SweepSpec& spec, const std::vector<std::string>& scene_files, FileDigests& digests) {
+  const fs::path scene_dir = fs::absolute(spec.scene_path).lexically_normal().parent_path();
+  nlohmann::json files = nlohmann::json::object();
+  for (const std::string& f : scene_files) {
+    const std::string name = fs::absolute(f).lexically_normal().lexically_relative(scene_dir).string();
+    files[name] = digests.of(f);
+  }
+  return files.dump();
+}
+
+RunIdentity identityOf(const SweepSpec& spec, const SweepRun& run, const std::string& scene_sha256,
+                       const std::string& files_json) {
+  nlohmann::json sets = nlohmann::json::array();
+  for (const auto& [k, v] : run.sets) sets.push_back(k + "=" + v);
+  const nlohmann::json record = {
+      {"castor_version", provenance().castor_version},
+      {"simulators", simulatorsName(spec.simulators)},
+      {"keep", spec.keep_all ? "all" : "summary"},
+      {"sets", sets},
+      {"scene_sha256", scene_sha256},
+      {"files", nlohmann::json::parse(files_json)},
+  };
+  RunIdentity id;
+  id.record = record.dump(2);  // keys sorted: one text for one identity
+  id.id = io::sha256Hex(id.record).substr(0, 32);
+  return id;
+}
+
+}  // namespace
+
+RunIdentity runIdentity(const SweepSpec& spec, const SweepRun& run, const std::vector<std::string>& scene_files,
+                        const std::string& scene_json) {
+  FileDigests digests;
+  return identityOf(spec, run, io::sha256Hex(scene_json), filesJson(spec, scene_files, digests));
+}
+
+void validateRuns(const SweepPlan& plan, const std::vector<std::size_t>& indices, const ValidateOptions& opt,
+                  const std::function<void(const SweepRun&, const RunIdentity&)>& each) {
+  const SweepSpec& spec = plan.spec();
   const std::vector<std::string> names = parameterNames(spec);
   auto parameters = [&](const SweepRun& r) {
     std::string params;
     for (std::size_t k = 0; k < names.size(); ++k) params += (k ? ", " : "") + names[k] + " = " + r.parameter_values[k];
     return params;
   };
-  std::map<std::string, std::size_t> seen;
-  for (std::size_t i = 0; i < runs.size(); ++i)
-    if (!seen.emplace(runs[i].id, i).second)
-      throw InputError(spec.path, "run " + runs[i].id,
-                       "(" + parameters(runs[i]) + ") sets the same scene keys as run " + std::to_string(seen[runs[i].id] + 1) +
-                           "; expected distinct combinations");
-
-  // Each combination through the scene loader, the first failing one (in run order) reported.
-  // The runs are independent and the loader's caches are locked, so several threads share them;
-  // the first run goes alone, so that the robot and its meshes are read once.
-  std::vector<std::exception_ptr> errors(runs.size());
-  std::atomic<std::size_t> first_failed{runs.size()};
-  auto failed = [&](std::size_t i, std::exception_ptr e) {
-    errors[i] = std::move(e);
-    std::size_t f = first_failed.load();
-    while (i < f && !first_failed.compare_exchange_weak(f, i)) {
+  FileDigests digests;
+  std::unordered_map<std::string, std::size_t> seen;  // id -> run number (1-based), over the whole sweep
+  const bool tty = isatty(2) != 0;
+  std::size_t last_decile = 0;
+  // In chunks: each chunk's runs are loaded side by side, then handed on in order.
+  constexpr std::size_t kChunk = 512;
+  for (std::size_t begin = 0; begin < indices.size(); begin += kChunk) {
+    const std::size_t n = std::min(kChunk, indices.size() - begin);
+    std::vector<SweepRun> chunk(n);
+    std::vector<RunIdentity> identities(n);
+    std::vector<std::exception_ptr> errors(n);
+    std::atomic<std::size_t> first_failed{n};
+    auto failed = [&](std::size_t i, std::exception_ptr e) {
+      errors[i] = std::move(e);
+      std::size_t f = first_failed.load();
+      while (i < f && !first_failed.compare_exchange_weak(f, i)) {
+      }
+    };
+    auto check = [&](std::size_t i) {
+      if (i > first_failed.load()) return;  // an earlier run already failed
+      SweepRun& r = chunk[i];
+      try {
+        r = plan.run(indices[begin + i]);
+        std::vector<scene::Override> overrides;
+        for (const auto& [k, v] : r.sets) overrides.push_back({k, v});
+        const scene::Scene sc = scene::loadScene(spec.scene_path, overrides);
+        reference::checkStepStability(sc);
+        checkTheoryStep(sc, spec.simulators == SweepSimulators::both);
+        checkRunLength(sc, spec.simulators == SweepSimulators::theory, opt.allow_long);
+        identities[i] = identityOf(spec, r, io::sha256Hex(sc.as_run_json), filesJson(spec, sc.input_files, digests));
+        r.id = identities[i].id;
+      } catch (const InputError& e) {
+        failed(i, std::make_exception_ptr(
+                      InputError(spec.path, "run " + std::to_string(r.index + 1) + " (" + parameters(r) + ")", e.what())));
+      } catch (...) {
+        failed(i, std::current_exception());
+      }
+    };
+    // The sweep's first run goes alone, so that the robot and its meshes are read once.
+    std::size_t from = 0;
+    if (begin == 0 && n > 0) check(from++);
+    const std::size_t workers = std::min<std::size_t>(std::max(1u, opt.threads), n - from);
+    std::atomic<std::size_t> next{from};
+    auto work = [&] {
+      for (std::size_t i = next++; i < n; i = next++) check(i);
+    };
+    if (workers <= 1) {
+      work();
+    } else {
+      std::vector<std::thread> pool;
+      for (std::size_t w = 0; w < workers; ++w) pool.emplace_back(work);
+      for (std::thread& t : pool) t.join();
     }
-  };
-  auto check = [&](std::size_t i) {
-    if (i > first_failed.load()) return;  // an earlier run already failed
-    const SweepRun& r = runs[i];
-    std::vector<scene::Override> overrides;
-    for (const auto& [k, v] : r.sets) overrides.push_back({k, v});
-    try {
-      const scene::Scene sc = scene::loadScene(spec.scene_path, overrides);
-      reference::checkStepStability(sc);
-      checkTheoryStep(sc, spec.simulators == SweepSimulators::both);
-    } catch (const InputError& e) {
-      failed(i, std::make_exception_ptr(InputError(spec.path, "run " + r.id + " (" + parameters(r) + ")", e.what())));
-    } catch (...) {
-      failed(i, std::current_exception());
+    if (first_failed.load() < n) std::rethrow_exception(errors[first_failed.load()]);
+    for (std::size_t i = 0; i < n; ++i) {
+      const SweepRun& r = chunk[i];
+      const auto [it, added] = seen.emplace(r.id, r.index + 1);
+      if (!added)
+        throw InputError(spec.path, "run " + std::to_string(r.index + 1),
+                         "(" + parameters(r) + ") gives the same scene as run " + std::to_string(it->second) +
+                             "; expected distinct combinations");
+      each(r, identities[i]);
     }
-  };
-  if (!runs.empty()) check(0);
-  const std::size_t workers = std::min<std::size_t>(std::max(1u, threads), runs.size() > 1 ? runs.size() - 1 : 1);
-  std::atomic<std::size_t> next{1};
-  auto work = [&] {
-    for (std::size_t i = next++; i < runs.size(); i = next++) check(i);
-  };
-  if (workers <= 1) {
-    work();
-  } else {
-    std::vector<std::thread> pool;
-    for (std::size_t w = 0; w < workers; ++w) pool.emplace_back(work);
-    for (std::thread& t : pool) t.join();
+    if (opt.progress) {
+      const std::size_t done = begin + n, decile = done * 10 / indices.size();
+      if (tty || decile != last_decile || done == indices.size())
+        std::fprintf(stderr, "%scastor sweep: validated %zu of %zu runs%s", tty ? "\r" : "", done, indices.size(),
+                     tty && done < indices.size() ? "" : "\n");
+      last_decile = decile;
+    }
   }
-  if (first_failed.load() < runs.size()) std::rethrow_exception(errors[first_failed.load()]);
+}
+
+SweepRun SweepRunList::at(std::size_t k) const {
+  SweepRun r = plan->run(indices[k]);
+  r.id = ids[k];
+  return r;
+}
+
+std::string SweepRunList::identityRecord(std::size_t k) const {
+  return identityOf(plan->spec(), plan->run(indices[k]), scene_sha256[k], file_groups[file_group[k]]).record;
+}
+
+SweepRunList validatedRuns(const SweepPlan& plan, const std::vector<std::size_t>& indices, const ValidateOptions& options,
+                           const std::function<void(const SweepRun&)>& each) {
+  SweepRunList list;
+  list.plan = &plan;
+  list.indices = indices;
+  list.ids.reserve(indices.size());
+  list.scene_sha256.reserve(indices.size());
+  list.file_group.reserve(indices.size());
+  std::unordered_map<std::string, std::uint32_t> groups;
+  validateRuns(plan, indices, options, [&](const SweepRun& r, const RunIdentity& id) {
+    const nlohmann::json record = nlohmann::json::parse(id.record);
+    const std::string files = record["files"].dump();
+    const auto [g, added] = groups.emplace(files, static_cast<std::uint32_t>(list.file_groups.size()));
+    if (added) list.file_groups.push_back(files);
+    list.ids.push_back(r.id);
+    list.scene_sha256.push_back(record["scene_sha256"].get<std::string>());
+    list.file_group.push_back(g->second);
+    if (each) each(r);
+  });
+  return list;
+}
+
+void validateRuns(const SweepSpec& spec, std::vector<SweepRun>& runs, unsigned threads) {
+  const SweepPlan plan(spec);
+  std::vector<std::size_t> indices;
+  for (const SweepRun& r : runs) indices.push_back(r.index);
+  ValidateOptions o;
+  o.threads = threads;
+  std::size_t k = 0;
+  validateRuns(plan, indices, o, [&](const SweepRun& r, const RunIdentity&) { runs[k++].id = r.id; });
 }
 
 std::vector<SweepRun> shardOf(const std::vector<SweepRun>& runs, std::size_t index, std::size_t count) {
   std::vector<SweepRun> out;
   for (std::size_t i = index; i < runs.size(); i += count) out.push_back(runs[i]);
+  return out;
+}
+
+std::vector<std::size_t> shardIndices(std::size_t n, std::size_t index, std::size_t count) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = index; i < n; i += count) out.push_back(i);
   return out;
 }
 

@@ -10,6 +10,14 @@
 
 namespace castor::control {
 
+PidGains defaultGains(ControllerType t) {
+  switch (t) {
+    case ControllerType::heading_hold: return {4.0, 0.5, 2.0, 0.3};
+    case ControllerType::depth_hold: return {1.0, 0.1, 2.0, 0.3};
+    default: return {8.0, 1.0, 2.0, 0.3};
+  }
+}
+
 const char* controllerName(ControllerType t) {
   switch (t) {
     case ControllerType::none: return "none";

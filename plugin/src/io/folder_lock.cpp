@@ -2,9 +2,11 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -30,6 +32,10 @@ std::string describeHolder(int fd) {
   }
   const auto nl = text.find('\n');
   if (text.empty() || nl == std::string::npos || nl == 0) return "another process";
+  // A shared holder writes nothing, so the record may name an exclusive holder that is gone.
+  const long pid = std::atol(text.substr(0, nl).c_str());
+  if (pid <= 0 || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno != EPERM))
+    return "another process (one reading it, or a sweep's shard)";
   std::string who = "process " + text.substr(0, nl);
   std::string command = text.substr(nl + 1);
   while (!command.empty() && command.back() == '\n') command.pop_back();

@@ -112,16 +112,24 @@ void renameFile(const fs::path& from, const fs::path& to, const std::string& wha
     throw WriteError(to.string(), what + ", moved from '" + from.string() + "'", std::strerror(errno));
 }
 
-const std::string& ensureFolder(const std::string& dir) {
+}  // namespace
+
+const std::string& ensureOutputFolder(const std::string& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir))
-    throw InputError(dir, "--out",
-                     "cannot create the output folder (" + (ec ? ec.message() : std::string("not a folder")) +
-                         "); expected a folder castor can write to");
-  return dir;
+  if (!ec && fs::is_directory(dir)) return dir;
+  // A path that names a file, or runs through one, is the user's mistake; the system refusing
+  // (no permission, a read-only or full disk) is a write that failed.
+  const bool users = !ec || ec == std::errc::not_a_directory || ec == std::errc::file_exists ||
+                     ec == std::errc::filename_too_long || ec == std::errc::invalid_argument;
+  if (!users) throw WriteError(dir, "the output folder (--out)", ec.message());
+  throw InputError(dir, "--out",
+                   "cannot create the output folder (" + (ec ? ec.message() : std::string("not a folder")) +
+                       "); expected a folder castor can write to");
 }
 
+namespace {
+const std::string& ensureFolder(const std::string& dir) { return ensureOutputFolder(dir); }
 }  // namespace
 
 // Narrow on purpose: a run publishing into a folder of the user's (--out .) removes these names,

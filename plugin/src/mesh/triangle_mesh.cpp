@@ -5,7 +5,10 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <cmath>
+#include <cctype>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -47,8 +50,61 @@ std::string closednessProblem(const TriangleMesh& mesh) {
   return "";
 }
 
+namespace {
+
+// A robot link's mesh (its buoyancy and its picture) needs far fewer triangles than this; a file
+// past it would take assimp tens of seconds and gigabytes (a 112 MB OBJ: 20 s, 1.7 GB).
+constexpr std::uintmax_t kMaxMeshFileBytes = 64u << 20;
+constexpr std::size_t kMaxMeshTriangles = 1000000;
+// Vertices within 1 km of the mesh's origin: a link's mesh is metres across, and a coordinate
+// beyond this overflows the volume's products or is a unit mistake.
+constexpr double kMaxVertexCoordinate_m = 1e3;
+
+std::string coordinates(const Vec3& p) {
+  std::ostringstream s;
+  s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  return s.str();
+}
+
+// assimp's OBJ reader takes a coordinate it cannot read ("nan", "1e999") as something else and
+// goes on, so the mesh it returns is wrong in ways the closedness check then misnames. Its
+// vertex lines are read here first: every coordinate must be a finite number. Returns
+// "line N: ..." or "".
+std::string objVertexProblem(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  for (std::size_t n = 1; std::getline(in, line); ++n) {
+    if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t')) continue;
+    std::istringstream ss(line.substr(2));
+    std::string token;
+    for (int k = 0; k < 3 && ss >> token; ++k) {
+      char* end = nullptr;
+      const double v = std::strtod(token.c_str(), &end);
+      if (end == token.c_str() || *end != '\0' || !std::isfinite(v) || std::abs(v) > 3.4e38)
+        return "line " + std::to_string(n) + ": vertex coordinate '" + token.substr(0, 40) +
+               "' is not a finite number (within single precision's 3.4e38, which assimp reads); expected finite coordinates";
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
 TriangleMesh loadMesh(const std::string& path, const Vec3& scale) {
   if (const std::string why = whyNotRegularFile(path); !why.empty()) throw InputError(path, "", "mesh file " + why);
+  std::error_code size_ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, size_ec);
+  if (!size_ec && bytes > kMaxMeshFileBytes)
+    throw InputError(path, "",
+                     "the mesh file is " + std::to_string(bytes >> 20) + " MB; expected at most " +
+                         std::to_string(kMaxMeshFileBytes >> 20) +
+                         " MB (a link's mesh needs far fewer triangles: simplify it, e.g. with a decimation filter)");
+  {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".obj")
+      if (const std::string why = objVertexProblem(path); !why.empty()) throw InputError(path, "", why);
+  }
   Assimp::Importer importer;
   // URDF link frames are z-up whatever a Collada file's <up_axis> says (ROS's own mesh loaders
   // read them so); its <unit> is kept, as a transform on the root node.
@@ -76,7 +132,17 @@ TriangleMesh loadMesh(const std::string& path, const Vec3& scale) {
     for (unsigned k = 0; k < node->mNumMeshes; ++k) {
       const aiMesh* am = scene->mMeshes[node->mMeshes[k]];
       std::vector<int> index(am->mNumVertices);
-      for (unsigned v = 0; v < am->mNumVertices; ++v) index[v] = vertexIndex(T * am->mVertices[v]);
+      for (unsigned v = 0; v < am->mNumVertices; ++v) {
+        // assimp reads single precision: a coordinate past 3.4e38 is already infinite here.
+        const aiVector3D& p = am->mVertices[v];
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+          throw InputError(path,
+                           "vertex " + std::to_string(v + 1) + (scene->mNumMeshes > 1 ? " of mesh " + std::to_string(k + 1) : ""),
+                           "is " + coordinates(Vec3(p.x, p.y, p.z)) +
+                               " in the file: not a finite point (a coordinate that is not a number, or past single "
+                               "precision's 3.4e38); expected finite coordinates");
+        index[v] = vertexIndex(T * p);
+      }
       for (unsigned f = 0; f < am->mNumFaces; ++f) {
         const aiFace& face = am->mFaces[f];
         if (face.mNumIndices != 3) continue;  // points and lines carry no volume
@@ -88,6 +154,21 @@ TriangleMesh loadMesh(const std::string& path, const Vec3& scale) {
       stack.emplace_back(node->mChildren[c], T * node->mChildren[c]->mTransformation);
   }
   if (out.triangles.empty()) throw InputError(path, "", "the mesh is empty (no triangles)");
+  if (out.triangles.size() > kMaxMeshTriangles)
+    throw InputError(path, "",
+                     "the mesh has " + std::to_string(out.triangles.size()) + " triangles; expected at most " +
+                         std::to_string(kMaxMeshTriangles) + " (a link's mesh needs far fewer: simplify it)");
+  for (std::size_t v = 0; v < out.vertices.size(); ++v) {
+    const Vec3& p = out.vertices[v];
+    if (!p.allFinite())
+      throw InputError(path, "vertex " + std::to_string(v + 1),
+                       "is " + coordinates(p) + " m (after the URDF's scale): not a finite point; expected finite coordinates");
+    if (p.cwiseAbs().maxCoeff() > kMaxVertexCoordinate_m)
+      throw InputError(path, "vertex " + std::to_string(v + 1),
+                       "is " + coordinates(p) + " m (after the URDF's scale), farther than " +
+                           std::to_string(static_cast<int>(kMaxVertexCoordinate_m)) +
+                           " m from the mesh's origin; expected a link's mesh, metres across (is it in other units?)");
+  }
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -98,6 +99,86 @@ std::size_t xmlNestingDepth(const std::string& xml) {
 }
 constexpr std::size_t kMaxXmlDepth = 1000;
 
+// An element URDF allows once inside its parent given twice (two <mass> in one <inertial>):
+// urdfdom reads the first and ignores the rest without a word. Returns the byte offset of the
+// second one and fills `what`, or npos. Comments, CDATA and quoted values are skipped as in
+// xmlNestingDepth.
+std::size_t repeatedElement(const std::string& xml, std::string& what) {
+  static const std::map<std::string, std::vector<std::string>> kOnce = {
+      {"inertial", {"origin", "mass", "inertia"}},
+      {"joint", {"origin", "parent", "child", "axis", "limit", "dynamics"}},
+      {"visual", {"origin", "geometry", "material"}},
+      {"collision", {"origin", "geometry"}},
+      {"link", {"inertial"}},
+  };
+  struct Open {
+    std::string name;
+    std::vector<std::string> children;
+  };
+  std::vector<Open> stack;
+  const std::size_t n = xml.size();
+  auto skipPast = [&](std::size_t from, const char* end) {
+    const std::size_t at = xml.find(end, from);
+    return at == std::string::npos ? n : at + std::strlen(end);
+  };
+  for (std::size_t i = 0; i < n;) {
+    if (xml[i] != '<') {
+      ++i;
+      continue;
+    }
+    if (xml.compare(i, 4, "<!--") == 0) {
+      i = skipPast(i + 4, "-->");
+      continue;
+    }
+    if (xml.compare(i, 9, "<![CDATA[") == 0) {
+      i = skipPast(i + 9, "]]>");
+      continue;
+    }
+    if (i + 1 < n && (xml[i + 1] == '?' || xml[i + 1] == '!')) {
+      i = skipPast(i + 2, ">");
+      continue;
+    }
+    const bool closing = i + 1 < n && xml[i + 1] == '/';
+    std::size_t j = i + (closing ? 2 : 1);
+    std::string name;
+    while (j < n && !std::isspace(static_cast<unsigned char>(xml[j])) && xml[j] != '>' && xml[j] != '/') name += xml[j++];
+    char quote = 0, last = 0;
+    for (; j < n; ++j) {
+      const char c = xml[j];
+      if (quote) {
+        if (c == quote) quote = 0;
+      } else if (c == '"' || c == '\'') {
+        quote = c;
+      } else if (c == '>') {
+        break;
+      } else if (!std::isspace(static_cast<unsigned char>(c))) {
+        last = c;
+      }
+    }
+    if (closing) {
+      if (!stack.empty()) stack.pop_back();
+    } else {
+      if (!stack.empty()) {
+        Open& parent = stack.back();
+        const auto once = kOnce.find(parent.name);
+        if (once != kOnce.end() && std::find(once->second.begin(), once->second.end(), name) != once->second.end()) {
+          if (std::find(parent.children.begin(), parent.children.end(), name) != parent.children.end()) {
+            what = "a second <" + name + "> in one <" + parent.name +
+                   ">, which takes one (urdfdom would read the first and "
+                   "ignore this one); expected one <" +
+                   name + ">";
+            return i;
+          }
+          parent.children.push_back(name);
+        }
+      }
+      if (last != '/') stack.push_back({name, {}});
+    }
+    i = j + 1;
+  }
+  return std::string::npos;
+}
+
 // Where `text` stops being UTF-8 (the byte offset of the first byte of a sequence that is
 // truncated, overlong, a surrogate, above U+10FFFF or not a sequence at all), or npos if it is
 // UTF-8 throughout (RFC 3629, section 4). TinyXML 2.6, under urdfdom, trusts a lead byte's
@@ -163,6 +244,26 @@ Pose toPose(const urdf::Pose& p) {
 
 bool finite(const Pose& T) { return T.matrix().allFinite(); }
 
+// Bounds on a URDF's numbers, with their reasons (as docs/scene_keys.md gives the scene's): past
+// them no swimming robot castor can model has the value, and the arithmetic on it overflows.
+constexpr double kMaxLinkMass_kg = 1e4;                      // 10 t
+constexpr double kMaxInertia_kgm2 = 1e4;                     // a 10 t link 2 m across
+constexpr double kMaxOffset_m = 10.0;                        // frames of one robot lie within 10 m of each other
+constexpr double kMaxShapeSize_m = 100.0;                    // a visual shape
+constexpr double kMaxAxisComponent = 1e3;                    // its length is divided out; squared it must not overflow
+constexpr double kMaxJointLimit_rad = 100.0;                 // 16 turns
+constexpr double kMinMeshScale = 1e-6, kMaxMeshScale = 1e3;  // micrometres to kilometres per unit
+constexpr double kMaxEffort = 1e6;                           // N m, rad/s
+
+std::string offsetProblem(const Pose& T) {
+  if (!finite(T)) return "is not finite";
+  const Vec3 p = T.translation();
+  if (p.cwiseAbs().maxCoeff() > kMaxOffset_m)
+    return "is (" + numberText(p.x()) + ", " + numberText(p.y()) + ", " + numberText(p.z()) + ") m, farther than " +
+           numberText(kMaxOffset_m) + " m from its link's frame; expected a robot's link within 10 m";
+  return "";
+}
+
 struct Loader {
   std::string file;
   std::string base_dir;
@@ -178,11 +279,17 @@ struct Loader {
     const urdf::Inertial& in = *l.inertial;
     if (!std::isfinite(in.mass) || in.mass <= 0.0)
       fail(where, "mass is " + numberText(in.mass) + ", expected a finite value > 0 kg");
+    if (in.mass > kMaxLinkMass_kg)
+      fail(where, "mass is " + numberText(in.mass) + " kg; expected at most " + numberText(kMaxLinkMass_kg) +
+                      " kg (a link of a swimming robot)");
     const Pose T = toPose(in.origin);
-    if (!finite(T)) fail(where, "inertial origin is not finite");
+    if (const std::string why = offsetProblem(T); !why.empty()) fail(where, "inertial origin " + why);
     Mat3 I;
     I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
     if (!I.allFinite()) fail(where, "inertia has a non-finite entry");
+    if (I.cwiseAbs().maxCoeff() > kMaxInertia_kgm2)
+      fail(where, "inertia has an entry of " + numberText(I.cwiseAbs().maxCoeff()) + " kg m^2; expected at most " +
+                      numberText(kMaxInertia_kgm2) + " kg m^2 (a 10 t link 2 m across)");
     Eigen::SelfAdjointEigenSolver<Mat3> eig(I);
     const Vec3 ev = eig.eigenvalues();  // ascending
     const double scale = std::max(1e-12, ev.cwiseAbs().maxCoeff());
@@ -221,8 +328,8 @@ struct Loader {
       if (!v || !v->geometry) continue;
       Visual vis;
       const std::string where = "link '" + l.name + "'";
+      if (const std::string why = offsetProblem(toPose(v->origin)); !why.empty()) fail(where, "visual origin " + why);
       vis.origin_L = T_target_link * toPose(v->origin);
-      if (!finite(vis.origin_L)) fail(where, "visual origin is not finite");
       if (v->material) vis.rgba = {v->material->color.r, v->material->color.g, v->material->color.b, v->material->color.a};
       for (double c : vis.rgba)
         if (!(c >= 0.0 && c <= 1.0)) fail(where, "visual colour has a component outside [0, 1]");
@@ -231,7 +338,8 @@ struct Loader {
           const auto& b = static_cast<const urdf::Box&>(*v->geometry);
           vis.shape = Visual::Shape::box;
           vis.size_m = Vec3(b.dim.x, b.dim.y, b.dim.z);
-          if (!finiteVec(b.dim) || vis.size_m.minCoeff() < 0.0) fail(where, "visual box size must be finite and >= 0");
+          if (!finiteVec(b.dim) || vis.size_m.minCoeff() < 0.0 || vis.size_m.maxCoeff() > kMaxShapeSize_m)
+            fail(where, "visual box size must be finite, >= 0 and at most 100 m");
           break;
         }
         case urdf::Geometry::CYLINDER: {
@@ -239,14 +347,15 @@ struct Loader {
           vis.shape = Visual::Shape::cylinder;
           vis.radius_m = c.radius;
           vis.length_m = c.length;
-          if (!(vis.radius_m >= 0.0 && vis.length_m >= 0.0 && std::isfinite(vis.radius_m) && std::isfinite(vis.length_m)))
-            fail(where, "visual cylinder radius and length must be finite and >= 0");
+          if (!(vis.radius_m >= 0.0 && vis.length_m >= 0.0 && vis.radius_m <= kMaxShapeSize_m && vis.length_m <= kMaxShapeSize_m))
+            fail(where, "visual cylinder radius and length must be finite, >= 0 and at most 100 m");
           break;
         }
         case urdf::Geometry::SPHERE: {
           vis.shape = Visual::Shape::sphere;
           vis.radius_m = static_cast<const urdf::Sphere&>(*v->geometry).radius;
-          if (!(vis.radius_m >= 0.0 && std::isfinite(vis.radius_m))) fail(where, "visual sphere radius must be finite and >= 0");
+          if (!(vis.radius_m >= 0.0 && vis.radius_m <= kMaxShapeSize_m))
+            fail(where, "visual sphere radius must be finite, >= 0 and at most 100 m");
           break;
         }
         case urdf::Geometry::MESH: {
@@ -258,6 +367,9 @@ struct Loader {
           if (!finiteVec(m.scale) || !(vis.mesh_scale.minCoeff() > 0.0))
             fail(where, "mesh scale must be finite and > 0 in every axis (found " + numberText(m.scale.x) + " " +
                             numberText(m.scale.y) + " " + numberText(m.scale.z) + ")");
+          if (vis.mesh_scale.minCoeff() < kMinMeshScale || vis.mesh_scale.maxCoeff() > kMaxMeshScale)
+            fail(where, "mesh scale " + numberText(m.scale.x) + " " + numberText(m.scale.y) + " " + numberText(m.scale.z) +
+                            " is outside [1e-06, 1000] (metres per unit of the file: micrometres to kilometres)");
           break;
         }
       }
@@ -308,8 +420,9 @@ struct Loader {
         fail(where, "its child link '" + child->name + "' is already " +
                         (seen->second.empty() ? std::string("the root") : "the child of joint '" + seen->second + "'") +
                         ": the links must form a tree (closed chains are not supported)");
+      if (const std::string why = offsetProblem(toPose(uj.parent_to_joint_origin_transform)); !why.empty())
+        fail(where, "origin " + why);
       const Pose origin = p.T_target_parent * toPose(uj.parent_to_joint_origin_transform);
-      if (!finite(origin)) fail(where, "origin is not finite");
       switch (uj.type) {
         case urdf::Joint::FIXED: {
           // Merge the child into the target link.
@@ -327,13 +440,16 @@ struct Loader {
           j.parent_link = p.target;
           j.T_LpJ = origin;
           const Vec3 axis(uj.axis.x, uj.axis.y, uj.axis.z);
-          if (!axis.allFinite() || axis.norm() < 1e-9) fail(where, "axis is zero or not finite");
+          if (!axis.allFinite() || axis.cwiseAbs().maxCoeff() > kMaxAxisComponent || axis.norm() < 1e-9)
+            fail(where, "axis is (" + numberText(axis.x()) + ", " + numberText(axis.y()) + ", " + numberText(axis.z()) +
+                            "); expected a direction: not zero, each component finite and at most 1000 in magnitude");
           j.axis_J = axis.normalized();
           if (!j.continuous) {
             if (!uj.limits) fail(where, "a revolute joint needs <limit lower upper>");
             j.lower_rad = uj.limits->lower;
             j.upper_rad = uj.limits->upper;
-            if (!std::isfinite(j.lower_rad) || !std::isfinite(j.upper_rad)) fail(where, "limit lower and upper must be finite");
+            if (!(std::abs(j.lower_rad) <= kMaxJointLimit_rad && std::abs(j.upper_rad) <= kMaxJointLimit_rad))
+              fail(where, "limit lower and upper must be finite and within +-100 rad (16 turns)");
             if (!(j.lower_rad < j.upper_rad))
               fail(where, "limit lower = " + numberText(j.lower_rad) + " is not below upper = " + numberText(j.upper_rad) +
                               "; expected lower < upper");
@@ -341,8 +457,8 @@ struct Loader {
           if (uj.limits) {
             j.effort_Nm = uj.limits->effort;
             j.velocity_radps = uj.limits->velocity;
-            if (!(j.effort_Nm >= 0.0 && j.velocity_radps >= 0.0 && std::isfinite(j.effort_Nm) && std::isfinite(j.velocity_radps)))
-              fail(where, "limit effort and velocity must be finite and >= 0");
+            if (!(j.effort_Nm >= 0.0 && j.velocity_radps >= 0.0 && j.effort_Nm <= kMaxEffort && j.velocity_radps <= kMaxEffort))
+              fail(where, "limit effort and velocity must be finite, >= 0 and at most 1e6 (N m, rad/s)");
           }
           const int joint_index = static_cast<int>(model.joints.size());
           j.child_link = joint_index + 1;
@@ -472,6 +588,9 @@ RobotModel parseUrdfText(const std::string& xml, const std::string& source_name,
     throw InputError(source_name, "",
                      "XML elements nested more than " + std::to_string(kMaxXmlDepth) +
                          " deep; a URDF needs 5 levels (robot, link, visual, geometry, mesh)");
+  std::string repeated;
+  if (const std::size_t at = repeatedElement(xml, repeated); at != std::string::npos)
+    throw InputError(source_name, lineAndColumn(xml, at), repeated);
   CapturingHandler handler;
   CycleBreaker breaker(L.urdf_model);
   {

@@ -155,6 +155,14 @@ void undoOverride(OverrideUndo& u) {
 
 }  // namespace
 
+// Keys added since castor's first release to the tables a scene of that release has. A scene
+// written for it lacks them and loads with their defaults, which defaultsNote names. A key added
+// to one of those tables later goes here too, with a default in docs/scene_keys.md.
+constexpr const char* kKeysSinceFirstRelease[] = {
+    "analysis.paper_scene", "robot.initial_velocity", "hydro.limb_drag", "hydro.foot_added_mass",
+    "hydro.munk_moment",    "gait.web_phase_lag_deg", "drive.enabled",
+};
+
 std::size_t Scene::numSteps() const { return static_cast<std::size_t>(std::llround(duration_s / dt_s)); }
 
 KeyOrigin Scene::origin(const std::string& dotted_key) const {
@@ -293,7 +301,8 @@ std::unique_ptr<ResolvedTree> resolveTree(std::string key, const std::string& to
 }
 
 Scene parseResolved(toml::table& root, const std::string& source_name, const std::string& base_dir,
-                    const std::vector<Override>& overrides, std::vector<OverrideUndo>& undo) {
+                    const std::vector<std::string>& bases, const std::vector<Override>& overrides,
+                    std::vector<OverrideUndo>& undo) {
   detail::Source src;
   src.file = source_name;
   for (const Override& o : overrides) {
@@ -304,13 +313,15 @@ Scene parseResolved(toml::table& root, const std::string& source_name, const std
   }
   Scene sc;
   sc.path = source_name;
+  if (whyNotRegularFile(source_name).empty()) sc.input_files.push_back(source_name);
+  sc.input_files.insert(sc.input_files.end(), bases.begin(), bases.end());
   {
     std::ostringstream js;
     js << toml::json_formatter{root};
     sc.as_run_json = js.str();
   }
   Section top(&root, "", &src);
-  const detail::ScenePaths paths{source_name, base_dir};
+  const detail::ScenePaths paths{source_name, base_dir, &sc.input_files};
 
   // In this order: a table's checks may use what the tables before it gave.
   detail::parseSimulation(top, sc);
@@ -333,6 +344,7 @@ Scene parseResolved(toml::table& root, const std::string& source_name, const std
   sc.theory = detail::parseTheory(top, sc.theory, sc.sample_rate_hz, sc.control.enabled());
   top.finish();
   sc.key_origins = std::move(src.origins);
+  sc.defaults_taken = std::move(src.defaults);
   return sc;
 }
 
@@ -354,10 +366,21 @@ Scene parseScene(const std::string& toml_text, const std::string& source_name, c
   Scene sc;
   {
     TakeBack take_back{undo};
-    sc = parseResolved(tree->root, source_name, base_dir, overrides, undo);
+    std::vector<std::string> bases;
+    for (const auto& [base, stamp] : tree->base_stamps) bases.push_back(base);
+    sc = parseResolved(tree->root, source_name, base_dir, bases, overrides, undo);
   }
   keepTree(std::move(tree));  // (a load that threw drops its tree)
   return sc;
+}
+
+std::string defaultsNote(const Scene& sc) {
+  std::string list;
+  for (const auto& [k, v] : sc.defaults_taken)
+    if (std::find(std::begin(kKeysSinceFirstRelease), std::end(kKeysSinceFirstRelease), k) != std::end(kKeysSinceFirstRelease))
+      list += (list.empty() ? "" : ", ") + k + " = " + v;
+  if (list.empty()) return "";
+  return sc.path + ": keys added since castor's first release took their defaults (docs/scene_keys.md): " + list;
 }
 
 Scene loadScene(const std::string& path, const std::vector<Override>& overrides) {

@@ -4,6 +4,7 @@
 #include "castor/core/nearest_name.hpp"
 #include "castor/core/number_text.hpp"
 #include "castor/scene/ballast.hpp"
+#include "scene_bounds.hpp"
 #include "scene_tables.hpp"
 
 namespace castor::scene::detail {
@@ -21,6 +22,10 @@ std::string suggestion(const std::string& name, const std::vector<std::string>& 
 }
 
 }  // namespace
+
+void ScenePaths::read(const std::string& path) const {
+  if (files_read && std::find(files_read->begin(), files_read->end(), path) == files_read->end()) files_read->push_back(path);
+}
 
 std::string resolvePath(const std::string& base_dir, const std::string& p) {
   fs::path path(p);
@@ -48,8 +53,7 @@ int legIndex(Section& s, const std::string& k, const std::vector<std::string>& l
 }
 
 Vec3 unitVector(Section& s, const std::string& k) {
-  const Vec3 v = s.vec3(k);
-  if (!std::isfinite(v.norm())) s.fail(k, "is too long to normalise, expected a direction of moderate length");
+  const Vec3 v = s.vec3(k, bounds::direction());
   if (v.norm() < 1e-9) s.fail(k, "is a zero vector, expected a direction");
   return v.normalized();
 }

@@ -20,6 +20,8 @@ constexpr double kDeg = M_PI / 180.0;
 struct ScenePaths {
   std::string top_file;
   std::string base_dir;
+  std::vector<std::string>* files_read = nullptr;  // Scene::input_files, appended to as files are read
+  void read(const std::string& path) const;
 };
 
 // ---- helpers shared by the tables (scene_table_helpers.cpp) ----

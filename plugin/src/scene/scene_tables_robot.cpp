@@ -7,6 +7,7 @@
 #include "castor/core/file_checks.hpp"
 #include "castor/core/number_text.hpp"
 #include "castor/robot/urdf_loader.hpp"
+#include "scene_bounds.hpp"
 #include "scene_tables.hpp"
 
 namespace castor::scene::detail {
@@ -62,20 +63,28 @@ gait::GaitParams parseGaitTiming(Section& ga, double dt_s, std::vector<std::stri
                         "\", which phases the two legs \"left\" and \"right\", but [gait.legs] names the legs and gives "
                         "each its own phase_deg; expected \"per_leg\" (or no gait.type) or \"none\"");
   leg_names = parseGaitLegs(ga, g);
-  g.frequency_hz = ga.number("frequency", Range::positive());
+  g.frequency_hz = ga.number("frequency", bounds::gaitFrequency());
   g.power_stroke_fraction =
-      ga.number("power_stroke_fraction", Range::closed(gait::minPowerStrokeFraction(), gait::maxPowerStrokeFraction()));
-  g.ramp_cycles = ga.number("ramp_cycles", Range::nonNegative());
+      ga.number("power_stroke_fraction", Range{gait::minPowerStrokeFraction(), gait::maxPowerStrokeFraction(), true, true, "",
+                                               "the warp of the stroke's phase stays one-to-one (physics.md 1)"});
+  g.ramp_cycles = ga.number("ramp_cycles", Range::within(0.0, 1e4, "cycles", "a start-up ramp of at most 10^4 strokes"));
+  // The ramp is a smooth function of t / T over T = ramp_cycles / frequency; a ramp shorter than a
+  // step is a jump, and one near zero makes T^2 underflow.
+  if (g.ramp_cycles > 0.0 && g.ramp_cycles / g.frequency_hz < dt_s)
+    ga.fail("ramp_cycles", "is " + numberText(g.ramp_cycles) + ": the start-up ramp lasts " +
+                               numberText(g.ramp_cycles / g.frequency_hz) + " s, less than simulation.dt = " + numberText(dt_s) +
+                               " s, a jump rather than a ramp; expected 0 (no ramp) or at least frequency * dt = " +
+                               numberText(g.frequency_hz * dt_s) + " cycles");
   if (g.type == GaitType::phase_offset) {
     g.leg_phase_offset_rad = ga.number("phase_offset_deg", Range::closed(-360.0, 360.0)) * kDeg;
   } else if (ga.has("phase_offset_deg")) {
     ga.fail("phase_offset_deg", "is only used with gait.type = \"phase_offset\" (found gait.type = \"" + type + "\")");
   }
-  g.web_switch_fraction = ga.number("web_switch_fraction", 0.05, Range::open(0.0, 0.5));
+  g.web_switch_fraction = ga.number("web_switch_fraction", g.web_switch_fraction, Range::open(0.0, 0.5));
   const double d = g.power_stroke_fraction;
   if (g.web_switch_fraction > std::min(d, 1.0 - d))
     ga.fail("web_switch_fraction", "must not exceed the shorter stroke (power_stroke_fraction " + numberText(d) + ")");
-  g.web_phase_lag_rad = ga.number("web_phase_lag_deg", 0.0, Range::closed(-360.0, 360.0)) * kDeg;
+  g.web_phase_lag_rad = ga.number("web_phase_lag_deg", g.web_phase_lag_rad / kDeg, Range::closed(-360.0, 360.0)) * kDeg;
   // The web area switches smoothly (physics.md 4.1); a switch shorter than a step is a jump.
   if (g.type != GaitType::none && g.web_switch_fraction / g.frequency_hz < dt_s)
     ga.fail("frequency", "is " + numberText(g.frequency_hz) +
@@ -131,18 +140,24 @@ void parseRobot(Section& top, Scene& sc, const ScenePaths& paths) {
   const std::string urdf_path = resolveKeyPath(rob, "urdf", rob.string("urdf"), paths);
   try {
     sc.robot = robot::loadUrdf(urdf_path);
+    paths.read(urdf_path);
+    for (const robot::Link& l : sc.robot.links)
+      for (const robot::Visual& v : l.visuals)
+        if (v.shape == robot::Visual::Shape::mesh) paths.read(v.mesh_path);
   } catch (const InputError& e) {
     if (const std::string why = whyNotRegularFile(urdf_path); !why.empty())
       rob.fail("urdf", "the URDF file '" + urdf_path + "' " + why);
     throw;
   }
   sc.fixed_base = rob.boolean("fixed_base");
-  sc.initial_position_W = rob.vec3("initial_position", Vec3::Zero(), Range::any());
-  const Vec3 rpy = rob.vec3("initial_rpy_deg", Vec3::Zero(), Range::closed(-180.0, 180.0));
+  sc.initial_position_W = rob.vec3("initial_position", sc.initial_position_W, bounds::position());
+  const EulerZYX& a0 = sc.initial_attitude;
+  const Vec3 rpy = rob.vec3("initial_rpy_deg", Vec3(a0.roll_rad, a0.pitch_rad, a0.yaw_rad) / kDeg, Range::closed(-180.0, 180.0));
   sc.initial_attitude = {rpy.x() * kDeg, rpy.y() * kDeg, rpy.z() * kDeg};
   if (std::abs(rpy.y()) >= 89.0) rob.fail("initial_rpy_deg", "pitch must be within (-89, 89) degrees (Z-Y-X Euler singularity)");
-  sc.initial_velocity_W = rob.vec3("initial_velocity", Vec3::Zero(), Range::any());
-  sc.initial_angular_velocity_B = rob.vec3("initial_angular_velocity", Vec3::Zero(), Range::closed(-100.0, 100.0));
+  sc.initial_velocity_W = rob.vec3("initial_velocity", sc.initial_velocity_W, bounds::bodySpeed());
+  sc.initial_angular_velocity_B =
+      rob.vec3("initial_angular_velocity", sc.initial_angular_velocity_B, Range::closed(-100.0, 100.0));
   rob.finish();
 }
 

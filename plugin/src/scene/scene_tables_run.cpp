@@ -4,47 +4,45 @@
 #include <optional>
 
 #include "castor/core/number_text.hpp"
+#include "scene_bounds.hpp"
 #include "scene_tables.hpp"
 
 namespace castor::scene::detail {
 
 namespace {
 
-// Step counts are exact integers in a double (t = n dt) up to 2^53.
-constexpr double kMaxSteps = 9007199254740992.0;
+constexpr std::size_t kMaxStills = 1000;
 
 }  // namespace
 
 void parseSimulation(Section& top, Scene& sc) {
   Section sim = top.table("simulation");
-  sc.duration_s = sim.number("duration", Range::positive());
-  sc.dt_s = sim.number("dt", Range::positive());
+  sc.duration_s = sim.number("duration", bounds::duration());
+  sc.dt_s = sim.number("dt", bounds::timeStep());
   if (sc.dt_s > sc.duration_s)
     sim.fail("dt", "is " + numberText(sc.dt_s) + " s, larger than simulation.duration = " + numberText(sc.duration_s) + " s");
-  if (sc.duration_s / sc.dt_s > kMaxSteps)
-    sim.fail("duration", "is " + numberText(sc.duration_s) + " s, " + numberText(sc.duration_s / sc.dt_s) +
-                             " time steps of simulation.dt; expected at most 2^53 steps (counted exactly)");
-  sc.gravity_W = sim.vec3("gravity", Vec3(0, 0, -9.81), Range::any());
+  sc.gravity_W = sim.vec3("gravity", sc.gravity_W, bounds::gravity());
   sim.finish();
 }
 
 void parseAnalysis(Section& top, Scene& sc) {
   if (auto an = top.optionalTable("analysis")) {
-    sc.settle_time_s = an->number("settle_time", 10.0, Range::nonNegative());
+    sc.settle_time_s = an->number("settle_time", sc.settle_time_s, bounds::instant());
     sc.paper_scene = an->boolean("paper_scene", sc.paper_scene);
     if (sc.settle_time_s >= sc.duration_s)
       an->fail("settle_time", "is " + numberText(sc.settle_time_s) + " s, expected less than simulation.duration = " +
                                   numberText(sc.duration_s) + " s (amplitudes are measured after it)");
     an->finish();
   } else if (sc.settle_time_s >= sc.duration_s) {
-    top.fail("analysis", "missing: the default settle time of 10 s is not shorter than simulation.duration = " +
-                             numberText(sc.duration_s) + " s; set analysis.settle_time");
+    top.fail("analysis", "missing: the default settle time of " + numberText(sc.settle_time_s) +
+                             " s is not shorter than simulation.duration = " + numberText(sc.duration_s) +
+                             " s; set analysis.settle_time");
   }
 }
 
 void parseOutput(Section& top, Scene& sc) {
   std::optional<Section> out = top.optionalTable("output");
-  if (out) sc.sample_rate_hz = out->number("sample_rate", 100.0, Range::positive());
+  if (out) sc.sample_rate_hz = out->number("sample_rate", sc.sample_rate_hz, bounds::sampleRate());
   // A default rate that does not fit is reported at [output], which the scene may not have.
   auto failRate = [&](const std::string& what) {
     if (out && out->has("sample_rate")) out->fail("sample_rate", what);
@@ -62,7 +60,7 @@ void parseOutput(Section& top, Scene& sc) {
 DriveSpec parseDrive(Section& top, DriveSpec drive) {
   if (auto dr = top.optionalTable("drive")) {
     drive.enabled = dr->boolean("enabled", drive.enabled);
-    drive.bandwidth_hz = dr->number("bandwidth_hz", drive.bandwidth_hz, Range::positive());
+    drive.bandwidth_hz = dr->number("bandwidth_hz", drive.bandwidth_hz, bounds::servoBandwidth());
     drive.damping_ratio = dr->number("damping_ratio", drive.damping_ratio, Range::closed(0.1, 5.0));
     drive.feedforward = dr->boolean("feedforward", drive.feedforward);
     dr->finish();
@@ -72,9 +70,10 @@ DriveSpec parseDrive(Section& top, DriveSpec drive) {
 
 LimitsSpec parseLimits(Section& top, LimitsSpec limits) {
   if (auto lm = top.optionalTable("limits")) {
-    limits.max_speed_mps = lm->number("max_speed", limits.max_speed_mps, Range::positive());
-    limits.max_angular_speed_radps = lm->number("max_angular_speed", limits.max_angular_speed_radps, Range::positive());
-    limits.max_tracking_error_rad = lm->number("max_tracking_error", limits.max_tracking_error_rad, Range::positive());
+    limits.max_speed_mps = lm->number("max_speed", limits.max_speed_mps, bounds::speedLimit());
+    limits.max_angular_speed_radps = lm->number("max_angular_speed", limits.max_angular_speed_radps, bounds::angularSpeedLimit());
+    limits.max_tracking_error_rad = lm->number("max_tracking_error", limits.max_tracking_error_rad,
+                                               Range::upTo(0.0, M_PI, "rad", "a joint's error is at most half a turn"));
     lm->finish();
   }
   return limits;
@@ -82,13 +81,16 @@ LimitsSpec parseLimits(Section& top, LimitsSpec limits) {
 
 RenderSpec parseRender(Section& top, RenderSpec render, double duration_s) {
   if (auto rd = top.optionalTable("render")) {
-    render.camera = rd->string("camera", "follow", {"follow", "side", "top", "fixed"});
-    render.width = rd->integer("width", 960, 16, 7680);
-    render.height = rd->integer("height", 540, 16, 4320);
+    render.camera = rd->string("camera", render.camera, {"follow", "side", "top", "fixed"});
+    render.width = rd->integer("width", render.width, 16, 7680);
+    render.height = rd->integer("height", render.height, 16, 4320);
     if (render.width % 2 || render.height % 2) rd->fail("width", "width and height must be even (H.264 with yuv420p)");
-    render.fps = rd->integer("fps", 30, 1, 240);
+    render.fps = rd->integer("fps", render.fps, 1, 240);
     render.still_times_s = rd->numberList("stills", Range::closed(0.0, duration_s), /*optional=*/true);
-    render.gl = rd->string("gl", "auto", {"egl", "osmesa", "auto"});
+    if (render.still_times_s.size() > kMaxStills)
+      rd->fail("stills", "lists " + std::to_string(render.still_times_s.size()) + " times; expected at most " +
+                             std::to_string(kMaxStills) + " (each is a PNG of the run)");
+    render.gl = rd->string("gl", render.gl, {"egl", "osmesa", "auto"});
     rd->finish();
   }
   return render;
@@ -97,20 +99,26 @@ RenderSpec parseRender(Section& top, RenderSpec render, double duration_s) {
 TheorySpec parseTheory(Section& top, TheorySpec theory, double sample_rate_hz, bool controlled) {
   if (auto th = top.optionalTable("theory")) {
     using TS = TheorySpec;
-    const std::string mm = th->string("mass_matrix", "urdf", {"urdf", "paper_full", "paper_diagonal"});
+    const char* mm_default = theory.mass_matrix == TS::MassMatrix::urdf         ? "urdf"
+                             : theory.mass_matrix == TS::MassMatrix::paper_full ? "paper_full"
+                                                                                : "paper_diagonal";
+    const std::string mm = th->string("mass_matrix", mm_default, {"urdf", "paper_full", "paper_diagonal"});
     theory.mass_matrix = mm == "urdf"         ? TS::MassMatrix::urdf
                          : mm == "paper_full" ? TS::MassMatrix::paper_full
                                               : TS::MassMatrix::paper_diagonal;
-    const std::string kin = th->string("kinematics", "euler_rates", {"euler_rates", "small_angle"});
+    const std::string kin =
+        th->string("kinematics", theory.kinematics == TS::Kinematics::euler_rates ? "euler_rates" : "small_angle",
+                   {"euler_rates", "small_angle"});
     theory.kinematics = kin == "euler_rates" ? TS::Kinematics::euler_rates : TS::Kinematics::small_angle;
-    theory.body_motion_feedback = th->boolean("body_motion_feedback", true);
-    theory.hydrostatics = th->boolean("hydrostatics", true);
-    theory.point_masses = th->boolean("point_masses", false);
-    theory.foot_force_at_centre = th->boolean("foot_force_at_centre", false);
-    theory.limb_drag = th->boolean("limb_drag", true);
-    theory.foot_added_mass = th->boolean("foot_added_mass", true);
-    theory.munk_moment = th->boolean("munk_moment", true);
-    theory.max_dt_s = th->number("max_dt", 0.0, Range::positive());  // absent: 0, the reference's step
+    theory.body_motion_feedback = th->boolean("body_motion_feedback", theory.body_motion_feedback);
+    theory.hydrostatics = th->boolean("hydrostatics", theory.hydrostatics);
+    theory.point_masses = th->boolean("point_masses", theory.point_masses);
+    theory.foot_force_at_centre = th->boolean("foot_force_at_centre", theory.foot_force_at_centre);
+    theory.limb_drag = th->boolean("limb_drag", theory.limb_drag);
+    theory.foot_added_mass = th->boolean("foot_added_mass", theory.foot_added_mass);
+    theory.munk_moment = th->boolean("munk_moment", theory.munk_moment);
+    // Absent: no longer step; the theory steps with the reference's simulation.dt.
+    theory.max_dt_s = th->optionalNumber("max_dt", bounds::timeStep()).value_or(theory.max_dt_s);
     if (theory.max_dt_s > 0.0) {
       // One step or more per output sample keeps the samples' interpolation local to one step.
       if (theory.max_dt_s * sample_rate_hz > 1.0 + 1e-9)

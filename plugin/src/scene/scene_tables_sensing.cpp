@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "castor/core/number_text.hpp"
+#include "scene_bounds.hpp"
 #include "scene_tables.hpp"
 
 namespace castor::scene::detail {
@@ -14,7 +15,7 @@ constexpr long kMaxSeed = 2147483647;
 
 // A sensor samples at most once a step.
 double sensorRate_hz(Section& s, double fallback_hz, double dt_s) {
-  const double hz = s.number("rate_hz", fallback_hz, Range::positive());
+  const double hz = s.number("rate_hz", fallback_hz, bounds::sampleRate());
   if (hz * dt_s > 1.0 + 1e-9)
     s.fail("rate_hz", "is " + numberText(hz) + " Hz, faster than the time step allows; expected at most 1 / simulation.dt = " +
                           numberText(1.0 / dt_s) + " Hz (a sensor samples at most once a step)");
@@ -22,35 +23,36 @@ double sensorRate_hz(Section& s, double fallback_hz, double dt_s) {
 }
 
 // A sensor is fixed in or on the hull.
-Vec3 sensorPosition_B(Section& s, const robot::RobotModel& model) {
-  const Vec3 p = s.vec3("position_B_m", Vec3::Zero(), Range::any());
+Vec3 sensorPosition_B(Section& s, const Vec3& fallback_B, const robot::RobotModel& model) {
+  const Vec3 p = s.vec3("position_B_m", fallback_B, bounds::linkPoint());
   if (const std::string why = outsideHullProblem(model, p); !why.empty()) s.fail("position_B_m", why);
   return p;
 }
 
 sensors::ImuSpec parseImu(Section& im, const Scene& sc) {
-  sensors::ImuSpec imu;
-  imu.mount.p_BoS_B = sensorPosition_B(im, sc.robot);
-  const Vec3 rpy = im.vec3("rpy_B_rad", Vec3::Zero(), Range::closed(-2.0 * M_PI, 2.0 * M_PI));
+  sensors::ImuSpec imu = sensors::consumerMemsImu();  // the defaults
+  imu.mount.p_BoS_B = sensorPosition_B(im, imu.mount.p_BoS_B, sc.robot);
+  const Vec3 rpy = im.vec3("rpy_B_rad", Vec3::Zero(), Range::closed(-2.0 * M_PI, 2.0 * M_PI));  // R_BS = I
   imu.mount.R_BS = rotationFromEuler({rpy.x(), rpy.y(), rpy.z()});
-  imu.rate_hz = sensorRate_hz(im, 100.0, sc.dt_s);
-  imu.gyro.density = im.number("gyro_noise_density", 2.4e-4, Range::nonNegative());
-  imu.gyro.bias_instability = im.number("gyro_bias_instability", 2.0e-5, Range::nonNegative());
-  imu.accel.density = im.number("acc_noise_density", 1.7e-3, Range::nonNegative());
-  imu.accel.bias_instability = im.number("acc_bias_instability", 4.0e-4, Range::nonNegative());
-  imu.gyro.bias_time_s = imu.accel.bias_time_s = im.number("bias_correlation_time_s", 100.0, Range::positive());
-  imu.seed = static_cast<std::uint64_t>(im.integer("seed", 1, 0, kMaxSeed));
+  imu.rate_hz = sensorRate_hz(im, imu.rate_hz, sc.dt_s);
+  imu.gyro.density = im.number("gyro_noise_density", imu.gyro.density, bounds::gyroNoise());
+  imu.gyro.bias_instability = im.number("gyro_bias_instability", imu.gyro.bias_instability, bounds::gyroBias());
+  imu.accel.density = im.number("acc_noise_density", imu.accel.density, bounds::accelNoise());
+  imu.accel.bias_instability = im.number("acc_bias_instability", imu.accel.bias_instability, bounds::accelBias());
+  imu.gyro.bias_time_s = imu.accel.bias_time_s =
+      im.number("bias_correlation_time_s", imu.gyro.bias_time_s, bounds::timeConstant());
+  imu.seed = static_cast<std::uint64_t>(im.integer("seed", static_cast<int>(imu.seed), 0, kMaxSeed));
   im.finish();
   return imu;
 }
 
 sensors::DepthSpec parseDepth(Section& de, const Scene& sc) {
-  sensors::DepthSpec depth;
-  depth.p_BoS_B = sensorPosition_B(de, sc.robot);
-  depth.rate_hz = sensorRate_hz(de, 10.0, sc.dt_s);
-  depth.noise_m = de.number("noise_std_m", 0.002, Range::nonNegative());
-  depth.surface_z_m = de.number("surface_z_m", 0.0, Range::any());
-  depth.seed = static_cast<std::uint64_t>(de.integer("seed", 2, 0, kMaxSeed));
+  sensors::DepthSpec depth = sensors::pressureDepthSensor();  // the defaults
+  depth.p_BoS_B = sensorPosition_B(de, depth.p_BoS_B, sc.robot);
+  depth.rate_hz = sensorRate_hz(de, depth.rate_hz, sc.dt_s);
+  depth.noise_m = de.number("noise_std_m", depth.noise_m, bounds::depthNoise());
+  depth.surface_z_m = de.number("surface_z_m", depth.surface_z_m, bounds::depth());
+  depth.seed = static_cast<std::uint64_t>(de.integer("seed", static_cast<int>(depth.seed), 0, kMaxSeed));
   de.finish();
   return depth;
 }
@@ -59,22 +61,22 @@ sensors::DepthSpec parseDepth(Section& de, const Scene& sc) {
 control::ModulationLimits parseModulationLimits(Section& co, control::ModulationLimits l, double dt_s, double gait_frequency_hz) {
   l.amplitude_scale_min = co.number("amplitude_scale_min", l.amplitude_scale_min, Range::open(0.0, 1.0));
   l.amplitude_scale_max = co.number("amplitude_scale_max", l.amplitude_scale_max, Range::closed(1.0, 3.0));
-  l.amplitude_scale_rate_per_s = co.number("amplitude_scale_rate_per_s", l.amplitude_scale_rate_per_s, Range::positive());
+  l.amplitude_scale_rate_per_s = co.number("amplitude_scale_rate_per_s", l.amplitude_scale_rate_per_s, bounds::slewRate());
   l.hip_bias_max_rad = co.number("hip_bias_max_deg", l.hip_bias_max_rad / kDeg, Range::closed(0.0, 45.0)) * kDeg;
   l.hip_bias_min_rad = -l.hip_bias_max_rad;
-  l.hip_bias_rate_radps = co.number("hip_bias_rate_degps", l.hip_bias_rate_radps / kDeg, Range::positive()) * kDeg;
+  l.hip_bias_rate_radps = co.number("hip_bias_rate_degps", l.hip_bias_rate_radps / kDeg, bounds::slewRate()) * kDeg;
   l.phase_offset_max_rad = co.number("phase_offset_max_deg", l.phase_offset_max_rad / kDeg, Range::closed(0.0, 180.0)) * kDeg;
   l.phase_offset_min_rad = -l.phase_offset_max_rad;
-  l.phase_offset_rate_radps = co.number("phase_offset_rate_degps", l.phase_offset_rate_radps / kDeg, Range::positive()) * kDeg;
+  l.phase_offset_rate_radps = co.number("phase_offset_rate_degps", l.phase_offset_rate_radps / kDeg, bounds::slewRate()) * kDeg;
   const double f0 = gait_frequency_hz;
-  l.frequency_min_hz = co.number("frequency_min_hz", std::min(l.frequency_min_hz, f0), Range::positive());
-  l.frequency_max_hz = co.number("frequency_max_hz", std::max(l.frequency_max_hz, f0), Range::positive());
+  l.frequency_min_hz = co.number("frequency_min_hz", std::min(l.frequency_min_hz, f0), bounds::gaitFrequency());
+  l.frequency_max_hz = co.number("frequency_max_hz", std::max(l.frequency_max_hz, f0), bounds::gaitFrequency());
   if (!(l.frequency_min_hz <= f0 && f0 <= l.frequency_max_hz))
     co.fail("frequency_min_hz", "and frequency_max_hz (" + numberText(l.frequency_min_hz) + " ... " +
                                     numberText(l.frequency_max_hz) + " Hz) must contain gait.frequency = " + numberText(f0) +
                                     " Hz");
-  l.frequency_rate_hzps = co.number("frequency_rate_hzps", l.frequency_rate_hzps, Range::positive());
-  l.filter_hz = co.number("filter_hz", l.filter_hz, Range::positive());
+  l.frequency_rate_hzps = co.number("frequency_rate_hzps", l.frequency_rate_hzps, bounds::slewRate());
+  l.filter_hz = co.number("filter_hz", l.filter_hz, bounds::filterFrequency());
   if (l.filter_hz * dt_s > 0.05)
     co.fail("filter_hz", "is " + numberText(l.filter_hz) + " Hz: its filter is stepped at simulation.dt = " + numberText(dt_s) +
                              " s and needs 2 pi filter_hz dt < 0.3; expected at most " + numberText(0.05 / dt_s) + " Hz");
@@ -104,33 +106,36 @@ control::ControlSpec parseControl(Section& top, const Scene& sc) {
   c.leg_names = sc.leg_names;
   auto co = top.optionalTable("control");
   if (!co) return c;
-  const std::string type = co->string("type", "none", {"none", "heading_hold", "pitch_hold", "depth_hold", "external"});
+  const std::string type =
+      co->string("type", control::controllerName(c.type), {"none", "heading_hold", "pitch_hold", "depth_hold", "external"});
   c.type = type == "heading_hold" ? ControllerType::heading_hold
            : type == "pitch_hold" ? ControllerType::pitch_hold
            : type == "depth_hold" ? ControllerType::depth_hold
            : type == "external"   ? ControllerType::external
                                   : ControllerType::none;
-  c.rate_hz = co->number("rate_hz", 100.0, Range::positive());
+  c.rate_hz = co->number("rate_hz", c.rate_hz, bounds::sampleRate());
   if (c.rate_hz * sc.dt_s > 1.0 + 1e-9)
     co->fail("rate_hz", "is " + numberText(c.rate_hz) +
                             " Hz, faster than the time step allows; expected at most 1 / simulation.dt = " +
                             numberText(1.0 / sc.dt_s) + " Hz");
-  c.ideal_sensors = co->boolean("ideal_sensors", false);
-  c.cycle_average = co->boolean("cycle_average", true);
-  c.tilt_time_constant_s = co->number("tilt_time_constant_s", c.tilt_time_constant_s, Range::positive());
-  // Defaults by controller: output per unit error (amplitude difference per rad, hip bias rad
-  // per rad of pitch or per m of depth).
+  c.ideal_sensors = co->boolean("ideal_sensors", c.ideal_sensors);
+  c.cycle_average = co->boolean("cycle_average", c.cycle_average);
+  c.tilt_time_constant_s = co->number("tilt_time_constant_s", c.tilt_time_constant_s, bounds::timeConstant());
   const bool heading = c.type == ControllerType::heading_hold, depth = c.type == ControllerType::depth_hold;
-  c.pid.kp = co->number("kp", heading ? 4.0 : depth ? 1.0 : 8.0, Range::nonNegative());
-  c.pid.ki = co->number("ki", heading ? 0.5 : depth ? 0.1 : 1.0, Range::nonNegative());
-  c.pid.kd = co->number("kd", 2.0, Range::nonNegative());
-  c.pid.output_limit = co->number("output_limit", heading ? 0.3 : 0.3, Range::positive());
+  const control::PidGains gains = control::defaultGains(c.type);
+  c.pid.kp = co->number("kp", gains.kp, bounds::gain());
+  c.pid.ki = co->number("ki", gains.ki, bounds::gain());
+  c.pid.kd = co->number("kd", gains.kd, bounds::gain());
+  c.pid.output_limit = co->number("output_limit", gains.output_limit, bounds::controlOutputLimit());
+  // Without a setpoint the controller holds what it measures at its first tick.
   if (depth) {
-    c.setpoint_given = co->has("setpoint_m");
-    c.setpoint = co->number("setpoint_m", 0.0, Range::any());
+    const std::optional<double> s = co->optionalNumber("setpoint_m", bounds::depth());
+    c.setpoint_given = s.has_value();
+    c.setpoint = s.value_or(0.0);
   } else if (c.enabled()) {
-    c.setpoint_given = co->has("setpoint_deg");
-    c.setpoint = co->number("setpoint_deg", 0.0, Range::closed(-180.0, 180.0)) * kDeg;
+    const std::optional<double> s = co->optionalNumber("setpoint_deg", Range::closed(-180.0, 180.0));
+    c.setpoint_given = s.has_value();
+    c.setpoint = s.value_or(0.0) * kDeg;
   }
   c.limits = parseModulationLimits(*co, c.limits, sc.dt_s, sc.gait.frequency_hz);
   // Heading hold steers by a left/right amplitude difference; other legs have no such pair.

@@ -5,6 +5,7 @@
 #include "castor/core/number_text.hpp"
 #include "castor/mesh/triangle_mesh.hpp"
 #include "castor/scene/ballast.hpp"
+#include "scene_bounds.hpp"
 #include "scene_tables.hpp"
 
 namespace castor::scene::detail {
@@ -25,13 +26,15 @@ hydro::CoefficientLaw parseCoefficients(Section& foot, const ScenePaths& paths) 
     law.model = hydro::CoefficientModel::flat_plate;
   } else if (model == "constant") {
     law.model = hydro::CoefficientModel::constant;
-    law.constant.drag = c.number("cd", Range::nonNegative());
-    law.constant.lift = c.number("cl", Range::any());
+    law.constant.drag = c.number("cd", bounds::forceCoefficient());
+    law.constant.lift = c.number("cl", bounds::liftCoefficient());
   } else {
     law.model = hydro::CoefficientModel::table;
     const std::string file = c.string("file");
     try {
-      law.table = hydro::readCoefficientTable(resolveKeyPath(c, "file", file, paths));
+      const std::string table_path = resolveKeyPath(c, "file", file, paths);
+      law.table = hydro::readCoefficientTable(table_path);
+      paths.read(table_path);
     } catch (const InputError& e) {
       // Say which scene key asked for the table.
       const std::string by =
@@ -53,16 +56,16 @@ FootSpec parseFoot(Section& fe, const std::string& name, const Scene& sc, const 
   if (spec.link < 0) fe.fail(name, "is not a link of " + model.source_path + linkSuggestion(model, name));
   if (spec.link == 0) fe.fail(name, "is the root link (the body); a foot must be a limb link");
   spec.leg = legIndex(f, "leg", sc.leg_names);
-  spec.area_extended_m2 = f.number("area_extended", Range::positive());
-  spec.area_contracted_m2 = f.number("area_contracted", Range::positive());
+  spec.area_extended_m2 = f.number("area_extended", bounds::area());
+  spec.area_contracted_m2 = f.number("area_contracted", bounds::area());
   if (spec.area_contracted_m2 > spec.area_extended_m2)
     f.fail("area_contracted", "is larger than area_extended; the web contracts for the recovery stroke");
-  spec.geometry.centre_L = f.vec3("centre");
+  spec.geometry.centre_L = f.vec3("centre", bounds::linkPoint());
   spec.geometry.axis_L = unitVector(f, "axis");
   spec.geometry.normal_L = unitVector(f, "normal");
   if (std::abs(spec.geometry.axis_L.dot(spec.geometry.normal_L)) > 1e-6)
     f.fail("normal", "is not perpendicular to 'axis' (the normal of a plate is normal to its length)");
-  spec.geometry.length_m = f.number("length", Range::positive());
+  spec.geometry.length_m = f.number("length", bounds::length());
   spec.geometry.blade_elements = f.integer("blade_elements", 1, 256);
   spec.coefficients = parseCoefficients(f, paths);
   f.finish();
@@ -109,20 +112,20 @@ LinkBuoyancy meshBuoyancy(Section& ls, const std::string& name, int l, const Sce
 
 void parseFluid(Section& top, Scene& sc) {
   Section fl = top.table("fluid");
-  sc.density_kgm3 = fl.number("density", Range::positive());
-  sc.current.mean_W = fl.vec3("current");
+  sc.density_kgm3 = fl.number("density", bounds::density());
+  sc.current.mean_W = fl.vec3("current", bounds::waterSpeed());
   if (auto gust = fl.optionalTable("current_gust")) {
-    sc.current.amplitude_W = gust->vec3("amplitude");
-    sc.current.frequency_hz = gust->number("frequency", Range::positive());
-    sc.current.phase_rad = gust->number("phase_deg", 0.0, Range::any()) * kDeg;
+    sc.current.amplitude_W = gust->vec3("amplitude", bounds::waterSpeed());
+    sc.current.frequency_hz = gust->number("frequency", bounds::disturbanceFrequency());
+    sc.current.phase_rad = gust->number("phase_deg", sc.current.phase_rad / kDeg, Range::closed(-360.0, 360.0)) * kDeg;
     gust->finish();
   }
   // A pulse of current (a gust from the side or below): velocity, start, duration, edge time.
   if (auto pulse = fl.optionalTable("current_pulse")) {
-    sc.current.pulse_W = pulse->vec3("velocity");
-    sc.current.pulse_start_s = pulse->number("start_s", Range::nonNegative());
-    sc.current.pulse_duration_s = pulse->number("duration_s", Range::positive());
-    sc.current.pulse_rise_s = pulse->number("rise_s", std::min(0.5, 0.5 * sc.current.pulse_duration_s), Range::nonNegative());
+    sc.current.pulse_W = pulse->vec3("velocity", bounds::waterSpeed());
+    sc.current.pulse_start_s = pulse->number("start_s", bounds::instant());
+    sc.current.pulse_duration_s = pulse->number("duration_s", bounds::duration());
+    sc.current.pulse_rise_s = pulse->number("rise_s", std::min(0.5, 0.5 * sc.current.pulse_duration_s), bounds::instant());
     if (2.0 * sc.current.pulse_rise_s > sc.current.pulse_duration_s)
       pulse->fail("rise_s", "is " + numberText(sc.current.pulse_rise_s) + " s: both edges must fit in duration_s = " +
                                 numberText(sc.current.pulse_duration_s) + " s; expected rise_s <= duration_s / 2");
@@ -137,25 +140,28 @@ void parseHydro(Section& top, Scene& sc) {
   sc.body_forces = hy.boolean("body");
   sc.buoyancy = hy.boolean("buoyancy");
   sc.added_mass = hy.boolean("added_mass");
-  sc.limb_drag = hy.boolean("limb_drag");
-  sc.foot_added_mass = hy.boolean("foot_added_mass");
+  // Keys added after the first release; their defaults keep a scene written before them loading
+  // with the physics it can describe: limb drag where it gives limb segments, the webs' added mass
+  // with the feet's forces, the Munk wrench with the hull's added mass.
+  sc.limb_drag = hy.boolean("limb_drag", top.has("limb_drag"));
+  sc.foot_added_mass = hy.boolean("foot_added_mass", sc.feet_forces);
   sc.foot_added_mass_whole_law = hy.string("foot_added_mass_law", "whole", {"whole", "acceleration_only"}) == "whole";
-  sc.munk_moment = hy.boolean("munk_moment");
+  sc.munk_moment = hy.boolean("munk_moment", sc.added_mass);
   hy.finish();
 }
 
 BodySpec parseBody(Section& top) {
   Section bo = top.table("body");
   BodySpec body;
-  body.tow_force_B = bo.vec3("tow_force");
-  body.cfd.x = bo.array3("cfd_fit_x");
-  body.cfd.y = bo.array3("cfd_fit_y");
-  body.cfd.z = bo.array3("cfd_fit_z");
-  body.cfd.max_speed_mps = bo.number("cfd_max_speed", Range::positive());
-  body.centre_of_pressure_L = bo.vec3("centre_of_pressure");
-  body.damping.linear = bo.vec6("damping_linear", Range::nonNegative());
-  body.damping.quadratic = bo.vec6("damping_quadratic", Range::nonNegative());
-  body.added_mass = bo.vec6("added_mass", Range::nonNegative());
+  body.tow_force_B = bo.vec3("tow_force", bounds::force());
+  body.cfd.x = bo.array3("cfd_fit_x", bounds::fitCoefficient());
+  body.cfd.y = bo.array3("cfd_fit_y", bounds::fitCoefficient());
+  body.cfd.z = bo.array3("cfd_fit_z", bounds::fitCoefficient());
+  body.cfd.max_speed_mps = bo.number("cfd_max_speed", Range::upTo(0.0, 10.0, "m/s", "the top of a hull's measured speeds"));
+  body.centre_of_pressure_L = bo.vec3("centre_of_pressure", bounds::linkPoint());
+  body.damping.linear = bo.vec6("damping_linear", bounds::damping());
+  body.damping.quadratic = bo.vec6("damping_quadratic", bounds::damping());
+  body.added_mass = bo.vec6("added_mass", bounds::addedMass());
   bo.finish();
   return body;
 }
@@ -189,11 +195,11 @@ std::vector<LimbDragSpec> parseLimbDrag(Section& top, const Scene& sc) {
       Section s = ld->table(name);
       LimbDragSpec spec;
       spec.link = l;
-      spec.segment.start_L = s.vec3("start");
+      spec.segment.start_L = s.vec3("start", bounds::linkPoint());
       spec.segment.axis_L = unitVector(s, "axis");
-      spec.segment.length_m = s.number("length", Range::positive());
-      spec.segment.diameter_m = s.number("diameter", Range::positive());
-      spec.segment.drag_coefficient = s.number("drag_coefficient", Range::nonNegative());
+      spec.segment.length_m = s.number("length", bounds::length());
+      spec.segment.diameter_m = s.number("diameter", bounds::length());
+      spec.segment.drag_coefficient = s.number("drag_coefficient", bounds::forceCoefficient());
       spec.segment.strips = s.integer("strips", 1, 256);
       s.finish();
       seen[static_cast<std::size_t>(l)] = true;
@@ -234,8 +240,8 @@ std::vector<LinkBuoyancy> parseLinks(Section& top, const Scene& sc) {
       b = meshBuoyancy(ls, name, l, sc);
     } else {
       b.link = l;
-      b.volume_m3 = ls.number("volume", Range::nonNegative());
-      b.centre_L = ls.vec3("centre_of_buoyancy");
+      b.volume_m3 = ls.number("volume", bounds::volume());
+      b.centre_L = ls.vec3("centre_of_buoyancy", bounds::linkPoint());
       b.source = "scene";
     }
     ls.finish();
@@ -256,12 +262,12 @@ void parseBallast(Section& top, Scene& sc) {
   if (!ba) return;
   Ballast b;
   const double robot_kg = sc.robot.totalMass_kg();
-  b.mass_kg = ba->number("mass", Range::any());
+  b.mass_kg = ba->number("mass", bounds::mass());
   if (std::abs(b.mass_kg) > robot_kg)
     ba->fail("mass", "is " + numberText(b.mass_kg) + " kg, more than the whole robot's " + numberText(robot_kg) +
                          " kg; expected |mass| <= " + numberText(robot_kg) +
                          " kg (a weight, or a float's net buoyancy if negative)");
-  b.position_B = ba->vec3("position");
+  b.position_B = ba->vec3("position", bounds::linkPoint());
   // Ballast is carried in or on the hull.
   if (const std::string why = outsideHullProblem(sc.robot, b.position_B); !why.empty()) ba->fail("position", why);
   ba->finish();

@@ -1,11 +1,13 @@
 #include "toml_section.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
 #include "castor/core/errors.hpp"
 #include "castor/core/nearest_name.hpp"
+#include "castor/core/number_text.hpp"
 
 namespace castor::scene::detail {
 
@@ -15,6 +17,16 @@ namespace {
 // (at least two) for a key, three for one of a few allowed words.
 std::size_t maxKeyTypos(const std::string& key) { return std::max<std::size_t>(2, key.size() / 3); }
 constexpr std::size_t kMaxWordTypos = 3;
+
+// A number as written: its shortest round-trip form, 1e-19 not 9.9999999999999998e-20, and a
+// float that is a whole number keeps its ".0" as TOML writes it.
+std::string shortest(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  std::string t(buf, r.ptr);
+  if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
+  return t;
+}
 
 }  // namespace
 
@@ -28,10 +40,21 @@ bool sameOrInside(const std::string& inner, const std::string& outer) {
 
 }  // namespace
 
+namespace {
+
+// What a message quotes of a value the user wrote: at most kMaxQuoted characters of it.
+constexpr std::size_t kMaxQuoted = 100;
+std::string quoted(const std::string& text) {
+  if (text.size() <= kMaxQuoted) return text;
+  return text.substr(0, kMaxQuoted) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
+}  // namespace
+
 std::string Source::overrideText(const std::string& key) const {
   // Every key a scene reads passes here: no allocation unless an override matches.
   for (const auto& [k, v] : overrides)
-    if (sameOrInside(key, k) || sameOrInside(k, key)) return "--set " + k + "=" + v;
+    if (sameOrInside(key, k) || sameOrInside(k, key)) return "--set " + k + "=" + quoted(v);
   return "";
 }
 
@@ -52,6 +75,8 @@ std::string Range::describe() const {
     s << "a number " << (max_inclusive ? "<= " : "< ") << max;
   else
     s << "a finite number";
+  if (*unit) s << " " << unit;
+  if (*why) s << " (" << why << ")";
   return s.str();
 }
 
@@ -146,9 +171,11 @@ std::string Section::typeName(const toml::node& n) {
 std::string Section::show(const toml::node& n) {
   std::ostringstream s;
   if (n.is_string())
-    s << '"' << *n.value<std::string>() << '"';
+    s << '"' << quoted(*n.value<std::string>()) << '"';
   else if (n.is_table())
     s << "a table";
+  else if (n.is_floating_point())
+    s << shortest(*n.value<double>());
   else
     n.visit([&](auto&& v) { s << v; });
   return s.str();
@@ -170,7 +197,20 @@ double Section::number(const std::string& k, Range r) {
 
 double Section::number(const std::string& k, double fallback, Range r) {
   const toml::node* n = get(k);
-  return n ? toNumber(k, *n, r) : fallback;
+  if (n) return toNumber(k, *n, r);
+  noteDefault(k, numberText(fallback));
+  return fallback;
+}
+
+std::optional<double> Section::optionalNumber(const std::string& k, Range r) {
+  const toml::node* n = get(k);
+  if (!n) return std::nullopt;
+  return toNumber(k, *n, r);
+}
+
+void Section::noteDefault(const std::string& k, const std::string& value) {
+  read_.insert(k);
+  source_->defaults.emplace_back(key(k), value);
 }
 
 int Section::integer(const std::string& k, long lo, long hi) {
@@ -184,7 +224,9 @@ int Section::integer(const std::string& k, long lo, long hi) {
 }
 
 int Section::integer(const std::string& k, int fallback, long lo, long hi) {
-  return has(k) ? integer(k, lo, hi) : (read_.insert(k), fallback);
+  if (has(k)) return integer(k, lo, hi);
+  noteDefault(k, std::to_string(fallback));
+  return fallback;
 }
 
 bool Section::boolean(const std::string& k) {
@@ -194,7 +236,11 @@ bool Section::boolean(const std::string& k) {
   return *n->value<bool>();
 }
 
-bool Section::boolean(const std::string& k, bool fallback) { return has(k) ? boolean(k) : (read_.insert(k), fallback); }
+bool Section::boolean(const std::string& k, bool fallback) {
+  if (has(k)) return boolean(k);
+  noteDefault(k, fallback ? "true" : "false");
+  return fallback;
+}
 
 std::string Section::string(const std::string& k, const std::vector<std::string>& allowed) {
   const toml::node* n = get(k);
@@ -207,14 +253,16 @@ std::string Section::string(const std::string& k, const std::vector<std::string>
   if (!n->is_string()) fail(k, "found " + typeName(*n) + " " + show(*n) + ", expected " + expected);
   const std::string v = *n->value<std::string>();
   if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
-    const auto best = nearestName(v, allowed, kMaxWordTypos);
-    fail(k, "found \"" + v + "\", expected " + expected + (best ? " (did you mean \"" + *best + "\"?)" : ""));
+    const auto best = v.size() <= kMaxQuoted ? nearestName(v, allowed, kMaxWordTypos) : std::nullopt;
+    fail(k, "found \"" + quoted(v) + "\", expected " + expected + (best ? " (did you mean \"" + *best + "\"?)" : ""));
   }
   return v;
 }
 
 std::string Section::string(const std::string& k, const std::string& fallback, const std::vector<std::string>& allowed) {
-  return has(k) ? string(k, allowed) : (read_.insert(k), fallback);
+  if (has(k)) return string(k, allowed);
+  noteDefault(k, "\"" + fallback + "\"");
+  return fallback;
 }
 
 std::array<double, 3> Section::array3(const std::string& k, Range r) {
@@ -259,7 +307,9 @@ Vec3 Section::vec3(const std::string& k, Range r) {
 }
 
 Vec3 Section::vec3(const std::string& k, const Vec3& fallback, Range r) {
-  return has(k) ? vec3(k, r) : (read_.insert(k), fallback);
+  if (has(k)) return vec3(k, r);
+  noteDefault(k, "[" + numberText(fallback.x()) + ", " + numberText(fallback.y()) + ", " + numberText(fallback.z()) + "]");
+  return fallback;
 }
 
 Vec6 Section::vec6(const std::string& k, Range r) {
@@ -280,7 +330,11 @@ Vec6 Section::vec6(const std::string& k, Range r) {
 }
 
 Vec6 Section::vec6(const std::string& k, const Vec6& fallback, Range r) {
-  return has(k) ? vec6(k, r) : (read_.insert(k), fallback);
+  if (has(k)) return vec6(k, r);
+  std::string text = "[";
+  for (Eigen::Index i = 0; i < 6; ++i) text += (i ? ", " : "") + numberText(fallback[i]);
+  noteDefault(k, text + "]");
+  return fallback;
 }
 
 bool Section::isString(const std::string& k) const { return has(k) && table_->get(k)->is_string(); }

@@ -25,18 +25,29 @@ struct Source {
   std::vector<std::pair<std::string, std::string>> overrides;
   /// Filled as keys are read (Scene::key_origins).
   std::map<std::string, KeyOrigin> origins;
+  /// The defaults taken, dotted key and value (Scene::defaults_taken), in the order read.
+  std::vector<std::pair<std::string, std::string>> defaults;
 };
 
+/// The values a number may take; with a unit and the physical reason for its ends, for messages
+/// (scene_bounds.hpp holds the bounds of the scene's quantities).
 struct Range {
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
   bool min_inclusive = true;
   bool max_inclusive = true;
+  const char* unit = "";  // "s", "m/s", ...
+  const char* why = "";   // why these ends: "a step under 1 us resolves nothing the model has"
   static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), false, true}; }
   static Range nonNegative() { return {0.0, std::numeric_limits<double>::infinity(), true, true}; }
   static Range any() { return {}; }
   static Range closed(double a, double b) { return {a, b, true, true}; }
   static Range open(double a, double b) { return {a, b, false, false}; }
+  /// (a, b] or [a, b] with its unit and reason.
+  static Range upTo(double a, double b, const char* unit, const char* why, bool a_inclusive = false) {
+    return {a, b, a_inclusive, true, unit, why};
+  }
+  static Range within(double a, double b, const char* unit, const char* why) { return {a, b, true, true, unit, why}; }
   bool contains(double v) const;
   std::string describe() const;
 };
@@ -64,6 +75,10 @@ class Section {
   std::vector<double> numberList(const std::string& k, Range r, bool optional = false);
   Vec6 vec6(const std::string& k, Range r = Range::any());
   Vec6 vec6(const std::string& k, const Vec6& fallback, Range r);
+  /// A number that may be left out, meaning "not used" rather than a default (theory.max_dt).
+  std::optional<double> optionalNumber(const std::string& k, Range r);
+  /// Records that k was missing and took `value` (for a default decided by the caller).
+  void noteDefault(const std::string& k, const std::string& value);
   /// True if the value at k is a string (for keys that take either a word or a number/table).
   bool isString(const std::string& k) const;
   bool isTable(const std::string& k) const;

@@ -24,6 +24,19 @@ std::uint64_t streamSeed(std::uint64_t seed, unsigned stream) {
 bool dueAt(double t_s, long k, double rate_hz) { return t_s * rate_hz >= static_cast<double>(k) - 1e-9; }
 }  // namespace
 
+ImuSpec consumerMemsImu() {
+  ImuSpec s;
+  s.gyro = {2.4e-4, 2.0e-5, 100.0};   // rad/s/sqrt(Hz), rad/s, s
+  s.accel = {1.7e-3, 4.0e-4, 100.0};  // m/s^2/sqrt(Hz), m/s^2, s
+  return s;
+}
+
+DepthSpec pressureDepthSensor() {
+  DepthSpec s;
+  s.noise_m = 0.002;
+  return s;
+}
+
 Imu::Imu(const ImuSpec& spec) : spec_(spec) {
   for (unsigned i = 0; i < 6; ++i) noise_.emplace_back(i < 3 ? spec.gyro : spec.accel, spec.rate_hz, streamSeed(spec.seed, i));
 }

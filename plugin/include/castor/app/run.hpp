@@ -44,6 +44,8 @@ struct RunOptions {
   bool records = true;
   /// Required when the scene's control.type is "external", refused otherwise.
   ControllerFactory controller;
+  /// More than app::kMaxRunSteps steps allowed (castor run --allow-long; run_length.hpp).
+  bool allow_long = false;
 };
 
 enum class RunStatus { completed, diverged, interrupted };

@@ -21,6 +21,7 @@ struct SlurmOptions {
   std::size_t shards = 0;                // 0: one shard per 100 runs
   std::size_t max_running = 0;           // 0: no limit (the array's %M)
   std::vector<std::string> sbatch_args;  // passed to both sbatch calls, e.g. --partition=short
+  bool allow_long = false;               // the shards pass --allow-long
 };
 
 /// The number of shards: options.shards, or ceil(runs / 100); never more than the runs.
@@ -42,6 +43,6 @@ struct SlurmSubmission {
 
 /// Writes OUT/slurm/{array,collect}.sbatch and submits them with sbatch (from $PATH).
 /// std::runtime_error with sbatch's message if a submission fails.
-SlurmSubmission submitToSlurm(const SweepSpec& spec, const std::vector<SweepRun>& runs, const SlurmOptions& options);
+SlurmSubmission submitToSlurm(const SweepRunList& runs, const SlurmOptions& options);
 
 }  // namespace castor::app

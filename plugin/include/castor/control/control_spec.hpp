@@ -37,4 +37,9 @@ struct ControlSpec {
 
 const char* controllerName(ControllerType t);
 
+/// The gains a controller of type t takes where the scene gives none (docs/physics.md §4.9):
+/// output per unit error, an amplitude difference per rad of heading, a hip bias in rad per rad
+/// of pitch or per m of depth.
+PidGains defaultGains(ControllerType t);
+
 }  // namespace castor::control

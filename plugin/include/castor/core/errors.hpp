@@ -27,6 +27,10 @@ class InputError : public std::runtime_error {
     if (!file.empty()) s += file;
     if (!where.empty()) s += (s.empty() ? "" : ": ") + where;
     s += (s.empty() ? "" : ": ") + what;
+    // A message quotes what the user wrote; a value of megabytes must not come back whole.
+    constexpr std::size_t kMaxMessage = 4000;
+    if (s.size() > kMaxMessage)
+      s = s.substr(0, kMaxMessage) + "... (cut: the message has " + std::to_string(s.size()) + " characters)";
     return s;
   }
   std::string file_;

@@ -59,11 +59,16 @@ void requireMatchingRunFolder(const std::string& dir);
 /// folder adds its video and stills). castor::WriteError if summary.json cannot be rewritten.
 void recordFilesInSummary(const std::string& dir, const std::vector<std::string>& file_names);
 
+/// Creates `dir` and its parents if needed. castor::InputError (key "--out") if the path names a
+/// file or runs through one; castor::WriteError if the system refuses (no permission, a read-only
+/// or full disk: exit status 4, as for any write that fails).
+const std::string& ensureOutputFolder(const std::string& dir);
+
 /// A run being written into a folder; see the steps above. Holds the folder's lock from
 /// construction to destruction.
 class StagedRun {
  public:
-  /// Creates `dir` if needed (castor::InputError, key "--out", if it cannot), locks it
+  /// Creates `dir` if needed (ensureOutputFolder), locks it
   /// (castor::InputError naming the folder and the holder if another process has it), clears
   /// what dead runs left, and makes the staging folder. holder: the command, for others' messages.
   StagedRun(const std::string& dir, const std::string& holder);

@@ -15,6 +15,7 @@
 #include "castor/dynamics/newton_euler.hpp"
 #include "castor/gait/gait.hpp"
 #include "castor/reference/bullet_robot.hpp"
+#include "castor/scene/scene.hpp"
 
 namespace castor {
 class Water;
@@ -22,11 +23,12 @@ class Water;
 
 namespace castor::reference {
 
+/// The drive's gains; its defaults are a scene's ([drive] and [simulation] gravity, scene.hpp).
 struct DriveConfig {
-  double omega_radps = 2.0 * 3.141592653589793 * 40.0;  // closed-loop natural frequency
-  double damping_ratio = 1.0;
-  bool feedforward = true;
-  Vec3 gravity_W = Vec3(0, 0, -9.81);
+  double omega_radps = 2.0 * 3.141592653589793 * scene::DriveSpec{}.bandwidth_hz;  // closed-loop natural frequency
+  double damping_ratio = scene::DriveSpec{}.damping_ratio;
+  bool feedforward = scene::DriveSpec{}.feedforward;
+  Vec3 gravity_W = Vec3(0, 0, -scene::kDefaultGravity_mps2);
 };
 
 class JointDrive {

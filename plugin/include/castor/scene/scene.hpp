@@ -22,6 +22,9 @@
 
 namespace castor::scene {
 
+/// [simulation] gravity's default: g along world -z, m/s^2.
+constexpr double kDefaultGravity_mps2 = 9.81;
+
 /// [feet.<urdf link>]: a webbed foot.
 struct FootSpec {
   int link = -1;  // robot model link index
@@ -121,11 +124,19 @@ struct Scene {
   /// Every key the loader read, dotted, and where it was written: a check made after loading
   /// (reference/step_stability.hpp) names a key as the loader would. Empty for a scene built in code.
   std::map<std::string, KeyOrigin> key_origins;
+  /// Every file the scene was made from, each once, in the order read: the scene file, the base
+  /// scenes it extends, the URDF, the robot's meshes and the feet's coefficient tables (a sweep's
+  /// run ids hash their contents). Empty for a scene built in code.
+  std::vector<std::string> input_files;
+  /// The keys a table of the scene left out and the defaults they took (dotted key, value as
+  /// TOML), in the order read: docs/scene_keys.md gives every default. A scene written for an
+  /// earlier castor takes the defaults of the keys added since (scene_loader.hpp defaultsNote).
+  std::vector<std::pair<std::string, std::string>> defaults_taken;
 
   // [simulation]
   double duration_s = 0.0;
   double dt_s = 0.0;
-  Vec3 gravity_W = Vec3(0, 0, -9.81);
+  Vec3 gravity_W = Vec3(0, 0, -kDefaultGravity_mps2);
   // [analysis]
   double settle_time_s = 10.0;
   /// [analysis] paper_scene: the scene is one of the paper's (sec. 4), so its ADAMS-vs-MATLAB

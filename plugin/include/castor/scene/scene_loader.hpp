@@ -23,6 +23,11 @@ Override parseOverride(const std::string& text);  // "a.b=value"; InputError if 
 
 Scene loadScene(const std::string& path, const std::vector<Override>& overrides = {});
 
+/// One line saying which defaults the scene took (Scene::defaults_taken), for the command line to
+/// print once per scene; "" if it took none. A scene written for an earlier castor loads with the
+/// defaults of the keys added since, and this says which.
+std::string defaultsNote(const Scene& scene);
+
 /// Same, from TOML text; relative paths in the scene resolve against `base_dir`.
 Scene parseScene(const std::string& toml_text, const std::string& source_name, const std::string& base_dir,
                  const std::vector<Override>& overrides = {});

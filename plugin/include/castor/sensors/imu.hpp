@@ -49,6 +49,11 @@ struct ImuSpec {
   std::uint64_t seed = 1;
 };
 
+/// The IMU a scene's [sensors.imu] mounts where it gives no values: of the order of a consumer
+/// MEMS IMU (gyro 0.014 deg/s/sqrt(Hz) = 2.4e-4 rad/s/sqrt(Hz), bias instability 4 deg/h; an
+/// accelerometer of 175 ug/sqrt(Hz) and 40 ug), both biases correlated over 100 s.
+ImuSpec consumerMemsImu();
+
 /// A sampled IMU: sample(t) takes a new noisy reading when t has reached the next sample time and
 /// otherwise returns the last one (zero-order hold), so it can be called every simulation step.
 /// Six independent noise streams (gyro x y z, accelerometer x y z) are seeded from `seed`.
@@ -79,6 +84,10 @@ struct DepthSpec {
   double noise_m = 0.0;  // standard deviation of each sample's white noise, m
   std::uint64_t seed = 2;
 };
+
+/// The depth sensor a scene's [sensors.depth] mounts where it gives no values: a 30-bar pressure
+/// sensor, whose 0.2 mbar resolution is 2 mm of water, read at 10 Hz.
+DepthSpec pressureDepthSensor();
 
 /// A sampled depth sensor with white noise, held between samples like Imu.
 class DepthSensor {
