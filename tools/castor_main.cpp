@@ -6,14 +6,15 @@
 //   castor ablation SCENE... [--out FILE.md] [--set KEY=VALUE]...
 //   castor trim SCENE [--set KEY=VALUE]... [--write FILE]
 //   castor modes SCENE [--set KEY=VALUE]... [--out DIR] [--angle DEG] [--duration S]
-//   castor sweep SPEC [--out DIR] [-j N] [--plan] [--shard I/N] [--collect] [--engine local|slurm|dask ...]
+//   castor sweep SPEC [--out DIR] [-j N] [--plan] [--shard I/N] [--collect] [--allow-long] [--engine local|slurm|dask ...]
 //   castor render RUN_DIR [--width W --height H --fps F --camera MODE --out FILE] [--still T]...
 //   castor validate [--out DIR] [--only CASE]... [--list] [--sensitivity]
 //   castor check RUN_DIR
 // The README's "Using castor" gives every option; python/tests/test_readme_synopsis.py holds
 // the two together. Exit status: 0 done, 2 bad input (or the output folder is in use by another
 // run), 3 the run diverged (trim: no ballast levels it), 4 a write failed (the system's reason is
-// given), 5 --figures failed (the run is published), 130 interrupted (data kept in all cases but 4).
+// given), 5 --figures failed (the run is published), 6 some runs of a sweep failed, 130 interrupted
+// (data kept in all cases but 4).
 
 #include <CLI/CLI.hpp>
 #include <atomic>
@@ -509,7 +510,8 @@ int main(int argc, char** argv) {
       "output folder is in use by another castor process, 3 the run diverged (data up to there kept; trim: no\n"
       "ballast levels the robot), 4 a write failed (disk full, file-size limit, no permission: the message gives\n"
       "the file and the system's reason), 5 --figures could not make the figures (the run is published),\n"
-      "130 interrupted (clean stop, files complete).\n"
+      "6 some runs of a sweep failed (castor sweep: each in runs/<id>/failed.json), 130 interrupted (clean\n"
+      "stop, files complete).\n"
       "castor check: 0 consistent, 1 files that do not match, 2 not a run folder. castor validate: 1 a case failed.\n\n"
       "Examples:\n"
       "  castor run scenes/alternate.toml --out out/alternate --video\n"
@@ -624,6 +626,10 @@ int main(int argc, char** argv) {
       sub->footer("Exit status: 0 consistent, 1 files that do not match (each listed), 2 not a run folder.");
     else if (name == "validate")
       sub->footer("Exit status: 0 every case passes, 1 a case failed, 2 bad input.");
+    else if (name == "sweep")
+      sub->footer(
+          "Exit status: 0 every run has its result, 2 bad input (or the folder is in use), 4 a write failed, 6 some runs "
+          "failed, 130 interrupted; castor --help says more.");
     else if (name == "scenes")
       sub->footer("Exit status: 0, or 2 if castor's data folder is not found (set CASTOR_DATA_DIR).");
     else

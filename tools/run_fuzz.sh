@@ -20,7 +20,7 @@ cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz -j 2
 
 run=build/fuzz/run
-rm -rf "$run/seeds" && mkdir -p "$run/seeds/scene" "$run/seeds/urdf" "$run/artifacts"
+rm -rf "$run/seeds" && mkdir -p "$run/seeds/scene" "$run/seeds/urdf" "$run/seeds/sweep_spec" "$run/artifacts"
 
 # Seeds. The targets resolve paths against tests/corpus/scenes and tests/corpus/urdf (so a kept
 # crasher behaves the same when `castor run` reads it from there): rewrite the shipped files'
@@ -38,11 +38,18 @@ printf '#set gait.frequency=1.2\n#set body.tow_force=[1.0, 0.0, 0.0]\n#set robot
   > "$run/seeds/scene/with_overrides.toml"
 sed -e 's|filename="\([^"/]*\)"|filename="../../../meshes/\1"|' meshes/beaver.urdf > "$run/seeds/urdf/shipped_beaver.urdf"
 cp tests/corpus/urdf/*.urdf "$run/seeds/urdf/"
+# Sweep files resolve their scene against tests/corpus/sweeps; the shipped ones, made short (a
+# small grid) so that validating their first and last runs stays quick.
+for f in sweeps/*.toml; do
+  sed -e 's|^scene = "\.\./scenes/|scene = "../../../scenes/|' -e 's|^count = [0-9]*|count = 4|' "$f" \
+    > "$run/seeds/sweep_spec/shipped_$(basename "$f")"
+done
+cp tests/corpus/sweeps/*.toml "$run/seeds/sweep_spec/"
 
 # A known leak inside urdfdom, documented there; anything else is ours.
 export LSAN_OPTIONS="suppressions=$PWD/tests/reliability/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 status=0
-for target in scene urdf; do
+for target in scene urdf sweep_spec; do
   corpus="$run/corpus_$target"
   mkdir -p "$corpus"
   echo "== fuzz_$target for $secs s, seed $seed (corpus $corpus)" >&2

@@ -25,6 +25,7 @@
 #include "castor/app/run_session.hpp"
 #include "castor/core/data_paths.hpp"
 #include "castor/core/errors.hpp"
+#include "castor/core/number_text.hpp"
 #include "castor/reference/bullet_robot.hpp"
 #include "castor/reference/reference_simulation.hpp"
 #include "castor/reference/step_stability.hpp"
@@ -40,6 +41,18 @@ namespace py = pybind11;
 using castor::app::RunSession;
 
 namespace {
+
+// A Python argument of the kind a function takes, or a TypeError naming the function, the
+// argument and the type it got (pybind11's own cast error names neither).
+template <class T>
+T argumentAs(const py::handle& o, const char* function, const char* argument, const char* expected) {
+  try {
+    return o.cast<T>();
+  } catch (const py::cast_error&) {
+    throw py::type_error(std::string(function) + ": " + argument + " must be " + expected + ", not " +
+                         py::str(py::type::handle_of(o).attr("__name__")).cast<std::string>());
+  }
+}
 
 // Steps between two looks at Python's signal flag: 0.25 s of simulated time at 1 kHz, about
 // 1-2 ms of wall time, so Ctrl-C answers at once and the GIL round trip costs nothing measurable.
@@ -155,6 +168,13 @@ class Simulation {
           "from the gait alone (and reads one tabulated gait period back), so it cannot follow them. Pass theory=False.");
     if (!(offset_filter_hz > 0.0) || !std::isfinite(offset_filter_hz))
       throw std::invalid_argument("Simulation: offset_filter_hz must be a positive number of Hz");
+    // The drive steps the offsets' filter explicitly at simulation.dt, as the scene's
+    // control.filter_hz (docs/scene_keys.md): 2 pi f dt < 0.3 keeps it stable.
+    if (offset_filter_hz * scene_->dt_s > 0.05)
+      throw std::invalid_argument("Simulation: offset_filter_hz is " + castor::numberText(offset_filter_hz) +
+                                  " Hz: its filter is stepped at simulation.dt = " + castor::numberText(scene_->dt_s) +
+                                  " s and needs 2 pi offset_filter_hz dt < 0.3; expected at most " +
+                                  castor::numberText(0.05 / scene_->dt_s) + " Hz");
     controller_every_ = stepsPer(controller_, controller_rate_hz, "controller_rate_hz");
     observer_every_ = stepsPer(observer_, observer_rate_hz, "observer_rate_hz");
     theory_wanted_ = theory;
@@ -208,7 +228,7 @@ class Simulation {
     Busy busy(busy_);
     std::optional<std::uint64_t> s;
     if (!seed.is_none()) {
-      const long long v = seed.cast<long long>();
+      const long long v = argumentAs<long long>(seed, "reset", "seed", "an integer or None");
       if (v < 0) throw std::invalid_argument("reset: seed must be an integer >= 0 or None");
       s = static_cast<std::uint64_t>(v);
     }
@@ -290,7 +310,7 @@ class Simulation {
     requireRunning("run");
     std::size_t target = session_->totalSteps();
     if (!until.is_none()) {
-      const double u = until.cast<double>();
+      const double u = argumentAs<double>(until, "run", "until", "a time in seconds or None");
       if (!std::isfinite(u) || u < 0.0) throw std::invalid_argument("run: until must be a time >= 0 s");
       target = static_cast<std::size_t>(std::llround(u / scene_->dt_s));
     }
@@ -475,7 +495,7 @@ class Simulation {
       }
       return i;
     }
-    const long long i = link.cast<long long>();
+    const long long i = argumentAs<long long>(link, "apply_wrench", "link", "a link's name or index");
     if (i < 0 || i >= static_cast<long long>(links.size()))
       throw std::invalid_argument("apply_wrench: link index " + std::to_string(i) + " is not in 0.." +
                                   std::to_string(links.size() - 1));
@@ -572,7 +592,9 @@ class PyRenderer {
  public:
   PyRenderer(py::object sim, int width, int height, const std::string& camera, double distance_m, bool hud, bool forces,
              const std::string& gl)
-      : owner_(std::move(sim)), sim_(owner_.cast<Simulation*>()), scene_(sim_->scenePtr()) {
+      : owner_(std::move(sim)),
+        sim_(argumentAs<Simulation*>(owner_, "Renderer", "sim", "a castor.Simulation")),
+        scene_(sim_->scenePtr()) {
     renderer_ = std::make_unique<castor::app::LiveRenderer>(
         *scene_, pictureOptions(*scene_, width, height, camera, distance_m, hud, forces, gl));
   }
@@ -599,13 +621,13 @@ class PyRenderer {
 
 void view(py::object sim_object, int width, int height, const std::string& camera, double distance_m, double speed, bool paused,
           py::object pause_at, const std::string& screenshot, bool close, const std::string& gl) {
-  Simulation& sim = *sim_object.cast<Simulation*>();
+  Simulation& sim = *argumentAs<Simulation*>(sim_object, "view", "sim", "a castor.Simulation");
   castor::app::ViewRequest r;
   const castor::scene::Scene& sc = *sim.scenePtr();
   r.picture = pictureOptions(sc, width, height, camera, distance_m, true, true, gl);
   r.speed = speed;
   r.start_paused = paused;
-  r.pause_at_s = pause_at.is_none() ? -1.0 : pause_at.cast<double>();
+  r.pause_at_s = pause_at.is_none() ? -1.0 : argumentAs<double>(pause_at, "view", "pause_at", "a time in seconds or None");
   r.screenshot_path = screenshot;
   r.close_after_screenshot = close;
   std::exception_ptr failure;

@@ -76,3 +76,20 @@ def test_bad_arguments_are_value_errors(scenes):
         sim.set_joint_offsets([float("nan")] * len(sim.joint_names))
     with pytest.raises(TypeError):
         castor.Simulation("scenes/alternate.toml")
+
+
+def test_arguments_of_the_wrong_kind_are_type_errors_naming_the_argument(scenes):
+    sc = castor.load_scene(scenes / "alternate.toml", set={"simulation.duration": 1, "analysis.settle_time": 0.5})
+    sim = castor.Simulation(sc, theory=False)
+    with pytest.raises(TypeError, match=r"^run: until must be a time in seconds or None, not str$"):
+        sim.run(until="x")
+    with pytest.raises(TypeError, match=r"^reset: seed must be an integer or None, not str$"):
+        sim.reset(seed="one")
+    with pytest.raises(TypeError, match=r"^apply_wrench: link must be a link's name or index, not float"):
+        sim.apply_wrench(1.5, [1.0, 0.0, 0.0])
+
+
+def test_an_offset_filter_too_fast_for_the_step_is_refused_as_the_scenes_is(scenes):
+    sc = castor.load_scene(scenes / "alternate.toml")
+    with pytest.raises(ValueError, match=r"offset_filter_hz is 1e\+09 Hz: its filter is stepped at simulation.dt = 0.001 s"):
+        castor.Simulation(sc, theory=False, offset_filter_hz=1e9)

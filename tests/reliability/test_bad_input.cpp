@@ -120,7 +120,7 @@ TEST(BadInputCorpus, EveryFileHasACase) {
     for (const auto& e : fs::directory_iterator(kCorpus + "/" + dir)) table += castor::test::readFile(e.path().string());
   std::set<std::string> names;
   for (const Case& c : loadCases()) names.insert(c.name);
-  for (const char* dir : {"scenes", "urdf", "meshes", "tables"})
+  for (const char* dir : {"scenes", "urdf", "meshes", "tables", "sweeps"})
     for (const auto& e : fs::directory_iterator(kCorpus + "/" + dir))
       EXPECT_NE(table.find(std::string(dir) + "/" + e.path().filename().string()), std::string::npos)
           << e.path() << " is not used by any case of expected_errors.txt";

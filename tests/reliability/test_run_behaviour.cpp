@@ -224,6 +224,8 @@ TEST_P(Interrupt, StopsCleanlyWithCompleteDataAndSaysWhen) {
   expectIncreasingTime(csv);
   const json summary = readJson(out / "summary.json");
   EXPECT_EQ(summary.at("status"), "interrupted");
+  // Each simulator's own status is as honest as the run's: the theory did not complete either.
+  EXPECT_EQ(summary.at("theory").at("status"), "interrupted");
   const double t_stop = summary.at("simulated_time_s");
   EXPECT_GT(t_stop, 0.0);
   EXPECT_LT(t_stop, 3600.0);

@@ -124,7 +124,6 @@ TEST(RenderCommand, BadInputExitsWithStatus2AndSaysWhy) {
       {"render " + (dir.path / "missing").string(), "run folder does not exist"},
       {"render " + dir.str(), "no summary.json"},
       {"render " + empty, "no data"},
-      {"render " + run + " --out /proc/castor_video.mp4", "cannot write"},
       {"render " + run + " --still 99", "outside the run"},
       {"render " + run + " --camera orbit", "unknown camera mode"},
       {"render " + run + " --width 101", "even width"},
@@ -142,4 +141,8 @@ TEST(RenderCommand, BadInputExitsWithStatus2AndSaysWhy) {
     EXPECT_EQ(r.status, 2) << c.args << "\n" << r.output;
     EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
   }
+  // A folder that refuses the file is a write that failed (exit 4), not bad input.
+  const test::CommandResult r = test::runCommand("render " + run + " --out /proc/castor_video.mp4");
+  EXPECT_EQ(r.status, 4) << r.output;
+  EXPECT_NE(r.output.find("cannot write '/proc/castor_video.mp4.partial' (the video)"), std::string::npos) << r.output;
 }

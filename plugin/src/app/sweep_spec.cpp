@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <exception>
+#include <fstream>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -252,11 +253,23 @@ std::string SweepRun::setList() const {
 SweepSpec loadSweepSpec(const std::string& path) {
   const std::string why = whyNotRegularFile(path);
   if (!why.empty()) throw InputError(path, "", "the sweep file " + why);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot open the sweep file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseSweepSpec(text.str(), path);
+}
+
+SweepSpec parseSweepSpec(const std::string& text, const std::string& path) {
+  // Refused before toml++ sees it, as a scene's (scene_loader.hpp).
+  if (const std::size_t line = scene::lineOfOverlongDottedKey(text))
+    throw InputError(path, "line " + std::to_string(line), "a dotted key of more than 64 parts; a sweep's keys have at most 5");
   toml::table root;
   try {
-    root = toml::parse_file(path);
+    root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
-    throw InputError(path, "line " + std::to_string(e.source().begin.line), "TOML syntax error: " + std::string(e.description()));
+    throw InputError(path, "line " + std::to_string(e.source().begin.line),
+                     scene::tomlSyntaxMessage(std::string(e.description()), text, e.source().begin.line));
   }
   refuseUnknown(root, {"scene", "simulators", "keep", "grid", "sample", "set"}, path, "");
   SweepSpec spec;

@@ -57,7 +57,13 @@ void writePng(const ImageView& image, const std::string& path) {
 
   const std::string partial = path + ".partial";
   std::FILE* f = std::fopen(partial.c_str(), "wb");
-  if (!f) throw InputError(path, "", std::string("cannot write the picture: ") + std::strerror(errno));
+  if (!f) {
+    const int err = errno;
+    const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+    if (!folder.empty() && !std::filesystem::is_directory(folder))
+      throw InputError(path, "", "cannot write the picture: the folder '" + folder.string() + "' does not exist");
+    throw WriteError(partial, "the picture", std::strerror(err));
+  }
   errno = 0;
   const bool ok =
       std::fwrite(e.packet->data, 1, static_cast<std::size_t>(e.packet->size), f) == static_cast<std::size_t>(e.packet->size) &&

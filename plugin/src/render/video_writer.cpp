@@ -208,7 +208,14 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
     m.stream->avg_frame_rate = m.codec->framerate;
     avcodec_parameters_from_context(m.stream->codecpar, m.codec);
     r = avio_open(&m.format->pb, m.partial.c_str(), AVIO_FLAG_WRITE);
-    if (r < 0) throw InputError(path, "", "cannot write the video: " + avErrorText(r));
+    if (r < 0) {
+      // A folder that is not there is a path the user gave; a folder that refuses the file (no
+      // permission, /proc, a full disk) is a write that failed.
+      const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+      if (!folder.empty() && !std::filesystem::is_directory(folder))
+        throw InputError(path, "", "cannot write the video: the folder '" + folder.string() + "' does not exist");
+      throw WriteError(m.partial, "the video", avErrorText(r));
+    }
     r = avformat_write_header(m.format, nullptr);
     if (r < 0) throw WriteError(m.partial, "the video's MP4 header", avErrorText(r));
     m.header_written = true;

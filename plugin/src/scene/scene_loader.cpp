@@ -31,6 +31,8 @@ namespace {
 // chain of 2, which is harmless.
 constexpr std::size_t kMaxKeyParts = 64;
 
+}  // namespace
+
 std::size_t lineOfOverlongDottedKey(const std::string& text) {
   std::size_t line = 1, chain = 0;
   bool after_dot = false, after_part = false;
@@ -80,6 +82,27 @@ std::size_t lineOfOverlongDottedKey(const std::string& text) {
   }
   return 0;
 }
+
+std::string tomlSyntaxMessage(const std::string& description, const std::string& text, std::size_t line) {
+  if (description.find("cannot redefine existing") == std::string::npos) return "TOML syntax error: " + description;
+  // The key (or table header) on that line, as written.
+  std::size_t at = 0;
+  for (std::size_t l = 1; l < line && at != std::string::npos; ++l) {
+    at = text.find('\n', at);
+    if (at != std::string::npos) ++at;
+  }
+  std::string row = at == std::string::npos ? std::string() : text.substr(at, text.find('\n', at) - at);
+  const auto eq = row.find('=');
+  std::string key = row.find('[') == row.find_first_not_of(" \t") ? row : row.substr(0, eq == std::string::npos ? 0 : eq);
+  while (!key.empty() && (key.back() == ' ' || key.back() == '\t' || key.back() == '\r')) key.pop_back();
+  key.erase(0, std::min(key.size(), key.find_first_not_of(" \t")));
+  if (key.size() > 100) key = key.substr(0, 100) + "...";
+  if (key.empty()) return "TOML syntax error: a key is given twice (TOML takes each key once in a table)";
+  if (key.front() == '[') return "TOML syntax error: the table " + key + " is given twice (TOML takes each table once)";
+  return "TOML syntax error: the key " + key + " is given twice in its table (TOML takes each key once)";
+}
+
+namespace {
 
 void refuseOverlongDottedKeys(const std::string& text, const std::string& source_name) {
   if (const std::size_t line = lineOfOverlongDottedKey(text))
@@ -196,7 +219,7 @@ toml::table parseToml(const std::string& text, const std::string& source_name) {
     return toml::parse(text, source_name);
   } catch (const toml::parse_error& e) {
     throw InputError(source_name, "line " + std::to_string(e.source().begin.line),
-                     "TOML syntax error: " + std::string(e.description()));
+                     tomlSyntaxMessage(std::string(e.description()), text, e.source().begin.line));
   }
 }
 

@@ -99,6 +99,8 @@ struct RunIdentity {
 
 /// Reads and checks the sweep file (not the scene: validateRuns does that). InputError on error.
 SweepSpec loadSweepSpec(const std::string& path);
+/// The same from the file's text (the scene is still looked for, relative to `path`'s folder).
+SweepSpec parseSweepSpec(const std::string& text, const std::string& path);
 
 /// Column names of the swept parameters, grid first, then sample.
 std::vector<std::string> parameterNames(const SweepSpec& spec);

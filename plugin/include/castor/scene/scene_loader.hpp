@@ -23,6 +23,15 @@ Override parseOverride(const std::string& text);  // "a.b=value"; InputError if 
 
 Scene loadScene(const std::string& path, const std::vector<Override>& overrides = {});
 
+/// The line of the first dotted key of more than 64 parts in a TOML text (toml++ 3.3 recurses once
+/// per part and overflows the stack at about 40,000), 0 if none. Every TOML text castor reads
+/// (scenes, sweep files) is refused with such a key before toml++ sees it.
+std::size_t lineOfOverlongDottedKey(const std::string& text);
+
+/// What a TOML syntax error says, for a message: toml++'s description, except where it garbles a
+/// quoted key given twice ("cannot redefine existing ..."), which is named from the line itself.
+std::string tomlSyntaxMessage(const std::string& description, const std::string& text, std::size_t line);
+
 /// One line saying which defaults the scene took (Scene::defaults_taken), for the command line to
 /// print once per scene; "" if it took none. A scene written for an earlier castor loads with the
 /// defaults of the keys added since, and this says which.
