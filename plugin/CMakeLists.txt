@@ -185,6 +185,29 @@ else()
   message(STATUS "castor_validation: MuJoCo not found, its cases report that they cannot run")
 endif()
 
+# --- castor::cfd: `castor cfd`, castor's own CFD with OpenFOAM (docs/cfd.md) ----------------
+# Writes OpenFOAM cases from castor's inputs, runs them through the sweep engines, reads and fits
+# their forces. Neither simulator links or calls it; what it produces is data with provenance.
+add_library(castor_cfd
+  src/cfd/foam_text.cpp
+  src/cfd/stl_text.cpp
+  src/cfd/body_geometry.cpp
+  src/cfd/case_writer.cpp
+  src/cfd/foam_runner.cpp
+  src/cfd/force_history.cpp
+  src/cfd/convergence.cpp
+  src/cfd/harmonic.cpp
+  src/cfd/grid_convergence.cpp
+  src/cfd/coefficient_fit.cpp
+  src/cfd/study.cpp
+  src/cfd/case_run.cpp
+  src/cfd/study_report.cpp
+  src/cfd/cfd_command.cpp
+)
+castor_library_target(castor_cfd cfd)
+target_link_libraries(castor_cfd PUBLIC castor_app PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot_cfd.py DESTINATION ${CMAKE_INSTALL_DATADIR}/castor COMPONENT runtime)
+
 # --- castor::render --------------------------------------------------------------------------
 # Knows run data, the robot model and meshes; not the simulators, nor castor::app, which it
 # neither includes nor links (plugin/layers.cmake). castor::app gains renderRun()

@@ -28,3 +28,4 @@ add_subdirectory(validation)  # castor validate
 add_subdirectory(docs)  # citations of docs/ resolve
 add_subdirectory(layers)  # includes follow plugin/layers.cmake
 add_subdirectory(sweep)  # castor sweep, and the Slurm and Dask engines (label cluster)
+add_subdirectory(cfd)  # castor cfd, with OpenFOAM

@@ -1,6 +1,7 @@
 add_executable(castor castor_main.cpp)
 target_link_libraries(castor PRIVATE castor::app CLI11::CLI11)
 target_link_libraries(castor PRIVATE castor::validation)  # castor validate
+target_link_libraries(castor PRIVATE castor::cfd)  # castor cfd
 target_compile_options(castor PRIVATE -Wall -Wextra -Wpedantic)
 # Every symbol bound at start-up: a sweep forks one process per run, and lazily bound symbols were
 # bound again in each (benchmarks/README.md, "Sweeps").

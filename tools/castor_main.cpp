@@ -35,6 +35,7 @@
 #include "castor/app/run_length.hpp"
 #include "castor/app/trim.hpp"
 #include "castor/app/sweep_command.hpp"
+#include "castor/cfd/cfd_command.hpp"
 #include "castor/core/data_paths.hpp"
 #include "castor/core/errors.hpp"
 #include "castor/core/number_text.hpp"
@@ -512,7 +513,8 @@ int main(int argc, char** argv) {
       "the file and the system's reason), 5 --figures could not make the figures (the run is published),\n"
       "6 some runs of a sweep failed (castor sweep: each in runs/<id>/failed.json), 130 interrupted (clean\n"
       "stop, files complete).\n"
-      "castor check: 0 consistent, 1 files that do not match, 2 not a run folder. castor validate: 1 a case failed.\n\n"
+      "castor check: 0 consistent, 1 files that do not match, 2 not a run folder. castor validate: 1 a case failed.\n"
+      "castor cfd: 2 also when OpenFOAM is not installed, 3 a case diverged (its log named), 1 a case failed.\n\n"
       "Examples:\n"
       "  castor run scenes/alternate.toml --out out/alternate --video\n"
       "  castor ablation scenes/alternate.toml scenes/synchronous.toml --out ablation.md\n\n"
@@ -612,6 +614,27 @@ int main(int argc, char** argv) {
   sweep->add_option("--scheduler", sweep_args.scheduler, "dask: the scheduler's address, e.g. tcp://10.0.0.1:8786");
   sweep->add_flag("--allow-long", sweep_args.allow_long, "allow runs of more than 10^8 steps each");
   // ---- end castor sweep ----
+  // ---- castor cfd ----
+  castor::cfd::CfdArgs cfd_args;
+  CLI::App* cfd = app.add_subcommand(
+      "cfd",
+      "run a CFD study file's OpenFOAM cases (the hull, or a sphere or plate to validate against) and write DIR/cfd.md, "
+      "cfd.json, the figures and the hull's coefficients; exit 3 if a case diverged");
+  cfd->add_option("study", cfd_args.study_path, "study file (TOML), e.g. data/cfd/studies/validation.toml")->required();
+  cfd->add_option("--out", cfd_args.out_dir, "output folder (default out/cfd/<study file's name>)");
+  cfd->add_option("-j,--jobs", cfd_args.jobs, "cases at once, each an OpenFOAM process (default: the number of cores)");
+  cfd->add_flag("--plan", cfd_args.plan, "print the cases (id and description); run nothing");
+  cfd->add_option("--shard", cfd_args.shard, "run only shard I of N (0 <= I < N) of the cases; no report");
+  cfd->add_flag("--collect", cfd_args.collect, "write the report from the case folders; run nothing");
+  cfd->add_option("--run", cfd_args.only_cases, "run only this case id (repeatable; no report: the Dask helper's tasks)");
+  cfd->add_option("--engine", cfd_args.engine, "local (default), slurm (a job array of shards) or dask")->capture_default_str();
+  cfd->add_option("--shards", cfd_args.shards, "slurm: number of shards (default: one per 100 cases)");
+  cfd->add_option("--max-running", cfd_args.max_running, "slurm: at most this many shards at once");
+  cfd->add_option("--sbatch-arg", cfd_args.sbatch_args, "slurm: pass this argument to sbatch (repeatable)")
+      ->allow_extra_args(false);
+  cfd->add_option("--scheduler", cfd_args.scheduler, "dask: the scheduler's address, e.g. tcp://10.0.0.1:8786");
+  for (int i = 0; i < argc; ++i) cfd_args.command_line += (i ? " " : "") + std::string(i ? argv[i] : "castor");
+    // ---- end castor cfd ----
 #if CASTOR_HAS_RENDER
   RenderArgs render_args;  // castor render
   render_args.addTo(app);
@@ -661,6 +684,7 @@ int main(int argc, char** argv) {
     if (*validate) return castor::validation::validateCommand(validate_options, std::cout, std::cerr);
     if (*check) return checkCommand(check_dir);
     if (*sweep) return castor::app::sweepCommand(sweep_args);
+    if (*cfd) return castor::cfd::cfdCommand(cfd_args);
 #if CASTOR_HAS_RENDER
     if (*app.get_subcommand("render")) return render_args.run();
     if (*app.get_subcommand("view")) return view_args.run();

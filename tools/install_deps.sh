@@ -1,7 +1,15 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages castor needs to build, test, render and benchmark.
 # Idempotent and quiet; exits non-zero with a message naming what failed.
+#   tools/install_deps.sh          the packages every build needs
+#   tools/install_deps.sh --cfd    and OpenFOAM (castor cfd and its tests; tools/run_tests.sh asks for it)
 set -euo pipefail
+cfd=0
+case "${1:-}" in
+  "") ;;
+  --cfd) cfd=1 ;;
+  *) echo "usage: tools/install_deps.sh [--cfd]" >&2; exit 2 ;;
+esac
 
 packages=(
   build-essential cmake ninja-build pkg-config git
@@ -30,6 +38,11 @@ packages=(
   python3-venv python3-pip python3-setuptools python3-wheel dpkg-dev   # pip install . and the Debian package (cpack, dpkg-shlibdeps)
   libglfw3-dev xvfb xauth xdotool         # castor view's window (GLFW), tested under Xvfb (xdotool: keys and mouse)
 )
+
+# castor cfd (docs/cfd.md): OpenFOAM v1912, about 100 MB; the main job does not need it.
+if [ "$cfd" -eq 1 ]; then
+  packages+=(openfoam)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -19,7 +19,7 @@ esac
 jobs="$(nproc)"
 stage() { echo "== $* ($(date -u +%H:%M:%S))" >&2; }
 
-tools/install_deps.sh
+tools/install_deps.sh --cfd   # OpenFOAM too: the tests run castor cfd on a coarse case
 
 stage "format"
 tools/check_format.sh

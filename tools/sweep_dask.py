@@ -5,8 +5,9 @@ rescheduled on another (Dask does that), and a task that fails is retried. casto
 finished runs, retries a crashed run once and records a failed one, so the results are the same as
 the local engine's; results.csv is rebuilt at the end with `castor sweep --collect`.
 
-  /usr/bin/python3 tools/sweep_dask.py SPEC --scheduler tcp://HOST:PORT [--out DIR] [--castor PATH]
-  (castor sweep SPEC --engine dask --scheduler tcp://HOST:PORT runs this)
+  /usr/bin/python3 tools/sweep_dask.py SPEC --scheduler tcp://HOST:PORT [--out DIR] [--castor PATH] [--command cfd]
+  (castor sweep SPEC --engine dask --scheduler tcp://HOST:PORT runs this; castor cfd STUDY --engine dask
+  runs it with --command cfd, and then each task is one CFD case, `castor cfd STUDY --out DIR --run ID`)
 
 Assumes castor at the same path on every worker. The output folder should be shared; if it is not,
 each task also returns its summary.json and this script writes it into the local folder, so the
@@ -25,7 +26,7 @@ def fail(msg, code=2):
     sys.exit(code)
 
 
-def run_one(castor, spec, out, run_id, index):
+def run_one(castor, command, spec, out, run_id, index):
     """One run on a worker. Returns (id, exit status, summary.json text or None, last log line)."""
     import ctypes
     import signal
@@ -34,7 +35,9 @@ def run_one(castor, spec, out, run_id, index):
         # A worker killed mid-run takes its castor with it, so a rescheduled task never races it.
         ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
 
-    p = subprocess.run([castor, "sweep", spec, "--out", out, "--run", run_id, "--run-index", str(index), "-j", "1"],
+    # castor sweep's tasks are given their run's place in the plan, so each loads only its own scene.
+    where = ["--run-index", str(index)] if command == "sweep" else []
+    p = subprocess.run([castor, command, spec, "--out", out, "--run", run_id, *where, "-j", "1"],
                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, preexec_fn=die_with_worker)
     if p.returncode < 0 or p.returncode == 130:
         raise RuntimeError(f"run {run_id}: castor stopped by a signal ({p.returncode}); retry it")
@@ -62,17 +65,20 @@ def main():
     ap.add_argument("--out")
     ap.add_argument("--castor", default="castor")
     ap.add_argument("--retries", type=int, default=2, help="retries of a failed task (a dead worker's are rescheduled anyway)")
+    ap.add_argument("--command", default="sweep", choices=["sweep", "cfd"], help="castor's subcommand the tasks run")
     a = ap.parse_args()
     spec = os.path.abspath(a.spec)
-    out = os.path.abspath(a.out or os.path.join("out", "sweeps", os.path.splitext(os.path.basename(spec))[0]))
+    default_out = os.path.join("out", "sweeps" if a.command == "sweep" else "cfd", os.path.splitext(os.path.basename(spec))[0])
+    out = os.path.abspath(a.out or default_out)
 
     # The plan validates every combination before anything is submitted.
-    plan = subprocess.run([a.castor, "sweep", spec, "--out", out, "--plan"], stdout=subprocess.PIPE, text=True)
+    plan = subprocess.run([a.castor, a.command, spec, "--out", out, "--plan"], stdout=subprocess.PIPE, text=True)
     if plan.returncode != 0:
         sys.exit(plan.returncode)
     ids = [line.split("\t", 1)[0] for line in plan.stdout.splitlines() if line.strip()]
-    # Each task is given its run's place in the plan too, so it loads only its own scene.
-    todo = [(i, index) for index, i in enumerate(ids) if not finished(out, i)]
+    # Each task is given its run's place in the plan too (castor sweep loads only its own scene).
+    # castor cfd knows a finished case by its summary's case hash as well: it skips those itself.
+    todo = [(i, index) for index, i in enumerate(ids) if a.command != "sweep" or not finished(out, i)]
 
     try:
         from distributed import Client, as_completed
@@ -84,7 +90,8 @@ def main():
         fail(f"--scheduler {a.scheduler}: cannot connect ({e})")
     print(f"sweep_dask.py: {len(ids)} runs, {len(ids) - len(todo)} already done, {len(todo)} submitted to {a.scheduler}"
           f" ({len(client.scheduler_info()['workers'])} workers)", file=sys.stderr)
-    futures = [client.submit(run_one, a.castor, spec, out, i, index, key=f"castor-run-{i}", pure=False, retries=a.retries)
+    futures = [client.submit(run_one, a.castor, a.command, spec, out, i, index, key=f"castor-run-{i}", pure=False,
+                             retries=a.retries)
                for i, index in todo]
     done = failed = 0
     start = time.monotonic()
@@ -110,11 +117,12 @@ def main():
     except KeyboardInterrupt:
         client.cancel(futures)
         print("sweep_dask.py: interrupted; the finished runs are kept, run the same command again to resume", file=sys.stderr)
-        subprocess.run([a.castor, "sweep", spec, "--out", out, "--collect"])
+        subprocess.run([a.castor, a.command, spec, "--out", out, "--collect"])
         sys.exit(130)
     client.close()
-    c = subprocess.run([a.castor, "sweep", spec, "--out", out, "--collect"])
-    sys.exit(c.returncode or (6 if failed else 0))  # 6: some runs failed, as castor sweep says
+    c = subprocess.run([a.castor, a.command, spec, "--out", out, "--collect"])
+    # 6: some runs failed, as castor sweep says; castor cfd says 1
+    sys.exit(c.returncode or ((6 if a.command == "sweep" else 1) if failed else 0))
 
 
 if __name__ == "__main__":

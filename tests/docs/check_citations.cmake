@@ -1,9 +1,9 @@
-# Every citation of docs/physics.md or docs/architecture.md in the sources must name a section
+# Every citation of docs/physics.md, docs/architecture.md or docs/cfd.md in the sources must name a section
 # that exists as a heading there, so a reader can follow it. Accepted forms: "physics.md 4.3",
 # "physics.md section 4.3", "docs/physics.md §4.3" (likewise architecture.md); a page cited with
 # no section number only has to exist.
 #   cmake -DROOT=<source dir> -DDIRS="plugin;tools;..." -DDOCS=<docs dir> [-DEXCLUDE=<dir>] -P check_citations.cmake
-foreach(page physics architecture)
+foreach(page physics architecture cfd)
   set(headings_${page} "")
   if(EXISTS ${DOCS}/${page}.md)
     file(STRINGS ${DOCS}/${page}.md lines ENCODING UTF-8 REGEX "^#+ [0-9]")
@@ -28,11 +28,11 @@ foreach(f IN LISTS files)
   if(NOT f MATCHES "\\.(cpp|hpp|h|c|py|toml|cmake|txt|md|sh|json|in)$")
     continue()
   endif()
-  file(STRINGS ${f} lines ENCODING UTF-8 REGEX "(physics|architecture)\\.md")
+  file(STRINGS ${f} lines ENCODING UTF-8 REGEX "(physics|architecture|cfd)\\.md")
   foreach(line IN LISTS lines)
-    string(REGEX MATCHALL "(physics|architecture)\\.md`?( section | §| )?[0-9]*(\\.[0-9]+)?" hits "${line}")
+    string(REGEX MATCHALL "(physics|architecture|cfd)\\.md`?( section | §| )?[0-9]*(\\.[0-9]+)?" hits "${line}")
     foreach(hit IN LISTS hits)
-      string(REGEX MATCH "^(physics|architecture)" page "${hit}")
+      string(REGEX MATCH "^(physics|architecture|cfd)" page "${hit}")
       string(REGEX MATCH "[0-9]+(\\.[0-9]+)?$" section "${hit}")
       math(EXPR cited "${cited} + 1")
       file(RELATIVE_PATH rel ${ROOT} ${f})

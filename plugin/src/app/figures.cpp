@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "shipped_tool.hpp"
+#include "castor/app/shipped_tool.hpp"
 
 extern char** environ;
 

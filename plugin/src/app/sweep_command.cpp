@@ -19,7 +19,7 @@
 #include "castor/core/errors.hpp"
 #include "castor/io/folder_lock.hpp"
 #include "castor/io/run_folder.hpp"
-#include "shipped_tool.hpp"
+#include "castor/app/shipped_tool.hpp"
 
 namespace castor::app {
 
@@ -122,20 +122,7 @@ int sweepCommand(const SweepArgs& a) {
     // The helper beside castor's data (shipped_tool.hpp), or where CASTOR_SWEEP_DASK_HELPER says. It
     // plans the sweep (castor sweep --plan, which validates every run) and runs each run as its own task
     // (castor sweep --run ID --run-index I).
-    const char* env = std::getenv("CASTOR_SWEEP_DASK_HELPER");
-    std::string helper;
-    if (env && *env) {
-      helper = env;
-      std::error_code ec;
-      if (!fs::is_regular_file(helper, ec))
-        throw InputError(helper, "CASTOR_SWEEP_DASK_HELPER", "no such file; expected the path of castor's sweep_dask.py");
-    } else {
-      helper = shippedToolPath("sweep_dask.py");
-      if (helper.empty())
-        throw InputError("", "--engine dask",
-                         "the Dask helper sweep_dask.py is not at " + shippedToolPlacesText("sweep_dask.py") +
-                             "; set CASTOR_SWEEP_DASK_HELPER to its path");
-    }
+    const std::string helper = sweepDaskHelper();
     const std::string exe = selfExe(), spec_abs = absolute(a.spec_path), out_abs = absolute(out);
     std::vector<const char*> argv = {"/usr/bin/python3", helper.c_str(),      spec_abs.c_str(), "--out",     out_abs.c_str(),
                                      "--scheduler",      a.scheduler.c_str(), "--castor",       exe.c_str(), nullptr};
@@ -199,7 +186,7 @@ int sweepCommand(const SweepArgs& a) {
     o.sbatch_args = a.sbatch_args;
     o.allow_long = a.allow_long;
     lock.reset();  // the shards take it shared
-    const SlurmSubmission s = submitToSlurm(runs, o);
+    const SlurmSubmission s = submitToSlurm(runs.ids, o);
     if (s.shards.empty())
       std::cout << "every run is finished; submitted only the collecting job " << s.collect_job << "\n";
     else

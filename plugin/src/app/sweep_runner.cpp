@@ -45,67 +45,66 @@ extern "C" void onChildSignal(int) { g_child_stop.store(true); }
 constexpr int kExitDiverged = 3;
 constexpr int kExitInterrupted = 130;
 constexpr int kExitInput = 2;
-constexpr int kExitBusy = 75;  // EX_TEMPFAIL: the run folder is locked by another process
 
-// The child: one `castor run` of the scene with the run's overrides. Never returns.
-[[noreturn]] void runChild(const SweepSpec& spec, const SweepRun& run, const std::string& dir, bool allow_long) {
+// One `castor run` of the scene with the run's overrides, in the pool's child. The run folder is
+// locked before anything in it is touched, its log included: a folder another process holds is left
+// as it is.
+int runSceneChild(const SweepSpec& spec, const SweepRun& run, const std::string& dir, bool allow_long,
+                  const std::atomic<bool>* stop) {
+  std::unique_ptr<io::StagedRun> stage;
+  try {
+    stage = std::make_unique<io::StagedRun>(dir, "castor sweep " + spec.path + " (run " + run.id + ")");
+  } catch (const InputError&) {
+    return kExitFolderBusy;
+  }
+  sendOutputToLog(dir);
+  std::error_code ec;
+  fs::remove(fs::path(dir) / "failed.json", ec);  // an earlier attempt's
+  std::vector<scene::Override> overrides;
+  for (const auto& [k, v] : run.sets) overrides.push_back({k, v});
+  std::printf("castor run %s --out %s %s%s%s\n", spec.scene_path.c_str(), dir.c_str(), run.setList().c_str(),
+              spec.simulators == SweepSimulators::reference ? " --no-theory"
+              : spec.simulators == SweepSimulators::theory  ? " --no-reference"
+                                                            : "",
+              allow_long ? " --allow-long" : "");
+  // The scene with these overrides passed validateRuns (step stability included) before any
+  // run started; loading it again is what the run needs.
+  const scene::Scene sc = scene::loadScene(spec.scene_path, overrides);
+  RunOptions o;
+  o.out_dir = dir;
+  o.progress = false;
+  o.stop = stop;
+  o.theory = spec.simulators != SweepSimulators::reference;
+  o.reference = spec.simulators != SweepSimulators::theory;
+  o.records = spec.keep_all;
+  o.allow_long = allow_long;
+  o.staged = stage.get();
+  const RunResult r = runScene(sc, o);
+  if (!r.message.empty()) std::printf("%s\n", r.message.c_str());
+  if (!r.theory_message.empty()) std::printf("%s\n", r.theory_message.c_str());
+  const int code = r.status == RunStatus::completed ? 0 : r.status == RunStatus::diverged ? kExitDiverged : kExitInterrupted;
+  // keep = "summary": the CSVs are dropped before the run is published, so its summary records
+  // only what the folder keeps and castor check finds it whole.
+  if (!spec.keep_all && code != kExitInterrupted) {
+    fs::remove(fs::path(stage->stagingDir()) / "reference.csv", ec);
+    fs::remove(fs::path(stage->stagingDir()) / "theory.csv", ec);
+  }
+  stage->publish();
+  return code;
+}
+
+// The child: job `index` of the pool. Never returns.
+[[noreturn]] void runChild(const PoolWork& work, std::size_t index) {
   prctl(PR_SET_PDEATHSIG, SIGKILL);
-  if (getppid() == 1) _exit(kExitInterrupted);  // the sweep died before prctl took effect
+  if (getppid() == 1) _exit(kExitInterrupted);  // the pool died before prctl took effect
   struct sigaction sa {};
   sa.sa_handler = onChildSignal;
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
-  // The run folder is locked before anything in it is touched, its log included: a run folder
-  // another process holds is left as it is.
-  std::unique_ptr<io::StagedRun> stage;
+  int code = 1;
   try {
-    stage = std::make_unique<io::StagedRun>(dir, "castor sweep " + spec.path + " (run " + run.id + ")");
-  } catch (const InputError&) {
-    _exit(kExitBusy);
-  } catch (const std::exception&) {
-    _exit(1);
-  }
-  const int log = ::open((fs::path(dir) / "run.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (log >= 0) {
-    dup2(log, 1);
-    dup2(log, 2);
-    ::close(log);
-  }
-  int code = 0;
-  try {
-    std::error_code ec;
-    fs::remove(fs::path(dir) / "failed.json", ec);  // an earlier attempt's
-    std::vector<scene::Override> overrides;
-    for (const auto& [k, v] : run.sets) overrides.push_back({k, v});
-    std::printf("castor run %s --out %s %s%s%s\n", spec.scene_path.c_str(), dir.c_str(), run.setList().c_str(),
-                spec.simulators == SweepSimulators::reference ? " --no-theory"
-                : spec.simulators == SweepSimulators::theory  ? " --no-reference"
-                                                              : "",
-                allow_long ? " --allow-long" : "");
-    // The scene with these overrides passed validateRuns (step stability included) before any
-    // run started; loading it again is what the run needs.
-    const scene::Scene sc = scene::loadScene(spec.scene_path, overrides);
-    RunOptions o;
-    o.out_dir = dir;
-    o.progress = false;
-    o.stop = &g_child_stop;
-    o.theory = spec.simulators != SweepSimulators::reference;
-    o.reference = spec.simulators != SweepSimulators::theory;
-    o.records = spec.keep_all;
-    o.allow_long = allow_long;
-    o.staged = stage.get();
-    const RunResult r = runScene(sc, o);
-    if (!r.message.empty()) std::printf("%s\n", r.message.c_str());
-    if (!r.theory_message.empty()) std::printf("%s\n", r.theory_message.c_str());
-    code = r.status == RunStatus::completed ? 0 : r.status == RunStatus::diverged ? kExitDiverged : kExitInterrupted;
-    // keep = "summary": the CSVs are dropped before the run is published, so its summary records
-    // only what the folder keeps and castor check finds it whole.
-    if (!spec.keep_all && code != kExitInterrupted) {
-      fs::remove(fs::path(stage->stagingDir()) / "reference.csv", ec);
-      fs::remove(fs::path(stage->stagingDir()) / "theory.csv", ec);
-    }
-    stage->publish();
+    code = work.run(index, &g_child_stop);
   } catch (const InputError& e) {
     std::fprintf(stderr, "castor: %s\n", e.what());
     code = kExitInput;
@@ -129,7 +128,7 @@ std::string lastLine(const std::string& path) {
   return last;
 }
 
-std::string describeExit(int status, const std::string& dir) {
+std::string describeExit(int status, const std::string& dir, const std::string& echo) {
   std::string m;
   if (WIFSIGNALED(status)) {
     m = "killed by signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
@@ -137,7 +136,7 @@ std::string describeExit(int status, const std::string& dir) {
     m = "exited with status " + std::to_string(WEXITSTATUS(status));
   }
   const std::string last = lastLine((fs::path(dir) / "run.log").string());
-  if (!last.empty() && last.rfind("castor run ", 0) != 0) m += ": " + last;
+  if (!last.empty() && last.rfind(echo, 0) != 0) m += ": " + last;
   return m;
 }
 
@@ -154,8 +153,13 @@ std::string clock(double s) {
 
 class ProgressLine {
  public:
-  ProgressLine(bool enabled, std::size_t total, std::size_t skipped)
-      : enabled_(enabled), tty_(isatty(2) != 0), total_(total), skipped_(skipped), start_(std::chrono::steady_clock::now()) {}
+  ProgressLine(bool enabled, std::size_t total, std::size_t skipped, std::string label)
+      : enabled_(enabled),
+        tty_(isatty(2) != 0),
+        total_(total),
+        skipped_(skipped),
+        label_(std::move(label)),
+        start_(std::chrono::steady_clock::now()) {}
 
   void show(std::size_t done_now, std::size_t failed, std::size_t running, bool final = false) {
     if (!enabled_) return;
@@ -170,8 +174,8 @@ class ProgressLine {
     const int filled = total_ ? static_cast<int>(kWidth * done / total_) : kWidth;
     std::string bar(static_cast<std::size_t>(filled), '#');
     bar.resize(kWidth, '.');
-    std::fprintf(stderr, "%scastor sweep [%s] %zu/%zu done (%zu skipped), %zu failed, %zu running, %s %s%s", tty_ ? "\r" : "",
-                 bar.c_str(), done, total_, skipped_, failed, running, final ? "took" : "ETA",
+    std::fprintf(stderr, "%s%s [%s] %zu/%zu done (%zu skipped), %zu failed, %zu running, %s %s%s", tty_ ? "\r" : "",
+                 label_.c_str(), bar.c_str(), done, total_, skipped_, failed, running, final ? "took" : "ETA",
                  clock(final ? elapsed : eta).c_str(), tty_ && !final ? "  " : "\n");
     std::fflush(stderr);
   }
@@ -179,11 +183,22 @@ class ProgressLine {
  private:
   bool enabled_, tty_;
   std::size_t total_, skipped_;
+  std::string label_;
   std::size_t last_decile_ = static_cast<std::size_t>(-1);
   std::chrono::steady_clock::time_point start_;
 };
 
 }  // namespace
+
+void sendOutputToLog(const std::string& dir) {
+  const int log = ::open((fs::path(dir) / "run.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (log < 0) return;  // the output stays where it was: the pool's own stderr
+  std::fflush(stdout);
+  std::fflush(stderr);
+  dup2(log, 1);
+  dup2(log, 2);
+  ::close(log);
+}
 
 void stopRunsInFlight() {
   for (int i = 0; i < kMaxInFlight; ++i)
@@ -231,19 +246,16 @@ std::unordered_map<std::string, std::string> earlierRuns(const std::string& out_
 
 SweepOutcome runSweepLocally(const SweepRunList& runs, const SweepRunOptions& opt) {
   const SweepSpec& spec = runs.plan->spec();
-  SweepOutcome out;
-  out.total = runs.size();
-  std::deque<std::pair<std::size_t, int>> queue;  // run (in `runs`), attempts so far
+  std::vector<char> done(runs.size(), 0);
   std::map<std::string, std::size_t> redone;
   std::optional<std::unordered_map<std::string, std::string>> earlier;  // read when first needed
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const std::string dir = runDir(opt.out_dir, runs.ids[k]);
     const RunFolderVerdict v = inspectRunFolder(dir);
     if (v.done) {
-      ++out.skipped;
+      done[k] = 1;
       continue;
     }
-    queue.emplace_back(k, 0);
     if (!v.problem.empty()) {
       ++redone["its files no longer match its summary (castor check: " + v.problem + ")"];
     } else if (v.status.empty() && !fs::exists(dir)) {
@@ -259,11 +271,33 @@ SweepOutcome runSweepLocally(const SweepRunList& runs, const SweepRunOptions& op
       }
     }
   }
+  PoolWork work;
+  work.jobs = runs.size();
+  work.dir = [&](std::size_t k) { return runDir(opt.out_dir, runs.ids[k]); };
+  work.finished = [&](std::size_t k) { return done[k] != 0; };
+  work.first_attempt = [&](std::size_t k) { writeIdentity(runDir(opt.out_dir, runs.ids[k]), runs.identityRecord(k)); };
+  work.run = [&](std::size_t k, const std::atomic<bool>* stop) {
+    return runSceneChild(spec, runs.at(k), runDir(opt.out_dir, runs.ids[k]), opt.allow_long, stop);
+  };
+  SweepOutcome out = runPoolLocally(work, opt);
   out.redone.assign(redone.begin(), redone.end());
+  return out;
+}
+
+SweepOutcome runPoolLocally(const PoolWork& work, const SweepRunOptions& opt) {
+  SweepOutcome out;
+  out.total = work.jobs;
+  std::deque<std::pair<std::size_t, int>> queue;  // job index, attempts so far
+  for (std::size_t i = 0; i < work.jobs; ++i) {
+    if (work.finished(i))
+      ++out.skipped;
+    else
+      queue.emplace_back(i, 0);
+  }
   const std::size_t jobs = std::max<std::size_t>(1, std::min<std::size_t>(opt.jobs, kMaxInFlight));
   std::map<pid_t, std::pair<std::size_t, int>> running;  // pid -> run, attempts including this one
   auto stopping = [&] { return opt.stop && opt.stop->load(); };
-  ProgressLine progress(opt.progress, out.total, out.skipped);
+  ProgressLine progress(opt.progress, out.total, out.skipped, work.label);
   std::size_t finished_now = 0;
   progress.show(0, 0, 0);
 
@@ -271,12 +305,11 @@ SweepOutcome runSweepLocally(const SweepRunList& runs, const SweepRunOptions& op
     while (!stopping() && !queue.empty() && running.size() < jobs) {
       const auto [k, attempts] = queue.front();
       queue.pop_front();
-      const SweepRun run = runs.at(k);
-      const std::string dir = runDir(opt.out_dir, run);
+      const std::string dir = work.dir(k);
       std::error_code ec;
       fs::create_directories(dir, ec);
       if (ec) throw WriteError(dir, "a run's folder", ec.message());
-      if (attempts == 0) writeIdentity(dir, runs.identityRecord(k));
+      if (attempts == 0 && work.first_attempt) work.first_attempt(k);
       std::fflush(stdout);
       std::fflush(stderr);
       // Validating every combination leaves free chunks over many heap pages. Handing them back
@@ -286,7 +319,7 @@ SweepOutcome runSweepLocally(const SweepRunList& runs, const SweepRunOptions& op
       malloc_trim(0);
       const pid_t pid = fork();
       if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
-      if (pid == 0) runChild(spec, run, dir, opt.allow_long);
+      if (pid == 0) runChild(work, k);
       running[pid] = {k, attempts + 1};
       for (int s = 0; s < kMaxInFlight; ++s)
         if (g_in_flight[s] == 0) {
@@ -308,13 +341,13 @@ SweepOutcome runSweepLocally(const SweepRunList& runs, const SweepRunOptions& op
       if (g_in_flight[s] == pid) g_in_flight[s] = 0;
     const auto [k, attempts] = it->second;
     running.erase(it);
-    const std::string dir = runDir(opt.out_dir, runs.ids[k]);
+    const std::string dir = work.dir(k);
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     const std::string folder = runFolderStatus(dir);
     if ((code == 0 && folder == "completed") || (code == kExitDiverged && folder == "diverged")) {
       ++(code == 0 ? out.completed : out.diverged);
       ++finished_now;
-    } else if (code == kExitBusy) {
+    } else if (code == kExitFolderBusy) {
       ++out.busy;  // another process has the folder: its run, not ours
       ++finished_now;
     } else if (code == kExitInterrupted && stopping()) {
@@ -325,7 +358,7 @@ SweepOutcome runSweepLocally(const SweepRunList& runs, const SweepRunOptions& op
     } else if (stopping() && code != kExitInput) {
       ++out.interrupted;  // killed on the way out: still to do
     } else {
-      writeFailed(dir, describeExit(status, dir) + (attempts > 1 ? " (after a retry)" : ""));
+      writeFailed(dir, describeExit(status, dir, work.echo) + (attempts > 1 ? " (after a retry)" : ""));
       ++out.failed;
       ++finished_now;
     }

@@ -27,7 +27,7 @@ std::string sq(const std::string& s) {
 std::string header(const SlurmOptions& o, const std::string& name, const std::string& log) {
   std::ostringstream s;
   s << "#!/bin/bash\n"
-    << "# Written by castor sweep --engine slurm for " << o.spec_path << "\n"
+    << "# Written by castor " << o.subcommand << " --engine slurm for " << o.spec_path << "\n"
     << "#SBATCH --job-name=" << name << "\n"
     << "#SBATCH --output=" << (fs::path(o.out_dir) / "slurm" / log).string() << "\n";
   return s.str();
@@ -72,12 +72,12 @@ std::size_t slurmShardCount(const SlurmOptions& o, std::size_t runs) {
 
 std::string slurmArrayScript(const SlurmOptions& o, std::size_t shard_count) {
   std::ostringstream s;
-  s << header(o, "castor-sweep", "shard-%a.log")
+  s << header(o, "castor-" + o.subcommand, "shard-%a.log")
     << "# One task per shard; each runs its runs with the local pool on the task's CPUs and skips\n"
     << "# the finished ones. N = " << shard_count << " is written out: a resubmitted array lists only\n"
     << "# the shards still to do, and $SLURM_ARRAY_TASK_COUNT would count those.\n"
     << "set -u\n"
-    << "exec " << sq(o.castor_exe) << " sweep " << sq(o.spec_path) << " --out " << sq(o.out_dir)
+    << "exec " << sq(o.castor_exe) << " " << o.subcommand << " " << sq(o.spec_path) << " --out " << sq(o.out_dir)
     << " --shard \"$SLURM_ARRAY_TASK_ID/" << shard_count << "\" -j \"${SLURM_CPUS_PER_TASK:-1}\""
     << (o.allow_long ? " --allow-long" : "") << "\n";
   return s.str();
@@ -85,8 +85,9 @@ std::string slurmArrayScript(const SlurmOptions& o, std::size_t shard_count) {
 
 std::string slurmCollectScript(const SlurmOptions& o) {
   std::ostringstream s;
-  s << header(o, "castor-sweep-collect", "collect.log") << "set -u\n"
-    << "exec " << sq(o.castor_exe) << " sweep " << sq(o.spec_path) << " --out " << sq(o.out_dir) << " --collect\n";
+  s << header(o, "castor-" + o.subcommand + "-collect", "collect.log") << "set -u\n"
+    << "exec " << sq(o.castor_exe) << " " << o.subcommand << " " << sq(o.spec_path) << " --out " << sq(o.out_dir)
+    << " --collect\n";
   return s.str();
 }
 
@@ -103,12 +104,12 @@ std::string slurmArraySpec(const std::vector<std::size_t>& shards, std::size_t m
   return s;
 }
 
-SlurmSubmission submitToSlurm(const SweepRunList& runs, const SlurmOptions& o) {
+SlurmSubmission submitToSlurm(const std::vector<std::string>& ids, const SlurmOptions& o) {
   SlurmSubmission sub;
-  const std::size_t n = slurmShardCount(o, runs.size());
+  const std::size_t n = slurmShardCount(o, ids.size());
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t k = i; k < runs.size(); k += n)
-      if (!inspectRunFolder(runDir(o.out_dir, runs.ids[k])).done) {
+    for (std::size_t k = i; k < ids.size(); k += n)
+      if (!(o.finished ? o.finished(ids[k]) : inspectRunFolder(runDir(o.out_dir, ids[k])).done)) {
         sub.shards.push_back(i);
         break;
       }

@@ -19,6 +19,7 @@
 // summary).
 
 #include <atomic>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,30 @@ struct SweepOutcome {
 };
 
 SweepOutcome runSweepLocally(const SweepRunList& runs, const SweepRunOptions& options);
+
+/// The pool itself, for any independent jobs that each leave a run folder (a sweep's runs,
+/// castor cfd's cases): job i's folder is dir(i); finished(i) says it need not run (skipped);
+/// first_attempt(i), if set, is called in this process before job i's first try;
+/// run(i, stop) is called in the forked child and returns the child's exit status (0 completed,
+/// 3 diverged, 2 bad input, 75 its folder is held by another process, 130 stopped: `stop` became
+/// true); it sends its output to dir(i)/run.log with sendOutputToLog once its folder is its own.
+/// A child's exit is judged with the folder's summary.json status as for runs.
+struct PoolWork {
+  std::size_t jobs = 0;
+  std::function<std::string(std::size_t)> dir;
+  std::function<bool(std::size_t)> finished;
+  std::function<void(std::size_t)> first_attempt;
+  std::function<int(std::size_t, const std::atomic<bool>* stop)> run;
+  std::string label = "castor sweep";  // the progress line's name
+  std::string echo = "castor run ";    // how the child's first line (its command) starts, left out of messages
+};
+SweepOutcome runPoolLocally(const PoolWork& work, const SweepRunOptions& options);
+
+/// In a pool's child: stdout and stderr from now on into DIR/run.log (truncated).
+void sendOutputToLog(const std::string& dir);
+
+/// The exit status a pool's child returns when its folder is locked by another process.
+inline constexpr int kExitFolderBusy = 75;  // EX_TEMPFAIL
 
 /// Sends SIGTERM to every run in flight (from a signal handler: async-signal-safe).
 void stopRunsInFlight();

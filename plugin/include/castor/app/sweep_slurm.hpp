@@ -7,6 +7,7 @@
 // resubmission submits only the shards that still have unfinished runs, and those skip their
 // finished runs. Assumes castor at the same path on every node and a shared output folder.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@ struct SlurmOptions {
   std::size_t max_running = 0;           // 0: no limit (the array's %M)
   std::vector<std::string> sbatch_args;  // passed to both sbatch calls, e.g. --partition=short
   bool allow_long = false;               // the shards pass --allow-long
+  std::string subcommand = "sweep";      // the tasks run `castor <subcommand> SPEC --shard I/N` (castor cfd's cases too)
+  /// Whether the run of this id needs no task; empty: its folder holds its result (inspectRunFolder).
+  std::function<bool(const std::string& id)> finished;
 };
 
 /// The number of shards: options.shards, or ceil(runs / 100); never more than the runs.
@@ -43,6 +47,6 @@ struct SlurmSubmission {
 
 /// Writes OUT/slurm/{array,collect}.sbatch and submits them with sbatch (from $PATH).
 /// std::runtime_error with sbatch's message if a submission fails.
-SlurmSubmission submitToSlurm(const SweepRunList& runs, const SlurmOptions& options);
+SlurmSubmission submitToSlurm(const std::vector<std::string>& ids, const SlurmOptions& options);
 
 }  // namespace castor::app

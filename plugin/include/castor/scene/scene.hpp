@@ -155,6 +155,9 @@ struct Scene {
 
   // [fluid]
   double density_kgm3 = 1000.0;
+  /// [fluid] kinematic_viscosity, m^2/s (default 1.0e-6, fresh water at 20 C). Neither simulator
+  /// reads it (their coefficients are given); castor cfd makes its cases' Reynolds numbers with it.
+  double kinematic_viscosity_m2ps = 1.0e-6;
   hydro::Current current;
 
   // [hydro]

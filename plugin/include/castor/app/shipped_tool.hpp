@@ -18,4 +18,8 @@ std::string shippedToolPath(const std::string& name);
 /// shippedToolPlaces(name) joined with " or ", for a message saying where it was looked for.
 std::string shippedToolPlacesText(const std::string& name);
 
+/// The Dask helper castor sweep and castor cfd run: CASTOR_SWEEP_DASK_HELPER if set, else the
+/// shipped sweep_dask.py. InputError naming the variable or the places looked at if it is not there.
+std::string sweepDaskHelper();
+
 }  // namespace castor::app

@@ -1,0 +1,28 @@
+#pragma once
+// The solids castor's CFD cases are made of: its canonical validation bodies, made here (a sphere,
+// a square plate normal to the stream), and the robot's hull, read from the mesh of the root
+// link's visual in the robot's URDF (the same file the buoyancy is computed from, physics.md §4.3).
+
+#include <string>
+
+#include "castor/cfd/cfd_case.hpp"
+#include "castor/robot/robot_model.hpp"
+
+namespace castor::cfd {
+
+/// A sphere of `diameter_m` centred at the origin: a UV sphere of 48 x 96 facets (the facets'
+/// chords are 0.05 % of the radius inside it). Reference length the diameter, area pi d^2 / 4.
+BodyGeometry sphereBody(double diameter_m);
+
+/// A square plate `side_m` wide, `thickness_m` thick, its faces normal to x, centred at the
+/// origin; sharp edges. Reference length the side, area side^2.
+BodyGeometry plateBody(double side_m, double thickness_m);
+
+/// The hull: the mesh of the root link's visual, placed by the visual's origin in the link frame
+/// (the body frame B); moments about B's origin. Reference length its extent along x, area its
+/// frontal area (the projection on the y-z plane, the sum of n_x A over the facets facing +x: exact
+/// for a convex hull). InputError naming the URDF if the root link has no mesh visual, or the mesh
+/// if it is not closed.
+BodyGeometry hullBody(const robot::RobotModel& robot);
+
+}  // namespace castor::cfd

@@ -1,0 +1,178 @@
+// Tests plugin/src/cfd/cfd_command.cpp through the real `castor cfd` and the real OpenFOAM (v1912,
+// Debian's): a coarse sphere end to end (meshing, simpleFoam, the report, its check against the
+// standard drag curve), resume without redoing a finished case, the message and exit status 2
+// without OpenFOAM, and exit 3 naming the log for a case that diverges.
+#include "castor/cfd/cfd_command.hpp"
+
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <signal.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "child_process.hpp"
+
+namespace castor::cfd {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using test::readFile;
+using test::runChild;
+
+class CfdCommandTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("castor_cfd_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+  std::string write(const std::string& name, const std::string& text) {
+    const std::string p = (dir_ / name).string();
+    std::ofstream(p) << text;
+    return p;
+  }
+  test::ChildResult cfd(const std::vector<std::string>& args, double timeout_s = 170.0) {
+    std::vector<std::string> argv = {CASTOR_BINARY, "cfd"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    return runChild(argv, dir_.string(), timeout_s);
+  }
+  fs::path dir_;
+};
+
+// The coarsest sphere that still meets the standard drag curve within 25 %: the surface at d/24,
+// 3 prism layers, 400 SIMPLE iterations.
+const char* kCoarseSphere =
+    "scene = \"" CASTOR_SOURCE_DIR
+    "/scenes/beaver.toml\"\n"
+    "[[sphere]]\ndiameter = 0.1\nreynolds = [1.0e4]\nlevels = [1]\nsurface_cells_per_length = 24\nmax_iterations = 400\n"
+    "reference = \"" CASTOR_SOURCE_DIR "/data/cfd/reference/sphere_drag.csv\"\ntolerance = 0.25\n";
+
+TEST_F(CfdCommandTest, ACoarseSphereEndToEndMeetsTheDragCurve) {
+  write("sphere.toml", kCoarseSphere);
+  const auto start = std::chrono::steady_clock::now();
+  const test::ChildResult r = cfd({"sphere.toml", "--out", "out", "-j", "1"});
+  const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+  EXPECT_LT(took_s, 180.0);
+  const json report = json::parse(readFile((dir_ / "out" / "cfd.json").string()));
+  ASSERT_EQ(report["checks"].size(), 1u);
+  const json& check = report["checks"][0];
+  EXPECT_TRUE(check["pass"].get<bool>()) << check.dump();
+  EXPECT_NEAR(check["reference"].get<double>(), 0.40, 1e-12);
+  EXPECT_LT(std::abs(check["relative_error"].get<double>()), 0.25);
+  EXPECT_NE(report["openfoam_build"].get<std::string>().find("1912"), std::string::npos);
+  // The case's own folder: the history, the residuals, the logs, and what it took.
+  const fs::path c = dir_ / "out" / "runs" / "sphere-Re10000-g1";
+  const json s = json::parse(readFile((c / "summary.json").string()));
+  EXPECT_EQ(s["status"], "completed");
+  EXPECT_GT(s["cells"].get<long>(), 1000);
+  EXPECT_GT(s["iterations"].get<long>(), 50);
+  EXPECT_GT(s["wall_s"].get<double>(), 0.0);
+  EXPECT_TRUE(s.contains("y_plus"));
+  EXPECT_EQ(s["case_sha256"].get<std::string>().size(), 64u);
+  for (const char* f : {"forces.csv", "residuals.csv", "log.simpleFoam", "log.snappyHexMesh"})
+    EXPECT_TRUE(fs::exists(c / f)) << f;
+  EXPECT_FALSE(fs::exists(c / "foam"));  // the OpenFOAM case itself (mesh, fields) is not kept
+  // Both folders are whole: every file is the one its summary records.
+  EXPECT_EQ(runChild({CASTOR_BINARY, "check", c.string()}, dir_.string(), 30).exit_status, 0);
+  EXPECT_EQ(runChild({CASTOR_BINARY, "check", (dir_ / "out").string()}, dir_.string(), 30).exit_status, 0);
+  // Run again: the finished case is not redone; the report is written again.
+  const std::string before = readFile((c / "summary.json").string());
+  const test::ChildResult again = cfd({"sphere.toml", "--out", "out", "-j", "1"}, 60.0);
+  ASSERT_EQ(again.exit_status, 0) << again.err;
+  EXPECT_NE(again.out.find("1 already done"), std::string::npos) << again.out;
+  EXPECT_EQ(readFile((c / "summary.json").string()), before);
+}
+
+TEST_F(CfdCommandTest, WithoutOpenFoamExits2SayingHowToInstallIt) {
+  write("sphere.toml", kCoarseSphere);
+  fs::create_directories(dir_ / "emptybin");
+  const char* old = std::getenv("PATH");
+  const std::string saved = old ? old : "";
+  setenv("PATH", (dir_ / "emptybin").c_str(), 1);
+  const test::ChildResult r = cfd({"sphere.toml", "--out", "out"}, 30.0);
+  setenv("PATH", saved.c_str(), 1);
+  EXPECT_EQ(r.exit_status, 2) << r.err;
+  EXPECT_NE(r.err.find("OpenFOAM is not installed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("apt-get install openfoam"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "runs"));  // nothing ran
+  // --plan needs no OpenFOAM.
+  setenv("PATH", (dir_ / "emptybin").c_str(), 1);
+  const test::ChildResult plan = cfd({"sphere.toml", "--plan"}, 30.0);
+  setenv("PATH", saved.c_str(), 1);
+  EXPECT_EQ(plan.exit_status, 0) << plan.err;
+  EXPECT_NE(plan.out.find("sphere-Re10000-g1"), std::string::npos);
+}
+
+// The processes below `pid` (children, their children, ...).
+std::vector<pid_t> descendants(pid_t pid) {
+  std::vector<pid_t> out, todo = {pid};
+  while (!todo.empty()) {
+    const pid_t p = todo.back();
+    todo.pop_back();
+    std::ifstream in("/proc/" + std::to_string(p) + "/task/" + std::to_string(p) + "/children");
+    for (pid_t c; in >> c;) out.push_back(c), todo.push_back(c);
+  }
+  return out;
+}
+
+std::string commOf(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/comm");
+  std::string s;
+  std::getline(in, s);
+  return s;
+}
+
+TEST_F(CfdCommandTest, ADivergedCaseExits3NamingItsLog) {
+  // OpenFOAM traps a floating-point exception (a NaN, an overflow: what a solution that runs away
+  // produces) with a handler that prints the stack and raises SIGFPE again. castor's settings keep
+  // the solvers stable on any case a study file can describe (a hull heaved 10 m at Courant
+  // numbers of 190 still runs), so the trap is sprung here by sending the running solver SIGFPE
+  // itself: the same handler, the same end, the same folder for castor to make sense of.
+  write("heave.toml",
+        "scene = \"" CASTOR_SOURCE_DIR
+        "/scenes/beaver.toml\"\n[[hull_oscillation]]\ndof = [\"heave\"]\namplitude_m = [0.01]\nfrequency_hz = [1.0]\n"
+        "cycles = 50\nlevels = [0]\nsurface_cells_per_length = 24\nprism_layers = 0\n");
+  test::BackgroundChild run({CASTOR_BINARY, "cfd", "heave.toml", "--out", "out", "-j", "1"}, dir_.string(),
+                            (dir_ / "out.txt").string(), (dir_ / "err.txt").string());
+  pid_t solver = 0;
+  const auto start = std::chrono::steady_clock::now();
+  while (!solver && run.running() && std::chrono::steady_clock::now() - start < std::chrono::seconds(120)) {
+    for (pid_t p : descendants(run.pid()))
+      if (commOf(p) == "pimpleFoam") solver = p;
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  ASSERT_NE(solver, 0) << readFile((dir_ / "err.txt").string());
+  std::this_thread::sleep_for(std::chrono::seconds(3));  // some time steps
+  ASSERT_EQ(::kill(solver, SIGFPE), 0);
+  const test::ChildResult r = run.wait(60.0);
+  ASSERT_EQ(r.exit_status, 3) << readFile((dir_ / "out.txt").string()) << readFile((dir_ / "err.txt").string());
+  const std::string err = readFile((dir_ / "err.txt").string());
+  const fs::path c = dir_ / "out" / "runs" / "hull-heave-A10mm-f1-u0-g0";
+  EXPECT_NE(err.find("diverged"), std::string::npos) << err;
+  EXPECT_NE(err.find("floating-point exception"), std::string::npos) << err;
+  EXPECT_NE(err.find((fs::path("out") / "runs" / "hull-heave-A10mm-f1-u0-g0" / "log.pimpleFoam").string()), std::string::npos)
+      << err;
+  EXPECT_TRUE(fs::exists(c / "log.pimpleFoam"));
+  const json s = json::parse(readFile((c / "summary.json").string()));
+  EXPECT_EQ(s["status"], "diverged");
+  EXPECT_GT(s["iterations"].get<long>(), 0);  // the history up to there is kept
+  EXPECT_TRUE(fs::exists(c / "forces.csv"));
+  // A diverged case is a result: run again, it is not redone.
+  const test::ChildResult again = cfd({"heave.toml", "--out", "out", "-j", "1"}, 60.0);
+  EXPECT_EQ(again.exit_status, 3);
+  EXPECT_NE(again.out.find("1 already done"), std::string::npos) << again.out;
+}
+
+}  // namespace
+}  // namespace castor::cfd

@@ -1,0 +1,88 @@
+// Tests plugin/src/cfd/study.cpp: a study file expands to the cases it says, takes the water and
+// the hull from its scene, and every mistake in it is an InputError naming the file and the key.
+#include "castor/cfd/study.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "castor/core/errors.hpp"
+
+using namespace castor;
+using namespace castor::cfd;
+
+namespace {
+
+std::string write(const std::string& name, const std::string& text) {
+  const std::string p = (std::filesystem::temp_directory_path() / name).string();
+  std::ofstream(p) << text;
+  return p;
+}
+
+const std::string kScene = "scene = \"" CASTOR_SOURCE_DIR "/scenes/beaver.toml\"\n";
+
+std::string errorOf(const std::string& text) {
+  try {
+    loadStudy(write("bad.toml", kScene + text));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Study, ExpandsTheGroups) {
+  const Study s =
+      loadStudy(write("study.toml", kScene + "[defaults]\nlevels = [1]\n"
+                                             "[[sphere]]\ndiameter = 0.1\nreynolds = [1.0e4, 1.0e5]\nlevels = [0, 1]\n"
+                                             "[[hull]]\nspeed = [0.1, 0.2]\nincidence_deg = [0.0, 7.5]\n"
+                                             "[[hull_oscillation]]\ndof = [\"pitch\", \"heave\"]\namplitude_deg = [5.0]\n"
+                                             "amplitude_m = [0.01]\nfrequency_hz = [1.0]\n"));
+  ASSERT_EQ(s.cases.size(), 4u + 4u + 2u);
+  EXPECT_EQ(s.cases[0].id, "sphere-Re10000-g0");
+  EXPECT_EQ(s.cases[3].id, "sphere-Re100000-g1");
+  EXPECT_NEAR(s.cases[3].speed_mps(), 1e5 * s.kinematic_viscosity_m2ps / 0.1, 1e-12);
+  EXPECT_EQ(s.cases[4].id, "hull-u0.1-a0-b0-g1");
+  EXPECT_EQ(s.cases[5].id, "hull-u0.1-a7.5-b0-g1");
+  // Incidence: the hull moves up its +z through the water.
+  EXPECT_NEAR(s.cases[5].velocity_B.z(), 0.1 * std::sin(7.5 * M_PI / 180.0), 1e-15);
+  EXPECT_EQ(s.cases[8].id, "hull-pitch-A5-f1-u0-g1");
+  EXPECT_EQ(s.cases[9].id, "hull-heave-A10mm-f1-u0-g1");
+  EXPECT_NEAR(s.cases[8].oscillation->amplitude, 5.0 * M_PI / 180.0, 1e-15);
+  EXPECT_EQ(s.cases[8].model, FlowModel::laminar);  // still water: laminar by default
+  EXPECT_EQ(s.cases[4].model, FlowModel::k_omega_sst);
+  EXPECT_EQ(s.density_kgm3, 1000.0);
+  // The hull is the robot's: its mesh, its hash, its length.
+  EXPECT_NE(s.hull_mesh.find("body.obj"), std::string::npos);
+  EXPECT_EQ(s.hull_mesh_sha256.size(), 64u);
+  EXPECT_NEAR(s.cases[4].body.reference_length_m, 0.28, 1e-3);
+  EXPECT_EQ(s.groups.size(), 3u);
+}
+
+TEST(Study, RefusesMistakes) {
+  EXPECT_NE(errorOf("[[spere]]\ndiameter = 0.1\n").find("did you mean 'sphere'"), std::string::npos);
+  EXPECT_NE(errorOf("[[sphere]]\ndiametr = 0.1\nreynolds = [1e4]\n").find("sphere[0].diameter"), std::string::npos);
+  EXPECT_NE(errorOf("[[sphere]]\ndiameter = 0.1\nreynolds = [1e4]\ncolour = 1\n").find("sphere[0].colour: is not a key"),
+            std::string::npos);
+  EXPECT_NE(errorOf("[[sphere]]\ndiameter = 0.1\nreynolds = [1e4]\nlevel = [1]\n").find("did you mean 'levels'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("[[hull]]\nspeed = []\n").find("hull[0].speed"), std::string::npos);
+  EXPECT_NE(errorOf("[[hull_oscillation]]\ndof = [\"wobble\"]\namplitude_deg = [5.0]\nfrequency_hz = [1.0]\n").find("wobble"),
+            std::string::npos);
+  EXPECT_NE(errorOf("[[hull]]\nspeed = [0.1]\ngrid_ratio = 1.1\n").find("grid_ratio"), std::string::npos);
+  EXPECT_NE(errorOf("[[sphere]]\ndiameter = 0.1\nreynolds = [1e4]\nreference = \"nowhere.csv\"\n").find("nowhere.csv"),
+            std::string::npos);
+  EXPECT_NE(errorOf("[[sphere]]\ndiameter = 0.1\nreynolds = [1e4, 1e4]\n").find("again"), std::string::npos);
+  EXPECT_NE(
+      errorOf("[defaults]\nmax_iteration = 10\n[[sphere]]\ndiameter = 0.1\nreynolds = [1e4]\n").find("defaults.max_iteration"),
+      std::string::npos);
+  EXPECT_NE(errorOf("").find("lists no cases"), std::string::npos);
+  try {
+    loadStudy(write("noscene.toml", "[[sphere]]\ndiameter = 0.1\nreynolds = [1e4]\n"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("scene"), std::string::npos);
+  }
+}
