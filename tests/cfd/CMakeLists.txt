@@ -6,7 +6,7 @@ castor_add_test(castor_cfd_tests
           test_case_writer.cpp test_study.cpp
   LIBS castor::cfd)
 
-# Through the binary, with OpenFOAM: a few minutes on 2 cores (the coarse sphere about a minute).
+# Through the binary, with OpenFOAM: about a minute on 2 idle cores (the coarse sphere 40 s of it).
 castor_add_test(castor_cfd_command_tests
   SOURCES test_cfd_command.cpp ${PROJECT_SOURCE_DIR}/tests/reliability/child_process.cpp
   LIBS castor::cfd nlohmann_json::nlohmann_json)
