@@ -6,7 +6,7 @@
 # edit of this file, made on purpose.
 set(CASTOR_AREAS
   core gait io mesh sensors hydro control robot analysis dynamics render scene reference theory
-  validation app)
+  validation app cfd)
 
 set(CASTOR_AREA_USES_core "")
 set(CASTOR_AREA_USES_gait core)  # the gait is a pure function of time
@@ -24,3 +24,4 @@ set(CASTOR_AREA_USES_reference core gait io hydro control robot dynamics scene)
 set(CASTOR_AREA_USES_theory core gait io hydro control robot dynamics scene)
 set(CASTOR_AREA_USES_validation core analysis scene reference theory)
 set(CASTOR_AREA_USES_app core gait io sensors hydro control robot analysis dynamics render scene reference theory)
+set(CASTOR_AREA_USES_cfd core io mesh hydro robot scene app)  # drives OpenFOAM on the sweep engines; no simulator
