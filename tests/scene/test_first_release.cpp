@@ -20,7 +20,8 @@ const std::string kFirst = CASTOR_SOURCE_DIR "/tests/corpus/first_release/scenes
 // The keys the first release's scenes lack, and what they take.
 const char* kNote =
     ": keys added since castor's first release took their defaults (docs/scene_keys.md): analysis.paper_scene = false, "
-    "robot.initial_velocity = [0, 0, 0], robot.initial_angular_velocity = [0, 0, 0], hydro.limb_drag = false, "
+    "robot.initial_velocity = [0, 0, 0], robot.initial_angular_velocity = [0, 0, 0], fluid.kinematic_viscosity = 1e-06, "
+    "hydro.limb_drag = false, "
     "hydro.foot_added_mass = true, hydro.foot_added_mass_law = \"whole\", hydro.munk_moment = true, "
     "gait.web_phase_lag_deg = 0, drive.enabled = true";
 

@@ -29,7 +29,6 @@
 
 extern char** environ;
 
-
 namespace castor::cfd {
 
 namespace fs = std::filesystem;

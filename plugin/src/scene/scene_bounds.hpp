@@ -67,6 +67,9 @@ inline Range depth() { return Range::within(-1e4, 1e4, "m", "within 10 km of the
 inline Range density() {
   return Range::within(500.0, 2000.0, "kg/m^3", "a liquid a robot swims in: fresh water 1000, sea water 1025, brines to 1300");
 }
+inline Range kinematicViscosity() {
+  return Range::within(1e-8, 0.1, "m^2/s", "from liquid metals (mercury 1.1e-7) to heavy oils and honey (1e-2)");
+}
 inline Range force() { return Range::within(-1e4, 1e4, "N", "10 kN tows a 1 t vehicle at 10 m/s^2"); }
 inline Range fitCoefficient() {
   return Range::within(-1e4, 1e4, "", "each term of a hull's fit, in N, N s/m or N s^2/m^2, stays under 10 kN at 1 m/s");

@@ -185,6 +185,7 @@ constexpr const char* kKeysSinceFirstRelease[] = {
     "analysis.paper_scene", "robot.initial_velocity", "robot.initial_angular_velocity",
     "hydro.limb_drag",      "hydro.foot_added_mass",  "hydro.foot_added_mass_law",
     "hydro.munk_moment",    "gait.web_phase_lag_deg", "drive.enabled",
+    "fluid.kinematic_viscosity",
 };
 
 std::size_t Scene::numSteps() const { return static_cast<std::size_t>(std::llround(duration_s / dt_s)); }

@@ -113,9 +113,8 @@ LinkBuoyancy meshBuoyancy(Section& ls, const std::string& name, int l, const Sce
 void parseFluid(Section& top, Scene& sc) {
   Section fl = top.table("fluid");
   sc.density_kgm3 = fl.number("density", bounds::density());
-  // Fresh water at 20 C is 1.0034e-6 m^2/s (ITTC 2011, fresh water properties); 1.0e-6 by default.
-  // Bounds: from liquid metals (mercury 1.1e-7) to heavy oils and honey (1e-2), with margin.
-  sc.kinematic_viscosity_m2ps = fl.number("kinematic_viscosity", 1.0e-6, Range::closed(1e-8, 0.1));
+  // Read by castor cfd only; the default (Scene) is fresh water at 20 C.
+  sc.kinematic_viscosity_m2ps = fl.number("kinematic_viscosity", sc.kinematic_viscosity_m2ps, bounds::kinematicViscosity());
   sc.current.mean_W = fl.vec3("current", bounds::waterSpeed());
   if (auto gust = fl.optionalTable("current_gust")) {
     sc.current.amplitude_W = gust->vec3("amplitude", bounds::waterSpeed());
