@@ -182,9 +182,9 @@ void undoOverride(OverrideUndo& u) {
 // written for it lacks them and loads with their defaults, which defaultsNote names. A key added
 // to one of those tables later goes here too, with a default in docs/scene_keys.md.
 constexpr const char* kKeysSinceFirstRelease[] = {
-    "analysis.paper_scene", "robot.initial_velocity", "robot.initial_angular_velocity",
-    "hydro.limb_drag",      "hydro.foot_added_mass",  "hydro.foot_added_mass_law",
-    "hydro.munk_moment",    "gait.web_phase_lag_deg", "drive.enabled",
+    "analysis.paper_scene",      "robot.initial_velocity", "robot.initial_angular_velocity",
+    "hydro.limb_drag",           "hydro.foot_added_mass",  "hydro.foot_added_mass_law",
+    "hydro.munk_moment",         "gait.web_phase_lag_deg", "drive.enabled",
     "fluid.kinematic_viscosity",
 };
 
