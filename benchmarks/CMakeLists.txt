@@ -29,6 +29,7 @@ endif()
 
 if(TARGET castor_render)
   target_sources(castor_bench PRIVATE render_benchmarks.cpp)
+  target_include_directories(castor_bench PRIVATE ${PROJECT_SOURCE_DIR}/tools)  # keep_freed_heap.hpp
   target_link_libraries(castor_bench PRIVATE castor::render castor::app)
 endif()
 

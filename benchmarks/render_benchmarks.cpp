@@ -25,6 +25,7 @@
 #include "castor/render/renderer.hpp"
 #include "castor/render/run_data.hpp"
 #include "castor/scene/scene_loader.hpp"
+#include "keep_freed_heap.hpp"  // tools/: the heap as castor sets it when it renders
 
 namespace {
 
@@ -58,6 +59,7 @@ void BM_RenderFrame(benchmark::State& state) {
   castor::render::RenderOptions o;
   o.width = static_cast<int>(state.range(0));
   o.height = static_cast<int>(state.range(1));
+  castor::tools::keepFreedHeapForRendering();
   castor::render::Renderer renderer(data.robot(), data.webs(), o);
   constexpr int kFrames = 60;  // two seconds at 30 fps, cycled: the robot moves from frame to frame
   std::vector<castor::render::Frame> frames;
@@ -88,6 +90,7 @@ void BM_VideoRun(benchmark::State& state) {
   o.width = static_cast<int>(state.range(0));
   o.height = static_cast<int>(state.range(1));
   o.out_path = dir + "/bench_" + std::to_string(o.width) + "x" + std::to_string(o.height) + ".mp4";
+  castor::tools::keepFreedHeapForRendering();
   o.progress = false;
   castor::app::RenderStageTimes sum;
   double call_wall_s = 0.0;

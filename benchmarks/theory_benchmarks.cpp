@@ -7,6 +7,8 @@
 
 #include "bench_util.hpp"
 #include "bullet_world.hpp"
+#include "castor/theory/leg_terms_table.hpp"
+#include "castor/theory/posture_dynamics.hpp"
 #include "castor/theory/theory_simulation.hpp"
 
 namespace castor::bench {

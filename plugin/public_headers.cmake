@@ -1,12 +1,14 @@
-# The public API that cmake --install puts under include/: the scene, the force laws, the embedding
-# API (addToWorld, addWater), a run of the reference and the theory with a controller of one's
-# own, reading run records, and the renderer; with every header they include. The rest of
-# plugin/include is the project's own and is not installed. tests/cli/install_test.cmake
-# compiles one file that includes every installed header against the installed tree, so a
-# header missing from this list fails there.
+# The public API, what cmake --install puts under include/: the scene and its loader, the
+# embedding API (addToWorld's Swimmer, addWater's Water and their step limits), a run of the
+# reference and the theory with a controller of one's own, the theory simulator, and reading run
+# records; with the headers of the types they hold (the scene's parameters of the force laws, the
+# sensors, the gait and the controllers' specs). The rest of plugin/include is castor's own: the
+# force laws, the simulators' parts, the run pipeline's, the renderer's; castor's targets, tests
+# and Python module include it from the source tree. At most 25 (README.md lists them);
+# tests/cli/install_headers_test.cmake holds the count and compiles each installed header on its
+# own against the installed tree alone.
 set(CASTOR_PUBLIC_HEADERS
   castor/app/run.hpp
-  castor/app/run_session.hpp
   castor/control/control_spec.hpp
   castor/control/controller.hpp
   castor/control/controllers.hpp
@@ -14,60 +16,21 @@ set(CASTOR_PUBLIC_HEADERS
   castor/core/errors.hpp
   castor/core/euler.hpp
   castor/core/types.hpp
-  castor/dynamics/newton_euler.hpp
   castor/gait/gait.hpp
-  castor/hydro/added_mass.hpp
   castor/hydro/body_cfd_fit.hpp
-  castor/hydro/body_load.hpp
-  castor/hydro/buoyancy.hpp
   castor/hydro/current.hpp
-  castor/hydro/foot_added_mass.hpp
-  castor/hydro/web_added_mass.hpp
   castor/hydro/foot_coefficients.hpp
-  castor/hydro/foot_force.hpp
   castor/hydro/hull_damping.hpp
-  castor/hydro/limb_drag.hpp
-  castor/hydro/link_flow.hpp
-  castor/hydro/link_loads.hpp
-  castor/hydro/munk_moment.hpp
-  castor/hydro/water_loads.hpp
+  castor/hydro/link_geometry.hpp
   castor/io/csv_reader.hpp
-  castor/io/folder_lock.hpp
   castor/io/posture.hpp
-  castor/io/record_columns.hpp
-  castor/io/run_folder.hpp
-  castor/reference/bullet_robot.hpp
-  castor/reference/lagged_web_added_mass.hpp
-  castor/reference/joint_drive.hpp
-  castor/reference/reference_simulation.hpp
   castor/reference/step_stability.hpp
   castor/reference/swimmer.hpp
-  castor/reference/tick_hooks.hpp
   castor/reference/water.hpp
-  castor/reference/web_counter_inertia.hpp
   castor/robot/robot_model.hpp
-  castor/robot/urdf_loader.hpp
   castor/scene/scene.hpp
   castor/scene/scene_loader.hpp
-  castor/scene/water_loads.hpp
-  castor/sensors/imu.hpp
-  castor/sensors/noise.hpp
-  castor/sensors/sensor_set.hpp
-  castor/theory/body_frame_dynamics.hpp
+  castor/sensors/sensor_specs.hpp
   castor/theory/body_state.hpp
-  castor/theory/external_loads.hpp
-  castor/theory/leg_motion.hpp
-  castor/theory/leg_terms_table.hpp
-  castor/theory/posture_dynamics.hpp
   castor/theory/theory_simulation.hpp
-)
-set(CASTOR_PUBLIC_RENDER_HEADERS
-  castor/app/render_run.hpp
-  castor/render/camera.hpp
-  castor/render/frame.hpp
-  castor/render/gl_backend.hpp
-  castor/render/image.hpp
-  castor/render/render_folder.hpp
-  castor/render/render_request.hpp
-  castor/render/renderer.hpp
 )

@@ -49,6 +49,7 @@
 #include "castor/app/live_view.hpp"
 #include "castor/app/render_run.hpp"
 #include "castor/app/run_session.hpp"
+#include "keep_freed_heap.hpp"
 #endif
 
 namespace {
@@ -123,6 +124,7 @@ castor::app::RenderRunResult renderStaged(const castor::scene::Scene& sc, const 
   o.still_times_s = videoStills(sc, video);
   o.gl = castor::render::parseGlBackend(video.gl.empty() ? sc.render.gl : video.gl, "--gl");
   o.stop = &g_stop;
+  castor::tools::keepFreedHeapForRendering();
   castor::app::RenderRunResult r = castor::app::renderRun(stage.stagingDir(), o);
   auto published = [&](std::string& p) { p = (fs::path(stage.dir()) / fs::path(p).filename()).string(); };
   for (auto& p : r.still_paths) published(p);
@@ -426,6 +428,7 @@ struct RenderArgs {
       std::filesystem::create_directories(dir, ec);
       if (ec) throw castor::WriteError(dir.string(), "the folder for --out", ec.message());
     }
+    castor::tools::keepFreedHeapForRendering();
     return reportRender(castor::app::renderRun(run_dir, options), "interrupted; no video written");
   }
 };
@@ -481,6 +484,7 @@ struct ViewArgs {
     if (std::signal(SIGINT, onSignal) == SIG_IGN) std::signal(SIGINT, SIG_IGN);
     std::signal(SIGTERM, onSignal);
     castor::app::RunSession session(sc, !no_theory, "");
+    castor::tools::keepFreedHeapForRendering();
     castor::app::viewSession(
         session, request,
         [&session](std::size_t n) {

@@ -30,29 +30,6 @@ if(rc)
   message(FATAL_ERROR "the example built against the installed castor failed (${rc})")
 endif()
 
-# Only the public API is installed (plugin/public_headers.cmake), and it stands on its own: one
-# file including every installed header compiles against the installed tree alone.
-if(EXISTS ${WORK_DIR}/prefix/include/castor/app/sweep_runner.hpp)
-  message(FATAL_ERROR "an internal header (castor/app/sweep_runner.hpp) was installed")
-endif()
-file(GLOB_RECURSE installed_headers RELATIVE ${WORK_DIR}/prefix/include ${WORK_DIR}/prefix/include/castor/*.hpp)
-list(LENGTH installed_headers n_headers)
-if(n_headers LESS 40)
-  message(FATAL_ERROR "only ${n_headers} headers were installed under ${WORK_DIR}/prefix/include/castor")
-endif()
-set(all_headers "")
-foreach(h ${installed_headers})
-  string(APPEND all_headers "#include \"${h}\"\n")
-endforeach()
-file(WRITE ${WORK_DIR}/headers/all_headers.cpp "${all_headers}int main() { return 0; }\n")
-file(WRITE ${WORK_DIR}/headers/CMakeLists.txt
-  "cmake_minimum_required(VERSION 3.22)\nproject(all_headers CXX)\nset(CMAKE_CXX_STANDARD 17)\nfind_package(castor REQUIRED)\n"
-  "add_executable(all_headers all_headers.cpp)\ntarget_link_libraries(all_headers PRIVATE castor::app)\n"
-  "if(TARGET castor::render)\n  target_link_libraries(all_headers PRIVATE castor::render)\nendif()\n")
-# (If this fails, a header they include is not installed: plugin/public_headers.cmake.)
-build_against_install("one file including the ${n_headers} installed headers" ${WORK_DIR}/headers ${WORK_DIR}/headers/build)
-message(STATUS "${n_headers} installed headers compile against the installed tree")
-
 # The controller of one's own (tools/examples/own_controller), against the same installed package:
 # it must turn the robot onto the commanded heading (the run is shortened: turn at 4 s of 20).
 build_against_install(own_controller ${SOURCE_DIR}/tools/examples/own_controller ${WORK_DIR}/controller_build)

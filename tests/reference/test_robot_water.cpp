@@ -10,6 +10,9 @@
 #include <gtest/gtest.h>
 
 #include "castor/dynamics/newton_euler.hpp"
+#include "castor/hydro/foot_force.hpp"
+#include "castor/hydro/water_loads.hpp"
+#include "castor/reference/bullet_robot.hpp"
 #include "castor/reference/water.hpp"
 #include "castor/reference/tick_hooks.hpp"
 #include "world_fixture.hpp"

@@ -17,6 +17,7 @@
 
 #include "castor/core/errors.hpp"
 #include "castor/core/number_text.hpp"
+#include "castor/reference/bullet_robot.hpp"
 #include "castor/reference/step_stability.hpp"
 #include "castor/scene/water_loads.hpp"
 #include "world_fixture.hpp"

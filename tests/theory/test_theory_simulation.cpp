@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+#include "castor/theory/leg_terms_table.hpp"
+#include "castor/theory/posture_dynamics.hpp"
 #include "castor/theory/theory_simulation.hpp"
 #include "test_scenes.hpp"
 

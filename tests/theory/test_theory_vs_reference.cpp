@@ -27,6 +27,7 @@
 #include "castor/reference/water.hpp"
 #include "castor/reference/reference_simulation.hpp"
 #include "castor/theory/external_loads.hpp"
+#include "castor/theory/posture_dynamics.hpp"
 #include "castor/theory/theory_simulation.hpp"
 #include "test_scenes.hpp"
 

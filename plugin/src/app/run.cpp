@@ -1,4 +1,5 @@
 #include "castor/app/run.hpp"
+#include "castor/theory/posture_dynamics.hpp"
 
 #include <array>
 #include <chrono>

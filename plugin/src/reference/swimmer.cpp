@@ -9,8 +9,12 @@
 #include "castor/core/errors.hpp"
 #include "castor/core/euler.hpp"
 #include "castor/core/number_text.hpp"
+#include "castor/reference/bullet_robot.hpp"
+#include "castor/reference/joint_drive.hpp"
 #include "castor/reference/reference_simulation.hpp"
 #include "castor/reference/step_stability.hpp"
+#include "castor/reference/tick_hooks.hpp"
+#include "castor/reference/water.hpp"
 #include "castor/scene/water_loads.hpp"
 
 namespace castor {
@@ -57,7 +61,21 @@ reference::StepLimit attachStepLimit(const btMultiBodyDynamicsWorld& world, cons
 
 }  // namespace
 
-Swimmer::Swimmer(btMultiBodyDynamicsWorld& world, scene::Scene sc, bool check_steps)
+struct Swimmer::Impl {
+  Impl(btMultiBodyDynamicsWorld& world, scene::Scene scene, bool check_steps);
+  ~Impl();
+
+  btMultiBodyDynamicsWorld& world_;
+  scene::Scene scene_;
+  gait::Gait gait_;
+  std::shared_ptr<control::ModulationSource> modulation_;
+  std::unique_ptr<reference::BulletRobot> robot_;
+  std::unique_ptr<reference::TickHooks> hooks_;
+  std::unique_ptr<Water> water_;
+  std::unique_ptr<reference::JointDrive> drive_;
+};
+
+Swimmer::Impl::Impl(btMultiBodyDynamicsWorld& world, scene::Scene sc, bool check_steps)
     : world_(world), scene_(std::move(sc)), gait_(scene_.makeGait()) {
   checkGravity(world_, scene_);
   reference::StepLimit limit;
@@ -111,15 +129,33 @@ Swimmer::Swimmer(btMultiBodyDynamicsWorld& world, scene::Scene sc, bool check_st
   if (scene_.drive.enabled) hooks_->add([this](double t, double dt) { drive_->apply(t, dt); });
 }
 
-Swimmer::~Swimmer() {
+Swimmer::Impl::~Impl() {
   hooks_.reset();  // no hook may run on parts that are going away
   if (robot_) world_.removeMultiBody(robot_->multiBody());
 }
 
+Swimmer::Swimmer(btMultiBodyDynamicsWorld& world, scene::Scene sc, bool check_steps)
+    : impl_(std::make_unique<Impl>(world, std::move(sc), check_steps)) {}
+
+Swimmer::~Swimmer() = default;
+
+const scene::Scene& Swimmer::scene() const { return impl_->scene_; }
+const gait::Gait& Swimmer::gait() const { return impl_->gait_; }
+const std::shared_ptr<control::ModulationSource>& Swimmer::modulation() const { return impl_->modulation_; }
+btMultiBody* Swimmer::multiBody() const { return impl_->robot_->multiBody(); }
+const Water& Swimmer::water() const { return *impl_->water_; }
+double Swimmer::time() const { return impl_->hooks_->time(); }
+reference::BulletRobot& Swimmer::robot() { return *impl_->robot_; }
+const reference::BulletRobot& Swimmer::robot() const { return *impl_->robot_; }
+const reference::JointDrive& Swimmer::drive() const { return *impl_->drive_; }
+reference::JointDrive& Swimmer::drive() { return *impl_->drive_; }
+reference::TickHooks& Swimmer::hooks() { return *impl_->hooks_; }
+
 io::PostureSample Swimmer::posture(const io::PostureSample* previous) const {
-  const robot::Pose T = robot_->rootPose_W();
-  return io::makePostureSample(hooks_->time(), T.translation(), T.linear(), robot_->rootOriginVelocity_W(), robot_->rootOmega_W(),
-                               previous);
+  const reference::BulletRobot& robot = *impl_->robot_;
+  const robot::Pose T = robot.rootPose_W();
+  return io::makePostureSample(impl_->hooks_->time(), T.translation(), T.linear(), robot.rootOriginVelocity_W(),
+                               robot.rootOmega_W(), previous);
 }
 
 std::unique_ptr<Swimmer> addToWorld(btMultiBodyDynamicsWorld& world, scene::Scene scene) {

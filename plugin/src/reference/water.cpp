@@ -12,7 +12,14 @@
 #include "bullet_convert.hpp"
 #include "castor/core/errors.hpp"
 #include "castor/core/number_text.hpp"
+#include "castor/hydro/added_mass.hpp"
+#include "castor/hydro/body_load.hpp"
 #include "castor/hydro/buoyancy.hpp"
+#include "castor/hydro/foot_force.hpp"
+#include "castor/hydro/limb_drag.hpp"
+#include "castor/hydro/link_loads.hpp"
+#include "castor/hydro/water_loads.hpp"
+#include "castor/hydro/web_added_mass.hpp"
 #include "castor/reference/bullet_robot.hpp"
 #include "castor/reference/lagged_web_added_mass.hpp"
 #include "castor/reference/tick_hooks.hpp"
@@ -144,6 +151,13 @@ bool hasFitOrDamping(const HullWater& h) {
 
 double FootReport::alpha_rad() const { return std::asin(sin_alpha); }
 
+namespace {
+
+// The scene's water (scene::waterLoads) in Bullet's frames: one LinkWater per link that carries
+// a load (every link with every_link, in model order), its link index bullet_index(model link),
+// its geometry moved by T_PL(model link) (the URDF link frame in the link's Bullet frame), the
+// hull's axes the root's URDF axes. The feet's web areas follow `gait`, which the specs share.
+// The webs' added mass is not among them (it is castor's own robot's, LaggedWebAddedMass).
 WaterSpecs waterSpecsFromLoads(const hydro::WaterLoads& loads, const robot::RobotModel& model,
                                const std::function<robot::Pose(int)>& T_PL, const std::function<int(int)>& bullet_index,
                                const std::shared_ptr<const gait::Gait>& gait, bool every_link) {
@@ -219,6 +233,8 @@ WaterSpecs waterSpecsFromLoads(const hydro::WaterLoads& loads, const robot::Robo
   }
   return specs;
 }
+
+}  // namespace
 
 WaterSpecs waterSpecsFromScene(const scene::Scene& sc, const btMultiBody& mb, const std::map<std::string, int>& bullet_index) {
   if (sc.foot_added_mass && !sc.feet.empty())
@@ -305,12 +321,31 @@ reference::StepLimit waterStepLimit(const btMultiBody& mb, const WaterSpecs& spe
   return limit;
 }
 
+struct Water::Laws {
+  hydro::LinkLoads link_loads;  // the feet and limb segments, indexed by spec
+  std::vector<hydro::FootLoad> foot_loads;
+  struct Hull {
+    std::size_t spec = 0;
+    hydro::HullLoadParams params;
+    hydro::AddedMassSplit added_mass;
+    bool added_mass_active = false;              // a folded or residual part, or an accelerating current
+    Vec3 folded_weight_cancel_W = Vec3::Zero();  // -(folded added mass) g: that mass has no weight
+    bool axes_are_link_axes = true;              // R_LH is the identity (the product is skipped)
+    Vec3 previous_v_W = Vec3::Zero();            // the link's centre of mass's velocity at the last call
+  };
+  std::vector<Hull> hulls;
+};
+
 struct Water::Scratch {
   btAlignedObjectArray<btVector3> omega, vel;  // per link + 1, each in its own link frame
 };
 
 Water::Water(btMultiBodyDynamicsWorld& world, btMultiBody& multibody, WaterSpecs specs)
-    : world_(world), mb_(multibody), specs_(std::move(specs)), scratch_(std::make_unique<Scratch>()) {
+    : world_(world),
+      mb_(multibody),
+      specs_(std::move(specs)),
+      laws_(std::make_unique<Laws>()),
+      scratch_(std::make_unique<Scratch>()) {
   checkSpecs(world_, mb_, specs_);
   // The hulls' added mass: what cannot be made stable is refused before the multibody changes.
   for (std::size_t k = 0; k < specs_.links.size(); ++k) {
@@ -356,7 +391,11 @@ Water::Water(btMultiBodyDynamicsWorld& world, btMultiBody& multibody, WaterSpecs
 
 Water::Water(btMultiBodyDynamicsWorld& world, reference::BulletRobot& robot, const hydro::WaterLoads& loads,
              const gait::Gait& gait, const Vec3& web_counter_inertia_kgm2)
-    : world_(world), mb_(*robot.multiBody()), robot_(&robot), scratch_(std::make_unique<Scratch>()) {
+    : world_(world),
+      mb_(*robot.multiBody()),
+      robot_(&robot),
+      laws_(std::make_unique<Laws>()),
+      scratch_(std::make_unique<Scratch>()) {
   const std::shared_ptr<const gait::Gait> schedule = std::make_shared<const gait::Gait>(gait);
   specs_ = waterSpecsFromLoads(
       loads, robot.model(), [&robot](int link) { return robot.T_LP(link).inverse(); }, &reference::BulletRobot::bulletIndex,
@@ -400,9 +439,9 @@ void Water::build() {
   std::vector<hydro::LinkLoads::Limb> limbs;
   for (std::size_t k = 0; k < specs_.links.size(); ++k)
     for (const hydro::LimbSegment& g : specs_.links[k].limbs) limbs.push_back({static_cast<int>(k), g});
-  link_loads_ = hydro::LinkLoads(std::move(feet), std::move(limbs), specs_.density_kgm3);
+  laws_->link_loads = hydro::LinkLoads(std::move(feet), std::move(limbs), specs_.density_kgm3);
   foot_area_m2_.resize(foot_spec_.size());
-  foot_loads_.resize(foot_spec_.size());
+  laws_->foot_loads.resize(foot_spec_.size());
   foot_report_.resize(foot_spec_.size());
   steady_current_ = specs_.current.isSteady();
   // Buoyancy, with the world's gravity now (Bullet's, which it opposes).
@@ -414,7 +453,7 @@ void Water::build() {
       buoyancy_.push_back({k, l.centre_of_buoyancy, hydro::buoyancyForce_W(specs_.density_kgm3, l.volume_m3, g_W)});
     if (!l.hull) continue;
     const HullWater& h = *l.hull;
-    Hull hull;
+    Laws::Hull hull;
     hull.spec = k;
     hull.params.cfd_and_damping = hasFitOrDamping(h);
     hull.params.body.cfd = h.cfd;
@@ -431,7 +470,7 @@ void Water::build() {
         hull.added_mass.folded_mass_kg > 0.0 || !hull.added_mass.residual_mass_kg.isZero(0.0) || !steady_current_;
     hull.folded_weight_cancel_W = -hull.added_mass.folded_mass_kg * g_W;
     hull.axes_are_link_axes = h.R_LH == Mat3::Identity();
-    hulls_.push_back(hull);
+    laws_->hulls.push_back(hull);
   }
   states_.resize(specs_.links.size());
   wrench_W_.resize(specs_.links.size());
@@ -478,15 +517,15 @@ void Water::compute(double t_s, double dt_s) {
 
   // Webbed feet (3-20) and the limb segments' cross-flow drag (docs/physics.md §4.6), each link in
   // its own frame (hydro::LinkLoads).
-  if (!link_loads_.empty()) {
+  if (!laws_->link_loads.empty()) {
     for (std::size_t f = 0; f < foot_spec_.size(); ++f) {
       const FootWater& foot = *specs_.links[foot_spec_[f]].foot;
       foot_area_m2_[f] = foot.area_schedule_m2 ? foot.area_schedule_m2(t_s) : foot.area_m2;
     }
-    link_loads_.addWrenches_W([this](std::size_t k) -> const RigidState& { return states_[k]; }, v_c_W, foot_area_m2_, wrench_W_,
-                              &foot_loads_);
+    laws_->link_loads.addWrenches_W([this](std::size_t k) -> const RigidState& { return states_[k]; }, v_c_W, foot_area_m2_,
+                                    wrench_W_, &laws_->foot_loads);
     for (std::size_t f = 0; f < foot_spec_.size(); ++f) {
-      const hydro::FootLoad& l = foot_loads_[f];
+      const hydro::FootLoad& l = laws_->foot_loads[f];
       foot_report_[f] = {l.drag_N, l.lift_N, l.sin_alpha_centre, foot_area_m2_[f]};
     }
   }
@@ -504,7 +543,7 @@ void Water::compute(double t_s, double dt_s) {
 
   // Hulls: CFD fit, hull damping, Munk wrench, tow force, an accelerating current's push
   // (hydro::hullLoad_B), added mass.
-  for (Hull& hull : hulls_) {
+  for (Laws::Hull& hull : laws_->hulls) {
     const RigidState& s = states_[hull.spec];
     const HullWater& h = *specs_.links[hull.spec].hull;
     // Multiplying by an identity changes nothing, so it is skipped when the axes coincide.

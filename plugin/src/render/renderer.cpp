@@ -1,7 +1,5 @@
 #include "castor/render/renderer.hpp"
 
-#include <malloc.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -528,12 +526,6 @@ Renderer::Renderer(const robot::RobotModel& model, std::vector<WebFoot> webs, co
   for (const WebFoot& w : webs)
     if (w.link < 0 || w.link >= static_cast<int>(model.links.size()) || !(w.area_extended_m2 > 0.0))
       throw std::invalid_argument("renderer: a web foot needs a valid link and a positive extended area");
-
-  // llvmpipe allocates and frees its per-frame bins on the heap; glibc's default trim threshold
-  // hands that memory back to the kernel every frame and page-faults it in again, which more
-  // than halves the frame rate. Keep freed heap memory around instead (process-wide, harmless).
-  mallopt(M_TRIM_THRESHOLD, 256 << 20);
-  mallopt(M_MMAP_THRESHOLD, 16 << 20);
 
   m.colour_buffer.assign(static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height) * 4, 0);
   const Geometry geometry = buildGeometry(model, webs, options);

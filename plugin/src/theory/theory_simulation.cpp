@@ -4,6 +4,10 @@
 #include <sstream>
 
 #include "castor/core/euler.hpp"
+#include "castor/theory/body_frame_dynamics.hpp"
+#include "castor/theory/leg_motion.hpp"
+#include "castor/theory/leg_terms_table.hpp"
+#include "castor/theory/posture_dynamics.hpp"
 
 namespace castor::theory {
 
@@ -24,9 +28,65 @@ std::vector<int> parentLinks(const robot::RobotModel& m) {
 
 }  // namespace
 
-TheorySimulation::TheorySimulation(const scene::Scene& sc) : TheorySimulation(sc, sc.theory) {}
+// The simulation itself; TheorySimulation forwards to it.
+class TheorySimulation::Impl {
+ public:
+  Impl(const scene::Scene& scene, const scene::TheorySpec& spec, Evaluation evaluation, double step_s);
 
-TheorySimulation::TheorySimulation(const scene::Scene& sc, const scene::TheorySpec& spec, Evaluation evaluation, double step_s)
+  void step();
+  double stepSize() const { return h_s_; }
+  double time() const { return t_s_; }
+  BodyState stateAt(double t_s);
+  Rates evaluateLegs(double t_s, const BodyState& x, LegOutputs& legs);
+  io::PostureSample posture(double t_s, const BodyState& x, const io::PostureSample* previous) const;
+  const BodyState& state() const { return x_; }
+  const scene::TheorySpec& spec() const { return dynamics_.spec(); }
+  const robot::RobotModel& model() const { return dynamics_.model(); }
+
+  io::PostureSample posture(const io::PostureSample* previous) const;
+
+  const LegOutputs& legsNow();
+  const Rates& ratesNow();
+  const gait::Gait& gait() const { return gait_; }
+  const LegOutputs& legsAtStepStart();
+  Evaluation evaluation() const { return evaluation_; }
+  const LegTermsTable& legTerms() const { return table_; }
+
+  const std::shared_ptr<control::ModulationSource>& modulation() const { return modulation_; }
+
+  bool cfdExtrapolated() const { return cfd_extrapolated_; }
+
+  std::string divergence() const;
+
+ private:
+  Rates evaluateRates(std::int64_t half_step, double t_s, const StateVector& x);
+  StateVector rates(std::int64_t half_step, double t_s, const StateVector& x);
+  const Rates& ratesAtEnd();
+
+  const scene::Scene& scene_;
+  double h_s_;
+  gait::Gait gait_;
+  std::shared_ptr<control::ModulationSource> modulation_;
+  PostureDynamics dynamics_;
+  Evaluation evaluation_;
+  LegMotion leg_motion_;
+  LegTermsTable table_;
+  BodyFrameDynamics body_frame_;
+  BodyState x_;
+  double t_s_ = 0.0;
+  std::int64_t steps_ = 0;
+  BodyState x_start_;  // state and time at the start of the last step
+  double t_start_s_ = 0.0;
+  StateVector rates_start_ = StateVector::Zero();  // k1 of the last step
+  Rates rates_end_;                                // the rates at time(), once a sample needed them
+  bool rates_end_valid_ = false;
+  LegOutputs legs_now_, legs_start_;
+  Rates rates_now_;
+  bool legs_now_valid_ = false, legs_start_valid_ = false;
+  bool cfd_extrapolated_ = false;
+};
+
+TheorySimulation::Impl::Impl(const scene::Scene& sc, const scene::TheorySpec& spec, Evaluation evaluation, double step_s)
     : scene_(sc),
       h_s_(step_s > 0.0 ? step_s : sc.dt_s),
       gait_(sc.makeGait()),
@@ -59,7 +119,7 @@ double TheorySimulation::aloneStep(const scene::Scene& sc) {
   return period_s / n;
 }
 
-Rates TheorySimulation::evaluateRates(std::int64_t half_step, double t_s, const StateVector& xv) {
+Rates TheorySimulation::Impl::evaluateRates(std::int64_t half_step, double t_s, const StateVector& xv) {
   Rates r;
   if (evaluation_ == Evaluation::newton_euler) {
     r = dynamics_.evaluate(t_s, BodyState::unpack(xv), nullptr);
@@ -82,11 +142,11 @@ StateVector packed(const Rates& r) {
 
 }  // namespace
 
-StateVector TheorySimulation::rates(std::int64_t half_step, double t_s, const StateVector& xv) {
+StateVector TheorySimulation::Impl::rates(std::int64_t half_step, double t_s, const StateVector& xv) {
   return packed(evaluateRates(half_step, t_s, xv));
 }
 
-const Rates& TheorySimulation::ratesAtEnd() {
+const Rates& TheorySimulation::Impl::ratesAtEnd() {
   if (!rates_end_valid_) {
     rates_end_ = evaluateRates(2 * steps_, t_s_, x_.pack());
     rates_end_valid_ = true;
@@ -94,7 +154,7 @@ const Rates& TheorySimulation::ratesAtEnd() {
   return rates_end_;
 }
 
-void TheorySimulation::step() {
+void TheorySimulation::Impl::step() {
   const double h = h_s_, t = t_s_;
   const std::int64_t j = 2 * steps_;  // half-step index of t (leg_terms_table.hpp)
   const StateVector x0 = x_.pack();
@@ -116,7 +176,7 @@ void TheorySimulation::step() {
   legs_start_valid_ = false;
 }
 
-BodyState TheorySimulation::stateAt(double t_s) {
+BodyState TheorySimulation::Impl::stateAt(double t_s) {
   const double h = t_s_ - t_start_s_;
   if (steps_ == 0 || t_s >= t_s_) return x_;
   if (t_s <= t_start_s_) return x_start_;
@@ -127,7 +187,7 @@ BodyState TheorySimulation::stateAt(double t_s) {
   return BodyState::unpack(h00 * x_start_.pack() + h10 * h * rates_start_ + h01 * x_.pack() + h11 * h * packed(rates_end_));
 }
 
-Rates TheorySimulation::evaluateLegs(double t_s, const BodyState& x, LegOutputs& legs) {
+Rates TheorySimulation::Impl::evaluateLegs(double t_s, const BodyState& x, LegOutputs& legs) {
   // At the end of the last step the rates are the next step's first stage (step reuses them), so
   // the legs need only the recursion at that acceleration. The body-frame rates agree with the
   // recursion's to round-off; a modulated gait changes between steps, so it is evaluated afresh.
@@ -138,14 +198,14 @@ Rates TheorySimulation::evaluateLegs(double t_s, const BodyState& x, LegOutputs&
   return r;
 }
 
-io::PostureSample TheorySimulation::posture(double t_s, const BodyState& x, const io::PostureSample* previous) const {
+io::PostureSample TheorySimulation::Impl::posture(double t_s, const BodyState& x, const io::PostureSample* previous) const {
   const Mat3 R = rotationFromEuler({x.rpy_rad.x(), x.rpy_rad.y(), x.rpy_rad.z()});
   return io::makePostureSample(t_s, x.p_W, R, R * x.v_B, R * x.omega_B, previous);
 }
 
-io::PostureSample TheorySimulation::posture(const io::PostureSample* previous) const { return posture(t_s_, x_, previous); }
+io::PostureSample TheorySimulation::Impl::posture(const io::PostureSample* previous) const { return posture(t_s_, x_, previous); }
 
-const LegOutputs& TheorySimulation::legsAtStepStart() {
+const LegOutputs& TheorySimulation::Impl::legsAtStepStart() {
   if (!legs_start_valid_) {
     dynamics_.evaluate(t_start_s_, x_start_, &legs_start_);
     legs_start_valid_ = true;
@@ -153,7 +213,7 @@ const LegOutputs& TheorySimulation::legsAtStepStart() {
   return legs_start_;
 }
 
-const LegOutputs& TheorySimulation::legsNow() {
+const LegOutputs& TheorySimulation::Impl::legsNow() {
   if (!legs_now_valid_) {
     rates_now_ = evaluateLegs(t_s_, x_, legs_now_);
     legs_now_valid_ = true;
@@ -161,12 +221,12 @@ const LegOutputs& TheorySimulation::legsNow() {
   return legs_now_;
 }
 
-const Rates& TheorySimulation::ratesNow() {
+const Rates& TheorySimulation::Impl::ratesNow() {
   legsNow();
   return rates_now_;
 }
 
-std::string TheorySimulation::divergence() const {
+std::string TheorySimulation::Impl::divergence() const {
   if (!x_.pack().allFinite()) return "the theory's body state is not finite (NaN or infinity)";
   // Called every step: the message is formatted only when there is one.
   const double speed_mps = x_.v_B.norm();
@@ -182,5 +242,36 @@ std::string TheorySimulation::divergence() const {
       << " rad/s, above limits.max_angular_speed = " << scene_.limits.max_angular_speed_radps << " rad/s";
   return msg.str();
 }
+
+TheorySimulation::TheorySimulation(const scene::Scene& sc) : TheorySimulation(sc, sc.theory) {}
+
+TheorySimulation::TheorySimulation(const scene::Scene& sc, const scene::TheorySpec& spec, Evaluation evaluation, double step_s)
+    : impl_(std::make_unique<Impl>(sc, spec, evaluation, step_s)) {}
+
+TheorySimulation::~TheorySimulation() = default;
+
+void TheorySimulation::step() { impl_->step(); }
+double TheorySimulation::stepSize() const { return impl_->stepSize(); }
+double TheorySimulation::time() const { return impl_->time(); }
+BodyState TheorySimulation::stateAt(double t_s) { return impl_->stateAt(t_s); }
+io::PostureSample TheorySimulation::posture(double t_s, const BodyState& x, const io::PostureSample* previous) const {
+  return impl_->posture(t_s, x, previous);
+}
+io::PostureSample TheorySimulation::posture(const io::PostureSample* previous) const { return impl_->posture(previous); }
+const BodyState& TheorySimulation::state() const { return impl_->state(); }
+const scene::TheorySpec& TheorySimulation::spec() const { return impl_->spec(); }
+const robot::RobotModel& TheorySimulation::model() const { return impl_->model(); }
+const gait::Gait& TheorySimulation::gait() const { return impl_->gait(); }
+TheorySimulation::Evaluation TheorySimulation::evaluation() const { return impl_->evaluation(); }
+const std::shared_ptr<control::ModulationSource>& TheorySimulation::modulation() const { return impl_->modulation(); }
+bool TheorySimulation::cfdExtrapolated() const { return impl_->cfdExtrapolated(); }
+std::string TheorySimulation::divergence() const { return impl_->divergence(); }
+Rates TheorySimulation::evaluateLegs(double t_s, const BodyState& x, LegOutputs& legs) {
+  return impl_->evaluateLegs(t_s, x, legs);
+}
+const LegOutputs& TheorySimulation::legsNow() { return impl_->legsNow(); }
+const Rates& TheorySimulation::ratesNow() { return impl_->ratesNow(); }
+const LegOutputs& TheorySimulation::legsAtStepStart() { return impl_->legsAtStepStart(); }
+const LegTermsTable& TheorySimulation::legTerms() const { return impl_->legTerms(); }
 
 }  // namespace castor::theory

@@ -26,9 +26,11 @@
 
 #include "cases.hpp"
 #include "castor/reference/bullet_robot.hpp"
+#include "castor/reference/lagged_web_added_mass.hpp"
 #include "castor/reference/water.hpp"
 #include "castor/reference/reference_simulation.hpp"
 #include "castor/scene/scene_loader.hpp"
+#include "castor/scene/water_loads.hpp"
 
 namespace castor::validation {
 

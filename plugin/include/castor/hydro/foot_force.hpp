@@ -11,6 +11,7 @@
 
 #include "castor/core/types.hpp"
 #include "castor/hydro/foot_coefficients.hpp"
+#include "castor/hydro/link_geometry.hpp"
 #include "castor/hydro/link_flow.hpp"
 
 namespace castor::hydro {
@@ -21,16 +22,6 @@ struct PlateForce {
   double sin_alpha = 0.0;      // sine of the angle of attack, [0, 1]
   /// Angle of attack, [0, pi/2]; computed on request, the force itself needs only its sine.
   double alpha_rad() const { return std::asin(sin_alpha); }
-};
-
-/// Geometry of a webbed foot in a link frame L (footLoad_L, footLoad). The web is a plate of `length_m` along `axis_L` centred at
-/// `centre_L`, split into `blade_elements` strips of equal area along the axis (N = 1: the paper's force at the centre only).
-struct FootGeometry {
-  Vec3 centre_L = Vec3::Zero();   // m
-  Vec3 axis_L = -Vec3::UnitZ();   // unit, along the foot's length
-  Vec3 normal_L = Vec3::UnitX();  // unit, normal to the web
-  double length_m = 0.08;
-  int blade_elements = 1;
 };
 
 struct FootLoad {

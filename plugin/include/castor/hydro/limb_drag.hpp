@@ -12,18 +12,9 @@
 
 #include "castor/core/types.hpp"
 #include "castor/hydro/link_flow.hpp"
+#include "castor/hydro/link_geometry.hpp"
 
 namespace castor::hydro {
-
-/// A limb segment in a link frame L (limbDrag_L, limbDrag): a cylinder from start_L along axis_L.
-struct LimbSegment {
-  Vec3 start_L = Vec3::Zero();   // m
-  Vec3 axis_L = -Vec3::UnitZ();  // unit
-  double length_m = 0.1;
-  double diameter_m = 0.024;
-  double drag_coefficient = 1.1;  // C_D in cross flow
-  int strips = 4;                 // equal strips along the length
-};
 
 /// Cross-flow drag on one strip: e the unit axis, half_rho_cd_d_ds = 1/2 rho C_D d ds (kg/m).
 inline Vec3 crossFlowStripForce(const Vec3& v_rel, const Vec3& e, double half_rho_cd_d_ds) {

@@ -14,21 +14,29 @@
 // the body's added mass that the water assumes; gravity is the world's and the scene's alike
 // (checked, not copied); the water's hook runs before the drive's, which reads the water's
 // wrenches of the same step; the gait the web schedule reads lives as long as the hooks.
+//
+// The parts (the Bullet robot, the drive, the hooks) are castor's own: this header names them
+// only, and castor's own code includes their headers to use them.
 
 #include <memory>
 
 #include "castor/control/gait_modulation.hpp"
 #include "castor/gait/gait.hpp"
 #include "castor/io/posture.hpp"
-#include "castor/reference/bullet_robot.hpp"
-#include "castor/reference/joint_drive.hpp"
-#include "castor/reference/tick_hooks.hpp"
-#include "castor/reference/water.hpp"
 #include "castor/scene/scene.hpp"
 
+class btMultiBody;
 class btMultiBodyDynamicsWorld;
 
 namespace castor {
+
+class Water;
+
+namespace reference {
+class BulletRobot;
+class JointDrive;
+class TickHooks;
+}  // namespace reference
 
 class Swimmer {
  public:
@@ -43,34 +51,31 @@ class Swimmer {
   Swimmer(const Swimmer&) = delete;
   Swimmer& operator=(const Swimmer&) = delete;
 
-  const scene::Scene& scene() const { return scene_; }
-  const gait::Gait& gait() const { return gait_; }
+  const scene::Scene& scene() const;
+  const gait::Gait& gait() const;
   /// The gait's modulation when the scene runs a controller (docs/physics.md §4.9), else null:
   /// the drive's targets, the webs and the feet's added mass all follow it.
-  const std::shared_ptr<control::ModulationSource>& modulation() const { return modulation_; }
-  reference::BulletRobot& robot() { return *robot_; }
-  const reference::BulletRobot& robot() const { return *robot_; }
-  btMultiBody* multiBody() const { return robot_->multiBody(); }
-  const Water& water() const { return *water_; }
-  const reference::JointDrive& drive() const { return *drive_; }
-  reference::JointDrive& drive() { return *drive_; }
-  /// The world's pre-tick hooks this swimmer installed (MultiBodyStepper steps through them).
-  reference::TickHooks& hooks() { return *hooks_; }
+  const std::shared_ptr<control::ModulationSource>& modulation() const;
+  btMultiBody* multiBody() const;
+  /// The swimmer's water (castor/reference/water.hpp): its wrenches and feet of the last step.
+  const Water& water() const;
   /// Simulated time since the swimmer was added, s (counts the world's internal steps).
-  double time() const { return hooks_->time(); }
+  double time() const;
   /// The body's posture and velocities now (world position, Z-Y-X Euler angles, body-frame
   /// velocities); `previous` keeps the Euler angles continuous across +-pi.
   io::PostureSample posture(const io::PostureSample* previous = nullptr) const;
 
+  // castor's own parts (reference/bullet_robot.hpp, joint_drive.hpp, tick_hooks.hpp).
+  reference::BulletRobot& robot();
+  const reference::BulletRobot& robot() const;
+  const reference::JointDrive& drive() const;
+  reference::JointDrive& drive();
+  /// The world's pre-tick hooks this swimmer installed (MultiBodyStepper steps through them).
+  reference::TickHooks& hooks();
+
  private:
-  btMultiBodyDynamicsWorld& world_;
-  scene::Scene scene_;
-  gait::Gait gait_;
-  std::shared_ptr<control::ModulationSource> modulation_;
-  std::unique_ptr<reference::BulletRobot> robot_;
-  std::unique_ptr<reference::TickHooks> hooks_;
-  std::unique_ptr<Water> water_;
-  std::unique_ptr<reference::JointDrive> drive_;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 /// Adds the scene's robot (initial pose, velocity and joint states), water and joint drive to

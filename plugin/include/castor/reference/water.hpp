@@ -38,14 +38,11 @@
 #include <vector>
 
 #include "castor/core/types.hpp"
-#include "castor/hydro/added_mass.hpp"
-#include "castor/hydro/body_load.hpp"
+#include "castor/hydro/body_cfd_fit.hpp"
 #include "castor/hydro/current.hpp"
-#include "castor/hydro/foot_force.hpp"
-#include "castor/hydro/limb_drag.hpp"
-#include "castor/hydro/link_loads.hpp"
-#include "castor/hydro/water_loads.hpp"
-#include "castor/hydro/web_added_mass.hpp"
+#include "castor/hydro/foot_coefficients.hpp"
+#include "castor/hydro/hull_damping.hpp"
+#include "castor/hydro/link_geometry.hpp"
 #include "castor/reference/step_stability.hpp"
 #include "castor/scene/scene.hpp"
 
@@ -53,6 +50,13 @@ class btMultiBody;
 class btMultiBodyDynamicsWorld;
 
 namespace castor {
+
+// castor's own (hydro/water_loads.hpp, web_added_mass.hpp; reference/): named here for castor's
+// own robot, whose code includes their headers.
+namespace hydro {
+struct WaterLoads;
+struct WebAddedMassLoad;
+}  // namespace hydro
 
 namespace reference {
 class BulletRobot;
@@ -131,16 +135,6 @@ struct FootReport {
   double alpha_rad() const;
 };
 
-/// The scene's water (scene::waterLoads) in Bullet's frames: one LinkWater per link that carries
-/// a load (every link with every_link, in model order), its link index bullet_index(model link),
-/// its geometry moved by T_PL(model link) (the URDF link frame in the link's Bullet frame), the
-/// hull's axes the root's URDF axes. The feet's web areas follow `gait`, which the specs share.
-/// The webs' added mass is not among them (it is castor's own robot's, LaggedWebAddedMass).
-WaterSpecs waterSpecsFromLoads(const hydro::WaterLoads& loads, const robot::RobotModel& model,
-                               const std::function<robot::Pose(int model_link)>& T_PL,
-                               const std::function<int(int model_link)>& bullet_index,
-                               const std::shared_ptr<const gait::Gait>& gait, bool every_link);
-
 /// Specs read from a scene's [feet], [limb_drag], [body] and [links] tables, matched to
 /// `multibody`'s links by name: the names in `bullet_index` (URDF link name -> Bullet index, -1
 /// the base) or, if it is empty, the multibody's own link names (btMultiBody::getBaseName,
@@ -203,21 +197,11 @@ class Water {
   btMultiBody& mb_;
   reference::BulletRobot* robot_ = nullptr;  // castor's own robot, whose link states it reads
   WaterSpecs specs_;
-  hydro::LinkLoads link_loads_;         // the feet and limb segments, indexed by spec
-  std::vector<double> foot_area_m2_;    // per foot of link_loads_, now
-  std::vector<std::size_t> foot_spec_;  // the spec of each foot of link_loads_
-  std::vector<hydro::FootLoad> foot_loads_;
+  struct Laws;  // the force laws' parameters and results per foot, limb segment and hull
+  std::unique_ptr<Laws> laws_;
+  std::vector<double> foot_area_m2_;    // per foot of the laws' link loads, now
+  std::vector<std::size_t> foot_spec_;  // the spec of each foot of the laws' link loads
   std::vector<FootReport> foot_report_;
-  struct Hull {
-    std::size_t spec = 0;
-    hydro::HullLoadParams params;
-    hydro::AddedMassSplit added_mass;
-    bool added_mass_active = false;              // a folded or residual part, or an accelerating current
-    Vec3 folded_weight_cancel_W = Vec3::Zero();  // -(folded added mass) g: that mass has no weight
-    bool axes_are_link_axes = true;              // R_LH is the identity (the product is skipped)
-    Vec3 previous_v_W = Vec3::Zero();            // the link's centre of mass's velocity at the last call
-  };
-  std::vector<Hull> hulls_;
   struct BuoyancyTerm {
     std::size_t spec = 0;
     Vec3 r_L = Vec3::Zero();  // centre of buoyancy from the centre of mass, link frame

@@ -13,12 +13,12 @@
 #include "castor/gait/gait.hpp"
 #include "castor/hydro/body_cfd_fit.hpp"
 #include "castor/hydro/current.hpp"
-#include "castor/hydro/foot_force.hpp"
+#include "castor/hydro/foot_coefficients.hpp"
 #include "castor/hydro/hull_damping.hpp"
-#include "castor/hydro/limb_drag.hpp"
+#include "castor/hydro/link_geometry.hpp"
 #include "castor/robot/robot_model.hpp"
 #include "castor/control/control_spec.hpp"
-#include "castor/sensors/sensor_set.hpp"
+#include "castor/sensors/sensor_specs.hpp"
 
 namespace castor::scene {
 
@@ -35,7 +35,7 @@ struct FootSpec {
   hydro::CoefficientLaw coefficients;
 };
 
-/// [limb_drag.<urdf link>]: a limb segment's cross-flow drag (hydro/limb_drag.hpp).
+/// [limb_drag.<urdf link>]: a limb segment's cross-flow drag (hydro/limb_drag.hpp's law).
 struct LimbDragSpec {
   int link = -1;               // robot model link index
   hydro::LimbSegment segment;  // in the URDF link frame (origin at the link frame)

@@ -17,13 +17,9 @@
 
 #include "castor/core/types.hpp"
 #include "castor/sensors/noise.hpp"
+#include "castor/sensors/sensor_specs.hpp"
 
 namespace castor::sensors {
-
-struct ImuMount {
-  Vec3 p_BoS_B = Vec3::Zero();   // m, sensor position from the body frame origin, body axes
-  Mat3 R_BS = Mat3::Identity();  // sensor axes in body axes
-};
 
 /// The body's motion at one instant, as the IMU needs it.
 struct BodyMotion {
@@ -40,19 +36,6 @@ struct ImuReading {
 
 /// What an ideal (noise-free) IMU reads.
 ImuReading idealImuReading(const ImuMount& mount, const BodyMotion& motion, const Vec3& g_W);
-
-struct ImuSpec {
-  ImuMount mount;
-  double rate_hz = 100.0;  // samples per second; readings are held between samples
-  AxisNoiseSpec gyro;      // rad/s/sqrt(Hz), rad/s
-  AxisNoiseSpec accel;     // m/s^2/sqrt(Hz), m/s^2
-  std::uint64_t seed = 1;
-};
-
-/// The IMU a scene's [sensors.imu] mounts where it gives no values: of the order of a consumer
-/// MEMS IMU (gyro 0.014 deg/s/sqrt(Hz) = 2.4e-4 rad/s/sqrt(Hz), bias instability 4 deg/h; an
-/// accelerometer of 175 ug/sqrt(Hz) and 40 ug), both biases correlated over 100 s.
-ImuSpec consumerMemsImu();
 
 /// A sampled IMU: sample(t) takes a new noisy reading when t has reached the next sample time and
 /// otherwise returns the last one (zero-order hold), so it can be called every simulation step.
@@ -76,18 +59,6 @@ class Imu {
 /// Depth of a point below a reference surface at world height surface_z_m (z up), m; what a
 /// pressure sensor reads, (p - p_surface) / (rho g), in water of uniform density.
 inline double depthBelowSurface_m(const Vec3& p_W, double surface_z_m) { return surface_z_m - p_W.z(); }
-
-struct DepthSpec {
-  Vec3 p_BoS_B = Vec3::Zero();  // m, sensor position from the body frame origin, body axes
-  double surface_z_m = 0.0;     // world height of the reference surface
-  double rate_hz = 10.0;
-  double noise_m = 0.0;  // standard deviation of each sample's white noise, m
-  std::uint64_t seed = 2;
-};
-
-/// The depth sensor a scene's [sensors.depth] mounts where it gives no values: a 30-bar pressure
-/// sensor, whose 0.2 mbar resolution is 2 mm of water, read at 10 Hz.
-DepthSpec pressureDepthSensor();
 
 /// A sampled depth sensor with white noise, held between samples like Imu.
 class DepthSensor {

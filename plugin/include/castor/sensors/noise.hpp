@@ -5,6 +5,8 @@
 
 #include <cstdint>
 
+#include "castor/sensors/sensor_specs.hpp"
+
 namespace castor::sensors {
 
 /// Standard normal samples from a 64-bit seed: SplitMix64 (Steele, Lea & Flood 2014) for uniform
@@ -20,17 +22,6 @@ class GaussianSource {
   std::uint64_t state_;
   double spare_ = 0.0;
   bool has_spare_ = false;
-};
-
-/// One axis of an inertial sensor's error: white noise of density `density` (units/sqrt(Hz))
-/// sampled at `rate_hz`, so each sample has standard deviation density * sqrt(rate_hz), plus a
-/// bias that wanders as a first-order Gauss-Markov process with stationary standard deviation
-/// `bias_instability` (units) and correlation time `bias_time_s` (the usual way to give a
-/// simulated sensor the flat part of its Allan deviation).
-struct AxisNoiseSpec {
-  double density = 0.0;           // units / sqrt(Hz)
-  double bias_instability = 0.0;  // units (stationary standard deviation of the bias)
-  double bias_time_s = 100.0;     // s, correlation time of the bias
 };
 
 class AxisNoise {

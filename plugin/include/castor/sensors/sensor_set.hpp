@@ -11,13 +11,6 @@
 
 namespace castor::sensors {
 
-/// Which sensors are mounted; an absent one is off (no columns, nothing sampled).
-struct SensorSetSpec {
-  std::optional<ImuSpec> imu;
-  std::optional<DepthSpec> depth;
-  bool any() const { return imu.has_value() || depth.has_value(); }
-};
-
 /// The body frame's motion over the last step from its state at the step's start (v0, omega0)
 /// and end (v1, omega1, R_WB), world axes: a = (v1 - v0) / dt, alpha = (omega1 - omega0) / dt.
 /// For a semi-implicit Euler step (v1 = v0 + a dt, Bullet's) this is exactly the acceleration the

@@ -34,17 +34,22 @@
 // fall between steps and are read from the step's cubic Hermite interpolant (stateAt), built from
 // the states and rates at both ends: its error is O(h^4), the order of RK4's own.
 
+#include <cstdint>
+#include <memory>
 #include <string>
 
 #include "castor/control/gait_modulation.hpp"
 #include "castor/io/posture.hpp"
 #include "castor/scene/scene.hpp"
-#include "castor/theory/body_frame_dynamics.hpp"
-#include "castor/theory/leg_motion.hpp"
-#include "castor/theory/leg_terms_table.hpp"
-#include "castor/theory/posture_dynamics.hpp"
+#include "castor/theory/body_state.hpp"
 
 namespace castor::theory {
+
+// castor's own (theory/posture_dynamics.hpp, leg_terms_table.hpp): named here, used by castor's
+// code and tests, which include their headers.
+struct LegOutputs;
+struct Rates;
+class LegTermsTable;
 
 /// Why the theory cannot follow this scene ("" if it can): it prescribes the joints' motion from
 /// the gait, so a scene whose joints are passive (drive.enabled = false) is not one it models.
@@ -54,12 +59,15 @@ class TheorySimulation {
  public:
   enum class Evaluation { tabulated, body_frame, newton_euler };
 
-  /// With the scene's [theory] options.
+  /// With the scene's [theory] options. The scene must outlive the simulation.
   explicit TheorySimulation(const scene::Scene& scene);
   /// With other options (the ablation), and a step of step_s (0: the scene's simulation.dt). The
   /// scene must outlive the simulation.
   TheorySimulation(const scene::Scene& scene, const scene::TheorySpec& spec, Evaluation evaluation = Evaluation::tabulated,
                    double step_s = 0.0);
+  ~TheorySimulation();
+  TheorySimulation(const TheorySimulation&) = delete;
+  TheorySimulation& operator=(const TheorySimulation&) = delete;
 
   /// The step of a theory running alone: simulation.dt without theory.max_dt, else the largest
   /// step not above it that divides the gait's period (max_dt itself when the gait has none).
@@ -67,71 +75,49 @@ class TheorySimulation {
 
   /// One RK4 step of stepSize().
   void step();
-  double stepSize() const { return h_s_; }
-  double time() const { return t_s_; }
+  double stepSize() const;
+  double time() const;
   /// The state at t_s within the last step [time() - stepSize(), time()], from the step's cubic
   /// Hermite interpolant (at either end: that end's state exactly).
   BodyState stateAt(double t_s);
-  /// Joint torques, hip wrenches and the body's rates at (t_s, x), by the straightforward recursion
-  /// (at the last step's end, at the body-frame rates the next step starts from).
-  Rates evaluateLegs(double t_s, const BodyState& x, LegOutputs& legs);
   io::PostureSample posture(double t_s, const BodyState& x, const io::PostureSample* previous) const;
-  const BodyState& state() const { return x_; }
-  const scene::TheorySpec& spec() const { return dynamics_.spec(); }
-  const robot::RobotModel& model() const { return dynamics_.model(); }
+  const BodyState& state() const;
+  const scene::TheorySpec& spec() const;
+  const robot::RobotModel& model() const;
 
   io::PostureSample posture(const io::PostureSample* previous) const;
 
+  const gait::Gait& gait() const;
+  Evaluation evaluation() const;
+
+  /// The gait's modulation when the scene runs a controller ([control], docs/physics.md §4.9),
+  /// else null. Once it is active the legs' terms are computed at every instant, not tabulated.
+  const std::shared_ptr<control::ModulationSource>& modulation() const;
+
+  /// True once the CFD fit has been used beyond its fitted speed.
+  bool cfdExtrapolated() const;
+
+  /// Empty while the state is finite and within the scene's limits; otherwise says what is not.
+  std::string divergence() const;
+
+  // The legs and rates (types of theory/posture_dynamics.hpp).
+  /// Joint torques, hip wrenches and the body's rates at (t_s, x), by the straightforward recursion
+  /// (at the last step's end, at the body-frame rates the next step starts from).
+  Rates evaluateLegs(double t_s, const BodyState& x, LegOutputs& legs);
   /// Joint torques and hip wrenches now (time(), state()); evaluated on demand.
   const LegOutputs& legsNow();
   /// The body's rates now (time(), state()): its accelerations, exact for this state, evaluated
   /// with legsNow and cached with it (the IMU's motion, physics.md 4.8).
   const Rates& ratesNow();
-  const gait::Gait& gait() const { return gait_; }
   /// The same at the start of the last step, the instant the reference's drive computes the
   /// torque it applies over a step: the reference's recorded torque at t pairs with this one.
   const LegOutputs& legsAtStepStart();
-  Evaluation evaluation() const { return evaluation_; }
   /// The legs' terms of the body-frame evaluations (tests and benchmarks).
-  const LegTermsTable& legTerms() const { return table_; }
-
-  /// The gait's modulation when the scene runs a controller ([control], docs/physics.md §4.9),
-  /// else null. Once it is active the legs' terms are computed at every instant, not tabulated.
-  const std::shared_ptr<control::ModulationSource>& modulation() const { return modulation_; }
-
-  /// True once the CFD fit has been used beyond its fitted speed.
-  bool cfdExtrapolated() const { return cfd_extrapolated_; }
-
-  /// Empty while the state is finite and within the scene's limits; otherwise says what is not.
-  std::string divergence() const;
+  const LegTermsTable& legTerms() const;
 
  private:
-  Rates evaluateRates(std::int64_t half_step, double t_s, const StateVector& x);
-  StateVector rates(std::int64_t half_step, double t_s, const StateVector& x);
-  /// The rates at time() and state(), kept as the next step's first stage.
-  const Rates& ratesAtEnd();
-
-  const scene::Scene& scene_;
-  double h_s_;
-  gait::Gait gait_;
-  std::shared_ptr<control::ModulationSource> modulation_;
-  PostureDynamics dynamics_;
-  Evaluation evaluation_;
-  LegMotion leg_motion_;
-  LegTermsTable table_;
-  BodyFrameDynamics body_frame_;
-  BodyState x_;
-  double t_s_ = 0.0;
-  std::int64_t steps_ = 0;
-  BodyState x_start_;  // state and time at the start of the last step
-  double t_start_s_ = 0.0;
-  StateVector rates_start_ = StateVector::Zero();  // k1 of the last step
-  Rates rates_end_;                                // the rates at time(), once a sample needed them
-  bool rates_end_valid_ = false;
-  LegOutputs legs_now_, legs_start_;
-  Rates rates_now_;
-  bool legs_now_valid_ = false, legs_start_valid_ = false;
-  bool cfd_extrapolated_ = false;
+  class Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace castor::theory
