@@ -52,9 +52,11 @@ add_library(castor_core
   src/robot/robot_model.cpp
   src/robot/kinematics.cpp
   src/robot/urdf_loader.cpp
+  src/robot/urdf_cache.cpp
   src/robot/package_uri.cpp
   src/mesh/primitives.cpp
   src/mesh/triangle_mesh.cpp
+  src/mesh/mesh_cache.cpp
   src/scene/toml_section.cpp
   src/scene/scene_loader.cpp
   src/scene/scene_table_helpers.cpp

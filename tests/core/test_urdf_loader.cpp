@@ -12,6 +12,7 @@
 
 #include "castor/core/errors.hpp"
 #include "castor/mesh/triangle_mesh.hpp"
+#include "castor/robot/urdf_cache.hpp"
 
 using namespace castor;
 using namespace castor::robot;
@@ -140,7 +141,7 @@ TEST(UrdfLoader, TheInertiaBoundUsesPrimitivesAndPrincipalAxes) {
   EXPECT_NE(m.warnings[0].find("exceeds 0.005 kg m^2"), std::string::npos) << m.warnings[0];
 }
 
-TEST(UrdfLoader, AKeptRobotIsParsedAgainWhenItsTextNameOrMeshChanges) {
+TEST(UrdfCache, AKeptRobotIsParsedAgainWhenItsTextNameOrMeshChanges) {
   // A 1 kg link whose inertia (I_xx = 0.004 kg m^2) fits a cube of half-width a only if
   // m max(y^2 + z^2) = 2 a^2 >= 0.004: it fits a = 0.05 m, not a = 0.04 m.
   namespace fs = std::filesystem;
@@ -157,15 +158,27 @@ TEST(UrdfLoader, AKeptRobotIsParsedAgainWhenItsTextNameOrMeshChanges) {
       "iyy=\"0.004\" iyz=\"0\" izz=\"0.004\"/></inertial><visual><geometry><mesh filename=\"cube.obj\"/></geometry></visual>"
       "</link></robot>";
   writeCube(0.05);
-  const RobotModel fits = parseUrdf(xml, (dir / "r.urdf").string(), dir.string());
+  UrdfCache robots;
+  mesh::MeshCache meshes;
+  const std::string r = (dir / "r.urdf").string();
+  const RobotModel fits = robots.parse(xml, r, dir.string(), meshes);
   EXPECT_TRUE(fits.warnings.empty());
-  EXPECT_TRUE(parseUrdf(xml, (dir / "r.urdf").string(), dir.string()).warnings.empty());  // kept
+  EXPECT_TRUE(robots.parse(xml, r, dir.string(), meshes).warnings.empty());
   // The same text under another name is another robot (its messages name that file).
-  EXPECT_EQ(parseUrdf(xml, (dir / "other.urdf").string(), dir.string()).source_path, (dir / "other.urdf").string());
-  // The mesh shrinks (a new size): the kept robot is stale and the bound now fails.
+  EXPECT_EQ(robots.parse(xml, (dir / "other.urdf").string(), dir.string(), meshes).source_path, (dir / "other.urdf").string());
+  // The mesh shrinks (a new size): the kept robot and mesh are stale and the bound now fails, as
+  // it does without the caches.
   writeCube(0.04123);
-  const RobotModel shrunk = parseUrdf(xml, (dir / "r.urdf").string(), dir.string());
+  const RobotModel shrunk = robots.parse(xml, r, dir.string(), meshes);
   ASSERT_EQ(shrunk.warnings.size(), 3u);
   EXPECT_NE(shrunk.warnings[0].find("exceeds"), std::string::npos) << shrunk.warnings[0];
+  EXPECT_EQ(shrunk.warnings, parseUrdf(xml, r, dir.string()).warnings);
+  // The same size and modification time is the same file to the caches: a cube edited so (its
+  // old time put back) is still the one kept, and a plain parse reads the edit.
+  const fs::file_time_type stamp = fs::last_write_time(dir / "cube.obj");
+  writeCube(0.05000);
+  fs::last_write_time(dir / "cube.obj", stamp);
+  EXPECT_EQ(robots.parse(xml, r, dir.string(), meshes).warnings.size(), 3u);
+  EXPECT_TRUE(parseUrdf(xml, r, dir.string()).warnings.empty());
   fs::remove_all(dir);
 }

@@ -98,7 +98,11 @@ int sweepCommand(const SweepArgs& a) {
     const auto [i, n] = parseShard(a.shard);
     indices = shardIndices(plan.size(), i, n);
   }
+  // One cache for the sweep: the validation's threads share it, and the runs, forked after it,
+  // inherit what it holds.
+  scene::LoadCache cache;
   ValidateOptions vo;
+  vo.cache = &cache;
   vo.threads = jobs;
   vo.allow_long = a.allow_long;
   vo.progress = plan.size() >= 2000;  // a long validation says how far it is
@@ -202,6 +206,7 @@ int sweepCommand(const SweepArgs& a) {
   o.jobs = jobs;
   o.stop = &g_sweep_stop;
   o.allow_long = a.allow_long;
+  o.cache = &cache;
   const SweepOutcome r = runSweepLocally(runs, o);
   for (const auto& [why, n] : r.redone)
     std::cerr << "castor sweep: redid " << n << (n == 1 ? " run whose " : " runs whose ") << "folder "

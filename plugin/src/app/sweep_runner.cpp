@@ -50,7 +50,7 @@ constexpr int kExitInput = 2;
 // locked before anything in it is touched, its log included: a folder another process holds is left
 // as it is.
 int runSceneChild(const SweepSpec& spec, const SweepRun& run, const std::string& dir, bool allow_long,
-                  const std::atomic<bool>* stop) {
+                  const std::atomic<bool>* stop, scene::LoadCache* cache) {
   std::unique_ptr<io::StagedRun> stage;
   try {
     stage = std::make_unique<io::StagedRun>(dir, "castor sweep " + spec.path + " (run " + run.id + ")");
@@ -69,7 +69,8 @@ int runSceneChild(const SweepSpec& spec, const SweepRun& run, const std::string&
               allow_long ? " --allow-long" : "");
   // The scene with these overrides passed validateRuns (step stability included) before any
   // run started; loading it again is what the run needs.
-  const scene::Scene sc = scene::loadScene(spec.scene_path, overrides);
+  const scene::Scene sc =
+      cache ? scene::loadScene(spec.scene_path, overrides, *cache) : scene::loadScene(spec.scene_path, overrides);
   RunOptions o;
   o.out_dir = dir;
   o.progress = false;
@@ -277,7 +278,7 @@ SweepOutcome runSweepLocally(const SweepRunList& runs, const SweepRunOptions& op
   work.finished = [&](std::size_t k) { return done[k] != 0; };
   work.first_attempt = [&](std::size_t k) { writeIdentity(runDir(opt.out_dir, runs.ids[k]), runs.identityRecord(k)); };
   work.run = [&](std::size_t k, const std::atomic<bool>* stop) {
-    return runSceneChild(spec, runs.at(k), runDir(opt.out_dir, runs.ids[k]), opt.allow_long, stop);
+    return runSceneChild(spec, runs.at(k), runDir(opt.out_dir, runs.ids[k]), opt.allow_long, stop, opt.cache);
   };
   SweepOutcome out = runPoolLocally(work, opt);
   out.redone.assign(redone.begin(), redone.end());

@@ -514,6 +514,8 @@ void validateRuns(const SweepPlan& plan, const std::vector<std::size_t>& indices
     return params;
   };
   FileDigests digests;
+  scene::LoadCache own;
+  scene::LoadCache& cache = opt.cache ? *opt.cache : own;
   std::unordered_map<std::string, std::size_t> seen;  // id -> run number (1-based), over the whole sweep
   const bool tty = isatty(2) != 0;
   std::size_t last_decile = 0;
@@ -538,7 +540,7 @@ void validateRuns(const SweepPlan& plan, const std::vector<std::size_t>& indices
         r = plan.run(indices[begin + i]);
         std::vector<scene::Override> overrides;
         for (const auto& [k, v] : r.sets) overrides.push_back({k, v});
-        const scene::Scene sc = scene::loadScene(spec.scene_path, overrides);
+        const scene::Scene sc = scene::loadScene(spec.scene_path, overrides, cache);
         reference::checkStepStability(sc);
         checkTheoryStep(sc, spec.simulators == SweepSimulators::both);
         checkRunLength(sc, spec.simulators == SweepSimulators::theory, opt.allow_long);

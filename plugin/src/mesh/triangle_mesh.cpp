@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <mutex>
 #include <sstream>
 
 #include "castor/core/errors.hpp"
@@ -181,53 +180,9 @@ std::string fileStamp(const std::string& path) {
   return std::to_string(size) + '|' + std::to_string(mtime.time_since_epoch().count());
 }
 
-namespace {
-
-// Identifies a mesh file's contents for the caches below: its path, the scale and fileStamp; ""
-// when the file cannot be examined (nothing is cached then).
-std::string fileKey(const std::string& path, const Vec3& scale) {
-  const std::string stamp = fileStamp(path);
-  if (stamp.empty()) return "";
-  std::ostringstream key;
-  key.precision(17);
-  key << path << '|' << scale.x() << ',' << scale.y() << ',' << scale.z() << '|' << stamp;
-  return key.str();
-}
-
-}  // namespace
-
-std::vector<Vec3> meshVertices(const std::string& path, const Vec3& scale) {
-  // The URDF loader's inertia check reads every link's mesh; in a sweep that was a twelfth of a
-  // theory-only run's CPU time (perf), the same file read again by every run.
-  static std::mutex cache_mutex;
-  static std::map<std::string, std::vector<Vec3>> cache;
-  const std::string key = fileKey(path, scale);
-  if (!key.empty()) {
-    std::lock_guard<std::mutex> lock(cache_mutex);
-    const auto it = cache.find(key);
-    if (it != cache.end()) return it->second;
-  }
-  std::vector<Vec3> v = loadMesh(path, scale).vertices;
-  if (!key.empty()) {
-    std::lock_guard<std::mutex> lock(cache_mutex);
-    cache.emplace(key, v);
-  }
-  return v;
-}
+std::vector<Vec3> meshVertices(const std::string& path, const Vec3& scale) { return loadMesh(path, scale).vertices; }
 
 VolumeProperties closedMeshVolume(const std::string& path, const Vec3& scale) {
-  // Loading the mesh is most of loading a scene; a sweep loads the same meshes once per run (to
-  // validate, then to run), so a mesh already measured is not read again while its file is
-  // unchanged (same size and modification time).
-  const std::string key = fileKey(path, scale);
-  const bool ec = key.empty();
-  static std::mutex cache_mutex;
-  static std::map<std::string, VolumeProperties> cache;
-  if (!ec) {
-    std::lock_guard<std::mutex> lock(cache_mutex);
-    const auto it = cache.find(key);
-    if (it != cache.end()) return it->second;
-  }
   const TriangleMesh m = loadMesh(path, scale);
   const std::string problem = closednessProblem(m);
   if (!problem.empty()) throw InputError(path, "", problem + "; a buoyancy mesh must be closed");
@@ -237,10 +192,6 @@ VolumeProperties closedMeshVolume(const std::string& path, const Vec3& scale) {
     v << p.volume_m3;
     throw InputError(path, "",
                      "the mesh encloses a volume of " + v.str() + " m^3; expected > 0 (are its triangles oriented inward?)");
-  }
-  if (!ec) {
-    std::lock_guard<std::mutex> lock(cache_mutex);
-    cache.emplace(key, p);
   }
   return p;
 }

@@ -19,8 +19,9 @@
 #include "castor/core/errors.hpp"
 #include "castor/core/file_checks.hpp"
 #include "castor/core/number_text.hpp"
-#include "castor/mesh/triangle_mesh.hpp"
+#include "castor/mesh/mesh_cache.hpp"
 #include "castor/robot/package_uri.hpp"
+#include "urdf_text.hpp"
 
 namespace castor::robot {
 
@@ -489,11 +490,11 @@ struct Loader {
 // Points whose convex hull contains a visual's geometry, in the link frame: a mesh's vertices, a
 // primitive's bounding-box corners. Empty if a mesh cannot be read (the buoyancy, which needs it,
 // reports that with its scene key).
-std::vector<Vec3> hullPoints(const Visual& v) {
+std::vector<Vec3> hullPoints(const Visual& v, mesh::MeshCache& meshes) {
   std::vector<Vec3> out;
   if (v.shape == Visual::Shape::mesh) {
     try {
-      for (const Vec3& p : mesh::meshVertices(v.mesh_path, v.mesh_scale)) out.push_back(v.origin_L * p);
+      for (const Vec3& p : meshes.vertices(v.mesh_path, v.mesh_scale)) out.push_back(v.origin_L * p);
     } catch (const InputError&) {
       out.clear();
     }
@@ -509,13 +510,11 @@ std::vector<Vec3> hullPoints(const Visual& v) {
   return out;
 }
 
-}  // namespace
-
-std::vector<std::string> inertiaRealizabilityWarnings(const Link& link) {
+std::vector<std::string> realizabilityWarnings(const Link& link, mesh::MeshCache& meshes) {
   std::vector<Vec3> pts;
   std::vector<std::string> sources;
   for (const Visual& v : link.visuals) {
-    const std::vector<Vec3> p = hullPoints(v);
+    const std::vector<Vec3> p = hullPoints(v, meshes);
     if (p.empty()) continue;
     pts.insert(pts.end(), p.begin(), p.end());
     sources.push_back(v.shape == Visual::Shape::mesh ? fs::path(v.mesh_path).filename().string() : std::string("a primitive"));
@@ -552,6 +551,13 @@ std::vector<std::string> inertiaRealizabilityWarnings(const Link& link) {
   return out;
 }
 
+}  // namespace
+
+std::vector<std::string> inertiaRealizabilityWarnings(const Link& link) {
+  mesh::MeshCache once;
+  return realizabilityWarnings(link, once);
+}
+
 namespace {
 
 // urdfdom links hold their children by shared_ptr, so a joint loop is a reference cycle that
@@ -573,7 +579,10 @@ class CycleBreaker {
   const urdf::ModelInterfaceSharedPtr& model_;
 };
 
-RobotModel parseUrdfText(const std::string& xml, const std::string& source_name, const std::string& base_dir) {
+}  // namespace
+
+RobotModel detail::parseUrdfText(const std::string& xml, const std::string& source_name, const std::string& base_dir,
+                                 mesh::MeshCache& meshes) {
   Loader L;
   L.file = source_name;
   L.base_dir = base_dir;
@@ -614,62 +623,36 @@ RobotModel parseUrdfText(const std::string& xml, const std::string& source_name,
   L.model.links.push_back(base);
   L.addTree(*root);
   for (const Link& link : L.model.links)
-    for (const std::string& w : inertiaRealizabilityWarnings(link)) L.model.warnings.push_back(source_name + ": " + w);
+    for (const std::string& w : realizabilityWarnings(link, meshes)) L.model.warnings.push_back(source_name + ": " + w);
   return L.model;
 }
 
-// A robot parsed before from the same text, names and package paths, with the meshes it read
-// unchanged (fileStamp).
-struct ParsedUrdf {
-  std::string key;
-  RobotModel model;
-  std::vector<std::pair<std::string, std::string>> mesh_stamps;  // path, fileStamp
-};
-
-std::string envOrEmpty(const char* name) {
-  const char* v = std::getenv(name);
-  return v ? v : "";
-}
-
-}  // namespace
-
 RobotModel parseUrdf(const std::string& xml, const std::string& source_name, const std::string& base_dir) {
-  // A sweep loads the same robot once per run (to validate it, then to run it); parsing it and
-  // reading its meshes was about half of loading a scene. The last few robots are kept.
-  constexpr std::size_t kKept = 4;
-  static std::mutex mutex;
-  static std::vector<ParsedUrdf> kept;
-  std::string key = source_name;
-  for (const std::string& part : {base_dir, envOrEmpty("ROS_PACKAGE_PATH"), envOrEmpty("AMENT_PREFIX_PATH"), xml})
-    key += std::string(1, '\0') + part;
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    for (const ParsedUrdf& p : kept) {
-      if (p.key != key) continue;
-      bool unchanged = true;
-      for (const auto& [path, stamp] : p.mesh_stamps) unchanged = unchanged && mesh::fileStamp(path) == stamp;
-      if (unchanged) return p.model;
-    }
-  }
-  ParsedUrdf p{key, parseUrdfText(xml, source_name, base_dir), {}};
-  for (const Link& link : p.model.links)
-    for (const Visual& v : link.visuals)
-      if (v.shape == Visual::Shape::mesh) p.mesh_stamps.emplace_back(v.mesh_path, mesh::fileStamp(v.mesh_path));
-  std::lock_guard<std::mutex> lock(mutex);
-  kept.erase(std::remove_if(kept.begin(), kept.end(), [&](const ParsedUrdf& k) { return k.key == key; }), kept.end());
-  if (kept.size() >= kKept) kept.erase(kept.begin());
-  kept.push_back(p);
-  return p.model;
+  mesh::MeshCache once;  // a mesh two links share is read once
+  return detail::parseUrdfText(xml, source_name, base_dir, once);
 }
 
 RobotModel loadUrdf(const std::string& path) {
+  const std::string xml = detail::readUrdfFile(path);
+  return parseUrdf(xml, path, detail::urdfFolder(path));
+}
+
+namespace detail {
+
+std::string readUrdfFile(const std::string& path) {
   if (const std::string why = whyNotRegularFile(path); !why.empty()) throw InputError(path, "", "the URDF file " + why);
   std::ifstream in(path);
   if (!in) throw InputError(path, "", "cannot open the URDF file");
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string dir = std::filesystem::path(path).parent_path().string();
-  return parseUrdf(ss.str(), path, dir.empty() ? "." : dir);
+  return ss.str();
 }
+
+std::string urdfFolder(const std::string& path) {
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  return dir.empty() ? "." : dir;
+}
+
+}  // namespace detail
 
 }  // namespace castor::robot

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "castor/mesh/triangle_mesh.hpp"
+#include "castor/mesh/mesh_cache.hpp"
 
 namespace castor::scene {
 
@@ -25,12 +25,12 @@ LinkBuoyancy addVolume(const LinkBuoyancy& body, double volume_m3, const Vec3& p
   return out;
 }
 
-bool hullBounds(const robot::RobotModel& model, Vec3& lo, Vec3& hi) {
+bool hullBounds(const robot::RobotModel& model, Vec3& lo, Vec3& hi, mesh::MeshCache* meshes) {
   for (const auto& v : model.links[0].visuals) {
     if (v.shape != robot::Visual::Shape::mesh) continue;
     lo = Vec3::Constant(std::numeric_limits<double>::infinity());
     hi = -lo;
-    for (const Vec3& p : mesh::meshVertices(v.mesh_path, v.mesh_scale)) {  // read once per file and process
+    for (const Vec3& p : meshes ? meshes->vertices(v.mesh_path, v.mesh_scale) : mesh::meshVertices(v.mesh_path, v.mesh_scale)) {
       lo = lo.cwiseMin(v.origin_L * p);
       hi = hi.cwiseMax(v.origin_L * p);
     }

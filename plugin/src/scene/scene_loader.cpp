@@ -12,6 +12,8 @@
 #include "castor/core/errors.hpp"
 #include "castor/core/file_checks.hpp"
 #include "castor/mesh/triangle_mesh.hpp"
+#include "castor/scene/load_cache.hpp"
+#include "resolved_tree.hpp"
 #include "scene_tables.hpp"
 #include "toml_section.hpp"
 
@@ -110,16 +112,17 @@ void refuseOverlongDottedKeys(const std::string& text, const std::string& source
                      "a dotted key of more than " + std::to_string(kMaxKeyParts) + " parts; castor's keys have at most 4");
 }
 
-// What applying one override changed, to put the table back as it was (applyOverride).
-struct OverrideUndo {
-  toml::table* table = nullptr;           // where the last part of the key was set
-  std::string key;                        // that part
-  std::unique_ptr<toml::table> previous;  // the value it replaced, inside a table (moved, sources kept)
-  toml::table* created_in = nullptr;      // the first table this override created, erased on undo
-  std::string created_key;
-};
+// Forgets the sources of `n` and everything under it (a node an override replaces: its memory may
+// hold a node made after it).
+void forgetSources(const toml::node& n, detail::CopiedSources& sources) {
+  sources.erase(&n);
+  if (const toml::table* t = n.as_table())
+    for (auto&& [k, v] : *t) forgetSources(v, sources);
+  else if (const toml::array* a = n.as_array())
+    for (const toml::node& e : *a) forgetSources(e, sources);
+}
 
-void applyOverride(toml::table& root, const Override& o, const std::string& file, OverrideUndo* undo = nullptr) {
+void applyOverride(toml::table& root, const Override& o, const std::string& file, detail::CopiedSources& sources) {
   toml::table* t = &root;
   std::string path;
   std::stringstream ss(o.key);
@@ -131,10 +134,6 @@ void applyOverride(toml::table& root, const Override& o, const std::string& file
     if (!n) {
       t->insert(parts[i], toml::table{});
       n = t->get(parts[i]);
-      if (undo && !undo->created_in) {
-        undo->created_in = t;
-        undo->created_key = parts[i];
-      }
     }
     if (!n->is_table())
       throw InputError("--set " + o.key + "=" + o.value, path,
@@ -152,28 +151,8 @@ void applyOverride(toml::table& root, const Override& o, const std::string& file
     parsed = toml::table{};
     parsed.insert("v", o.value);  // a bare word: take it as a string
   }
-  if (undo && !undo->created_in) {
-    undo->table = t;
-    undo->key = parts.back();
-    if (toml::node* old = t->get(parts.back())) {
-      undo->previous = std::make_unique<toml::table>();
-      old->visit([&](auto&& n) { undo->previous->insert("v", std::move(n)); });
-    }
-  }
+  if (const toml::node* old = t->get(parts.back())) forgetSources(*old, sources);
   t->insert_or_assign(parts.back(), std::move(*parsed.get("v")));
-}
-
-// Puts back what applyOverride changed (in reverse order of application).
-void undoOverride(OverrideUndo& u) {
-  if (u.created_in) {
-    u.created_in->erase(u.created_key);
-    return;
-  }
-  if (!u.table) return;
-  if (u.previous)
-    u.previous->get("v")->visit([&](auto&& n) { u.table->insert_or_assign(u.key, std::move(n)); });
-  else
-    u.table->erase(u.key);
 }
 
 }  // namespace
@@ -279,45 +258,9 @@ toml::table resolveExtends(toml::table root, const std::string& source_name, con
   return base;
 }
 
-// A scene's text merged with the base scenes it extends (resolveExtends), kept for the next load
-// of the same text: a sweep loads one scene with other overrides for every run, twice (to
-// validate it, then to run it), and parsing was a quarter of a load. A kept tree is lent to one
-// load at a time (a sweep validates on several threads); its overrides are applied in place and
-// taken back after, because toml++'s copies drop the file and line each node came from, which the
-// error messages need. A base scene changed on disk (fileStamp) is parsed again.
-struct ResolvedTree {
-  std::string key;                                               // source name, base folder, text
-  std::vector<std::pair<std::string, std::string>> base_stamps;  // base scene, fileStamp
-  toml::table root;
-};
-
-std::mutex g_trees_mutex;
-std::vector<std::unique_ptr<ResolvedTree>> g_kept_trees;  // those not lent out
-constexpr std::size_t kKeptTrees = 8;
-
-std::unique_ptr<ResolvedTree> borrowTree(const std::string& key) {
-  std::unique_ptr<ResolvedTree> t;
-  {
-    std::lock_guard<std::mutex> lock(g_trees_mutex);
-    const auto it = std::find_if(g_kept_trees.begin(), g_kept_trees.end(), [&](const auto& k) { return k->key == key; });
-    if (it == g_kept_trees.end()) return nullptr;
-    t = std::move(*it);
-    g_kept_trees.erase(it);
-  }
-  for (const auto& [path, stamp] : t->base_stamps)
-    if (mesh::fileStamp(path) != stamp) return nullptr;
-  return t;
-}
-
-void keepTree(std::unique_ptr<ResolvedTree> t) {
-  std::lock_guard<std::mutex> lock(g_trees_mutex);
-  if (g_kept_trees.size() >= kKeptTrees) g_kept_trees.erase(g_kept_trees.begin());
-  g_kept_trees.push_back(std::move(t));
-}
-
-std::unique_ptr<ResolvedTree> resolveTree(std::string key, const std::string& toml_text, const std::string& source_name,
-                                          const std::string& base_dir) {
-  auto t = std::make_unique<ResolvedTree>();
+std::shared_ptr<detail::ResolvedTree> resolveTree(std::string key, const std::string& toml_text, const std::string& source_name,
+                                                  const std::string& base_dir) {
+  auto t = std::make_shared<detail::ResolvedTree>();
   t->key = std::move(key);
   std::vector<std::string> bases;
   t->root = resolveExtends(parseToml(toml_text, source_name), source_name, base_dir, {}, bases);
@@ -325,14 +268,28 @@ std::unique_ptr<ResolvedTree> resolveTree(std::string key, const std::string& to
   return t;
 }
 
-Scene parseResolved(toml::table& root, const std::string& source_name, const std::string& base_dir,
-                    const std::vector<std::string>& bases, const std::vector<Override>& overrides,
-                    std::vector<OverrideUndo>& undo) {
+// Records the source of every node of `copy`, a copy of `from` (toml++'s copies drop them).
+void recordSources(const toml::node& from, const toml::node& copy, detail::CopiedSources& sources) {
+  sources.emplace(&copy, from.source());
+  if (const toml::table* t = from.as_table()) {
+    const toml::table& c = *copy.as_table();
+    for (auto&& [k, v] : *t) recordSources(v, *c.get(k.str()), sources);
+  } else if (const toml::array* a = from.as_array()) {
+    const toml::array& c = *copy.as_array();
+    for (std::size_t i = 0; i < a->size(); ++i) recordSources(*a->get(i), *c.get(i), sources);
+  }
+}
+
+// The scene from `root` (the resolved tree, or a copy of a kept one whose sources are in
+// `sources`), with the overrides applied to it.
+Scene parseResolved(toml::table& root, detail::CopiedSources& sources, const std::string& source_name,
+                    const std::string& base_dir, const std::vector<std::string>& bases, const std::vector<Override>& overrides,
+                    LoadCache& cache) {
   detail::Source src;
   src.file = source_name;
+  src.copied = &sources;
   for (const Override& o : overrides) {
-    undo.emplace_back();
-    applyOverride(root, o, source_name, &undo.back());
+    applyOverride(root, o, source_name, sources);
     src.overridden.insert(o.key);
     src.overrides.emplace_back(o.key, o.value);
   }
@@ -346,7 +303,7 @@ Scene parseResolved(toml::table& root, const std::string& source_name, const std
     sc.as_run_json = js.str();
   }
   Section top(&root, "", &src);
-  const detail::ScenePaths paths{source_name, base_dir, &sc.input_files};
+  const detail::ScenePaths paths{source_name, base_dir, &sc.input_files, &cache};
 
   // In this order: a table's checks may use what the tables before it gave.
   detail::parseSimulation(top, sc);
@@ -359,12 +316,12 @@ Scene parseResolved(toml::table& root, const std::string& source_name, const std
   sc.body = detail::parseBody(top);
   sc.feet = detail::parseFeet(top, sc, paths);
   sc.limb_drag_segments = detail::parseLimbDrag(top, sc);
-  sc.link_buoyancy = detail::parseLinks(top, sc);
-  detail::parseBallast(top, sc);
+  sc.link_buoyancy = detail::parseLinks(top, sc, paths);
+  detail::parseBallast(top, sc, paths);
   sc.drive = detail::parseDrive(top, sc.drive);
   sc.limits = detail::parseLimits(top, sc.limits);
   sc.render = detail::parseRender(top, sc.render, sc.duration_s);
-  sc.sensors = detail::parseSensors(top, sc);
+  sc.sensors = detail::parseSensors(top, sc, paths);
   sc.control = detail::parseControl(top, sc);
   sc.theory = detail::parseTheory(top, sc.theory, sc.sample_rate_hz, sc.control.enabled());
   top.finish();
@@ -377,26 +334,30 @@ Scene parseResolved(toml::table& root, const std::string& source_name, const std
 
 Scene parseScene(const std::string& toml_text, const std::string& source_name, const std::string& base_dir,
                  const std::vector<Override>& overrides) {
+  // The tree is this load's own: the overrides go into it, its nodes keep their sources. The
+  // cache lives for this load only, so a mesh two checks read is read once.
+  LoadCache once;
+  std::vector<std::string> bases;
+  toml::table root = resolveExtends(parseToml(toml_text, source_name), source_name, base_dir, {}, bases);
+  detail::CopiedSources none;
+  return parseResolved(root, none, source_name, base_dir, bases, overrides, once);
+}
+
+Scene parseScene(const std::string& toml_text, const std::string& source_name, const std::string& base_dir,
+                 const std::vector<Override>& overrides, LoadCache& cache) {
   std::string key = source_name + '\0' + base_dir + '\0' + toml_text;
-  std::unique_ptr<ResolvedTree> tree = borrowTree(key);
-  if (!tree) tree = resolveTree(std::move(key), toml_text, source_name, base_dir);
-  std::vector<OverrideUndo> undo;
-  undo.reserve(overrides.size());
-  struct TakeBack {  // the overrides, on the way out whatever happens
-    std::vector<OverrideUndo>& undo;
-    ~TakeBack() {
-      for (auto it = undo.rbegin(); it != undo.rend(); ++it) undoOverride(*it);
-    }
-  };
-  Scene sc;
-  {
-    TakeBack take_back{undo};
-    std::vector<std::string> bases;
-    for (const auto& [base, stamp] : tree->base_stamps) bases.push_back(base);
-    sc = parseResolved(tree->root, source_name, base_dir, bases, overrides, undo);
+  std::shared_ptr<const detail::ResolvedTree> tree = cache.tree(key);
+  if (!tree) {
+    tree = resolveTree(std::move(key), toml_text, source_name, base_dir);
+    cache.keep(tree);
   }
-  keepTree(std::move(tree));  // (a load that threw drops its tree)
-  return sc;
+  // The kept tree is shared and never changed: this load's overrides go into a copy.
+  toml::table root = tree->root;
+  detail::CopiedSources sources;
+  recordSources(tree->root, root, sources);
+  std::vector<std::string> bases;
+  for (const auto& [base, stamp] : tree->base_stamps) bases.push_back(base);
+  return parseResolved(root, sources, source_name, base_dir, bases, overrides, cache);
 }
 
 std::string defaultsNote(const Scene& sc) {
@@ -412,6 +373,35 @@ Scene loadScene(const std::string& path, const std::vector<Override>& overrides)
   const std::string text = readText(path, "scene file");
   const std::string dir = fs::path(path).parent_path().string();
   return parseScene(text, path, dir.empty() ? "." : dir, overrides);
+}
+
+Scene loadScene(const std::string& path, const std::vector<Override>& overrides, LoadCache& cache) {
+  const std::string text = readText(path, "scene file");
+  const std::string dir = fs::path(path).parent_path().string();
+  return parseScene(text, path, dir.empty() ? "." : dir, overrides, cache);
+}
+
+LoadCache::LoadCache() = default;
+LoadCache::~LoadCache() = default;
+
+std::shared_ptr<const detail::ResolvedTree> LoadCache::tree(const std::string& key) {
+  std::shared_ptr<const detail::ResolvedTree> t;
+  {
+    std::lock_guard<std::mutex> lock(trees_mutex_);
+    const auto it = std::find_if(trees_.begin(), trees_.end(), [&](const auto& k) { return k->key == key; });
+    if (it == trees_.end()) return nullptr;
+    t = *it;
+  }
+  for (const auto& [path, stamp] : t->base_stamps)
+    if (mesh::fileStamp(path) != stamp) return nullptr;
+  return t;
+}
+
+void LoadCache::keep(std::shared_ptr<const detail::ResolvedTree> tree) {
+  std::lock_guard<std::mutex> lock(trees_mutex_);
+  trees_.erase(std::remove_if(trees_.begin(), trees_.end(), [&](const auto& k) { return k->key == tree->key; }), trees_.end());
+  if (trees_.size() >= kKeptTrees) trees_.erase(trees_.begin());
+  trees_.push_back(std::move(tree));
 }
 
 }  // namespace castor::scene

@@ -70,9 +70,9 @@ std::string jointSuggestion(const robot::RobotModel& model, const std::string& n
   return suggestion(name, joints);
 }
 
-std::string outsideHullProblem(const robot::RobotModel& model, const Vec3& p_B) {
+std::string outsideHullProblem(const robot::RobotModel& model, const Vec3& p_B, mesh::MeshCache& meshes) {
   Vec3 lo, hi;
-  if (!hullBounds(model, lo, hi) || !((p_B.array() < lo.array()).any() || (p_B.array() > hi.array()).any())) return "";
+  if (!hullBounds(model, lo, hi, &meshes) || !((p_B.array() < lo.array()).any() || (p_B.array() > hi.array()).any())) return "";
   return "is [" + numberText(p_B.x()) + ", " + numberText(p_B.y()) + ", " + numberText(p_B.z()) +
          "] m, outside the body's hull (x " + numberText(lo.x()) + " ... " + numberText(hi.x()) + ", y " + numberText(lo.y()) +
          " ... " + numberText(hi.y()) + ", z " + numberText(lo.z()) + " ... " + numberText(hi.z()) +

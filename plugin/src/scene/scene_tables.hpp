@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "castor/scene/load_cache.hpp"
 #include "castor/scene/scene.hpp"
 #include "toml_section.hpp"
 
@@ -16,11 +17,13 @@ namespace castor::scene::detail {
 
 constexpr double kDeg = M_PI / 180.0;
 
-/// Where the paths a scene names resolve: the scene file given to the loader and its folder.
+/// Where the paths a scene names resolve: the scene file given to the loader and its folder; and
+/// the cache the files they name are read through.
 struct ScenePaths {
   std::string top_file;
   std::string base_dir;
   std::vector<std::string>* files_read = nullptr;  // Scene::input_files, appended to as files are read
+  LoadCache* cache = nullptr;                      // never null: the caller's, or one for this load
   void read(const std::string& path) const;
 };
 
@@ -41,7 +44,7 @@ std::string linkSuggestion(const robot::RobotModel& model, const std::string& na
 std::string jointSuggestion(const robot::RobotModel& model, const std::string& name);
 /// Why the body-frame point p_B cannot be carried by the hull (outside the box of the body's
 /// mesh, ballast.hpp hullBounds), as the rest of a message after the key; "" if it can.
-std::string outsideHullProblem(const robot::RobotModel& model, const Vec3& p_B);
+std::string outsideHullProblem(const robot::RobotModel& model, const Vec3& p_B, mesh::MeshCache& meshes);
 
 // ---- the run: time, outputs and the simulators' options (scene_tables_run.cpp) ----
 
@@ -65,12 +68,12 @@ void parseHydro(Section& top, Scene& sc);
 BodySpec parseBody(Section& top);
 std::vector<FootSpec> parseFeet(Section& top, const Scene& sc, const ScenePaths& paths);
 std::vector<LimbDragSpec> parseLimbDrag(Section& top, const Scene& sc);
-std::vector<LinkBuoyancy> parseLinks(Section& top, const Scene& sc);
-void parseBallast(Section& top, Scene& sc);
+std::vector<LinkBuoyancy> parseLinks(Section& top, const Scene& sc, const ScenePaths& paths);
+void parseBallast(Section& top, Scene& sc, const ScenePaths& paths);
 
 // ---- sensors and the closed loop (scene_tables_sensing.cpp) ----
 
-sensors::SensorSetSpec parseSensors(Section& top, const Scene& sc);
+sensors::SensorSetSpec parseSensors(Section& top, const Scene& sc, const ScenePaths& paths);
 control::ControlSpec parseControl(Section& top, const Scene& sc);
 
 }  // namespace castor::scene::detail

@@ -6,7 +6,7 @@
 #include "castor/core/errors.hpp"
 #include "castor/core/file_checks.hpp"
 #include "castor/core/number_text.hpp"
-#include "castor/robot/urdf_loader.hpp"
+#include "castor/robot/urdf_cache.hpp"
 #include "scene_bounds.hpp"
 #include "scene_tables.hpp"
 
@@ -139,7 +139,7 @@ void parseRobot(Section& top, Scene& sc, const ScenePaths& paths) {
   Section rob = top.table("robot");
   const std::string urdf_path = resolveKeyPath(rob, "urdf", rob.string("urdf"), paths);
   try {
-    sc.robot = robot::loadUrdf(urdf_path);
+    sc.robot = paths.cache->robots().load(urdf_path, paths.cache->meshes());
     paths.read(urdf_path);
     for (const robot::Link& l : sc.robot.links)
       for (const robot::Visual& v : l.visuals)

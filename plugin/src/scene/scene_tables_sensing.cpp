@@ -23,15 +23,15 @@ double sensorRate_hz(Section& s, double fallback_hz, double dt_s) {
 }
 
 // A sensor is fixed in or on the hull.
-Vec3 sensorPosition_B(Section& s, const Vec3& fallback_B, const robot::RobotModel& model) {
+Vec3 sensorPosition_B(Section& s, const Vec3& fallback_B, const robot::RobotModel& model, mesh::MeshCache& meshes) {
   const Vec3 p = s.vec3("position_B_m", fallback_B, bounds::linkPoint());
-  if (const std::string why = outsideHullProblem(model, p); !why.empty()) s.fail("position_B_m", why);
+  if (const std::string why = outsideHullProblem(model, p, meshes); !why.empty()) s.fail("position_B_m", why);
   return p;
 }
 
-sensors::ImuSpec parseImu(Section& im, const Scene& sc) {
+sensors::ImuSpec parseImu(Section& im, const Scene& sc, mesh::MeshCache& meshes) {
   sensors::ImuSpec imu = sensors::consumerMemsImu();  // the defaults
-  imu.mount.p_BoS_B = sensorPosition_B(im, imu.mount.p_BoS_B, sc.robot);
+  imu.mount.p_BoS_B = sensorPosition_B(im, imu.mount.p_BoS_B, sc.robot, meshes);
   const Vec3 rpy = im.vec3("rpy_B_rad", Vec3::Zero(), Range::closed(-2.0 * M_PI, 2.0 * M_PI));  // R_BS = I
   imu.mount.R_BS = rotationFromEuler({rpy.x(), rpy.y(), rpy.z()});
   imu.rate_hz = sensorRate_hz(im, imu.rate_hz, sc.dt_s);
@@ -46,9 +46,9 @@ sensors::ImuSpec parseImu(Section& im, const Scene& sc) {
   return imu;
 }
 
-sensors::DepthSpec parseDepth(Section& de, const Scene& sc) {
+sensors::DepthSpec parseDepth(Section& de, const Scene& sc, mesh::MeshCache& meshes) {
   sensors::DepthSpec depth = sensors::pressureDepthSensor();  // the defaults
-  depth.p_BoS_B = sensorPosition_B(de, depth.p_BoS_B, sc.robot);
+  depth.p_BoS_B = sensorPosition_B(de, depth.p_BoS_B, sc.robot, meshes);
   depth.rate_hz = sensorRate_hz(de, depth.rate_hz, sc.dt_s);
   depth.noise_m = de.number("noise_std_m", depth.noise_m, bounds::depthNoise());
   depth.surface_z_m = de.number("surface_z_m", depth.surface_z_m, bounds::depth());
@@ -89,11 +89,11 @@ control::ModulationLimits parseModulationLimits(Section& co, control::Modulation
 // of the order of a consumer MEMS IMU (gyro 0.014 deg/s/sqrt(Hz), accelerometer 175
 // ug/sqrt(Hz), bias instability a few deg/h and tens of ug) and a 30-bar pressure sensor whose
 // 0.2 mbar resolution is 2 mm of water.
-sensors::SensorSetSpec parseSensors(Section& top, const Scene& sc) {
+sensors::SensorSetSpec parseSensors(Section& top, const Scene& sc, const ScenePaths& paths) {
   sensors::SensorSetSpec set = sc.sensors;
   if (auto se = top.optionalTable("sensors")) {
-    if (auto im = se->optionalTable("imu")) set.imu = parseImu(*im, sc);
-    if (auto de = se->optionalTable("depth")) set.depth = parseDepth(*de, sc);
+    if (auto im = se->optionalTable("imu")) set.imu = parseImu(*im, sc, paths.cache->meshes());
+    if (auto de = se->optionalTable("depth")) set.depth = parseDepth(*de, sc, paths.cache->meshes());
     se->finish();
   }
   return set;

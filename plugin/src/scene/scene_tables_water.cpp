@@ -75,7 +75,7 @@ FootSpec parseFoot(Section& fe, const std::string& name, const Scene& sc, const 
 }
 
 // links.<name>.volume = "mesh": the volume and centre the link's mesh visual encloses.
-LinkBuoyancy meshBuoyancy(Section& ls, const std::string& name, int l, const Scene& sc) {
+LinkBuoyancy meshBuoyancy(Section& ls, const std::string& name, int l, const Scene& sc, mesh::MeshCache& meshes) {
   const robot::RobotModel& model = sc.robot;
   LinkBuoyancy b;
   b.link = l;
@@ -94,7 +94,7 @@ LinkBuoyancy meshBuoyancy(Section& ls, const std::string& name, int l, const Sce
                                ")";
   mesh::VolumeProperties vp;
   try {
-    vp = mesh::closedMeshVolume(mesh_visual->mesh_path, mesh_visual->mesh_scale);
+    vp = meshes.closedVolume(mesh_visual->mesh_path, mesh_visual->mesh_scale);
   } catch (const InputError& e) {
     throw InputError(e.file(), e.where(), e.detail() + asked_by);
   }
@@ -223,7 +223,7 @@ std::vector<LimbDragSpec> parseLimbDrag(Section& top, const Scene& sc) {
 }
 
 // Buoyancy: a volume and centre per link, given or measured from the link's mesh.
-std::vector<LinkBuoyancy> parseLinks(Section& top, const Scene& sc) {
+std::vector<LinkBuoyancy> parseLinks(Section& top, const Scene& sc, const ScenePaths& paths) {
   const robot::RobotModel& model = sc.robot;
   std::vector<LinkBuoyancy> buoyancy(model.links.size());
   auto li = top.optionalTable("links");
@@ -239,7 +239,7 @@ std::vector<LinkBuoyancy> parseLinks(Section& top, const Scene& sc) {
     Section ls = li->table(name);
     LinkBuoyancy& b = buoyancy[static_cast<std::size_t>(l)];
     if (ls.isString("volume")) {
-      b = meshBuoyancy(ls, name, l, sc);
+      b = meshBuoyancy(ls, name, l, sc, paths.cache->meshes());
     } else {
       b.link = l;
       b.volume_m3 = ls.number("volume", bounds::volume());
@@ -257,7 +257,7 @@ std::vector<LinkBuoyancy> parseLinks(Section& top, const Scene& sc) {
 }
 
 // Applied to the body here, so both simulators see it (physics.md 4.7).
-void parseBallast(Section& top, Scene& sc) {
+void parseBallast(Section& top, Scene& sc, const ScenePaths& paths) {
   sc.body_without_ballast = sc.robot.links[0].inertial;
   sc.body_buoyancy_without_ballast = sc.link_buoyancy[0];
   auto ba = top.optionalTable("ballast");
@@ -271,7 +271,8 @@ void parseBallast(Section& top, Scene& sc) {
                          " kg (a weight, or a float's net buoyancy if negative)");
   b.position_B = ba->vec3("position", bounds::linkPoint());
   // Ballast is carried in or on the hull.
-  if (const std::string why = outsideHullProblem(sc.robot, b.position_B); !why.empty()) ba->fail("position", why);
+  if (const std::string why = outsideHullProblem(sc.robot, b.position_B, paths.cache->meshes()); !why.empty())
+    ba->fail("position", why);
   ba->finish();
   setBallast(sc, b);
 }

@@ -58,6 +58,14 @@ std::string Source::overrideText(const std::string& key) const {
   return "";
 }
 
+const toml::source_region& Source::of(const toml::node& n) const {
+  if (copied) {
+    const auto it = copied->find(&n);
+    if (it != copied->end()) return it->second;
+  }
+  return n.source();
+}
+
 bool Range::contains(double v) const {
   if (min_inclusive ? v < min : v <= min) return false;
   if (max_inclusive ? v > max : v >= max) return false;
@@ -93,12 +101,10 @@ const toml::node* Section::get(const std::string& k) {
   const auto [at, added] = source_->origins.try_emplace(key(k));
   if (added) {
     const std::string set_text = source_->overrideText(at->first);
-    at->second.file = !set_text.empty()                                ? set_text
-                      : n->source().path && !n->source().path->empty() ? *n->source().path
-                                                                       : source_->file;
+    const toml::source_region& from = source_->of(*n);
+    at->second.file = !set_text.empty() ? set_text : from.path && !from.path->empty() ? *from.path : source_->file;
     at->second.where = at->first;
-    if (n->source().begin.line > 0 && set_text.empty())
-      at->second.where += " (line " + std::to_string(n->source().begin.line) + ")";
+    if (from.begin.line > 0 && set_text.empty()) at->second.where += " (line " + std::to_string(from.begin.line) + ")";
   }
   return n;
 }
@@ -108,15 +114,15 @@ std::string Section::fileFor(const std::string& k) const {
   if (!o.empty()) return o;
   // With `extends`, a key may come from the base scene: name the file it is written in.
   const toml::node* n = table_ ? table_->get(k) : nullptr;
-  if (n && n->source().path && !n->source().path->empty()) return *n->source().path;
+  if (n && source_->of(*n).path && !source_->of(*n).path->empty()) return *source_->of(*n).path;
   // A missing key: the file its table is written in.
-  if (!n && node_ && node_->source().path && !node_->source().path->empty()) return *node_->source().path;
+  if (!n && node_ && source_->of(*node_).path && !source_->of(*node_).path->empty()) return *source_->of(*node_).path;
   return source_->file;
 }
 
 std::string Section::definedIn(const std::string& k) const {
   const toml::node* n = table_ ? table_->get(k) : nullptr;
-  if (n && n->source().path && !n->source().path->empty()) return *n->source().path;
+  if (n && source_->of(*n).path && !source_->of(*n).path->empty()) return *source_->of(*n).path;
   return "";
 }
 
@@ -129,7 +135,7 @@ void Section::failMissing(const std::string& k, const std::string& expected) con
     for (const auto& [name, v] : *table_)
       if (!read_.count(std::string(name.str()))) unknown.emplace_back(name.str());
     if (const auto other = nearestName(k, unknown, maxKeyTypos(k))) {
-      const std::size_t line = table_->get(*other)->source().begin.line;
+      const std::size_t line = source_->of(*table_->get(*other)).begin.line;
       hint = " (found the unknown key '" + key(*other) + "'" + (line > 0 ? " on line " + std::to_string(line) : std::string()) +
              ": misspelt?)";
     }
@@ -139,8 +145,8 @@ void Section::failMissing(const std::string& k, const std::string& expected) con
 
 std::string Section::where(const std::string& k, const toml::node* n) const {
   std::string w = key(k);
-  if (n && n->source().begin.line > 0 && source_->overrideText(key(k)).empty())
-    w += " (line " + std::to_string(n->source().begin.line) + ")";
+  if (n && source_->of(*n).begin.line > 0 && source_->overrideText(key(k)).empty())
+    w += " (line " + std::to_string(source_->of(*n).begin.line) + ")";
   return w;
 }
 
@@ -151,9 +157,9 @@ void Section::fail(const std::string& k, const std::string& what) const {
 
 void Section::failTable(const std::string& what) const {
   std::string w = prefix_.empty() ? "top level" : "[" + prefix_ + "]";
-  if (node_ && node_->source().begin.line > 0) w += " (line " + std::to_string(node_->source().begin.line) + ")";
-  const bool has_path = node_ && node_->source().path && !node_->source().path->empty();
-  throw InputError(has_path ? *node_->source().path : source_->file, w, what);
+  if (node_ && source_->of(*node_).begin.line > 0) w += " (line " + std::to_string(source_->of(*node_).begin.line) + ")";
+  const bool has_path = node_ && source_->of(*node_).path && !source_->of(*node_).path->empty();
+  throw InputError(has_path ? *source_->of(*node_).path : source_->file, w, what);
 }
 
 std::string Section::typeName(const toml::node& n) {
@@ -364,7 +370,7 @@ Section Section::tableOrEmpty(const std::string& k) {
 std::vector<std::string> Section::keys() const {
   std::vector<std::pair<std::size_t, std::string>> ordered;
   if (table_)
-    for (const auto& [k, v] : *table_) ordered.emplace_back(v.source().begin.line, std::string(k.str()));
+    for (const auto& [k, v] : *table_) ordered.emplace_back(source_->of(v).begin.line, std::string(k.str()));
   std::stable_sort(ordered.begin(), ordered.end());
   std::vector<std::string> out;
   for (auto& [line, k] : ordered) out.push_back(k);
@@ -386,7 +392,7 @@ void Section::finish() const {
     }
     const std::string o = source_->overrideText(key(name));
     std::string w = key(name);
-    if (o.empty() && v.source().begin.line > 0) w += " (line " + std::to_string(v.source().begin.line) + ")";
+    if (o.empty() && source_->of(v).begin.line > 0) w += " (line " + std::to_string(source_->of(v).begin.line) + ")";
     throw InputError(fileFor(name), w, msg);
   }
 }

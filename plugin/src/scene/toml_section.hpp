@@ -10,6 +10,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "castor/core/types.hpp"
@@ -17,9 +18,15 @@
 
 namespace castor::scene::detail {
 
+/// The file and line of each node of a copy of a kept tree (LoadCache): toml++'s copies drop them,
+/// and the messages, key origins and file order of keys need them.
+using CopiedSources = std::unordered_map<const toml::node*, toml::source_region>;
+
 /// Where values come from: the scene file, and the keys that --set replaced.
 struct Source {
   std::string file;
+  const CopiedSources* copied = nullptr;  // a node not in it carries its own source
+  const toml::source_region& of(const toml::node& n) const;
   std::set<std::string> overridden;                        // dotted keys
   std::string overrideText(const std::string& key) const;  // "--set key=value" or ""
   std::vector<std::pair<std::string, std::string>> overrides;

@@ -33,6 +33,9 @@ struct SweepRunOptions {
   const std::atomic<bool>* stop = nullptr;
   bool progress = true;     // a progress line on stderr (redrawn on a terminal, every 10 % otherwise)
   bool allow_long = false;  // runs of more than kMaxRunSteps steps (validated so already)
+  /// The cache the runs were validated with (ValidateOptions::cache): each run's process is forked
+  /// from this one and loads its scene from what the cache holds. Null: each run loads afresh.
+  scene::LoadCache* cache = nullptr;
 };
 
 struct SweepOutcome {

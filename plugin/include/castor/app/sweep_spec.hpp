@@ -31,6 +31,8 @@
 #include <string>
 #include <vector>
 
+#include "castor/scene/load_cache.hpp"
+
 namespace castor::app {
 
 /// The most runs one sweep may have. Validating a run loads its scene (about 0.6 ms), so a million
@@ -119,6 +121,9 @@ struct ValidateOptions {
   unsigned threads = 1;     // scenes loaded side by side
   bool allow_long = false;  // runs of more than kMaxRunSteps steps (castor sweep --allow-long)
   bool progress = false;    // a progress line on stderr
+  /// The sweep's: what loading the first run parsed and read serves the others, and the runs
+  /// forked after (SweepRunOptions::cache). Null: a cache for this validation only.
+  scene::LoadCache* cache = nullptr;
 };
 
 /// Loads the scene once per run of `indices` (of `plan`, in that order) with its overrides, checks

@@ -36,11 +36,12 @@ TriangleMesh loadMesh(const std::string& path, const Vec3& scale = Vec3::Ones())
 /// cannot be examined).
 std::string fileStamp(const std::string& path);
 
-/// The vertices of loadMesh(path, scale), kept while the file is unchanged (same size and
-/// modification time), so a sweep's runs do not read the same mesh again; InputError as loadMesh.
+/// The vertices of loadMesh(path, scale) (MeshCache keeps them for many loads); InputError as
+/// loadMesh.
 std::vector<Vec3> meshVertices(const std::string& path, const Vec3& scale = Vec3::Ones());
 
-/// Loads a mesh that must be closed, with positive volume; InputError otherwise.
+/// Loads a mesh that must be closed, with positive volume; InputError otherwise (MeshCache keeps
+/// the result for many loads).
 VolumeProperties closedMeshVolume(const std::string& path, const Vec3& scale = Vec3::Ones());
 
 /// Empty when the water a buoyancy mesh displaces, rho V, is plausible for a link of `mass_kg`

@@ -20,8 +20,7 @@ RobotModel loadUrdf(const std::string& path);
 std::vector<std::string> inertiaRealizabilityWarnings(const Link& link);
 
 /// Same, from a string; `source_name` is used in messages and mesh paths resolve against `base_dir`.
-/// The last few robots parsed are kept: the same text, names and package paths, with the meshes it
-/// read unchanged (size and modification time), give a copy without parsing again.
+/// Each call parses (robot::UrdfCache keeps robots for many loads).
 RobotModel parseUrdf(const std::string& xml, const std::string& source_name, const std::string& base_dir);
 
 }  // namespace castor::robot

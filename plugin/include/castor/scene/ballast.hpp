@@ -3,6 +3,7 @@
 // robot model and the body's buoyancy so that the reference and the theory, which both read
 // them, see the same robot.
 
+#include "castor/mesh/mesh_cache.hpp"
 #include "castor/scene/scene.hpp"
 
 namespace castor::scene {
@@ -15,8 +16,9 @@ robot::Inertial addPointMass(const robot::Inertial& body, double mass_kg, const 
 LinkBuoyancy addVolume(const LinkBuoyancy& body, double volume_m3, const Vec3& p_B);
 
 /// The axis-aligned box, body frame, around the body link's first mesh visual (the hull): where
-/// ballast can be carried. False if the body has no mesh visual.
-bool hullBounds(const robot::RobotModel& model, Vec3& lo_B, Vec3& hi_B);
+/// ballast can be carried. False if the body has no mesh visual. The mesh is read through `meshes`
+/// if given.
+bool hullBounds(const robot::RobotModel& model, Vec3& lo_B, Vec3& hi_B, mesh::MeshCache* meshes = nullptr);
 
 /// Replaces the scene's ballast by `b`: the body's inertial and buoyancy become the unballasted
 /// ones plus `b` (a weight adds mass, a float adds displaced volume |m| / density).
