@@ -274,4 +274,3 @@ TEST(SceneLoader, LegErrorsNameTheKeyAndTheScenesLegs) {
   EXPECT_NE(e.find("the scene's legs are \"front_left\""), std::string::npos) << e;
   EXPECT_EQ(sceneError("extends = \"turtle.toml\"\n[control]\ntype = \"pitch_hold\"\nideal_sensors = true\n", kCorpusScenes), "");
 }
-

@@ -176,7 +176,7 @@ TEST(UrdfCache, AKeptRobotIsParsedAgainWhenItsTextNameOrMeshChanges) {
   // The same size and modification time is the same file to the caches: a cube edited so (its
   // old time put back) is still the one kept, and a plain parse reads the edit.
   const fs::file_time_type stamp = fs::last_write_time(dir / "cube.obj");
-  writeCube(0.05000);
+  writeCube(0.05001);  // as many digits as 0.04123: the same size
   fs::last_write_time(dir / "cube.obj", stamp);
   EXPECT_EQ(robots.parse(xml, r, dir.string(), meshes).warnings.size(), 3u);
   EXPECT_TRUE(parseUrdf(xml, r, dir.string()).warnings.empty());

@@ -78,8 +78,7 @@ std::string errorOf(const std::function<void()>& load) {
 // that an override one load applied and the next did not would show.
 const std::vector<std::vector<std::string>> kSequence = {
     {},
-    {"gait.frequency=0.875", "gait.frequency=0.9125", "render.stills=[1.5]", "simulation.duration=12.5",
-     "control.type=\"none\""},
+    {"gait.frequency=0.875", "gait.frequency=0.9125", "render.stills=[1.5]", "simulation.duration=12.5", "control.type=\"none\""},
     {},
     {"gait.frequency=1.3", "hydro.feet=false"},
     {"simulation.duration=7", "ballast={mass = 0.05, position = [0.0, 0.0, 0.0]}", "analysis={settle_time = 2.0}"},
@@ -166,8 +165,7 @@ class EditedFiles : public testing::Test {
     base_ = base.str();
     // The copy's relative paths (meshes, tables) made absolute against the shipped scene's folder.
     const std::string root = "\"" + std::string(CASTOR_SOURCE_DIR) + "/";
-    for (std::size_t at = base_.find("\"../"); at != std::string::npos; at = base_.find("\"../", at))
-      base_.replace(at, 4, root);
+    for (std::size_t at = base_.find("\"../"); at != std::string::npos; at = base_.find("\"../", at)) base_.replace(at, 4, root);
     writeBase(base_);
   }
   void TearDown() override { fs::remove_all(dir_); }

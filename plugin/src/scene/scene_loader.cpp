@@ -268,9 +268,9 @@ std::shared_ptr<detail::ResolvedTree> resolveTree(std::string key, const std::st
   return t;
 }
 
-// Records the source of every node of `copy`, a copy of `from` (toml++'s copies drop them).
+// Records, for every node of `copy`, the node of `from` it copies (toml++'s copies drop sources).
 void recordSources(const toml::node& from, const toml::node& copy, detail::CopiedSources& sources) {
-  sources.emplace(&copy, from.source());
+  sources.emplace(&copy, &from);
   if (const toml::table* t = from.as_table()) {
     const toml::table& c = *copy.as_table();
     for (auto&& [k, v] : *t) recordSources(v, *c.get(k.str()), sources);
@@ -351,7 +351,8 @@ Scene parseScene(const std::string& toml_text, const std::string& source_name, c
     tree = resolveTree(std::move(key), toml_text, source_name, base_dir);
     cache.keep(tree);
   }
-  // The kept tree is shared and never changed: this load's overrides go into a copy.
+  // The kept tree is shared and never changed: this load's overrides go into a copy, whose nodes
+  // point back into it (`tree` holds it for the load).
   toml::table root = tree->root;
   detail::CopiedSources sources;
   recordSources(tree->root, root, sources);

@@ -61,7 +61,7 @@ std::string Source::overrideText(const std::string& key) const {
 const toml::source_region& Source::of(const toml::node& n) const {
   if (copied) {
     const auto it = copied->find(&n);
-    if (it != copied->end()) return it->second;
+    if (it != copied->end()) return it->second->source();
   }
   return n.source();
 }

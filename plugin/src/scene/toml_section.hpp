@@ -18,9 +18,10 @@
 
 namespace castor::scene::detail {
 
-/// The file and line of each node of a copy of a kept tree (LoadCache): toml++'s copies drop them,
-/// and the messages, key origins and file order of keys need them.
-using CopiedSources = std::unordered_map<const toml::node*, toml::source_region>;
+/// For each node of a copy of a kept tree (LoadCache), the node it was copied from, which has the
+/// file and line it was parsed from: toml++'s copies drop them, and the messages, key origins and
+/// file order of keys need them.
+using CopiedSources = std::unordered_map<const toml::node*, const toml::node*>;
 
 /// Where values come from: the scene file, and the keys that --set replaced.
 struct Source {
