@@ -137,6 +137,7 @@ add_library(castor_app
   src/app/sweep_results.cpp
   src/app/sweep_runner.cpp
   src/app/sweep_slurm.cpp
+  src/app/pool_command.cpp
   src/app/sweep_command.cpp
   src/app/figures.cpp
   src/app/shipped_tool.cpp

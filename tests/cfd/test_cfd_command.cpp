@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "castor/app/pool_command.hpp"
 #include "child_process.hpp"
 
 namespace castor::cfd {
@@ -90,6 +91,23 @@ TEST_F(CfdCommandTest, ACoarseSphereEndToEndMeetsTheDragCurve) {
   ASSERT_EQ(again.exit_status, 0) << again.err;
   EXPECT_NE(again.out.find("1 already done"), std::string::npos) << again.out;
   EXPECT_EQ(readFile((c / "summary.json").string()), before);
+}
+
+// -j as castor sweep's: 1 to 8 per core (each case is an OpenFOAM process), refused before any case
+// is written; the engine options are checked as sweep's are.
+TEST_F(CfdCommandTest, JobsAndEngineOptionsOutOfRangeAreRefusedBeforeAnythingRuns) {
+  write("sphere.toml", kCoarseSphere);
+  for (const std::string j : {"-1", "100000"}) {
+    const test::ChildResult r = cfd({"sphere.toml", "--out", "out", "-j", j}, 30.0);
+    EXPECT_EQ(r.exit_status, 2) << r.err;
+    EXPECT_NE(r.err.find("castor: -j " + j + ": expected 1 to " + std::to_string(app::maxPoolJobs()) + " cases at once"),
+              std::string::npos)
+        << r.err;
+  }
+  const test::ChildResult s = cfd({"sphere.toml", "--out", "out", "--scheduler", "tcp://127.0.0.1:1"}, 30.0);
+  EXPECT_EQ(s.exit_status, 2) << s.err;
+  EXPECT_NE(s.err.find("--scheduler: is only used with --engine dask"), std::string::npos) << s.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "runs"));
 }
 
 TEST_F(CfdCommandTest, WithoutOpenFoamExits2SayingHowToInstallIt) {

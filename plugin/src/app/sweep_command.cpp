@@ -12,6 +12,7 @@
 #include <cstring>
 #include <optional>
 
+#include "castor/app/pool_command.hpp"
 #include "castor/app/sweep_results.hpp"
 #include "castor/app/sweep_runner.hpp"
 #include "castor/app/sweep_slurm.hpp"
@@ -33,48 +34,16 @@ extern "C" void onSweepSignal(int) {
   stopRunsInFlight();
 }
 
-void installStopHandlers() {
-  struct sigaction sa {};
-  sa.sa_handler = onSweepSignal;
-  sigemptyset(&sa.sa_mask);
-  sa.sa_flags = 0;  // no SA_RESTART: waitpid returns at once
-  struct sigaction old {};
-  sigaction(SIGINT, nullptr, &old);
-  if (old.sa_handler != SIG_IGN) sigaction(SIGINT, &sa, nullptr);  // an ignored SIGINT (nohup, &) stays ignored
-  sigaction(SIGTERM, &sa, nullptr);
-}
-
-std::string selfExe() {
-  std::error_code ec;
-  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) throw std::runtime_error("cannot find the castor executable (/proc/self/exe): " + ec.message());
-  return p.string();
-}
-
-std::string absolute(const std::string& p) { return fs::absolute(p).lexically_normal().string(); }
-
 }  // namespace
 
-std::size_t maxSweepJobs() { return std::min<std::size_t>(1024, 8 * std::max(1u, std::thread::hardware_concurrency())); }
+std::size_t maxSweepJobs() { return maxPoolJobs(); }
 
 int sweepCommand(const SweepArgs& a) {
-  const int modes = int(a.plan) + int(a.collect) + int(!a.shard.empty()) + int(!a.only_runs.empty()) + int(a.engine != "local");
-  if (modes > 1) throw InputError("", "castor sweep", "--plan, --collect, --shard, --run and --engine are used one at a time");
-  if (a.engine != "local" && a.engine != "slurm" && a.engine != "dask")
-    throw InputError("", "--engine " + a.engine, "expected local, slurm or dask");
-  if (a.engine == "dask" && a.scheduler.empty())
-    throw InputError("", "--engine dask", "needs --scheduler ADDRESS (e.g. tcp://10.0.0.1:8786)");
-  if (a.engine != "dask" && !a.scheduler.empty()) throw InputError("", "--scheduler", "is only used with --engine dask");
-  if (a.engine != "slurm" && (a.shards || a.max_running || !a.sbatch_args.empty()))
-    throw InputError("", "--shards/--max-running/--sbatch-arg", "are only used with --engine slurm");
+  checkEngineOptions({"castor sweep",
+                      int(a.plan) + int(a.collect) + int(!a.shard.empty()) + int(!a.only_runs.empty()) + int(a.engine != "local"),
+                      a.engine, a.scheduler, a.shards, a.max_running, a.sbatch_args});
   if (a.run_index >= 0 && a.only_runs.size() != 1) throw InputError("", "--run-index", "is used with exactly one --run ID");
-  const std::size_t max_jobs = maxSweepJobs();
-  if (a.jobs < 0 || a.jobs > static_cast<long>(max_jobs))
-    throw InputError("", "-j " + std::to_string(a.jobs),
-                     "expected 1 to " + std::to_string(max_jobs) + " runs at once (8 per core on this machine's " +
-                         std::to_string(std::max(1u, std::thread::hardware_concurrency())) +
-                         ": the runs are CPU-bound, and more at once only costs memory)");
-  const unsigned jobs = a.jobs ? static_cast<unsigned>(a.jobs) : std::max(1u, std::thread::hardware_concurrency());
+  const unsigned jobs = checkedJobs(a.jobs, "runs");
 
   const SweepSpec spec = loadSweepSpec(a.spec_path);
   const SweepPlan plan(spec);
@@ -127,7 +96,7 @@ int sweepCommand(const SweepArgs& a) {
     // plans the sweep (castor sweep --plan, which validates every run) and runs each run as its own task
     // (castor sweep --run ID --run-index I).
     const std::string helper = sweepDaskHelper();
-    const std::string exe = selfExe(), spec_abs = absolute(a.spec_path), out_abs = absolute(out);
+    const std::string exe = selfExe(), spec_abs = absolutePath(a.spec_path), out_abs = absolutePath(out);
     std::vector<const char*> argv = {"/usr/bin/python3", helper.c_str(),      spec_abs.c_str(), "--out",     out_abs.c_str(),
                                      "--scheduler",      a.scheduler.c_str(), "--castor",       exe.c_str(), nullptr};
     std::cout.flush();
@@ -183,8 +152,8 @@ int sweepCommand(const SweepArgs& a) {
   if (a.engine == "slurm") {
     SlurmOptions o;
     o.castor_exe = selfExe();
-    o.spec_path = absolute(a.spec_path);
-    o.out_dir = absolute(out);
+    o.spec_path = absolutePath(a.spec_path);
+    o.out_dir = absolutePath(out);
     o.shards = a.shards;
     o.max_running = a.max_running;
     o.sbatch_args = a.sbatch_args;
@@ -200,7 +169,7 @@ int sweepCommand(const SweepArgs& a) {
     return 0;
   }
 
-  installStopHandlers();
+  installStopHandlers(onSweepSignal);
   SweepRunOptions o;
   o.out_dir = out;
   o.jobs = jobs;

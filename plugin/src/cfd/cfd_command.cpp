@@ -14,6 +14,7 @@
 #include <optional>
 #include <thread>
 
+#include "castor/app/pool_command.hpp"
 #include "castor/app/shipped_tool.hpp"
 #include "castor/app/sweep_results.hpp"
 #include "castor/app/sweep_runner.hpp"
@@ -41,26 +42,6 @@ extern "C" void onCfdSignal(int) {
   app::stopRunsInFlight();
 }
 
-void installStopHandlers() {
-  struct sigaction sa {};
-  sa.sa_handler = onCfdSignal;
-  sigemptyset(&sa.sa_mask);
-  sa.sa_flags = 0;  // no SA_RESTART: waitpid returns at once
-  struct sigaction old {};
-  sigaction(SIGINT, nullptr, &old);
-  if (old.sa_handler != SIG_IGN) sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-}
-
-std::string selfExe() {
-  std::error_code ec;
-  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) throw std::runtime_error("cannot find the castor executable (/proc/self/exe): " + ec.message());
-  return p.string();
-}
-
-std::string absolute(const std::string& p) { return fs::absolute(p).lexically_normal().string(); }
-
 // One line of --plan: what the case is.
 std::string describe(const CfdCase& c) {
   std::string s = c.body.kind == BodyKind::hull ? "hull" : c.body.kind == BodyKind::sphere ? "sphere" : "plate";
@@ -84,15 +65,10 @@ int exitFor(const app::SweepOutcome& r, bool diverged_in_report) {
 }  // namespace
 
 int cfdCommand(const CfdArgs& a) {
-  const int modes = int(a.plan) + int(a.collect) + int(!a.shard.empty()) + int(!a.only_cases.empty()) + int(a.engine != "local");
-  if (modes > 1) throw InputError("", "castor cfd", "--plan, --collect, --shard, --run and --engine are used one at a time");
-  if (a.engine != "local" && a.engine != "slurm" && a.engine != "dask")
-    throw InputError("", "--engine " + a.engine, "expected local, slurm or dask");
-  if (a.engine == "dask" && a.scheduler.empty())
-    throw InputError("", "--engine dask", "needs --scheduler ADDRESS (e.g. tcp://10.0.0.1:8786)");
-  if (a.engine != "dask" && !a.scheduler.empty()) throw InputError("", "--scheduler", "is only used with --engine dask");
-  if (a.engine != "slurm" && (a.shards || a.max_running || !a.sbatch_args.empty()))
-    throw InputError("", "--shards/--max-running/--sbatch-arg", "are only used with --engine slurm");
+  app::checkEngineOptions(
+      {"castor cfd", int(a.plan) + int(a.collect) + int(!a.shard.empty()) + int(!a.only_cases.empty()) + int(a.engine != "local"),
+       a.engine, a.scheduler, a.shards, a.max_running, a.sbatch_args});
+  const unsigned jobs = app::checkedJobs(a.jobs, "cases");
 
   const Study study = loadStudy(a.study_path);
   if (study.viscosity_defaulted)
@@ -143,9 +119,9 @@ int cfdCommand(const CfdArgs& a) {
 
   if (a.engine == "slurm") {
     app::SlurmOptions o;
-    o.castor_exe = selfExe();
-    o.spec_path = absolute(a.study_path);
-    o.out_dir = absolute(out);
+    o.castor_exe = app::selfExe();
+    o.spec_path = app::absolutePath(a.study_path);
+    o.out_dir = app::absolutePath(out);
     o.shards = a.shards;
     o.max_running = a.max_running;
     o.sbatch_args = a.sbatch_args;
@@ -168,7 +144,7 @@ int cfdCommand(const CfdArgs& a) {
   }
   if (a.engine == "dask") {
     const std::string helper = app::sweepDaskHelper();
-    const std::string exe = selfExe(), spec_abs = absolute(a.study_path), out_abs = absolute(out);
+    const std::string exe = app::selfExe(), spec_abs = app::absolutePath(a.study_path), out_abs = app::absolutePath(out);
     std::vector<const char*> argv = {
         "/usr/bin/python3",  helper.c_str(), spec_abs.c_str(), "--out",     out_abs.c_str(), "--scheduler",
         a.scheduler.c_str(), "--castor",     exe.c_str(),      "--command", "cfd",           nullptr};
@@ -187,7 +163,7 @@ int cfdCommand(const CfdArgs& a) {
   std::optional<io::FolderLock> lock;
   lock.emplace(out, whole ? io::FolderLock::Mode::exclusive : io::FolderLock::Mode::shared, a.command_line, "--out");
 
-  installStopHandlers();
+  app::installStopHandlers(onCfdSignal);
   app::PoolWork work;
   work.jobs = runs.size();
   work.dir = [&](std::size_t i) { return app::runDir(out, runs[i]); };
@@ -205,7 +181,7 @@ int cfdCommand(const CfdArgs& a) {
   };
   app::SweepRunOptions o;
   o.out_dir = out;
-  o.jobs = a.jobs ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
+  o.jobs = jobs;
   o.stop = &g_stop;
   const app::SweepOutcome r = app::runPoolLocally(work, o);
   std::cout << "castor cfd: " << r.total << " cases (" << r.skipped << " already done, " << r.completed << " completed, "

@@ -20,8 +20,8 @@ namespace castor::cfd {
 
 struct CfdArgs {
   std::string study_path;
-  std::string out_dir;   // default: out/cfd/<study file's stem>
-  std::size_t jobs = 0;  // 0: the number of cores
+  std::string out_dir;  // default: out/cfd/<study file's stem>
+  long jobs = 0;        // 0: the number of cores; else 1 ... app::maxPoolJobs()
   bool plan = false;
   std::string shard;                    // "I/N" or ""
   bool collect = false;                 // the report from the case folders, no case run
