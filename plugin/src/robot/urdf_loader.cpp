@@ -50,73 +50,13 @@ class CapturingHandler : public console_bridge::OutputHandler {
   bool errors_ = false;
 };
 
-// Deepest element nesting of an XML text. TinyXML, under urdfdom, parses nested elements
-// recursively and overflows the stack (measured: crashes at 40,000 levels with an 8 MB stack,
-// fine at 20,000); a URDF needs 5 (robot, link, visual, geometry, mesh). Quoted attribute values,
-// comments, CDATA and declarations are skipped so that they cannot hide an opening tag.
-std::size_t xmlNestingDepth(const std::string& xml) {
-  std::size_t depth = 0, deepest = 0;
-  const std::size_t n = xml.size();
-  auto skipPast = [&](std::size_t from, const char* end) {
-    const std::size_t at = xml.find(end, from);
-    return at == std::string::npos ? n : at + std::strlen(end);
-  };
-  for (std::size_t i = 0; i < n;) {
-    if (xml[i] != '<') {
-      ++i;
-      continue;
-    }
-    if (xml.compare(i, 4, "<!--") == 0) {
-      i = skipPast(i + 4, "-->");
-    } else if (xml.compare(i, 9, "<![CDATA[") == 0) {
-      i = skipPast(i + 9, "]]>");
-    } else if (i + 1 < n && (xml[i + 1] == '?' || xml[i + 1] == '!')) {
-      i = skipPast(i + 2, ">");
-    } else {
-      const bool closing = i + 1 < n && xml[i + 1] == '/';
-      char quote = 0, last = 0;
-      std::size_t j = i + 1;
-      for (; j < n; ++j) {
-        const char c = xml[j];
-        if (quote) {
-          if (c == quote) quote = 0;
-        } else if (c == '"' || c == '\'') {
-          quote = c;
-        } else if (c == '>') {
-          break;
-        } else if (c != ' ' && c != '\t' && c != '\n' && c != '\r') {
-          last = c;
-        }
-      }
-      if (closing) {
-        if (depth > 0) --depth;
-      } else if (last != '/') {
-        deepest = std::max(deepest, ++depth);
-      }
-      i = j + 1;
-    }
-  }
-  return deepest;
-}
-constexpr std::size_t kMaxXmlDepth = 1000;
-
-// An element URDF allows once inside its parent given twice (two <mass> in one <inertial>):
-// urdfdom reads the first and ignores the rest without a word. Returns the byte offset of the
-// second one and fills `what`, or npos. Comments, CDATA and quoted values are skipped as in
-// xmlNestingDepth.
-std::size_t repeatedElement(const std::string& xml, std::string& what) {
-  static const std::map<std::string, std::vector<std::string>> kOnce = {
-      {"inertial", {"origin", "mass", "inertia"}},
-      {"joint", {"origin", "parent", "child", "axis", "limit", "dynamics"}},
-      {"visual", {"origin", "geometry", "material"}},
-      {"collision", {"origin", "geometry"}},
-      {"link", {"inertial"}},
-  };
-  struct Open {
-    std::string name;
-    std::vector<std::string> children;
-  };
-  std::vector<Open> stack;
+// The tags of an XML text in order, for the checks below that urdfdom leaves out: each start
+// tag (self_closing when it ends in "/>") and end tag with its name and byte offset. Comments,
+// CDATA, declarations and processing instructions are skipped, and quoted attribute values are
+// read past, so that none of them can hide or fake a tag. `visit` returns false to stop.
+enum class TagKind { start, self_closing, end };
+void forEachXmlTag(const std::string& xml,
+                   const std::function<bool(const std::string& name, TagKind kind, std::size_t at)>& visit) {
   const std::size_t n = xml.size();
   auto skipPast = [&](std::size_t from, const char* end) {
     const std::size_t at = xml.find(end, from);
@@ -156,28 +96,70 @@ std::size_t repeatedElement(const std::string& xml, std::string& what) {
         last = c;
       }
     }
-    if (closing) {
-      if (!stack.empty()) stack.pop_back();
-    } else {
-      if (!stack.empty()) {
-        Open& parent = stack.back();
-        const auto once = kOnce.find(parent.name);
-        if (once != kOnce.end() && std::find(once->second.begin(), once->second.end(), name) != once->second.end()) {
-          if (std::find(parent.children.begin(), parent.children.end(), name) != parent.children.end()) {
-            what = "a second <" + name + "> in one <" + parent.name +
-                   ">, which takes one (urdfdom would read the first and "
-                   "ignore this one); expected one <" +
-                   name + ">";
-            return i;
-          }
-          parent.children.push_back(name);
-        }
-      }
-      if (last != '/') stack.push_back({name, {}});
-    }
+    const TagKind kind = closing ? TagKind::end : last == '/' ? TagKind::self_closing : TagKind::start;
+    if (!visit(name, kind, i)) return;
     i = j + 1;
   }
-  return std::string::npos;
+}
+
+// Deepest element nesting of an XML text. TinyXML, under urdfdom, parses nested elements
+// recursively and overflows the stack (measured: crashes at 40,000 levels with an 8 MB stack,
+// fine at 20,000); a URDF needs 5 (robot, link, visual, geometry, mesh).
+std::size_t xmlNestingDepth(const std::string& xml) {
+  std::size_t depth = 0, deepest = 0;
+  forEachXmlTag(xml, [&](const std::string&, TagKind kind, std::size_t) {
+    if (kind == TagKind::end) {
+      if (depth > 0) --depth;
+    } else if (kind == TagKind::start) {
+      deepest = std::max(deepest, ++depth);
+    }
+    return true;
+  });
+  return deepest;
+}
+constexpr std::size_t kMaxXmlDepth = 1000;
+
+// An element URDF allows once inside its parent given twice (two <mass> in one <inertial>):
+// urdfdom reads the first and ignores the rest without a word. Returns the byte offset of the
+// second one and fills `what`, or npos.
+std::size_t repeatedElement(const std::string& xml, std::string& what) {
+  static const std::map<std::string, std::vector<std::string>> kOnce = {
+      {"inertial", {"origin", "mass", "inertia"}},
+      {"joint", {"origin", "parent", "child", "axis", "limit", "dynamics"}},
+      {"visual", {"origin", "geometry", "material"}},
+      {"collision", {"origin", "geometry"}},
+      {"link", {"inertial"}},
+  };
+  struct Open {
+    std::string name;
+    std::vector<std::string> children;
+  };
+  std::vector<Open> stack;
+  std::size_t found = std::string::npos;
+  forEachXmlTag(xml, [&](const std::string& name, TagKind kind, std::size_t at) {
+    if (kind == TagKind::end) {
+      if (!stack.empty()) stack.pop_back();
+      return true;
+    }
+    if (!stack.empty()) {
+      Open& parent = stack.back();
+      const auto once = kOnce.find(parent.name);
+      if (once != kOnce.end() && std::find(once->second.begin(), once->second.end(), name) != once->second.end()) {
+        if (std::find(parent.children.begin(), parent.children.end(), name) != parent.children.end()) {
+          what = "a second <" + name + "> in one <" + parent.name +
+                 ">, which takes one (urdfdom would read the first and "
+                 "ignore this one); expected one <" +
+                 name + ">";
+          found = at;
+          return false;
+        }
+        parent.children.push_back(name);
+      }
+    }
+    if (kind == TagKind::start) stack.push_back({name, {}});
+    return true;
+  });
+  return found;
 }
 
 // Where `text` stops being UTF-8 (the byte offset of the first byte of a sequence that is
