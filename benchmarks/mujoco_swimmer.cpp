@@ -212,7 +212,7 @@ void MuJoCoSwimmer::gatherLinks() {
   }
 }
 
-// The fluid's wrench on every link, as HydroPlugin::compute composes the force laws, at each
+// The fluid's wrench on every link, as reference::Water::compute composes the force laws, at each
 // link's centre of mass; then added to qfrc_passive.
 void MuJoCoSwimmer::fluidForces() {
   gatherLinks();

@@ -162,7 +162,7 @@ CALLGRIND = [
     ("BM_BareBulletStep", "castor::bench::SwimmerWorld::step()", "BM_BareBulletStep"),
     ("BM_ReferenceStep", "castor::reference::ReferenceSimulation::step()", "runReference"),
     ("BM_ReferenceStep_StepSimulation", "castor::bench::SwimmerWorld::stepSimulation()", "BM_ReferenceStep_StepSimulation"),
-    ("BM_PluginForces", "castor::reference::HydroPlugin::apply(double, double)", "BM_PluginForces"),
+    ("BM_PluginForces", "castor::reference::Water::apply(double, double)", "BM_PluginForces"),
     ("BM_LinkStates", "castor::reference::BulletRobot::linkStates(", "BM_LinkStates"),
     ("BM_MuJoCoStep", "castor::bench::MuJoCoSwimmer::step()", "BM_MuJoCoStep"),
 ]
