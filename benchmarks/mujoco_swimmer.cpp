@@ -223,7 +223,7 @@ void MuJoCoSwimmer::fluidForces() {
   for (const Foot& f : feet_) {
     const LinkFrame& s = links_[static_cast<std::size_t>(f.link)];
     RigidState rs;
-    rs.p_W = s.p_com_W;
+    rs.p_WLo = s.p_com_W;
     rs.R_WL = s.R_WL;
     rs.v_W = s.v_com_W;
     rs.omega_W = s.omega_W;
@@ -233,7 +233,7 @@ void MuJoCoSwimmer::fluidForces() {
   for (const Limb& l : limbs_) {
     const LinkFrame& s = links_[static_cast<std::size_t>(l.link)];
     RigidState rs;
-    rs.p_W = s.p_com_W;
+    rs.p_WLo = s.p_com_W;
     rs.R_WL = s.R_WL;
     rs.v_W = s.v_com_W;
     rs.omega_W = s.omega_W;

@@ -65,6 +65,7 @@ add_library(castor_core
   src/scene/scene_tables_water.cpp
   src/scene/scene_tables_sensing.cpp
   src/scene/ballast.cpp
+  src/scene/coefficient_table_file.cpp
   src/scene/water_loads.cpp
   src/dynamics/newton_euler.cpp
   src/io/csv_writer.cpp
@@ -217,8 +218,8 @@ install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot_cfd.py DESTINATION ${CMAKE_INS
 # (app/render_run.hpp) and the definition CASTOR_HAS_RENDER=1 when it is built.
 # castor::app does not link the renderer: renderRun() loads it as a module, libcastor_render.so,
 # on the first render (docs/architecture.md §3). Linked in, OpenGL, LLVM and
-# FFmpeg made every castor process start in about 110 ms (10 ms without) and every forked sweep
-# run bind their symbols again.
+# FFmpeg would be loaded by every castor process, rendering or not, and every forked sweep run
+# would bind their symbols again.
 if(CASTOR_BUILD_RENDER)
   find_package(Freetype REQUIRED)
   # OpenGL contexts: EGL (Mesa's surfaceless platform) and OSMesa, at least one of the two.
@@ -323,7 +324,7 @@ endif()
 
 # --- Install and export: find_package(castor) then target_link_libraries(x castor::bullet) -----
 # castor, the Python extension and the renderer's module link castor's libraries statically (a
-# castor process starts in 11 ms, and a forked sweep run binds nothing again). A user's program
+# castor process relocates less at start-up, and a forked sweep run binds nothing again). A user's program
 # gets shared libraries: each castor library has a shared twin built from the same object files
 # (compiled once, position-independent), which is what is installed and exported as castor::<name>;
 # no static library is installed. Components: runtime (castor, the renderer's module, the data),

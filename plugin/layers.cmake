@@ -13,7 +13,7 @@ set(CASTOR_AREA_USES_gait core)  # the gait is a pure function of time
 set(CASTOR_AREA_USES_io core)
 set(CASTOR_AREA_USES_mesh core)
 set(CASTOR_AREA_USES_sensors core)
-set(CASTOR_AREA_USES_hydro core gait)  # force laws: no Bullet, no files of the run, no simulator
+set(CASTOR_AREA_USES_hydro core gait)  # force laws: no Bullet, no files, no simulator
 set(CASTOR_AREA_USES_control core gait)
 set(CASTOR_AREA_USES_robot core mesh)
 set(CASTOR_AREA_USES_analysis core io)

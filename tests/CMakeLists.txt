@@ -18,13 +18,16 @@ function(castor_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
 endfunction()
 
-# One folder per area; each has its own CMakeLists.txt calling castor_add_test.
-foreach(area core scene reference cli theory render reliability)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
-  endif()
+# One folder per area of plugin/src, its tests named after the units they test
+# (tests/<area>/test_<unit>.cpp), each folder one executable calling castor_add_test.
+foreach(area core gait io mesh sensors hydro control robot analysis dynamics render scene reference theory
+             validation app)
+  add_subdirectory(${area})
 endforeach()
-add_subdirectory(validation)  # castor validate
+# Folders that test whole programs, not one area: the command line and the installed package,
+# bad input and how runs end through the real binary, and (below) the docs, the layers, sweeps.
+add_subdirectory(cli)
+add_subdirectory(reliability)
 add_subdirectory(docs)  # citations of docs/ resolve
 add_subdirectory(layers)  # includes follow plugin/layers.cmake
 add_subdirectory(sweep)  # castor sweep, and the Slurm and Dask engines (label cluster)

@@ -114,7 +114,7 @@ py::list footLegs(const castor::scene::Scene& sc) {
 py::dict posture(const castor::io::PostureSample& s, const char* prefix) {
   const std::string p(prefix);
   py::dict d;
-  d[(p + "position_W_m").c_str()] = vec3(s.p_W);
+  d[(p + "position_W_m").c_str()] = vec3(s.p_WBo);
   const double e[3] = {s.euler.roll_rad, s.euler.pitch_rad, s.euler.yaw_rad};
   d[(p + "posture_rad").c_str()] = vec(e, 3);
   d[(p + "velocity_B_mps").c_str()] = vec3(s.v_B);
@@ -476,7 +476,7 @@ class Simulation {
       return;
     }
     const std::vector<castor::reference::LinkState>& links = r.robot().currentLinkStates();
-    const castor::Vec3 com_W = links.at(static_cast<std::size_t>(e.link)).p_W;
+    const castor::Vec3 com_W = links.at(static_cast<std::size_t>(e.link)).p_WPo;
     std::vector<castor::Wrench> w(links.size());
     w[static_cast<std::size_t>(e.link)].force_N = e.force_W_N;
     if (!e.at_com) w[static_cast<std::size_t>(e.link)].moment_Nm = (e.point_W_m - com_W).cross(e.force_W_N);
@@ -518,7 +518,7 @@ class Simulation {
     const auto body = r.bodyFrameState();
     auto add = [&f](const auto& m) { f.insert(f.end(), m.data(), m.data() + m.size()); };
     add(body.R_WB);
-    add(body.p_W);
+    add(body.p_WBo);
     add(body.v_W);
     add(body.omega_W);
     add(r.jointPositions());
@@ -531,7 +531,7 @@ class Simulation {
     }
     if (const_cast<RunSession&>(*session_).theory()) {
       const castor::io::PostureSample p = session_->theoryPosture();
-      add(p.p_W);
+      add(p.p_WBo);
       add(p.v_B);
       add(p.omega_B);
       f.push_back(p.euler.roll_rad);

@@ -1,17 +1,11 @@
 castor_add_test(castor_reference_tests
   SOURCES
-    test_reference_world.cpp
+    test_reference_simulation.cpp
     test_robot_water.cpp
-    test_run.cpp
-    test_trim.cpp
     test_swimmer.cpp
     test_water.cpp
     test_tick_hooks.cpp
-    test_run_session.cpp
-    test_run_theory_alone.cpp
-    test_sensors_run.cpp
     test_joint_drive.cpp
-    test_control_run.cpp
     test_multibody_stepper.cpp
     test_web_counter_inertia.cpp
     # The worlds of several robots, with and without the fluid, that the benchmarks step too.

@@ -61,7 +61,7 @@ TEST(JointDrive, AZeroOffsetCommandChangesNothingMeasurable) {
   zero.setJointTargetOffsets(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(sc.robot.numJoints())), kFilterHz);
   test::runFor(plain, 1.0, sc.dt_s);
   test::runFor(zero, 1.0, sc.dt_s);
-  EXPECT_EQ(plain.posture(nullptr).p_W, zero.posture(nullptr).p_W);
+  EXPECT_EQ(plain.posture(nullptr).p_WBo, zero.posture(nullptr).p_WBo);
   EXPECT_EQ(plain.jointPositions(), zero.jointPositions());
 }
 

@@ -87,11 +87,11 @@ TEST(BulletRobot, LinkVelocitiesAgreeWithNewtonEulerKinematics) {
   ne.kinematics(base, q, qd, Eigen::VectorXd::Zero(n));
   for (std::size_t i = 0; i < states.size(); ++i) {
     const dynamics::LinkKinematics& k = ne.links()[i];
-    EXPECT_TRUE(states[i].p_W.isApprox(k.p_com_W, 1e-12)) << sc.robot.links[i].name;
+    EXPECT_TRUE(states[i].p_WPo.isApprox(k.p_com_W, 1e-12)) << sc.robot.links[i].name;
     EXPECT_TRUE(states[i].v_W.isApprox(k.v_com_W, 1e-12)) << sc.robot.links[i].name;
     EXPECT_TRUE(states[i].omega_W.isApprox(k.omega_W, 1e-12)) << sc.robot.links[i].name;
     const Mat3 R_WL = states[i].R_WP * robot.T_LP(static_cast<int>(i)).linear().transpose();
-    EXPECT_TRUE(R_WL.isApprox(k.T_W.linear(), 1e-12)) << sc.robot.links[i].name;
+    EXPECT_TRUE(R_WL.isApprox(k.T_WL.linear(), 1e-12)) << sc.robot.links[i].name;
   }
 }
 
@@ -111,7 +111,7 @@ TEST(BulletRobot, CurrentLinkStatesFollowEveryChangeOfBulletsState) {
     const std::vector<LinkState>& cur = robot.currentLinkStates();
     ASSERT_EQ(cur.size(), fresh.size());
     for (std::size_t i = 0; i < fresh.size(); ++i) {
-      EXPECT_TRUE(cur[i].R_WP == fresh[i].R_WP && cur[i].p_W == fresh[i].p_W && cur[i].v_W == fresh[i].v_W &&
+      EXPECT_TRUE(cur[i].R_WP == fresh[i].R_WP && cur[i].p_WPo == fresh[i].p_WPo && cur[i].v_W == fresh[i].v_W &&
                   cur[i].omega_W == fresh[i].omega_W)
           << sc.robot.links[i].name << " after " << after;
     }
@@ -173,7 +173,7 @@ TEST(BulletRobot, NewtonEulerOnBulletsLinkStatesGivesTheTorquesOfTheJointPositio
   std::vector<dynamics::LinkMotion> motion(states.size());
   for (std::size_t i = 0; i < states.size(); ++i) {
     motion[i].R_WL = states[i].R_WP * robot.T_LP(static_cast<int>(i)).linear().transpose();
-    motion[i].p_com_W = states[i].p_W;
+    motion[i].p_com_W = states[i].p_WPo;
     motion[i].v_com_W = states[i].v_W;
     motion[i].omega_W = states[i].omega_W;
   }
@@ -218,16 +218,16 @@ TEST(RobotWater, FootWrenchIsTheForceLawAtTheFootsVelocity) {
   ne.kinematics(dynamics::BaseMotion{}, q, qd, Eigen::VectorXd::Zero(10));
   const dynamics::LinkKinematics& k = ne.links()[static_cast<std::size_t>(foot.link)];
   RigidState s;
-  s.p_W = k.T_W.translation();
-  s.R_WL = k.T_W.linear();
+  s.p_WLo = k.T_WL.translation();
+  s.R_WL = k.T_WL.linear();
   s.omega_W = k.omega_W;
-  s.v_W = k.v_com_W + k.omega_W.cross(k.T_W.translation() - k.p_com_W);  // velocity of the link origin
+  s.v_W = k.v_com_W + k.omega_W.cross(k.T_WL.translation() - k.p_com_W);  // velocity of the link origin
   const hydro::FootLoad expected = hydro::footLoad(foot.geometry_L, s, cfg.current.mean_W, 0.0041, 1003.0, foot.law);
   const Wrench& got = plugin.wrenches_W()[static_cast<std::size_t>(foot.link)];
   ASSERT_GT(expected.wrench_W.force_N.norm(), 0.01);
   EXPECT_TRUE(got.force_N.isApprox(expected.wrench_W.force_N, 1e-12));
   // Moments: the plugin's is about the centre of mass, the law's about the link origin.
-  const Vec3 r_origin_com = k.p_com_W - k.T_W.translation();
+  const Vec3 r_origin_com = k.p_com_W - k.T_WL.translation();
   const Vec3 expected_moment = expected.wrench_W.moment_Nm - r_origin_com.cross(expected.wrench_W.force_N);
   ASSERT_GT(expected_moment.norm(), 1e-4);
   EXPECT_TRUE(got.moment_Nm.isApprox(expected_moment, 1e-12));
@@ -270,7 +270,7 @@ TEST(RobotWater, BuoyancyIsTheDisplacedWeightAtEachCentreOfBuoyancy) {
     for (const hydro::WaterLoads::Buoyancy& b : cfg.buoyancy) {
       const dynamics::LinkKinematics& k = ne.links()[static_cast<std::size_t>(b.link)];
       const Vec3 F_W = -cfg.density_kgm3 * b.volume_m3 * g_W;
-      const Vec3 M_W = (k.T_W * b.centre_L - k.p_com_W).cross(F_W);
+      const Vec3 M_W = (k.T_WL * b.centre_L - k.p_com_W).cross(F_W);
       const Wrench& got = plugin.wrenches_W()[static_cast<std::size_t>(b.link)];
       const std::string& name = sc.robot.links[static_cast<std::size_t>(b.link)].name;
       EXPECT_TRUE(got.force_N.isApprox(F_W, 1e-14)) << name;

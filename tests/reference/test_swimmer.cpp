@@ -82,7 +82,7 @@ TEST(Swimmer, MatchesTheReferenceSimulationExactly) {
   a.toArray(ra);
   b.toArray(rb);
   for (int i = 0; i < 13; ++i) EXPECT_EQ(ra[i], rb[i]) << "column " << i;
-  EXPECT_GT(a.p_W.norm(), 1e-4);  // it moved (0.7 mm in the first half second of the ramp)
+  EXPECT_GT(a.p_WBo.norm(), 1e-4);  // it moved (0.7 mm in the first half second of the ramp)
 }
 
 TEST(Swimmer, GravityThatDisagreesWithTheSceneIsAnError) {
@@ -130,7 +130,7 @@ TEST(Swimmer, TwoInOneWorldBothGetWater) {
   first.reset();  // the older one goes first; the newer keeps its water
   w.run(0.5);
   EXPECT_LT(speed(*second), 1e-3);
-  EXPECT_NEAR(second->posture().p_W.y(), 2.0, 1e-3);
+  EXPECT_NEAR(second->posture().p_WBo.y(), 2.0, 1e-3);
 }
 
 // However the user steps the world, the robot follows castor run's trajectory (the reference
@@ -164,8 +164,8 @@ TEST_P(AddToWorldStepping, FollowsCastorRunsTrajectory) {
     b.toArray(rb);
     for (int i = 0; i < 13; ++i) worst = std::max(worst, std::abs(ra[i] - rb[i]));
   }
-  EXPECT_EQ(worst, 0.0) << st.name;                 // to the last bit: each internal step adds the same numbers
-  EXPECT_GT(sim.posture(nullptr).p_W.norm(), 0.1);  // it swam (0.27 m in 3 s)
+  EXPECT_EQ(worst, 0.0) << st.name;                   // to the last bit: each internal step adds the same numbers
+  EXPECT_GT(sim.posture(nullptr).p_WBo.norm(), 0.1);  // it swam (0.27 m in 3 s)
 }
 
 INSTANTIATE_TEST_SUITE_P(UserCalls, AddToWorldStepping,
@@ -197,7 +197,7 @@ TEST(Swimmer, VariableStepPastTheLimitIsRefusedNamingIt) {
     EXPECT_NE(what.find("fixed_step <= " + numberText(limit.max_step_s, 3) + " s"), std::string::npos) << what;
   }
   EXPECT_EQ(swimmer->time(), 0.0);
-  EXPECT_EQ(swimmer->posture().p_W, before.p_W);
+  EXPECT_EQ(swimmer->posture().p_WBo, before.p_WBo);
   EXPECT_EQ(swimmer->multiBody()->getBaseForce().length(), 0.0);
   w.world.stepSimulation(1.0 / 60, 20, 1e-3);
   EXPECT_NEAR(swimmer->time(), 0.016, 1e-12);

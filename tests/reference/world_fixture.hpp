@@ -40,7 +40,7 @@ inline Mechanics mechanics(reference::ReferenceSimulation& sim) {
     const Vec3& w = states[i].omega_W;
     m.kinetic_J += 0.5 * in.mass_kg * v.squaredNorm() + 0.5 * w.dot(I_W * w);
     m.momentum_W += in.mass_kg * v;
-    m.angular_momentum_W += I_W * w + states[i].p_W.cross(in.mass_kg * v);
+    m.angular_momentum_W += I_W * w + states[i].p_WPo.cross(in.mass_kg * v);
   }
   return m;
 }

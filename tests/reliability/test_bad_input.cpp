@@ -1,5 +1,5 @@
 // Tests: bad user input end to end (scene_loader.cpp, toml_section.cpp, urdf_loader.cpp,
-// triangle_mesh.cpp, foot_coefficients.cpp, tools/castor_main.cpp), through the real binary.
+// triangle_mesh.cpp, coefficient_table_file.cpp, tools/castor_main.cpp), through the real binary.
 //
 // tests/corpus/expected_errors.txt lists each case: the command line, run in tests/corpus, and the
 // exact message castor must print. Each case is one test: exit status 2 (or the status the case

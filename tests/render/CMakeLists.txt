@@ -1,4 +1,4 @@
-# Renderer, video and stills, run loading, `castor render` (built with CASTOR_BUILD_RENDER).
+# plugin/src/render: the renderer, video and stills, run loading (built with CASTOR_BUILD_RENDER).
 if(NOT TARGET castor_render)
   return()
 endif()
@@ -7,11 +7,9 @@ castor_add_test(castor_render_tests
   SOURCES
     test_camera.cpp
     test_orbit_camera.cpp
-    test_csv_reader.cpp
     test_renderer.cpp
     test_video_writer.cpp
     test_run_data.cpp
-    test_render_run.cpp
     test_bounded_queue.cpp
     test_thread_cpu.cpp
   LIBS castor::app castor::render PkgConfig::TEST_LIBAV)

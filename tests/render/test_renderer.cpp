@@ -340,12 +340,12 @@ TEST(Renderer, SubmittedFramesAreCollectedInOrderWithRendersPixels) {
   EXPECT_EQ(got, expected[1].rgba);
 }
 
-// Frames are drawn into framebuffer objects since 24 December 2026; before, into the context's
-// own (window-system) framebuffer. The frames of then (reference_frames/, written by the renderer
-// of 6322f56 with EGL) bound today's, with both backends: no channel more than 2 levels off, a
-// PSNR of 50 dB or more. Today's frames are the determinism reference, by their SHA-256 on the
-// llvmpipe they were recorded with (kRecordedOn; another rasteriser may differ within the bound).
-// With Mesa's GL_MESA_framebuffer_flip_y (renderer.cpp) those digests are the frames of then.
+// Frames are drawn into framebuffer objects. The frames drawn into the context's own
+// (window-system) framebuffer (reference_frames/, written by the renderer of 6322f56 with EGL)
+// bound these, with both backends: no channel more than 2 levels off, a PSNR of 50 dB or more.
+// These frames are the determinism reference, by their SHA-256 on the llvmpipe they were recorded
+// with (kRecordedOn; another rasteriser may differ within the bound). With Mesa's
+// GL_MESA_framebuffer_flip_y (renderer.cpp) those digests are the reference frames' too.
 TEST(Renderer, FramesStayWithinTwoLevelsOfTheStoredReferenceFramesAndReproduceTheirDigests) {
   const robot::RobotModel model = beaver();
   constexpr const char* kRecordedOn = "llvmpipe (LLVM 15.0.6, 256 bits)";

@@ -1,7 +1,7 @@
 # Sweeps: the sweep file and its runs (unit), the local engine through the real binary
 # (resume after kill -9, signals, retries, shards, collect), and the cluster engines for real.
 castor_add_test(castor_sweep_tests
-  SOURCES test_sweep_spec.cpp test_sweep_runner.cpp test_posture_stats.cpp ${PROJECT_SOURCE_DIR}/tests/reliability/child_process.cpp
+  SOURCES test_sweep_spec.cpp test_sweep_runner.cpp ${PROJECT_SOURCE_DIR}/tests/reliability/child_process.cpp
   LIBS castor::app nlohmann_json::nlohmann_json)
 target_include_directories(castor_sweep_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/reliability)
 add_dependencies(castor_sweep_tests castor)

@@ -28,15 +28,15 @@ using Evaluation = theory::TheorySimulation::Evaluation;
 // moving in all six directions.
 std::vector<theory::BodyState> generalStates() {
   std::vector<theory::BodyState> xs(3);
-  xs[0].p_W = Vec3(0.7, -0.4, 1.1);
+  xs[0].p_WBo = Vec3(0.7, -0.4, 1.1);
   xs[0].rpy_rad = Vec3(0.12, -0.21, 0.83);
   xs[0].v_B = Vec3(0.31, -0.06, 0.11);
   xs[0].omega_B = Vec3(0.23, -0.34, 0.17);
-  xs[1].p_W = Vec3(-2.1, 0.3, -0.6);
+  xs[1].p_WBo = Vec3(-2.1, 0.3, -0.6);
   xs[1].rpy_rad = Vec3(-0.45, 0.38, -2.6);
   xs[1].v_B = Vec3(-0.12, 0.21, -0.27);  // backing up: the CFD fit's other branch
   xs[1].omega_B = Vec3(-0.9, 0.52, -0.61);
-  xs[2].p_W = Vec3(0.05, 0.02, -0.03);
+  xs[2].p_WBo = Vec3(0.05, 0.02, -0.03);
   xs[2].rpy_rad = Vec3(1.1, -1.2, 4.0);  // far from level, yaw past a turn
   xs[2].v_B = Vec3(0.55, 0.04, -0.02);
   xs[2].omega_B = Vec3(0.05, 1.3, -0.2);

@@ -63,8 +63,8 @@ Swim swim(const scene::Scene& sc, double from_s) {
     ref_prev = rp;
     th_prev = tp;
     if (k == first) {
-      r.ref_start_W = rp.p_W;
-      r.th_start_W = tp.p_W;
+      r.ref_start_W = rp.p_WBo;
+      r.th_start_W = tp.p_WBo;
     }
     if (k <= first) continue;
     const Eigen::VectorXd q = ref.jointPositions();
@@ -76,8 +76,8 @@ Swim swim(const scene::Scene& sc, double from_s) {
     EXPECT_EQ(ref.divergence(), "");
     EXPECT_EQ(th.divergence(), "");
   }
-  r.ref_end_W = ref_prev.p_W;
-  r.th_end_W = th_prev.p_W;
+  r.ref_end_W = ref_prev.p_WBo;
+  r.th_end_W = th_prev.p_WBo;
   return r;
 }
 

@@ -20,7 +20,7 @@ using TS = scene::TheorySpec;
 
 theory::BodyState generalState() {
   theory::BodyState x;
-  x.p_W = Vec3(0.7, -0.4, 1.1);
+  x.p_WBo = Vec3(0.7, -0.4, 1.1);
   x.rpy_rad = Vec3(0.12, -0.21, 0.83);
   x.v_B = Vec3(0.31, -0.06, 0.11);
   x.omega_B = Vec3(0.23, -0.34, 0.17);
@@ -51,7 +51,7 @@ TEST(PostureDynamics, BodyEquationHoldsWithTheHipWrenchAtTheSolvedAcceleration) 
   const Mat3 M_At = R * Mat3(sc.body.added_mass.head<3>().asDiagonal()) * R.transpose();
   const Mat3 I_W = R * (body.inertia_com_L + Mat3(sc.body.added_mass.tail<3>().asDiagonal())) * R.transpose();
   const theory::ExternalLoads loads(sc, sc.theory, gait, dyn.model());
-  const theory::ExternalLoads::BodyLoad load = loads.bodyLoad(t, R, x.p_W + c_W, R * x.v_B + omega_W.cross(c_W), omega_W);
+  const theory::ExternalLoads::BodyLoad load = loads.bodyLoad(t, R, x.p_WBo + c_W, R * x.v_B + omega_W.cross(c_W), omega_W);
   const Vec3 F_hip = R * legs.hips_on_body_B.force_N, M_hip = R * legs.hips_on_body_B.moment_Nm;
   // m a_com + M_A a_com = F; I alpha + w x I w = M (about the centre of mass).
   const Vec3 force_residual = body.mass_kg * a_com + M_At * a_com - load.wrench_W.force_N - F_hip;
@@ -82,7 +82,7 @@ RobotMomentum momentum(const robot::RobotModel& m, const gait::Gait& gait, doubl
   dynamics::BaseMotion base;
   const Mat3 R = rotationFromEuler({x.rpy_rad.x(), x.rpy_rad.y(), x.rpy_rad.z()});
   base.T_W_root.linear() = R;
-  base.T_W_root.translation() = x.p_W;
+  base.T_W_root.translation() = x.p_WBo;
   base.v_W = R * x.v_B;
   base.omega_W = R * x.omega_B;
   dynamics::NewtonEuler ne(m);
@@ -96,7 +96,7 @@ RobotMomentum momentum(const robot::RobotModel& m, const gait::Gait& gait, doubl
   out.com_W /= mass;
   for (std::size_t i = 0; i < m.links.size(); ++i) {
     const dynamics::LinkKinematics& k = ne.links()[i];
-    const Mat3 I_W = k.T_W.linear() * m.links[i].inertial.inertia_com_L * k.T_W.linear().transpose();
+    const Mat3 I_W = k.T_WL.linear() * m.links[i].inertial.inertia_com_L * k.T_WL.linear().transpose();
     out.P_W += m.links[i].inertial.mass_kg * k.v_com_W;
     out.H_com_W += (k.p_com_W - out.com_W).cross(m.links[i].inertial.mass_kg * k.v_com_W) + I_W * k.omega_W;
   }

@@ -58,8 +58,8 @@ TEST(TheorySimulation, TrimmedRobotWithHeldJointsRisesByItsResidualBuoyancyOnly)
   const double z_expected = (F / d) * (T - tau * (1.0 - std::exp(-T / tau)));
   ASSERT_LT(std::abs(F), 1e-5 * m * g) << "the shipped robot is not trimmed neutral";
   const theory::BodyState x = run(sc, T);
-  EXPECT_NEAR(x.p_W.z(), z_expected, 0.02 * std::abs(z_expected) + 1e-9) << "residual buoyancy " << F << " N";
-  EXPECT_LT(x.p_W.head<2>().norm(), 0.01 * std::abs(z_expected) + 1e-9);
+  EXPECT_NEAR(x.p_WBo.z(), z_expected, 0.02 * std::abs(z_expected) + 1e-9) << "residual buoyancy " << F << " N";
+  EXPECT_LT(x.p_WBo.head<2>().norm(), 0.01 * std::abs(z_expected) + 1e-9);
   EXPECT_LT(x.rpy_rad.norm(), 1e-5);
 }
 
@@ -112,7 +112,7 @@ TEST(TheorySimulation, PostureDoesNotDependOnTheRobotsHeadingOrPosition) {
   EXPECT_LT((xb.v_B - xa.v_B).norm(), 1e-9);
   EXPECT_LT((xb.omega_B - xa.omega_B).norm(), 1e-9);
   // The path is the same path turned by the heading.
-  const Vec3 d_a = xa.p_W, d_b = Eigen::AngleAxisd(-yaw0, Vec3::UnitZ()) * (xb.p_W - Vec3(2.5, -1.0, 0.7));
+  const Vec3 d_a = xa.p_WBo, d_b = Eigen::AngleAxisd(-yaw0, Vec3::UnitZ()) * (xb.p_WBo - Vec3(2.5, -1.0, 0.7));
   EXPECT_LT((d_b - d_a).norm(), 1e-9);
 }
 

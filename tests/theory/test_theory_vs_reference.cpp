@@ -47,7 +47,7 @@ Momentum limbMomentum(const scene::Scene& sc, reference::BulletRobot& robot, con
     const Mat3 R_WL = s[i].R_WP * robot.T_LP(static_cast<int>(i)).linear().transpose();
     const Mat3 I_W = R_WL * in.inertia_com_L * R_WL.transpose();
     m.P += in.mass_kg * s[i].v_W;
-    m.H_O += (s[i].p_W - O).cross(in.mass_kg * s[i].v_W) + I_W * s[i].omega_W;
+    m.H_O += (s[i].p_WPo - O).cross(in.mass_kg * s[i].v_W) + I_W * s[i].omega_W;
   }
   return m;
 }
@@ -116,14 +116,14 @@ Agreement runFixedBase(const scene::Scene& sc) {
     a.torque_error = a.torque_error.cwiseMax((ref.jointTorques() - legs.torque_Nm).cwiseAbs());
     a.torque_scale = a.torque_scale.cwiseMax(legs.torque_Nm.cwiseAbs());
 
-    const Vec3 O = s0[0].p_W;
+    const Vec3 O = s0[0].p_WPo;
     const Momentum m0 = limbMomentum(sc, ref.robot(), s0, O), m1 = limbMomentum(sc, ref.robot(), s1, O);
     const std::vector<Wrench>& applied = ref.water().wrenches_W();  // computed at the step's start
     Wrench on_body;
     for (std::size_t i = 1; i < s0.size(); ++i) {
       const Vec3 f = applied[i].force_N + sc.robot.links[i].inertial.mass_kg * sc.gravity_W;
       on_body.force_N += f;
-      on_body.moment_Nm += applied[i].moment_Nm + (s0[i].p_W - O).cross(f);
+      on_body.moment_Nm += applied[i].moment_Nm + (s0[i].p_WPo - O).cross(f);
     }
     on_body.force_N -= (m1.P - m0.P) / dt;
     on_body.moment_Nm -= (m1.H_O - m0.H_O) / dt;

@@ -5,6 +5,5 @@ castor_add_test(castor_validation_tests
     test_signals.cpp
     test_sensitivity.cpp
     test_command.cpp
-    test_modes.cpp
   LIBS castor::validation castor::app nlohmann_json::nlohmann_json)
 target_include_directories(castor_validation_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugin/src/validation)

@@ -18,7 +18,7 @@ void PostureStats::add(const io::PostureSample& s) {
       std::copy(run_sum_, run_sum_ + 3, cycle_sum_);
       cycle_n_ = run_n_;
       cycle_end_t_s_ = s.t_s;
-      cycle_end_z_m_ = s.p_W.z();
+      cycle_end_z_m_ = s.p_WBo.z();
     }
   }
   for (int i = 0; i < 3; ++i) {
@@ -49,15 +49,15 @@ std::array<double, 3> PostureStats::meanAngles() const {
 double PostureStats::meanVerticalSpeed() const {
   if (period_s_ > 0.0) {
     if (cycles_ == 0) return 0.0;
-    return (cycle_end_z_m_ - first_.p_W.z()) / (cycle_end_t_s_ - first_.t_s);
+    return (cycle_end_z_m_ - first_.p_WBo.z()) / (cycle_end_t_s_ - first_.t_s);
   }
   if (n_ < 2 || last_.t_s <= first_.t_s) return 0.0;
-  return (last_.p_W.z() - first_.p_W.z()) / (last_.t_s - first_.t_s);
+  return (last_.p_WBo.z() - first_.p_WBo.z()) / (last_.t_s - first_.t_s);
 }
 
 double PostureStats::meanHorizontalSpeed() const {
   if (n_ < 2 || last_.t_s <= first_.t_s) return 0.0;
-  return (last_.p_W - first_.p_W).head<2>().norm() / (last_.t_s - first_.t_s);
+  return (last_.p_WBo - first_.p_WBo).head<2>().norm() / (last_.t_s - first_.t_s);
 }
 
 }  // namespace castor::analysis

@@ -187,7 +187,7 @@ render::Frame liveFrame(RunSession& session) {
   f.t_s = t;
   const auto body = ref.bodyFrameState();
   f.reference.T_W_root.linear() = body.R_WB;
-  f.reference.T_W_root.translation() = body.p_W;
+  f.reference.T_W_root.translation() = body.p_WBo;
   f.reference.q_rad = ref.jointPositions();
   for (const scene::FootSpec& foot : sc.feet)
     f.reference.web_area_m2.push_back(

@@ -13,8 +13,8 @@
 #include "render_module_abi.hpp"
 
 // The renderer is a module loaded on the first render (docs/architecture.md §3): linked in,
-// OpenGL, LLVM and FFmpeg's 140 libraries made every castor process start in about 110 ms
-// instead of 10, and made each forked sweep run bind their symbols again.
+// OpenGL, LLVM and FFmpeg's libraries would be loaded and relocated by every castor process,
+// rendering or not, and each forked sweep run would bind their symbols again.
 
 namespace castor::app {
 

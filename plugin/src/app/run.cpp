@@ -170,14 +170,14 @@ json comparisonJson(const analysis::ComparisonResult& r, const std::optional<io:
 // What a controller sees (docs/physics.md §4.9): the sensors' held readings in body axes, or
 // with control.ideal_sensors the true attitude, rates and depth of the body frame origin.
 control::SensorReadings controlReadings(const scene::Scene& sc, double t_s, const sensors::SensorSet* set, const Mat3& R_WB,
-                                        const Vec3& p_W, const Vec3& omega_B) {
+                                        const Vec3& p_WBo, const Vec3& omega_B) {
   control::SensorReadings r;
   r.t_s = t_s;
   if (sc.control.ideal_sensors) {
     const EulerZYX e = eulerFromRotation(R_WB);
     r.rpy_rad = Vec3(e.roll_rad, e.pitch_rad, e.yaw_rad);
     r.gyro_radps_B = omega_B;
-    r.depth_m = sensors::depthBelowSurface_m(p_W, sc.sensors.depth ? sc.sensors.depth->surface_z_m : 0.0);
+    r.depth_m = sensors::depthBelowSurface_m(p_WBo, sc.sensors.depth ? sc.sensors.depth->surface_z_m : 0.0);
     return r;
   }
   if (set && set->imu()) {
@@ -286,7 +286,7 @@ struct TheoryTrack {
     const theory::BodyState& x = sim.state();
     const Mat3 R = rotationFromEuler({x.rpy_rad.x(), x.rpy_rad.y(), x.rpy_rad.z()});
     control->advance(sim.time(), sim_dt_s,
-                     controlReadings(scene, sim.time(), sensors ? &*sensors : nullptr, R, x.p_W, x.omega_B));
+                     controlReadings(scene, sim.time(), sensors ? &*sensors : nullptr, R, x.p_WBo, x.omega_B));
   }
 
   // The theory's own sensors: its state and its accelerations, exact at this instant (the
@@ -302,7 +302,7 @@ struct TheoryTrack {
     m.a_Bo_W = r.accel_W.head<3>();
     m.omega_B = x.omega_B;
     m.alpha_B = m.R_WB.transpose() * r.accel_W.tail<3>();
-    sensors->sample(t_s, x.p_W, m);
+    sensors->sample(t_s, x.p_WBo, m);
   }
 
   static std::vector<std::string> jointNames(const scene::Scene& sc) {
@@ -442,7 +442,7 @@ struct RunSession::Impl {
       // body as unaccelerated (the scenes start from rest), as the torques are zero there.
       sensors.emplace(sc.sensors, sc.gravity_W);
       body = sim->bodyFrameState();
-      sensors->sample(sim->time(), body.p_W,
+      sensors->sample(sim->time(), body.p_WBo,
                       sensors::motionOverStep(body.R_WB, body.v_W, body.v_W, body.omega_W, body.omega_W, sc.dt_s));
     }
     control = makeControlLoop(sc, sim->modulation(), controller);
@@ -532,7 +532,7 @@ struct RunSession::Impl {
   void sampleSensors() {
     const reference::ReferenceSimulation::BodyFrameState now = sim->bodyFrameState();
     if (sensors->due(sim->time()))
-      sensors->sample(sim->time(), now.p_W,
+      sensors->sample(sim->time(), now.p_WBo,
                       sensors::motionOverStep(now.R_WB, body.v_W, now.v_W, body.omega_W, now.omega_W, sc.dt_s));
     body = now;
   }
@@ -589,7 +589,7 @@ struct RunSession::Impl {
       const reference::ReferenceSimulation::BodyFrameState b = sim->bodyFrameState();
       control->advance(
           sim->time(), sc.dt_s,
-          controlReadings(sc, sim->time(), sensors ? &*sensors : nullptr, b.R_WB, b.p_W, b.R_WB.transpose() * b.omega_W));
+          controlReadings(sc, sim->time(), sensors ? &*sensors : nullptr, b.R_WB, b.p_WBo, b.R_WB.transpose() * b.omega_W));
     }
     if (theory) theory->step();
     const std::string div = sim->divergence();

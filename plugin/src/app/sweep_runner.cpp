@@ -316,7 +316,7 @@ SweepOutcome runPoolLocally(const PoolWork& work, const SweepRunOptions& opt) {
       // Validating every combination leaves free chunks over many heap pages. Handing them back
       // before the fork gives the run fewer pages to inherit: less page table to copy, fewer
       // copy-on-write faults, a shorter consolidation of the free lists on the child's first
-      // large allocation (-5 % CPU per theory-only run, benchmarks/README.md "Sweeps").
+      // large allocation (benchmarks/README.md, "Sweeps", measures the run's CPU with and without).
       malloc_trim(0);
       const pid_t pid = fork();
       if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));

@@ -31,9 +31,9 @@ void NewtonEuler::kinematics(const BaseMotion& base, const Eigen::VectorXd& q, c
                              const Eigen::VectorXd& qdd) {
   {
     LinkKinematics& r = links_[0];
-    r.T_W = base.T_W_root;
-    const Vec3 c = r.T_W.linear() * model_.links[0].inertial.com_L;  // origin -> CoM
-    r.p_com_W = r.T_W.translation() + c;
+    r.T_WL = base.T_W_root;
+    const Vec3 c = r.T_WL.linear() * model_.links[0].inertial.com_L;  // origin -> CoM
+    r.p_com_W = r.T_WL.translation() + c;
     r.omega_W = base.omega_W;
     r.alpha_W = base.alpha_W;
     r.v_com_W = base.v_W + base.omega_W.cross(c);
@@ -44,12 +44,12 @@ void NewtonEuler::kinematics(const BaseMotion& base, const Eigen::VectorXd& q, c
     const auto ii = static_cast<Eigen::Index>(i);
     const LinkKinematics& p = links_[j.parent_link];
     LinkKinematics& c = links_[j.child_link];
-    c.T_W = p.T_W * robot::jointTransform(j, q[ii]);
-    const Vec3 z = c.T_W.linear() * j.axis_J;
+    c.T_WL = p.T_WL * robot::jointTransform(j, q[ii]);
+    const Vec3 z = c.T_WL.linear() * j.axis_J;
     z_W_[i] = z;
-    const Vec3 o = c.T_W.translation();
+    const Vec3 o = c.T_WL.translation();
     const Vec3 r_po = o - p.p_com_W;
-    const Vec3 r_oc = c.T_W.linear() * model_.links[j.child_link].inertial.com_L;
+    const Vec3 r_oc = c.T_WL.linear() * model_.links[j.child_link].inertial.com_L;
     c.p_com_W = o + r_oc;
     c.omega_W = p.omega_W + z * qd[ii];
     const Vec3 v_o = p.v_com_W + p.omega_W.cross(r_po);
@@ -62,7 +62,7 @@ void NewtonEuler::kinematics(const BaseMotion& base, const Eigen::VectorXd& q, c
 void NewtonEuler::reaccelerate(const BaseMotion& base, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
   {
     LinkKinematics& r = links_[0];
-    const Vec3 c = r.T_W.linear() * model_.links[0].inertial.com_L;
+    const Vec3 c = r.T_WL.linear() * model_.links[0].inertial.com_L;
     r.alpha_W = base.alpha_W;
     r.a_com_W = pointAcceleration(base.a_W, base.alpha_W, base.omega_W, c);
   }
@@ -71,8 +71,8 @@ void NewtonEuler::reaccelerate(const BaseMotion& base, const Eigen::VectorXd& qd
     const auto ii = static_cast<Eigen::Index>(i);
     const LinkKinematics& p = links_[j.parent_link];
     LinkKinematics& c = links_[j.child_link];
-    const Vec3 r_po = c.T_W.translation() - p.p_com_W;
-    const Vec3 r_oc = c.T_W.linear() * model_.links[j.child_link].inertial.com_L;
+    const Vec3 r_po = c.T_WL.translation() - p.p_com_W;
+    const Vec3 r_oc = c.T_WL.linear() * model_.links[j.child_link].inertial.com_L;
     accelerate(p, c, z_W_[i], r_po, r_oc, qd[ii], qdd[ii]);
   }
 }
@@ -98,8 +98,8 @@ void NewtonEuler::accelerations(const std::vector<LinkMotion>& motion, const Eig
   auto place = [&](std::size_t li, LinkKinematics& k) {
     const LinkMotion& m = motion[li];
     const Vec3 r_oc = m.R_WL * model_.links[li].inertial.com_L;
-    k.T_W.linear() = m.R_WL;
-    k.T_W.translation() = m.p_com_W - r_oc;
+    k.T_WL.linear() = m.R_WL;
+    k.T_WL.translation() = m.p_com_W - r_oc;
     k.p_com_W = m.p_com_W;
     k.v_com_W = m.v_com_W;
     k.omega_W = m.omega_W;
@@ -117,9 +117,9 @@ void NewtonEuler::accelerations(const std::vector<LinkMotion>& motion, const Eig
     const LinkKinematics& p = links_[j.parent_link];
     LinkKinematics& c = links_[j.child_link];
     const Vec3 r_oc = place(static_cast<std::size_t>(j.child_link), c);
-    const Vec3 z = c.T_W.linear() * j.axis_J;
+    const Vec3 z = c.T_WL.linear() * j.axis_J;
     z_W_[i] = z;
-    const Vec3 o = c.T_W.translation();
+    const Vec3 o = c.T_WL.translation();
     const Vec3 r_po = o - p.p_com_W;
     accelerate(p, c, z, r_po, r_oc, qd[ii], qdd[ii]);
     joints_[i].origin_W = o;
@@ -139,7 +139,7 @@ void NewtonEuler::inwardPass(const std::vector<Wrench>& ext_W, const Vec3& gravi
     const int li = j.child_link;
     const robot::Inertial& in = model_.links[li].inertial;
     const LinkKinematics& L = links_[li];
-    const Mat3 R = L.T_W.linear();
+    const Mat3 R = L.T_WL.linear();
     const Mat3 I_W = R * in.inertia_com_L * R.transpose();
     JointWrench& jw = joints_[k];
     // Forces from children were accumulated into jw.force_W / moment_W (about this joint origin).

@@ -67,8 +67,8 @@ double smoothStepSlope(double x) {
   return 30.0 * u * u;
 }
 
-// phi modulo 2 pi in [0, 2 pi). A floor instead of fmod: half the instructions (callgrind) and
-// no library call, with an error of about an ulp of phi (4e-12 rad after an hour at 1 Hz).
+// phi modulo 2 pi in [0, 2 pi). A floor instead of fmod: fewer instructions and no library call, with an error of about an ulp of
+// phi (4e-12 rad after an hour at 1 Hz).
 double wrapToCycle(double phi) {
   const double p = phi - kTwoPi * std::floor(phi * (1.0 / kTwoPi));
   return p >= kTwoPi ? p - kTwoPi : (p < 0.0 ? p + kTwoPi : p);

@@ -2,11 +2,11 @@
 
 namespace castor::io {
 
-PostureSample makePostureSample(double t_s, const Vec3& p_W, const Mat3& R_WB, const Vec3& v_W, const Vec3& omega_W,
+PostureSample makePostureSample(double t_s, const Vec3& p_WBo, const Mat3& R_WB, const Vec3& v_W, const Vec3& omega_W,
                                 const PostureSample* previous) {
   PostureSample s;
   s.t_s = t_s;
-  s.p_W = p_W;
+  s.p_WBo = p_WBo;
   s.euler = eulerFromRotation(R_WB);
   if (previous) {
     s.euler.roll_rad = unwrapNear(s.euler.roll_rad, previous->euler.roll_rad);

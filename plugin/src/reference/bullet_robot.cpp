@@ -86,7 +86,7 @@ void BulletRobot::linkStates(std::vector<LinkState>& out) const {
   LinkState& base = out[0];
   // Bullet keeps world-to-link rotations: R_WP is their transpose.
   base.R_WP = bt::toEigen(mb_->getWorldToBaseRot()).toRotationMatrix().transpose();
-  base.p_W = bt::toEigen(mb_->getBasePos());
+  base.p_WPo = bt::toEigen(mb_->getBasePos());
   base.v_W = bt::toEigen(mb_->getBaseVel());
   base.omega_W = bt::toEigen(mb_->getBaseOmega());
   // Joint speeds follow the base's six entries in Bullet's velocity vector (as getJointVel reads them).
@@ -105,7 +105,7 @@ void BulletRobot::linkStates(std::vector<LinkState>& out) const {
     local << bt::toEigen(link.m_cachedRVector), bt::toEigen(link.getAxisTop(0)), bt::toEigen(link.getAxisBottom(0));
     const Mat3 world = c.R_WP.lazyProduct(local);
     const double qd = qd_all[link.m_dofOffset];
-    c.p_W = p.p_W + world.col(0);
+    c.p_WPo = p.p_WPo + world.col(0);
     c.omega_W = p.omega_W + qd * world.col(1);
     c.v_W = p.v_W + p.omega_W.cross(world.col(0)) + qd * world.col(2);
   }

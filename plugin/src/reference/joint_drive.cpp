@@ -76,7 +76,7 @@ void JointDrive::apply(double t_s, double dt_s) {
       const LinkState& s = states[i];
       dynamics::LinkMotion& m = motion_[i];
       m.R_WL = principal_is_link_[i] ? s.R_WP : Mat3(s.R_WP * R_PL_[i]);
-      m.p_com_W = s.p_W;
+      m.p_com_W = s.p_WPo;
       m.v_com_W = s.v_W;
       m.omega_W = s.omega_W;
     }

@@ -40,7 +40,7 @@ void LaggedWebAddedMass::addLoads(double t_s, const std::vector<LinkState>& stat
     const LinkState& s = states[i];
     dynamics::LinkMotion& m = motion_[i];
     m.R_WL = s.R_WP * R_PL_[i];
-    m.p_com_W = s.p_W;
+    m.p_com_W = s.p_WPo;
     m.v_com_W = s.v_W;
     m.omega_W = s.omega_W;
   }

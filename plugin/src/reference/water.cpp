@@ -192,6 +192,8 @@ WaterSpecs waterSpecsFromLoads(const hydro::WaterLoads& loads, const robot::Robo
   };
   if (every_link)
     for (std::size_t i = 0; i < model.links.size(); ++i) specFor(static_cast<int>(i));
+  // The specs' geometry is in each link's principal frame P: hydro's fields keep the suffix _L of
+  // the frame the laws run in, which on the Bullet side is P.
   for (const hydro::WaterLoads::Foot& f : loads.feet) {
     const robot::Pose T = T_PL(f.link);
     FootWater foot;
@@ -492,14 +494,14 @@ void Water::compute(double t_s, double dt_s) {
     const std::vector<reference::LinkState>& ls = robot_->currentLinkStates();
     for (std::size_t k = 0; k < states_.size(); ++k) {
       const reference::LinkState& s = ls[k];
-      states_[k] = {s.p_W, s.R_WP, s.v_W, s.omega_W};
+      states_[k] = {s.p_WPo, s.R_WP, s.v_W, s.omega_W};
     }
   } else {
     mb_.compTreeLinkVelocities(&scratch_->omega[0], &scratch_->vel[0]);
     for (std::size_t k = 0; k < specs_.links.size(); ++k) {
       const int i = specs_.links[k].link;
       RigidState& s = states_[k];
-      s.p_W = reference::bt::toEigen(mb_.localPosToWorld(i, btVector3(0, 0, 0)));
+      s.p_WLo = reference::bt::toEigen(mb_.localPosToWorld(i, btVector3(0, 0, 0)));
       for (int c = 0; c < 3; ++c) {
         btVector3 e(0, 0, 0);
         e[c] = 1.0;
@@ -583,10 +585,10 @@ void Water::compute(double t_s, double dt_s) {
       // F = (0, 0, F_z): r x F = (r_y F_z, -r_x F_z, 0), so only two rows of R r are needed
       // (the full cross product with F_x = F_y = 0).
       const double F_z = b.F_W.z();
-      w.moment_Nm.x() += s.R_WL.row(1).dot(b.r_L) * F_z;
-      w.moment_Nm.y() -= s.R_WL.row(0).dot(b.r_L) * F_z;
+      w.moment_Nm.x() += s.R_WL.row(1).dot(b.r_P) * F_z;
+      w.moment_Nm.y() -= s.R_WL.row(0).dot(b.r_P) * F_z;
     } else {
-      w.moment_Nm += (s.R_WL * b.r_L).cross(b.F_W);
+      w.moment_Nm += (s.R_WL * b.r_P).cross(b.F_W);
     }
   }
 }

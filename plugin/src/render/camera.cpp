@@ -82,9 +82,9 @@ Mat4 projectionMatrix(const Camera& c, double aspect) {
   return P;
 }
 
-bool projectToPixel(const Camera& c, int width, int height, const Vec3& p_W, Eigen::Vector2d& pixel) {
-  const Eigen::Vector4d clip =
-      projectionMatrix(c, static_cast<double>(width) / height) * viewMatrix(c) * Eigen::Vector4d(p_W.x(), p_W.y(), p_W.z(), 1.0);
+bool projectToPixel(const Camera& c, int width, int height, const Vec3& p_WQ, Eigen::Vector2d& pixel) {
+  const Eigen::Vector4d clip = projectionMatrix(c, static_cast<double>(width) / height) * viewMatrix(c) *
+                               Eigen::Vector4d(p_WQ.x(), p_WQ.y(), p_WQ.z(), 1.0);
   if (clip.w() <= 0.0) return false;
   const double x_ndc = clip.x() / clip.w(), y_ndc = clip.y() / clip.w();
   pixel = Eigen::Vector2d(0.5 * (x_ndc + 1.0) * width, 0.5 * (1.0 - y_ndc) * height);

@@ -226,8 +226,8 @@ Frame RunData::frameAt(double t_s) const {
   f.hud.reference = {interpolate(reference_, t_ref_, c[4], t), interpolate(reference_, t_ref_, c[5], t),
                      interpolate(reference_, t_ref_, c[6], t)};
   if (theory_ && t >= t_theory_.front() - 1e-9 && t <= t_theory_.back() + 1e-9) {
-    const Vec3 p_W = f.reference.T_W_root.translation();
-    f.theory = pose(*theory_, t_theory_, theory_cols_, t, &p_W);
+    const Vec3 p_WBo = f.reference.T_W_root.translation();
+    f.theory = pose(*theory_, t_theory_, theory_cols_, t, &p_WBo);
     const auto& tc = theory_cols_.posture;
     f.hud.theory = EulerZYX{interpolate(*theory_, t_theory_, tc[4], t), interpolate(*theory_, t_theory_, tc[5], t),
                             interpolate(*theory_, t_theory_, tc[6], t)};

@@ -4,8 +4,8 @@
 // The underwater look (kWater): light is absorbed per colour channel with distance (red first,
 // T = e^{-k d}) and replaced by the water's own colour, brighter looking up towards the surface
 // and the sun. Computed per vertex, not per pixel: llvmpipe evaluates exp, pow and sin with long
-// polynomial sequences, and per-pixel fog alone cost more than the 3.3 ms a 300 frames/s budget
-// allows at 640x480. The floor is tessellated finely near the camera so per-vertex fog holds.
+// polynomial sequences, once per vertex instead of once per pixel. The floor is tessellated
+// finely near the camera so per-vertex fog holds.
 
 namespace castor::render::detail {
 
@@ -25,8 +25,8 @@ vec3 waterColour(vec3 dir) {
   return mix(kDeep, kShallow, up * up) + vec3(0.08, 0.14, 0.14) * (g4 * g4 * g2);
 }
 // Outputs for the fragment: colour = mix(water, surface, transmittance).
-void fogAt(vec3 p_W, out vec3 water, out vec3 transmittance) {
-  vec3 d = p_W - u_eye;
+void fogAt(vec3 p_WQ, out vec3 water, out vec3 transmittance) {
+  vec3 d = p_WQ - u_eye;
   float dist = length(d);
   water = waterColour(d / max(dist, 1e-6));
   transmittance = exp(-kExtinction * dist);
@@ -42,20 +42,20 @@ uniform float u_time;
 // waves at 120 degrees all come close to their crests. Arithmetic only (texture fetches and sin
 // cost llvmpipe several times more).
 float wave(float x) { return abs(fract(x) - 0.5) * 2.0; }  // 0 at crests, 1 between
-float caustics(vec3 p_W) {
-  vec2 q = p_W.xy * 2.2;
+float caustics(vec3 p_WQ) {
+  vec2 q = p_WQ.xy * 2.2;
   float a = wave(q.x + 0.11 * u_time);
   float b = wave(-0.5 * q.x + 0.866 * q.y + 0.07 * u_time);
   float c = wave(-0.5 * q.x - 0.866 * q.y - 0.09 * u_time);
   float m = 1.0 - max(a, max(b, c));   // near 1 only where all three are near their crests
   return 0.80 + 0.9 * m * m;
 }
-vec3 lit(vec3 albedo, vec3 n, vec3 p_W, bool shiny) {
-  float diffuse = max(dot(n, u_sun), 0.0) * caustics(p_W);
+vec3 lit(vec3 albedo, vec3 n, vec3 p_WQ, bool shiny) {
+  float diffuse = max(dot(n, u_sun), 0.0) * caustics(p_WQ);
   vec3 ambient = mix(vec3(0.12, 0.18, 0.20), vec3(0.40, 0.52, 0.56), 0.5 + 0.5 * n.z);
   vec3 c = albedo * (ambient + 1.1 * diffuse * vec3(1.0, 0.97, 0.90));
   if (shiny) {
-    vec3 h = normalize(u_sun + normalize(u_eye - p_W));
+    vec3 h = normalize(u_sun + normalize(u_eye - p_WQ));
     float s = max(dot(n, h), 0.0);
     float s2 = s * s, s4 = s2 * s2, s8 = s4 * s4, s16 = s8 * s8;
     c += 0.30 * s16 * s16;  // Blinn-Phong, exponent 32 by multiplication
@@ -111,15 +111,15 @@ out vec2 v_xy;
 out vec3 v_water_part;                   // water colour x (1 - transmittance)
 out vec3 v_lit_part;                     // lit sand x transmittance
 void main() {
-  vec3 p_W = vec3(u_centre.xy + a_offset, u_centre.z);
+  vec3 p_WQ = vec3(u_centre.xy + a_offset, u_centre.z);
   vec3 water, transmittance;
-  fogAt(p_W, water, transmittance);
+  fogAt(p_WQ, water, transmittance);
   const vec3 sand = vec3(0.52, 0.47, 0.36);
   vec3 light = mix(vec3(0.12, 0.18, 0.20), vec3(0.40, 0.52, 0.56), 1.0) + 1.1 * max(u_sun.z, 0.0) * vec3(1.0, 0.97, 0.90);
-  v_xy = p_W.xy;
+  v_xy = p_WQ.xy;
   v_water_part = water * (1.0 - transmittance);
   v_lit_part = sand * light * transmittance;
-  gl_Position = u_view_proj * vec4(p_W, 1.0);
+  gl_Position = u_view_proj * vec4(p_WQ, 1.0);
 }
 )";
 
@@ -175,14 +175,14 @@ out vec3 v_colour;
 out float v_alpha;
 void main() {
   vec3 offset = (fract(a_seed - u_centre / u_cell + 0.5) - 0.5) * u_cell;
-  vec3 p_W = u_centre + offset;
+  vec3 p_WQ = u_centre + offset;
   float edge = max(max(abs(offset.x), abs(offset.y)), abs(offset.z)) / (0.5 * u_cell);
   vec3 water, transmittance;
-  fogAt(p_W, water, transmittance);
+  fogAt(p_WQ, water, transmittance);
   v_colour = mix(water, vec3(0.80, 0.90, 0.88), transmittance);
   v_alpha = 0.5 * (1.0 - smoothstep(0.6, 1.0, edge));
-  gl_Position = u_view_proj * vec4(p_W, 1.0);
-  gl_PointSize = clamp(u_point_scale / max(distance(p_W, u_eye), 1e-3), 1.0, 6.0);
+  gl_Position = u_view_proj * vec4(p_WQ, 1.0);
+  gl_PointSize = clamp(u_point_scale / max(distance(p_WQ, u_eye), 1e-3), 1.0, 6.0);
 }
 )";
 

@@ -4,6 +4,7 @@
 #include "castor/core/errors.hpp"
 #include "castor/core/number_text.hpp"
 #include "castor/mesh/triangle_mesh.hpp"
+#include "castor/scene/coefficient_table_file.hpp"
 #include "castor/scene/ballast.hpp"
 #include "scene_bounds.hpp"
 #include "scene_tables.hpp"
@@ -33,7 +34,7 @@ hydro::CoefficientLaw parseCoefficients(Section& foot, const ScenePaths& paths) 
     const std::string file = c.string("file");
     try {
       const std::string table_path = resolveKeyPath(c, "file", file, paths);
-      law.table = hydro::readCoefficientTable(table_path);
+      law.table = readCoefficientTable(table_path);
       paths.read(table_path);
     } catch (const InputError& e) {
       // Say which scene key asked for the table.

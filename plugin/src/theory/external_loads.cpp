@@ -61,28 +61,28 @@ void ExternalLoads::velocityLoads(double t_s, const std::vector<dynamics::LinkKi
   const auto link_frame = [&links](std::size_t i) {
     const dynamics::LinkKinematics& k = links[i];
     RigidState s;
-    s.p_W = k.T_W.translation();
-    s.R_WL = k.T_W.linear();
+    s.p_WLo = k.T_WL.translation();
+    s.R_WL = k.T_WL.linear();
     s.omega_W = k.omega_W;
-    s.v_W = k.v_com_W + k.omega_W.cross(s.p_W - k.p_com_W);
+    s.v_W = k.v_com_W + k.omega_W.cross(s.p_WLo - k.p_com_W);
     return s;
   };
   limb_loads_.addWrenches_W(link_frame, v_c_W, foot_area_m2_, ext_W);
   for (int i : wet_links_) {
     const dynamics::LinkKinematics& k = links[static_cast<std::size_t>(i)];
     Wrench& w = ext_W[static_cast<std::size_t>(i)];
-    w.moment_Nm += (k.T_W.translation() - k.p_com_W).cross(w.force_N);
+    w.moment_Nm += (k.T_WL.translation() - k.p_com_W).cross(w.force_N);
   }
   // The webs' added mass, its parts that follow the present velocities (hydro/web_added_mass.hpp).
   if (!foot_added_mass_whole_law_) return;
   for (const Foot& f : foot_masses_) {
     const dynamics::LinkKinematics& k = links[static_cast<std::size_t>(f.link)];
-    const Vec3 r = k.T_W * f.geometry_L.centre_L - k.p_com_W;  // centre of mass -> web centre
+    const Vec3 r = k.T_WL * f.geometry_L.centre_L - k.p_com_W;  // centre of mass -> web centre
     const WebMass wm = footAddedMassAndRate(f, t_s);
     hydro::WebMotion m;
     m.added_mass_kg = wm.mass_kg;
     m.added_mass_rate_kgps = wm.rate_kgps;
-    m.n = k.T_W.linear() * f.geometry_L.normal_L;
+    m.n = k.T_WL.linear() * f.geometry_L.normal_L;
     m.omega_radps = k.omega_W;
     m.v_rel_mps = k.v_com_W + k.omega_W.cross(r) - v_c_W;
     const hydro::WebAddedMassLoad load = hydro::webAddedMassVelocityLoad(m);
@@ -99,9 +99,9 @@ void ExternalLoads::addAccelerationLoads(double t_s, const std::vector<dynamics:
     const Vec3 a_c_W = current_.acceleration_W(t_s);
     for (const Foot& f : foot_masses_) {
       const dynamics::LinkKinematics& k = links[static_cast<std::size_t>(f.link)];
-      const Vec3 r = k.T_W * f.geometry_L.centre_L - k.p_com_W;  // centre of mass -> web centre
+      const Vec3 r = k.T_WL * f.geometry_L.centre_L - k.p_com_W;  // centre of mass -> web centre
       const Vec3 a_p = k.a_com_W + k.alpha_W.cross(r) + k.omega_W.cross(k.omega_W.cross(r));
-      const Vec3 F = hydro::plateAddedMassForce(footAddedMass_kg(f, t_s), k.T_W.linear() * f.geometry_L.normal_L, a_p - a_c_W);
+      const Vec3 F = hydro::plateAddedMassForce(footAddedMass_kg(f, t_s), k.T_WL.linear() * f.geometry_L.normal_L, a_p - a_c_W);
       Wrench& w = ext_W[static_cast<std::size_t>(f.link)];
       w.force_N += F;
       w.moment_Nm += r.cross(F);
@@ -112,7 +112,7 @@ void ExternalLoads::addAccelerationLoads(double t_s, const std::vector<dynamics:
     const dynamics::LinkKinematics& k = links[static_cast<std::size_t>(b.link)];
     Wrench& w = ext_W[static_cast<std::size_t>(b.link)];
     w.force_N += b.force_W;
-    w.moment_Nm += (k.T_W * b.centre_L - k.p_com_W).cross(b.force_W);
+    w.moment_Nm += (k.T_WL * b.centre_L - k.p_com_W).cross(b.force_W);
   }
   // Limb weights are the recursion's gravity term (gravity_W()).
 }
@@ -135,8 +135,8 @@ Mat6 ExternalLoads::footAddedMassMatrix_W(double t_s, const std::vector<dynamics
   Mat6 M = Mat6::Zero();
   for (const Foot& f : foot_masses_) {
     const dynamics::LinkKinematics& k = links[static_cast<std::size_t>(f.link)];
-    const Vec3 n = k.T_W.linear() * f.geometry_L.normal_L;
-    const Vec3 p = k.T_W * f.geometry_L.centre_L - p_O_W;
+    const Vec3 n = k.T_WL.linear() * f.geometry_L.normal_L;
+    const Vec3 p = k.T_WL * f.geometry_L.centre_L - p_O_W;
     M += spatial::directedPointInertia(footAddedMass_kg(f, t_s), n, p);
   }
   return M;

@@ -44,7 +44,8 @@ void LegMotion::compute(double t_s, LegTerms& out, FootElementTerms* elements, L
     qd_[j] = d.qd_radps;
     qdd_[j] = d.qdd_radps2;
   }
-  // Base held at O, at rest: every link's pose and motion relative to the body, in body axes.
+  // Base held at O, at rest: every link's pose and motion relative to the body, in body axes
+  // (the recursion's world W is the body frame B here: T_WL is T_BL, p_com_W is in B).
   ne_.kinematics(dynamics::BaseMotion{}, q_, qd_, qdd_);
   const std::vector<dynamics::LinkKinematics>& links = ne_.links();
 
@@ -53,7 +54,7 @@ void LegMotion::compute(double t_s, LegTerms& out, FootElementTerms* elements, L
   for (std::size_t i = 1; i < m.links.size(); ++i) {
     const robot::Inertial& in = m.links[i].inertial;
     const dynamics::LinkKinematics& k = links[i];
-    const Mat3 R = k.T_W.linear();
+    const Mat3 R = k.T_WL.linear();
     const Mat3 I_c = R * in.inertia_com_L * R.transpose();
     const double mi = in.mass_kg;
     const Vec3 &c = k.p_com_W, &v = k.v_com_W, &w = k.omega_W, &a = k.a_com_W;
@@ -73,7 +74,7 @@ void LegMotion::compute(double t_s, LegTerms& out, FootElementTerms* elements, L
   if (!loads.gravity_W().isZero(0.0)) {
     for (std::size_t i = 0; i < m.links.size(); ++i) out.weight_arm_B += m.links[i].inertial.mass_kg * links[i].p_com_W;
     for (const ExternalLoads::Buoyancy& b : loads.buoyancy())
-      out.weight_arm_B -= b.displaced_mass_kg * (links[static_cast<std::size_t>(b.link)].T_W * b.centre_L);
+      out.weight_arm_B -= b.displaced_mass_kg * (links[static_cast<std::size_t>(b.link)].T_WL * b.centre_L);
   }
 
   Mat6 M_B = M_fixed_B_;
@@ -83,8 +84,8 @@ void LegMotion::compute(double t_s, LegTerms& out, FootElementTerms* elements, L
     const ExternalLoads::Foot& foot = loads.footMasses()[f];
     const dynamics::LinkKinematics& k = links[static_cast<std::size_t>(foot.link)];
     FootMassTerms& fm = masses[f];
-    fm.p_B = k.T_W * foot.geometry_L.centre_L;
-    fm.n_B = k.T_W.linear() * foot.geometry_L.normal_L;
+    fm.p_B = k.T_WL * foot.geometry_L.centre_L;
+    fm.n_B = k.T_WL.linear() * foot.geometry_L.normal_L;
     const Vec3 r = fm.p_B - k.p_com_W;
     fm.u_B = k.v_com_W + k.omega_W.cross(r);
     fm.a_rel_B = k.a_com_W + k.alpha_W.cross(r) + k.omega_W.cross(k.omega_W.cross(r));
@@ -102,12 +103,12 @@ void LegMotion::compute(double t_s, LegTerms& out, FootElementTerms* elements, L
     const dynamics::LinkKinematics& k = links[static_cast<std::size_t>(l.link)];
     const hydro::LimbSegment& g = l.segment_L;
     const int n = std::max(1, g.strips);
-    const Mat3 R = k.T_W.linear();
+    const Mat3 R = k.T_WL.linear();
     const Vec3 e = R * g.axis_L;
     const double half_rho_cd_d_ds = hydro::stripDragFactor(g, loads.density_kgm3());
     for (int i = 0; i < n; ++i, ++st) {
       LimbStripTerms& sp = strips[st];
-      sp.p_B = k.T_W * hydro::stripCentre_L(g, i, n);
+      sp.p_B = k.T_WL * hydro::stripCentre_L(g, i, n);
       sp.e_B = e;
       sp.u_B = k.v_com_W + k.omega_W.cross(sp.p_B - k.p_com_W);
       sp.half_rho_cd_d_ds = half_rho_cd_d_ds;
@@ -122,10 +123,10 @@ void LegMotion::compute(double t_s, LegTerms& out, FootElementTerms* elements, L
     const hydro::FootGeometry& g = foot.geometry_L;
     const int n = std::max(1, g.blade_elements);
     const double area = foot.web.area_m2(gait, t_s);
-    const Mat3 R = k.T_W.linear();
+    const Mat3 R = k.T_WL.linear();
     for (int i = 0; i < n; ++i, ++e) {
       FootElementTerms& el = elements[e];
-      el.p_B = k.T_W * hydro::bladeElementCentre_L(g, i, n);
+      el.p_B = k.T_WL * hydro::bladeElementCentre_L(g, i, n);
       el.n_B = R * g.normal_L;
       el.u_B = k.v_com_W + k.omega_W.cross(el.p_B - k.p_com_W);
       el.area_m2 = area / n;

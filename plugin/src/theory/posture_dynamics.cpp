@@ -60,7 +60,7 @@ void PostureDynamics::compositeInertiaFromPass(const robot::Pose& T_W_root) {
   if (crb_valid_ || spec_.mass_matrix != scene::TheorySpec::MassMatrix::urdf) return;
   const robot::Pose T_root_W = T_W_root.inverse(Eigen::Isometry);
   poses_root_.resize(ne_.links().size());
-  for (std::size_t i = 0; i < poses_root_.size(); ++i) poses_root_[i] = T_root_W * ne_.links()[i].T_W;
+  for (std::size_t i = 0; i < poses_root_.size(); ++i) poses_root_[i] = T_root_W * ne_.links()[i].T_WL;
   crb_root_ = robot::compositeRigidBodyMatrix(model_, poses_root_, Vec3::Zero());
   crb_valid_ = true;
 }
@@ -68,7 +68,7 @@ void PostureDynamics::compositeInertiaFromPass(const robot::Pose& T_W_root) {
 dynamics::BaseMotion PostureDynamics::legsBase(const BodyState& x, const Mat3& R_WB) const {
   dynamics::BaseMotion base;
   base.T_W_root.linear() = R_WB;
-  base.T_W_root.translation() = x.p_W;
+  base.T_W_root.translation() = x.p_WBo;
   if (fixed_base_) return base;  // the body is held: the legs see a still base
   const Vec3 omega_W = R_WB * x.omega_B;
   if (spec_.body_motion_feedback) {
@@ -144,7 +144,7 @@ Rates PostureDynamics::evaluate(double t_s, const BodyState& x, LegOutputs* legs
 
   if (!fixed_base_) {
     const Wrench hip = ne_.wrenchOnRootFromChildren();  // about the body's centre of mass
-    const ExternalLoads::BodyLoad load = loads_.bodyLoad(t_s, R, x.p_W + c_W, v_com_W, omega_W);
+    const ExternalLoads::BodyLoad load = loads_.bodyLoad(t_s, R, x.p_WBo + c_W, v_com_W, omega_W);
     rates.cfd_extrapolated = load.cfd_extrapolated;
     Vec3 F = hip.force_N + load.wrench_W.force_N;
     Vec3 M_com = hip.moment_Nm + load.wrench_W.moment_Nm;
@@ -157,7 +157,7 @@ Rates PostureDynamics::evaluate(double t_s, const BodyState& x, LegOutputs* legs
     Vec6 W;  // about the body frame origin
     W << F, M_com + c_W.cross(F);
     Mat6 M_W = massMatrixFromComposite_W(R, crb_root_);
-    if (!loads_.footMasses().empty()) M_W += loads_.footAddedMassMatrix_W(t_s, ne_.links(), x.p_W);
+    if (!loads_.footMasses().empty()) M_W += loads_.footAddedMassMatrix_W(t_s, ne_.links(), x.p_WBo);
     rates.accel_W = M_W.partialPivLu().solve(W);
     rates.nu_dot_B.head<3>() = R.transpose() * rates.accel_W.head<3>() - x.omega_B.cross(x.v_B);
     rates.nu_dot_B.tail<3>() = R.transpose() * rates.accel_W.tail<3>();

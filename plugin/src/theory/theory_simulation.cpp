@@ -100,7 +100,7 @@ TheorySimulation::Impl::Impl(const scene::Scene& sc, const scene::TheorySpec& sp
       table_(leg_motion_, sc.gait, h_s_, evaluation == Evaluation::tabulated),
       body_frame_(dynamics_) {
   if (modulation_) gait_.attach(modulation_);
-  x_.p_W = sc.initial_position_W;
+  x_.p_WBo = sc.initial_position_W;
   x_.rpy_rad = Vec3(sc.initial_attitude.roll_rad, sc.initial_attitude.pitch_rad, sc.initial_attitude.yaw_rad);
   if (!sc.fixed_base) {
     x_.v_B = rotationFromEuler(sc.initial_attitude).transpose() * sc.initial_velocity_W;
@@ -200,7 +200,7 @@ Rates TheorySimulation::Impl::evaluateLegs(double t_s, const BodyState& x, LegOu
 
 io::PostureSample TheorySimulation::Impl::posture(double t_s, const BodyState& x, const io::PostureSample* previous) const {
   const Mat3 R = rotationFromEuler({x.rpy_rad.x(), x.rpy_rad.y(), x.rpy_rad.z()});
-  return io::makePostureSample(t_s, x.p_W, R, R * x.v_B, R * x.omega_B, previous);
+  return io::makePostureSample(t_s, x.p_WBo, R, R * x.v_B, R * x.omega_B, previous);
 }
 
 io::PostureSample TheorySimulation::Impl::posture(const io::PostureSample* previous) const { return posture(t_s_, x_, previous); }

@@ -35,9 +35,9 @@
 
 namespace castor::app {
 
-/// The most runs one sweep may have. Validating a run loads its scene (about 0.6 ms), so a million
-/// runs take minutes to plan before the first starts; a larger study is several sweeps (split it
-/// with [set]) or a sampled design.
+/// The most runs one sweep may have. Validating a run loads its scene (BM_LoadScene_SweepRun in
+/// benchmarks/README.md), so a million runs take minutes to plan before the first starts; a larger study is several sweeps (split
+/// it with [set]) or a sampled design.
 constexpr std::size_t kMaxSweepRuns = 1000000;
 
 enum class SweepSimulators { reference, theory, both };

@@ -1,8 +1,8 @@
 #pragma once
-// Filling a fresh allocation's pages in one call instead of one page fault per page. On the
-// virtual machines castor's sweeps run on a fault costs about 8 us, against under 1 us a page
-// filled this way (benchmarks/README.md, "Sweeps"); a sweep's runs are fresh processes, so every
-// page a run writes first is a fault. Best effort: where the system cannot, nothing happens.
+// Filling a fresh allocation's pages in one call instead of one page fault per page: on the
+// virtual machines castor's sweeps run on a fault costs several times a page filled this way
+// (benchmarks/README.md, "Sweeps", measures both), and a sweep's runs are fresh processes, so
+// every page a run writes first is a fault. Best effort: where the system cannot, nothing happens.
 
 #include <cstddef>
 #include <vector>

@@ -30,7 +30,7 @@ struct BaseMotion {
 
 /// Per-link kinematics from the outward pass, world coordinates, at each link's centre of mass.
 struct LinkKinematics {
-  robot::Pose T_W = robot::Pose::Identity();  // link frame
+  robot::Pose T_WL = robot::Pose::Identity();  // link frame
   Vec3 p_com_W = Vec3::Zero();
   Vec3 v_com_W = Vec3::Zero();
   Vec3 omega_W = Vec3::Zero();

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
 #include <vector>
 
 namespace castor::hydro {
@@ -31,7 +30,7 @@ inline FootCoefficients flatPlateCoefficientsFromSine(double sin_alpha) {
 }
 
 /// A table alpha -> (C_D, C_L), linearly interpolated; alpha strictly increasing, at least two
-/// rows, covering [0, pi/2] (checked by makeCoefficientTable).
+/// rows, covering [0, pi/2] (what the scene's reader, scene/coefficient_table_file.hpp, checks).
 struct CoefficientTable {
   std::vector<double> alpha_rad;
   std::vector<double> drag;
@@ -39,10 +38,6 @@ struct CoefficientTable {
 };
 
 FootCoefficients tableCoefficients(const CoefficientTable& table, double alpha_rad);
-
-/// Reads a CSV with header `alpha_deg,cd,cl` (comment lines start with '#'). Throws InputError
-/// naming the file and line for a malformed, unsorted, too short or non-covering table.
-CoefficientTable readCoefficientTable(const std::string& path);
 
 enum class CoefficientModel { flat_plate, constant, table };
 

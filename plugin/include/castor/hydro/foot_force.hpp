@@ -31,9 +31,9 @@ struct FootLoad {
   double sin_alpha_centre = 0.0;  // sine of the angle of attack at the foot centre, [0, 1]
 };
 
-// plateForce and footLoad_L are defined in line, and forced to be (GCC otherwise calls them): they run every step,
-// and called out of line they hand their results back through memory (measured with the link
-// pass's product also in line: 4,310 -> 4,115 instructions a plugin call, 334 -> 326 ns).
+// plateForce and footLoad_L are defined in line, and forced to be (GCC otherwise calls them): they
+// run every step, and called out of line they hand their results back through memory
+// (BM_PluginForces in benchmarks/README.md measures the plugin's call).
 
 /// Force on one flat element of area `area_m2` with unit normal `n_W`, moving at `v_rel_W`
 /// through water of density `rho_kgm3`. Zero at zero relative speed.

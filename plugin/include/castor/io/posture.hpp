@@ -16,21 +16,21 @@ inline constexpr std::array<const char*, 13> kPostureColumns = {"t", "x", "y", "
 
 struct PostureSample {
   double t_s = 0.0;
-  Vec3 p_W = Vec3::Zero();
+  Vec3 p_WBo = Vec3::Zero();
   EulerZYX euler;
   Vec3 v_B = Vec3::Zero();
   Vec3 omega_B = Vec3::Zero();
 
   void toArray(double* out) const {
-    const double v[13] = {t_s,     p_W.x(), p_W.y(), p_W.z(),     euler.roll_rad, euler.pitch_rad, euler.yaw_rad,
-                          v_B.x(), v_B.y(), v_B.z(), omega_B.x(), omega_B.y(),    omega_B.z()};
+    const double v[13] = {t_s,     p_WBo.x(), p_WBo.y(), p_WBo.z(),   euler.roll_rad, euler.pitch_rad, euler.yaw_rad,
+                          v_B.x(), v_B.y(),   v_B.z(),   omega_B.x(), omega_B.y(),    omega_B.z()};
     for (int i = 0; i < 13; ++i) out[i] = v[i];
   }
 };
 
 /// Builds a sample from the body frame's pose and the world velocity of its origin; roll and yaw
 /// are unwrapped against `previous` so that sampled angles are continuous.
-PostureSample makePostureSample(double t_s, const Vec3& p_W, const Mat3& R_WB, const Vec3& v_W, const Vec3& omega_W,
+PostureSample makePostureSample(double t_s, const Vec3& p_WBo, const Mat3& R_WB, const Vec3& v_W, const Vec3& omega_W,
                                 const PostureSample* previous);
 
 }  // namespace castor::io

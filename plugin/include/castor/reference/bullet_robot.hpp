@@ -17,7 +17,7 @@ namespace castor::reference {
 /// A link's principal frame P (origin at its centre of mass, axes its principal axes) in world.
 struct LinkState {
   Mat3 R_WP = Mat3::Identity();  // orientation
-  Vec3 p_W = Vec3::Zero();       // centre of mass, m
+  Vec3 p_WPo = Vec3::Zero();     // centre of mass, m
   Vec3 v_W = Vec3::Zero();       // centre-of-mass velocity, m/s
   Vec3 omega_W = Vec3::Zero();   // rad/s
 };

@@ -40,7 +40,7 @@ class ReferenceSimulation {
   /// the body's angular velocity, world axes; what posture() reports, before Euler angles.
   struct BodyFrameState {
     Mat3 R_WB = Mat3::Identity();
-    Vec3 p_W = Vec3::Zero(), v_W = Vec3::Zero(), omega_W = Vec3::Zero();
+    Vec3 p_WBo = Vec3::Zero(), v_W = Vec3::Zero(), omega_W = Vec3::Zero();
   };
   BodyFrameState bodyFrameState() const;
   Eigen::VectorXd jointPositions() const;

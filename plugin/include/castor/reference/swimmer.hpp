@@ -7,7 +7,7 @@
 //   world.setGravity(btVector3(0, 0, -9.81));           // must equal the scene's gravity
 //   auto swimmer = castor::addToWorld(world, castor::scene::loadScene("scenes/alternate.toml"));
 //   for (int i = 0; i < 60; ++i) world.stepSimulation(1.0 / 60, 20, 1e-3);  // 1 ms internal steps
-//   castor::io::PostureSample s = swimmer->posture();  // s.p_W, s.euler (roll, pitch, yaw), s.v_B, s.omega_B
+//   castor::io::PostureSample s = swimmer->posture();  // s.p_WBo, s.euler (roll, pitch, yaw), s.v_B, s.omega_B
 //
 // What the call keeps true that a program assembling BulletRobot, Water and JointDrive by
 // hand has to keep itself (docs/physics.md §4.3, §4.5): the multibody carries the folded part of

@@ -204,7 +204,7 @@ class Water {
   std::vector<FootReport> foot_report_;
   struct BuoyancyTerm {
     std::size_t spec = 0;
-    Vec3 r_L = Vec3::Zero();  // centre of buoyancy from the centre of mass, link frame
+    Vec3 r_P = Vec3::Zero();  // centre of buoyancy from the centre of mass, the link's principal frame P
     Vec3 F_W = Vec3::Zero();  // buoyancy force (constant)
   };
   std::vector<BuoyancyTerm> buoyancy_;
@@ -215,7 +215,7 @@ class Water {
   double previous_dt_s_ = 0.0;  // the last call's step, over which the previous velocities changed
   bool has_previous_ = false;
   bool cfd_extrapolated_ = false;
-  std::vector<RigidState> states_;  // per spec: its link's Bullet frame now
+  std::vector<RigidState> states_;  // per spec: its link's principal frame P now (the state's L is P)
   std::vector<Wrench> wrench_W_;
   struct Scratch;  // link velocities from Bullet, per step
   std::unique_ptr<Scratch> scratch_;

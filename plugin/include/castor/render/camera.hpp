@@ -54,6 +54,6 @@ Mat4 projectionMatrix(const Camera& camera, double aspect);
 
 /// Pixel coordinates of a world point in a width x height picture: x to the right, y down, origin
 /// at the top-left corner, pixel centres at half-integers. Returns false behind the camera.
-bool projectToPixel(const Camera& camera, int width, int height, const Vec3& p_W, Eigen::Vector2d& pixel);
+bool projectToPixel(const Camera& camera, int width, int height, const Vec3& p_WQ, Eigen::Vector2d& pixel);
 
 }  // namespace castor::render

@@ -18,7 +18,7 @@ namespace castor::render {
 
 struct VideoOptions {
   int crf = 20;                     // x264 constant quality: 0 lossless .. 51 worst; 18-23 look clean
-  std::string preset = "veryfast";  // x264 speed/size trade-off; superfast here: 10 % faster, twice the size
+  std::string preset = "veryfast";  // x264 speed/size trade-off: a faster preset, a larger file
 };
 
 /// CPU seconds each stage spent, known after close().

@@ -58,7 +58,7 @@ class Imu {
 
 /// Depth of a point below a reference surface at world height surface_z_m (z up), m; what a
 /// pressure sensor reads, (p - p_surface) / (rho g), in water of uniform density.
-inline double depthBelowSurface_m(const Vec3& p_W, double surface_z_m) { return surface_z_m - p_W.z(); }
+inline double depthBelowSurface_m(const Vec3& p_WQ, double surface_z_m) { return surface_z_m - p_WQ.z(); }
 
 /// A sampled depth sensor with white noise, held between samples like Imu.
 class DepthSensor {

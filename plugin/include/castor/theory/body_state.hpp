@@ -14,14 +14,14 @@ namespace castor::theory {
 using StateVector = Eigen::Matrix<double, 12, 1>;
 
 struct BodyState {
-  Vec3 p_W = Vec3::Zero();      // m
+  Vec3 p_WBo = Vec3::Zero();    // m
   Vec3 rpy_rad = Vec3::Zero();  // roll, pitch, yaw (integrated, so yaw is not wrapped)
   Vec3 v_B = Vec3::Zero();      // m/s
   Vec3 omega_B = Vec3::Zero();  // rad/s
 
   StateVector pack() const {
     StateVector x;
-    x << p_W, rpy_rad, v_B, omega_B;
+    x << p_WBo, rpy_rad, v_B, omega_B;
     return x;
   }
   static BodyState unpack(const StateVector& x) { return {x.segment<3>(0), x.segment<3>(3), x.segment<3>(6), x.segment<3>(9)}; }

@@ -1,7 +1,7 @@
 #pragma once
 // How the posture eta follows from the body-frame velocity nu (physics.md 5, last slip).
 //   euler_rates  the proper kinematics eta' = J(eta) nu (Fossen 2011 eq. 2.40):
-//                p_W' = R_WB(eta) v_B,  [roll pitch yaw]' = T(eta) omega_B
+//                p_WBo' = R_WB(eta) v_B,  [roll pitch yaw]' = T(eta) omega_B
 //   small_angle  the paper's (3-41), eta = double integral of M^-1 tau: body-frame velocities
 //                integrated straight into posture, eta' = nu. Right only while the angles stay
 //                small; with a heading change the position goes wrong first.

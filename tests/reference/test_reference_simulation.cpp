@@ -65,7 +65,7 @@ TEST(ReferenceWorld, NeutrallyBuoyantStillRobotStaysPut) {
   reference::ReferenceSimulation sim(sc);
   runFor(sim, 10.0, sc.dt_s);
   const io::PostureSample s = sim.posture(nullptr);
-  EXPECT_LT(s.p_W.norm(), 1e-3) << "moved " << s.p_W.transpose();
+  EXPECT_LT(s.p_WBo.norm(), 1e-3) << "moved " << s.p_WBo.transpose();
   EXPECT_LT(std::abs(s.euler.pitch_rad) + std::abs(s.euler.roll_rad), 1e-3);
   EXPECT_LT(s.v_B.norm(), 1e-4);
 }
@@ -96,9 +96,9 @@ TEST(ReferenceWorld, FreeRobotInACurrentDriftsWithIt) {
     const Vec3 va = rotationFromEuler(sa.euler) * sa.v_B, vb = rotationFromEuler(sb.euler) * sb.v_B;
     const Vec3 vc = rotationFromEuler(sc.euler) * sc.v_B, vd = rotationFromEuler(sd.euler) * sd.v_B;
     EXPECT_LT((va - current - vb).norm(), 1e-9) << "t = " << sa.t_s;
-    EXPECT_LT((sa.p_W - current * sa.t_s - sb.p_W).norm(), 1e-9) << "t = " << sa.t_s;
+    EXPECT_LT((sa.p_WBo - current * sa.t_s - sb.p_WBo).norm(), 1e-9) << "t = " << sa.t_s;
     EXPECT_LT((vc - current - vd).norm(), 1e-9) << "t = " << sc.t_s;
-    EXPECT_LT((sc.p_W - current * sc.t_s - sd.p_W).norm(), 1e-9) << "t = " << sc.t_s;
+    EXPECT_LT((sc.p_WBo - current * sc.t_s - sd.p_WBo).norm(), 1e-9) << "t = " << sc.t_s;
   }
   // And the robot at rest in the current is carried along: its speed relative to the water falls.
   const io::PostureSample s = a.posture(nullptr);

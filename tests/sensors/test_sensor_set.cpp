@@ -47,11 +47,11 @@ TEST(SensorSet, ReadingsAreHeldBetweenSamplesAtEachSensorsOwnRate) {
   for (int n = 0; n <= 250; ++n) {
     const double t = n * dt;
     sensors::BodyMotion m;
-    m.omega_B = Vec3(0.0, 0.0, t);  // yaw rate ramps: each gyro sample shows when it was taken
-    const Vec3 p_W(0.0, 0.0, -t);   // sinking: depth = t
+    m.omega_B = Vec3(0.0, 0.0, t);   // yaw rate ramps: each gyro sample shows when it was taken
+    const Vec3 p_WBo(0.0, 0.0, -t);  // sinking: depth = t
     const bool due = set.due(t);
     EXPECT_EQ(due, n % 10 == 0) << t;
-    set.sample(t, p_W, m);
+    set.sample(t, p_WBo, m);
     set.write(out);
     EXPECT_DOUBLE_EQ(out[2], std::floor(n / 10) * 10 * dt) << t;      // 100 Hz
     EXPECT_NEAR(out[6], std::floor(n / 100) * 100 * dt, 1e-15) << t;  // 10 Hz

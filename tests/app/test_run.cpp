@@ -13,7 +13,7 @@
 
 #include <unistd.h>
 
-#include "world_fixture.hpp"
+#include "reference/world_fixture.hpp"
 
 using namespace castor;
 namespace fs = std::filesystem;

@@ -24,7 +24,7 @@ LimbSegment segment() {
 
 RigidState towed(const Vec3& v_W) {
   RigidState st;
-  st.p_W = Vec3(0.4, -1.2, 0.3);
+  st.p_WLo = Vec3(0.4, -1.2, 0.3);
   st.R_WL = Eigen::AngleAxisd(0.7, Vec3(0.3, 0.5, -0.2).normalized()).toRotationMatrix();
   st.v_W = v_W;
   return st;

@@ -10,7 +10,7 @@
 #include "castor/app/run_session.hpp"
 #include "castor/control/controllers.hpp"
 #include "castor/core/errors.hpp"
-#include "world_fixture.hpp"
+#include "reference/world_fixture.hpp"
 
 using namespace castor;
 

@@ -16,7 +16,7 @@
 #include "castor/app/run_session.hpp"
 #include "castor/core/euler.hpp"
 #include "castor/io/csv_reader.hpp"
-#include "world_fixture.hpp"
+#include "reference/world_fixture.hpp"
 
 using namespace castor;
 namespace fs = std::filesystem;

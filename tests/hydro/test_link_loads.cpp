@@ -43,7 +43,7 @@ Mat3 rotation(double angle_rad, const Vec3& axis) { return Eigen::AngleAxisd(ang
 
 RigidState state() {
   RigidState s;
-  s.p_W = Vec3(0.4, -1.2, 0.3);
+  s.p_WLo = Vec3(0.4, -1.2, 0.3);
   s.R_WL = rotation(0.7, Vec3(0.3, 0.5, -0.2));
   s.v_W = Vec3(0.31, -0.12, 0.08);
   s.omega_W = Vec3(1.3, -2.1, 0.7);
@@ -64,7 +64,7 @@ LinkLoads robotLoads(int blade_elements) {
 std::vector<RigidState> robotStates() {
   std::vector<RigidState> s(4, state());
   s[1].R_WL = rotation(-1.1, Vec3(0.9, 0.1, 0.4));
-  s[1].p_W = Vec3(0.1, 0.2, -0.3);
+  s[1].p_WLo = Vec3(0.1, 0.2, -0.3);
   s[1].v_W = Vec3(-0.2, 0.05, 0.3);
   return s;
 }
@@ -126,7 +126,7 @@ TEST(LinkLoads, RotatingTheLinkAndItsVelocityRotatesTheWrench) {
     const Mat3 Q = rotation(2.3, Vec3(-0.4, 0.8, 0.3));
     std::vector<RigidState> turned = states;
     for (RigidState& s : turned) {
-      s.p_W = Q * s.p_W;
+      s.p_WLo = Q * s.p_WLo;
       s.R_WL = Q * s.R_WL;
       s.v_W = Q * s.v_W;
       s.omega_W = Q * s.omega_W;
@@ -184,7 +184,7 @@ TEST(LinkLoads, PrincipalFramePathAndLinkFramePathAgree) {
   const RigidState L = state();  // the link frame's origin
   RigidState P;                  // the same link's principal frame
   P.R_WL = L.R_WL * R_LP;
-  P.p_W = L.p_W + L.R_WL * p_LoPo_L;
+  P.p_WLo = L.p_WLo + L.R_WL * p_LoPo_L;
   P.omega_W = L.omega_W;
   P.v_W = L.v_W + L.omega_W.cross(L.R_WL * p_LoPo_L);
 
@@ -203,7 +203,7 @@ TEST(LinkLoads, PrincipalFramePathAndLinkFramePathAgree) {
   std::vector<Wrench> w_L(1), w_P(1);
   in_L.addWrenches_W([&](std::size_t) { return L; }, v_c_W, {0.0041}, w_L);
   in_P.addWrenches_W([&](std::size_t) { return P; }, v_c_W, {0.0041}, w_P);
-  w_L[0].moment_Nm += (L.p_W - P.p_W).cross(w_L[0].force_N);  // as ExternalLoads moves it
+  w_L[0].moment_Nm += (L.p_WLo - P.p_WLo).cross(w_L[0].force_N);  // as ExternalLoads moves it
   const double scale = w_P[0].force_N.norm();
   ASSERT_GT(scale, 0.0);
   expectNear(w_L[0].force_N, w_P[0].force_N, 1e-13 * scale);

@@ -189,7 +189,7 @@ TEST(NewtonEuler, GivenLinkMotionGivesTheTorquesOfTheJointPositions) {
   std::vector<dynamics::LinkMotion> motion(4);
   for (std::size_t i = 0; i < 4; ++i) {
     const dynamics::LinkKinematics& k = from_q.links()[i];
-    motion[i] = {k.T_W.linear(), k.p_com_W, k.v_com_W, k.omega_W};
+    motion[i] = {k.T_WL.linear(), k.p_com_W, k.v_com_W, k.omega_W};
   }
   dynamics::NewtonEuler from_motion(m);
   from_motion.inverseDynamics(motion, qd, qdd, base.a_W, base.alpha_W, ext, g);
@@ -198,7 +198,7 @@ TEST(NewtonEuler, GivenLinkMotionGivesTheTorquesOfTheJointPositions) {
   EXPECT_LT((from_motion.torques() - tau).cwiseAbs().maxCoeff(), 1e-13 * tau.cwiseAbs().maxCoeff());
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_TRUE(from_motion.links()[i].a_com_W.isApprox(from_q.links()[i].a_com_W, 1e-13)) << i;
-    EXPECT_TRUE(from_motion.links()[i].T_W.isApprox(from_q.links()[i].T_W, 1e-13)) << i;
+    EXPECT_TRUE(from_motion.links()[i].T_WL.isApprox(from_q.links()[i].T_WL, 1e-13)) << i;
   }
   const Wrench w_q = from_q.wrenchOnRootFromChildren(), w_m = from_motion.wrenchOnRootFromChildren();
   EXPECT_TRUE(w_m.force_N.isApprox(w_q.force_N, 1e-13) && w_m.moment_Nm.isApprox(w_q.moment_Nm, 1e-13));

@@ -8,7 +8,7 @@
 
 #include "castor/core/errors.hpp"
 #include "castor/io/csv_writer.hpp"
-#include "run_fixture.hpp"
+#include "render/run_fixture.hpp"
 
 using namespace castor;
 

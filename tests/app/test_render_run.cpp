@@ -10,8 +10,8 @@
 #include "castor/io/csv_reader.hpp"
 #include "castor/render/renderer.hpp"
 #include "castor/render/run_data.hpp"
-#include "media_probe.hpp"
-#include "run_fixture.hpp"
+#include "render/media_probe.hpp"
+#include "render/run_fixture.hpp"
 
 using namespace castor;
 

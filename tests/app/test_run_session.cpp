@@ -14,7 +14,7 @@
 
 #include "castor/core/errors.hpp"
 #include "castor/reference/reference_simulation.hpp"
-#include "world_fixture.hpp"
+#include "reference/world_fixture.hpp"
 
 using namespace castor;
 namespace fs = std::filesystem;

@@ -16,7 +16,7 @@
 #include "castor/app/run.hpp"
 #include "castor/app/run_session.hpp"
 #include "castor/core/errors.hpp"
-#include "world_fixture.hpp"
+#include "reference/world_fixture.hpp"
 
 using namespace castor;
 namespace fs = std::filesystem;
