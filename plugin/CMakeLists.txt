@@ -67,6 +67,7 @@ add_library(castor_core
   src/scene/ballast.cpp
   src/scene/coefficient_table_file.cpp
   src/scene/water_loads.cpp
+  src/scene/hull_coefficients.cpp
   src/dynamics/newton_euler.cpp
   src/io/csv_writer.cpp
   src/io/csv_reader.cpp

@@ -19,7 +19,7 @@ set(CASTOR_AREA_USES_robot core mesh)
 set(CASTOR_AREA_USES_analysis core io)
 set(CASTOR_AREA_USES_dynamics core robot)
 set(CASTOR_AREA_USES_render core io mesh robot)  # run folders, the robot and its meshes; no simulator, no app
-set(CASTOR_AREA_USES_scene core gait mesh sensors hydro control robot)
+set(CASTOR_AREA_USES_scene core gait io mesh sensors hydro control robot)  # io: the hull mesh's SHA-256 a coefficients file names
 set(CASTOR_AREA_USES_reference core gait io hydro control robot dynamics scene)
 set(CASTOR_AREA_USES_theory core gait io hydro control robot dynamics scene)
 set(CASTOR_AREA_USES_validation core analysis scene reference theory)

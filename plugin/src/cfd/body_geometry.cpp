@@ -49,12 +49,7 @@ BodyGeometry plateBody(double side, double thickness) {
 BodyGeometry hullBody(const robot::RobotModel& robot) {
   if (robot.links.empty()) throw InputError(robot.source_path, "", "has no links");
   const robot::Link& root = robot.links.front();
-  const robot::Visual* visual = nullptr;
-  for (const auto& v : root.visuals)
-    if (v.shape == robot::Visual::Shape::mesh) {
-      visual = &v;
-      break;
-    }
+  const robot::Visual* visual = robot::firstMeshVisual(root);
   if (!visual)
     throw InputError(robot.source_path, "link '" + root.name + "'",
                      "has no mesh visual; castor cfd meshes the hull from the root link's visual mesh");

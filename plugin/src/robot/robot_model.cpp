@@ -4,6 +4,12 @@
 
 namespace castor::robot {
 
+const Visual* firstMeshVisual(const Link& link) {
+  for (const Visual& v : link.visuals)
+    if (v.shape == Visual::Shape::mesh) return &v;
+  return nullptr;
+}
+
 int RobotModel::linkIndex(const std::string& n) const {
   for (std::size_t i = 0; i < links.size(); ++i)
     if (links[i].name == n) return static_cast<int>(i);

@@ -313,7 +313,9 @@ Scene parseResolved(toml::table& root, detail::CopiedSources& sources, const std
   detail::parseFluid(top, sc);
   detail::parseHydro(top, sc);
   detail::parseGait(top, sc);
+  const std::string hull_coefficients = detail::takeHullCoefficients(root, top, sc, paths);
   sc.body = detail::parseBody(top);
+  sc.body.coefficients_file = hull_coefficients;
   sc.feet = detail::parseFeet(top, sc, paths);
   sc.limb_drag_segments = detail::parseLimbDrag(top, sc);
   sc.link_buoyancy = detail::parseLinks(top, sc, paths);

@@ -65,6 +65,11 @@ void parseGait(Section& top, Scene& sc);
 
 void parseFluid(Section& top, Scene& sc);
 void parseHydro(Section& top, Scene& sc);
+/// Where [body] names `coefficients = "FILE"` (castor cfd's hull_coefficients.toml), moves the
+/// file's [body] keys that the scene leaves out into the scene's [body] table, removes the key and
+/// returns the file's path ("" where none is named). Refuses a file computed for another hull mesh
+/// than the robot's (stale coefficients) and keys such a file does not give (hull_coefficients.cpp).
+std::string takeHullCoefficients(toml::table& root, Section& top, const Scene& sc, const ScenePaths& paths);
 BodySpec parseBody(Section& top);
 std::vector<FootSpec> parseFeet(Section& top, const Scene& sc, const ScenePaths& paths);
 std::vector<LimbDragSpec> parseLimbDrag(Section& top, const Scene& sc);

@@ -40,6 +40,9 @@ struct Link {
   int parent_joint = -1;  // -1 for the root
 };
 
+/// The link's first mesh visual (the hull's shape on the root link), or null if it has none.
+const Visual* firstMeshVisual(const Link& link);
+
 struct Joint {
   std::string name;
   bool continuous = false;  // revolute without limits

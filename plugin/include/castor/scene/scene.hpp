@@ -48,6 +48,8 @@ struct BodySpec {
   Vec3 centre_of_pressure_L = Vec3::Zero();  // body link frame, where the CFD force acts
   hydro::HullDamping damping;
   Vec6 added_mass = Vec6::Zero();  // [kg kg kg kg m^2 kg m^2 kg m^2]
+  /// The file of castor cfd's coefficients that gave the keys the scene left out ("" for none).
+  std::string coefficients_file;
 };
 
 /// [links.<urdf link>]: displaced volume and centre of buoyancy.
