@@ -56,7 +56,8 @@ std::string takeHullCoefficients(toml::table& root, Section& top, const Scene& s
 
   toml::table* given = file["body"].as_table();
   if (!given)
-    throw InputError(path, "", "has no [body] table; expected a hull_coefficients.toml as castor cfd writes it (named by " + by + ")");
+    throw InputError(path, "",
+                     "has no [body] table; expected a hull_coefficients.toml as castor cfd writes it (named by " + by + ")");
   const toml::node* sha = file.at_path("provenance.hull_mesh_sha256").node();
   if (!sha || !sha->is_string())
     throw InputError(path, "provenance.hull_mesh_sha256",
@@ -71,8 +72,9 @@ std::string takeHullCoefficients(toml::table& root, Section& top, const Scene& s
   const std::string robot_hull = io::digestFile(hull->mesh_path).sha256;
   if (robot_hull != computed_for) {
     const toml::node* study = file.at_path("provenance.study").node();
-    bo.fail("coefficients", "names " + path + ", computed for a hull mesh of SHA-256 " + computed_for + ", but this robot's hull " +
-                                hull->mesh_path + " has SHA-256 " + robot_hull + ": the coefficients are stale; rerun castor cfd" +
+    bo.fail("coefficients", "names " + path + ", computed for a hull mesh of SHA-256 " + computed_for +
+                                ", but this robot's hull " + hull->mesh_path + " has SHA-256 " + robot_hull +
+                                ": the coefficients are stale; rerun castor cfd" +
                                 (study && study->is_string() ? " " + *study->value<std::string>() : std::string()) +
                                 " and name its hull_coefficients.toml");
   }
@@ -82,7 +84,8 @@ std::string takeHullCoefficients(toml::table& root, Section& top, const Scene& s
     if (std::find(std::begin(kCoefficientKeys), std::end(kCoefficientKeys), key) == std::end(kCoefficientKeys)) {
       std::string expected;
       for (const char* c : kCoefficientKeys) expected += (expected.empty() ? "" : ", ") + std::string(c);
-      throw InputError(path, "body." + key + lineText(v), "is not a key of castor cfd's hull coefficients; expected one of " + expected);
+      throw InputError(path, "body." + key + lineText(v),
+                       "is not a key of castor cfd's hull coefficients; expected one of " + expected);
     }
     // The scene's own value wins; a moved node keeps its file and line for the messages.
     if (!body->contains(key)) v.visit([&, name = key](auto&& n) { body->insert(name, std::move(n)); });
