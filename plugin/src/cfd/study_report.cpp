@@ -370,23 +370,36 @@ ReportOutcome writeStudyReport(const Study& st, const std::string& out, const st
           const bool pass = r.kind == "monotone" && r.gci_fine <= g.gci_tolerance;
           gc["pass"] = pass;
           if (!pass) ++checks.failed;
-          checks.list.push_back({{"group", g.table},
-                                 {"case", lv[0]->v->c->id},
-                                 {"quantity", "GCI of F_x on the finest grid"},
-                                 {"cfd", r.gci_fine},
-                                 {"reference", 0.0},
-                                 {"relative_error", r.gci_fine},
-                                 {"tolerance", g.gci_tolerance},
-                                 {"pass", pass},
-                                 {"source", "Roache 1998; Celik et al. 2008 (J. Fluids Eng. 130, 078001)"}});
+          checks.list.push_back(
+              {{"group", g.table},
+               {"case", lv[0]->v->c->id},
+               {"quantity", r.kind == "monotone" ? std::string("GCI of F_x on the finest grid")
+                                                 : "GCI of F_x on the finest grid: not defined, convergence " + r.kind},
+               {"cfd", r.gci_fine},
+               {"reference", 0.0},
+               {"relative_error", r.gci_fine},
+               {"tolerance", g.gci_tolerance},
+               {"pass", pass},
+               {"source", "Roache 1998; Celik et al. 2008 (J. Fluids Eng. 130, 078001)"}});
           md << "### Grid convergence at u = " << fmt(g.gci_speed_mps) << " m/s\n\n"
              << "| grid | cells | F_x N |\n|---:|---:|---:|\n";
           for (const HullPoint* p : lv) md << "| " << p->level << " | " << cellsOf(p) << " | " << fmt(p->F.x(), 6) << " |\n";
           md << "\nRefinement ratios (cells^(1/3)) r21 = " << fmt(r.r21, 3) << ", r32 = " << fmt(r.r32, 3) << "; convergence "
-             << r.kind << ", observed order p = " << fmt(r.p, 3)
-             << "; Richardson's extrapolation F_x = " << fmt(r.extrapolated, 5) << " N; **GCI on the finest grid "
-             << fmt(100.0 * r.gci_fine, 3) << " %** (tolerance " << fmt(100.0 * g.gci_tolerance, 3)
-             << " %; Roache's safety factor 1.25).\n\n";
+             << r.kind;
+          if (r.kind == "monotone") {
+            md << ", observed order p = " << fmt(r.p, 3) << "; Richardson's extrapolation F_x = " << fmt(r.extrapolated, 5)
+               << " N; **GCI on the finest grid " << fmt(100.0 * r.gci_fine, 3) << " %** (tolerance "
+               << fmt(100.0 * g.gci_tolerance, 3) << " %; Roache's safety factor 1.25).\n\n";
+          } else {
+            // Outside monotone convergence the order, the extrapolation and the GCI are not defined
+            // (Celik et al. 2008): printing them would read as an error estimate the grids do not give.
+            const double e21 = lv[1]->F.x() - lv[0]->F.x(), e32 = lv[2]->F.x() - lv[1]->F.x();
+            md << ": F_x on level " << lv[2]->level << " differs from level " << lv[1]->level << "'s by "
+               << pct(e32 / lv[1]->F.x()) << " of it, and on level " << lv[1]->level << " from level " << lv[0]->level << "'s by "
+               << pct(e21 / lv[0]->F.x())
+               << ", so the grids are not in the asymptotic range and **no GCI is defined** (the check fails; a finer "
+                  "level is needed).\n\n";
+          }
           for (const HullPoint* p : lv) provenance_cases.push_back(p->v);
         } else {
           gc["error"] = "fewer than three grid levels have a result at this speed";
