@@ -1,9 +1,9 @@
-# castor cfd: the case writer, the readers of OpenFOAM's output, the fits and the study file (unit),
+# castor cfd: the case writer, a finished case kept, the readers of OpenFOAM's output, the fits and the study file (unit),
 # and through the real binary with the real OpenFOAM: a coarse case end to end, the missing-OpenFOAM
 # and diverged-case errors (label cfd).
 castor_add_test(castor_cfd_tests
   SOURCES test_force_history.cpp test_harmonic.cpp test_grid_convergence.cpp test_coefficient_fit.cpp test_convergence.cpp
-          test_case_writer.cpp test_study.cpp
+          test_case_writer.cpp test_study.cpp test_case_run.cpp
   LIBS castor::cfd)
 
 # Through the binary, with OpenFOAM: about a minute on 2 idle cores (the coarse sphere 40 s of it).

@@ -236,6 +236,22 @@ std::string caseMessage(const std::string& dir) {
   return "";
 }
 
+namespace {
+
+// The status a finished run's summary records.
+CaseStatus caseStatusIn(const std::string& dir) {
+  std::ifstream in(fs::path(dir) / "summary.json");
+  try {
+    const json j = json::parse(in);
+    if (j.value("status", std::string()) == "diverged") return CaseStatus::diverged;
+    if (j.value("status", std::string()) == "interrupted") return CaseStatus::interrupted;
+  } catch (const json::exception&) {
+  }
+  return CaseStatus::completed;
+}
+
+}  // namespace
+
 bool caseFinished(const std::string& dir, const std::string& hash) {
   std::ifstream in(fs::path(dir) / "summary.json");
   if (!in) return false;
@@ -253,9 +269,18 @@ bool caseFinished(const std::string& dir, const std::string& hash) {
 CaseOutcome runCase(const CfdCase& c, const OpenFoam& foam, const std::string& dir, const std::atomic<bool>* stop,
                     const std::string& holder) {
   io::StagedRun stage(dir, holder);
-  const std::string foam_dir = (fs::path(stage.stagingDir()) / "foam").string();
   const CaseFiles files = caseFiles(c);
   const std::string hash = caseHash(files);
+  // Another castor cfd on the same folder (a shard, a Dask task, a second study run) may have
+  // finished this case since this one planned it: with the folder locked, its result is kept as it
+  // is, never run again nor replaced by this run's (an interrupted rerun would publish over it).
+  if (caseFinished(dir, hash)) {
+    CaseOutcome done;
+    done.status = caseStatusIn(dir);
+    done.summary_path = (fs::path(dir) / "summary.json").string();
+    return done;
+  }
+  const std::string foam_dir = (fs::path(stage.stagingDir()) / "foam").string();
   writeCaseFiles(files, foam_dir);
   const GridSizes g = gridSizes(c);
 

@@ -172,6 +172,9 @@ int cfdCommand(const CfdArgs& a) {
   work.echo = "castor cfd case ";
   work.run = [&](std::size_t i, const std::atomic<bool>* stop) {
     const CfdCase& c = caseOf(runs[i]);
+    // Finished by another castor cfd on this folder since the plan: its run.log stays its own
+    // (runCase checks again with the folder locked).
+    if (finished(i)) return 0;
     app::sendOutputToLog(app::runDir(out, runs[i]));
     std::printf("castor cfd case %s of %s: %s\n", c.id.c_str(), study.path.c_str(), describe(c).c_str());
     std::fflush(stdout);
