@@ -5,11 +5,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "castor/core/errors.hpp"
 #include "castor/io/sha256.hpp"
@@ -156,6 +159,29 @@ TEST_F(HullCoefficients, AValueOutOfItsBoundsInTheFileIsRefusedNamingTheFile) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), file);
     EXPECT_NE(std::string(e.what()).find("cfd_max_speed"), std::string::npos) << e.what();
+  }
+}
+
+// The coefficients castor ships (data/cfd/results/hull/, the hull study's report) are those of
+// the shipped hull: edit meshes/body.obj and this says they are stale until castor cfd reruns.
+TEST(ShippedHullCoefficients, AreThoseOfTheShippedHullMesh) {
+  const std::string file = kRoot + "/data/cfd/results/hull/hull_coefficients.toml";
+  Scene sc;
+  ASSERT_NO_THROW(sc = parseBeaver(beaverNaming(file))) << "the shipped hull coefficients do not load against the shipped hull";
+  EXPECT_EQ(sc.body.coefficients_file, file);
+  // The scene's drag is the report's: at each speed the CFD ran, the fit the scene took is within
+  // the fit's largest residual of the CFD's drag (cfd.json).
+  const nlohmann::json report = nlohmann::json::parse(readAll(kRoot + "/data/cfd/results/hull/cfd.json"));
+  const nlohmann::json* fit = nullptr;
+  for (const auto& g : report["groups"])
+    if (g.contains("fit")) fit = &g["fit"];
+  ASSERT_NE(fit, nullptr) << "the shipped hull report has no fit";
+  const double max_residual = (*fit)["max_relative_residual_x"].get<double>();
+  ASSERT_GE((*fit)["points"].size(), 4u);
+  for (const auto& p : (*fit)["points"]) {
+    const double u = p["speed_mps"].get<double>(), cfd_drag_N = p["drag_N"].get<double>();
+    const double scene_drag_N = sc.body.cfd.x[0] + u * (sc.body.cfd.x[1] + u * sc.body.cfd.x[2]);
+    EXPECT_LE(std::abs(scene_drag_N / cfd_drag_N - 1.0), max_residual + 1e-6) << "u = " << u << " m/s";
   }
 }
 

@@ -83,6 +83,7 @@ std::vector<Scene> everyTable() {
       load(kScenes + "alternate.toml", {"control.type=pitch_hold", "control.setpoint_deg=2.0"}),
       load(kScenes + "alternate.toml", {"control.type=depth_hold", "control.setpoint_m=-0.5"}),
       load(kScenes + "phase_offset.toml", {}),
+      load(kScenes + "alternate.toml", {"body.coefficients=\"" + kRoot + "/data/cfd/results/hull/hull_coefficients.toml\""}),
       load(turtle, {}),
   };
 }

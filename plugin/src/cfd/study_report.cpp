@@ -134,6 +134,10 @@ int fitLevel(const std::vector<HullPoint>& pts) {
   std::map<int, int> speeds;
   for (const HullPoint& p : pts)
     if (p.a == 0.0 && p.b == 0.0) ++speeds[p.level];
+  // A group of angles alone (incidence or sideslip at one speed) has no straight-ahead point: its
+  // derivatives are on the level most of its points have.
+  if (speeds.empty())
+    for (const HullPoint& p : pts) ++speeds[p.level];
   int best = -1, count = -1;
   for (const auto& [level, n] : speeds)
     if (n > count || (n == count && (level == 1 || (best != 1 && level > best)))) best = level, count = n;
