@@ -687,7 +687,11 @@ ReportOutcome writeStudyReport(const Study& st, const std::string& out, const st
       for (int i = 0; i < n; ++i) s << (i ? ", " : "") << (std::abs(v[i]) < 1e-300 ? 0.0 : v[i]);
       return s.str() + "]";
     };
-    const std::array<double, 3> cx = fit_x->c, cy = fit_y->c, cz = fit_z->c;
+    // The hull is symmetric side to side and top to bottom about its centre (docs/cfd.md §3), so
+    // straight ahead its side force and lift are zero: what the CFD finds there is its wake's
+    // asymmetry (shedding that steady RANS does not settle), which a scene must not take as a
+    // force. The report's F_y and F_z fits say how large it is.
+    const std::array<double, 3> cx = fit_x->c, cy = {0.0, 0.0, 0.0}, cz = {0.0, 0.0, 0.0};
     std::time_t now = std::time(nullptr);
     char stamp[32];
     std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
@@ -700,6 +704,8 @@ ReportOutcome writeStudyReport(const Study& st, const std::string& out, const st
       << "# [surge sway heave roll pitch yaw]: measured where [provenance] says \"cfd\", the scene's own values elsewhere.\n"
       << "[body]\n"
       << "cfd_fit_x = " << arr(cx, 3) << "\n"
+      << "# cfd_fit_y and cfd_fit_z are zero by the hull's symmetry; the CFD's F_y and F_z straight ahead (cfd.md) are\n"
+      << "# its wake's asymmetry, fitted there as F_y = " << arr(fit_y->c, 3) << ", F_z = " << arr(fit_z->c, 3) << ".\n"
       << "cfd_fit_y = " << arr(cy, 3) << "\n"
       << "cfd_fit_z = " << arr(cz, 3) << "\n"
       << "cfd_max_speed = " << fit_max_speed << "\n"
@@ -742,8 +748,9 @@ ReportOutcome writeStudyReport(const Study& st, const std::string& out, const st
     coefficients["cfd_fit_y"] = cy;
     coefficients["cfd_fit_z"] = cz;
     md << "## Coefficients for the scene\n\n`hull_coefficients.toml`: cfd_fit_x = " << arr(cx, 3)
-       << ", cfd_fit_z = " << arr(cz, 3) << ", damping_linear = " << arr(lin, 6) << " (" << strs(lin_src)
-       << "), damping_quadratic = " << arr(quad, 6) << ", added_mass = " << arr(added, 6) << " (" << strs(added_src) << ").\n";
+       << ", cfd_fit_y = cfd_fit_z = [0, 0, 0] (zero by the hull's symmetry; the fits above are the wake's asymmetry)"
+       << ", damping_linear = " << arr(lin, 6) << " (" << strs(lin_src) << "), damping_quadratic = " << arr(quad, 6)
+       << ", added_mass = " << arr(added, 6) << " (" << strs(added_src) << ").\n";
   }
 
   json report = {{"castor", "cfd study"},
