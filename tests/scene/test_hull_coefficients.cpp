@@ -148,6 +148,22 @@ TEST_F(HullCoefficients, AFileThatIsNotCastorCfdsCoefficientsIsRefusedNamingIt) 
   refused(broken, "line 2", "hull coefficients file");  // where the unclosed array starts
 }
 
+TEST_F(HullCoefficients, AnOverlongDottedKeyInTheFileIsRefusedBeforeTheTomlParserSeesIt) {
+  // toml++ recurses once per part of a dotted key: the file is read as every scene file is.
+  std::string key = "a";
+  for (int i = 0; i < 50000; ++i) key += ".a";
+  const std::string file = (dir_ / "overlong.toml").string();
+  std::ofstream(file) << "[body]\n" << key << " = 1\n";
+  try {
+    parseBeaver(beaverNaming(file));
+    FAIL() << "an overlong dotted key loaded";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), file);
+    EXPECT_EQ(e.where(), "line 2");
+    EXPECT_NE(std::string(e.what()).find("dotted key of more than"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(HullCoefficients, AValueOutOfItsBoundsInTheFileIsRefusedNamingTheFile) {
   const std::string file = write(io::digestFile(kHullMesh).sha256);
   std::string text = readAll(file);

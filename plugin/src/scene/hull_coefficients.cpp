@@ -4,12 +4,9 @@
 // another hull is refused: coefficients outlive edits of the mesh they were computed on.
 
 #include <algorithm>
-#include <fstream>
 #include <iterator>
-#include <sstream>
 
 #include "castor/core/errors.hpp"
-#include "castor/core/file_checks.hpp"
 #include "castor/io/sha256.hpp"
 #include "scene_tables.hpp"
 
@@ -25,18 +22,13 @@ std::string lineText(const toml::node& n) {
   return n.source().begin.line > 0 ? " (line " + std::to_string(n.source().begin.line) + ")" : "";
 }
 
+// The file read and parsed as every scene file is (overlong keys refused first), its errors
+// saying which key named it.
 toml::table parseCoefficientsFile(const std::string& path, const std::string& by) {
-  if (const std::string why = whyNotRegularFile(path); !why.empty())
-    throw InputError(path, "", "the hull coefficients file " + why + " (named by " + by + ")");
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open the hull coefficients file (named by " + by + ")");
-  std::stringstream text;
-  text << in.rdbuf();
   try {
-    return toml::parse(text.str(), path);
-  } catch (const toml::parse_error& e) {
-    throw InputError(path, "line " + std::to_string(e.source().begin.line),
-                     std::string(e.description()) + " (the hull coefficients file named by " + by + ")");
+    return parseToml(readText(path, "hull coefficients file"), path);
+  } catch (const InputError& e) {
+    throw InputError(e.file(), e.where(), e.detail() + " (the hull coefficients file named by " + by + ")");
   }
 }
 

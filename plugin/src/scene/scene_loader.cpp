@@ -192,9 +192,7 @@ Override parseOverride(const std::string& text) {
   return o;
 }
 
-namespace {
-
-toml::table parseToml(const std::string& text, const std::string& source_name) {
+toml::table detail::parseToml(const std::string& text, const std::string& source_name) {
   refuseOverlongDottedKeys(text, source_name);
   try {
     return toml::parse(text, source_name);
@@ -204,7 +202,7 @@ toml::table parseToml(const std::string& text, const std::string& source_name) {
   }
 }
 
-std::string readText(const std::string& path, const std::string& what) {
+std::string detail::readText(const std::string& path, const std::string& what) {
   // Not a directory, FIFO or device (reading /dev/zero would never end).
   if (const std::string why = whyNotRegularFile(path); !why.empty()) throw InputError(path, "", "the " + what + " " + why);
   std::ifstream in(path);
@@ -213,6 +211,11 @@ std::string readText(const std::string& path, const std::string& what) {
   ss << in.rdbuf();
   return ss.str();
 }
+
+namespace {
+
+using detail::parseToml;
+using detail::readText;
 
 // Moves every key of `child` over `base`, merging tables key by key. Moving keeps each node's
 // source (file and line) for error messages.

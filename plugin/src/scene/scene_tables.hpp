@@ -27,6 +27,14 @@ struct ScenePaths {
   void read(const std::string& path) const;
 };
 
+// ---- the files a scene reads (scene_loader.cpp) ----
+
+/// The text of a regular file; InputError naming it ("the <what> ...") if it cannot be read.
+std::string readText(const std::string& path, const std::string& what);
+/// A TOML text parsed, refusing overlong dotted keys first (scene_loader.hpp); a syntax error is an
+/// InputError naming `source_name` and the line.
+toml::table parseToml(const std::string& text, const std::string& source_name);
+
 // ---- helpers shared by the tables (scene_table_helpers.cpp) ----
 
 /// `p` made absolute against `base_dir` if it is relative, and normalised.
