@@ -82,7 +82,7 @@ void BM_PluginForces(benchmark::State& state) { pluginForces(state, paperScene()
 BENCHMARK(BM_PluginForces);
 
 // The paper's forces alone (the feet's lift and drag, the CFD fit and hull damping, buoyancy, the
-// hull's added mass), without the three docs/physics.md §4.6 adds: the limbs' drag (24 strips),
+// hull's added mass), without the three docs/physics.md §4.6 adds: the limbs' drag (eight segments),
 // the webs' added mass with its counter-inertia, and the Munk moment. The plugin's 5 % target was
 // set on this force set; the two benchmarks give its share of a step with it.
 std::vector<std::string> paperForcesOnly() {

@@ -163,6 +163,7 @@ int runCommand(const std::string& scene_path, const std::string& out_dir, const 
   castor::reference::checkStepStability(sc);
   for (const auto& w : sc.robot.warnings) std::cerr << "castor: warning: " << w << "\n";
   if (const std::string note = castor::scene::defaultsNote(sc); !note.empty()) std::cerr << "castor: " << note << "\n";
+  if (const std::string note = castor::scene::ignoredKeysNote(sc); !note.empty()) std::cerr << "castor: " << note << "\n";
   castor::app::checkControllerSource(sc, {});
   castor::app::checkTheoryStep(sc, with_reference && with_theory);
   castor::app::checkRunLength(sc, !with_reference, allow_long);

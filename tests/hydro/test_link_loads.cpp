@@ -35,7 +35,6 @@ LimbSegment limb() {
   s.length_m = 0.137;
   s.diameter_m = 0.023;
   s.drag_coefficient = 1.13;
-  s.strips = 5;
   return s;
 }
 
@@ -93,28 +92,19 @@ TEST(LinkLoads, SingleElementHasTheFlatPlateClosedForm) {
   EXPECT_NEAR(reports[0].sin_alpha_centre, std::abs(n_W.dot(v_rel.normalized())), 1e-15);
 }
 
-// A limb strip's law in the link frame against the same law written in the world frame.
-TEST(LinkLoads, LimbStripsInTheLinkFrameMatchTheWorldFrameSum) {
+// A limb segment's law in the link frame against the same law written in the world frame.
+TEST(LinkLoads, LimbDragInTheLinkFrameMatchesTheWorldFrameLaw) {
   const RigidState s = state();
   const Vec3 v_c_W(0.05, 0.02, -0.01);
   const LimbSegment seg = limb();
   const Wrench got = limbDrag(seg, s, v_c_W, kRho);
-  Wrench expected;
-  const Vec3 e_W = s.R_WL * seg.axis_L;
-  const double k = 0.5 * kRho * seg.drag_coefficient * seg.diameter_m * seg.length_m / seg.strips;
-  for (int i = 0; i < seg.strips; ++i) {
-    const Vec3 r_W = s.R_WL * (seg.start_L + (i + 0.5) * seg.length_m / seg.strips * seg.axis_L);
-    const Vec3 v_n = [&] {
-      const Vec3 v = s.v_W - v_c_W + s.omega_W.cross(r_W);
-      return Vec3(v - e_W.dot(v) * e_W);
-    }();
-    const Vec3 f = -k * v_n.norm() * v_n;
-    expected.force_N += f;
-    expected.moment_Nm += r_W.cross(f);
-  }
-  const double scale = expected.force_N.norm();
-  expectNear(got.force_N, expected.force_N, 1e-13 * scale);
-  expectNear(got.moment_Nm, expected.moment_Nm, 1e-13 * scale);
+  const Vec3 e_W = s.R_WL * seg.axis_L, start_W = s.R_WL * seg.start_L;
+  const SegmentDrag d = segmentCrossFlowDrag(s.v_W - v_c_W + s.omega_W.cross(start_W), s.omega_W.cross(e_W), e_W, seg.length_m,
+                                             0.5 * kRho * seg.drag_coefficient * seg.diameter_m);
+  const double scale = d.force_N.norm();
+  ASSERT_GT(scale, 0.0);
+  expectNear(got.force_N, d.force_N, 1e-13 * scale);
+  expectNear(got.moment_Nm, d.moment_start_Nm + start_W.cross(d.force_N), 1e-13 * scale);
 }
 
 // Turning the link and its velocities (and the current) together turns the wrench with them.
@@ -210,7 +200,7 @@ TEST(LinkLoads, PrincipalFramePathAndLinkFramePathAgree) {
   expectNear(w_L[0].moment_Nm, w_P[0].moment_Nm, 1e-13 * scale);
 }
 
-// The shared element layout: blade elements centred on the foot centre, strips from the start.
+// The shared element layout: blade elements centred on the foot centre.
 TEST(LinkLoads, ElementLayout) {
   const FootGeometry g = foot(4);
   Vec3 mean = Vec3::Zero();
@@ -218,7 +208,5 @@ TEST(LinkLoads, ElementLayout) {
   expectNear(mean, g.centre_L, 1e-16);
   EXPECT_EQ(bladeElementCentre_L(g, 0, 1), g.centre_L);  // exactly the centre
   expectNear(bladeElementCentre_L(g, 3, 4) - bladeElementCentre_L(g, 0, 4), 0.75 * g.length_m * g.axis_L, 1e-16);
-  const LimbSegment s = limb();
-  expectNear(stripCentre_L(s, 0, 5), s.start_L + 0.1 * s.length_m * s.axis_L, 1e-16);
-  EXPECT_DOUBLE_EQ(stripDragFactor(s, kRho), 0.5 * kRho * 1.13 * 0.023 * 0.137 / 5);
+  EXPECT_DOUBLE_EQ(crossFlowDragFactor(limb(), kRho), 0.5 * kRho * 1.13 * 0.023);
 }

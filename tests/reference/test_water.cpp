@@ -125,8 +125,8 @@ TEST(Water, TiltedFlatPlateFinPushesNormalToItself) {
 }
 
 // A slender segment on the fin's link, broadside to the flow: cross-flow drag 1/2 rho C_D d L u^2
-// (docs/physics.md §4.6), at the segment's middle. Spinning the body adds to each strip the
-// velocity omega x r, and the strips' forces sum as the integral over the segment would to O(1/n^2).
+// (docs/physics.md §4.6), at the segment's middle. Spinning the body adds to each point the
+// velocity omega x r, and the force is the integral of the law along the segment.
 TEST(Water, LimbSegmentGetsItsCrossFlowDrag) {
   UserWorld w;
   w.world.setGravity(btVector3(0, 0, 0));
@@ -144,7 +144,6 @@ TEST(Water, LimbSegmentGetsItsCrossFlowDrag) {
     seg.length_m = 0.12;
     seg.diameter_m = 0.02;
     seg.drag_coefficient = 1.1;
-    seg.strips = 6;
     l.limbs.push_back(seg);
     specs.links.push_back(l);
     auto water = addWater(w.world, *mb, specs);
@@ -158,16 +157,17 @@ TEST(Water, LimbSegmentGetsItsCrossFlowDrag) {
     EXPECT_NEAR(got.moment_Nm.x(), 0.0, 1e-12);
     EXPECT_NEAR(got.moment_Nm.z(), 0.0, 1e-12);
 
-    // Spinning about x at rest: the strip at height z moves at w z along -y (the fin sits on the
+    // Spinning about x at rest: the point at height z moves at w z along -y (the fin sits on the
     // box's axis), and the drag per length 1/2 rho C_D d (w z)^2 pushes it along +y. Over the
-    // segment it integrates to k (z2^3 - z1^3) / 3 with k = 1/2 rho C_D d w^2; the six strips are
-    // the midpoint rule, which for z^2 falls short by exactly k (z2 - z1) h^2 / 12.
+    // segment it integrates to k (z2^3 - z1^3) / 3 with k = 1/2 rho C_D d w^2, and its moment
+    // about the centre of mass, -k (z2^4 - z1^4) / 4 about x.
     mb->setBaseVel(btVector3(0, 0, 0));
     mb->setBaseOmega(btVector3(2.0, 0, 0));
     water->apply(0.0);
-    const double z1 = 0.03, z2 = 0.15, h = 0.02, k = 0.5 * 1000.0 * 1.1 * 0.02 * 4.0;
+    const double z1 = 0.03, z2 = 0.15, k = 0.5 * 1000.0 * 1.1 * 0.02 * 4.0;
     const double integral = k * (z2 * z2 * z2 - z1 * z1 * z1) / 3.0;
-    EXPECT_NEAR(water->wrenches_W()[0].force_N.y(), integral - k * (z2 - z1) * h * h / 12.0, 1e-12);
+    EXPECT_NEAR(water->wrenches_W()[0].force_N.y(), integral, 1e-14);
+    EXPECT_NEAR(water->wrenches_W()[0].moment_Nm.x(), -k * (std::pow(z2, 4) - std::pow(z1, 4)) / 4.0, 1e-14);
   }
   w.world.removeMultiBody(mb.get());
 }
@@ -344,8 +344,8 @@ TEST(Water, SpecsAreCheckedAgainstTheMultibody) {
   s.links[0].limbs[0].diameter_m = 0.0;
   expectError(s, "castor::addWater: specs.links[0] ('fin').limbs[0].diameter_m: is 0; expected a positive diameter in m");
   s.links[0].limbs[0].diameter_m = 0.02;
-  s.links[0].limbs[0].strips = 0;
-  expectError(s, "castor::addWater: specs.links[0] ('fin').limbs[0].strips: is 0; expected >= 1");
+  s.links[0].limbs[0].length_m = -0.1;
+  expectError(s, "castor::addWater: specs.links[0] ('fin').limbs[0].length_m: is -0.1; expected a positive length in m");
   w.world.removeMultiBody(mb.get());
 }
 

@@ -1,5 +1,6 @@
 // Tests for plugin/src/scene/scene_loader.cpp (keys added since the first release take their
-// defaults, and defaultsNote says which): the first release's scenes, recovered from git
+// defaults, and defaultsNote says which; deprecated keys load and change nothing, and
+// ignoredKeysNote says which): the first release's scenes, recovered from git
 // (tests/corpus/first_release: scenes/{beaver,alternate,synchronous}.toml of commit 3a532d2 with
 // its URDF and meshes, byte for byte), load and run through the real castor.
 
@@ -8,6 +9,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "castor/core/errors.hpp"
 #include "castor/scene/scene_loader.hpp"
 #include "child_process.hpp"
 
@@ -65,6 +67,41 @@ TEST(FirstRelease, TheShippedScenesTakeNoneOfThoseDefaults) {
   for (const char* s : {"beaver.toml", "alternate.toml", "synchronous.toml", "phase_offset.toml", "gust.toml",
                         "cross_current.toml", "paper_inertia.toml"})
     EXPECT_EQ(defaultsNote(loadScene(CASTOR_SOURCE_DIR "/scenes/" + std::string(s))), "") << s;
+}
+
+// limb_drag.<link>.strips set the strip sum the exact integral replaced: a scene that gives it
+// loads with the same segments, castor says once that it is ignored, and it is still range-checked.
+TEST(DeprecatedKeys, LimbDragStripsLoadsChangesNothingAndIsNamedOnce) {
+  const std::string path = CASTOR_SOURCE_DIR "/scenes/alternate.toml";
+  const Scene plain = loadScene(path);
+  EXPECT_EQ(ignoredKeysNote(plain), "");
+  const Scene with =
+      loadScene(path, {parseOverride("limb_drag.left_calf.strips=8"), parseOverride("limb_drag.right_calf.strips=2")});
+  ASSERT_EQ(with.limb_drag_segments.size(), plain.limb_drag_segments.size());
+  for (std::size_t i = 0; i < plain.limb_drag_segments.size(); ++i) {
+    const hydro::LimbSegment &a = plain.limb_drag_segments[i].segment, &b = with.limb_drag_segments[i].segment;
+    EXPECT_EQ(a.start_L, b.start_L);
+    EXPECT_EQ(a.axis_L, b.axis_L);
+    EXPECT_EQ(a.length_m, b.length_m);
+    EXPECT_EQ(a.diameter_m, b.diameter_m);
+    EXPECT_EQ(a.drag_coefficient, b.drag_coefficient);
+  }
+  EXPECT_EQ(ignoredKeysNote(with), path +
+                                       ": deprecated keys, ignored (docs/scene_keys.md): limb_drag.left_calf.strips, "
+                                       "limb_drag.right_calf.strips; the limbs' drag is integrated exactly along each "
+                                       "segment (docs/physics.md §4.6)");
+  EXPECT_THROW(loadScene(path, {parseOverride("limb_drag.left_calf.strips=0")}), InputError);
+
+  const fs::path out = fs::temp_directory_path() / "deprecated_strips";
+  const test::ChildResult r = test::runChild({CASTOR_BINARY, "run", "alternate.toml", "--out", out.string(), "--set",
+                                              "simulation.duration=0.05", "--set", "limb_drag.left_calf.strips=8"},
+                                             CASTOR_SOURCE_DIR "/scenes", 120.0);
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const std::string note = "castor: alternate.toml: deprecated keys, ignored";
+  const auto at = r.err.find(note);
+  EXPECT_NE(at, std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(note, at + 1), std::string::npos) << "said twice:\n" << r.err;
+  fs::remove_all(out);
 }
 
 }  // namespace

@@ -79,7 +79,7 @@ std::vector<Scene> everyTable() {
            {"render.stills=[1.0]", "theory.max_dt=0.005", "feet.right_foot.coefficients={model=\"constant\", cd=1.0, cl=0.5}",
             "fluid.current_gust={amplitude=[0.1, 0.0, 0.0], frequency=0.5}",
             "fluid.current_pulse={velocity=[0.0, 0.1, 0.0], start_s=1.0, duration_s=2.0}",
-            "links.left_thigh={volume=0.0001, centre_of_buoyancy=[0.0, 0.0, -0.05]}"}),
+            "links.left_thigh={volume=0.0001, centre_of_buoyancy=[0.0, 0.0, -0.05]}", "limb_drag.left_thigh.strips=4"}),
       load(kScenes + "alternate.toml", {"control.type=pitch_hold", "control.setpoint_deg=2.0"}),
       load(kScenes + "alternate.toml", {"control.type=depth_hold", "control.setpoint_m=-0.5"}),
       load(kScenes + "phase_offset.toml", {}),

@@ -63,12 +63,12 @@ scene::Scene generalScene(const std::string& file, bool fixed_base = false) {
 struct InstantTerms {
   theory::LegTerms legs;
   std::vector<theory::FootElementTerms> elements;
-  std::vector<theory::LimbStripTerms> strips;
+  std::vector<theory::LimbSegmentTerms> limbs;
   std::vector<theory::FootMassTerms> masses;
   explicit InstantTerms(const theory::LegMotion& m)
-      : elements(m.numElements()), strips(m.numStrips()), masses(m.numFootMasses()) {}
-  void compute(theory::LegMotion& m, double t) { m.compute(t, legs, elements.data(), strips.data(), masses.data()); }
-  theory::LegInstant view() const { return {&legs, elements.data(), strips.data(), masses.data()}; }
+      : elements(m.numElements()), limbs(m.numLimbSegments()), masses(m.numFootMasses()) {}
+  void compute(theory::LegMotion& m, double t) { m.compute(t, legs, elements.data(), limbs.data(), masses.data()); }
+  theory::LegInstant view() const { return {&legs, elements.data(), limbs.data(), masses.data()}; }
 };
 
 struct Variant {
@@ -207,10 +207,15 @@ TEST(LegMotion, LegRatesAreTheTimeDerivativesOfTheLegTerms) {
     EXPECT_LT(((Lp.h_rel_B - Lm.h_rel_B) / (2 * dt) - L.h_rel_dot_B).norm(), tol * std::max(1.0, L.h_rel_dot_B.norm()));
     for (std::size_t k = 0; k < e.size(); ++k)
       EXPECT_LT(((e_plus[k].p_B - e_minus[k].p_B) / (2 * dt) - e[k].u_B).norm(), tol * std::max(1.0, e[k].u_B.norm()));
-    ASSERT_GT(now.strips.size(), 0u);
-    for (std::size_t k = 0; k < now.strips.size(); ++k) {
-      const Vec3& u = now.strips[k].u_B;
-      EXPECT_LT(((plus.strips[k].p_B - minus.strips[k].p_B) / (2 * dt) - u).norm(), tol * std::max(1.0, u.norm()));
+    ASSERT_GT(now.limbs.size(), 0u);
+    for (std::size_t k = 0; k < now.limbs.size(); ++k) {
+      // The start moves at u, the axis turns at w_rel: the end moves at u + L du_ds.
+      const theory::LimbSegmentTerms &g = now.limbs[k], &gp = plus.limbs[k], &gm = minus.limbs[k];
+      EXPECT_LT(((gp.p_B - gm.p_B) / (2 * dt) - g.u_B).norm(), tol * std::max(1.0, g.u_B.norm()));
+      const Vec3 end_rate = (gp.p_B + gp.length_m * gp.e_B - gm.p_B - gm.length_m * gm.e_B) / (2 * dt);
+      const Vec3 u_end = g.u_B + g.length_m * g.du_ds_B;
+      EXPECT_LT((end_rate - u_end).norm(), tol * std::max(1.0, u_end.norm()));
+      EXPECT_GT(g.du_ds_B.norm(), 0.0);
     }
     ASSERT_GT(now.masses.size(), 0u);
     for (std::size_t k = 0; k < now.masses.size(); ++k) {

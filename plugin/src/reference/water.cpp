@@ -108,7 +108,6 @@ void checkSpecs(const btMultiBodyDynamicsWorld& world, const btMultiBody& mb, co
         fail(seg + ".diameter_m", "is " + numberText(g.diameter_m, kDigits) + "; expected a positive diameter in m");
       if (!(std::isfinite(g.drag_coefficient) && g.drag_coefficient >= 0.0))
         fail(seg + ".drag_coefficient", "is " + numberText(g.drag_coefficient, kDigits) + "; expected >= 0");
-      if (g.strips < 1) fail(seg + ".strips", "is " + std::to_string(g.strips) + "; expected >= 1");
     }
     if (l.hull) {
       const HullWater& h = *l.hull;

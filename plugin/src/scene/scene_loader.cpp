@@ -375,6 +375,14 @@ std::string defaultsNote(const Scene& sc) {
   return sc.path + ": keys added since castor's first release took their defaults (docs/scene_keys.md): " + list;
 }
 
+std::string ignoredKeysNote(const Scene& sc) {
+  if (sc.ignored_keys.empty()) return "";
+  std::string list;
+  for (const std::string& k : sc.ignored_keys) list += (list.empty() ? "" : ", ") + k;
+  return sc.path + ": deprecated keys, ignored (docs/scene_keys.md): " + list +
+         "; the limbs' drag is integrated exactly along each segment (docs/physics.md §4.6)";
+}
+
 Scene loadScene(const std::string& path, const std::vector<Override>& overrides) {
   const std::string text = readText(path, "scene file");
   const std::string dir = fs::path(path).parent_path().string();

@@ -80,7 +80,7 @@ void parseHydro(Section& top, Scene& sc);
 std::string takeHullCoefficients(toml::table& root, Section& top, const Scene& sc, const ScenePaths& paths);
 BodySpec parseBody(Section& top);
 std::vector<FootSpec> parseFeet(Section& top, const Scene& sc, const ScenePaths& paths);
-std::vector<LimbDragSpec> parseLimbDrag(Section& top, const Scene& sc);
+std::vector<LimbDragSpec> parseLimbDrag(Section& top, Scene& sc);
 std::vector<LinkBuoyancy> parseLinks(Section& top, const Scene& sc, const ScenePaths& paths);
 void parseBallast(Section& top, Scene& sc, const ScenePaths& paths);
 

@@ -184,7 +184,7 @@ std::vector<FootSpec> parseFeet(Section& top, const Scene& sc, const ScenePaths&
 }
 
 // Cross-flow drag of every limb link that is not a foot.
-std::vector<LimbDragSpec> parseLimbDrag(Section& top, const Scene& sc) {
+std::vector<LimbDragSpec> parseLimbDrag(Section& top, Scene& sc) {
   const robot::RobotModel& model = sc.robot;
   std::vector<LimbDragSpec> segments;
   std::vector<bool> seen(model.links.size(), false);
@@ -203,7 +203,12 @@ std::vector<LimbDragSpec> parseLimbDrag(Section& top, const Scene& sc) {
       spec.segment.length_m = s.number("length", bounds::length());
       spec.segment.diameter_m = s.number("diameter", bounds::length());
       spec.segment.drag_coefficient = s.number("drag_coefficient", bounds::forceCoefficient());
-      spec.segment.strips = s.integer("strips", 1, 256);
+      // The strips of the strip sum the exact integral replaced (docs/physics.md §4.6): still
+      // read and range-checked, so that older scenes load, and otherwise ignored.
+      if (s.has("strips")) {
+        s.integer("strips", 1, 256);
+        sc.ignored_keys.push_back(s.key("strips"));
+      }
       s.finish();
       seen[static_cast<std::size_t>(l)] = true;
       segments.push_back(spec);
@@ -218,7 +223,7 @@ std::vector<LimbDragSpec> parseLimbDrag(Section& top, const Scene& sc) {
       top.fail("limb_drag", "has no [limb_drag." + model.links[l].name +
                                 "] segment: hydro.limb_drag = true needs one for "
                                 "every link that is neither the body nor a foot (start, axis, length, diameter, "
-                                "drag_coefficient, strips), or set hydro.limb_drag = false");
+                                "drag_coefficient), or set hydro.limb_drag = false");
   }
   return segments;
 }

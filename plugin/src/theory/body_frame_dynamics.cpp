@@ -32,7 +32,7 @@ BodyFrameDynamics::BodyFrameDynamics(const PostureDynamics& dyn) : dyn_(dyn) {
   I_rot_B_ = body.inertia_com_L + M_A.bottomRightCorner<3, 3>();
   for (const ExternalLoads::Foot& f : loads.feet())
     num_elements_ += static_cast<std::size_t>(std::max(1, f.geometry_L.blade_elements));
-  for (const ExternalLoads::Limb& l : loads.limbs()) num_strips_ += static_cast<std::size_t>(std::max(1, l.segment_L.strips));
+  num_limbs_ = loads.limbs().size();
   num_foot_masses_ = loads.footMasses().size();
   whole_web_law_ = loads.footAddedMassWholeLaw();
 }
@@ -78,13 +78,15 @@ Rates BodyFrameDynamics::evaluate(const LegInstant& terms, double t_s, const Bod
     M += el.p_B.cross(f);
   }
 
-  // Limb segments, strip by strip (hydro::stripCentre_L, hydro::stripDragFactor).
-  for (std::size_t i = 0; i < num_strips_; ++i) {
-    const LimbStripTerms& st = terms.strips[i];
-    const Vec3 v_pt_B = feedback_ ? Vec3(v + w.cross(st.p_B) + st.u_B) : Vec3(st.u_B + Vec3(v_com_B.x(), 0.0, 0.0));
-    const Vec3 f = hydro::crossFlowStripForce(v_pt_B - v_c_B, st.e_B, st.half_rho_cd_d_ds);
-    F += f;
-    M += st.p_B.cross(f);
+  // Limb segments, each integrated exactly along its length (hydro::segmentCrossFlowDrag): the
+  // start moves at v + w x p + u, and the velocity changes along the axis at (w + w_rel) x e.
+  for (std::size_t i = 0; i < num_limbs_; ++i) {
+    const LimbSegmentTerms& sg = terms.limbs[i];
+    const Vec3 v0_B = feedback_ ? Vec3(v + w.cross(sg.p_B) + sg.u_B) : Vec3(sg.u_B + Vec3(v_com_B.x(), 0.0, 0.0));
+    const Vec3 dv_ds_B = feedback_ ? Vec3(w.cross(sg.e_B) + sg.du_ds_B) : sg.du_ds_B;
+    const hydro::SegmentDrag d = hydro::segmentCrossFlowDrag(v0_B - v_c_B, dv_ds_B, sg.e_B, sg.length_m, sg.k_kgm2);
+    F += d.force_N;
+    M += d.moment_start_Nm + sg.p_B.cross(d.force_N);
   }
   // The current's acceleration: the webs' added mass and the hull feel it.
   const Vec3 a_c_B = steady_current_ ? Vec3::Zero() : Vec3(R_WB.transpose() * loads.current().acceleration_W(t_s));

@@ -18,8 +18,7 @@ LegMotion::LegMotion(const PostureDynamics& dyn) : dyn_(dyn), ne_(dyn.model()) {
   qdd_.setZero(n);
   for (const ExternalLoads::Foot& f : dyn.loads().feet())
     num_elements_ += static_cast<std::size_t>(std::max(1, f.geometry_L.blade_elements));
-  for (const ExternalLoads::Limb& l : dyn.loads().limbs())
-    num_strips_ += static_cast<std::size_t>(std::max(1, l.segment_L.strips));
+  num_limbs_ = dyn.loads().limbs().size();
   num_foot_masses_ = dyn.loads().footMasses().size();
   // The part of the mass matrix that does not move with the legs, body axes about O
   // (posture_dynamics.cpp builds the same in world axes).
@@ -35,7 +34,7 @@ LegMotion::LegMotion(const PostureDynamics& dyn) : dyn_(dyn), ne_(dyn.model()) {
   }
 }
 
-void LegMotion::compute(double t_s, LegTerms& out, FootElementTerms* elements, LimbStripTerms* strips, FootMassTerms* masses) {
+void LegMotion::compute(double t_s, LegTerms& out, FootElementTerms* elements, LimbSegmentTerms* limbs, FootMassTerms* masses) {
   const robot::RobotModel& m = dyn_.model();
   const gait::Gait& gait = dyn_.gait();
   for (Eigen::Index j = 0; j < q_.size(); ++j) {
@@ -97,22 +96,19 @@ void LegMotion::compute(double t_s, LegTerms& out, FootElementTerms* elements, L
   }
   out.A_from_W_B = M_B.inverse();
 
-  // Limb strips as hydro::limbDrag_L lays them out.
-  std::size_t st = 0;
-  for (const ExternalLoads::Limb& l : loads.limbs()) {
+  // Limb segments as hydro::limbDrag_L takes them: start, axis, and the start's velocity and its
+  // rate along the axis (the segment is rigid).
+  for (std::size_t i = 0; i < num_limbs_; ++i) {
+    const ExternalLoads::Limb& l = loads.limbs()[i];
     const dynamics::LinkKinematics& k = links[static_cast<std::size_t>(l.link)];
     const hydro::LimbSegment& g = l.segment_L;
-    const int n = std::max(1, g.strips);
-    const Mat3 R = k.T_WL.linear();
-    const Vec3 e = R * g.axis_L;
-    const double half_rho_cd_d_ds = hydro::stripDragFactor(g, loads.density_kgm3());
-    for (int i = 0; i < n; ++i, ++st) {
-      LimbStripTerms& sp = strips[st];
-      sp.p_B = k.T_WL * hydro::stripCentre_L(g, i, n);
-      sp.e_B = e;
-      sp.u_B = k.v_com_W + k.omega_W.cross(sp.p_B - k.p_com_W);
-      sp.half_rho_cd_d_ds = half_rho_cd_d_ds;
-    }
+    LimbSegmentTerms& sg = limbs[i];
+    sg.p_B = k.T_WL * g.start_L;
+    sg.e_B = k.T_WL.linear() * g.axis_L;
+    sg.u_B = k.v_com_W + k.omega_W.cross(sg.p_B - k.p_com_W);
+    sg.du_ds_B = k.omega_W.cross(sg.e_B);
+    sg.length_m = g.length_m;
+    sg.k_kgm2 = hydro::crossFlowDragFactor(g, loads.density_kgm3());
   }
 
   // Blade elements as hydro::footLoad_L lays them out: N strips of equal area along the foot axis.

@@ -18,11 +18,11 @@ T* block(std::vector<T>& v, std::size_t k, std::size_t per) {
 LegTermsTable::LegTermsTable(LegMotion& motion, const gait::GaitParams& gait, double dt_s, bool tabulate)
     : motion_(motion),
       elements_per_instant_(motion.numElements()),
-      strips_per_instant_(motion.numStrips()),
+      limbs_per_instant_(motion.numLimbSegments()),
       masses_per_instant_(motion.numFootMasses()) {
   slot_half_step_.fill(-1);
   slot_elements_.resize(kSlots * elements_per_instant_);
-  slot_strips_.resize(kSlots * strips_per_instant_);
+  slot_limbs_.resize(kSlots * limbs_per_instant_);
   slot_masses_.resize(kSlots * masses_per_instant_);
   if (!tabulate || !(gait.frequency_hz > 0.0) || !(dt_s > 0.0)) return;
   const double per_period = 2.0 / (gait.frequency_hz * dt_s);
@@ -39,7 +39,7 @@ LegTermsTable::LegTermsTable(LegMotion& motion, const gait::GaitParams& gait, do
   // reserved, so the views into it stay valid as the tables grow.
   reservePrefaulted(table_, p);
   reservePrefaulted(table_elements_, p * elements_per_instant_);
-  reservePrefaulted(table_strips_, p * strips_per_instant_);
+  reservePrefaulted(table_limbs_, p * limbs_per_instant_);
   reservePrefaulted(table_masses_, p * masses_per_instant_);
 }
 
@@ -50,19 +50,19 @@ LegTermsTable::View LegTermsTable::at(std::int64_t j, double t_s) {
     if (since < period_ && static_cast<std::int64_t>(k) == filled_) {  // the next instant to store
       table_.emplace_back();
       table_elements_.resize(table_elements_.size() + elements_per_instant_);
-      table_strips_.resize(table_strips_.size() + strips_per_instant_);
+      table_limbs_.resize(table_limbs_.size() + limbs_per_instant_);
       table_masses_.resize(table_masses_.size() + masses_per_instant_);
       motion_.compute(t_s, table_[k], block(table_elements_, k, elements_per_instant_),
-                      block(table_strips_, k, strips_per_instant_), block(table_masses_, k, masses_per_instant_));
+                      block(table_limbs_, k, limbs_per_instant_), block(table_masses_, k, masses_per_instant_));
       ++filled_;
     }
     if (static_cast<std::int64_t>(k) < filled_ && (since < period_ || complete()))
-      return {&table_[k], block(table_elements_, k, elements_per_instant_), block(table_strips_, k, strips_per_instant_),
+      return {&table_[k], block(table_elements_, k, elements_per_instant_), block(table_limbs_, k, limbs_per_instant_),
               block(table_masses_, k, masses_per_instant_)};
   }
   const auto s = static_cast<std::size_t>(((j % kSlots) + kSlots) % kSlots);
   FootElementTerms* el = block(slot_elements_, s, elements_per_instant_);
-  LimbStripTerms* st = block(slot_strips_, s, strips_per_instant_);
+  LimbSegmentTerms* st = block(slot_limbs_, s, limbs_per_instant_);
   FootMassTerms* ma = block(slot_masses_, s, masses_per_instant_);
   if (slot_half_step_[s] != j) {
     motion_.compute(t_s, slot_[s], el, st, ma);
@@ -73,7 +73,7 @@ LegTermsTable::View LegTermsTable::at(std::int64_t j, double t_s) {
 
 LegTermsTable::View LegTermsTable::fresh(double t_s) {
   FootElementTerms* el = block(slot_elements_, 0, elements_per_instant_);
-  LimbStripTerms* st = block(slot_strips_, 0, strips_per_instant_);
+  LimbSegmentTerms* st = block(slot_limbs_, 0, limbs_per_instant_);
   FootMassTerms* ma = block(slot_masses_, 0, masses_per_instant_);
   motion_.compute(t_s, slot_[0], el, st, ma);
   slot_half_step_[0] = -1;  // slot 0 no longer holds a half step's terms

@@ -24,7 +24,6 @@ struct LimbSegment {
   double length_m = 0.1;
   double diameter_m = 0.024;
   double drag_coefficient = 1.1;  // C_D in cross flow
-  int strips = 4;                 // equal strips along the length
 };
 
 }  // namespace castor::hydro

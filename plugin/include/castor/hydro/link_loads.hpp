@@ -1,5 +1,5 @@
 #pragma once
-// The limbs' velocity loads (webbed feet, 3-20, and limb strips, docs/physics.md §4.1 and §4.6)
+// The limbs' velocity loads (webbed feet, 3-20, and limb segments, docs/physics.md §4.1 and §4.6)
 // assembled link by link, in the shape of MuJoCo's engine_passive.c: each link's motion through
 // the water is turned into the link's own frame once (linkFlow), every element's force law runs
 // there on the element's local velocity (footLoad_L, limbDrag_L: pure functions of geometry and
@@ -8,8 +8,8 @@
 //
 // The reference's plugin and the theory's ExternalLoads both call LinkLoads; the theory's
 // body-frame evaluation, which has every element's velocity in the body frame already, calls the
-// same per-element laws (plateForce, crossFlowStripForce) at the same element layout
-// (bladeElementCentre_L, stripCentre_L). Nothing here knows Bullet: the frame L is whatever frame
+// same laws (plateForce at the blade elements of bladeElementCentre_L, segmentCrossFlowDrag along
+// each limb segment). Nothing here knows Bullet: the frame L is whatever frame
 // the geometry is given in (the plugin passes Bullet's principal frames, the theory URDF frames).
 
 #include <algorithm>

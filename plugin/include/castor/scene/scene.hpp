@@ -134,6 +134,9 @@ struct Scene {
   /// TOML), in the order read: docs/scene_keys.md gives every default. A scene written for an
   /// earlier castor takes the defaults of the keys added since (scene_loader.hpp defaultsNote).
   std::vector<std::pair<std::string, std::string>> defaults_taken;
+  /// Deprecated keys the scene gave, which are read and range-checked so that it loads but change
+  /// nothing (scene_loader.hpp ignoredKeysNote; docs/scene_keys.md marks them).
+  std::vector<std::string> ignored_keys;
 
   // [simulation]
   double duration_s = 0.0;

@@ -37,6 +37,10 @@ std::string tomlSyntaxMessage(const std::string& description, const std::string&
 /// defaults of the keys added since, and this says which.
 std::string defaultsNote(const Scene& scene);
 
+/// One line naming the deprecated keys the scene gave, which change nothing (Scene::ignored_keys),
+/// for the command line to print once per scene; "" if it gave none.
+std::string ignoredKeysNote(const Scene& scene);
+
 /// Same, from TOML text; relative paths in the scene resolve against `base_dir`.
 Scene parseScene(const std::string& toml_text, const std::string& source_name, const std::string& base_dir,
                  const std::vector<Override>& overrides = {});

@@ -19,7 +19,8 @@
 // Weight and buoyancy of every link: force (sum m - sum rho V) g_B, moment weight_arm(t) x g_B.
 // Feet: each blade element at p(t) moves at v + w x p + u(t) relative to B's motion (or
 // u_c0 e_x + u(t) without feedback); hydro::plateForce gives its force, as hydro::footLoad would.
-// Limb strips likewise, hydro::crossFlowStripForce at v + w x p + u. The webs' added mass: the web
+// Limb segments likewise: the start at v + w x p + u, the velocity's rate along the axis
+// (w + w_rel) x e, hydro::segmentCrossFlowDrag's exact integral. The webs' added mass: the web
 // centre's acceleration at A_B = 0 is w x (w x p) + 2 w x u + a_rel (a_rel alone without
 // feedback), its force -m_a n n^T (that - a_c) enters W_ext and the rest, m_a j j^T, the mass
 // matrix (LegMotion); the law's velocity parts and the web's moment (hydro/web_added_mass.hpp)
@@ -45,7 +46,7 @@ class BodyFrameDynamics {
  private:
   const PostureDynamics& dyn_;
   std::size_t num_elements_ = 0;
-  std::size_t num_strips_ = 0;
+  std::size_t num_limbs_ = 0;
   std::size_t num_foot_masses_ = 0;
   bool whole_web_law_ = true;  // the webs' added mass with its velocity parts
   bool fixed_base_ = false;

@@ -10,7 +10,7 @@
 //   dI_L/dt: m_i c_i -> m_i v_ci,  I_ci -> S(w_i) I_ci - I_ci S(w_i),  -m S(c)^2 -> m (2 c.v 1 - v c^T - c v^T)
 //   dh_rel/dt = sum_i [m_i a_ci; I_ci alpha_i + w_i x I_ci w_i + c_i x m_i a_ci]
 // the feet's blade elements (centre, web normal, velocity relative to B, area), the limb segments'
-// drag strips (centre, axis, velocity relative to B), the webs' added mass (centre, normal,
+// segments (start, axis, their velocities relative to B), the webs' added mass (centre, normal,
 // velocity and acceleration relative to B, mass), the first moment
 // of weight and buoyancy, and the inverse of the 6x6 matrix that multiplies the body's
 // acceleration (posture_dynamics.hpp). All of them come from one Newton-Euler outward pass
@@ -34,13 +34,15 @@ struct FootElementTerms {
   int foot = 0;             // index into ExternalLoads::feet() (its coefficient law)
 };
 
-/// One strip of a limb segment's cross-flow drag at one instant (hydro::limbDrag's layout), body
-/// axes, positions relative to O.
-struct LimbStripTerms {
-  Vec3 p_B = Vec3::Zero();        // strip centre, m
-  Vec3 e_B = Vec3::Zero();        // segment axis (unit)
-  Vec3 u_B = Vec3::Zero();        // velocity of the strip centre relative to the body, m/s
-  double half_rho_cd_d_ds = 0.0;  // 1/2 rho C_D d ds, kg/m
+/// One limb segment's cross-flow drag terms at one instant (hydro::segmentCrossFlowDrag's
+/// arguments), body axes, positions relative to O.
+struct LimbSegmentTerms {
+  Vec3 p_B = Vec3::Zero();      // segment start, m
+  Vec3 e_B = Vec3::Zero();      // segment axis (unit)
+  Vec3 u_B = Vec3::Zero();      // velocity of the start relative to the body, m/s
+  Vec3 du_ds_B = Vec3::Zero();  // its rate along the axis, w_rel x e, 1/s
+  double length_m = 0.0;
+  double k_kgm2 = 0.0;  // 1/2 rho C_D d
 };
 
 /// One web's added mass at one instant, body axes, positions relative to O.
@@ -60,7 +62,7 @@ struct LegTerms;
 struct LegInstant {
   const LegTerms* legs = nullptr;
   const FootElementTerms* elements = nullptr;  // numElements()
-  const LimbStripTerms* strips = nullptr;      // numStrips()
+  const LimbSegmentTerms* limbs = nullptr;     // numLimbSegments()
   const FootMassTerms* masses = nullptr;       // numFootMasses()
 };
 
@@ -86,21 +88,21 @@ class LegMotion {
   /// Blade elements of all feet, in ExternalLoads::feet() order.
   std::size_t numElements() const { return num_elements_; }
 
-  /// Strips of all limb segments, in ExternalLoads::limbs() order.
-  std::size_t numStrips() const { return num_strips_; }
+  /// Limb segments, in ExternalLoads::limbs() order.
+  std::size_t numLimbSegments() const { return num_limbs_; }
   /// Webs with added mass, ExternalLoads::footMasses().
   std::size_t numFootMasses() const { return num_foot_masses_; }
 
-  /// The terms at time t_s; `elements`, `strips` and `masses` have numElements(), numStrips() and
+  /// The terms at time t_s; `elements`, `limbs` and `masses` have numElements(), numLimbSegments() and
   /// numFootMasses() entries (null where that number is zero).
-  void compute(double t_s, LegTerms& legs, FootElementTerms* elements, LimbStripTerms* strips, FootMassTerms* masses);
+  void compute(double t_s, LegTerms& legs, FootElementTerms* elements, LimbSegmentTerms* limbs, FootMassTerms* masses);
 
  private:
   const PostureDynamics& dyn_;
   dynamics::NewtonEuler ne_;
   Eigen::VectorXd q_, qd_, qdd_;
   std::size_t num_elements_ = 0;
-  std::size_t num_strips_ = 0;
+  std::size_t num_limbs_ = 0;
   std::size_t num_foot_masses_ = 0;
   bool legs_in_mass_matrix_ = true;  // mass_matrix = "urdf": the legs' inertia at q(t) is in it
   Mat6 M_fixed_B_ = Mat6::Zero();    // the rest of the mass matrix: body and added mass, or the paper's

@@ -23,8 +23,8 @@ namespace castor::theory {
 
 class LegTermsTable {
  public:
-  /// Longest period stored, in half steps (about 70 MB of terms for this robot with its 32 limb
-  /// strips; the shipped 1 Hz gait at 1 kHz stores 2,000).
+  /// Longest period stored, in half steps (tens of MB of terms for this robot; the shipped 1 Hz
+  /// gait at 1 kHz stores 2,000).
   static constexpr std::int64_t kMaxPeriodHalfSteps = 20000;
 
   /// `tabulate` false: every instant is computed (once). `motion` must outlive this.
@@ -46,16 +46,16 @@ class LegTermsTable {
  private:
   static constexpr int kSlots = 4;
   LegMotion& motion_;
-  std::size_t elements_per_instant_, strips_per_instant_, masses_per_instant_;
+  std::size_t elements_per_instant_, limbs_per_instant_, masses_per_instant_;
   std::int64_t period_ = 0, first_ = 0, filled_ = 0;
   std::vector<LegTerms> table_;
   std::vector<FootElementTerms> table_elements_;
-  std::vector<LimbStripTerms> table_strips_;
+  std::vector<LimbSegmentTerms> table_limbs_;
   std::vector<FootMassTerms> table_masses_;
   std::array<std::int64_t, kSlots> slot_half_step_;
   std::array<LegTerms, kSlots> slot_;
   std::vector<FootElementTerms> slot_elements_;
-  std::vector<LimbStripTerms> slot_strips_;
+  std::vector<LimbSegmentTerms> slot_limbs_;
   std::vector<FootMassTerms> slot_masses_;
 };
 
