@@ -93,9 +93,10 @@ TEST(DeprecatedKeys, LimbDragStripsLoadsChangesNothingAndIsNamedOnce) {
   EXPECT_THROW(loadScene(path, {parseOverride("limb_drag.left_calf.strips=0")}), InputError);
 
   const fs::path out = fs::temp_directory_path() / "deprecated_strips";
-  const test::ChildResult r = test::runChild({CASTOR_BINARY, "run", "alternate.toml", "--out", out.string(), "--set",
-                                              "simulation.duration=0.05", "--set", "limb_drag.left_calf.strips=8"},
-                                             CASTOR_SOURCE_DIR "/scenes", 120.0);
+  const test::ChildResult r =
+      test::runChild({CASTOR_BINARY, "run", "alternate.toml", "--out", out.string(), "--set", "simulation.duration=1.2", "--set",
+                      "analysis.settle_time=0.1", "--set", "limb_drag.left_calf.strips=8"},
+                     CASTOR_SOURCE_DIR "/scenes", 120.0);
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const std::string note = "castor: alternate.toml: deprecated keys, ignored";
   const auto at = r.err.find(note);

@@ -208,6 +208,7 @@ TEST(LegMotion, LegRatesAreTheTimeDerivativesOfTheLegTerms) {
     for (std::size_t k = 0; k < e.size(); ++k)
       EXPECT_LT(((e_plus[k].p_B - e_minus[k].p_B) / (2 * dt) - e[k].u_B).norm(), tol * std::max(1.0, e[k].u_B.norm()));
     ASSERT_GT(now.limbs.size(), 0u);
+    std::size_t turning = 0;  // the hind legs' segments turn; the forelimbs are held
     for (std::size_t k = 0; k < now.limbs.size(); ++k) {
       // The start moves at u, the axis turns at w_rel: the end moves at u + L du_ds.
       const theory::LimbSegmentTerms &g = now.limbs[k], &gp = plus.limbs[k], &gm = minus.limbs[k];
@@ -215,8 +216,9 @@ TEST(LegMotion, LegRatesAreTheTimeDerivativesOfTheLegTerms) {
       const Vec3 end_rate = (gp.p_B + gp.length_m * gp.e_B - gm.p_B - gm.length_m * gm.e_B) / (2 * dt);
       const Vec3 u_end = g.u_B + g.length_m * g.du_ds_B;
       EXPECT_LT((end_rate - u_end).norm(), tol * std::max(1.0, u_end.norm()));
-      EXPECT_GT(g.du_ds_B.norm(), 0.0);
+      turning += g.du_ds_B.norm() > 0.0;
     }
+    EXPECT_GE(turning, 4u);
     ASSERT_GT(now.masses.size(), 0u);
     for (std::size_t k = 0; k < now.masses.size(); ++k) {
       const theory::FootMassTerms& m = now.masses[k];
