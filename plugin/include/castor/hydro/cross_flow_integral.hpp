@@ -43,18 +43,19 @@ inline double asinhDifference(double t1, double t2, double R1, double R2, double
 }
 
 /// The closed form above; needs b != 0.
-inline CrossFlowIntegrals crossFlowClosedForm(const Vec3& a, const Vec3& b, double L) {
+[[gnu::always_inline]] inline CrossFlowIntegrals crossFlowClosedForm(const Vec3& a, const Vec3& b, double L) {
   const double bb = b.squaredNorm();
   const double inv_bb = 1.0 / bb;
   const double nb = std::sqrt(bb);
   const double t0 = a.dot(b) * inv_bb;
   const Vec3 p = a - t0 * b;
-  const double h2 = a.cross(b).squaredNorm() * (inv_bb * inv_bb);
+  const double h2 = p.squaredNorm() * inv_bb;  // |a x b|^2 / |b|^4, as p is normal to b
   const double t1 = t0, t2 = t0 + L;
-  const double R1 = std::sqrt(t1 * t1 + h2), R2 = std::sqrt(t2 * t2 + h2);
+  const double R1sq = t1 * t1 + h2, R2sq = t2 * t2 + h2;
+  const double R1 = std::sqrt(R1sq), R2 = std::sqrt(R2sq);
   const double h2D = h2 > 0.0 ? h2 * asinhDifference(t1, t2, R1, R2, h2) : 0.0;  // h^2 D -> 0 as h -> 0
   const double K0 = 0.5 * (t2 * R2 - t1 * R1 + h2D);
-  const double K1 = (R2 * R2 * R2 - R1 * R1 * R1) * (1.0 / 3.0);
+  const double K1 = (R2 * R2sq - R1 * R1sq) * (1.0 / 3.0);
   const double K2 = 0.125 * (t2 * (2.0 * t2 * t2 + h2) * R2 - t1 * (2.0 * t1 * t1 + h2) * R1 - h2 * h2D);
   CrossFlowIntegrals out;
   out.i0 = nb * (K0 * p + K1 * b);
@@ -78,13 +79,15 @@ inline CrossFlowIntegrals crossFlowSeries(const Vec3& a, const Vec3& b, double L
   double S0 = 0.0, S1 = 0.0, S2 = 0.0;
   double p_nm2 = 0.0, p_nm1 = 0.0, p_n = 1.0;  // P_{n-2}, P_{n-1}, P_n at x
   double zn = 1.0;
-  constexpr int kTerms = 20;  // 4 (1/8)^20 / (1 - 1/8) = 4e-18 of the leading term left out
+  // Up to 20 terms, stopped once z^n < 1e-18: at most 4 z^n / (1 - z) < 5e-18 of the leading
+  // term is left out ((1/8)^20 = 1.1e-18).
+  constexpr int kTerms = 20;
   constexpr std::array<double, kTerms + 3> inv = [] {
     std::array<double, kTerms + 3> r{};
     for (int k = 1; k < kTerms + 3; ++k) r[k] = 1.0 / k;
     return r;
   }();
-  for (int n = 0; n < kTerms && zn != 0.0; ++n) {
+  for (int n = 0; n < kTerms && zn >= 1e-18; ++n) {
     const double term = (p_n + 2.0 * mu * p_nm1 + p_nm2) * zn;  // g_n z^n
     if (n % 2 == 0) {
       S0 += term * inv[n + 1];
@@ -111,7 +114,7 @@ inline CrossFlowIntegrals crossFlowSeries(const Vec3& a, const Vec3& b, double L
 
 /// I0 and I1 above for v_n(s) = a + s b over [0, L]; a and b normal to the segment's axis. The
 /// series where |b| L <= |c| / 4 (|z| <= 1/8), the closed form elsewhere.
-inline CrossFlowIntegrals crossFlowIntegrals(const Vec3& a, const Vec3& b, double L) {
+[[gnu::always_inline]] inline CrossFlowIntegrals crossFlowIntegrals(const Vec3& a, const Vec3& b, double L) {
   const Vec3 c = a + (0.5 * L) * b;
   if (16.0 * L * L * b.squaredNorm() <= c.squaredNorm()) return detail::crossFlowSeries(a, b, L);
   return detail::crossFlowClosedForm(a, b, L);
