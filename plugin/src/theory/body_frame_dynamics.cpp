@@ -1,5 +1,6 @@
 #include "castor/theory/body_frame_dynamics.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "castor/hydro/foot_added_mass.hpp"
@@ -78,15 +79,31 @@ Rates BodyFrameDynamics::evaluate(const LegInstant& terms, double t_s, const Bod
     M += el.p_B.cross(f);
   }
 
-  // Limb segments, each integrated exactly along its length (hydro::segmentCrossFlowDrag): the
-  // start moves at v + w x p + u, and the velocity changes along the axis at (w + w_rel) x e.
-  for (std::size_t i = 0; i < num_limbs_; ++i) {
-    const LimbSegmentTerms& sg = terms.limbs[i];
-    const Vec3 v0_B = feedback_ ? Vec3(v + w.cross(sg.p_B) + sg.u_B) : Vec3(sg.u_B + Vec3(v_com_B.x(), 0.0, 0.0));
-    const Vec3 dv_ds_B = feedback_ ? Vec3(w.cross(sg.e_B) + sg.du_ds_B) : sg.du_ds_B;
-    const hydro::SegmentDrag d = hydro::segmentCrossFlowDrag(v0_B - v_c_B, dv_ds_B, sg.e_B, sg.length_m, sg.k_kgm2);
-    F += d.force_N;
-    M += d.moment_start_Nm + sg.p_B.cross(d.force_N);
+  // Limb segments, each integrated exactly along its length (hydro::segmentCrossFlowDrag, here
+  // in its parts, several segments at once): the start moves at v + w x p + u, and the velocity
+  // changes along the axis at (w + w_rel) x e.
+  constexpr std::size_t kAtOnce = hydro::kCrossFlowSegmentsAtOnce;
+  for (std::size_t first = 0; first < num_limbs_; first += kAtOnce) {
+    const std::size_t n = std::min(kAtOnce, num_limbs_ - first);
+    const LimbSegmentTerms* sgs = terms.limbs + first;
+    Vec3 a_B[kAtOnce], b_B[kAtOnce];
+    double length_m[kAtOnce];
+    hydro::CrossFlowIntegrals in[kAtOnce];
+    for (std::size_t i = 0; i < n; ++i) {
+      const LimbSegmentTerms& sg = sgs[i];
+      const Vec3 v0_B = feedback_ ? Vec3(v + w.cross(sg.p_B) + sg.u_B) : Vec3(sg.u_B + Vec3(v_com_B.x(), 0.0, 0.0));
+      const Vec3 dv_ds_B = feedback_ ? Vec3(w.cross(sg.e_B) + sg.du_ds_B) : sg.du_ds_B;
+      a_B[i] = hydro::normalPart(v0_B - v_c_B, sg.e_B);
+      b_B[i] = hydro::normalPart(dv_ds_B, sg.e_B);
+      length_m[i] = sg.length_m;
+    }
+    hydro::crossFlowIntegralsOfSegments(static_cast<int>(n), a_B, b_B, length_m, in);
+    for (std::size_t i = 0; i < n; ++i) {
+      const LimbSegmentTerms& sg = sgs[i];
+      const hydro::SegmentDrag d = hydro::segmentDragFromIntegrals(in[i], sg.e_B, sg.k_kgm2);
+      F += d.force_N;
+      M += d.moment_start_Nm + sg.p_B.cross(d.force_N);
+    }
   }
   // The current's acceleration: the webs' added mass and the hull feel it.
   const Vec3 a_c_B = steady_current_ ? Vec3::Zero() : Vec3(R_WB.transpose() * loads.current().acceleration_W(t_s));

@@ -34,33 +34,68 @@ struct CrossFlowIntegrals {
 
 namespace detail {
 
-/// asinh(t2 / h) - asinh(t1 / h) for t1 < t2, h > 0, R_i = sqrt(t_i^2 + h^2): one logarithm, of a
-/// ratio of sums that do not cancel (t + R for t >= 0, R - t for t <= 0).
-inline double asinhDifference(double t1, double t2, double R1, double R2, double h2) {
-  if (t1 >= 0.0) return std::log((t2 + R2) / (t1 + R1));
-  if (t2 <= 0.0) return std::log((R1 - t1) / (R2 - t2));
-  return std::log((t2 + R2) * (R1 - t1) / h2);
+/// The argument of the one logarithm that asinh(t2 / h) - asinh(t1 / h) is, for t1 < t2, h > 0,
+/// R_i = sqrt(t_i^2 + h^2): a ratio of sums that do not cancel (t + R for t >= 0, R - t for t <= 0).
+inline double asinhDifferenceArgument(double t1, double t2, double R1, double R2, double h2) {
+  if (t1 >= 0.0) return (t2 + R2) / (t1 + R1);
+  if (t2 <= 0.0) return (R1 - t1) / (R2 - t2);
+  return (t2 + R2) * (R1 - t1) / h2;
+}
+
+/// The closed form above in two halves, with the logarithm between them, so that several
+/// segments' logarithms can be taken one after another (crossFlowIntegralsOfSegments) while their
+/// other work overlaps: the start, up to the square roots and the logarithm's argument ...
+// Every member is set by closedFormStart (left uninitialised here: an array of them is filled for
+// every evaluation).
+struct ClosedFormStart {
+  Vec3 p;
+  double nb, t0, t1, t2, h2;
+  double R1, R2, R1sq, R2sq;
+  double log_argument;  // of D; 1 where h2 = 0 (h^2 D -> 0 as h -> 0)
+};
+[[gnu::always_inline]] inline ClosedFormStart closedFormStart(const Vec3& a, const Vec3& b, double L) {
+  ClosedFormStart c;
+  const double bb = b.squaredNorm();
+  const double inv_bb = 1.0 / bb;
+  c.nb = std::sqrt(bb);
+  c.t0 = a.dot(b) * inv_bb;
+  c.p = a - c.t0 * b;
+  c.h2 = c.p.squaredNorm() * inv_bb;  // |a x b|^2 / |b|^4, as p is normal to b
+  c.t1 = c.t0;
+  c.t2 = c.t0 + L;
+  c.R1sq = c.t1 * c.t1 + c.h2;
+  c.R2sq = c.t2 * c.t2 + c.h2;
+  c.R1 = std::sqrt(c.R1sq);
+  c.R2 = std::sqrt(c.R2sq);
+  c.log_argument = c.h2 > 0.0 ? asinhDifferenceArgument(c.t1, c.t2, c.R1, c.R2, c.h2) : 1.0;
+  return c;
+}
+
+/// ... h^2 D from the start ...
+inline double closedFormH2D(const ClosedFormStart& c) { return c.h2 > 0.0 ? c.h2 * std::log(c.log_argument) : 0.0; }
+
+/// ... and the rest.
+[[gnu::always_inline]] inline CrossFlowIntegrals closedFormFinish(const ClosedFormStart& c, const Vec3& b, double h2D) {
+  const double t1 = c.t1, t2 = c.t2, h2 = c.h2, R1 = c.R1, R2 = c.R2;
+  const double K0 = 0.5 * (t2 * R2 - t1 * R1 + h2D);
+  const double K1 = (R2 * c.R2sq - R1 * c.R1sq) * (1.0 / 3.0);
+  const double K2 = 0.125 * (t2 * (2.0 * t2 * t2 + h2) * R2 - t1 * (2.0 * t1 * t1 + h2) * R1 - h2 * h2D);
+  CrossFlowIntegrals out;
+  out.i0 = c.nb * (K0 * c.p + K1 * b);
+  out.i1 = c.nb * (K1 * c.p + K2 * b) - c.t0 * out.i0;
+  return out;
 }
 
 /// The closed form above; needs b != 0.
 [[gnu::always_inline]] inline CrossFlowIntegrals crossFlowClosedForm(const Vec3& a, const Vec3& b, double L) {
-  const double bb = b.squaredNorm();
-  const double inv_bb = 1.0 / bb;
-  const double nb = std::sqrt(bb);
-  const double t0 = a.dot(b) * inv_bb;
-  const Vec3 p = a - t0 * b;
-  const double h2 = p.squaredNorm() * inv_bb;  // |a x b|^2 / |b|^4, as p is normal to b
-  const double t1 = t0, t2 = t0 + L;
-  const double R1sq = t1 * t1 + h2, R2sq = t2 * t2 + h2;
-  const double R1 = std::sqrt(R1sq), R2 = std::sqrt(R2sq);
-  const double h2D = h2 > 0.0 ? h2 * asinhDifference(t1, t2, R1, R2, h2) : 0.0;  // h^2 D -> 0 as h -> 0
-  const double K0 = 0.5 * (t2 * R2 - t1 * R1 + h2D);
-  const double K1 = (R2 * R2sq - R1 * R1sq) * (1.0 / 3.0);
-  const double K2 = 0.125 * (t2 * (2.0 * t2 * t2 + h2) * R2 - t1 * (2.0 * t1 * t1 + h2) * R1 - h2 * h2D);
-  CrossFlowIntegrals out;
-  out.i0 = nb * (K0 * p + K1 * b);
-  out.i1 = nb * (K1 * p + K2 * b) - t0 * out.i0;
-  return out;
+  const ClosedFormStart c = closedFormStart(a, b, L);
+  return closedFormFinish(c, b, closedFormH2D(c));
+}
+
+/// Where crossFlowIntegrals takes the series.
+inline bool crossFlowTakesSeries(const Vec3& a, const Vec3& b, double L) {
+  const Vec3 c = a + (0.5 * L) * b;
+  return 16.0 * L * L * b.squaredNorm() <= c.squaredNorm();
 }
 
 /// The series about the middle above; needs |b| L / 2 <= |c| / 8, c = a + b L / 2.
@@ -115,9 +150,31 @@ inline CrossFlowIntegrals crossFlowSeries(const Vec3& a, const Vec3& b, double L
 /// I0 and I1 above for v_n(s) = a + s b over [0, L]; a and b normal to the segment's axis. The
 /// series where |b| L <= |c| / 4 (|z| <= 1/8), the closed form elsewhere.
 [[gnu::always_inline]] inline CrossFlowIntegrals crossFlowIntegrals(const Vec3& a, const Vec3& b, double L) {
-  const Vec3 c = a + (0.5 * L) * b;
-  if (16.0 * L * L * b.squaredNorm() <= c.squaredNorm()) return detail::crossFlowSeries(a, b, L);
+  if (detail::crossFlowTakesSeries(a, b, L)) return detail::crossFlowSeries(a, b, L);
   return detail::crossFlowClosedForm(a, b, L);
+}
+
+/// Most segments crossFlowIntegralsOfSegments takes at once.
+constexpr int kCrossFlowSegmentsAtOnce = 8;
+
+/// crossFlowIntegrals of n <= kCrossFlowSegmentsAtOnce segments, out[i] for a[i], b[i], L[i]: the
+/// same arithmetic, bit for bit, with the closed forms' logarithms taken after every segment's
+/// start, so that no call to the logarithm sits inside one segment's chain of dependent square
+/// roots and divisions.
+inline void crossFlowIntegralsOfSegments(int n, const Vec3* a, const Vec3* b, const double* L, CrossFlowIntegrals* out) {
+  detail::ClosedFormStart start[kCrossFlowSegmentsAtOnce];
+  double h2D[kCrossFlowSegmentsAtOnce];
+  bool series[kCrossFlowSegmentsAtOnce];
+  for (int i = 0; i < n; ++i) {
+    series[i] = detail::crossFlowTakesSeries(a[i], b[i], L[i]);
+    if (series[i])
+      out[i] = detail::crossFlowSeries(a[i], b[i], L[i]);
+    else
+      start[i] = detail::closedFormStart(a[i], b[i], L[i]);
+  }
+  for (int i = 0; i < n; ++i) h2D[i] = series[i] ? 0.0 : detail::closedFormH2D(start[i]);
+  for (int i = 0; i < n; ++i)
+    if (!series[i]) out[i] = detail::closedFormFinish(start[i], b[i], h2D[i]);
 }
 
 }  // namespace castor::hydro

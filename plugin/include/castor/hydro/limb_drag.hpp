@@ -27,12 +27,15 @@ struct SegmentDrag {
   Vec3 force_N = Vec3::Zero();
   Vec3 moment_start_Nm = Vec3::Zero();
 };
+/// The parts of v0 and dv_ds normal to e (a and b of cross_flow_integral.hpp) ...
+inline Vec3 normalPart(const Vec3& v, const Vec3& e) { return v - e.dot(v) * e; }
+/// ... and the drag from their integrals.
+inline SegmentDrag segmentDragFromIntegrals(const CrossFlowIntegrals& in, const Vec3& e, double k_kgm2) {
+  return {-k_kgm2 * in.i0, e.cross(-k_kgm2 * in.i1)};
+}
 [[gnu::always_inline]] inline SegmentDrag segmentCrossFlowDrag(const Vec3& v0, const Vec3& dv_ds, const Vec3& e, double length_m,
                                                                double k_kgm2) {
-  const Vec3 a = v0 - e.dot(v0) * e;
-  const Vec3 b = dv_ds - e.dot(dv_ds) * e;
-  const CrossFlowIntegrals in = crossFlowIntegrals(a, b, length_m);
-  return {-k_kgm2 * in.i0, e.cross(-k_kgm2 * in.i1)};
+  return segmentDragFromIntegrals(crossFlowIntegrals(normalPart(v0, e), normalPart(dv_ds, e), length_m), e, k_kgm2);
 }
 
 /// limbDrag in the link frame: force and moment about L's origin, frame L.
