@@ -8,6 +8,7 @@
 #include <cmath>
 #include <functional>
 #include <random>
+#include <vector>
 
 #include "limb_drag_strips.hpp"
 
@@ -267,4 +268,50 @@ TEST(LimbDrag, StripSumConvergesWhereTheNormalVelocityVanishes) {
   const Wrench fine = oracle::limbDragStripSum(s, st, Vec3::Zero(), kRho, 4096);
   expectNear(fine.force_N, exact.force_N, 1e-6 * scale, "force");
   expectNear(fine.moment_Nm, exact.moment_Nm, 1e-6 * scale, "moment");
+}
+
+// Several segments at once (the theory's way) is the one-by-one arithmetic, bit for bit, whichever
+// form each segment takes: the series, the closed form with v_n's least value before, inside or
+// after the segment, v_n changing sign (a parallel to b), no turning, no flow.
+TEST(LimbDrag, SegmentsAtOnceAreEachSegmentAloneBitForBit) {
+  const Normals nr = normalsTo(Vec3(0.3, -0.5, 0.8).normalized());
+  const double L = 0.12;
+  const Vec3 u = 0.31 * nr.n1 - 0.07 * nr.n2;
+  std::vector<Vec3> as, bs;
+  std::vector<double> Ls;
+  const auto add = [&](const Vec3& a, const Vec3& b, double length) {
+    as.push_back(a);
+    bs.push_back(b);
+    Ls.push_back(length);
+  };
+  add(u, 0.1 * nr.n2, L);                                    // series: |b| L small against |c|
+  add(u, (3.0 / L) * nr.n2 + (1.0 / L) * nr.n1, L);          // least |v_n| before the start (t1 >= 0)
+  add(u, -(3.0 / L) * u.normalized(), L);                    // parallel, sign change inside the segment
+  add(u, -(0.3 / L) * nr.n1, L);                             // least |v_n| after the end (t2 <= 0)
+  add(u, -(12.0 / L) * nr.n1 + (2.0 / L) * nr.n2, 0.7 * L);  // least |v_n| inside
+  add(u, Vec3::Zero(), L);                                   // no turning: the series' first term
+  add(Vec3::Zero(), Vec3::Zero(), L);                        // no flow across
+  add(0.02 * nr.n2, (2.0 / L) * nr.n1, 1.3 * L);
+  ASSERT_EQ(as.size(), static_cast<std::size_t>(kCrossFlowSegmentsAtOnce));
+  // Each form above is taken at least once.
+  int series = 0;
+  for (std::size_t i = 0; i < as.size(); ++i) series += detail::crossFlowTakesSeries(as[i], bs[i], Ls[i]) ? 1 : 0;
+  EXPECT_EQ(series, 3);
+  EXPECT_GE(detail::closedFormStart(as[1], bs[1], Ls[1]).t1, 0.0);
+  EXPECT_LE(detail::closedFormStart(as[3], bs[3], Ls[3]).t2, 0.0);
+  const detail::ClosedFormStart inside = detail::closedFormStart(as[4], bs[4], Ls[4]);
+  EXPECT_LT(inside.t1, 0.0);
+  EXPECT_GT(inside.t2, 0.0);
+  for (int n = 1; n <= kCrossFlowSegmentsAtOnce; ++n) {
+    std::vector<CrossFlowIntegrals> got(static_cast<std::size_t>(n));
+    crossFlowIntegralsOfSegments(n, as.data(), bs.data(), Ls.data(), got.data());
+    for (int i = 0; i < n; ++i) {
+      const std::size_t k = static_cast<std::size_t>(i);
+      const CrossFlowIntegrals alone = crossFlowIntegrals(as[k], bs[k], Ls[k]);
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_EQ(got[k].i0[c], alone.i0[c]) << "n = " << n << ", segment " << i;
+        EXPECT_EQ(got[k].i1[c], alone.i1[c]) << "n = " << n << ", segment " << i;
+      }
+    }
+  }
 }
