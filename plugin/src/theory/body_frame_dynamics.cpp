@@ -99,10 +99,17 @@ Rates BodyFrameDynamics::evaluate(const LegInstant& terms, double t_s, const Bod
     }
     hydro::crossFlowIntegralsOfSegments(static_cast<int>(n), a_B, b_B, length_m, in);
     for (std::size_t i = 0; i < n; ++i) {
+      // hydro::segmentDragFromIntegrals, its moment carried to O, written out component by
+      // component: as 3-vectors GCC stored the cross products in halves and read them back whole,
+      // and each read waited for both stores (perf annotate).
       const LimbSegmentTerms& sg = sgs[i];
-      const hydro::SegmentDrag d = hydro::segmentDragFromIntegrals(in[i], sg.e_B, sg.k_kgm2);
-      F += d.force_N;
-      M += d.moment_start_Nm + sg.p_B.cross(d.force_N);
+      const double k = sg.k_kgm2;
+      const Vec3 f = -k * in[i].i0, g = -k * in[i].i1;
+      const Vec3 &e = sg.e_B, &p = sg.p_B;
+      F += f;
+      M.x() += (e.y() * g.z() - e.z() * g.y()) + (p.y() * f.z() - p.z() * f.y());
+      M.y() += (e.z() * g.x() - e.x() * g.z()) + (p.z() * f.x() - p.x() * f.z());
+      M.z() += (e.x() * g.y() - e.y() * g.x()) + (p.x() * f.y() - p.y() * f.x());
     }
   }
   // The current's acceleration: the webs' added mass and the hull feel it.
