@@ -93,6 +93,37 @@ TEST_F(CfdCommandTest, ACoarseSphereEndToEndMeetsTheDragCurve) {
   EXPECT_EQ(readFile((c / "summary.json").string()), before);
 }
 
+// The web's plate (60 x 80 mm) heaved 1 mm normal to itself at 1 Hz on the coarsest grid that
+// still carries its added mass within 25 % of the tabulated potential-flow value (DNV-RP-C205):
+// about 5,000 cells and 64 time steps, seconds on an idle machine.
+TEST_F(CfdCommandTest, ACoarsePlateHeavedNormalToItselfCarriesTheTabulatedAddedMass) {
+  write("plate.toml", "scene = \"" CASTOR_SOURCE_DIR
+                      "/scenes/beaver.toml\"\n[[plate_oscillation]]\nwidth = 0.06\nlength = 0.08\nthickness = 0.0025\n"
+                      "amplitude_m = [0.001]\nfrequency_hz = [1.0]\nlevels = [0]\nsurface_cells_per_length = 24\n"
+                      "prism_layers = 0\ncycles = 2.0\nramp_cycles = 0.0\nsteps_per_cycle = 32\n"
+                      "reference = \"" CASTOR_SOURCE_DIR "/data/cfd/reference/plate_added_mass.csv\"\ntolerance = 0.25\n");
+  const test::ChildResult r = cfd({"plate.toml", "--out", "out", "-j", "1"});
+  ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+  const json report = json::parse(readFile((dir_ / "out" / "cfd.json").string()));
+  ASSERT_EQ(report["checks"].size(), 1u);
+  const json& check = report["checks"][0];
+  EXPECT_TRUE(check["pass"].get<bool>()) << check.dump();
+  // The table's ca at b/a = 4/3, a third of the way from 1.25 (0.642) to 1.5 (0.690), times
+  // rho (pi/4) a^2 b.
+  EXPECT_NEAR(check["reference"].get<double>(), (0.642 + 0.048 / 3.0) * 1000.0 * M_PI / 4.0 * 0.06 * 0.06 * 0.08, 1e-9);
+  const json& row = report["groups"][0]["runs"][0];
+  EXPECT_NEAR(row["keulegan_carpenter"].get<double>(), 2.0 * M_PI * 0.001 / 0.06, 1e-12);
+  EXPECT_NEAR(row["castor_law_kg"].get<double>(), 8.0 / 3.0 * 1000.0 * std::pow(0.0048 / M_PI, 1.5), 1e-12);
+  // The water resists the motion: the out-of-phase force takes energy from the plate.
+  EXPECT_GT(row["damping_Nspm"].get<double>(), 0.0);
+  // The motion the solver was given is the prescribed one.
+  const fs::path c = dir_ / "out" / "runs" / "plate-60x80x2.5mm-A1mm-f1-g0";
+  const json s = json::parse(readFile((c / "summary.json").string()));
+  EXPECT_EQ(s["status"], "completed");
+  EXPECT_EQ(s["case"]["oscillation"]["dof"], "surge");
+  EXPECT_EQ(runChild({CASTOR_BINARY, "check", (dir_ / "out").string()}, dir_.string(), 30).exit_status, 0);
+}
+
 // -j as castor sweep's: 1 to 8 per core (each case is an OpenFOAM process), refused before any case
 // is written; the engine options are checked as sweep's are.
 TEST_F(CfdCommandTest, JobsAndEngineOptionsOutOfRangeAreRefusedBeforeAnythingRuns) {

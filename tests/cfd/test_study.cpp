@@ -61,6 +61,42 @@ TEST(Study, ExpandsTheGroups) {
   EXPECT_EQ(s.groups.size(), 3u);
 }
 
+TEST(Study, APlateOscillationHeavesARectangularPlateAlongItsNormalInStillWater) {
+  const Study s =
+      loadStudy(write("plate_osc.toml", kScene + "[[plate_oscillation]]\nwidth = 0.06\nlength = 0.08\nthickness = 0.002\n"
+                                                 "amplitude_m = [0.001, 0.004]\nfrequency_hz = [1.0]\ncycles = 3\n"));
+  ASSERT_EQ(s.cases.size(), 2u);
+  EXPECT_EQ(s.cases[0].id, "plate-60x80x2mm-A1mm-f1-g1");
+  EXPECT_EQ(s.cases[1].id, "plate-60x80x2mm-A4mm-f1-g1");
+  const CfdCase& c = s.cases[1];
+  ASSERT_TRUE(c.oscillation.has_value());
+  EXPECT_EQ(c.oscillation->dof, 0);  // along x, the plate's normal
+  EXPECT_NEAR(c.oscillation->amplitude, 0.004, 1e-15);
+  EXPECT_EQ(c.oscillation->cycles, 3.0);
+  EXPECT_EQ(c.speed_mps(), 0.0);
+  EXPECT_EQ(c.model, FlowModel::laminar);
+  EXPECT_EQ(c.body.kind, BodyKind::plate);
+  EXPECT_TRUE(c.body.sharp_edges);
+  EXPECT_NEAR(c.body.extent_m.x(), 0.002, 1e-15);
+  EXPECT_NEAR(c.body.extent_m.y(), 0.06, 1e-15);
+  EXPECT_NEAR(c.body.extent_m.z(), 0.08, 1e-15);
+  EXPECT_NEAR(c.body.reference_length_m, 0.06, 1e-15);
+  EXPECT_NEAR(c.body.reference_area_m2, 0.0048, 1e-15);
+  EXPECT_TRUE(s.hull_mesh.empty());  // no group needs the hull
+  // A plate as thick as a fifth of its shorter side or more is no plate; the keys are checked.
+  EXPECT_NE(errorOf("[[plate_oscillation]]\nwidth = 0.06\nlength = 0.08\nthickness = 0.013\namplitude_m = [0.001]\n"
+                    "frequency_hz = [1.0]\n")
+                .find("plate_oscillation[0].thickness"),
+            std::string::npos);
+  EXPECT_NE(errorOf("[[plate_oscillation]]\nlength = 0.08\nthickness = 0.002\namplitude_m = [0.001]\nfrequency_hz = [1.0]\n")
+                .find("plate_oscillation[0].width: missing"),
+            std::string::npos);
+  EXPECT_NE(errorOf("[[plate_oscillation]]\nwidth = 0.06\nlength = 0.08\nthickness = 0.002\namplitude_m = [0.001]\n"
+                    "frequency_hz = [1.0]\nspeed = [0.1]\n")
+                .find("plate_oscillation[0].speed: is not a key"),
+            std::string::npos);
+}
+
 TEST(Study, RefusesMistakes) {
   EXPECT_NE(errorOf("[[spere]]\ndiameter = 0.1\n").find("did you mean 'sphere'"), std::string::npos);
   EXPECT_NE(errorOf("[[sphere]]\ndiametr = 0.1\nreynolds = [1e4]\n").find("sphere[0].diameter"), std::string::npos);

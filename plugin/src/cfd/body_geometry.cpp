@@ -1,5 +1,6 @@
 #include "castor/cfd/body_geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "castor/core/errors.hpp"
@@ -34,13 +35,15 @@ BodyGeometry sphereBody(double d) {
   return b;
 }
 
-BodyGeometry plateBody(double side, double thickness) {
+BodyGeometry plateBody(double side, double thickness) { return rectangularPlateBody(side, side, thickness); }
+
+BodyGeometry rectangularPlateBody(double width_m, double length_m, double thickness_m) {
   BodyGeometry b;
   b.kind = BodyKind::plate;
-  b.surface_B = mesh::boxMesh(Vec3(thickness, side, side));
+  b.surface_B = mesh::boxMesh(Vec3(thickness_m, width_m, length_m));
   setBounds(b);
-  b.reference_length_m = side;
-  b.reference_area_m2 = side * side;
+  b.reference_length_m = std::min(width_m, length_m);
+  b.reference_area_m2 = width_m * length_m;
   b.sharp_edges = true;
   b.source = "castor: plate";
   return b;

@@ -195,6 +195,15 @@ CfdCase baseCase(const Common& c, const Study& s, int level) {
   return k;
 }
 
+// The timing keys every oscillation group shares.
+Oscillation readOscillationTiming(Table& t) {
+  Oscillation o;
+  o.cycles = t.number("cycles", 4.0, 1.5, 100.0);
+  o.ramp_cycles = t.number("ramp_cycles", 1.0, 0.0, o.cycles - 1.0);
+  o.steps_per_cycle = t.integer("steps_per_cycle", 200, 8, 100000);
+  return o;
+}
+
 Vec3 hullVelocity(double speed, double incidence, double sideslip) {
   return speed * Vec3(std::cos(incidence) * std::cos(sideslip), std::sin(sideslip), std::sin(incidence) * std::cos(sideslip));
 }
@@ -213,7 +222,8 @@ Study loadStudy(const std::string& path) {
   s.path = path;
   s.name = fs::path(path).stem().string();
   const std::string dir = fs::path(path).parent_path().string();
-  static const std::set<std::string> kTop = {"scene", "defaults", "sphere", "plate", "hull", "hull_oscillation"};
+  static const std::set<std::string> kTop = {"scene", "defaults",         "sphere",           "plate",
+                                             "hull",  "hull_oscillation", "plate_oscillation"};
   for (const auto& [k, v] : doc) {
     const std::string name(k.str());
     if (kTop.count(name)) continue;
@@ -256,7 +266,8 @@ Study loadStudy(const std::string& path) {
   const std::pair<const char*, GroupKind> kinds[] = {{"sphere", GroupKind::sphere},
                                                      {"plate", GroupKind::plate},
                                                      {"hull", GroupKind::hull},
-                                                     {"hull_oscillation", GroupKind::hull_oscillation}};
+                                                     {"hull_oscillation", GroupKind::hull_oscillation},
+                                                     {"plate_oscillation", GroupKind::plate_oscillation}};
   for (const auto& [kind_name, kind] : kinds) {
     const toml::node* node = doc.get(kind_name);
     if (!node) continue;
@@ -269,9 +280,10 @@ Study loadStudy(const std::string& path) {
       g.table = std::string(kind_name) + "[" + std::to_string(gi) + "]";
       const int group_index = static_cast<int>(s.groups.size());
       Table t(path, g.table, list->get(gi)->as_table(), defaults);
-      const bool oscillation = kind == GroupKind::hull_oscillation;
+      const bool oscillation = kind == GroupKind::hull_oscillation || kind == GroupKind::plate_oscillation;
       std::vector<double> osc_speeds;
-      if (oscillation) osc_speeds = t.numbers("speed", 0.0, 5.0, false, {0.0});
+      if (kind == GroupKind::hull_oscillation) osc_speeds = t.numbers("speed", 0.0, 5.0, false, {0.0});
+      if (kind == GroupKind::plate_oscillation) osc_speeds = {0.0};  // still water: the added-mass reference's
       const bool still_only = oscillation && osc_speeds.size() == 1 && osc_speeds[0] == 0.0;
       const Common c = readCommon(t, dir, still_only ? FlowModel::laminar : FlowModel::k_omega_sst);
       g.reference_path = c.reference;
@@ -297,6 +309,29 @@ Study loadStudy(const std::string& path) {
             k.id = prefix + "-Re" + idNumber(re) + "-g" + std::to_string(level);
             addCase(std::move(k), g);
           }
+      } else if (kind == GroupKind::plate_oscillation) {
+        // A rectangular plate heaved normal to itself (along x, its normal) in still water.
+        const double width = t.number("width", 0.0, 1e-4, 100.0, true);
+        const double length = t.number("length", 0.0, 1e-4, 100.0, true);
+        const double thick = t.number("thickness", 0.0, 1e-6, std::min(width, length) / 5.0, true);
+        const BodyGeometry body = rectangularPlateBody(width, length, thick);
+        const auto amps = t.numbers("amplitude_m", 1e-6, 10.0, true);
+        const auto freqs = t.numbers("frequency_hz", 1e-3, 100.0, true);
+        const Oscillation o = readOscillationTiming(t);
+        for (double amp : amps)
+          for (double f : freqs)
+            for (int level : c.levels) {
+              CfdCase k = baseCase(c, s, level);
+              k.group = group_index;
+              k.body = body;
+              k.oscillation = o;
+              k.oscillation->dof = 0;
+              k.oscillation->amplitude = amp;
+              k.oscillation->frequency_hz = f;
+              k.id = "plate-" + idNumber(width * 1000.0) + "x" + idNumber(length * 1000.0) + "x" + idNumber(thick * 1000.0) +
+                     "mm-A" + idNumber(amp * 1000.0) + "mm-f" + idNumber(f) + "-g" + std::to_string(level);
+              addCase(std::move(k), g);
+            }
       } else {
         if (!hull) {
           hull = hullBody(sc.robot);
@@ -340,10 +375,7 @@ Study loadStudy(const std::string& path) {
           if (rotation) amp_deg = t.numbers("amplitude_deg", 1e-3, 45.0, true);
           if (translation) amp_m = t.numbers("amplitude_m", 1e-5, 10.0, true);
           const auto freqs = t.numbers("frequency_hz", 1e-3, 100.0, true);
-          Oscillation o;
-          o.cycles = t.number("cycles", 4.0, 1.5, 100.0);
-          o.ramp_cycles = t.number("ramp_cycles", 1.0, 0.0, o.cycles - 1.0);
-          o.steps_per_cycle = t.integer("steps_per_cycle", 200, 8, 100000);
+          const Oscillation o = readOscillationTiming(t);
           for (int dof : dof_index)
             for (double amp : dof < 3 ? amp_m : amp_deg)
               for (double f : freqs)
@@ -375,7 +407,9 @@ Study loadStudy(const std::string& path) {
       throw InputError(path, "defaults." + name, "is not a key any group of this study reads" + lineOf(v));
     }
   if (s.cases.empty())
-    throw InputError(path, "", "lists no cases; expected [[sphere]], [[plate]], [[hull]] or [[hull_oscillation]] tables");
+    throw InputError(
+        path, "",
+        "lists no cases; expected [[sphere]], [[plate]], [[hull]], [[hull_oscillation]] or [[plate_oscillation]] tables");
   return s;
 }
 

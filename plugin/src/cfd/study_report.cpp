@@ -23,6 +23,7 @@
 #include "castor/cfd/harmonic.hpp"
 #include "castor/core/errors.hpp"
 #include "castor/core/number_text.hpp"
+#include "castor/hydro/foot_added_mass.hpp"
 #include "castor/hydro/munk_moment.hpp"
 #include "castor/io/csv_writer.hpp"
 #include "castor/io/run_folder.hpp"
@@ -216,6 +217,26 @@ double interpolateDrag(const ReferenceTable& t, const std::string& path, double 
   throw InputError(path, "",
                    "covers Re from " + numberText(pts.front().first) + " to " + numberText(pts.back().first) +
                        "; the case's Re = " + numberText(re) + " is outside");
+}
+
+double rectangularPlateAddedMass_kg(const ReferenceTable& t, const std::string& path, double side1_m, double side2_m,
+                                    double rho_kgm3) {
+  const double a = std::min(side1_m, side2_m), b = std::max(side1_m, side2_m), ratio = b / a;
+  const int cr = column(t, path, "b_over_a"), cc = column(t, path, "ca");
+  std::vector<std::pair<double, double>> pts;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) pts.emplace_back(cellNumber(t, path, i, cr), cellNumber(t, path, i, cc));
+  std::sort(pts.begin(), pts.end());
+  const double mass_scale = rho_kgm3 * M_PI / 4.0 * a * a * b;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (std::abs(pts[i].first - ratio) <= 1e-12 * ratio) return pts[i].second * mass_scale;
+    if (i + 1 < pts.size() && pts[i].first < ratio && ratio < pts[i + 1].first) {
+      const double s = (ratio - pts[i].first) / (pts[i + 1].first - pts[i].first);
+      return (pts[i].second + s * (pts[i + 1].second - pts[i].second)) * mass_scale;
+    }
+  }
+  throw InputError(path, "",
+                   "covers b/a from " + numberText(pts.front().first) + " to " + numberText(pts.back().first) +
+                       "; the plate's b/a = " + numberText(ratio) + " is outside");
 }
 
 ReportOutcome writeStudyReport(const Study& st, const std::string& out, const std::string& holder) {
@@ -540,6 +561,75 @@ ReportOutcome writeStudyReport(const Study& st, const std::string& out, const st
       }
       if (header) md << "\n";
       gj["derivatives"] = derivs;
+    } else if (g.kind == GroupKind::plate_oscillation) {
+      gj["kind"] = "plate_oscillation";
+      md << "## A rectangular plate heaved normal to itself in still water (" << g.table << ")\n\n"
+         << "x = A sin(2π f t) after a ramp over the first cycle; the force along the normal fitted by F0 + s sin ωt + c cos "
+            "ωt over whole cycles after the ramp and one more: added mass a = s/(A ω²), damping b = −c/(A ω). KC = 2π A / a "
+            "(a the shorter side) is the Keulegan–Carpenter number: potential flow is its limit KC → 0, and a sharp edge "
+            "sheds vortices whose in-phase force grows with KC. castor's law is the disk of equal area, (8/3) ρ (A/π)^{3/2} "
+            "(docs/physics.md §4.6).\n\n"
+         << "| case | KC | cells | added kg | pressure's added kg | damping N s/m | change of added, last two cycles | castor's "
+            "law kg | reference kg |\n"
+         << "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+      json rows = json::array();
+      const CaseView* smallest = nullptr;
+      for (std::size_t idx : g.cases) {
+        const CaseView& v = views[idx];
+        const Oscillation& o = *v.c->oscillation;
+        const double width = v.c->body.extent_m.y(), length = v.c->body.extent_m.z();
+        const double a = std::min(width, length), kc = 2.0 * M_PI * o.amplitude / a;
+        const double law = hydro::plateAddedMass_kg(v.c->density_kgm3, width * length);
+        const double reference =
+            ref ? rectangularPlateAddedMass_kg(*ref, g.reference_path, width, length, v.c->density_kgm3) : NAN;
+        md << "| " << v.c->id << " | " << fmt(kc, 3) << " | ";
+        if (!v.hasResult() || !v.result().contains("added")) {
+          md << (v.status.empty() ? "missing" : v.status) << " | | | | | " << fmt(law) << " | " << fmt(reference) << " |\n";
+          continue;
+        }
+        const json& r = v.result();
+        const double added = r["added"].get<double>(), padded = r["pressure_added"].get<double>(),
+                     damp = r["damping"].get<double>();
+        double change = NAN;
+        const json& pc = r["per_cycle"];
+        if (pc.size() >= 2) change = pc[pc.size() - 1]["added"].get<double>() / pc[pc.size() - 2]["added"].get<double>() - 1.0;
+        md << v.summary.value("cells", 0) << " | " << fmt(added) << " | " << fmt(padded) << " | " << fmt(damp) << " | "
+           << pct(change) << " | " << fmt(law) << " | " << fmt(reference) << " |\n";
+        rows.push_back({{"case", v.c->id},
+                        {"width_m", width},
+                        {"length_m", length},
+                        {"thickness_m", v.c->body.extent_m.x()},
+                        {"amplitude_m", o.amplitude},
+                        {"frequency_hz", o.frequency_hz},
+                        {"keulegan_carpenter", kc},
+                        {"added_kg", added},
+                        {"pressure_added_kg", padded},
+                        {"damping_Nspm", damp},
+                        {"pressure_damping_Nspm", r["pressure_damping"]},
+                        {"change_of_added_last_cycle", change},
+                        {"castor_law_kg", law},
+                        {"reference_kg", reference}});
+        provenance_cases.push_back(&v);
+        if (!smallest || o.amplitude < smallest->c->oscillation->amplitude) smallest = &v;
+      }
+      md << "\n";
+      gj["runs"] = rows;
+      if (ref && smallest) {
+        const double width = smallest->c->body.extent_m.y(), length = smallest->c->body.extent_m.z();
+        const double reference = rectangularPlateAddedMass_kg(*ref, g.reference_path, width, length, smallest->c->density_kgm3);
+        const double cfd = smallest->result()["pressure_added"].get<double>();
+        const double law = hydro::plateAddedMass_kg(smallest->c->density_kgm3, width * length);
+        checks.add(g.table, smallest->c->id, "added mass normal to the plate", cfd, reference, g.tolerance,
+                   sourceText(*ref, g.reference_path));
+        md << "The smallest amplitude's pressure part against " << fs::path(g.reference_path).filename().string() << ": "
+           << fmt(cfd) << " kg against " << fmt(reference) << " kg (" << pct(cfd / reference - 1.0) << ", tolerance "
+           << pct(g.tolerance) << "); castor's law, the disk of equal area, is " << fmt(law) << " kg, "
+           << pct(law / reference - 1.0) << " from the reference and " << pct(law / cfd - 1.0) << " from the CFD.\n\nReference:";
+        for (const auto& src : ref->sources) md << " " << src;
+        md << "\n\n";
+        gj["castor_law_against_reference"] = law / reference - 1.0;
+        gj["castor_law_against_cfd"] = law / cfd - 1.0;
+      }
     } else {  // hull_oscillation
       gj["kind"] = "hull_oscillation";
       md << "## The hull oscillated (" << g.table << ")\n\n"

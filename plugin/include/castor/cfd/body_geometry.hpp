@@ -17,6 +17,10 @@ BodyGeometry sphereBody(double diameter_m);
 /// A square plate `side_m` wide, `thickness_m` thick, its faces normal to x, centred at the
 /// origin; sharp edges. Reference length the side, area side^2.
 BodyGeometry plateBody(double side_m, double thickness_m);
+/// A rectangular plate, `width_m` along y, `length_m` along z, `thickness_m` along x (its normal),
+/// centred at the origin; sharp edges. Reference length the shorter side (the a of the
+/// rectangular plate's added-mass table), area width x length.
+BodyGeometry rectangularPlateBody(double width_m, double length_m, double thickness_m);
 
 /// The hull: the mesh of the root link's visual, placed by the visual's origin in the link frame
 /// (the body frame B); moments about B's origin. Reference length its extent along x, area its

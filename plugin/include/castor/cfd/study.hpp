@@ -38,9 +38,16 @@
 //   ramp_cycles = 1.0
 //   steps_per_cycle = 200
 //   reference = "../reference/lamb_ellipsoid.csv"  # dof,added: potential-flow values to compare
+//   [[plate_oscillation]]                    # a rectangular plate heaved normal to itself, still water
+//   width = 0.06                             # m, along y
+//   length = 0.08                            # m, along z
+//   thickness = 0.002                        # m, along x (its normal, the oscillation's axis)
+//   amplitude_m = [0.001, 0.004]
+//   frequency_hz = [1.0]                     # and cycles, ramp_cycles, steps_per_cycle as above
+//   reference = "../reference/plate_added_mass.csv"  # b_over_a,ca: m_a = ca rho (pi/4) a^2 b
 //
 // Case ids (the case folders' names) say what varies: sphere-Re10000-g1, plate-Re100000-g1,
-// hull-u0.2-a7.5-b0-g1, hull-roll-A10-f1-u0-g1. Everything wrong with a study is an InputError
+// hull-u0.2-a7.5-b0-g1, hull-roll-A10-f1-u0-g1, plate-60x80x2mm-A1mm-f1-g1. Everything wrong with a study is an InputError
 // naming the file and the key, found before anything runs.
 
 #include <string>
@@ -52,7 +59,7 @@
 
 namespace castor::cfd {
 
-enum class GroupKind { sphere, plate, hull, hull_oscillation };
+enum class GroupKind { sphere, plate, hull, hull_oscillation, plate_oscillation };
 
 struct StudyGroup {
   GroupKind kind = GroupKind::sphere;

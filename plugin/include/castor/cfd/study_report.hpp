@@ -16,7 +16,9 @@
 //
 // Reference files are CSV with '#' comment lines (the source of each number) and a header:
 //   reynolds,cd           (sphere, plate) the drag coefficient, interpolated linearly in log Re;
-//   dof,added             (hull_oscillation) added mass or inertia about the moment point.
+//   dof,added             (hull_oscillation) added mass or inertia about the moment point;
+//   b_over_a,ca           (plate_oscillation) a rectangular plate's added mass normal to itself,
+//                         m_a = ca rho (pi/4) a^2 b (a the shorter side), linear in b/a.
 
 #include <string>
 #include <vector>
@@ -48,5 +50,11 @@ ReferenceTable readReferenceTable(const std::string& path);
 /// C_D at `reynolds` from a reynolds,cd table: linear in log10 Re between the rows that bracket it.
 /// InputError if Re lies outside the table.
 double interpolateDrag(const ReferenceTable& t, const std::string& path, double reynolds);
+
+/// The added mass (kg) of a thin rectangular plate of sides `side1_m` and `side2_m` moving normal to
+/// itself in water of density `rho_kgm3`, from a b_over_a,ca table: m_a = ca rho (pi/4) a^2 b, a the
+/// shorter side, ca linear in b/a between the rows that bracket it. InputError if b/a lies outside.
+double rectangularPlateAddedMass_kg(const ReferenceTable& t, const std::string& path, double side1_m, double side2_m,
+                                    double rho_kgm3);
 
 }  // namespace castor::cfd
