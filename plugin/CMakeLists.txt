@@ -197,6 +197,8 @@ add_library(castor_cfd
   src/cfd/foam_text.cpp
   src/cfd/stl_text.cpp
   src/cfd/body_geometry.cpp
+  src/cfd/rigid_motion.cpp
+  src/cfd/web_trajectory.cpp
   src/cfd/case_writer.cpp
   src/cfd/foam_runner.cpp
   src/cfd/force_history.cpp

@@ -13,9 +13,12 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "castor/app/pool_command.hpp"
+#include "castor/cfd/foam_text.hpp"
+#include "castor/cfd/rigid_motion.hpp"
 #include "child_process.hpp"
 
 namespace castor::cfd {
@@ -122,6 +125,60 @@ TEST_F(CfdCommandTest, ACoarsePlateHeavedNormalToItselfCarriesTheTabulatedAddedM
   EXPECT_EQ(s["status"], "completed");
   EXPECT_EQ(s["case"]["oscillation"]["dof"], "surge");
   EXPECT_EQ(runChild({CASTOR_BINARY, "check", (dir_ / "out").string()}, dir_.string(), 30).exit_status, 0);
+}
+
+// The convention rigid_motion.hpp states, checked against OpenFOAM itself: a one-cell box moved by
+// moveDynamicMesh (solidBody, tabulated6DoFMotion) with a table castor writes for a general rigid
+// motion (a turn about all three axes and a translation) lands where R R0^T (p - p0) + p1 says.
+TEST_F(CfdCommandTest, OpenFoamMovesTheMeshWhereCastorsMotionTableSays) {
+  const std::string h = "FoamFile { version 2.0; format ascii; class dictionary; object x; }\n";
+  fs::create_directories(dir_ / "box" / "system");
+  fs::create_directories(dir_ / "box" / "constant");
+  write("box/system/blockMeshDict", h + "convertToMeters 1;\nvertices ((0 0 0) (0.1 0 0) (0.1 0.2 0) (0 0.2 0) (0 0 0.3) (0.1 0 "
+                                        "0.3) (0.1 0.2 0.3) (0 0.2 0.3));\nblocks (hex (0 1 2 3 4 5 6 7) (1 1 1) simpleGrading "
+                                        "(1 1 1));\nboundary (walls { type wall; faces ((0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2) "
+                                        "(0 3 2 1) (4 5 6 7)); });\n");
+  write("box/system/controlDict", h + "application moveDynamicMesh; startFrom startTime; startTime 0; stopAt endTime; endTime "
+                                      "0.5; deltaT 0.1; writeControl timeStep; writeInterval 5; writeFormat ascii; "
+                                      "writePrecision 15; timeFormat general; timePrecision 6; runTimeModifiable false;\n");
+  write("box/system/fvSchemes", h + "ddtSchemes { default Euler; } gradSchemes { default Gauss linear; } divSchemes { default "
+                                    "none; } laplacianSchemes { default Gauss linear corrected; } interpolationSchemes { "
+                                    "default linear; } snGradSchemes { default corrected; }\n");
+  write("box/system/fvSolution", h + "solvers { } PIMPLE { correctPhi no; }\n");
+  // A body in a general pose (p0, R0) at t = 0, carried to (p1, R1) at 0.5 s and on to 1 s.
+  const Vec3 p0(0.05, 0.02, -0.01), p1(0.07, -0.01, 0.02);
+  const Mat3 R0 = (Eigen::AngleAxisd(0.4, Vec3(1, 2, 3).normalized())).toRotationMatrix();
+  const Mat3 R1 = (Eigen::AngleAxisd(1.1, Vec3(-2, 1, 0.5).normalized())).toRotationMatrix() * R0;
+  const MotionSample m1 = motionBetween(0.5, p0, R0, p1, R1);
+  const MotionSample m2 = motionBetween(1.0, p0, R0, p1, R1, m1.angles_xyz_deg);
+  ASSERT_GT(m1.angles_xyz_deg.cwiseAbs().minCoeff(), 5.0);  // every axis turns
+  write("box/constant/6DoF.dat", tabulated6DoFText({motionBetween(0.0, p0, R0, p0, R0), m1, m2}));
+  write("box/constant/dynamicMeshDict",
+        h +
+            "dynamicFvMesh dynamicMotionSolverFvMesh; motionSolverLibs (fvMotionSolvers); motionSolver solidBody;\n"
+            "solidBodyMotionFunction tabulated6DoFMotion; CofG " +
+            foamVector(p0) + "; timeDataFileName \"<constant>/6DoF.dat\";\n");
+  setenv("WM_PROJECT_DIR", "/usr/share/openfoam", 0);
+  ASSERT_EQ(runChild({"/usr/bin/blockMesh"}, (dir_ / "box").string(), 60).exit_status, 0);
+  const test::ChildResult move = runChild({"/usr/bin/moveDynamicMesh"}, (dir_ / "box").string(), 60);
+  ASSERT_EQ(move.exit_status, 0) << move.out << move.err;
+  const auto points = [](const std::string& text) {
+    std::vector<Vec3> out;
+    const std::size_t start = text.find("8(");
+    std::istringstream in(text.substr(start + 2));
+    char c;
+    double x, y, z;
+    while (in >> c >> x >> y >> z >> c) out.emplace_back(x, y, z);
+    return out;
+  };
+  const std::vector<Vec3> before = points(readFile((dir_ / "box" / "constant" / "polyMesh" / "points").string()));
+  const std::vector<Vec3> after = points(readFile((dir_ / "box" / "0.5" / "polyMesh" / "points").string()));
+  ASSERT_EQ(before.size(), 8u);
+  ASSERT_EQ(after.size(), 8u);
+  for (std::size_t i = 0; i < 8; ++i) {
+    const Vec3 expected = R1 * R0.transpose() * (before[i] - p0) + p1;
+    EXPECT_LT((after[i] - expected).norm(), 1e-9) << i << ": " << after[i].transpose() << " against " << expected.transpose();
+  }
 }
 
 // -j as castor sweep's: 1 to 8 per core (each case is an OpenFOAM process), refused before any case

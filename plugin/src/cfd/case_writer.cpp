@@ -4,8 +4,10 @@
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "castor/cfd/foam_text.hpp"
+#include "castor/cfd/rigid_motion.hpp"
 #include "castor/core/errors.hpp"
 #include "castor/cfd/stl_text.hpp"
 #include "castor/io/csv_writer.hpp"
@@ -239,24 +241,22 @@ std::string dynamicMeshDict(const CfdCase& c) {
          v3(c.body.moment_point_B) + ";\ntimeDataFileName \"<constant>/6DoF.dat\";\n";
 }
 
-// The prescribed motion at every time step: (t ((x y z) (rx ry rz))), rotations in degrees.
+// The prescribed motion at every time step, one translation or rotation (rigid_motion.hpp).
 std::string motionTable(const Oscillation& o) {
   const int steps = static_cast<int>(std::lround(o.cycles * o.steps_per_cycle));
   const double dt = timeStep(o);
-  std::ostringstream s;
-  s << steps + 2 << "\n(\n";
+  std::vector<MotionSample> rows;
   for (int i = 0; i <= steps + 1; ++i) {  // one entry past the end, for the spline
-    const double t = i * dt;
-    const double q = oscillationDisplacement(o, t);
-    Vec3 x = Vec3::Zero(), r = Vec3::Zero();
+    MotionSample r;
+    r.t_s = i * dt;
+    const double q = oscillationDisplacement(o, r.t_s);
     if (o.dof < 3)
-      x[o.dof] = q;
+      r.translation_m[o.dof] = q;
     else
-      r[o.dof - 3] = q * 180.0 / M_PI;
-    s << "(" << n(t) << " (" << v3(x) << " " << v3(r) << "))\n";
+      r.angles_xyz_deg[o.dof - 3] = q * 180.0 / M_PI;
+    rows.push_back(r);
   }
-  s << ")\n";
-  return s.str();
+  return tabulated6DoFText(rows);
 }
 
 // Inflow turbulence: k = 3/2 (I V)^2, omega = k / (nu_t/nu nu). In still water the stream's
