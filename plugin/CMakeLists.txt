@@ -199,6 +199,8 @@ add_library(castor_cfd
   src/cfd/body_geometry.cpp
   src/cfd/rigid_motion.cpp
   src/cfd/web_trajectory.cpp
+  src/cfd/web_law.cpp
+  src/cfd/history_comparison.cpp
   src/cfd/case_writer.cpp
   src/cfd/foam_runner.cpp
   src/cfd/force_history.cpp

@@ -118,3 +118,21 @@ TEST(RigidMotion, XyzAnglesRoundTripAndStayContinuousThroughAHalfTurn) {
   const std::string text = tabulated6DoFText({{0.0, Vec3::Zero(), Vec3::Zero()}, {0.5, Vec3(0.1, 0, 0), Vec3(0, 0, 3)}});
   EXPECT_EQ(text, "2\n(\n(0 ((0 0 0) (0 0 0)))\n(0.5 ((0.1 0 0) (0 0 3)))\n)\n");
 }
+
+// The velocities and accelerations of the outward pass against central differences of the poses.
+TEST(WebTrajectory, VelocitiesAndAccelerationsAreTheRatesOfThePoses) {
+  const scene::Scene& sc = alternate();
+  const double h = 1e-5;
+  for (double t : {2.05, 2.37, 2.81}) {
+    const WebPose w = webPoseAt(sc, 0, t), before = webPoseAt(sc, 0, t - h), after = webPoseAt(sc, 0, t + h);
+    const Vec3 v = (after.p_BFo_m - before.p_BFo_m) / (2 * h);
+    const Vec3 a = (after.p_BFo_m - 2.0 * w.p_BFo_m + before.p_BFo_m) / (h * h);
+    EXPECT_LT((w.v_BFo_mps - v).norm(), 1e-7 * (1.0 + v.norm())) << t;
+    EXPECT_LT((w.a_BFo_mps2 - a).norm(), 1e-3 * (1.0 + a.norm())) << t;
+    // The normal turns at omega x n.
+    const Vec3 ndot = (after.R_BF.col(0) - before.R_BF.col(0)) / (2 * h);
+    EXPECT_LT((w.omega_radps.cross(w.R_BF.col(0)) - ndot).norm(), 1e-7 * (1.0 + ndot.norm())) << t;
+    EXPECT_NEAR(w.area_rate_m2ps, (after.area_m2 - before.area_m2) / (2 * h), 1e-6 * (1.0 + std::abs(w.area_rate_m2ps)));
+    EXPECT_LT((w.foot_link.v_W - (after.foot_link.p_WLo - before.foot_link.p_WLo) / (2 * h)).norm(), 1e-7);
+  }
+}

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "castor/robot/kinematics.hpp"
+#include "castor/dynamics/newton_euler.hpp"
 
 namespace castor::cfd {
 
@@ -26,17 +26,45 @@ void checkFoot(const scene::Scene& sc, std::size_t foot) {
     throw std::invalid_argument("foot " + std::to_string(foot) + ": the scene has " + std::to_string(sc.feet.size()) + " feet");
 }
 
-WebPose poseAt(const scene::Scene& sc, const gait::Gait& gait, std::size_t foot, double t_s) {
+// The joint that moves `link`, and the first joint of its chain (the hip, on the body).
+int parentJoint(const robot::RobotModel& m, int link) {
+  for (std::size_t j = 0; j < m.joints.size(); ++j)
+    if (m.joints[j].child_link == link) return static_cast<int>(j);
+  return -1;
+}
+
+Vec3 hipOrigin_B(const robot::RobotModel& m, const std::vector<dynamics::LinkKinematics>& links, int link) {
+  int j = parentJoint(m, link);
+  while (j >= 0 && m.joints[static_cast<std::size_t>(j)].parent_link != 0)
+    j = parentJoint(m, m.joints[static_cast<std::size_t>(j)].parent_link);
+  if (j < 0) return Vec3::Zero();
+  return links[static_cast<std::size_t>(m.joints[static_cast<std::size_t>(j)].child_link)].T_WL.translation();
+}
+
+WebPose poseAt(const scene::Scene& sc, const gait::Gait& gait, dynamics::NewtonEuler& ne, std::size_t foot, double t_s) {
   const scene::FootSpec& f = sc.feet[foot];
-  Eigen::VectorXd q(static_cast<Eigen::Index>(sc.robot.joints.size()));
-  for (std::size_t j = 0; j < sc.robot.joints.size(); ++j) q[static_cast<Eigen::Index>(j)] = gait.joint(j, t_s).q_rad;
-  const std::vector<robot::Pose> T_B = robot::linkPoses(sc.robot, robot::Pose::Identity(), q);
-  const robot::Pose& T_BL = T_B[static_cast<std::size_t>(f.link)];
+  const auto n = static_cast<Eigen::Index>(sc.robot.joints.size());
+  Eigen::VectorXd q(n), qd(n), qdd(n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const gait::JointTarget g = gait.joint(static_cast<std::size_t>(j), t_s);
+    q[j] = g.q_rad, qd[j] = g.qd_radps, qdd[j] = g.qdd_radps2;
+  }
+  ne.kinematics(dynamics::BaseMotion{}, q, qd, qdd);  // the body at rest at B
+  const dynamics::LinkKinematics& k = ne.links()[static_cast<std::size_t>(f.link)];
+  const Vec3 r = k.T_WL * f.geometry.centre_L - k.p_com_W;  // web centre from the foot's centre of mass
   WebPose w;
   w.t_s = t_s;
-  w.p_BFo_m = T_BL * f.geometry.centre_L;
-  w.R_BF = T_BL.linear() * webAxes_L(f.geometry);
-  w.area_m2 = gait::webArea(f.area_contracted_m2, f.area_extended_m2, gait.webExtension(f.leg, t_s));
+  w.p_BFo_m = k.p_com_W + r;
+  w.R_BF = k.T_WL.linear() * webAxes_L(f.geometry);
+  w.v_BFo_mps = k.v_com_W + k.omega_W.cross(r);
+  w.a_BFo_mps2 = k.a_com_W + k.alpha_W.cross(r) + k.omega_W.cross(k.omega_W.cross(r));
+  w.omega_radps = k.omega_W;
+  const Vec3 r_Lo = k.T_WL.translation() - k.p_com_W;
+  w.foot_link = RigidState{k.T_WL.translation(), k.T_WL.linear(), k.v_com_W + k.omega_W.cross(r_Lo), k.omega_W};
+  w.p_BHo_m = hipOrigin_B(sc.robot, ne.links(), f.link);
+  const gait::WebExtension e = gait.web(f.leg, t_s);
+  w.area_m2 = gait::webArea(f.area_contracted_m2, f.area_extended_m2, e.value);
+  w.area_rate_m2ps = gait::webAreaRate(f.area_contracted_m2, f.area_extended_m2, e.rate_ps);
   return w;
 }
 
@@ -50,6 +78,7 @@ std::vector<WebPose> webTrajectory(const scene::Scene& sc, std::size_t foot, dou
     throw std::invalid_argument("a web trajectory needs a positive duration and steps per cycle");
   checkFoot(sc, foot);
   const gait::Gait gait = sc.makeGait();
+  dynamics::NewtonEuler ne(sc.robot);
   if (gait.numJoints() != sc.robot.joints.size())
     throw std::invalid_argument("the gait moves " + std::to_string(gait.numJoints()) + " joints, the robot has " +
                                 std::to_string(sc.robot.joints.size()));
@@ -57,7 +86,7 @@ std::vector<WebPose> webTrajectory(const scene::Scene& sc, std::size_t foot, dou
   const long n = std::lround(duration_s / dt) + 1;
   std::vector<WebPose> out;
   out.reserve(static_cast<std::size_t>(n + 1));
-  for (long k = 0; k <= n; ++k) out.push_back(poseAt(sc, gait, foot, t0_s + static_cast<double>(k) * dt));
+  for (long k = 0; k <= n; ++k) out.push_back(poseAt(sc, gait, ne, foot, t0_s + static_cast<double>(k) * dt));
   return out;
 }
 
