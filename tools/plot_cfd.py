@@ -10,6 +10,8 @@ Writes into DIR whichever of these the study has data for:
   cfd_hull.png         the hull in a stream: drag and F_z against speed (CFD, castor's fit of it, the scene's fit)
   cfd_incidence.png    the hull at incidence and sideslip: normal force and moment against the angle, castor's Munk moment
   cfd_oscillation.png  the oscillations: the force along the moved axis over the cycles, and its added mass and damping
+  cfd_web.png          webs along the gait: thrust, lateral and vertical force and the hip moment over the last cycle,
+                       the CFD's beside castor's law (DIR/web_<case>.csv, written by the report)
 """
 import csv
 import json
@@ -45,7 +47,8 @@ def main():
     cases = report["cases"]
 
     # Iterative convergence of the steady cases.
-    steady = [(i, c) for i, c in cases.items() if c.get("status") == "completed" and "oscillation" not in c.get("case", {})]
+    steady = [(i, c) for i, c in cases.items()
+              if c.get("status") == "completed" and "oscillation" not in c.get("case", {}) and "web" not in c.get("case", {})]
     if steady:
         fig, (ax, ax2) = plt.subplots(1, 2, figsize=(12, 4.5))
         for i, c in steady:
@@ -190,6 +193,25 @@ def main():
             ax2.legend(fontsize=7)
         fig.tight_layout()
         fig.savefig(os.path.join(out, "cfd_oscillation.png"), dpi=110)
+        plt.close(fig)
+
+    # Webs along the gait: the CFD beside castor's law.
+    webs = [r["case"] for g in cases_of(report, "web") for r in g.get("runs", [])]
+    webs = [w for w in webs if os.path.exists(os.path.join(out, f"web_{w}.csv"))]
+    if webs:
+        fig, axes = plt.subplots(1, 4, figsize=(16, 4))
+        for w in webs[:4]:
+            h = read_csv(os.path.join(out, f"web_{w}.csv"))
+            for ax, q, name in zip(axes, ["fx_N", "fy_N", "fz_N", "my_hip_Nm"],
+                                   ["thrust F_x, N", "lateral F_y, N", "vertical F_z, N", "hip moment M_y, N m"]):
+                line, = ax.plot(h["time_s"], h["cfd_" + q], lw=1.0, label=f"{w}: CFD")
+                ax.plot(h["time_s"], h["law_" + q], "--", lw=1.0, color=line.get_color(), label=f"{w}: castor's law")
+                ax.set_title(name, fontsize=9)
+                ax.set_xlabel("t, s (from the table's start)")
+                ax.grid(alpha=0.3)
+        axes[0].legend(fontsize=6)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "cfd_web.png"), dpi=110)
         plt.close(fig)
 
 

@@ -19,6 +19,7 @@
 #include "castor/app/pool_command.hpp"
 #include "castor/cfd/foam_text.hpp"
 #include "castor/cfd/rigid_motion.hpp"
+#include "castor/io/csv_reader.hpp"
 #include "child_process.hpp"
 
 namespace castor::cfd {
@@ -124,6 +125,34 @@ TEST_F(CfdCommandTest, ACoarsePlateHeavedNormalToItselfCarriesTheTabulatedAddedM
   const json s = json::parse(readFile((c / "summary.json").string()));
   EXPECT_EQ(s["status"], "completed");
   EXPECT_EQ(s["case"]["oscillation"]["dof"], "surge");
+  EXPECT_EQ(runChild({CASTOR_BINARY, "check", (dir_ / "out").string()}, dir_.string(), 30).exit_status, 0);
+}
+
+// The web along the gait on a very coarse grid, two cycles of 40 steps, end to end: the motion
+// table runs, the per-cycle thrust is read, castor's law is set beside the history on the same
+// instants, and both histories are written for the figure. Seconds on an idle machine.
+TEST_F(CfdCommandTest, AVeryCoarseWebAlongTheGaitRunsEndToEndBesideCastorsLaw) {
+  write("web.toml", "scene = \"" CASTOR_SOURCE_DIR
+                    "/scenes/alternate.toml\"\n[[web]]\nfoot = \"left_foot\"\nspeed = [0.11]\nlevels = [0]\n"
+                    "surface_cells_per_length = 16\nprism_layers = 0\ncycles = 2.0\nsteps_per_cycle = 40\n");
+  const test::ChildResult r = cfd({"web.toml", "--out", "out", "-j", "1"});
+  ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+  const json report = json::parse(readFile((dir_ / "out" / "cfd.json").string()));
+  const json& run = report["groups"][0]["runs"][0];
+  EXPECT_EQ(run["case"], "web-left_foot-u0.11-g0");
+  ASSERT_EQ(run["per_cycle"].size(), 1u);  // the first cycle is the start-up
+  EXPECT_EQ(run["per_cycle"][0]["samples"], 40);
+  ASSERT_EQ(run["against_castor_law"].size(), 4u);
+  for (const json& c : run["against_castor_law"]) {
+    EXPECT_TRUE(std::isfinite(c["nrmse"].get<double>())) << c.dump();
+    EXPECT_GT(c["cfd_peak"].get<double>(), 0.0) << c.dump();
+  }
+  // The stroke pushes the water: forces of the order of a newton on the web, not of zero or of a
+  // runaway.
+  EXPECT_GT(run["against_castor_law"][0]["cfd_peak"].get<double>(), 0.3);
+  EXPECT_LT(run["against_castor_law"][0]["cfd_peak"].get<double>(), 30.0);
+  const io::CsvTable h = io::readCsv((dir_ / "out" / "web_web-left_foot-u0.11-g0.csv").string());
+  EXPECT_EQ(h.numRows(), 40u);
   EXPECT_EQ(runChild({CASTOR_BINARY, "check", (dir_ / "out").string()}, dir_.string(), 30).exit_status, 0);
 }
 

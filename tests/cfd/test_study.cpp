@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "castor/cfd/web_trajectory.hpp"
 #include "castor/core/errors.hpp"
+#include "castor/scene/scene_loader.hpp"
 
 using namespace castor;
 using namespace castor::cfd;
@@ -95,6 +97,43 @@ TEST(Study, APlateOscillationHeavesARectangularPlateAlongItsNormalInStillWater) 
                     "frequency_hz = [1.0]\nspeed = [0.1]\n")
                 .find("plate_oscillation[0].speed: is not a key"),
             std::string::npos);
+}
+
+// A web group: the scene's foot's web as a thin plate in its first pose along the gait, moments
+// about the hip, the motion table of the trajectory from there, in a stream; laminar by default.
+TEST(Study, AWebGroupCarriesTheFootsWebAlongTheGaitInAStream) {
+  const std::string scene = "scene = \"" CASTOR_SOURCE_DIR "/scenes/alternate.toml\"\n";
+  const Study s = loadStudy(write("web.toml", scene + "[[web]]\nfoot = \"right_foot\"\nspeed = [0.11]\ncycles = 3\n"
+                                                      "steps_per_cycle = 50\nstart_cycle = 2\n"));
+  ASSERT_EQ(s.cases.size(), 1u);
+  const CfdCase& c = s.cases[0];
+  EXPECT_EQ(c.id, "web-right_foot-u0.11-g1");
+  ASSERT_TRUE(c.tabulated.has_value());
+  EXPECT_FALSE(c.steady());
+  EXPECT_EQ(c.model, FlowModel::laminar);
+  EXPECT_NEAR(c.velocity_B.x(), 0.11, 1e-15);
+  const TabulatedMotion& m = *c.tabulated;
+  EXPECT_EQ(m.foot, "right_foot");
+  EXPECT_EQ(m.rows.size(), 3u * 50u + 2u);  // the run, its end and one row past it
+  const scene::Scene sc = scene::loadScene(CASTOR_SOURCE_DIR "/scenes/alternate.toml");
+  const std::vector<WebPose> traj = webTrajectory(sc, m.foot_index, 2.0, 3.0, 50);
+  EXPECT_NEAR(m.start_s, 2.0, 1e-15);
+  EXPECT_LT((m.centre_B - traj.front().p_BFo_m).norm(), 1e-15);
+  EXPECT_LT((c.body.moment_point_B - traj.front().p_BHo_m).norm(), 1e-15);
+  // The plate: the web's 80 x 60 mm in its first pose, 2.5 mm thick; its centre is the web's.
+  EXPECT_NEAR(c.body.reference_area_m2, 0.0048, 1e-12);
+  EXPECT_LT((c.body.centre_B - traj.front().p_BFo_m).norm(), 1e-12);
+  // The table is the trajectory's (web_trajectory.hpp), row for row.
+  const std::vector<MotionSample> table = webMotionTable(traj);
+  for (std::size_t i = 0; i < table.size(); i += 13) {
+    EXPECT_LT((m.rows[i].translation_m - table[i].translation_m).norm(), 1e-15);
+    EXPECT_LT((m.rows[i].angles_xyz_deg - table[i].angles_xyz_deg).norm(), 1e-12);
+  }
+  EXPECT_NE(errorOf("[[web]]\nfoot = \"left_paw\"\nspeed = [0.1]\n")
+                .find("web[0].foot: is \"left_paw\"; expected one of the "
+                      "scene's feet: left_foot, right_foot"),
+            std::string::npos);
+  EXPECT_NE(errorOf("[[web]]\nfoot = \"left_foot\"\n").find("web[0].speed: missing"), std::string::npos);
 }
 
 TEST(Study, RefusesMistakes) {

@@ -49,6 +49,18 @@ BodyGeometry rectangularPlateBody(double width_m, double length_m, double thickn
   return b;
 }
 
+BodyGeometry placedPlateBody(double width_m, double length_m, double thickness_m, const Vec3& p_B, const Mat3& R_B,
+                             const Vec3& moment_point_B, const std::string& source) {
+  BodyGeometry b = rectangularPlateBody(width_m, length_m, thickness_m);
+  for (Vec3& v : b.surface_B.vertices) v = p_B + R_B * v;
+  if (R_B.determinant() < 0.0)
+    for (auto& t : b.surface_B.triangles) std::swap(t[1], t[2]);
+  setBounds(b);
+  b.moment_point_B = moment_point_B;
+  b.source = source;
+  return b;
+}
+
 BodyGeometry hullBody(const robot::RobotModel& robot) {
   if (robot.links.empty()) throw InputError(robot.source_path, "", "has no links");
   const robot::Link& root = robot.links.front();

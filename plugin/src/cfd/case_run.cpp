@@ -73,6 +73,17 @@ double runawayForce_N(const CfdCase& c) {
     const double arm = o.dof < 3 ? 1.0 : 0.5 * c.body.length_m;
     V += o.amplitude * arm * 2.0 * M_PI * o.frequency_hz;
   }
+  if (c.tabulated) {  // the table's fastest step: translation, and rotation at the body's reach
+    double fastest = 0.0;
+    const auto& r = c.tabulated->rows;
+    for (std::size_t i = 1; i < r.size(); ++i) {
+      const double dt = r[i].t_s - r[i - 1].t_s;
+      if (!(dt > 0.0)) continue;
+      const double turn_rad = (r[i].angles_xyz_deg - r[i - 1].angles_xyz_deg).norm() * M_PI / 180.0;
+      fastest = std::max(fastest, ((r[i].translation_m - r[i - 1].translation_m).norm() + turn_rad * c.body.length_m) / dt);
+    }
+    V += fastest;
+  }
   return 1e4 * 0.5 * c.density_kgm3 * std::max(V * V, 1e-6) * c.body.reference_area_m2;
 }
 
@@ -145,6 +156,14 @@ json caseJson(const CfdCase& c, const GridSizes& g) {
                         {"cycles", o.cycles},
                         {"ramp_cycles", o.ramp_cycles},
                         {"steps_per_cycle", o.steps_per_cycle}};
+  } else if (c.tabulated) {
+    const TabulatedMotion& m = *c.tabulated;
+    j["web"] = {{"foot", m.foot},
+                {"period_s", m.period_s},
+                {"cycles", m.cycles},
+                {"steps_per_cycle", m.steps_per_cycle},
+                {"gait_start_s", m.start_s},
+                {"motion_centre_B_m", vec(m.centre_B)}};
   } else {
     j["max_iterations"] = c.max_iterations;
   }
@@ -199,6 +218,39 @@ json oscillationResult(const CfdCase& c, const std::vector<ForceSample>& h) {
   j["pressure_damping"] = adp.damping;
   j["added_unit"] = o.dof < 3 ? "kg" : "kg m^2";
   j["damping_unit"] = o.dof < 3 ? "N s/m" : "N m s/rad";
+  j["per_cycle"] = per_cycle;
+  return j;
+}
+
+// A web along the gait: per whole cycle after the first (the start-up), the mean force (body axes)
+// and moment about the hip; the change of the mean thrust F_x from one cycle to the next says how
+// periodic the flow has become.
+json webResult(const CfdCase& c, const std::vector<ForceSample>& h) {
+  const TabulatedMotion& m = *c.tabulated;
+  const double T = m.period_s;
+  const double cycles = std::floor((h.empty() ? 0.0 : h.back().time) / T + 1e-6) - 1.0;
+  json j = {{"analysis_start_s", T}, {"analysis_cycles", cycles}};
+  if (cycles < 1.0) {
+    j["error"] = "fewer than one whole cycle after the first";
+    return j;
+  }
+  json per_cycle = json::array();
+  for (int k = 1; k <= static_cast<int>(cycles); ++k) {
+    Vec3 F = Vec3::Zero(), M = Vec3::Zero();
+    int n = 0;
+    for (const ForceSample& s : h)
+      if (s.time > k * T + 1e-9 && s.time <= (k + 1) * T + 1e-9) F += s.force_N, M += s.moment_Nm, ++n;
+    if (n > 0) F /= n, M /= n;
+    per_cycle.push_back({{"cycle", k}, {"mean_force_N", vec(F)}, {"mean_moment_Nm", vec(M)}, {"samples", n}});
+  }
+  const json& last = per_cycle.back();
+  j["mean_force_N"] = last["mean_force_N"];
+  j["mean_moment_Nm"] = last["mean_moment_Nm"];
+  j["thrust_N"] = last["mean_force_N"][0];
+  if (per_cycle.size() >= 2) {
+    const double a = per_cycle[per_cycle.size() - 2]["mean_force_N"][0].get<double>(), b = last["mean_force_N"][0].get<double>();
+    j["thrust_change_last_cycle"] = b != 0.0 ? (b - a) / std::abs(b) : NAN;
+  }
   j["per_cycle"] = per_cycle;
   return j;
 }
@@ -387,7 +439,9 @@ CaseOutcome runCase(const CfdCase& c, const OpenFoam& foam, const std::string& d
     } else if (history.empty()) {
       throw std::runtime_error(solver + " wrote no forces (" + logName(solver) + "): " + logTail(solved.log_path));
     } else {
-      summary["result"] = c.steady() ? steadyResult(c, history) : oscillationResult(c, history);
+      summary["result"] = c.steady()    ? steadyResult(c, history)
+                          : c.tabulated ? webResult(c, history)
+                                        : oscillationResult(c, history);
     }
   } else {
     summary["message"] = out.message;

@@ -135,6 +135,18 @@ std::string snappyHexMeshDict(const CfdCase& c, const Domain& d, double h_bg) {
   return s.str();
 }
 
+// The unsteady run's time: its cycle, steps per cycle and cycles, from the oscillation or the table.
+struct UnsteadyTiming {
+  double period_s = 1.0, cycles = 1.0;
+  int steps_per_cycle = 1;
+  double dt_s() const { return period_s / steps_per_cycle; }
+};
+
+UnsteadyTiming unsteadyTiming(const CfdCase& c) {
+  if (c.tabulated) return {c.tabulated->period_s, c.tabulated->cycles, c.tabulated->steps_per_cycle};
+  return {1.0 / c.oscillation->frequency_hz, c.oscillation->cycles, c.oscillation->steps_per_cycle};
+}
+
 std::string functionObjects(const CfdCase& c) {
   std::ostringstream s;
   s << "functions\n{\n    forces\n    {\n        type            forces;\n        libs            (forces);\n"
@@ -144,7 +156,7 @@ std::string functionObjects(const CfdCase& c) {
     << "    yPlus\n    {\n        type            yPlus;\n        libs            (fieldFunctionObjects);\n"
     << (c.steady() ? "        writeControl    writeTime;\n"
                    : "        writeControl    timeStep;\n        writeInterval   " +
-                         std::to_string(std::max(1, c.oscillation->steps_per_cycle / 4)) + ";\n")
+                         std::to_string(std::max(1, unsteadyTiming(c).steps_per_cycle / 4)) + ";\n")
     << "        log             false;\n    }\n"
     << "    residuals\n    {\n        type            solverInfo;\n        libs            (utilityFunctionObjects);\n"
     << "        fields          (U p" << (c.model == FlowModel::k_omega_sst ? " k omega" : "") << ");\n"
@@ -163,10 +175,10 @@ std::string controlDict(const CfdCase& c) {
       << "endTime         " << c.max_iterations << ";\ndeltaT          1;\nwriteControl    timeStep;\nwriteInterval   "
       << c.max_iterations << ";\n";
   } else {
-    const Oscillation& o = *c.oscillation;
+    const UnsteadyTiming u = unsteadyTiming(c);
     s << "application     pimpleFoam;\nstartFrom       startTime;\nstartTime       0;\nstopAt          endTime;\n"
-      << "endTime         " << n(o.cycles * period(o)) << ";\ndeltaT          " << n(timeStep(o)) << ";\n"
-      << "writeControl    runTime;\nwriteInterval   " << n(o.cycles * period(o)) << ";\n";
+      << "endTime         " << n(u.cycles * u.period_s) << ";\ndeltaT          " << n(u.dt_s()) << ";\n"
+      << "writeControl    runTime;\nwriteInterval   " << n(u.cycles * u.period_s) << ";\n";
   }
   s << "purgeWrite      1;\nwriteFormat     binary;\nwritePrecision  10;\nwriteCompression off;\ntimeFormat      general;\n"
     << "timePrecision   10;\nrunTimeModifiable false;\n\n"
@@ -238,7 +250,7 @@ std::string dynamicMeshDict(const CfdCase& c) {
   return foamHeader("dictionary", "dynamicMeshDict") +
          "dynamicFvMesh   dynamicMotionSolverFvMesh;\nmotionSolverLibs (fvMotionSolvers);\nmotionSolver    solidBody;\n\n"
          "solidBodyMotionFunction tabulated6DoFMotion;\n\nCofG            " +
-         v3(c.body.moment_point_B) + ";\ntimeDataFileName \"<constant>/6DoF.dat\";\n";
+         v3(c.tabulated ? c.tabulated->centre_B : c.body.moment_point_B) + ";\ntimeDataFileName \"<constant>/6DoF.dat\";\n";
 }
 
 // The prescribed motion at every time step, one translation or rotation (rigid_motion.hpp).
@@ -357,9 +369,13 @@ CaseFiles caseFiles(const CfdCase& c) {
   f["system/fvSolution"] = fvSolution(c);
   f["constant/transportProperties"] = transportProperties(c);
   f["constant/turbulenceProperties"] = turbulenceProperties(c);
+  if (c.tabulated && c.tabulated->rows.size() < 2) throw std::invalid_argument("case " + c.id + ": the motion table is empty");
   if (c.oscillation) {
     f["constant/dynamicMeshDict"] = dynamicMeshDict(c);
     f["constant/6DoF.dat"] = motionTable(*c.oscillation);
+  } else if (c.tabulated) {
+    f["constant/dynamicMeshDict"] = dynamicMeshDict(c);
+    f["constant/6DoF.dat"] = tabulated6DoFText(c.tabulated->rows);
   }
   f["constant/triSurface/body.stl"] = stlText(c.body.surface_B, "body");
   addFields(c, f);

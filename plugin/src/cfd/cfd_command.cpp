@@ -45,9 +45,13 @@ extern "C" void onCfdSignal(int) {
 // One line of --plan: what the case is.
 std::string describe(const CfdCase& c) {
   std::string s = c.body.kind == BodyKind::hull ? "hull" : c.body.kind == BodyKind::sphere ? "sphere" : "plate";
-  s += c.oscillation ? std::string(", ") + dofName(c.oscillation->dof) + " oscillation at " +
-                           numberText(c.oscillation->frequency_hz) + " Hz"
-                     : ", steady";
+  if (c.tabulated)
+    s = "web of " + c.tabulated->foot + " along the gait, " + numberText(c.tabulated->cycles) + " cycles of " +
+        numberText(c.tabulated->period_s) + " s";
+  else
+    s += c.oscillation ? std::string(", ") + dofName(c.oscillation->dof) + " oscillation at " +
+                             numberText(c.oscillation->frequency_hz) + " Hz"
+                       : ", steady";
   s += ", V = " + numberText(c.speed_mps(), 4) + " m/s, Re = " + numberText(c.reynolds(), 3);
   s += std::string(", ") + (c.model == FlowModel::laminar ? "laminar" : "k-omega SST") + ", grid level " +
        std::to_string(c.grid.level);

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "castor/cfd/body_geometry.hpp"
+#include "castor/cfd/web_trajectory.hpp"
 #include "castor/core/errors.hpp"
 #include "castor/core/file_checks.hpp"
 #include "castor/core/nearest_name.hpp"
@@ -222,8 +223,8 @@ Study loadStudy(const std::string& path) {
   s.path = path;
   s.name = fs::path(path).stem().string();
   const std::string dir = fs::path(path).parent_path().string();
-  static const std::set<std::string> kTop = {"scene", "defaults",         "sphere",           "plate",
-                                             "hull",  "hull_oscillation", "plate_oscillation"};
+  static const std::set<std::string> kTop = {
+      "scene", "defaults", "sphere", "plate", "hull", "hull_oscillation", "plate_oscillation", "web"};
   for (const auto& [k, v] : doc) {
     const std::string name(k.str());
     if (kTop.count(name)) continue;
@@ -267,7 +268,8 @@ Study loadStudy(const std::string& path) {
                                                      {"plate", GroupKind::plate},
                                                      {"hull", GroupKind::hull},
                                                      {"hull_oscillation", GroupKind::hull_oscillation},
-                                                     {"plate_oscillation", GroupKind::plate_oscillation}};
+                                                     {"plate_oscillation", GroupKind::plate_oscillation},
+                                                     {"web", GroupKind::web}};
   for (const auto& [kind_name, kind] : kinds) {
     const toml::node* node = doc.get(kind_name);
     if (!node) continue;
@@ -285,7 +287,8 @@ Study loadStudy(const std::string& path) {
       if (kind == GroupKind::hull_oscillation) osc_speeds = t.numbers("speed", 0.0, 5.0, false, {0.0});
       if (kind == GroupKind::plate_oscillation) osc_speeds = {0.0};  // still water: the added-mass reference's
       const bool still_only = oscillation && osc_speeds.size() == 1 && osc_speeds[0] == 0.0;
-      const Common c = readCommon(t, dir, still_only ? FlowModel::laminar : FlowModel::k_omega_sst);
+      // A web's stroke at Re ~ 5e4 separates at its edges at once: laminar by default, as the plate's.
+      const Common c = readCommon(t, dir, still_only || kind == GroupKind::web ? FlowModel::laminar : FlowModel::k_omega_sst);
       g.reference_path = c.reference;
       g.tolerance = c.tolerance;
       if (kind == GroupKind::sphere || kind == GroupKind::plate) {
@@ -332,6 +335,50 @@ Study loadStudy(const std::string& path) {
                      "mm-A" + idNumber(amp * 1000.0) + "mm-f" + idNumber(f) + "-g" + std::to_string(level);
               addCase(std::move(k), g);
             }
+      } else if (kind == GroupKind::web) {
+        // One foot's web carried along the scene's gait, the body held in a stream (web_trajectory.hpp).
+        const std::string foot_link = t.string("foot", "", {});
+        std::size_t foot = sc.feet.size();
+        std::vector<std::string> names;
+        for (std::size_t i = 0; i < sc.feet.size(); ++i) {
+          const std::string& name = sc.robot.links[static_cast<std::size_t>(sc.feet[i].link)].name;
+          names.push_back(name);
+          if (name == foot_link) foot = i;
+        }
+        if (foot == sc.feet.size()) {
+          std::string list;
+          for (const auto& nm : names) list += (list.empty() ? "" : ", ") + nm;
+          t.fail("foot", foot_link.empty() ? "missing; expected one of the scene's feet: " + list
+                                           : "is \"" + foot_link + "\"; expected one of the scene's feet: " + list);
+        }
+        const scene::FootSpec& fs_ = sc.feet[foot];
+        const double length = fs_.geometry.length_m, width = fs_.area_extended_m2 / length;
+        const double thick = t.number("thickness", 0.0025, 1e-6, std::min(width, length) / 5.0);
+        const auto speeds = t.numbers("speed", 0.0, 5.0, true);
+        const double period = 1.0 / sc.gait.frequency_hz;
+        TabulatedMotion m;
+        m.foot = foot_link;
+        m.foot_index = foot;
+        m.period_s = period;
+        m.cycles = t.number("cycles", 3.0, 2.0, 100.0);
+        m.steps_per_cycle = t.integer("steps_per_cycle", 200, 8, 100000);
+        // From the first whole cycle after the gait's start-up ramp by default.
+        m.start_s = period * t.number("start_cycle", std::ceil(sc.gait.ramp_cycles) + 1.0, 0.0, 1000.0);
+        const std::vector<WebPose> traj = webTrajectory(sc, foot, m.start_s, m.cycles * period, m.steps_per_cycle);
+        m.rows = webMotionTable(traj);
+        m.centre_B = traj.front().p_BFo_m;
+        const BodyGeometry body = placedPlateBody(width, length, thick, traj.front().p_BFo_m, traj.front().R_BF,
+                                                  traj.front().p_BHo_m, "castor: the web of " + foot_link);
+        for (double u : speeds)
+          for (int level : c.levels) {
+            CfdCase k = baseCase(c, s, level);
+            k.group = group_index;
+            k.body = body;
+            k.velocity_B = Vec3(u, 0.0, 0.0);
+            k.tabulated = m;
+            k.id = "web-" + foot_link + "-u" + idNumber(u) + "-g" + std::to_string(level);
+            addCase(std::move(k), g);
+          }
       } else {
         if (!hull) {
           hull = hullBody(sc.robot);
@@ -407,9 +454,9 @@ Study loadStudy(const std::string& path) {
       throw InputError(path, "defaults." + name, "is not a key any group of this study reads" + lineOf(v));
     }
   if (s.cases.empty())
-    throw InputError(
-        path, "",
-        "lists no cases; expected [[sphere]], [[plate]], [[hull]], [[hull_oscillation]] or [[plate_oscillation]] tables");
+    throw InputError(path, "",
+                     "lists no cases; expected [[sphere]], [[plate]], [[hull]], [[hull_oscillation]], [[plate_oscillation]] or "
+                     "[[web]] tables");
   return s;
 }
 

@@ -21,11 +21,16 @@
 #include "castor/cfd/coefficient_fit.hpp"
 #include "castor/cfd/grid_convergence.hpp"
 #include "castor/cfd/harmonic.hpp"
+#include "castor/cfd/history_comparison.hpp"
+#include "castor/cfd/web_law.hpp"
+#include "castor/cfd/web_trajectory.hpp"
 #include "castor/core/errors.hpp"
 #include "castor/core/number_text.hpp"
 #include "castor/hydro/foot_added_mass.hpp"
 #include "castor/hydro/munk_moment.hpp"
+#include "castor/io/csv_reader.hpp"
 #include "castor/io/csv_writer.hpp"
+#include "castor/scene/scene_loader.hpp"
 #include "castor/io/run_folder.hpp"
 
 extern char** environ;
@@ -299,6 +304,7 @@ ReportOutcome writeStudyReport(const Study& st, const std::string& out, const st
   std::map<int, LinearQuadraticDamping> measured_damping;
   std::map<int, double> measured_added;
   std::map<int, const CaseView*> measured_added_case;
+  std::optional<scene::Scene> scene_for_law;  // loaded for a web group: castor's law on its motion
 
   for (std::size_t gi = 0; gi < st.groups.size(); ++gi) {
     const StudyGroup& g = st.groups[gi];
@@ -630,6 +636,104 @@ ReportOutcome writeStudyReport(const Study& st, const std::string& out, const st
         gj["castor_law_against_reference"] = law / reference - 1.0;
         gj["castor_law_against_cfd"] = law / cfd - 1.0;
       }
+    } else if (g.kind == GroupKind::web) {
+      gj["kind"] = "web";
+      if (!scene_for_law) scene_for_law = scene::loadScene(st.scene_path);
+      md << "## A web along the gait, the body held in a stream (" << g.table << ")\n\n"
+         << "The web (the scene's extended area, a thin plate) carried along the gait's own kinematics relative to the body, "
+            "the whole mesh moving with it, the water streaming past the body at −u x. Body axes, moments about the hip. Per "
+            "whole cycle after the first: the mean thrust F_x (forward positive) and its change from the cycle before. "
+            "castor's law (the foot's lift and drag and the webs' whole added mass, cfd/web_law.hpp) on the same motion at "
+            "the same instants with the same, extended, web (the CFD's web does not open and close; the law's mean thrust "
+            "with the web's schedule is in cfd.json, law_thrust_with_web_schedule_N), the last cycle: normalized RMS error (by "
+            "the CFD's range), error of the cycle mean (by the "
+            "CFD's |mean|) and of the peak.\n\n"
+         << "| case | u m/s | cells | cycles | thrust per cycle N | change | component | CFD mean | law mean | NRMSE | mean "
+            "error | peak error |\n"
+         << "|---|---:|---:|---:|---|---:|---|---:|---:|---:|---:|---:|\n";
+      json rows = json::array();
+      for (std::size_t idx : g.cases) {
+        const CaseView& v = views[idx];
+        const TabulatedMotion& m = *v.c->tabulated;
+        md << "| " << v.c->id << " | " << fmt(v.c->speed_mps()) << " | ";
+        if (!v.hasResult() || !v.result().contains("per_cycle")) {
+          md << (v.status.empty() ? "missing" : v.status) << " | | | | | | | | | |\n";
+          continue;
+        }
+        const json& r = v.result();
+        std::string per;
+        for (const json& pc : r["per_cycle"]) per += (per.empty() ? "" : ", ") + fmt(pc["mean_force_N"][0].get<double>(), 3);
+        const double change = r.value("thrust_change_last_cycle", NAN);
+        // castor's law at the last cycle's samples.
+        const io::CsvTable hist = io::readCsv((fs::path(caseDir(out, v.c->id)) / "forces.csv").string());
+        const std::size_t ct = hist.requireColumn("time_s");
+        const std::size_t cf[4] = {hist.requireColumn("fx_N"), hist.requireColumn("fy_N"), hist.requireColumn("fz_N"),
+                                   hist.requireColumn("my_Nm")};
+        const double T = m.period_s, cycles = r["analysis_cycles"].get<double>();
+        std::vector<double> times, cfd[4], law[4];
+        double scheduled_thrust = 0.0;  // summed; the law's mean thrust with the web opening and closing
+        for (std::size_t i = 0; i < hist.numRows(); ++i) {
+          const double t = hist.at(i, ct);
+          if (!(t > cycles * T + 1e-9 && t <= (cycles + 1.0) * T + 1e-9)) continue;
+          const WebPose pose = webPoseAt(*scene_for_law, m.foot_index, m.start_s + t);
+          const WebLawLoad l = castorWebLoad(*scene_for_law, m.foot_index, pose, v.c->speed_mps(), WebArea::extended);
+          scheduled_thrust += castorWebLoad(*scene_for_law, m.foot_index, pose, v.c->speed_mps()).force_B_N.x();
+          const double lv[4] = {l.force_B_N.x(), l.force_B_N.y(), l.force_B_N.z(), l.moment_hip_B_Nm.y()};
+          times.push_back(t);
+          for (int q = 0; q < 4; ++q) cfd[q].push_back(hist.at(i, cf[q])), law[q].push_back(lv[q]);
+        }
+        // Both histories of the last cycle, for the figure (tools/plot_cfd.py's cfd_web.png).
+        {
+          io::CsvWriter w((fs::path(stage.stagingDir()) / ("web_" + v.c->id + ".csv")).string(),
+                          {"time_s", "cfd_fx_N", "cfd_fy_N", "cfd_fz_N", "cfd_my_hip_Nm", "law_fx_N", "law_fy_N", "law_fz_N",
+                           "law_my_hip_Nm"},
+                          "the web's force histories, CFD and castor's law");
+          for (std::size_t i = 0; i < cfd[0].size(); ++i)
+            w.row({times[i], cfd[0][i], cfd[1][i], cfd[2][i], cfd[3][i], law[0][i], law[1][i], law[2][i], law[3][i]});
+          w.close();
+        }
+        const char* names[4] = {"thrust F_x N", "lateral F_y N", "vertical F_z N", "hip moment M_y N m"};
+        json comps = json::array();
+        bool first = true;
+        for (int q = 0; q < 4; ++q) {
+          if (cfd[q].size() < 2) break;
+          ComponentComparison cc;
+          try {
+            cc = compareComponent(cfd[q], law[q]);
+          } catch (const std::invalid_argument&) {
+            continue;
+          }
+          if (first)
+            md << v.summary.value("cells", 0) << " | " << fmt(cycles) << " | " << per << " | " << pct(change) << " | ";
+          else
+            md << "| | | | | | | ";
+          first = false;
+          md << names[q] << " | " << fmt(cc.mean_cfd, 3) << " | " << fmt(cc.mean_law, 3) << " | " << fmt(cc.nrmse, 3) << " | "
+             << pct(cc.mean_error) << " | " << pct(cc.peak_error) << " |\n";
+          comps.push_back({{"component", names[q]},
+                           {"cfd_mean", cc.mean_cfd},
+                           {"law_mean", cc.mean_law},
+                           {"cfd_peak", cc.peak_cfd},
+                           {"law_peak", cc.peak_law},
+                           {"nrmse", cc.nrmse},
+                           {"mean_error", cc.mean_error},
+                           {"peak_error", cc.peak_error}});
+        }
+        if (first)
+          md << v.summary.value("cells", 0) << " | " << fmt(cycles) << " | " << per << " | " << pct(change) << " | | | | | | |\n";
+        if (!times.empty()) scheduled_thrust /= static_cast<double>(times.size());
+        rows.push_back({{"case", v.c->id},
+                        {"speed_mps", v.c->speed_mps()},
+                        {"foot", m.foot},
+                        {"law_thrust_with_web_schedule_N", scheduled_thrust},
+                        {"thrust_N", r["thrust_N"]},
+                        {"thrust_change_last_cycle", change},
+                        {"per_cycle", r["per_cycle"]},
+                        {"against_castor_law", comps}});
+        provenance_cases.push_back(&v);
+      }
+      md << "\n";
+      gj["runs"] = rows;
     } else {  // hull_oscillation
       gj["kind"] = "hull_oscillation";
       md << "## The hull oscillated (" << g.table << ")\n\n"

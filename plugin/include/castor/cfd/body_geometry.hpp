@@ -21,6 +21,10 @@ BodyGeometry plateBody(double side_m, double thickness_m);
 /// centred at the origin; sharp edges. Reference length the shorter side (the a of the
 /// rectangular plate's added-mass table), area width x length.
 BodyGeometry rectangularPlateBody(double width_m, double length_m, double thickness_m);
+/// That plate placed at a pose: its centre at p_B, its normal, width and length axes the columns
+/// of R_B (a web in its first pose along the gait, web_trajectory.hpp); moments about moment_point_B.
+BodyGeometry placedPlateBody(double width_m, double length_m, double thickness_m, const Vec3& p_B, const Mat3& R_B,
+                             const Vec3& moment_point_B, const std::string& source);
 
 /// The hull: the mesh of the root link's visual, placed by the visual's origin in the link frame
 /// (the body frame B); moments about B's origin. Reference length its extent along x, area its

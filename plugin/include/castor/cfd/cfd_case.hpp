@@ -13,7 +13,9 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "castor/cfd/rigid_motion.hpp"
 #include "castor/core/types.hpp"
 #include "castor/mesh/triangle_mesh.hpp"
 
@@ -51,6 +53,19 @@ struct Oscillation {
   int steps_per_cycle = 200;
 };
 
+/// A prescribed rigid motion of the whole mesh from a table (a web carried along the gait,
+/// web_trajectory.hpp), repeating with a period: the analysis takes whole cycles after the first.
+struct TabulatedMotion {
+  std::vector<MotionSample> rows;  // from t = 0, one row past the end (the spline's)
+  Vec3 centre_B = Vec3::Zero();    // CofG: the point the table's rotations turn about
+  double period_s = 1.0;
+  int steps_per_cycle = 200;
+  double cycles = 3.0;
+  double start_s = 0.0;        // the gait's time at the table's t = 0
+  std::string foot;            // the foot link whose web it moves
+  std::size_t foot_index = 0;  // into the scene's feet
+};
+
 /// The grid: level 0 is the coarsest; every cell of level g + 1 is `ratio` times smaller than
 /// its counterpart on level g (the background cells are scaled, the refinement levels kept).
 struct GridSpec {
@@ -72,12 +87,13 @@ struct CfdCase {
   double turbulence_intensity = 0.01;  // of the oncoming stream (k = 3/2 (I V)^2)
   double eddy_viscosity_ratio = 1.0;   // nu_t / nu of the oncoming stream (sets omega)
   GridSpec grid;
-  std::optional<Oscillation> oscillation;  // none: steady (simpleFoam); else pimpleFoam on a moving mesh
-  int max_iterations = 1500;               // steady: SIMPLE iterations at most
-  double convergence_window = 0.1;         // steady: the last 10 % of the iterations
-  double convergence_tolerance = 1e-3;     // ... over which the force may change by 0.1 % at most
+  std::optional<Oscillation> oscillation;    // none (and no tabulated): steady (simpleFoam); else pimpleFoam on a moving mesh
+  std::optional<TabulatedMotion> tabulated;  // a web along the gait
+  int max_iterations = 1500;                 // steady: SIMPLE iterations at most
+  double convergence_window = 0.1;           // steady: the last 10 % of the iterations
+  double convergence_tolerance = 1e-3;       // ... over which the force may change by 0.1 % at most
 
-  bool steady() const { return !oscillation.has_value(); }
+  bool steady() const { return !oscillation && !tabulated; }
   double speed_mps() const { return velocity_B.norm(); }
   double reynolds() const { return speed_mps() * body.reference_length_m / kinematic_viscosity_m2ps; }
 };

@@ -45,6 +45,13 @@
 //   amplitude_m = [0.001, 0.004]
 //   frequency_hz = [1.0]                     # and cycles, ramp_cycles, steps_per_cycle as above
 //   reference = "../reference/plate_added_mass.csv"  # b_over_a,ca: m_a = ca rho (pi/4) a^2 b
+//   [[web]]                                  # one foot's web along the scene's gait, the body held
+//   foot = "left_foot"                       # in a stream: the [feet.<link>] whose web it is
+//   speed = [0.11]                           # m/s, the robot's forward speed (the stream's)
+//   thickness = 0.0025                       # m; the web's extended area and length are the scene's
+//   cycles = 3.0                             # of the gait; the first is the start-up
+//   start_cycle = 2                          # the gait's cycle the table starts at (default: after the ramp)
+//   steps_per_cycle = 200
 //
 // Case ids (the case folders' names) say what varies: sphere-Re10000-g1, plate-Re100000-g1,
 // hull-u0.2-a7.5-b0-g1, hull-roll-A10-f1-u0-g1, plate-60x80x2mm-A1mm-f1-g1. Everything wrong with a study is an InputError
@@ -59,7 +66,7 @@
 
 namespace castor::cfd {
 
-enum class GroupKind { sphere, plate, hull, hull_oscillation, plate_oscillation };
+enum class GroupKind { sphere, plate, hull, hull_oscillation, plate_oscillation, web };
 
 struct StudyGroup {
   GroupKind kind = GroupKind::sphere;

@@ -28,8 +28,13 @@ struct WebLawLoad {
   Vec3 added_mass_moment_B_Nm = Vec3::Zero();  // its moment about the web centre
 };
 
+/// Which web area the law takes: the gait's schedule (what the simulators apply), or the extended
+/// area throughout (what a CFD case of the rigid, extended web moves).
+enum class WebArea { schedule, extended };
+
 /// The load on `foot` (an index into scene.feet) at the motion `w`, the water streaming past the
 /// body at -inflow_mps x_B.
-WebLawLoad castorWebLoad(const scene::Scene& sc, std::size_t foot, const WebPose& w, double inflow_mps);
+WebLawLoad castorWebLoad(const scene::Scene& sc, std::size_t foot, const WebPose& w, double inflow_mps,
+                         WebArea area = WebArea::schedule);
 
 }  // namespace castor::cfd
