@@ -24,4 +24,4 @@ set(CASTOR_AREA_USES_reference core gait io hydro control robot dynamics scene)
 set(CASTOR_AREA_USES_theory core gait io hydro control robot dynamics scene)
 set(CASTOR_AREA_USES_validation core analysis scene reference theory)
 set(CASTOR_AREA_USES_app core gait io mesh sensors hydro control robot analysis dynamics render scene reference theory)  # mesh: the file stamps of a sweep run's identity
-set(CASTOR_AREA_USES_cfd core io mesh hydro robot scene app)  # drives OpenFOAM on the sweep engines; no simulator
+set(CASTOR_AREA_USES_cfd core io mesh hydro robot dynamics scene app)  # drives OpenFOAM on the sweep engines; no simulator (dynamics: the web's kinematics along the gait)
