@@ -125,6 +125,23 @@ std::string sourceText(const ReferenceTable& t, const std::string& path) {
   return s;
 }
 
+// An oscillation case's result as the report's tables give it: added mass (total and the
+// pressure's), damping, and how much the added mass changed from the next-to-last cycle to the last.
+struct OscillationFigures {
+  double added = NAN, pressure_added = NAN, damping = NAN, change_last_cycle = NAN;
+};
+
+OscillationFigures oscillationFigures(const json& r) {
+  OscillationFigures f;
+  f.added = r["added"].get<double>();
+  f.pressure_added = r["pressure_added"].get<double>();
+  f.damping = r["damping"].get<double>();
+  const json& pc = r["per_cycle"];
+  if (pc.size() >= 2)
+    f.change_last_cycle = pc[pc.size() - 1]["added"].get<double>() / pc[pc.size() - 2]["added"].get<double>() - 1.0;
+  return f;
+}
+
 // ---- the hull in a stream ----------------------------------------------------------------------
 
 struct HullPoint {
@@ -594,11 +611,8 @@ ReportOutcome writeStudyReport(const Study& st, const std::string& out, const st
           continue;
         }
         const json& r = v.result();
-        const double added = r["added"].get<double>(), padded = r["pressure_added"].get<double>(),
-                     damp = r["damping"].get<double>();
-        double change = NAN;
-        const json& pc = r["per_cycle"];
-        if (pc.size() >= 2) change = pc[pc.size() - 1]["added"].get<double>() / pc[pc.size() - 2]["added"].get<double>() - 1.0;
+        const OscillationFigures of = oscillationFigures(r);
+        const double added = of.added, padded = of.pressure_added, damp = of.damping, change = of.change_last_cycle;
         md << v.summary.value("cells", 0) << " | " << fmt(added) << " | " << fmt(padded) << " | " << fmt(damp) << " | "
            << pct(change) << " | " << fmt(law) << " | " << fmt(reference) << " |\n";
         rows.push_back({{"case", v.c->id},
@@ -760,11 +774,8 @@ ReportOutcome writeStudyReport(const Study& st, const std::string& out, const st
           continue;
         }
         const json& r = v.result();
-        const double added = r["added"].get<double>(), padded = r["pressure_added"].get<double>(),
-                     damp = r["damping"].get<double>();
-        double change = NAN;
-        const json& pc = r["per_cycle"];
-        if (pc.size() >= 2) change = pc[pc.size() - 1]["added"].get<double>() / pc[pc.size() - 2]["added"].get<double>() - 1.0;
+        const OscillationFigures of = oscillationFigures(r);
+        const double added = of.added, padded = of.pressure_added, damp = of.damping, change = of.change_last_cycle;
         md << v.summary.value("cells", 0) << " | " << fmt(added) << " | " << fmt(padded) << " | " << fmt(damp) << " | "
            << pct(change) << " | " << (v.summary.contains("y_plus") ? fmt(v.summary["y_plus"]["max"].get<double>(), 3) : "")
            << " |\n";
