@@ -11,9 +11,13 @@
 # castor_<version>_<arch>.deb, installed under /usr, stripped, with the Python module in Debian's
 # /usr/lib/python3/dist-packages.
 
+# The CFD studies' per-case run folders (data/cfd/results/<study>/runs: force histories, residuals
+# and logs, the provenance behind each report, 10 MB) stay in the source tree; the package carries
+# the reports, their figures and the hull's coefficients file a scene names.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes ${PROJECT_SOURCE_DIR}/meshes ${PROJECT_SOURCE_DIR}/data
                   ${PROJECT_SOURCE_DIR}/sweeps ${PROJECT_SOURCE_DIR}/docs
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/castor COMPONENT runtime)
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/castor COMPONENT runtime
+        REGEX "/data/cfd/results/[^/]+/runs$" EXCLUDE)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/castor COMPONENT runtime)
 
 set(CPACK_PACKAGE_NAME castor)
