@@ -346,13 +346,13 @@ Study loadStudy(const std::string& path) {
           if (name == foot_link) foot = i;
         }
         if (foot == sc.feet.size()) {
-          std::string list;
-          for (const auto& nm : names) list += (list.empty() ? "" : ", ") + nm;
-          t.fail("foot", foot_link.empty() ? "missing; expected one of the scene's feet: " + list
-                                           : "is \"" + foot_link + "\"; expected one of the scene's feet: " + list);
+          std::string feet;
+          for (const auto& nm : names) feet += (feet.empty() ? "" : ", ") + nm;
+          t.fail("foot", foot_link.empty() ? "missing; expected one of the scene's feet: " + feet
+                                           : "is \"" + foot_link + "\"; expected one of the scene's feet: " + feet);
         }
-        const scene::FootSpec& fs_ = sc.feet[foot];
-        const double length = fs_.geometry.length_m, width = fs_.area_extended_m2 / length;
+        const scene::FootSpec& web_foot = sc.feet[foot];
+        const double length = web_foot.geometry.length_m, width = web_foot.area_extended_m2 / length;
         const double thick = t.number("thickness", 0.0025, 1e-6, std::min(width, length) / 5.0);
         const auto speeds = t.numbers("speed", 0.0, 5.0, true);
         const double period = 1.0 / sc.gait.frequency_hz;
