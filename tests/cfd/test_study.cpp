@@ -136,6 +136,36 @@ TEST(Study, AWebGroupCarriesTheFootsWebAlongTheGaitInAStream) {
   EXPECT_NE(errorOf("[[web]]\nfoot = \"left_foot\"\n").find("web[0].speed: missing"), std::string::npos);
 }
 
+// A web group may follow another scene's gait (a held-out motion): its table is that gait's, its id
+// carries the scene's stem, and its role says whether the fit takes it.
+TEST(Study, AWebGroupMayFollowAnotherScenesGait) {
+  const std::string scene = "scene = \"" CASTOR_SOURCE_DIR "/scenes/alternate.toml\"\n";
+  const Study s = loadStudy(write("web2.toml", scene + "[[web]]\nfoot = \"left_foot\"\nspeed = [0.11]\n"
+                                                       "[[web]]\nrole = \"hold_out\"\nscene = \"" CASTOR_SOURCE_DIR
+                                                       "/scenes/synchronous.toml\"\nfoot = \"left_foot\"\n"
+                                                       "speed = [0.041]\ncycles = 3\nsteps_per_cycle = 40\n"));
+  ASSERT_EQ(s.cases.size(), 2u);
+  EXPECT_EQ(s.groups[0].role, WebRole::fit);
+  EXPECT_EQ(s.groups[1].role, WebRole::hold_out);
+  EXPECT_EQ(s.cases[0].id, "web-left_foot-u0.11-g1");
+  EXPECT_EQ(s.cases[1].id, "web-synchronous-left_foot-u0.041-g1");
+  const TabulatedMotion& m = *s.cases[1].tabulated;
+  EXPECT_EQ(m.scene_path, CASTOR_SOURCE_DIR "/scenes/synchronous.toml");
+  // The table follows the synchronous gait: the alternate's would differ from it.
+  const scene::Scene sync = scene::loadScene(CASTOR_SOURCE_DIR "/scenes/synchronous.toml");
+  const std::vector<WebPose> traj = webTrajectory(sync, m.foot_index, m.start_s, 3.0, 40);
+  const std::vector<MotionSample> table = webMotionTable(traj);
+  ASSERT_EQ(table.size(), m.rows.size());
+  for (std::size_t i = 0; i < table.size(); i += 7) {
+    EXPECT_LT((m.rows[i].translation_m - table[i].translation_m).norm(), 1e-15);
+    EXPECT_LT((m.rows[i].angles_xyz_deg - table[i].angles_xyz_deg).norm(), 1e-12);
+  }
+  EXPECT_NE(errorOf("[[web]]\nrole = \"check\"\nfoot = \"left_foot\"\nspeed = [0.1]\n").find("web[0].role"),
+            std::string::npos);
+  EXPECT_NE(errorOf("[[web]]\nscene = \"nowhere.toml\"\nfoot = \"left_foot\"\nspeed = [0.1]\n").find("nowhere.toml"),
+            std::string::npos);
+}
+
 TEST(Study, RefusesMistakes) {
   EXPECT_NE(errorOf("[[spere]]\ndiameter = 0.1\n").find("did you mean 'sphere'"), std::string::npos);
   EXPECT_NE(errorOf("[[sphere]]\ndiametr = 0.1\nreynolds = [1e4]\n").find("sphere[0].diameter"), std::string::npos);

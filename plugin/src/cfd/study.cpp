@@ -336,35 +336,54 @@ Study loadStudy(const std::string& path) {
               addCase(std::move(k), g);
             }
       } else if (kind == GroupKind::web) {
-        // One foot's web carried along the scene's gait, the body held in a stream (web_trajectory.hpp).
+        // One foot's web carried along a scene's gait, the body held in a stream (web_trajectory.hpp):
+        // the study's scene, or the group's own (another gait of the same robot in the same water).
+        scene::Scene group_scene;
+        std::string gait_scene_path = s.scene_path;
+        if (t.has("scene")) {
+          gait_scene_path = (fs::path(dir) / t.string("scene", "", {})).lexically_normal().string();
+          try {
+            group_scene = scene::loadScene(gait_scene_path);
+          } catch (const InputError& e) {
+            throw InputError(e.file(), e.where(), e.detail() + " (the scene of " + g.table + " in the study " + path + ")");
+          }
+          if (group_scene.density_kgm3 != sc.density_kgm3 ||
+              group_scene.kinematic_viscosity_m2ps != sc.kinematic_viscosity_m2ps)
+            t.fail("scene", "names " + gait_scene_path + ", whose water (density " + std::to_string(group_scene.density_kgm3) +
+                                " kg/m^3, viscosity " + std::to_string(group_scene.kinematic_viscosity_m2ps) +
+                                " m^2/s) is not the study scene's; expected the same water");
+        }
+        const scene::Scene& gs = t.has("scene") ? group_scene : sc;
+        g.role = t.string("role", "fit", {"fit", "hold_out"}) == "fit" ? WebRole::fit : WebRole::hold_out;
         const std::string foot_link = t.string("foot", "", {});
-        std::size_t foot = sc.feet.size();
+        std::size_t foot = gs.feet.size();
         std::vector<std::string> names;
-        for (std::size_t i = 0; i < sc.feet.size(); ++i) {
-          const std::string& name = sc.robot.links[static_cast<std::size_t>(sc.feet[i].link)].name;
+        for (std::size_t i = 0; i < gs.feet.size(); ++i) {
+          const std::string& name = gs.robot.links[static_cast<std::size_t>(gs.feet[i].link)].name;
           names.push_back(name);
           if (name == foot_link) foot = i;
         }
-        if (foot == sc.feet.size()) {
+        if (foot == gs.feet.size()) {
           std::string feet;
           for (const auto& nm : names) feet += (feet.empty() ? "" : ", ") + nm;
           t.fail("foot", foot_link.empty() ? "missing; expected one of the scene's feet: " + feet
                                            : "is \"" + foot_link + "\"; expected one of the scene's feet: " + feet);
         }
-        const scene::FootSpec& web_foot = sc.feet[foot];
+        const scene::FootSpec& web_foot = gs.feet[foot];
         const double length = web_foot.geometry.length_m, width = web_foot.area_extended_m2 / length;
         const double thick = t.number("thickness", 0.0025, 1e-6, std::min(width, length) / 5.0);
         const auto speeds = t.numbers("speed", 0.0, 5.0, true);
-        const double period = 1.0 / sc.gait.frequency_hz;
+        const double period = 1.0 / gs.gait.frequency_hz;
         TabulatedMotion m;
         m.foot = foot_link;
+        m.scene_path = gait_scene_path;
         m.foot_index = foot;
         m.period_s = period;
         m.cycles = t.number("cycles", 3.0, 2.0, 100.0);
         m.steps_per_cycle = t.integer("steps_per_cycle", 200, 8, 100000);
         // From the first whole cycle after the gait's start-up ramp by default.
-        m.start_s = period * t.number("start_cycle", std::ceil(sc.gait.ramp_cycles) + 1.0, 0.0, 1000.0);
-        const std::vector<WebPose> traj = webTrajectory(sc, foot, m.start_s, m.cycles * period, m.steps_per_cycle);
+        m.start_s = period * t.number("start_cycle", std::ceil(gs.gait.ramp_cycles) + 1.0, 0.0, 1000.0);
+        const std::vector<WebPose> traj = webTrajectory(gs, foot, m.start_s, m.cycles * period, m.steps_per_cycle);
         m.rows = webMotionTable(traj);
         m.centre_B = traj.front().p_BFo_m;
         const BodyGeometry body = placedPlateBody(width, length, thick, traj.front().p_BFo_m, traj.front().R_BF,
@@ -376,7 +395,9 @@ Study loadStudy(const std::string& path) {
             k.body = body;
             k.velocity_B = Vec3(u, 0.0, 0.0);
             k.tabulated = m;
-            k.id = "web-" + foot_link + "-u" + idNumber(u) + "-g" + std::to_string(level);
+            // The study scene's gait keeps its short id; another scene's stem names its gait.
+            k.id = "web-" + (t.has("scene") ? fs::path(gait_scene_path).stem().string() + "-" : std::string()) + foot_link +
+                   "-u" + idNumber(u) + "-g" + std::to_string(level);
             addCase(std::move(k), g);
           }
       } else {

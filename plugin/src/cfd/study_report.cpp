@@ -321,7 +321,7 @@ ReportOutcome writeStudyReport(const Study& st, const std::string& out, const st
   std::map<int, LinearQuadraticDamping> measured_damping;
   std::map<int, double> measured_added;
   std::map<int, const CaseView*> measured_added_case;
-  std::optional<scene::Scene> scene_for_law;  // loaded for a web group: castor's law on its motion
+  std::map<std::string, scene::Scene> scenes_for_law;  // by path, for the web groups: castor's law on their motions
 
   for (std::size_t gi = 0; gi < st.groups.size(); ++gi) {
     const StudyGroup& g = st.groups[gi];
@@ -652,7 +652,6 @@ ReportOutcome writeStudyReport(const Study& st, const std::string& out, const st
       }
     } else if (g.kind == GroupKind::web) {
       gj["kind"] = "web";
-      if (!scene_for_law) scene_for_law = scene::loadScene(st.scene_path);
       md << "## A web along the gait, the body held in a stream (" << g.table << ")\n\n"
          << "The web (the scene's extended area, a thin plate) carried along the gait's own kinematics relative to the body, "
             "the whole mesh moving with it, the water streaming past the body at −u x. Body axes, moments about the hip. Per "
@@ -669,6 +668,9 @@ ReportOutcome writeStudyReport(const Study& st, const std::string& out, const st
       for (std::size_t idx : g.cases) {
         const CaseView& v = views[idx];
         const TabulatedMotion& m = *v.c->tabulated;
+        const std::string& law_scene_path = m.scene_path.empty() ? st.scene_path : m.scene_path;
+        if (!scenes_for_law.count(law_scene_path)) scenes_for_law.emplace(law_scene_path, scene::loadScene(law_scene_path));
+        const scene::Scene& law_scene = scenes_for_law.at(law_scene_path);
         md << "| " << v.c->id << " | " << fmt(v.c->speed_mps()) << " | ";
         if (!v.hasResult() || !v.result().contains("per_cycle")) {
           md << (v.status.empty() ? "missing" : v.status) << " | | | | | | | | | |\n";
@@ -689,9 +691,9 @@ ReportOutcome writeStudyReport(const Study& st, const std::string& out, const st
         for (std::size_t i = 0; i < hist.numRows(); ++i) {
           const double t = hist.at(i, ct);
           if (!(t > cycles * T + 1e-9 && t <= (cycles + 1.0) * T + 1e-9)) continue;
-          const WebPose pose = webPoseAt(*scene_for_law, m.foot_index, m.start_s + t);
-          const WebLawLoad l = castorWebLoad(*scene_for_law, m.foot_index, pose, v.c->speed_mps(), WebArea::extended);
-          scheduled_thrust += castorWebLoad(*scene_for_law, m.foot_index, pose, v.c->speed_mps()).force_B_N.x();
+          const WebPose pose = webPoseAt(law_scene, m.foot_index, m.start_s + t);
+          const WebLawLoad l = castorWebLoad(law_scene, m.foot_index, pose, v.c->speed_mps(), WebArea::extended);
+          scheduled_thrust += castorWebLoad(law_scene, m.foot_index, pose, v.c->speed_mps()).force_B_N.x();
           const double lv[4] = {l.force_B_N.x(), l.force_B_N.y(), l.force_B_N.z(), l.moment_hip_B_Nm.y()};
           times.push_back(t);
           for (int q = 0; q < 4; ++q) cfd[q].push_back(hist.at(i, cf[q])), law[q].push_back(lv[q]);

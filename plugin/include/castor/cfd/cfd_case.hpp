@@ -63,6 +63,7 @@ struct TabulatedMotion {
   double cycles = 3.0;
   double start_s = 0.0;        // the gait's time at the table's t = 0
   std::string foot;            // the foot link whose web it moves
+  std::string scene_path;      // the scene whose gait the table follows
   std::size_t foot_index = 0;  // into the scene's feet
 };
 

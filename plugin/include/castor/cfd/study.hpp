@@ -52,9 +52,14 @@
 //   cycles = 3.0                             # of the gait; the first is the start-up
 //   start_cycle = 2                          # the gait's cycle the table starts at (default: after the ramp)
 //   steps_per_cycle = 200
+//   scene = "web_motions/sync.toml"          # optional: another gait of the same robot in the same
+//                                            # water (default the study's scene); its stem joins the id
+//   role = "fit"                             # or "hold_out": the histories the foot law is fitted to,
+//                                            # or those the fitted law is checked on (cfd/web_fit.hpp)
 //
 // Case ids (the case folders' names) say what varies: sphere-Re10000-g1, plate-Re100000-g1,
-// hull-u0.2-a7.5-b0-g1, hull-roll-A10-f1-u0-g1, plate-60x80x2mm-A1mm-f1-g1. Everything wrong with a study is an InputError
+// hull-u0.2-a7.5-b0-g1, hull-roll-A10-f1-u0-g1, plate-60x80x2mm-A1mm-f1-g1,
+// web-left_foot-u0.11-g1, web-synchronous-left_foot-u0.2-g1. Everything wrong with a study is an InputError
 // naming the file and the key, found before anything runs.
 
 #include <string>
@@ -67,6 +72,9 @@
 namespace castor::cfd {
 
 enum class GroupKind { sphere, plate, hull, hull_oscillation, plate_oscillation, web };
+/// What a web group's histories are for: fitting castor's foot law, or checking the fitted law on
+/// motions it never saw (cfd/web_fit.hpp).
+enum class WebRole { fit, hold_out };
 
 struct StudyGroup {
   GroupKind kind = GroupKind::sphere;
@@ -75,6 +83,7 @@ struct StudyGroup {
   double tolerance = 0.0;      // relative; 0 without a reference
   double gci_speed_mps = 0.0;  // hull groups with three levels
   double gci_tolerance = 0.05;
+  WebRole role = WebRole::fit;     // web groups
   std::vector<std::size_t> cases;  // indices into Study::cases
 };
 
