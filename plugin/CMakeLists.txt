@@ -201,6 +201,8 @@ add_library(castor_cfd
   src/cfd/web_trajectory.cpp
   src/cfd/web_law.cpp
   src/cfd/history_comparison.cpp
+  src/cfd/web_fit.cpp
+  src/cfd/web_fit_report.cpp
   src/cfd/case_writer.cpp
   src/cfd/foam_runner.cpp
   src/cfd/force_history.cpp

@@ -3,7 +3,7 @@
 # and diverged-case errors (label cfd).
 castor_add_test(castor_cfd_tests
   SOURCES test_force_history.cpp test_harmonic.cpp test_grid_convergence.cpp test_coefficient_fit.cpp test_convergence.cpp
-          test_case_writer.cpp test_study.cpp test_case_run.cpp test_study_report.cpp test_web_trajectory.cpp test_web_law.cpp
+          test_case_writer.cpp test_study.cpp test_case_run.cpp test_study_report.cpp test_web_trajectory.cpp test_web_law.cpp test_web_fit.cpp
   LIBS castor::cfd)
 
 # Through the binary, with OpenFOAM: about a minute on 2 idle cores (the coarse sphere 40 s of it).

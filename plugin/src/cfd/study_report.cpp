@@ -23,6 +23,7 @@
 #include "castor/cfd/harmonic.hpp"
 #include "castor/cfd/history_comparison.hpp"
 #include "castor/cfd/web_law.hpp"
+#include "web_fit_report.hpp"
 #include "castor/cfd/web_trajectory.hpp"
 #include "castor/core/errors.hpp"
 #include "castor/core/number_text.hpp"
@@ -322,6 +323,7 @@ ReportOutcome writeStudyReport(const Study& st, const std::string& out, const st
   std::map<int, double> measured_added;
   std::map<int, const CaseView*> measured_added_case;
   std::map<std::string, scene::Scene> scenes_for_law;  // by path, for the web groups: castor's law on their motions
+  std::vector<WebFitCase> web_fit_cases;
 
   for (std::size_t gi = 0; gi < st.groups.size(); ++gi) {
     const StudyGroup& g = st.groups[gi];
@@ -688,6 +690,14 @@ ReportOutcome writeStudyReport(const Study& st, const std::string& out, const st
         const double T = m.period_s, cycles = r["analysis_cycles"].get<double>();
         std::vector<double> times, cfd[4], law[4];
         double scheduled_thrust = 0.0;  // summed; the law's mean thrust with the web opening and closing
+        WebFitCase fc;
+        fc.role = g.role;
+        fc.history.id = v.c->id;
+        fc.history.scene = &law_scene;
+        fc.history.foot = m.foot_index;
+        fc.history.inflow_mps = v.c->speed_mps();
+        fc.case_sha256 = v.summary.value("case_sha256", std::string());
+        fc.cells = v.summary.value("cells", 0L);
         for (std::size_t i = 0; i < hist.numRows(); ++i) {
           const double t = hist.at(i, ct);
           if (!(t > cycles * T + 1e-9 && t <= (cycles + 1.0) * T + 1e-9)) continue;
@@ -697,7 +707,11 @@ ReportOutcome writeStudyReport(const Study& st, const std::string& out, const st
           const double lv[4] = {l.force_B_N.x(), l.force_B_N.y(), l.force_B_N.z(), l.moment_hip_B_Nm.y()};
           times.push_back(t);
           for (int q = 0; q < 4; ++q) cfd[q].push_back(hist.at(i, cf[q])), law[q].push_back(lv[q]);
+          fc.history.poses.push_back(pose);
+          fc.history.cfd.push_back({hist.at(i, cf[0]), hist.at(i, cf[1]), hist.at(i, cf[2]), hist.at(i, cf[3])});
+          fc.scene_law.push_back({lv[0], lv[1], lv[2], lv[3]});
         }
+        if (!fc.history.poses.empty()) web_fit_cases.push_back(std::move(fc));
         // Both histories of the last cycle, for the figure (tools/plot_cfd.py's cfd_web.png).
         {
           io::CsvWriter w((fs::path(stage.stagingDir()) / ("web_" + v.c->id + ".csv")).string(),
@@ -857,6 +871,16 @@ ReportOutcome writeStudyReport(const Study& st, const std::string& out, const st
 
   // Checks in one list.
   outcome.checks = checks.list.size();
+  json web_fit;
+  if (!web_fit_cases.empty()) {
+    const app::Provenance prov = app::provenance();
+    std::vector<std::string> lines = {"castor " + prov.castor_version + " (" + prov.git_commit + "), OpenFOAM " + build,
+                                      "study " + st.path};
+    for (const WebFitCase& c : web_fit_cases)
+      lines.push_back(std::string(c.role == WebRole::fit ? "fitted to " : "held out ") + c.history.id + ": " +
+                      std::to_string(c.cells) + " cells, case SHA-256 " + c.case_sha256);
+    web_fit = writeWebFitSection(web_fit_cases, md, stage.stagingDir(), lines);
+  }
   outcome.checks_failed = checks.failed;
   if (!checks.list.empty()) {
     md << "## Checks\n\n| group | case | quantity | CFD | reference | error | tolerance | pass | source "
@@ -983,6 +1007,7 @@ ReportOutcome writeStudyReport(const Study& st, const std::string& out, const st
                  {"checks", checks.list},
                  {"checks_passed", checks.failed == 0}};
   if (!coefficients.is_null()) report["coefficients"] = coefficients;
+  if (!web_fit.is_null()) report["web_fit"] = web_fit;
   io::writeFileAtomically((fs::path(stage.stagingDir()) / "cfd.json").string(), report.dump(1) + "\n", "the study's report");
   outcome.figures_error = makeFigures(stage.stagingDir(), (fs::path(out) / "runs").string());
   if (!outcome.figures_error.empty()) md << "\nNo figures: " << outcome.figures_error << ".\n";

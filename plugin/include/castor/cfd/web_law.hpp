@@ -15,6 +15,7 @@
 
 #include "castor/cfd/web_trajectory.hpp"
 #include "castor/core/types.hpp"
+#include "castor/hydro/foot_coefficients.hpp"
 #include "castor/scene/scene.hpp"
 
 namespace castor::cfd {
@@ -36,5 +37,17 @@ enum class WebArea { schedule, extended };
 /// body at -inflow_mps x_B.
 WebLawLoad castorWebLoad(const scene::Scene& sc, std::size_t foot, const WebPose& w, double inflow_mps,
                          WebArea area = WebArea::schedule);
+
+/// The parts of the law, given explicitly: the lift and drag with `law` (none if null) and the
+/// added mass factor x the disk's (none if 0), the whole law or its acceleration part alone; the
+/// extended web. What castorWebLoad applies with the scene's choices, and a fit's basis
+/// (cfd/web_fit.hpp) with its own.
+struct WebLawTerms {
+  const hydro::CoefficientLaw* lift_drag = nullptr;
+  double added_mass_factor = 0.0;
+  bool whole_added_mass_law = true;
+};
+WebLawLoad webLoadWith(const scene::FootSpec& foot, double density_kgm3, const WebPose& w, double inflow_mps,
+                       const WebLawTerms& terms);
 
 }  // namespace castor::cfd

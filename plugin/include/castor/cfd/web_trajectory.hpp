@@ -6,8 +6,6 @@
 // normal and z along the foot's length (the scene's [feet.<link>] normal and axis; y = z x x).
 // Velocities and accelerations come from the gait's analytic joint rates through the outward
 // Newton-Euler pass (dynamics/newton_euler.hpp) with the body at rest, as the theory's legs do.
-// Velocities and accelerations come from the gait's analytic joint rates through the outward
-// Newton-Euler pass (dynamics/newton_euler.hpp) with the body at rest, as the theory's legs do.
 // The table OpenFOAM moves the mesh by is the motion from the first pose (rigid_motion.hpp), so
 // the web's surface is written once in its first pose and the whole mesh goes with it.
 

@@ -1,0 +1,196 @@
+#include "castor/cfd/web_fit.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "castor/cfd/web_law.hpp"
+
+namespace castor::cfd {
+
+namespace {
+
+constexpr int kFitted[3] = {0, 2, 3};  // F_x, F_z, M_y: the sagittal components
+
+// C_N = h_k(alpha), the hat on node k (0 at the neighbouring nodes and at 0; the last node's
+// extends flat to 90 deg), as a table every 0.25 deg: linear interpolation of C_N sin and C_N cos
+// between rows is then within 1e-5 of the hat's.
+hydro::CoefficientLaw hatLaw(const std::vector<double>& nodes_deg, std::size_t k) {
+  hydro::CoefficientLaw law;
+  law.model = hydro::CoefficientModel::table;
+  for (int i = 0; i <= 360; ++i) {
+    const double a_deg = 0.25 * i;
+    const double lo = k == 0 ? 0.0 : nodes_deg[k - 1], at = nodes_deg[k];
+    double h = 0.0;
+    if (a_deg > lo && a_deg <= at) h = (a_deg - lo) / (at - lo);
+    if (a_deg > at) h = k + 1 < nodes_deg.size() ? std::max(0.0, 1.0 - (a_deg - at) / (nodes_deg[k + 1] - at)) : 1.0;
+    const double a = a_deg * M_PI / 180.0;
+    law.table.alpha_rad.push_back(a);
+    law.table.drag.push_back(h * std::sin(a));
+    law.table.lift.push_back(h * std::cos(a));
+  }
+  return law;
+}
+
+void checkNodes(const std::vector<double>& nodes_deg) {
+  if (nodes_deg.empty()) throw std::invalid_argument("web fit: no C_N nodes");
+  for (std::size_t i = 0; i < nodes_deg.size(); ++i)
+    if (!(nodes_deg[i] > (i == 0 ? 0.0 : nodes_deg[i - 1])) || nodes_deg[i] > 90.0)
+      throw std::invalid_argument("web fit: the C_N nodes must increase strictly within (0, 90] deg");
+}
+
+WebComponents components(const WebLawLoad& l) {
+  return {l.force_B_N.x(), l.force_B_N.y(), l.force_B_N.z(), l.moment_hip_B_Nm.y()};
+}
+
+}  // namespace
+
+double fittedNormalCoefficient(const WebFit& fit, double alpha_deg) {
+  const auto& n = fit.node_alpha_deg;
+  if (alpha_deg <= 0.0 || n.empty()) return 0.0;
+  if (alpha_deg >= n.back()) return fit.cn.back();
+  for (std::size_t k = 0; k < n.size(); ++k)
+    if (alpha_deg <= n[k]) {
+      const double lo = k == 0 ? 0.0 : n[k - 1], c_lo = k == 0 ? 0.0 : fit.cn[k - 1];
+      return c_lo + (fit.cn[k] - c_lo) * (alpha_deg - lo) / (n[k] - lo);
+    }
+  return fit.cn.back();
+}
+
+hydro::CoefficientTable fittedTable(const WebFit& fit, double step_deg) {
+  if (!(step_deg > 0.0) || step_deg > 90.0) throw std::invalid_argument("web fit: table step must be in (0, 90] deg");
+  hydro::CoefficientTable t;
+  const int rows = static_cast<int>(std::ceil(90.0 / step_deg - 1e-9));
+  for (int i = 0; i <= rows; ++i) {
+    const double a_deg = std::min(90.0, i * step_deg), a = a_deg * M_PI / 180.0;
+    const double cn = fittedNormalCoefficient(fit, a_deg);
+    t.alpha_rad.push_back(a);
+    t.drag.push_back(cn * std::sin(a));
+    t.lift.push_back(cn * std::cos(a));
+  }
+  return t;
+}
+
+std::vector<WebComponents> webLawBasis(const scene::Scene& sc, std::size_t foot, const WebPose& pose, double inflow_mps,
+                                       const std::vector<double>& node_alpha_deg) {
+  checkNodes(node_alpha_deg);
+  if (foot >= sc.feet.size()) throw std::invalid_argument("web fit: foot index out of range");
+  const scene::FootSpec& f = sc.feet[foot];
+  std::vector<WebComponents> out;
+  for (std::size_t k = 0; k < node_alpha_deg.size(); ++k) {
+    const hydro::CoefficientLaw law = hatLaw(node_alpha_deg, k);
+    WebLawTerms terms;
+    terms.lift_drag = &law;
+    out.push_back(components(webLoadWith(f, sc.density_kgm3, pose, inflow_mps, terms)));
+  }
+  WebLawTerms added;
+  added.added_mass_factor = 1.0;
+  added.whole_added_mass_law = true;
+  out.push_back(components(webLoadWith(f, sc.density_kgm3, pose, inflow_mps, added)));
+  return out;
+}
+
+namespace {
+
+// Every sample's basis.
+std::vector<std::vector<WebComponents>> historyBasis(const WebHistory& h, const std::vector<double>& nodes_deg) {
+  if (!h.scene) throw std::invalid_argument("web fit: history " + h.id + " has no scene");
+  std::vector<std::vector<WebComponents>> out;
+  for (const WebPose& pose : h.poses) out.push_back(webLawBasis(*h.scene, h.foot, pose, h.inflow_mps, nodes_deg));
+  return out;
+}
+
+}  // namespace
+
+WebFit fitWebLaw(const std::vector<WebHistory>& histories, const std::vector<double>& node_alpha_deg,
+                 const WebFitPrior* prior) {
+  checkNodes(node_alpha_deg);
+  if (prior && prior->cn.size() != node_alpha_deg.size())
+    throw std::invalid_argument("web fit: the prior has " + std::to_string(prior->cn.size()) + " C_N values for " +
+                                std::to_string(node_alpha_deg.size()) + " nodes");
+  if (histories.empty()) throw std::invalid_argument("web fit: no histories to fit");
+  const std::size_t P = node_alpha_deg.size() + 1;
+  std::size_t rows = 0;
+  for (const WebHistory& h : histories) {
+    if (h.poses.empty() || h.poses.size() != h.cfd.size())
+      throw std::invalid_argument("web fit: history " + h.id + " is empty or its poses and loads differ in number");
+    rows += 3 * h.poses.size();
+  }
+  Eigen::MatrixXd J(rows, P);
+  Eigen::VectorXd y(rows);
+  std::size_t r = 0;
+  for (const WebHistory& h : histories) {
+    double range[4];
+    for (int q : kFitted) {
+      double lo = h.cfd[0][q], hi = lo;
+      for (const auto& c : h.cfd) lo = std::min(lo, c[q]), hi = std::max(hi, c[q]);
+      if (!(hi > lo)) throw std::invalid_argument("web fit: history " + h.id + "'s CFD load is constant in a fitted component");
+      range[q] = hi - lo;
+    }
+    const auto basis = historyBasis(h, node_alpha_deg);
+    for (std::size_t i = 0; i < basis.size(); ++i)
+      for (int q : kFitted) {
+        for (std::size_t p = 0; p < P; ++p) J(r, p) = basis[i][p][q] / range[q];
+        y(r) = h.cfd[i][q] / range[q];
+        ++r;
+      }
+  }
+  // The prior's pseudo-equations below the data's rows.
+  const Eigen::Index data_rows = static_cast<Eigen::Index>(rows);
+  double strength = 0.0;
+  if (prior) {
+    double best = 0.0;
+    for (Eigen::Index p = 0; p < J.cols(); ++p) best = std::max(best, J.col(p).squaredNorm());
+    strength = prior->strength * best;
+    const Eigen::Index P_ = static_cast<Eigen::Index>(P);
+    J.conservativeResize(data_rows + P_, P_);
+    y.conservativeResize(data_rows + P_);
+    J.bottomRows(P_).setZero();
+    for (Eigen::Index p = 0; p < P_; ++p) {
+      J(data_rows + p, p) = std::sqrt(strength);
+      y(data_rows + p) = std::sqrt(strength) * (p + 1 < P_ ? prior->cn[static_cast<std::size_t>(p)] : prior->added_mass_factor);
+    }
+  }
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(J);
+  if (qr.rank() < static_cast<Eigen::Index>(P))
+    throw std::invalid_argument("web fit: the histories do not determine every parameter (rank " + std::to_string(qr.rank()) +
+                                " of " + std::to_string(P) + "): a C_N node no sample reaches?");
+  const Eigen::VectorXd theta = qr.solve(y);
+  const Eigen::VectorXd res = (J * theta - y).head(data_rows);
+  WebFit fit;
+  fit.node_alpha_deg = node_alpha_deg;
+  fit.equations = rows;
+  fit.rms_residual = std::sqrt(res.squaredNorm() / static_cast<double>(rows));
+  const double s2 = res.squaredNorm() / static_cast<double>(rows > P ? rows - P : 1);
+  const Eigen::MatrixXd cov = s2 * (J.transpose() * J).inverse();
+  J.conservativeResize(data_rows, static_cast<Eigen::Index>(P));  // the weights are the data's
+  double node_total = 0.0;
+  for (std::size_t k = 0; k + 1 < P; ++k) node_total += J.col(static_cast<Eigen::Index>(k)).squaredNorm();
+  for (std::size_t k = 0; k + 1 < P; ++k) {
+    const auto e = static_cast<Eigen::Index>(k);
+    fit.cn.push_back(theta(e));
+    fit.cn_stderr.push_back(std::sqrt(cov(e, e)));
+    fit.node_weight.push_back(J.col(e).squaredNorm() / node_total);
+  }
+  const auto a = static_cast<Eigen::Index>(P - 1);
+  fit.added_mass_factor = theta(a);
+  fit.added_mass_factor_stderr = std::sqrt(cov(a, a));
+  return fit;
+}
+
+std::vector<WebComponents> fittedLoads(const WebFit& fit, const WebHistory& history) {
+  const auto basis = historyBasis(history, fit.node_alpha_deg);
+  std::vector<WebComponents> out;
+  for (const auto& cols : basis) {
+    WebComponents l{0.0, 0.0, 0.0, 0.0};
+    for (int q = 0; q < 4; ++q) {
+      for (std::size_t k = 0; k < fit.cn.size(); ++k) l[q] += fit.cn[k] * cols[k][q];
+      l[q] += fit.added_mass_factor * cols.back()[q];
+    }
+    out.push_back(l);
+  }
+  return out;
+}
+
+}  // namespace castor::cfd

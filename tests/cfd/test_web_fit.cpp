@@ -1,0 +1,187 @@
+// Tests plugin/src/cfd/web_fit.cpp: the basis of castor's foot law sums back to the law the scene
+// applies; a law made through the scene's own table and added-mass paths is recovered from its
+// histories exactly, and the recovered law reproduces a motion it was not fitted to; bad input is
+// refused.
+#include "castor/cfd/web_fit.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "castor/cfd/web_law.hpp"
+#include "castor/scene/scene_loader.hpp"
+
+using namespace castor;
+using namespace castor::cfd;
+
+namespace {
+
+scene::Scene alternate() { return scene::loadScene(CASTOR_SOURCE_DIR "/scenes/alternate.toml"); }
+
+const std::vector<double> kNodes = {15.0, 30.0, 45.0, 60.0, 75.0, 90.0};
+
+// A "CFD" history made by the scene's own paths: the foot's table law (feet forces only) plus
+// c_a times the whole added-mass law (added mass only), over one cycle of the left web.
+WebHistory synthetic(const scene::Scene& sc, const WebFit& truth, double inflow, double t0, int n) {
+  scene::Scene lift = sc, added = sc;
+  lift.feet[0].coefficients.model = hydro::CoefficientModel::table;
+  lift.feet[0].coefficients.table = fittedTable(truth, 0.25);
+  lift.foot_added_mass = false;
+  added.feet_forces = false;
+  added.foot_added_mass = true;
+  added.foot_added_mass_whole_law = true;
+  WebHistory h;
+  h.id = "synthetic-u" + std::to_string(inflow);
+  h.scene = &sc;
+  h.foot = 0;
+  h.inflow_mps = inflow;
+  const double T = 1.0 / sc.gait.frequency_hz;
+  for (int i = 0; i < n; ++i) {
+    const WebPose p = webPoseAt(sc, 0, t0 + (i + 0.5) * T / n);
+    const WebLawLoad a = castorWebLoad(lift, 0, p, inflow, WebArea::extended);
+    const WebLawLoad b = castorWebLoad(added, 0, p, inflow, WebArea::extended);
+    const Vec3 f = a.force_B_N + truth.added_mass_factor * b.force_B_N;
+    const double my = a.moment_hip_B_Nm.y() + truth.added_mass_factor * b.moment_hip_B_Nm.y();
+    h.poses.push_back(p);
+    h.cfd.push_back({f.x(), f.y(), f.z(), my});
+  }
+  return h;
+}
+
+WebFit truthLaw() {
+  WebFit t;
+  t.node_alpha_deg = kNodes;
+  t.cn = {0.42, 0.81, 1.12, 1.31, 1.44, 1.52};
+  t.added_mass_factor = 1.37;
+  return t;
+}
+
+}  // namespace
+
+// With a node every degree, C_N at the nodes the shipped table's and c_a = 1, the basis sums to
+// castorWebLoad on the extended web (the table's rows are 1 deg apart, the hats' 0.25 deg).
+TEST(WebFit, TheBasisSumsToTheLawTheSceneApplies) {
+  const scene::Scene sc = alternate();
+  std::vector<double> nodes;
+  for (int k = 1; k <= 90; ++k) nodes.push_back(k);
+  WebFit shipped;
+  shipped.node_alpha_deg = nodes;
+  for (double a : nodes) {
+    const hydro::FootCoefficients c = hydro::evaluate(sc.feet[0].coefficients, a * M_PI / 180.0);
+    shipped.cn.push_back(std::hypot(c.drag, c.lift));
+  }
+  shipped.added_mass_factor = 1.0;
+  WebHistory h;
+  h.scene = &sc;
+  h.inflow_mps = 0.11;
+  double peak = 0.0;
+  std::vector<WebLawLoad> law;
+  for (int i = 0; i < 40; ++i) {
+    h.poses.push_back(webPoseAt(sc, 0, 3.0 + 0.025 * i + 0.0113));
+    law.push_back(castorWebLoad(sc, 0, h.poses.back(), 0.11, WebArea::extended));
+    peak = std::max(peak, law.back().force_B_N.norm());
+  }
+  ASSERT_GT(peak, 0.1);
+  const auto fitted = fittedLoads(shipped, h);
+  for (std::size_t i = 0; i < law.size(); ++i) {
+    EXPECT_NEAR(fitted[i][0], law[i].force_B_N.x(), 1e-4 * peak);
+    EXPECT_NEAR(fitted[i][1], law[i].force_B_N.y(), 1e-4 * peak);
+    EXPECT_NEAR(fitted[i][2], law[i].force_B_N.z(), 1e-4 * peak);
+    EXPECT_NEAR(fitted[i][3], law[i].moment_hip_B_Nm.y(), 1e-4 * peak * 0.1);
+  }
+}
+
+// A law built through the scene's table and added-mass paths comes back from its histories to
+// rounding (the system is linear in C_N at the nodes and c_a), and it reproduces another stream
+// speed it never saw.
+TEST(WebFit, RecoversALawFromItsHistoriesAndPredictsAnotherSpeed) {
+  const scene::Scene sc = alternate();
+  const WebFit truth = truthLaw();
+  const std::vector<WebHistory> fit_on = {synthetic(sc, truth, 0.11, 3.0, 200)};
+  const WebFit fit = fitWebLaw(fit_on, kNodes);
+  ASSERT_EQ(fit.cn.size(), kNodes.size());
+  for (std::size_t k = 0; k < kNodes.size(); ++k) EXPECT_NEAR(fit.cn[k], truth.cn[k], 1e-8) << kNodes[k];
+  EXPECT_NEAR(fit.added_mass_factor, truth.added_mass_factor, 1e-8);
+  EXPECT_LT(fit.rms_residual, 1e-9);
+  EXPECT_EQ(fit.equations, 600u);
+  double weight = 0.0;
+  for (double w : fit.node_weight) weight += w;
+  EXPECT_NEAR(weight, 1.0, 1e-12);
+  const WebHistory held = synthetic(sc, truth, 0.04, 5.0, 50);
+  const auto predicted = fittedLoads(fit, held);
+  for (std::size_t i = 0; i < held.cfd.size(); ++i)
+    for (int q = 0; q < 4; ++q) EXPECT_NEAR(predicted[i][q], held.cfd[i][q], 1e-8);
+}
+
+// Noise on the histories: the estimates stay within a few standard errors of the truth, and the
+// standard errors grow with the noise.
+TEST(WebFit, StandardErrorsMeasureTheScatter) {
+  const scene::Scene sc = alternate();
+  const WebFit truth = truthLaw();
+  WebHistory h = synthetic(sc, truth, 0.11, 3.0, 200);
+  double range = 0.0;
+  for (const auto& c : h.cfd) range = std::max(range, std::abs(c[0]));
+  unsigned state = 12345u;
+  auto noise = [&state] {  // uniform in [-1, 1], a fixed sequence
+    state = state * 1664525u + 1013904223u;
+    return (state >> 8) * (2.0 / 16777216.0) - 1.0;
+  };
+  for (auto& c : h.cfd)
+    for (double& x : c) x += 0.02 * range * noise();
+  const WebFit fit = fitWebLaw({h}, kNodes);
+  for (std::size_t k = 0; k < kNodes.size(); ++k) {
+    EXPECT_GT(fit.cn_stderr[k], 0.0);
+    EXPECT_LT(std::abs(fit.cn[k] - truth.cn[k]), 5.0 * fit.cn_stderr[k] + 1e-9) << kNodes[k];
+  }
+  EXPECT_LT(std::abs(fit.added_mass_factor - truth.added_mass_factor), 5.0 * fit.added_mass_factor_stderr);
+  EXPECT_GT(fit.rms_residual, 1e-4);
+}
+
+// The prior holds the nodes the motion barely reaches (below 45 deg the left web's stroke carries
+// well under 1 % of the fit's weight) near the prior's values, and moves the determined ones little.
+TEST(WebFit, APriorHoldsTheUndeterminedNodes) {
+  const scene::Scene sc = alternate();
+  const WebFit truth = truthLaw();
+  const WebFit bare = fitWebLaw({synthetic(sc, truth, 0.11, 3.0, 200)}, kNodes);
+  WebFitPrior prior;
+  prior.cn = {2.0, 2.0, 2.0, 2.0, 2.0, 2.0};
+  prior.added_mass_factor = 1.0;
+  const WebFit held = fitWebLaw({synthetic(sc, truth, 0.11, 3.0, 200)}, kNodes, &prior);
+  for (std::size_t k = 0; k < kNodes.size(); ++k) {
+    const double share = bare.node_weight[k];
+    if (share < 1e-4) EXPECT_NEAR(held.cn[k], prior.cn[k], 0.05 * prior.cn[k]) << kNodes[k];
+    if (share > 0.1) EXPECT_NEAR(held.cn[k], truth.cn[k], 0.05 * truth.cn[k]) << kNodes[k];
+  }
+  EXPECT_NEAR(held.added_mass_factor, truth.added_mass_factor, 0.05 * truth.added_mass_factor);
+  // The prior's pull is seen in the residual, which the bare fit has none of.
+  EXPECT_GT(held.rms_residual, bare.rms_residual);
+  prior.cn.pop_back();
+  EXPECT_THROW(fitWebLaw({synthetic(sc, truth, 0.11, 3.0, 20)}, kNodes, &prior), std::invalid_argument);
+}
+
+TEST(WebFit, TheTableIsTheNormalCoefficientsShape) {
+  const WebFit t = truthLaw();
+  const hydro::CoefficientTable table = fittedTable(t, 1.0);
+  ASSERT_EQ(table.alpha_rad.size(), 91u);
+  EXPECT_EQ(table.drag[0], 0.0);
+  EXPECT_EQ(table.lift[0], 0.0);
+  for (std::size_t k = 0; k < kNodes.size(); ++k) {
+    const std::size_t i = static_cast<std::size_t>(kNodes[k]);
+    EXPECT_NEAR(std::hypot(table.drag[i], table.lift[i]), t.cn[k], 1e-12);
+    EXPECT_NEAR(table.drag[i] / table.lift[i], std::tan(kNodes[k] * M_PI / 180.0), 1e-9 * (1.0 + std::tan(kNodes[k] * M_PI / 180.0)));
+  }
+  EXPECT_NEAR(fittedNormalCoefficient(t, 7.5), 0.21, 1e-12);
+  EXPECT_NEAR(fittedNormalCoefficient(t, 37.5), 0.965, 1e-12);
+}
+
+TEST(WebFit, RefusesBadInput) {
+  const scene::Scene sc = alternate();
+  WebHistory h = synthetic(sc, truthLaw(), 0.11, 3.0, 20);
+  EXPECT_THROW(fitWebLaw({h}, {}), std::invalid_argument);
+  EXPECT_THROW(fitWebLaw({h}, {30.0, 15.0}), std::invalid_argument);
+  EXPECT_THROW(fitWebLaw({h}, {45.0, 95.0}), std::invalid_argument);
+  EXPECT_THROW(fitWebLaw({}, kNodes), std::invalid_argument);
+  WebHistory short_h = h;
+  short_h.cfd.pop_back();
+  EXPECT_THROW(fitWebLaw({short_h}, kNodes), std::invalid_argument);
+}
