@@ -425,9 +425,10 @@ ReportOutcome writeStudyReport(const Study& st, const std::string& out, const st
                {"case", lv[0]->v->c->id},
                {"quantity", r.kind == "monotone" ? std::string("GCI of F_x on the finest grid")
                                                  : "GCI of F_x on the finest grid: not defined, convergence " + r.kind},
-               {"cfd", r.gci_fine},
+               // Outside monotone convergence the GCI is not defined: no number in its place.
+               {"cfd", r.kind == "monotone" ? json(r.gci_fine) : json(nullptr)},
                {"reference", 0.0},
-               {"relative_error", r.gci_fine},
+               {"relative_error", r.kind == "monotone" ? json(r.gci_fine) : json(nullptr)},
                {"tolerance", g.gci_tolerance},
                {"pass", pass},
                {"source", "Roache 1998; Celik et al. 2008 (J. Fluids Eng. 130, 078001)"}});
@@ -887,8 +888,9 @@ ReportOutcome writeStudyReport(const Study& st, const std::string& out, const st
           "|\n|---|---|---|---:|---:|---:|---:|---|---|\n";
     for (const json& c : checks.list)
       md << "| " << c["group"].get<std::string>() << " | " << c["case"].get<std::string>() << " | "
-         << c["quantity"].get<std::string>() << " | " << fmt(c["cfd"].get<double>()) << " | " << fmt(c["reference"].get<double>())
-         << " | " << pct(c["relative_error"].get<double>()) << " | " << pct(c["tolerance"].get<double>()) << " | "
+         << c["quantity"].get<std::string>() << " | " << fmt(c["cfd"].is_number() ? c["cfd"].get<double>() : NAN) << " | "
+         << fmt(c["reference"].get<double>()) << " | "
+         << pct(c["relative_error"].is_number() ? c["relative_error"].get<double>() : NAN) << " | " << pct(c["tolerance"].get<double>()) << " | "
          << (c["pass"].get<bool>() ? "yes" : "**no**") << " | " << c["source"].get<std::string>() << " |\n";
     md << "\n" << checks.list.size() - checks.failed << " of " << checks.list.size() << " checks pass.\n";
   }
