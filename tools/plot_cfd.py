@@ -195,25 +195,36 @@ def main():
         fig.savefig(os.path.join(out, "cfd_oscillation.png"), dpi=110)
         plt.close(fig)
 
-    # Webs along the gait: the CFD beside castor's law.
-    webs = [r["case"] for g in cases_of(report, "web") for r in g.get("runs", [])]
-    webs = [w for w in webs if os.path.exists(os.path.join(out, f"web_{w}.csv"))]
-    if webs:
-        fig, axes = plt.subplots(1, 4, figsize=(16, 4))
-        for w in webs[:4]:
+    # Webs along the gait: the CFD beside castor's law, and the law fitted to the fit cases
+    # (web_fitted_<case>.csv) where the report has one; a row per case, against the cycle's phase.
+    runs = [r for g in cases_of(report, "web") for r in g.get("runs", [])]
+    runs = [r for r in runs if os.path.exists(os.path.join(out, f"web_{r['case']}.csv"))]
+    if runs:
+        roles = {c["case"]: c["role"] for c in report.get("web_fit", {}).get("cases", [])}
+        fig, axes = plt.subplots(len(runs), 4, figsize=(16, 2.8 * len(runs)), squeeze=False)
+        for row, r in zip(axes, runs):
+            w = r["case"]
             h = read_csv(os.path.join(out, f"web_{w}.csv"))
-            for ax, q, name in zip(axes, ["fx_N", "fy_N", "fz_N", "my_hip_Nm"],
+            fitted_path = os.path.join(out, f"web_fitted_{w}.csv")
+            f = read_csv(fitted_path) if os.path.exists(fitted_path) else None
+            t = h["time_s"]
+            period = (t[-1] - t[0]) * len(t) / max(len(t) - 1, 1)
+            phase = [(x - t[0]) / period for x in t]
+            for ax, q, name in zip(row, ["fx_N", "fy_N", "fz_N", "my_hip_Nm"],
                                    ["thrust F_x, N", "lateral F_y, N", "vertical F_z, N", "hip moment M_y, N m"]):
-                line, = ax.plot(h["time_s"], h["cfd_" + q], lw=1.0, label=f"{w}: CFD")
-                ax.plot(h["time_s"], h["law_" + q], "--", lw=1.0, color=line.get_color(), label=f"{w}: castor's law")
-                ax.set_title(name, fontsize=9)
-                ax.set_xlabel("t, s (from the table's start)")
+                ax.plot(phase, h["cfd_" + q], "k", lw=1.2, label="CFD")
+                ax.plot(phase, h["law_" + q], "--", color="C0", lw=1.0, label="scene's law")
+                if f is not None:
+                    ax.plot(phase, f["fitted_" + q], "-", color="C3", lw=1.0, label="fitted law")
+                ax.set_title(f"{w} ({roles.get(w, 'fit').replace('_', ' ')}): {name}", fontsize=7)
                 ax.grid(alpha=0.3)
-        axes[0].legend(fontsize=6)
+            row[0].set_ylabel("last cycle", fontsize=8)
+        for ax in axes[-1]:
+            ax.set_xlabel("phase of the last cycle")
+        axes[0][0].legend(fontsize=6)
         fig.tight_layout()
         fig.savefig(os.path.join(out, "cfd_web.png"), dpi=110)
         plt.close(fig)
-
 
 if __name__ == "__main__":
     main()

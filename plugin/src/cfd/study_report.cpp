@@ -709,6 +709,7 @@ ReportOutcome writeStudyReport(const Study& st, const std::string& out, const st
           times.push_back(t);
           for (int q = 0; q < 4; ++q) cfd[q].push_back(hist.at(i, cf[q])), law[q].push_back(lv[q]);
           fc.history.poses.push_back(pose);
+          fc.history.times_s.push_back(t);
           fc.history.cfd.push_back({hist.at(i, cf[0]), hist.at(i, cf[1]), hist.at(i, cf[2]), hist.at(i, cf[3])});
           fc.scene_law.push_back({lv[0], lv[1], lv[2], lv[3]});
         }

@@ -113,8 +113,17 @@ json writeWebFitSection(const std::vector<WebFitCase>& cases, std::ostream& md, 
   double held_scene = 0.0, held_fit = 0.0, fit_scene = 0.0, fit_fit = 0.0;
   int n_held = 0, n_fit = 0;
   for (const WebFitCase& c : cases) {
+    const std::vector<WebComponents> fitted = fittedLoads(fit, c.history);
     const Errors es = compare(c.history, c.scene_law);
-    const Errors ef = compare(c.history, fittedLoads(fit, c.history));
+    const Errors ef = compare(c.history, fitted);
+    {  // The fitted law's history beside web_<case>.csv's, for tools/plot_cfd.py.
+      io::CsvWriter w((fs::path(staging_dir) / ("web_fitted_" + c.history.id + ".csv")).string(),
+                      {"time_s", "fitted_fx_N", "fitted_fy_N", "fitted_fz_N", "fitted_my_hip_Nm"}, "the fitted law's history");
+      for (std::size_t i = 0; i < fitted.size(); ++i)
+        w.row({c.history.times_s.empty() ? c.history.poses[i].t_s : c.history.times_s[i], fitted[i][0], fitted[i][1],
+               fitted[i][2], fitted[i][3]});
+      w.close();
+    }
     const char* role = c.role == WebRole::fit ? "fit" : "held out";
     for (int which = 0; which < 2; ++which) {
       const Errors& e = which ? ef : es;

@@ -43,6 +43,7 @@ struct WebHistory {
   double inflow_mps = 0.0;              // the stream past the held body, -u x_B
   std::vector<WebPose> poses;
   std::vector<WebComponents> cfd;
+  std::vector<double> times_s;  // the CFD's own times of the samples (optional; the poses carry the gait's)
 };
 
 struct WebFit {
