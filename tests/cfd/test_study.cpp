@@ -160,8 +160,7 @@ TEST(Study, AWebGroupMayFollowAnotherScenesGait) {
     EXPECT_LT((m.rows[i].translation_m - table[i].translation_m).norm(), 1e-15);
     EXPECT_LT((m.rows[i].angles_xyz_deg - table[i].angles_xyz_deg).norm(), 1e-12);
   }
-  EXPECT_NE(errorOf("[[web]]\nrole = \"check\"\nfoot = \"left_foot\"\nspeed = [0.1]\n").find("web[0].role"),
-            std::string::npos);
+  EXPECT_NE(errorOf("[[web]]\nrole = \"check\"\nfoot = \"left_foot\"\nspeed = [0.1]\n").find("web[0].role"), std::string::npos);
   EXPECT_NE(errorOf("[[web]]\nscene = \"nowhere.toml\"\nfoot = \"left_foot\"\nspeed = [0.1]\n").find("nowhere.toml"),
             std::string::npos);
 }

@@ -168,7 +168,8 @@ TEST(WebFit, TheTableIsTheNormalCoefficientsShape) {
   for (std::size_t k = 0; k < kNodes.size(); ++k) {
     const std::size_t i = static_cast<std::size_t>(kNodes[k]);
     EXPECT_NEAR(std::hypot(table.drag[i], table.lift[i]), t.cn[k], 1e-12);
-    EXPECT_NEAR(table.drag[i] / table.lift[i], std::tan(kNodes[k] * M_PI / 180.0), 1e-9 * (1.0 + std::tan(kNodes[k] * M_PI / 180.0)));
+    EXPECT_NEAR(table.drag[i] / table.lift[i], std::tan(kNodes[k] * M_PI / 180.0),
+                1e-9 * (1.0 + std::tan(kNodes[k] * M_PI / 180.0)));
   }
   EXPECT_NEAR(fittedNormalCoefficient(t, 7.5), 0.21, 1e-12);
   EXPECT_NEAR(fittedNormalCoefficient(t, 37.5), 0.965, 1e-12);

@@ -347,8 +347,7 @@ Study loadStudy(const std::string& path) {
           } catch (const InputError& e) {
             throw InputError(e.file(), e.where(), e.detail() + " (the scene of " + g.table + " in the study " + path + ")");
           }
-          if (group_scene.density_kgm3 != sc.density_kgm3 ||
-              group_scene.kinematic_viscosity_m2ps != sc.kinematic_viscosity_m2ps)
+          if (group_scene.density_kgm3 != sc.density_kgm3 || group_scene.kinematic_viscosity_m2ps != sc.kinematic_viscosity_m2ps)
             t.fail("scene", "names " + gait_scene_path + ", whose water (density " + std::to_string(group_scene.density_kgm3) +
                                 " kg/m^3, viscosity " + std::to_string(group_scene.kinematic_viscosity_m2ps) +
                                 " m^2/s) is not the study scene's; expected the same water");

@@ -891,8 +891,9 @@ ReportOutcome writeStudyReport(const Study& st, const std::string& out, const st
       md << "| " << c["group"].get<std::string>() << " | " << c["case"].get<std::string>() << " | "
          << c["quantity"].get<std::string>() << " | " << fmt(c["cfd"].is_number() ? c["cfd"].get<double>() : NAN) << " | "
          << fmt(c["reference"].get<double>()) << " | "
-         << pct(c["relative_error"].is_number() ? c["relative_error"].get<double>() : NAN) << " | " << pct(c["tolerance"].get<double>()) << " | "
-         << (c["pass"].get<bool>() ? "yes" : "**no**") << " | " << c["source"].get<std::string>() << " |\n";
+         << pct(c["relative_error"].is_number() ? c["relative_error"].get<double>() : NAN) << " | "
+         << pct(c["tolerance"].get<double>()) << " | " << (c["pass"].get<bool>() ? "yes" : "**no**") << " | "
+         << c["source"].get<std::string>() << " |\n";
     md << "\n" << checks.list.size() - checks.failed << " of " << checks.list.size() << " checks pass.\n";
   }
 

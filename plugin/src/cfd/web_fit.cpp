@@ -103,8 +103,7 @@ std::vector<std::vector<WebComponents>> historyBasis(const WebHistory& h, const 
 
 }  // namespace
 
-WebFit fitWebLaw(const std::vector<WebHistory>& histories, const std::vector<double>& node_alpha_deg,
-                 const WebFitPrior* prior) {
+WebFit fitWebLaw(const std::vector<WebHistory>& histories, const std::vector<double>& node_alpha_deg, const WebFitPrior* prior) {
   checkNodes(node_alpha_deg);
   if (prior && prior->cn.size() != node_alpha_deg.size())
     throw std::invalid_argument("web fit: the prior has " + std::to_string(prior->cn.size()) + " C_N values for " +

@@ -51,8 +51,11 @@ Errors compare(const WebHistory& h, const std::vector<WebComponents>& law) {
 json errorsJson(const Errors& e) {
   json out = json::object();
   for (int q = 0; q < 4; ++q)
-    out[kNames[q]] = {{"nrmse", e.c[q].nrmse}, {"mean_error", e.c[q].mean_error}, {"peak_error", e.c[q].peak_error},
-                      {"cfd_mean", e.c[q].mean_cfd}, {"law_mean", e.c[q].mean_law}};
+    out[kNames[q]] = {{"nrmse", e.c[q].nrmse},
+                      {"mean_error", e.c[q].mean_error},
+                      {"peak_error", e.c[q].peak_error},
+                      {"cfd_mean", e.c[q].mean_cfd},
+                      {"law_mean", e.c[q].mean_law}};
   out["mean_sagittal_nrmse"] = e.mean_nrmse;
   return out;
 }
@@ -82,7 +85,9 @@ json writeWebFitSection(const std::vector<WebFitCase>& cases, std::ostream& md, 
      << "C_N(α) piecewise linear on nodes every 15° (C_N(0) = 0; drag C_N sin α, lift C_N cos α, the scene's table's "
         "shape) and the factor c_a on the disk's added mass (whole law), fitted by linear least squares to the fit "
         "cases' F_x, F_z and M_y, each over its CFD range (cfd/web_fit.hpp), every parameter held to the scene's law "
-        "with " << pct(prior.strength) << " of the best-determined one's weight: a node with a far smaller share of the "
+        "with "
+     << pct(prior.strength)
+     << " of the best-determined one's weight: a node with a far smaller share of the "
         "fit's weight than that stays at the scene's value, since the data do not determine it. The held-out cases are "
         "then predicted with it, not refitted.\n\n";
   WebFit fit;
@@ -153,9 +158,8 @@ json writeWebFitSection(const std::vector<WebFitCase>& cases, std::ostream& md, 
           << fmt(fit_fit / n_fit, 3) << ".";
   if (n_held > 0) {
     held_scene /= n_held, held_fit /= n_held;
-    verdict << " Over the " << n_held << " held-out cases: scene's law " << fmt(held_scene, 3) << ", fitted "
-            << fmt(held_fit, 3) << " (" << (held_fit < held_scene ? "the fitted law is better" : "the fitted law is not better")
-            << ").";
+    verdict << " Over the " << n_held << " held-out cases: scene's law " << fmt(held_scene, 3) << ", fitted " << fmt(held_fit, 3)
+            << " (" << (held_fit < held_scene ? "the fitted law is better" : "the fitted law is not better") << ").";
     out["held_out_mean_nrmse"] = {{"scene_law", held_scene}, {"fitted_law", held_fit}};
     out["fitted_law_lowers_held_out_error"] = held_fit < held_scene;
   } else {

@@ -15,8 +15,8 @@ namespace castor::cfd {
 
 struct WebFitCase {
   WebRole role = WebRole::fit;
-  WebHistory history;                     // the CFD's last cycle
-  std::vector<WebComponents> scene_law;   // the scene's law at the same samples (extended web)
+  WebHistory history;                    // the CFD's last cycle
+  std::vector<WebComponents> scene_law;  // the scene's law at the same samples (extended web)
   std::string case_sha256;
   long cells = 0;
 };

@@ -47,11 +47,11 @@ struct WebHistory {
 };
 
 struct WebFit {
-  std::vector<double> node_alpha_deg;  // C_N's nodes (C_N(0) = 0 besides)
-  std::vector<double> cn, cn_stderr;   // C_N at the nodes
+  std::vector<double> node_alpha_deg;                              // C_N's nodes (C_N(0) = 0 besides)
+  std::vector<double> cn, cn_stderr;                               // C_N at the nodes
   double added_mass_factor = 1.0, added_mass_factor_stderr = 0.0;  // c_a
-  std::vector<double> node_weight;     // share of the fit's squared basis columns per node, sums to 1 over the nodes
-  double rms_residual = 0.0;           // of the normalized residual, per equation
+  std::vector<double> node_weight;  // share of the fit's squared basis columns per node, sums to 1 over the nodes
+  double rms_residual = 0.0;        // of the normalized residual, per equation
   std::size_t equations = 0;
 };
 
