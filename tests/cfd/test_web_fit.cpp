@@ -159,6 +159,32 @@ TEST(WebFit, APriorHoldsTheUndeterminedNodes) {
   EXPECT_THROW(fitWebLaw({synthetic(sc, truth, 0.11, 3.0, 20)}, kNodes, &prior), std::invalid_argument);
 }
 
+// With the web's schedule, the fitted law's thrust is the scene's law's when the fit is the scene's
+// own law (the table at its nodes every degree, c_a = 1): the same schedule, area rate and all.
+TEST(WebFit, TheThrustWithTheScheduleIsTheScenesWhenTheFitIsTheScenesLaw) {
+  const scene::Scene sc = alternate();
+  WebFit own;
+  for (int k = 1; k <= 90; ++k) {
+    own.node_alpha_deg.push_back(k);
+    const hydro::FootCoefficients c = hydro::evaluate(sc.feet[0].coefficients, k * M_PI / 180.0);
+    own.cn.push_back(std::hypot(c.drag, c.lift));
+  }
+  own.added_mass_factor = 1.0;
+  WebHistory h;
+  h.id = "own";
+  h.scene = &sc;
+  h.inflow_mps = 0.11;
+  double scene_thrust = 0.0, extended_thrust = 0.0;
+  for (int i = 0; i < 200; ++i) {
+    h.poses.push_back(webPoseAt(sc, 0, 3.0 + (i + 0.5) / 200.0));
+    scene_thrust += castorWebLoad(sc, 0, h.poses.back(), 0.11).force_B_N.x() / 200.0;
+    extended_thrust += castorWebLoad(sc, 0, h.poses.back(), 0.11, WebArea::extended).force_B_N.x() / 200.0;
+  }
+  // The schedule matters (so the test can tell them apart), and the two agree.
+  ASSERT_GT(std::abs(scene_thrust - extended_thrust), 0.1);
+  EXPECT_NEAR(fittedThrustWithSchedule(own, h), scene_thrust, 1e-4 * std::abs(scene_thrust - extended_thrust));
+}
+
 TEST(WebFit, TheTableIsTheNormalCoefficientsShape) {
   const WebFit t = truthLaw();
   const hydro::CoefficientTable table = fittedTable(t, 1.0);

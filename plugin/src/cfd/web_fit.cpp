@@ -178,6 +178,24 @@ WebFit fitWebLaw(const std::vector<WebHistory>& histories, const std::vector<dou
   return fit;
 }
 
+double fittedThrustWithSchedule(const WebFit& fit, const WebHistory& history) {
+  if (!history.scene || history.foot >= history.scene->feet.size() || history.poses.empty())
+    throw std::invalid_argument("web fit: history " + history.id + " has no scene, foot or samples");
+  hydro::CoefficientLaw law;
+  law.model = hydro::CoefficientModel::table;
+  law.table = fittedTable(fit, 0.25);
+  WebLawTerms terms;
+  terms.lift_drag = &law;
+  terms.added_mass_factor = fit.added_mass_factor;
+  terms.whole_added_mass_law = true;
+  terms.area = WebArea::schedule;
+  double sum = 0.0;
+  for (const WebPose& p : history.poses)
+    sum +=
+        webLoadWith(history.scene->feet[history.foot], history.scene->density_kgm3, p, history.inflow_mps, terms).force_B_N.x();
+  return sum / static_cast<double>(history.poses.size());
+}
+
 std::vector<WebComponents> fittedLoads(const WebFit& fit, const WebHistory& history) {
   const auto basis = historyBasis(history, fit.node_alpha_deg);
   std::vector<WebComponents> out;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "castor/cfd/history_comparison.hpp"
+#include "castor/cfd/web_law.hpp"
 #include "castor/core/number_text.hpp"
 #include "castor/hydro/foot_coefficients.hpp"
 #include "castor/io/csv_writer.hpp"
@@ -167,6 +168,34 @@ json writeWebFitSection(const std::vector<WebFitCase>& cases, std::ostream& md, 
   }
   out["fit_mean_nrmse"] = {{"scene_law", fit_scene / n_fit}, {"fitted_law", fit_fit / n_fit}};
   md << "\n" << verdict.str() << "\n\n";
+
+  // The thrust the CFD's rigid web cannot show: both laws with the web opening and closing.
+  md << "Mean thrust over the last cycle, N: the CFD's rigid, extended web beside both laws on it, and both laws with "
+        "the web opening and closing on the gait's schedule (not in the CFD: the size of what it leaves out).\n\n"
+     << "| case | CFD, extended | scene's law, extended | fitted, extended | scene's law, schedule | fitted, schedule "
+        "|\n|---|---:|---:|---:|---:|---:|\n";
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const WebFitCase& c = cases[i];
+    const WebHistory& h = c.history;
+    double cfd = 0.0, scene_ext = 0.0, fitted_ext = 0.0, scene_sched = 0.0;
+    const std::vector<WebComponents> fitted = fittedLoads(fit, h);
+    for (std::size_t k = 0; k < h.poses.size(); ++k) {
+      cfd += h.cfd[k][0];
+      scene_ext += c.scene_law[k][0];
+      fitted_ext += fitted[k][0];
+      scene_sched += castorWebLoad(*h.scene, h.foot, h.poses[k], h.inflow_mps).force_B_N.x();
+    }
+    const double n = static_cast<double>(h.poses.size());
+    const double fitted_sched = fittedThrustWithSchedule(fit, h);
+    md << "| " << h.id << " | " << fmt(cfd / n, 3) << " | " << fmt(scene_ext / n, 3) << " | " << fmt(fitted_ext / n, 3) << " | "
+       << fmt(scene_sched / n, 3) << " | " << fmt(fitted_sched, 3) << " |\n";
+    out["cases"][i]["thrust_N"] = {{"cfd_extended", cfd / n},
+                                   {"scene_law_extended", scene_ext / n},
+                                   {"fitted_law_extended", fitted_ext / n},
+                                   {"scene_law_schedule", scene_sched / n},
+                                   {"fitted_law_schedule", fitted_sched}};
+  }
+  md << "\n";
 
   // The table, a scene's [feet.<link>] coefficients = { model = "table", file = ... } reads; c_a
   // has no scene key, so the header carries it.

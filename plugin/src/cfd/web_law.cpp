@@ -55,7 +55,9 @@ WebLawLoad castorWebLoad(const scene::Scene& sc, std::size_t foot, const WebPose
 
 WebLawLoad webLoadWith(const scene::FootSpec& foot, double density_kgm3, const WebPose& w, double inflow_mps,
                        const WebLawTerms& terms) {
-  return load(foot, density_kgm3, w, inflow_mps, foot.area_extended_m2, 0.0, terms);
+  const bool extended = terms.area == WebArea::extended;
+  return load(foot, density_kgm3, w, inflow_mps, extended ? foot.area_extended_m2 : w.area_m2, extended ? 0.0 : w.area_rate_m2ps,
+              terms);
 }
 
 }  // namespace castor::cfd

@@ -82,6 +82,11 @@ struct WebFitPrior {
 WebFit fitWebLaw(const std::vector<WebHistory>& histories, const std::vector<double>& node_alpha_deg,
                  const WebFitPrior* prior = nullptr);
 
+/// The fitted law's mean thrust (F_x, N) over a history's samples with the web opening and closing
+/// on the gait's schedule, which the CFD's rigid web does not: the fitted table, c_a times the
+/// disk's added mass on the scheduled area and its rate (the whole law).
+double fittedThrustWithSchedule(const WebFit& fit, const WebHistory& history);
+
 /// The fitted law's load at every sample of a history (fitted or held out).
 std::vector<WebComponents> fittedLoads(const WebFit& fit, const WebHistory& history);
 

@@ -40,12 +40,13 @@ WebLawLoad castorWebLoad(const scene::Scene& sc, std::size_t foot, const WebPose
 
 /// The parts of the law, given explicitly: the lift and drag with `law` (none if null) and the
 /// added mass factor x the disk's (none if 0), the whole law or its acceleration part alone; the
-/// extended web. What castorWebLoad applies with the scene's choices, and a fit's basis
+/// extended web, or the area on the gait's schedule. What castorWebLoad applies with the scene's choices, and a fit's basis
 /// (cfd/web_fit.hpp) with its own.
 struct WebLawTerms {
   const hydro::CoefficientLaw* lift_drag = nullptr;
   double added_mass_factor = 0.0;
   bool whole_added_mass_law = true;
+  WebArea area = WebArea::extended;
 };
 WebLawLoad webLoadWith(const scene::FootSpec& foot, double density_kgm3, const WebPose& w, double inflow_mps,
                        const WebLawTerms& terms);
