@@ -52,6 +52,7 @@ WebFit truthLaw() {
   WebFit t;
   t.node_alpha_deg = kNodes;
   t.cn = {0.42, 0.81, 1.12, 1.31, 1.44, 1.52};
+  t.tangential = 0.23;
   t.added_mass_factor = 1.37;
   return t;
 }
@@ -101,9 +102,10 @@ TEST(WebFit, RecoversALawFromItsHistoriesAndPredictsAnotherSpeed) {
   const WebFit fit = fitWebLaw(fit_on, kNodes);
   ASSERT_EQ(fit.cn.size(), kNodes.size());
   for (std::size_t k = 0; k < kNodes.size(); ++k) EXPECT_NEAR(fit.cn[k], truth.cn[k], 1e-8) << kNodes[k];
+  EXPECT_NEAR(fit.tangential, truth.tangential, 1e-8);
   EXPECT_NEAR(fit.added_mass_factor, truth.added_mass_factor, 1e-8);
   EXPECT_LT(fit.rms_residual, 1e-9);
-  EXPECT_EQ(fit.equations, 600u);
+  EXPECT_EQ(fit.equations, 601u);  // three components of 200 samples and the cycle-mean thrust
   double weight = 0.0;
   for (double w : fit.node_weight) weight += w;
   EXPECT_NEAR(weight, 1.0, 1e-12);
@@ -111,6 +113,22 @@ TEST(WebFit, RecoversALawFromItsHistoriesAndPredictsAnotherSpeed) {
   const auto predicted = fittedLoads(fit, held);
   for (std::size_t i = 0; i < held.cfd.size(); ++i)
     for (int q = 0; q < 4; ++q) EXPECT_NEAR(predicted[i][q], held.cfd[i][q], 1e-8);
+}
+
+// Without the tangential term the fit is the scene's form: C_T stays 0 and a law of that form comes
+// back exactly.
+TEST(WebFit, TheNormalForceLawAloneHoldsTheTangentialTermAtZero) {
+  const scene::Scene sc = alternate();
+  WebFit truth = truthLaw();
+  truth.tangential = 0.0;
+  const WebFit fit = fitWebLaw({synthetic(sc, truth, 0.11, 3.0, 200)}, kNodes, nullptr, false);
+  EXPECT_EQ(fit.tangential, 0.0);
+  EXPECT_EQ(fit.tangential_stderr, 0.0);
+  for (std::size_t k = 0; k < kNodes.size(); ++k) EXPECT_NEAR(fit.cn[k], truth.cn[k], 1e-8) << kNodes[k];
+  EXPECT_NEAR(fit.added_mass_factor, truth.added_mass_factor, 1e-8);
+  // On a law that has one, leaving it out leaves a residual.
+  const WebFit without = fitWebLaw({synthetic(sc, truthLaw(), 0.11, 3.0, 200)}, kNodes, nullptr, false);
+  EXPECT_GT(without.rms_residual, 1e-4);
 }
 
 // Noise on the histories: the estimates stay within a few standard errors of the truth, and the
@@ -134,6 +152,8 @@ TEST(WebFit, StandardErrorsMeasureTheScatter) {
     EXPECT_LT(std::abs(fit.cn[k] - truth.cn[k]), 5.0 * fit.cn_stderr[k] + 1e-9) << kNodes[k];
   }
   EXPECT_LT(std::abs(fit.added_mass_factor - truth.added_mass_factor), 5.0 * fit.added_mass_factor_stderr);
+  EXPECT_GT(fit.tangential_stderr, 0.0);
+  EXPECT_LT(std::abs(fit.tangential - truth.tangential), 5.0 * fit.tangential_stderr);
   EXPECT_GT(fit.rms_residual, 1e-4);
 }
 
@@ -145,6 +165,7 @@ TEST(WebFit, APriorHoldsTheUndeterminedNodes) {
   const WebFit bare = fitWebLaw({synthetic(sc, truth, 0.11, 3.0, 200)}, kNodes);
   WebFitPrior prior;
   prior.cn = {2.0, 2.0, 2.0, 2.0, 2.0, 2.0};
+  prior.tangential = 0.0;
   prior.added_mass_factor = 1.0;
   const WebFit held = fitWebLaw({synthetic(sc, truth, 0.11, 3.0, 200)}, kNodes, &prior);
   for (std::size_t k = 0; k < kNodes.size(); ++k) {
@@ -153,6 +174,7 @@ TEST(WebFit, APriorHoldsTheUndeterminedNodes) {
     if (share > 0.1) EXPECT_NEAR(held.cn[k], truth.cn[k], 0.05 * truth.cn[k]) << kNodes[k];
   }
   EXPECT_NEAR(held.added_mass_factor, truth.added_mass_factor, 0.05 * truth.added_mass_factor);
+  EXPECT_NEAR(held.tangential, truth.tangential, 0.1 * truth.tangential);
   // The prior's pull is seen in the residual, which the bare fit has none of.
   EXPECT_GT(held.rms_residual, bare.rms_residual);
   prior.cn.pop_back();
@@ -185,8 +207,11 @@ TEST(WebFit, TheThrustWithTheScheduleIsTheScenesWhenTheFitIsTheScenesLaw) {
   EXPECT_NEAR(fittedThrustWithSchedule(own, h), scene_thrust, 1e-4 * std::abs(scene_thrust - extended_thrust));
 }
 
-TEST(WebFit, TheTableIsTheNormalCoefficientsShape) {
-  const WebFit t = truthLaw();
+// The table: C_N sin + C_T cos^3 and C_N cos - C_T cos^2 sin; with C_T = 0 the resultant is C_N,
+// normal to the plate; C_T alone is a force along the plate (edgewise at 0 deg: pure drag C_T).
+TEST(WebFit, TheTableIsTheNormalAndTangentialForcesShape) {
+  WebFit t = truthLaw();
+  t.tangential = 0.0;
   const hydro::CoefficientTable table = fittedTable(t, 1.0);
   ASSERT_EQ(table.alpha_rad.size(), 91u);
   EXPECT_EQ(table.drag[0], 0.0);
@@ -199,6 +224,20 @@ TEST(WebFit, TheTableIsTheNormalCoefficientsShape) {
   }
   EXPECT_NEAR(fittedNormalCoefficient(t, 7.5), 0.21, 1e-12);
   EXPECT_NEAR(fittedNormalCoefficient(t, 37.5), 0.965, 1e-12);
+  WebFit along;
+  along.node_alpha_deg = {90.0};
+  along.cn = {0.0};
+  along.tangential = 0.31;
+  const hydro::CoefficientTable a = fittedTable(along, 1.0);
+  EXPECT_NEAR(a.drag[0], 0.31, 1e-12);
+  EXPECT_NEAR(a.lift[0], 0.0, 1e-12);
+  for (std::size_t i = 10; i < 90; i += 20) {
+    // The force (drag along -e_v, lift along l = -n + sin e_v scaled to 1 by cos) in the plate's
+    // axes: along the normal, -C_D sin + C_L cos ... is zero; along the plate, C_T cos^2.
+    const double al = a.alpha_rad[i], sa = std::sin(al), ca = std::cos(al);
+    EXPECT_NEAR(a.drag[i] * sa + a.lift[i] * ca, 0.0, 1e-12);
+    EXPECT_NEAR(a.drag[i] * ca - a.lift[i] * sa, 0.31 * ca * ca, 1e-12);
+  }
 }
 
 TEST(WebFit, RefusesBadInput) {

@@ -33,6 +33,22 @@ hydro::CoefficientLaw hatLaw(const std::vector<double>& nodes_deg, std::size_t k
   return law;
 }
 
+// The tangential force -1/2 rho A |v|^2 C_T cos^2(alpha) along the web's in-plane flow (a friction
+// and edge drag that grows with the in-plane speed squared), with C_T = 1, as a table: along the
+// flow it is C_D = cos^3, across it C_L = -cos^2 sin (the in-plane direction is cos^2 e_v + sin l
+// in plateForce's lift direction l, hydro/foot_force.hpp).
+hydro::CoefficientLaw tangentialLaw() {
+  hydro::CoefficientLaw law;
+  law.model = hydro::CoefficientModel::table;
+  for (int i = 0; i <= 360; ++i) {
+    const double a = 0.25 * i * M_PI / 180.0, c = std::cos(a);
+    law.table.alpha_rad.push_back(a);
+    law.table.drag.push_back(c * c * c);
+    law.table.lift.push_back(-c * c * std::sin(a));
+  }
+  return law;
+}
+
 void checkNodes(const std::vector<double>& nodes_deg) {
   if (nodes_deg.empty()) throw std::invalid_argument("web fit: no C_N nodes");
   for (std::size_t i = 0; i < nodes_deg.size(); ++i)
@@ -64,10 +80,10 @@ hydro::CoefficientTable fittedTable(const WebFit& fit, double step_deg) {
   const int rows = static_cast<int>(std::ceil(90.0 / step_deg - 1e-9));
   for (int i = 0; i <= rows; ++i) {
     const double a_deg = std::min(90.0, i * step_deg), a = a_deg * M_PI / 180.0;
-    const double cn = fittedNormalCoefficient(fit, a_deg);
+    const double cn = fittedNormalCoefficient(fit, a_deg), c = std::cos(a);
     t.alpha_rad.push_back(a);
-    t.drag.push_back(cn * std::sin(a));
-    t.lift.push_back(cn * std::cos(a));
+    t.drag.push_back(cn * std::sin(a) + fit.tangential * c * c * c);
+    t.lift.push_back(cn * c - fit.tangential * c * c * std::sin(a));
   }
   return t;
 }
@@ -84,6 +100,10 @@ std::vector<WebComponents> webLawBasis(const scene::Scene& sc, std::size_t foot,
     terms.lift_drag = &law;
     out.push_back(components(webLoadWith(f, sc.density_kgm3, pose, inflow_mps, terms)));
   }
+  static const hydro::CoefficientLaw tangential = tangentialLaw();
+  WebLawTerms along;
+  along.lift_drag = &tangential;
+  out.push_back(components(webLoadWith(f, sc.density_kgm3, pose, inflow_mps, along)));
   WebLawTerms added;
   added.added_mass_factor = 1.0;
   added.whole_added_mass_law = true;
@@ -103,18 +123,19 @@ std::vector<std::vector<WebComponents>> historyBasis(const WebHistory& h, const 
 
 }  // namespace
 
-WebFit fitWebLaw(const std::vector<WebHistory>& histories, const std::vector<double>& node_alpha_deg, const WebFitPrior* prior) {
+WebFit fitWebLaw(const std::vector<WebHistory>& histories, const std::vector<double>& node_alpha_deg, const WebFitPrior* prior,
+                 bool tangential) {
   checkNodes(node_alpha_deg);
   if (prior && prior->cn.size() != node_alpha_deg.size())
     throw std::invalid_argument("web fit: the prior has " + std::to_string(prior->cn.size()) + " C_N values for " +
                                 std::to_string(node_alpha_deg.size()) + " nodes");
   if (histories.empty()) throw std::invalid_argument("web fit: no histories to fit");
-  const std::size_t P = node_alpha_deg.size() + 1;
+  const std::size_t K = node_alpha_deg.size(), P = K + 2;  // C_N at the nodes, C_T, c_a
   std::size_t rows = 0;
   for (const WebHistory& h : histories) {
     if (h.poses.empty() || h.poses.size() != h.cfd.size())
       throw std::invalid_argument("web fit: history " + h.id + " is empty or its poses and loads differ in number");
-    rows += 3 * h.poses.size();
+    rows += 3 * h.poses.size() + 1;  // and the cycle-mean thrust
   }
   Eigen::MatrixXd J(rows, P);
   Eigen::VectorXd y(rows);
@@ -134,45 +155,72 @@ WebFit fitWebLaw(const std::vector<WebHistory>& histories, const std::vector<dou
         y(r) = h.cfd[i][q] / range[q];
         ++r;
       }
+    // The cycle-mean thrust, a small difference of large swings, weighted as all the history's F_x
+    // samples together: without it the fit matches the swings and misses the mean.
+    const double n = static_cast<double>(basis.size()), w = std::sqrt(n) / range[0];
+    double mean_cfd = 0.0;
+    for (std::size_t i = 0; i < basis.size(); ++i) mean_cfd += h.cfd[i][0] / n;
+    for (std::size_t p = 0; p < P; ++p) {
+      double mean_basis = 0.0;
+      for (std::size_t i = 0; i < basis.size(); ++i) mean_basis += basis[i][p][0] / n;
+      J(r, p) = w * mean_basis;
+    }
+    y(r) = w * mean_cfd;
+    ++r;
   }
+  // The parameters fitted: all, or all but C_T (held at 0).
+  std::vector<Eigen::Index> active;
+  for (std::size_t p = 0; p < P; ++p)
+    if (p != K || tangential) active.push_back(static_cast<Eigen::Index>(p));
+  const Eigen::Index data_rows = static_cast<Eigen::Index>(rows), A = static_cast<Eigen::Index>(active.size());
+  Eigen::MatrixXd Ja(data_rows + (prior ? A : 0), A);
+  Eigen::VectorXd ya(data_rows + (prior ? A : 0));
+  for (Eigen::Index j = 0; j < A; ++j) Ja.col(j).head(data_rows) = J.col(active[static_cast<std::size_t>(j)]);
+  ya.head(data_rows) = y;
   // The prior's pseudo-equations below the data's rows.
-  const Eigen::Index data_rows = static_cast<Eigen::Index>(rows);
-  double strength = 0.0;
   if (prior) {
     double best = 0.0;
-    for (Eigen::Index p = 0; p < J.cols(); ++p) best = std::max(best, J.col(p).squaredNorm());
-    strength = prior->strength * best;
-    const Eigen::Index P_ = static_cast<Eigen::Index>(P);
-    J.conservativeResize(data_rows + P_, P_);
-    y.conservativeResize(data_rows + P_);
-    J.bottomRows(P_).setZero();
-    for (Eigen::Index p = 0; p < P_; ++p) {
-      J(data_rows + p, p) = std::sqrt(strength);
-      y(data_rows + p) = std::sqrt(strength) * (p + 1 < P_ ? prior->cn[static_cast<std::size_t>(p)] : prior->added_mass_factor);
+    for (Eigen::Index j = 0; j < A; ++j) best = std::max(best, J.col(active[static_cast<std::size_t>(j)]).squaredNorm());
+    const double strength = prior->strength * best;
+    Ja.bottomRows(A).setZero();
+    for (Eigen::Index j = 0; j < A; ++j) {
+      const std::size_t k = static_cast<std::size_t>(active[static_cast<std::size_t>(j)]);
+      Ja(data_rows + j, j) = std::sqrt(strength);
+      ya(data_rows + j) = std::sqrt(strength) * (k < K ? prior->cn[k] : k == K ? prior->tangential : prior->added_mass_factor);
     }
   }
-  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(J);
-  if (qr.rank() < static_cast<Eigen::Index>(P))
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Ja);
+  if (qr.rank() < A)
     throw std::invalid_argument("web fit: the histories do not determine every parameter (rank " + std::to_string(qr.rank()) +
-                                " of " + std::to_string(P) + "): a C_N node no sample reaches?");
-  const Eigen::VectorXd theta = qr.solve(y);
-  const Eigen::VectorXd res = (J * theta - y).head(data_rows);
+                                " of " + std::to_string(A) + "): a C_N node no sample reaches?");
+  const Eigen::VectorXd theta_a = qr.solve(ya);
+  const Eigen::VectorXd res = (Ja * theta_a - ya).head(data_rows);
   WebFit fit;
   fit.node_alpha_deg = node_alpha_deg;
   fit.equations = rows;
   fit.rms_residual = std::sqrt(res.squaredNorm() / static_cast<double>(rows));
-  const double s2 = res.squaredNorm() / static_cast<double>(rows > P ? rows - P : 1);
-  const Eigen::MatrixXd cov = s2 * (J.transpose() * J).inverse();
-  J.conservativeResize(data_rows, static_cast<Eigen::Index>(P));  // the weights are the data's
+  const double s2 = res.squaredNorm() / static_cast<double>(rows > active.size() ? rows - active.size() : 1);
+  const Eigen::MatrixXd cov_a = s2 * (Ja.transpose() * Ja).inverse();
+  Eigen::VectorXd theta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(P));
+  Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(P), static_cast<Eigen::Index>(P));
+  for (Eigen::Index i = 0; i < A; ++i) {
+    theta(active[static_cast<std::size_t>(i)]) = theta_a(i);
+    for (Eigen::Index j = 0; j < A; ++j)
+      cov(active[static_cast<std::size_t>(i)], active[static_cast<std::size_t>(j)]) = cov_a(i, j);
+  }
+  // The nodes' weights are the data's.
   double node_total = 0.0;
-  for (std::size_t k = 0; k + 1 < P; ++k) node_total += J.col(static_cast<Eigen::Index>(k)).squaredNorm();
-  for (std::size_t k = 0; k + 1 < P; ++k) {
+  for (std::size_t k = 0; k < K; ++k) node_total += J.col(static_cast<Eigen::Index>(k)).squaredNorm();
+  for (std::size_t k = 0; k < K; ++k) {
     const auto e = static_cast<Eigen::Index>(k);
     fit.cn.push_back(theta(e));
     fit.cn_stderr.push_back(std::sqrt(cov(e, e)));
     fit.node_weight.push_back(J.col(e).squaredNorm() / node_total);
   }
-  const auto a = static_cast<Eigen::Index>(P - 1);
+  const auto tk = static_cast<Eigen::Index>(K);
+  fit.tangential = theta(tk);
+  fit.tangential_stderr = std::sqrt(cov(tk, tk));
+  const auto a = static_cast<Eigen::Index>(K + 1);
   fit.added_mass_factor = theta(a);
   fit.added_mass_factor_stderr = std::sqrt(cov(a, a));
   return fit;
@@ -203,7 +251,7 @@ std::vector<WebComponents> fittedLoads(const WebFit& fit, const WebHistory& hist
     WebComponents l{0.0, 0.0, 0.0, 0.0};
     for (int q = 0; q < 4; ++q) {
       for (std::size_t k = 0; k < fit.cn.size(); ++k) l[q] += fit.cn[k] * cols[k][q];
-      l[q] += fit.added_mass_factor * cols.back()[q];
+      l[q] += fit.tangential * cols[fit.cn.size()][q] + fit.added_mass_factor * cols.back()[q];
     }
     out.push_back(l);
   }
