@@ -176,6 +176,7 @@ add_library(castor_validation
   src/validation/web_added_mass_cases.cpp
   src/validation/mujoco_cases.cpp
   src/validation/published_cases.cpp
+  src/validation/cfd_data_cases.cpp
   src/validation/sensitivity.cpp
 )
 castor_library_target(castor_validation validation)

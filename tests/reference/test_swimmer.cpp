@@ -231,7 +231,7 @@ TEST(RobotWater, RobotWithoutTheFoldedAddedMassIsAnError) {
     ADD_FAILURE() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_EQ(e.where(), "castor::Water: the robot's folded added mass");
-    EXPECT_NE(std::string(e.what()).find("folds 0.89 kg of added mass into the body, but the BulletRobot was built with 0 kg"),
+    EXPECT_NE(std::string(e.what()).find("folds 0.893 kg of added mass into the body, but the BulletRobot was built with 0 kg"),
               std::string::npos)
         << e.what();
   }

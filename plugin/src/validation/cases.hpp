@@ -11,5 +11,6 @@ std::vector<Case> closedFormCases();    // closed_form_cases.cpp
 std::vector<Case> mujocoCases();        // mujoco_cases.cpp (fails with a message when built without MuJoCo)
 std::vector<Case> publishedCases();     // published_cases.cpp
 std::vector<Case> webAddedMassCases();  // web_added_mass_cases.cpp
+std::vector<Case> cfdDataCases();       // cfd_data_cases.cpp
 
 }  // namespace castor::validation

@@ -24,51 +24,13 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
-struct Recording {
-  std::vector<double> t;
-  std::vector<io::PostureSample> s;
-  std::vector<double> roll() const {
-    std::vector<double> out;
-    for (const auto& p : s) out.push_back(p.euler.roll_rad);
-    return out;
-  }
-  std::vector<double> pitch() const {
-    std::vector<double> out;
-    for (const auto& p : s) out.push_back(p.euler.pitch_rad);
-    return out;
-  }
-};
-
-/// Runs the scene's reference for its duration, sampling the posture every step.
-Recording record(const scene::Scene& sc) {
-  reference::ReferenceSimulation sim(sc);
-  Recording rec;
-  io::PostureSample prev = sim.posture(nullptr);
-  rec.t.push_back(0.0);
-  rec.s.push_back(prev);
-  const std::size_t n = sc.numSteps();
-  for (std::size_t i = 0; i < n; ++i) {
-    sim.step();
-    prev = sim.posture(&prev);
-    rec.t.push_back(sim.time());
-    rec.s.push_back(prev);
-    const std::string why = sim.divergence();
-    if (!why.empty()) break;  // the recording ends; the case's figure shows it
-  }
-  return rec;
-}
-
-// Period of an undamped pendulum-like oscillator of amplitude a (rad), relative to the small-angle
-// period: the elliptic-integral series 1 + a^2/16 + 11 a^4/3072.
-double amplitudeFactor(double a) { return 1.0 + a * a / 16.0 + 11.0 * a * a * a * a / 3072.0; }
-
 // ---- free decay, damping off ---------------------------------------------------------------------
 // A neutrally buoyant hull with its centre of buoyancy h above its centre of mass, tilted by a0
 // and released: K = -m g h sin(phi), so T = 2 pi sqrt((I + A) / (m g h)) (amplitude-corrected).
 std::vector<Row> freeDecay(const CaseContext& ctx, int axis) {
   HullSpec h;
   h.added_mass = true;
-  h.added << 0.89, 1.59, 3.77, 0.0017, 0.0067, 0.0011;  // the shipped hull's (scenes/beaver.toml)
+  h.added << 0.89, 1.59, 3.77, 0.0017, 0.0067, 0.0011;  // Lamb about the ellipsoid's centre; the closed form takes any
   const double a0_deg = 5.0, hcb = 0.03;
   h.centre_of_buoyancy_B = Vec3(0, 0, ctx.corrupt ? -hcb : hcb);
   if (axis == 0)

@@ -6,12 +6,44 @@
 #include <sstream>
 
 #include "castor/core/errors.hpp"
+#include "castor/reference/reference_simulation.hpp"
 #include "castor/reference/step_stability.hpp"
 #include "castor/scene/scene_loader.hpp"
 
 namespace castor::validation {
 
 namespace fs = std::filesystem;
+
+std::vector<double> Recording::roll() const {
+  std::vector<double> out;
+  for (const auto& p : s) out.push_back(p.euler.roll_rad);
+  return out;
+}
+
+std::vector<double> Recording::pitch() const {
+  std::vector<double> out;
+  for (const auto& p : s) out.push_back(p.euler.pitch_rad);
+  return out;
+}
+
+Recording record(const scene::Scene& sc) {
+  reference::ReferenceSimulation sim(sc);
+  Recording rec;
+  io::PostureSample prev = sim.posture(nullptr);
+  rec.t.push_back(0.0);
+  rec.s.push_back(prev);
+  const std::size_t n = sc.numSteps();
+  for (std::size_t i = 0; i < n; ++i) {
+    sim.step();
+    prev = sim.posture(&prev);
+    rec.t.push_back(sim.time());
+    rec.s.push_back(prev);
+    if (!sim.divergence().empty()) break;
+  }
+  return rec;
+}
+
+double amplitudeFactor(double a) { return 1.0 + a * a / 16.0 + 11.0 * a * a * a * a / 3072.0; }
 
 std::string tomlVector(const double* v, int n) {
   std::ostringstream s;

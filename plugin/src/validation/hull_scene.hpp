@@ -6,8 +6,10 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "castor/core/types.hpp"
+#include "castor/reference/reference_simulation.hpp"
 #include "castor/scene/scene.hpp"
 
 namespace castor::validation {
@@ -40,6 +42,22 @@ struct HullSpec {
 
 /// Writes dir/hull.urdf and dir/hull.toml and loads the scene.
 scene::Scene hullScene(const HullSpec& spec, const std::string& dir);
+
+/// A reference run's posture at every step.
+struct Recording {
+  std::vector<double> t;
+  std::vector<io::PostureSample> s;
+  std::vector<double> roll() const;
+  std::vector<double> pitch() const;
+};
+
+/// Runs the scene's reference for its duration, sampling the posture every step; the recording
+/// ends early if the run diverges (the case's figure then shows it).
+Recording record(const scene::Scene& sc);
+
+/// Period of an undamped pendulum-like oscillator of amplitude a (rad), relative to the
+/// small-angle period: the elliptic-integral series 1 + a^2/16 + 11 a^4/3072.
+double amplitudeFactor(double a);
 
 /// TOML vector text "[a, b, c]" at full precision.
 std::string tomlVector(const double* v, int n);

@@ -25,7 +25,7 @@ bool Report::allPass() const {
 const std::vector<Case>& allCases() {
   static const std::vector<Case> cases = [] {
     std::vector<Case> all;
-    for (auto&& list : {closedFormCases(), webAddedMassCases(), mujocoCases(), publishedCases()})
+    for (auto&& list : {closedFormCases(), webAddedMassCases(), mujocoCases(), publishedCases(), cfdDataCases()})
       for (const Case& c : list) all.push_back(c);
     return all;
   }();
