@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "castor/cfd/web_law.hpp"
 #include "castor/scene/scene_loader.hpp"
@@ -250,4 +252,30 @@ TEST(WebFit, RefusesBadInput) {
   WebHistory short_h = h;
   short_h.cfd.pop_back();
   EXPECT_THROW(fitWebLaw({short_h}, kNodes), std::invalid_argument);
+}
+
+// The shipped table (data/foot_coefficients/web_cfd.csv, written by castor cfd
+// data/cfd/studies/web.toml) is the law its report fitted: a scene takes it, and its C_N at every
+// node is the report's (cfd.json, the law it says it wrote).
+TEST(WebFit, TheShippedTableIsTheReportsLawAndAScenesTable) {
+  std::ifstream in(CASTOR_SOURCE_DIR "/data/cfd/results/web/cfd.json");
+  ASSERT_TRUE(in.good());
+  const nlohmann::json report = nlohmann::json::parse(in);
+  const nlohmann::json& fit = report["web_fit"];
+  const std::string written = fit["table_law"].get<std::string>();
+  const nlohmann::json* law = nullptr;
+  for (const auto& l : fit["laws"])
+    if (l["law"] == written) law = &l;
+  ASSERT_NE(law, nullptr);
+  const scene::Scene sc = scene::loadScene(
+      CASTOR_SOURCE_DIR "/scenes/alternate.toml",
+      {scene::parseOverride("feet.left_foot.coefficients={model=\"table\",file=\"../data/foot_coefficients/web_cfd.csv\"}")});
+  const double ct = (*law)["tangential"].get<double>();
+  for (const auto& node : (*law)["nodes"]) {
+    const double a = node["alpha_deg"].get<double>() * M_PI / 180.0;
+    const hydro::FootCoefficients c = hydro::evaluate(sc.feet[0].coefficients, a);
+    const double cn = node["cn"].get<double>();
+    EXPECT_NEAR(c.drag, cn * std::sin(a) + ct * std::pow(std::cos(a), 3), 1e-7) << node["alpha_deg"];
+    EXPECT_NEAR(c.lift, cn * std::cos(a) - ct * std::pow(std::cos(a), 2) * std::sin(a), 1e-7) << node["alpha_deg"];
+  }
 }

@@ -1,5 +1,6 @@
 #include "web_fit_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -160,7 +161,14 @@ json writeWebFitSection(const std::vector<WebFitCase>& cases, std::ostream& md, 
                     {"fitted_N", errorsJson(e[1])},
                     {"fitted_N+T", errorsJson(e[2])}});
   }
-  // The law written: the lower held-out error; without held-out cases, the one of fewer parameters.
+  // The law written: of those a scene can take (a table's C_D may not be negative: a negative C_T
+  // makes it so at small angles, a thrust from a plate held edgewise), the lower held-out error;
+  // without held-out cases, the one of fewer parameters.
+  bool admissible[2];
+  for (int v = 0; v < 2; ++v) {
+    const hydro::CoefficientTable t = fittedTable(fits[v], 1.0);
+    admissible[v] = std::all_of(t.drag.begin(), t.drag.end(), [](double cd) { return cd >= 0.0; });
+  }
   int chosen = 0;
   std::ostringstream verdict;
   verdict << "Mean sagittal NRMSE over the fit cases: scene's law " << fmt(fit_err[0] / n_fit, 3) << ", N "
@@ -169,10 +177,11 @@ json writeWebFitSection(const std::vector<WebFitCase>& cases, std::ostream& md, 
   out["fit_mean_nrmse"] = {{"scene_law", fit_err[0] / n_fit}, {"N", fit_err[1] / n_fit}, {"N+T", fit_err[2] / n_fit}};
   if (n_held > 0) {
     for (double& x : held_err) x /= n_held;
-    chosen = held_err[2] < held_err[1] ? 1 : 0;
+    chosen = admissible[1] && (!admissible[0] || held_err[2] < held_err[1]) ? 1 : 0;
     const bool better = held_err[chosen + 1] < held_err[0];
     verdict << " Over the " << n_held << " held-out cases: scene's law " << fmt(held_err[0], 3) << ", N " << fmt(held_err[1], 3)
-            << ", N+T " << fmt(held_err[2], 3) << ": web_cfd.csv is " << names[chosen] << ", "
+            << ", N+T " << fmt(held_err[2], 3) << ": web_cfd.csv is " << names[chosen]
+            << (admissible[1] ? "" : " (N+T's C_D is negative at small angles, which no scene takes)") << ", "
             << (better ? "better than the scene's law on motions it never saw" : "not better than the scene's law") << ".";
     out["held_out_mean_nrmse"] = {{"scene_law", held_err[0]}, {"N", held_err[1]}, {"N+T", held_err[2]}};
     out["fitted_law_lowers_held_out_error"] = better;
@@ -180,6 +189,7 @@ json writeWebFitSection(const std::vector<WebFitCase>& cases, std::ostream& md, 
     verdict << " No held-out case has a result yet: web_cfd.csv is N, unchecked.";
   }
   out["table_law"] = names[chosen];
+  out["admissible"] = {{"N", admissible[0]}, {"N+T", admissible[1]}};
   md << "\n" << verdict.str() << "\n\n";
   const WebFit& fit = fits[chosen];
   for (std::size_t i = 0; i < cases.size(); ++i) {  // The written law's history, for tools/plot_cfd.py.
