@@ -713,7 +713,10 @@ ReportOutcome writeStudyReport(const Study& st, const std::string& out, const st
           fc.history.cfd.push_back({hist.at(i, cf[0]), hist.at(i, cf[1]), hist.at(i, cf[2]), hist.at(i, cf[3])});
           fc.scene_law.push_back({lv[0], lv[1], lv[2], lv[3]});
         }
-        if (!fc.history.poses.empty()) web_fit_cases.push_back(std::move(fc));
+        if (!fc.history.poses.empty()) {
+          fc.scene_law_thrust_schedule_N = scheduled_thrust / static_cast<double>(fc.history.poses.size());
+          web_fit_cases.push_back(std::move(fc));
+        }
         // Both histories of the last cycle, for the figure (tools/plot_cfd.py's cfd_web.png).
         {
           io::CsvWriter w((fs::path(stage.stagingDir()) / ("web_" + v.c->id + ".csv")).string(),

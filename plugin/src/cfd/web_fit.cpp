@@ -13,42 +13,6 @@ namespace {
 
 constexpr int kFitted[3] = {0, 2, 3};  // F_x, F_z, M_y: the sagittal components
 
-// C_N = h_k(alpha), the hat on node k (0 at the neighbouring nodes and at 0; the last node's
-// extends flat to 90 deg), as a table every 0.25 deg: linear interpolation of C_N sin and C_N cos
-// between rows is then within 1e-5 of the hat's.
-hydro::CoefficientLaw hatLaw(const std::vector<double>& nodes_deg, std::size_t k) {
-  hydro::CoefficientLaw law;
-  law.model = hydro::CoefficientModel::table;
-  for (int i = 0; i <= 360; ++i) {
-    const double a_deg = 0.25 * i;
-    const double lo = k == 0 ? 0.0 : nodes_deg[k - 1], at = nodes_deg[k];
-    double h = 0.0;
-    if (a_deg > lo && a_deg <= at) h = (a_deg - lo) / (at - lo);
-    if (a_deg > at) h = k + 1 < nodes_deg.size() ? std::max(0.0, 1.0 - (a_deg - at) / (nodes_deg[k + 1] - at)) : 1.0;
-    const double a = a_deg * M_PI / 180.0;
-    law.table.alpha_rad.push_back(a);
-    law.table.drag.push_back(h * std::sin(a));
-    law.table.lift.push_back(h * std::cos(a));
-  }
-  return law;
-}
-
-// The tangential force -1/2 rho A |v|^2 C_T cos^2(alpha) along the web's in-plane flow (a friction
-// and edge drag that grows with the in-plane speed squared), with C_T = 1, as a table: along the
-// flow it is C_D = cos^3, across it C_L = -cos^2 sin (the in-plane direction is cos^2 e_v + sin l
-// in plateForce's lift direction l, hydro/foot_force.hpp).
-hydro::CoefficientLaw tangentialLaw() {
-  hydro::CoefficientLaw law;
-  law.model = hydro::CoefficientModel::table;
-  for (int i = 0; i <= 360; ++i) {
-    const double a = 0.25 * i * M_PI / 180.0, c = std::cos(a);
-    law.table.alpha_rad.push_back(a);
-    law.table.drag.push_back(c * c * c);
-    law.table.lift.push_back(-c * c * std::sin(a));
-  }
-  return law;
-}
-
 void checkNodes(const std::vector<double>& nodes_deg) {
   if (nodes_deg.empty()) throw std::invalid_argument("web fit: no C_N nodes");
   for (std::size_t i = 0; i < nodes_deg.size(); ++i)
@@ -88,22 +52,41 @@ hydro::CoefficientTable fittedTable(const WebFit& fit, double step_deg) {
   return t;
 }
 
-std::vector<WebComponents> webLawBasis(const scene::Scene& sc, std::size_t foot, const WebPose& pose, double inflow_mps,
-                                       const std::vector<double>& node_alpha_deg) {
-  checkNodes(node_alpha_deg);
-  if (foot >= sc.feet.size()) throw std::invalid_argument("web fit: foot index out of range");
+namespace {
+
+hydro::CoefficientLaw tableLaw(const WebFit& law) {
+  hydro::CoefficientLaw out;
+  out.model = hydro::CoefficientModel::table;
+  out.table = fittedTable(law, 0.25);  // linear between rows 0.25 deg apart: within 1e-5 of the law
+  return out;
+}
+
+// The basis's lift-and-drag laws, built once: C_N the hat of each node (the piecewise-linear law
+// with C_N = 1 at that node and 0 at the others), then C_T = 1 alone.
+std::vector<hydro::CoefficientLaw> basisLaws(const std::vector<double>& nodes_deg) {
+  std::vector<hydro::CoefficientLaw> out;
+  for (std::size_t k = 0; k < nodes_deg.size(); ++k) {
+    WebFit hat;
+    hat.node_alpha_deg = nodes_deg;
+    hat.cn.assign(nodes_deg.size(), 0.0);
+    hat.cn[k] = 1.0;
+    out.push_back(tableLaw(hat));
+  }
+  WebFit along;
+  along.tangential = 1.0;
+  out.push_back(tableLaw(along));
+  return out;
+}
+
+std::vector<WebComponents> basisAt(const scene::Scene& sc, std::size_t foot, const WebPose& pose, double inflow_mps,
+                                   const std::vector<hydro::CoefficientLaw>& laws) {
   const scene::FootSpec& f = sc.feet[foot];
   std::vector<WebComponents> out;
-  for (std::size_t k = 0; k < node_alpha_deg.size(); ++k) {
-    const hydro::CoefficientLaw law = hatLaw(node_alpha_deg, k);
+  for (const hydro::CoefficientLaw& law : laws) {
     WebLawTerms terms;
     terms.lift_drag = &law;
     out.push_back(components(webLoadWith(f, sc.density_kgm3, pose, inflow_mps, terms)));
   }
-  static const hydro::CoefficientLaw tangential = tangentialLaw();
-  WebLawTerms along;
-  along.lift_drag = &tangential;
-  out.push_back(components(webLoadWith(f, sc.density_kgm3, pose, inflow_mps, along)));
   WebLawTerms added;
   added.added_mass_factor = 1.0;
   added.whole_added_mass_law = true;
@@ -111,17 +94,25 @@ std::vector<WebComponents> webLawBasis(const scene::Scene& sc, std::size_t foot,
   return out;
 }
 
-namespace {
-
-// Every sample's basis.
+// Every sample's basis, the laws built once for the history.
 std::vector<std::vector<WebComponents>> historyBasis(const WebHistory& h, const std::vector<double>& nodes_deg) {
+  checkNodes(nodes_deg);
   if (!h.scene) throw std::invalid_argument("web fit: history " + h.id + " has no scene");
+  if (h.foot >= h.scene->feet.size()) throw std::invalid_argument("web fit: history " + h.id + ": foot index out of range");
+  const std::vector<hydro::CoefficientLaw> laws = basisLaws(nodes_deg);
   std::vector<std::vector<WebComponents>> out;
-  for (const WebPose& pose : h.poses) out.push_back(webLawBasis(*h.scene, h.foot, pose, h.inflow_mps, nodes_deg));
+  for (const WebPose& pose : h.poses) out.push_back(basisAt(*h.scene, h.foot, pose, h.inflow_mps, laws));
   return out;
 }
 
 }  // namespace
+
+std::vector<WebComponents> webLawBasis(const scene::Scene& sc, std::size_t foot, const WebPose& pose, double inflow_mps,
+                                       const std::vector<double>& node_alpha_deg) {
+  checkNodes(node_alpha_deg);
+  if (foot >= sc.feet.size()) throw std::invalid_argument("web fit: foot index out of range");
+  return basisAt(sc, foot, pose, inflow_mps, basisLaws(node_alpha_deg));
+}
 
 WebFit fitWebLaw(const std::vector<WebHistory>& histories, const std::vector<double>& node_alpha_deg, const WebFitPrior* prior,
                  bool tangential) {
@@ -229,9 +220,7 @@ WebFit fitWebLaw(const std::vector<WebHistory>& histories, const std::vector<dou
 double fittedThrustWithSchedule(const WebFit& fit, const WebHistory& history) {
   if (!history.scene || history.foot >= history.scene->feet.size() || history.poses.empty())
     throw std::invalid_argument("web fit: history " + history.id + " has no scene, foot or samples");
-  hydro::CoefficientLaw law;
-  law.model = hydro::CoefficientModel::table;
-  law.table = fittedTable(fit, 0.25);
+  const hydro::CoefficientLaw law = tableLaw(fit);
   WebLawTerms terms;
   terms.lift_drag = &law;
   terms.added_mass_factor = fit.added_mass_factor;

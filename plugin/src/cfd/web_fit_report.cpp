@@ -6,7 +6,6 @@
 #include <sstream>
 
 #include "castor/cfd/history_comparison.hpp"
-#include "castor/cfd/web_law.hpp"
 #include "castor/core/number_text.hpp"
 #include "castor/hydro/foot_coefficients.hpp"
 #include "castor/io/csv_writer.hpp"
@@ -213,21 +212,20 @@ json writeWebFitSection(const std::vector<WebFitCase>& cases, std::ostream& md, 
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const WebFitCase& c = cases[i];
     const WebHistory& h = c.history;
-    double cfd = 0.0, scene_ext = 0.0, fitted_ext = 0.0, scene_sched = 0.0;
+    double cfd = 0.0, scene_ext = 0.0, fitted_ext = 0.0;
     for (std::size_t k = 0; k < h.poses.size(); ++k) {
       cfd += h.cfd[k][0];
       scene_ext += c.scene_law[k][0];
       fitted_ext += fitted_loads[chosen][i][k][0];
-      scene_sched += castorWebLoad(*h.scene, h.foot, h.poses[k], h.inflow_mps).force_B_N.x();
     }
-    const double n = static_cast<double>(h.poses.size());
+    const double n = static_cast<double>(h.poses.size()), scene_sched = c.scene_law_thrust_schedule_N;
     const double fitted_sched = fittedThrustWithSchedule(fit, h);
     md << "| " << h.id << " | " << fmt(cfd / n, 3) << " | " << fmt(scene_ext / n, 3) << " | " << fmt(fitted_ext / n, 3) << " | "
-       << fmt(scene_sched / n, 3) << " | " << fmt(fitted_sched, 3) << " |\n";
+       << fmt(scene_sched, 3) << " | " << fmt(fitted_sched, 3) << " |\n";
     out["cases"][i]["thrust_N"] = {{"cfd_extended", cfd / n},
                                    {"scene_law_extended", scene_ext / n},
                                    {"fitted_law_extended", fitted_ext / n},
-                                   {"scene_law_schedule", scene_sched / n},
+                                   {"scene_law_schedule", scene_sched},
                                    {"fitted_law_schedule", fitted_sched}};
   }
   md << "\n";

@@ -15,8 +15,9 @@ namespace castor::cfd {
 
 struct WebFitCase {
   WebRole role = WebRole::fit;
-  WebHistory history;                    // the CFD's last cycle
-  std::vector<WebComponents> scene_law;  // the scene's law at the same samples (extended web)
+  WebHistory history;                        // the CFD's last cycle
+  std::vector<WebComponents> scene_law;      // the scene's law at the same samples (extended web)
+  double scene_law_thrust_schedule_N = 0.0;  // its mean F_x with the web on the gait's schedule
   std::string case_sha256;
   long cells = 0;
 };
