@@ -340,7 +340,8 @@ Study loadStudy(const std::string& path) {
         // the study's scene, or the group's own (another gait of the same robot in the same water).
         scene::Scene group_scene;
         std::string gait_scene_path = s.scene_path;
-        if (t.has("scene")) {
+        const bool own_scene = t.has("scene");
+        if (own_scene) {
           gait_scene_path = (fs::path(dir) / t.string("scene", "", {})).lexically_normal().string();
           try {
             group_scene = scene::loadScene(gait_scene_path);
@@ -352,7 +353,7 @@ Study loadStudy(const std::string& path) {
                                 " kg/m^3, viscosity " + std::to_string(group_scene.kinematic_viscosity_m2ps) +
                                 " m^2/s) is not the study scene's; expected the same water");
         }
-        const scene::Scene& gs = t.has("scene") ? group_scene : sc;
+        const scene::Scene& gs = own_scene ? group_scene : sc;
         g.role = t.string("role", "fit", {"fit", "hold_out"}) == "fit" ? WebRole::fit : WebRole::hold_out;
         const std::string foot_link = t.string("foot", "", {});
         std::size_t foot = gs.feet.size();
@@ -395,8 +396,8 @@ Study loadStudy(const std::string& path) {
             k.velocity_B = Vec3(u, 0.0, 0.0);
             k.tabulated = m;
             // The study scene's gait keeps its short id; another scene's stem names its gait.
-            k.id = "web-" + (t.has("scene") ? fs::path(gait_scene_path).stem().string() + "-" : std::string()) + foot_link +
-                   "-u" + idNumber(u) + "-g" + std::to_string(level);
+            k.id = "web-" + (own_scene ? fs::path(gait_scene_path).stem().string() + "-" : std::string()) + foot_link + "-u" +
+                   idNumber(u) + "-g" + std::to_string(level);
             addCase(std::move(k), g);
           }
       } else {

@@ -671,9 +671,8 @@ ReportOutcome writeStudyReport(const Study& st, const std::string& out, const st
       for (std::size_t idx : g.cases) {
         const CaseView& v = views[idx];
         const TabulatedMotion& m = *v.c->tabulated;
-        const std::string& law_scene_path = m.scene_path.empty() ? st.scene_path : m.scene_path;
-        if (!scenes_for_law.count(law_scene_path)) scenes_for_law.emplace(law_scene_path, scene::loadScene(law_scene_path));
-        const scene::Scene& law_scene = scenes_for_law.at(law_scene_path);
+        if (!scenes_for_law.count(m.scene_path)) scenes_for_law.emplace(m.scene_path, scene::loadScene(m.scene_path));
+        const scene::Scene& law_scene = scenes_for_law.at(m.scene_path);
         md << "| " << v.c->id << " | " << fmt(v.c->speed_mps()) << " | ";
         if (!v.hasResult() || !v.result().contains("per_cycle")) {
           md << (v.status.empty() ? "missing" : v.status) << " | | | | | | | | | |\n";

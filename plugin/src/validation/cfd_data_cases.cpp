@@ -78,7 +78,6 @@ std::vector<Row> hullAddedMassCfd(const CaseContext& ctx) {
     h.added_mass = true;
     h.added = applied;
     const double F = 0.5;
-    h.tow_force_B = Vec3::Zero();
     h.tow_force_B[d] = F;
     h.duration_s = 0.2;
     const std::string dir = ctx.work_dir + "/" + kDof[d];
