@@ -180,7 +180,7 @@ add_library(castor_validation
   src/validation/sensitivity.cpp
 )
 castor_library_target(castor_validation validation)
-target_link_libraries(castor_validation PUBLIC castor_bullet PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(castor_validation PUBLIC castor_bullet PRIVATE castor_cfd nlohmann_json::nlohmann_json)  # castor_cfd: the shipped CFD data cases read its study and laws
 find_path(CASTOR_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
 find_library(CASTOR_MUJOCO_LIBRARY mujoco)
 if(CASTOR_MUJOCO_INCLUDE_DIR AND CASTOR_MUJOCO_LIBRARY)

@@ -6,7 +6,7 @@
 # edit of this file, made on purpose.
 set(CASTOR_AREAS
   core gait io mesh sensors hydro control robot analysis dynamics render scene reference theory
-  validation app cfd)
+  app cfd validation)
 
 set(CASTOR_AREA_USES_core "")
 set(CASTOR_AREA_USES_gait core)  # the gait is a pure function of time
@@ -22,6 +22,6 @@ set(CASTOR_AREA_USES_render core io mesh robot)  # run folders, the robot and it
 set(CASTOR_AREA_USES_scene core gait io mesh sensors hydro control robot)  # io: the hull mesh's SHA-256 a coefficients file names
 set(CASTOR_AREA_USES_reference core gait io hydro control robot dynamics scene)
 set(CASTOR_AREA_USES_theory core gait io hydro control robot dynamics scene)
-set(CASTOR_AREA_USES_validation core analysis scene reference theory)
 set(CASTOR_AREA_USES_app core gait io mesh sensors hydro control robot analysis dynamics render scene reference theory)  # mesh: the file stamps of a sweep run's identity
 set(CASTOR_AREA_USES_cfd core io mesh hydro robot dynamics scene app)  # drives OpenFOAM on the sweep engines; no simulator (dynamics: the web's kinematics along the gait)
+set(CASTOR_AREA_USES_validation core io analysis scene reference theory cfd)  # cfd, io: the cases that read castor's shipped CFD (its study, web law, histories)

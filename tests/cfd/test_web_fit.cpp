@@ -18,7 +18,9 @@ using namespace castor::cfd;
 
 namespace {
 
-scene::Scene alternate() { return scene::loadScene(CASTOR_SOURCE_DIR "/scenes/alternate.toml"); }
+// The web study's alternate gait: the shipped scene with the steady plate's foot law, a smooth table
+// (the shipped feet's fitted one has a kink every 15 deg, which a 1-degree hat basis meets only to 1e-3).
+scene::Scene alternate() { return scene::loadScene(CASTOR_SOURCE_DIR "/data/cfd/studies/web_motions/alternate.toml"); }
 
 const std::vector<double> kNodes = {15.0, 30.0, 45.0, 60.0, 75.0, 90.0};
 

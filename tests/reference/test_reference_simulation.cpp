@@ -19,15 +19,13 @@ double terminalSpeed(const std::array<double, 3>& c, double F) {
 }
 
 std::vector<std::string> towSets(double F, double yaw_deg) {
-  return {"gait.type=\"none\"",
-          "hydro.feet=false",
-          "hydro.limb_drag=false",
-          "hydro.munk_moment=false",
-          "ballast.mass=0",
-          "body.tow_force=[" + std::to_string(F) + ", 0, 0]",
-          "robot.initial_rpy_deg=[0, 0, " + std::to_string(yaw_deg) + "]",
-          "simulation.duration=20",
-          "analysis.settle_time=5"};
+  return {"gait.type=\"none\"", "hydro.feet=false", "hydro.limb_drag=false", "hydro.munk_moment=false", "ballast.mass=0",
+          // The paper's body (scenes/paper_body.toml): a steep drag reaches its terminal speed in 15 s,
+          // and the damping it estimated stills the start-up's pitching.
+          "body.cfd_fit_x=[0.0, 0.2, 11.2]", "body.cfd_fit_z=[0.0, -0.5, 12.6]",
+          "body.damping_linear=[0.0, 1.0, 1.0, 0.11, 0.14, 0.16]",
+          "body.damping_quadratic=[0.0, 12.5, 22.0, 0.0043, 0.0074, 0.0060]", "body.tow_force=[" + std::to_string(F) + ", 0, 0]",
+          "robot.initial_rpy_deg=[0, 0, " + std::to_string(yaw_deg) + "]", "simulation.duration=20", "analysis.settle_time=5"};
 }
 
 }  // namespace
@@ -100,9 +98,10 @@ TEST(ReferenceWorld, FreeRobotInACurrentDriftsWithIt) {
     EXPECT_LT((vc - current - vd).norm(), 1e-9) << "t = " << sc.t_s;
     EXPECT_LT((sc.p_WBo - current * sc.t_s - sd.p_WBo).norm(), 1e-9) << "t = " << sc.t_s;
   }
-  // And the robot at rest in the current is carried along: its speed relative to the water falls.
+  // And the robot at rest in the current is carried along: its speed relative to the water falls
+  // (to 12 % in 10 s with the hull's CFD drag, 1.41 u^2 + 0.06 u N on 5.4 kg with the added mass).
   const io::PostureSample s = a.posture(nullptr);
-  EXPECT_LT((rotationFromEuler(s.euler) * s.v_B - current).norm(), 0.1 * current.norm());
+  EXPECT_LT((rotationFromEuler(s.euler) * s.v_B - current).norm(), 0.2 * current.norm());
 }
 
 TEST(ReferenceWorld, WithoutFluidAndGravityFreeJointsConserveEnergyAndMomentum) {

@@ -54,13 +54,13 @@ TEST(Swimmer, StillRobotStaysAtRest) {
   EXPECT_NEAR(swimmer->time(), 5.0, 1e-9);
 }
 
-// Towed at 0.5 N with the feet off, it reaches the CFD fit's terminal speed,
-// 11.2 u^2 + 0.2 u = 0.5 N (docs/physics.md §4.2), written out here.
+// Towed at 0.5 N with the feet off, it reaches the CFD fit's terminal speed, with the paper's fit
+// (scenes/paper_body.toml's) 11.2 u^2 + 0.2 u = 0.5 N (docs/physics.md §4.2), written out here.
 TEST(Swimmer, TowedRobotReachesTheCfdFitsSpeed) {
   UserWorld w;
-  auto swimmer =
-      addToWorld(w.world, test::sceneWith({"gait.type=none", "hydro.feet=false", "hydro.limb_drag=false",
-                                           "hydro.munk_moment=false", "ballast.mass=0", "body.tow_force=[0.5, 0, 0]"}));
+  auto swimmer = addToWorld(
+      w.world, test::sceneWith({"gait.type=none", "hydro.feet=false", "hydro.limb_drag=false", "hydro.munk_moment=false",
+                                "ballast.mass=0", "body.tow_force=[0.5, 0, 0]", "body.cfd_fit_x=[0.0, 0.2, 11.2]"}));
   w.run(20.0);
   const double u_fit = (-0.2 + std::sqrt(0.04 + 4 * 11.2 * 0.5)) / (2 * 11.2);
   EXPECT_NEAR(swimmer->posture().v_B.x(), u_fit, 0.005 * u_fit);

@@ -94,7 +94,8 @@ TEST(CheckStepStability, NamesTheKeyWhereTheSceneWroteIt) {
     checkStepStability(sway);
     FAIL() << "sway damping of 1e6 N s/m passed";
   } catch (const castor::InputError& e) {
-    EXPECT_NE(e.file().find("beaver.toml"), std::string::npos) << e.what();  // alternate.toml extends it
+    // alternate.toml extends beaver.toml, whose hull coefficients file writes the damping
+    EXPECT_NE(e.file().find("hull_coefficients.toml"), std::string::npos) << e.what();
     EXPECT_EQ(e.where().rfind("body.damping_linear (line ", 0), 0u) << e.what();
   }
   // A scene built in code has no origins: the scene's path and the bare key.

@@ -33,22 +33,20 @@ std::string readAll(const std::string& path) {
   return s.str();
 }
 
-// beaver.toml with the [body] keys a coefficients file gives taken out (but `keep`) and
-// `coefficients = "FILE"` added to its [body] table.
-std::string beaverNaming(const std::string& file, const std::vector<std::string>& keep = {}) {
-  const std::vector<std::string> given = {"cfd_fit_x",      "cfd_fit_y",         "cfd_fit_z", "cfd_max_speed",
-                                          "damping_linear", "damping_quadratic", "added_mass"};
+// beaver.toml with its [body] `coefficients` naming FILE instead of the shipped file, and the
+// scene's `own` [body] lines ("key = value") after it.
+std::string beaverNaming(const std::string& file, const std::vector<std::string>& own = {}) {
   std::istringstream in(readAll(kBeaver));
   std::ostringstream out;
   std::string line, table;
   while (std::getline(in, line)) {
     if (!line.empty() && line[0] == '[') table = line;
-    bool drop = false;
-    if (table == "[body]")
-      for (const std::string& k : given)
-        if (line.rfind(k + " ", 0) == 0 && std::find(keep.begin(), keep.end(), k) == keep.end()) drop = true;
-    if (!drop) out << line << "\n";
-    if (line == "[body]") out << "coefficients = \"" << file << "\"\n";
+    if (table == "[body]" && line.rfind("coefficients ", 0) == 0) continue;
+    out << line << "\n";
+    if (line == "[body]") {
+      out << "coefficients = \"" << file << "\"\n";
+      for (const std::string& l : own) out << l << "\n";
+    }
   }
   return out.str();
 }
@@ -103,12 +101,16 @@ TEST_F(HullCoefficients, TheKeysTheSceneLeavesOutComeFromTheFileWithItsFileAndLi
 
 TEST_F(HullCoefficients, AKeyTheSceneSetsItselfWins) {
   const std::string file = write(io::digestFile(kHullMesh).sha256);
-  const Scene plain = parseBeaver(readAll(kBeaver));
-  const Scene sc = parseBeaver(beaverNaming(file, {"cfd_fit_x", "damping_linear"}));
-  for (int i = 0; i < 3; ++i) EXPECT_EQ(sc.body.cfd.x[i], plain.body.cfd.x[i]) << i;
-  EXPECT_EQ(sc.body.damping.linear, plain.body.damping.linear);
+  const Scene sc =
+      parseBeaver(beaverNaming(file, {"cfd_fit_x = [0.0, 0.2, 11.2]", "damping_linear = [0.0, 1.0, 1.5, 0.11, 0.14, 0.16]"}));
+  EXPECT_DOUBLE_EQ(sc.body.cfd.x[0], 0.0);
+  EXPECT_DOUBLE_EQ(sc.body.cfd.x[1], 0.2);
+  EXPECT_DOUBLE_EQ(sc.body.cfd.x[2], 11.2);
+  EXPECT_DOUBLE_EQ(sc.body.damping.linear[2], 1.5);
+  EXPECT_DOUBLE_EQ(sc.body.damping.linear[4], 0.14);
   EXPECT_DOUBLE_EQ(sc.body.cfd.z[2], 0.0291);  // left out by the scene: the file's
   EXPECT_EQ(sc.origin("body.cfd_fit_x").file, kBeaver);
+  EXPECT_EQ(sc.origin("body.cfd_fit_z").file, file);
 }
 
 TEST_F(HullCoefficients, AFileComputedForAnotherHullIsRefusedAsStale) {

@@ -2,7 +2,10 @@
 // normal-force coefficient against flat-plate data of the web's aspect ratio, read from
 // data/validation/flat_plate_normal_force.csv (the citation is in the file). The castor side is a
 // fixed-base mount with one plate on a held hinge, in a uniform current, run by the reference
-// simulator with the shipped scene's foot law; its normal force is read from the plugin's report.
+// simulator with castor's steady-plate law (data/foot_coefficients/web_plate_scaled.csv, the
+// thin-plate shape scaled to this data point); its normal force is read from the plugin's report.
+// It checks the steady law and the plugin's table path; the shipped feet take the law fitted to
+// the CFD of the moving web (web_cfd.csv), an unsteady stroke's, which web_history_cfd checks.
 
 #include <cmath>
 #include <filesystem>
@@ -53,25 +56,13 @@ std::vector<PlatePoint> readPlateData(const std::string& path) {
   return out;
 }
 
-/// The shipped feet's coefficient setting, copied from scenes/beaver.toml's [feet.left_foot].
-std::string shippedFootLaw(const std::string& source_dir) {
-  std::ifstream in(source_dir + "/scenes/beaver.toml");
-  std::string line;
-  bool in_foot = false;
-  while (std::getline(in, line)) {
-    if (line.rfind("[", 0) == 0) in_foot = line == "[feet.left_foot]";
-    if (in_foot && line.rfind("coefficients", 0) == 0) {
-      const std::string value = line.substr(line.find('=') + 1);
-      return value.substr(0, value.find('#'));
-    }
-  }
-  throw InputError(source_dir + "/scenes/beaver.toml", "feet.left_foot.coefficients", "not found");
-}
+// castor's steady-plate law, as a scene in scenes/ would write it.
+const char* const kSteadyPlateLaw = " { model = \"table\", file = \"../data/foot_coefficients/web_plate_scaled.csv\" }";
 
 double plateNormalCoefficient(const CaseContext& ctx, double alpha_deg, std::string law) {
   namespace fs = std::filesystem;
   fs::create_directories(ctx.work_dir);
-  // A relative table path in beaver.toml resolves against scenes/: make it absolute here.
+  // A relative table path resolves against scenes/, as in a shipped scene: make it absolute here.
   if (const auto f = law.find("file"); f != std::string::npos) {
     const auto open = law.find('"', f), close = law.find('"', open + 1);
     if (open != std::string::npos && close != std::string::npos) {
@@ -121,7 +112,7 @@ double plateNormalCoefficient(const CaseContext& ctx, double alpha_deg, std::str
 
 std::vector<Row> footNormalForce(const CaseContext& ctx) {
   const std::string data = ctx.source_dir + "/data/validation/flat_plate_normal_force.csv";
-  std::string law = shippedFootLaw(ctx.source_dir);
+  std::string law = kSteadyPlateLaw;
   if (ctx.corrupt) law = "\"flat_plate\"";
   std::vector<Row> rows;
   for (const PlatePoint& p : readPlateData(data)) {
@@ -137,7 +128,8 @@ std::vector<Row> footNormalForce(const CaseContext& ctx) {
 }  // namespace
 
 std::vector<Case> publishedCases() {
-  return {{"foot_normal_force", "webbed foot's normal-force coefficient vs published flat-plate data", true, footNormalForce}};
+  return {{"foot_normal_force", "castor's steady-plate foot law's normal-force coefficient vs published flat-plate data", true,
+           footNormalForce}};
 }
 
 }  // namespace castor::validation
