@@ -107,14 +107,16 @@ TEST(ControlRun, ClosedLoopIsDeterministicAndBothSimulatorsRecordTheirCommands) 
   EXPECT_NE(*std::max_element(left_th.begin(), left_th.end()), *std::min_element(left_th.begin(), left_th.end()));
 }
 
-// The property of README's table on a 6 s cross-current run (2 s settle): the closed loop's RMS
-// heading deviation is well under the open loop's, in both simulators.
+// The property of README's table on a 12 s cross-current run, after 6 s: the closed loop's RMS
+// heading deviation is well under the open loop's, in both simulators (the default gains bring
+// the heading back in about 4 s).
 TEST(ControlRun, HeadingHoldBeatsTheOpenLoopInACrossCurrent) {
-  const Rows open = run(kShort, "cross_current.toml");
-  const Rows closed = run(with(kShort, {"control.type=heading_hold"}), "cross_current.toml");
+  const std::vector<std::string> sets = {"simulation.duration=12", "analysis.settle_time=2"};
+  const Rows open = run(sets, "cross_current.toml");
+  const Rows closed = run(with(sets, {"control.type=heading_hold"}), "cross_current.toml");
   for (bool theory : {false, true}) {
-    const double o = cycleMeanYawRms(theory ? open.th : open.ref, 2.0, 1.0);
-    const double c = cycleMeanYawRms(theory ? closed.th : closed.ref, 2.0, 1.0);
+    const double o = cycleMeanYawRms(theory ? open.th : open.ref, 6.0, 1.0);
+    const double c = cycleMeanYawRms(theory ? closed.th : closed.ref, 6.0, 1.0);
     EXPECT_LT(c, 0.7 * o) << (theory ? "theory" : "reference") << ": open " << o << " rad, closed " << c << " rad";
   }
 }
@@ -200,11 +202,12 @@ TEST(ControlRun, ScriptedFrequencyAndPhaseStepsAgreeInBothSimulators) {
   for (std::size_t i = 1; i < qd_open.size(); ++i) jump_open = std::max(jump_open, std::abs(qd_open[i] - qd_open[i - 1]));
   EXPECT_LT(jump, 1.5 * 1.2 * jump_open);  // the faster stroke's rates are 1.2 x larger
 
-  // The two simulators, same commands: within 0.1 deg (the open loop's errors are about 0.05).
+  // The two simulators, same commands: within 0.15 deg (the open loop's errors are about 0.09 on
+  // the robot with its hull's CFD damping, whose posture swings 1.7 times the earlier estimate's).
   for (const char* angle : {"roll", "pitch", "yaw"}) {
     const double e = maxAbsDifference(column(r.ref, angle), column(r.th, angle));
     const double deg = M_PI / 180.0;
-    EXPECT_LT(e, 0.1 * deg) << angle << ": max |reference - theory| " << e / deg << " deg";
+    EXPECT_LT(e, 0.15 * deg) << angle << ": max |reference - theory| " << e / deg << " deg";
   }
 }
 

@@ -127,12 +127,14 @@ TEST(RunComparison, AblationPrintsARowPerVariant) {
 }
 
 TEST(RunComparison, AblationListsEachDivergedVariantOnALineOfItsOwn) {
-  // The paper's model term for term pitches the synchronous robot over; its speed passes 20 m/s
-  // at about 24 s. Each diverged variant's message is a whole line of the report.
+  // With the paper's body fit (scenes/paper_body.toml), whose lift the hull's own CFD does not
+  // have, the paper's model term for term pitches the synchronous robot over; its speed passes
+  // 20 m/s at about 13 s. Each diverged variant's message is a whole line of the report.
   const fs::path out = freshDir("ablation_diverged");
   fs::create_directories(out);
-  const Output r = shell(std::string(CASTOR_BINARY) + " ablation " + CASTOR_SOURCE_DIR + "/scenes/synchronous.toml --out " +
-                         (out / "ablation.md").string() + " --set simulation.duration=26 --set analysis.settle_time=2");
+  const Output r = shell(std::string(CASTOR_BINARY) + " ablation " + CASTOR_SOURCE_DIR + "/scenes/paper_body.toml --out " +
+                         (out / "ablation.md").string() +
+                         " --set gait.type=synchronous --set simulation.duration=16 --set analysis.settle_time=2");
   ASSERT_EQ(r.status, 0) << r.text;
   std::ifstream in(out / "ablation.md");
   std::stringstream md;

@@ -12,7 +12,7 @@ namespace castor::control {
 
 PidGains defaultGains(ControllerType t) {
   switch (t) {
-    case ControllerType::heading_hold: return {4.0, 0.5, 2.0, 0.3};
+    case ControllerType::heading_hold: return {2.0, 0.5, 1.0, 0.3};  // tuned on the cross-current scene (README)
     case ControllerType::depth_hold: return {1.0, 0.1, 2.0, 0.3};
     default: return {8.0, 1.0, 2.0, 0.3};
   }
