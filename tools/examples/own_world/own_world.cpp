@@ -5,9 +5,9 @@
 // alone, however many substeps a stepSimulation call takes), and takes them out again when the
 // returned object goes. This program checks two things a user would: the paper's robot,
 // legs held and without the scene's trim ballast, stays at rest in still water (it is neutrally
-// buoyant), and towed at 0.5 N with only the hull's forces it reaches the speed the paper's CFD
-// fit predicts. Exit status 0 if both hold, 1 if not, 2 for
-// bad input.
+// buoyant), and towed at 0.5 N with only the hull's forces it reaches the speed the scene's drag
+// fit predicts (the scene's [body] cfd_fit_x, c0 + c1 u + c2 u^2 = 0.5 N). Exit status 0 if both
+// hold, 1 if not, 2 for bad input.
 // Build: CMakeLists.txt next to this file (find_package(castor)).
 // Run:   own_world path/to/scenes/alternate.toml
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
@@ -58,12 +58,14 @@ int main(int argc, char** argv) {
     const castor::Vec3 still = swim(argv[1], {"gait.type=none", "ballast.mass=0"}, 5.0);
     std::printf("still water, legs held, 5 s: |v| = %.2e m/s (at rest within 1 mm/s)\n", still.norm());
 
-    const castor::Vec3 towed = swim(argv[1],
-                                    {"gait.type=none", "ballast.mass=0", "hydro.feet=false", "hydro.limb_drag=false",
-                                     "hydro.munk_moment=false", "body.tow_force=[0.5, 0, 0]"},
-                                    20.0);
-    // The CFD fit's terminal speed at 0.5 N: 11.2 u^2 + 0.2 u = 0.5.
-    const double u_fit = (-0.2 + std::sqrt(0.04 + 4 * 11.2 * 0.5)) / (2 * 11.2);
+    const std::vector<std::string> tow = {"gait.type=none",        "ballast.mass=0",          "hydro.feet=false",
+                                          "hydro.limb_drag=false", "hydro.munk_moment=false", "body.tow_force=[0.5, 0, 0]"};
+    const castor::Vec3 towed = swim(argv[1], tow, 20.0);
+    // The drag fit's terminal speed at 0.5 N, the positive root of c2 u^2 + c1 u + c0 - 0.5 = 0.
+    std::vector<castor::scene::Override> overrides;
+    for (const std::string& s : tow) overrides.push_back(castor::scene::parseOverride(s));
+    const auto& c = castor::scene::loadScene(argv[1], overrides).body.cfd.x;
+    const double u_fit = (-c[1] + std::sqrt(c[1] * c[1] - 4 * c[2] * (c[0] - 0.5))) / (2 * c[2]);
     std::printf("towed at 0.5 N for 20 s: u = %.4f m/s (the CFD fit predicts %.4f m/s)\n", towed.x(), u_fit);
     return still.norm() < 1e-3 && std::abs(towed.x() - u_fit) < 0.01 * u_fit ? 0 : 1;
   } catch (const castor::InputError& e) {
