@@ -149,11 +149,12 @@ TEST(TheorySimulation, RungeKuttaConvergesAtFourthOrderOnASmoothProblem) {
 
 TEST(TheorySimulation, ShippedSceneIsConvergedAtItsTimeStep) {
   // With every force law as shipped (kinks included), the state at the scene's dt = 1 ms is within
-  // 1e-7 (m, rad, m/s, rad/s) of a four times finer step's after the start-up (measured 2.9e-8
-  // with the webs' added mass, 1e-8 without): the theory's own discretisation is negligible next to
-  // the reference-theory differences (1e-4 rad and up).
+  // 1e-6 (m, rad, m/s, rad/s) of a four times finer step's after the start-up (measured 4.7e-7
+  // with the feet's CFD-fitted table, whose slope changes at every 15-degree node; 2.9e-8 with the
+  // steady plate's smooth one): the theory's own discretisation is negligible next to the
+  // reference-theory differences (1e-4 rad and up).
   const theory::BodyState fine = run(synchronousAt(0.00025), 1.2);
-  EXPECT_LT(stateDistance(run(synchronousAt(0.001), 1.2), fine), 1e-7);
+  EXPECT_LT(stateDistance(run(synchronousAt(0.001), 1.2), fine), 1e-6);
 }
 
 TEST(TheorySimulation, AloneStepDividesTheGaitPeriodSoOnePeriodIsStillTabulated) {
