@@ -12,7 +12,9 @@ namespace castor::control {
 
 PidGains defaultGains(ControllerType t) {
   switch (t) {
-    case ControllerType::heading_hold: return {2.0, 0.5, 1.0, 0.3};  // tuned on the cross-current scene (README)
+    // Tuned on the shipped disturbance scenes (README): heading_hold on the cross current, pitch_hold in the gust.
+    case ControllerType::heading_hold: return {2.0, 0.5, 1.0, 0.3};
+    case ControllerType::pitch_hold: return {4.0, 0.5, 2.0, 0.3};
     case ControllerType::depth_hold: return {1.0, 0.1, 2.0, 0.3};
     default: return {8.0, 1.0, 2.0, 0.3};
   }
