@@ -77,9 +77,10 @@ TEST(RobotVariants, ALongLegRobotSwimsWithoutDiverging) {
   reference::ReferenceSimulation sim(sc);
   for (int k = 0; k < 2000; ++k) sim.step();
   EXPECT_EQ(sim.divergence(), "");
-  // The shipped drive is 15 Hz (the light body): tracking 0.023 rad on 40 links (0.019 before the
-  // webs' added-mass rate terms, which the drive meets through the plugin's lagged acceleration).
-  EXPECT_LT(sim.maxTrackingError(), 0.03);
+  // The shipped drive is 15 Hz (the light body): tracking 0.038 rad on 40 links with the hull's CFD
+  // damping (0.023 with the earlier estimates, 0.019 before the webs' added-mass rate terms, which
+  // the drive meets through the plugin's lagged acceleration).
+  EXPECT_LT(sim.maxTrackingError(), 0.05);
 }
 
 TEST(RobotVariants, RejectsFewerThanThreeLinks) { EXPECT_THROW(withLinksPerHindLeg(paperScene(), 2), std::invalid_argument); }

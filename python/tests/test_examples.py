@@ -33,7 +33,8 @@ def test_frequency_sweep(tmp_path):
 
 
 def test_heading_loop_reaches_the_heading(tmp_path):
-    out = run("heading_loop.py", SOURCE_DIR / "scenes" / "alternate.toml", "--heading", "20", "--duration", "16",
+    # paper_body.toml: the robot whose heading a differential hip offset steers (the example's docstring).
+    out = run("heading_loop.py", SOURCE_DIR / "scenes" / "paper_body.toml", "--heading", "20", "--duration", "16",
               "--out", tmp_path / "h.png")
     final = float(re.search(r"last 2 s: (-?[0-9.]+) deg", out).group(1))
     assert abs(final - 20.0) < 3.0, out

@@ -59,7 +59,9 @@ void expectLevels(const std::string& name) {
 
 }  // namespace
 
-TEST(Trim, LevelsTheAlternateGait) { expectLevels("alternate.toml"); }
+// The alternate gait on the paper's hull: on castor's own (alternate.toml) the level the search asks
+// for puts the weight 1 mm past the hull's nose, which SaysWhyWhen... below covers.
+TEST(Trim, LevelsTheAlternateGait) { expectLevels("paper_body.toml"); }
 
 TEST(Trim, LevelsTheSynchronousGait) { expectLevels("synchronous.toml"); }
 

@@ -175,7 +175,10 @@ TEST(Cli, TheRendererIsLoadedOnlyToRender) {
 
 TEST(Cli, TrimPrintsTheKeysAndWritesAScene) {
   const std::string out = tmp("castor_cli_trim") + ".toml";
-  const Result r = castor("trim " + kScene + " --set simulation.duration=14 --write " + out);
+  // paper_body.toml: the alternate gait that a ballast inside the hull levels (alternate.toml's
+  // level lies 1 mm past the hull's nose).
+  const Result r =
+      castor("trim " + std::string(CASTOR_SOURCE_DIR) + "/scenes/paper_body.toml --set simulation.duration=14 --write " + out);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("residual in the reference: mean vertical speed"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("[ballast]\nmass = "), std::string::npos) << r.output;

@@ -3,18 +3,23 @@
 one hind hip forward and the other back (differential hip target offsets).
 
 The heading it controls is the yaw averaged over the last stroke cycle: the alternate stroke
-swings the body's yaw by about +-12 deg at the stroke frequency, and a controller that chased
-that swing would saturate on it and bias its mean output.
+swings the body's yaw at the stroke frequency, and a controller that chased that swing would
+saturate on it and bias its mean output.
 
-Measured on the alternate gait: +0.15 rad on the left hip and -0.15 rad on the right turn it
-right at about 2.5 deg/s, so the plant is roughly yaw' = -0.29 rad/s per rad of differential
-offset, and the offset's limit caps the turn rate. The gains below give the linear loop
+Run it on scenes/paper_body.toml (the alternate gait on castor's earlier, more damped hull): there
++0.15 rad on the left hip and -0.15 rad on the right turn it right at about 2.5 deg/s, so the
+plant is roughly yaw' = -0.29 rad/s per rad of differential offset, and the offset's limit caps
+the turn rate. On scenes/alternate.toml, whose hull carries castor's CFD damping, the stroke drives
+the roll mode at resonance and swings the yaw by +-26 deg, and a differential hip offset no longer
+steers it (measured: +0.15 rad turns it 5 deg right over 4 s, then it drifts back; 0.05 rad turns
+it left); `castor run --set control.type=heading_hold` steers by the legs' amplitude difference
+instead, which does. The gains below give the linear loop
 s^2 + 0.29 KP s + 0.29 KI (damping ratio about 1.5, time constant about 1.5 s); the integral
 stops while the output is at its limit (anti-windup), so the long saturated turn does not
 overshoot.
 
     PYTHONPATH=build/default/python /usr/bin/python3 tools/examples/python/heading_loop.py \
-        scenes/alternate.toml --heading 30 --out out/py_heading.png
+        scenes/paper_body.toml --heading 30 --out out/py_heading.png
 """
 import argparse
 import collections
