@@ -172,6 +172,12 @@ MuJoCoSwimmer::MuJoCoSwimmer(const scene::Scene& sc)
   motion_.resize(nl);
   qd_fluid_.setZero(static_cast<Eigen::Index>(nj));
   qdd_gait_.setZero(static_cast<Eigen::Index>(nj));
+  std::vector<bool> on_chain(nj, false);
+  for (const Foot& f : foot_masses_)
+    for (int link = f.link; link > 0; link = model_.joints[static_cast<std::size_t>(link - 1)].parent_link)
+      on_chain[static_cast<std::size_t>(link - 1)] = true;
+  for (std::size_t j = 0; j < nj; ++j)
+    if (on_chain[j]) web_chain_joints_.push_back(static_cast<int>(j));
 
   g_active = this;
   mjcb_passive = &MuJoCoSwimmer::passiveCallback;
@@ -246,10 +252,8 @@ void MuJoCoSwimmer::fluidForces() {
     const Vec3 alpha_W = has_previous_ ? Vec3((b.omega_W - previous_omega_W_) / dt) : Vec3::Zero();
     for (std::size_t i = 0; i < links_.size(); ++i)
       motion_[i] = {links_[i].R_WL, links_[i].p_com_W, links_[i].v_com_W, links_[i].omega_W};
-    for (Eigen::Index j = 0; j < qd_fluid_.size(); ++j) {
-      qd_fluid_[j] = d_->qvel[dof_adr_[static_cast<std::size_t>(j)]];
-      qdd_gait_[j] = gait_.joint(static_cast<std::size_t>(j), t).qdd_radps2;
-    }
+    for (Eigen::Index j = 0; j < qd_fluid_.size(); ++j) qd_fluid_[j] = d_->qvel[dof_adr_[static_cast<std::size_t>(j)]];
+    for (const int j : web_chain_joints_) qdd_gait_[j] = gait_.joint(static_cast<std::size_t>(j), t).qdd_radps2;
     const Vec3 c = b.R_WL * model_.links[0].inertial.com_L;
     accel_pass_.accelerations(motion_, qd_fluid_, qdd_gait_, a_com_W - alpha_W.cross(c) - b.omega_W.cross(b.omega_W.cross(c)),
                               alpha_W);

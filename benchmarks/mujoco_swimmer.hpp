@@ -102,6 +102,7 @@ class MuJoCoSwimmer {
   dynamics::NewtonEuler accel_pass_;  // the webs' acceleration, as LaggedWebAddedMass finds it
   std::vector<dynamics::LinkMotion> motion_;
   Eigen::VectorXd qd_fluid_, qdd_gait_;
+  std::vector<int> web_chain_joints_;  // as LaggedWebAddedMass: only their accelerations reach the webs
 
   std::vector<LinkFrame> links_;
   std::vector<Wrench> wrench_W_;  // per link, at the centre of mass, world frame

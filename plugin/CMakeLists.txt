@@ -11,7 +11,11 @@ set(CASTOR_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 # -fno-math-errno: castor never reads errno after a math function, and with it sqrt is one
 # instruction instead of an instruction plus a check and a possible call (the foot force law takes
 # several square roots per step); results are unchanged.
-set(CASTOR_OPTIMIZE -fno-math-errno)
+# -fno-trapping-math: castor never enables floating-point traps or reads the exception flags, so
+# GCC may compute both sides of a selection and pick one, which lets it take loops with a
+# selection two values per vector instruction (the theory's limb segments); every operation
+# still rounds as IEEE arithmetic does, and results are unchanged.
+set(CASTOR_OPTIMIZE -fno-math-errno -fno-trapping-math)
 if(CMAKE_CXX_FLAGS_RELWITHDEBINFO MATCHES "-O2")
   list(APPEND CASTOR_OPTIMIZE $<$<CONFIG:RelWithDebInfo>:-O3>)
 endif()

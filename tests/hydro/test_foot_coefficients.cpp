@@ -73,3 +73,41 @@ TEST(Table, InterpolatesLinearlyAndClampsAtEnds) {
   EXPECT_NEAR(tableCoefficients(t, 0.25).lift, 0.3, 1e-12);
   EXPECT_NEAR(tableCoefficients(t, 2.0).drag, 1.7, 1e-12);
 }
+
+// The row is found by a guess from even spacing and a walk to the neighbours: on an evenly spaced
+// table and on a very uneven one, every angle (the rows themselves, either side of them, between
+// them) gets the interpolation between the two rows a binary search finds, bit for bit.
+TEST(Table, FindsTheRowsABinarySearchFindsWhateverTheSpacing) {
+  const auto byBinarySearch = [](const CoefficientTable& t, double alpha) {
+    const auto hi =
+        static_cast<std::size_t>(std::upper_bound(t.alpha_rad.begin(), t.alpha_rad.end(), alpha) - t.alpha_rad.begin());
+    const std::size_t lo = hi - 1;
+    const double w = (alpha - t.alpha_rad[lo]) / (t.alpha_rad[hi] - t.alpha_rad[lo]);
+    return FootCoefficients{t.drag[lo] + w * (t.drag[hi] - t.drag[lo]), t.lift[lo] + w * (t.lift[hi] - t.lift[lo])};
+  };
+  CoefficientTable even, uneven;
+  for (int i = 0; i <= 18; ++i) {
+    even.alpha_rad.push_back(i * (M_PI / 2) / 18);
+    // Crowded near 0 and near pi/2, sparse in the middle.
+    const double x = static_cast<double>(i) / 18;
+    uneven.alpha_rad.push_back((M_PI / 2) * (x < 0.5 ? 0.5 * std::pow(2 * x, 3) : 1 - 0.5 * std::pow(2 - 2 * x, 3)));
+    for (CoefficientTable* t : {&even, &uneven}) {
+      t->drag.push_back(0.1 + 1.9 * std::sin(0.37 * i) * std::sin(0.37 * i));
+      t->lift.push_back(std::cos(0.91 * i));
+    }
+  }
+  int checked = 0;
+  for (const CoefficientTable* t : {&even, &uneven}) {
+    const std::vector<double>& a = t->alpha_rad;
+    for (std::size_t r = 0; r + 1 < a.size(); ++r)
+      for (double alpha : {a[r], std::nextafter(a[r], 10.0), 0.5 * (a[r] + a[r + 1]), 0.9 * a[r] + 0.1 * a[r + 1],
+                           std::nextafter(a[r + 1], -10.0)}) {
+        if (!(alpha > a.front() && alpha < a.back())) continue;  // the ends are clamped, not searched
+        const FootCoefficients got = tableCoefficients(*t, alpha), want = byBinarySearch(*t, alpha);
+        EXPECT_EQ(got.drag, want.drag) << alpha;
+        EXPECT_EQ(got.lift, want.lift) << alpha;
+        ++checked;
+      }
+  }
+  EXPECT_GT(checked, 150);
+}

@@ -14,8 +14,15 @@ FootCoefficients tableCoefficients(const CoefficientTable& table, double alpha_r
   const auto& a = table.alpha_rad;
   if (alpha_rad <= a.front()) return {table.drag.front(), table.lift.front()};
   if (alpha_rad >= a.back()) return {table.drag.back(), table.lift.back()};
-  const auto hi = static_cast<std::size_t>(std::upper_bound(a.begin(), a.end(), alpha_rad) - a.begin());
-  const std::size_t lo = hi - 1;
+  // The row below alpha: guessed as if the rows were evenly spaced (the shipped tables are, so the
+  // guess is that row or its neighbour), then stepped to the row with a[lo] <= alpha < a[lo + 1],
+  // the one a binary search finds, whatever the spacing.
+  const std::size_t last = a.size() - 1;
+  const double guess = (alpha_rad - a.front()) / (a.back() - a.front()) * static_cast<double>(last);
+  std::size_t lo = guess >= 0.0 ? std::min(static_cast<std::size_t>(guess), last - 1) : 0;
+  while (lo > 0 && a[lo] > alpha_rad) --lo;
+  while (lo + 1 < last && a[lo + 1] <= alpha_rad) ++lo;
+  const std::size_t hi = lo + 1;
   const double w = (alpha_rad - a[lo]) / (a[hi] - a[lo]);
   return {table.drag[lo] + w * (table.drag[hi] - table.drag[lo]), table.lift[lo] + w * (table.lift[hi] - table.lift[lo])};
 }

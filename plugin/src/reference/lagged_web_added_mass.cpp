@@ -30,6 +30,13 @@ LaggedWebAddedMass::LaggedWebAddedMass(const BulletRobot& robot, const std::vect
   for (std::size_t i = 0; i < n; ++i) R_PL_.push_back(robot_.T_LP(static_cast<int>(i)).linear().transpose());
   qd_.setZero(static_cast<Eigen::Index>(robot_.model().numJoints()));
   qdd_.setZero(qd_.size());
+  // Link i + 1's parent joint is joint i (robot_model.hpp).
+  std::vector<bool> on_chain(robot_.model().joints.size(), false);
+  for (const Web& w : webs_)
+    for (int link = w.link; link > 0; link = robot_.model().joints[static_cast<std::size_t>(link - 1)].parent_link)
+      on_chain[static_cast<std::size_t>(link - 1)] = true;
+  for (std::size_t j = 0; j < on_chain.size(); ++j)
+    if (on_chain[j]) web_chain_joints_.push_back(static_cast<int>(j));
 }
 
 void LaggedWebAddedMass::addLoads(double t_s, const std::vector<LinkState>& states, const Vec3& a_com_W, const Vec3& alpha_W,
@@ -44,10 +51,8 @@ void LaggedWebAddedMass::addLoads(double t_s, const std::vector<LinkState>& stat
     m.v_com_W = s.v_W;
     m.omega_W = s.omega_W;
   }
-  for (Eigen::Index j = 0; j < qd_.size(); ++j) {
-    qd_[j] = robot_.jointVelocity(static_cast<int>(j));
-    qdd_[j] = gait_.joint(static_cast<std::size_t>(j), t_s).qdd_radps2;
-  }
+  for (Eigen::Index j = 0; j < qd_.size(); ++j) qd_[j] = robot_.jointVelocity(static_cast<int>(j));
+  for (const int j : web_chain_joints_) qdd_[j] = gait_.joint(static_cast<std::size_t>(j), t_s).qdd_radps2;
   // The pass starts from the root frame's origin: c = origin -> centre of mass.
   const Vec3 c = motion_[0].R_WL * robot_.model().links[0].inertial.com_L;
   const Vec3 a_root_W = a_com_W - alpha_W.cross(c) - b.omega_W.cross(b.omega_W.cross(c));

@@ -80,36 +80,64 @@ Rates BodyFrameDynamics::evaluate(const LegInstant& terms, double t_s, const Bod
   }
 
   // Limb segments, each integrated exactly along its length (hydro::segmentCrossFlowDrag, here
-  // in its parts, several segments at once): the start moves at v + w x p + u, and the velocity
-  // changes along the axis at (w + w_rel) x e.
+  // in its parts, several segments at once and component by component, so that two segments go
+  // through each vector instruction): the start moves at v + w x p + u, and the velocity changes
+  // along the axis at (w + w_rel) x e. The same arithmetic in the same order as the vector forms.
   constexpr std::size_t kAtOnce = hydro::kCrossFlowSegmentsAtOnce;
   for (std::size_t first = 0; first < num_limbs_; first += kAtOnce) {
     const std::size_t n = std::min(kAtOnce, num_limbs_ - first);
     const LimbSegmentTerms* sgs = terms.limbs + first;
-    Vec3 a_B[kAtOnce], b_B[kAtOnce];
-    double length_m[kAtOnce];
-    hydro::CrossFlowIntegrals in[kAtOnce];
-    for (std::size_t i = 0; i < n; ++i) {
-      const LimbSegmentTerms& sg = sgs[i];
-      const Vec3 v0_B = feedback_ ? Vec3(v + w.cross(sg.p_B) + sg.u_B) : Vec3(sg.u_B + Vec3(v_com_B.x(), 0.0, 0.0));
-      const Vec3 dv_ds_B = feedback_ ? Vec3(w.cross(sg.e_B) + sg.du_ds_B) : sg.du_ds_B;
-      a_B[i] = hydro::normalPart(v0_B - v_c_B, sg.e_B);
-      b_B[i] = hydro::normalPart(dv_ds_B, sg.e_B);
-      length_m[i] = sg.length_m;
+    hydro::CrossFlowSegments in;
+    hydro::CrossFlowIntegralsSoA out;
+    double v0[3][kAtOnce], dv[3][kAtOnce];  // v0 and dv_ds, component c of segment i at [c][i]
+    if (feedback_) {
+      // v + w x p + u, w x e + du_ds
+      for (std::size_t i = 0; i < n; ++i) {
+        const Vec3 &p = sgs[i].p_B, &e = sgs[i].e_B, &u = sgs[i].u_B, &du = sgs[i].du_ds_B;
+        v0[0][i] = (v.x() + (w.y() * p.z() - w.z() * p.y())) + u.x();
+        v0[1][i] = (v.y() + (w.z() * p.x() - w.x() * p.z())) + u.y();
+        v0[2][i] = (v.z() + (w.x() * p.y() - w.y() * p.x())) + u.z();
+        dv[0][i] = (w.y() * e.z() - w.z() * e.y()) + du.x();
+        dv[1][i] = (w.z() * e.x() - w.x() * e.z()) + du.y();
+        dv[2][i] = (w.x() * e.y() - w.y() * e.x()) + du.z();
+      }
+    } else {
+      for (std::size_t i = 0; i < n; ++i) {
+        const Vec3 &u = sgs[i].u_B, &du = sgs[i].du_ds_B;
+        v0[0][i] = u.x() + v_com_B.x();
+        v0[1][i] = u.y() + 0.0;
+        v0[2][i] = u.z() + 0.0;
+        for (int c = 0; c < 3; ++c) dv[c][i] = du[c];
+      }
     }
-    hydro::crossFlowIntegralsOfSegments(static_cast<int>(n), a_B, b_B, length_m, in);
+    for (std::size_t i = 0; i < n; ++i) {
+      // hydro::normalPart of v0 - v_c and of dv_ds
+      const Vec3& e = sgs[i].e_B;
+      const double r[3] = {v0[0][i] - v_c_B.x(), v0[1][i] - v_c_B.y(), v0[2][i] - v_c_B.z()};
+      const double ea = (e.x() * r[0] + e.y() * r[1]) + e.z() * r[2];
+      const double eb = (e.x() * dv[0][i] + e.y() * dv[1][i]) + e.z() * dv[2][i];
+      for (int c = 0; c < 3; ++c) {
+        in.a[c][i] = r[c] - ea * e[c];
+        in.b[c][i] = dv[c][i] - eb * e[c];
+      }
+      in.L[i] = sgs[i].length_m;
+    }
+    hydro::crossFlowIntegralsOfSegments(static_cast<int>(n), in, out);
     for (std::size_t i = 0; i < n; ++i) {
       // hydro::segmentDragFromIntegrals, its moment carried to O, written out component by
       // component: as 3-vectors GCC stored the cross products in halves and read them back whole,
       // and each read waited for both stores (perf annotate).
       const LimbSegmentTerms& sg = sgs[i];
-      const double k = sg.k_kgm2;
-      const Vec3 f = -k * in[i].i0, g = -k * in[i].i1;
+      const double mk = -sg.k_kgm2;
+      const double fx = mk * out.i0[0][i], fy = mk * out.i0[1][i], fz = mk * out.i0[2][i];
+      const double gx = mk * out.i1[0][i], gy = mk * out.i1[1][i], gz = mk * out.i1[2][i];
       const Vec3 &e = sg.e_B, &p = sg.p_B;
-      F += f;
-      M.x() += (e.y() * g.z() - e.z() * g.y()) + (p.y() * f.z() - p.z() * f.y());
-      M.y() += (e.z() * g.x() - e.x() * g.z()) + (p.z() * f.x() - p.x() * f.z());
-      M.z() += (e.x() * g.y() - e.y() * g.x()) + (p.x() * f.y() - p.y() * f.x());
+      F.x() += fx;
+      F.y() += fy;
+      F.z() += fz;
+      M.x() += (e.y() * gz - e.z() * gy) + (p.y() * fz - p.z() * fy);
+      M.y() += (e.z() * gx - e.x() * gz) + (p.z() * fx - p.x() * fz);
+      M.z() += (e.x() * gy - e.y() * gx) + (p.x() * fy - p.y() * fx);
     }
   }
   // The current's acceleration: the webs' added mass and the hull feel it.

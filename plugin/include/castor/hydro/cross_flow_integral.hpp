@@ -157,24 +157,103 @@ inline CrossFlowIntegrals crossFlowSeries(const Vec3& a, const Vec3& b, double L
 /// Most segments crossFlowIntegralsOfSegments takes at once.
 constexpr int kCrossFlowSegmentsAtOnce = 8;
 
-/// crossFlowIntegrals of n <= kCrossFlowSegmentsAtOnce segments, out[i] for a[i], b[i], L[i]: the
-/// same arithmetic, bit for bit, with the closed forms' logarithms taken after every segment's
-/// start, so that no call to the logarithm sits inside one segment's chain of dependent square
-/// roots and divisions.
-inline void crossFlowIntegralsOfSegments(int n, const Vec3* a, const Vec3* b, const double* L, CrossFlowIntegrals* out) {
-  detail::ClosedFormStart start[kCrossFlowSegmentsAtOnce];
-  double h2D[kCrossFlowSegmentsAtOnce];
-  bool series[kCrossFlowSegmentsAtOnce];
+/// Up to kCrossFlowSegmentsAtOnce segments' a, b (component c of segment i at [c][i]) and L ...
+struct CrossFlowSegments {
+  double a[3][kCrossFlowSegmentsAtOnce];
+  double b[3][kCrossFlowSegmentsAtOnce];
+  double L[kCrossFlowSegmentsAtOnce];
+};
+/// ... and their I0 and I1, laid out alike.
+struct CrossFlowIntegralsSoA {
+  double i0[3][kCrossFlowSegmentsAtOnce];
+  double i1[3][kCrossFlowSegmentsAtOnce];
+};
+
+/// crossFlowIntegrals of the first n <= kCrossFlowSegmentsAtOnce segments: the same arithmetic,
+/// bit for bit, component by component across the segments, so that the compiler takes two
+/// segments in one vector instruction. Every segment's closed form is computed up to its
+/// logarithm's argument (the argument chosen without a branch; the lanes that take the series
+/// compute it unused), then the logarithms one after another, then the rest; the series, which
+/// few segments take, is computed segment by segment over the closed form's result.
+inline void crossFlowIntegralsOfSegments(int n, const CrossFlowSegments& in, CrossFlowIntegralsSoA& out) {
+  constexpr int N = kCrossFlowSegmentsAtOnce;
+  const double(&ax)[N] = in.a[0], (&ay)[N] = in.a[1], (&az)[N] = in.a[2];
+  const double(&bx)[N] = in.b[0], (&by)[N] = in.b[1], (&bz)[N] = in.b[2];
+  double nb[N], t0[N], px[N], py[N], pz[N], h2[N], t1[N], t2[N], R1[N], R2[N], R1sq[N], R2sq[N], arg[N], h2D[N];
+  double series[N];  // 1 where the segment takes the series (a double, as a bool would keep the loop scalar)
   for (int i = 0; i < n; ++i) {
-    series[i] = detail::crossFlowTakesSeries(a[i], b[i], L[i]);
-    if (series[i])
-      out[i] = detail::crossFlowSeries(a[i], b[i], L[i]);
-    else
-      start[i] = detail::closedFormStart(a[i], b[i], L[i]);
+    // detail::crossFlowTakesSeries
+    const double L = in.L[i], l = 0.5 * L;
+    const double cx = ax[i] + l * bx[i], cy = ay[i] + l * by[i], cz = az[i] + l * bz[i];
+    const double bb = (bx[i] * bx[i] + by[i] * by[i]) + bz[i] * bz[i];
+    series[i] = 16.0 * L * L * bb <= (cx * cx + cy * cy) + cz * cz ? 1.0 : 0.0;
+    // detail::closedFormStart
+    const double inv_bb = 1.0 / bb;
+    nb[i] = std::sqrt(bb);
+    t0[i] = ((ax[i] * bx[i] + ay[i] * by[i]) + az[i] * bz[i]) * inv_bb;
+    px[i] = ax[i] - t0[i] * bx[i];
+    py[i] = ay[i] - t0[i] * by[i];
+    pz[i] = az[i] - t0[i] * bz[i];
+    h2[i] = ((px[i] * px[i] + py[i] * py[i]) + pz[i] * pz[i]) * inv_bb;
+    t1[i] = t0[i];
+    t2[i] = t0[i] + L;
+    R1sq[i] = t1[i] * t1[i] + h2[i];
+    R2sq[i] = t2[i] * t2[i] + h2[i];
+    R1[i] = std::sqrt(R1sq[i]);
+    R2[i] = std::sqrt(R2sq[i]);
+    // detail::asinhDifferenceArgument's three cases as one quotient
+    // (every candidate computed first: a selection of computed values needs no branch)
+    const bool after = t1[i] >= 0.0, before = t2[i] <= 0.0;
+    const double up = t2[i] + R2[i], down = R1[i] - t1[i], across = up * down;
+    const double up1 = t1[i] + R1[i], down2 = R2[i] - t2[i];
+    const double num = after ? up : (before ? down : across);
+    const double den = after ? up1 : (before ? down2 : h2[i]);
+    arg[i] = num / den;
   }
-  for (int i = 0; i < n; ++i) h2D[i] = series[i] ? 0.0 : detail::closedFormH2D(start[i]);
+  for (int i = 0; i < n; ++i) h2D[i] = series[i] == 0.0 && h2[i] > 0.0 ? h2[i] * std::log(arg[i]) : 0.0;
+  for (int i = 0; i < n; ++i) {
+    // detail::closedFormFinish
+    const double K0 = 0.5 * (t2[i] * R2[i] - t1[i] * R1[i] + h2D[i]);
+    const double K1 = (R2[i] * R2sq[i] - R1[i] * R1sq[i]) * (1.0 / 3.0);
+    const double K2 =
+        0.125 * (t2[i] * (2.0 * t2[i] * t2[i] + h2[i]) * R2[i] - t1[i] * (2.0 * t1[i] * t1[i] + h2[i]) * R1[i] - h2[i] * h2D[i]);
+    const double i0x = nb[i] * (K0 * px[i] + K1 * bx[i]);
+    const double i0y = nb[i] * (K0 * py[i] + K1 * by[i]);
+    const double i0z = nb[i] * (K0 * pz[i] + K1 * bz[i]);
+    out.i0[0][i] = i0x;
+    out.i0[1][i] = i0y;
+    out.i0[2][i] = i0z;
+    out.i1[0][i] = nb[i] * (K1 * px[i] + K2 * bx[i]) - t0[i] * i0x;
+    out.i1[1][i] = nb[i] * (K1 * py[i] + K2 * by[i]) - t0[i] * i0y;
+    out.i1[2][i] = nb[i] * (K1 * pz[i] + K2 * bz[i]) - t0[i] * i0z;
+  }
+  for (int i = 0; i < n; ++i) {
+    if (series[i] == 0.0) continue;
+    const CrossFlowIntegrals s = detail::crossFlowSeries(Vec3(ax[i], ay[i], az[i]), Vec3(bx[i], by[i], bz[i]), in.L[i]);
+    for (int c = 0; c < 3; ++c) {
+      out.i0[c][i] = s.i0[c];
+      out.i1[c][i] = s.i1[c];
+    }
+  }
+}
+
+/// The same for segments given as vectors, out[i] for a[i], b[i], L[i].
+inline void crossFlowIntegralsOfSegments(int n, const Vec3* a, const Vec3* b, const double* L, CrossFlowIntegrals* out) {
+  CrossFlowSegments in;
+  for (int i = 0; i < n; ++i) {
+    for (int c = 0; c < 3; ++c) {
+      in.a[c][i] = a[i][c];
+      in.b[c][i] = b[i][c];
+    }
+    in.L[i] = L[i];
+  }
+  CrossFlowIntegralsSoA got;
+  crossFlowIntegralsOfSegments(n, in, got);
   for (int i = 0; i < n; ++i)
-    if (!series[i]) out[i] = detail::closedFormFinish(start[i], b[i], h2D[i]);
+    for (int c = 0; c < 3; ++c) {
+      out[i].i0[c] = got.i0[c][i];
+      out[i].i1[c] = got.i1[c][i];
+    }
 }
 
 }  // namespace castor::hydro

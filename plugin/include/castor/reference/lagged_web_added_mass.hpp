@@ -63,6 +63,9 @@ class LaggedWebAddedMass {
   std::vector<dynamics::LinkMotion> motion_;
   std::vector<Mat3> R_PL_;  // each link frame in its principal frame
   Eigen::VectorXd qd_, qdd_;
+  // The joints between the body and a web: only their accelerations reach the webs in the
+  // outward pass, so only theirs are asked of the gait (the others' stay zero).
+  std::vector<int> web_chain_joints_;
 };
 
 }  // namespace castor::reference
